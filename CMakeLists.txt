@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(dynreg VERSION 0.1.0 LANGUAGES C CXX)
+
+# dynreg: DH robot description -> GiNaC derivation -> optimized C++ regressors,
+# plus the adaptive force/position controller (runtime/) that runs on them.
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(DYNREG_BUILD_TESTS "Build the Catch2 tests" ON)
+option(DYNREG_BUILD_BENCH "Build bench/ (Google Benchmark)" ON)
+option(DYNREG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(DYNREG_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac cln)
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# Robots whose generated code is checked in under generated/<name>/.
+set(DYNREG_ROBOTS smart3 puma560)
+
+add_subdirectory(generator)
+add_subdirectory(generated)
+add_subdirectory(runtime)
+
+if(DYNREG_BUILD_TESTS)
+  enable_testing()
+  find_package(Catch2 2 REQUIRED)
+  include(Catch)
+  add_subdirectory(tests)
+endif()
+
+if(DYNREG_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  else()
+    message(STATUS "Google Benchmark not found: bench/ is not built")
+  endif()
+endif()

@@ -1,0 +1,38 @@
+#pragma once
+// A generated robot, seen by the runtime through its C ABI (generated/<robot>/<robot>.h).
+// Every array is row-major; n = dof, p = number of base parameters pi, N = number of standard
+// parameters theta. The runtime never includes GiNaC: it only calls these functions.
+namespace dynreg {
+
+struct RobotModel {
+  const char* name;
+  int dof;       // n
+  int num_base;  // p
+  int num_std;   // N
+  // Y(q, qd, sigma, sigmad) (n x p), Slotine-Li form with C from Christoffel symbols.
+  void (*regressor)(const double* q, const double* qd, const double* sigma, const double* sigmad, double* Y);
+  // Y(q, qd, qd, qdd) (n x p): inverse dynamics.
+  void (*regressor_id)(const double* q, const double* qd, const double* qdd, double* Y);
+  // Y_std (n x N) with the same meaning, against the standard parameters theta.
+  void (*regressor_std)(const double* q, const double* qd, const double* sigma, const double* sigmad, double* Y);
+  void (*base_parameters)(const double* theta, double* pi);            // pi = P theta
+  void (*mass_matrix)(const double* q, const double* pi, double* B);   // n x n
+  void (*coriolis_matrix)(const double* q, const double* qd, const double* pi, double* C);  // n x n
+  void (*gravity)(const double* q, const double* pi, double* g);       // n
+  void (*position)(const double* q, double* x);                        // 3, origin of last frame
+  void (*jacobian)(const double* q, double* J);                        // 3 x n, position Jacobian
+  void (*jacobian_dot_times)(const double* q, const double* qd, const double* v, double* Jdv);  // 3
+  void (*nominal_standard_parameters)(double* theta);                  // N, from the robot file
+};
+
+}  // namespace dynreg
+
+// Builds the RobotModel of a generated robot from its C symbols, e.g. DYNREG_ROBOT_MODEL(smart3).
+// Include generated/<robot>/<robot>.h first.
+#define DYNREG_ROBOT_MODEL(r)                                                                  \
+  ::dynreg::RobotModel {                                                                       \
+    #r, r##_DOF, r##_NUM_BASE_PARAMS, r##_NUM_STD_PARAMS, &r##_regressor, &r##_regressor_id,  \
+        &r##_regressor_std, &r##_base_parameters, &r##_mass_matrix, &r##_coriolis_matrix,      \
+        &r##_gravity, &r##_position, &r##_jacobian, &r##_jacobian_dot_times,                   \
+        &r##_nominal_standard_parameters                                                       \
+  }
