@@ -1,0 +1,221 @@
+// Stage 5: optimize. Greedy Horner factoring and hash-consed common subexpressions.
+#include "optimize.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace dynreg::gen {
+
+using GiNaC::ex;
+
+std::string c_double(double v) {
+  char buf[64];
+  for (int prec = 1; prec <= 17; ++prec) {
+    std::snprintf(buf, sizeof buf, "%.*g", prec, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  std::string s = buf;
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
+  return s;
+}
+
+// Splits an expanded polynomial into terms over the code variables, independent of GiNaC's
+// internal term order (which depends on symbol creation history): output is sorted.
+std::vector<Dag::Term> Dag::terms_of(const ex& e0) const {
+  ex e = e0.expand();
+  std::vector<Term> out;
+  if (e.is_zero()) return out;
+  auto one = [&](const ex& t) {
+    Term term{std::vector<int>(vars_.size(), 0), ex(1)};
+    auto factor = [&](const ex& f) {
+      ex base = f;
+      long k = 1;
+      if (GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1)) &&
+          GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_pos_integer()) {
+        base = f.op(0);
+        k = GiNaC::ex_to<GiNaC::numeric>(f.op(1)).to_long();
+      }
+      for (size_t v = 0; v < vars_.size(); ++v)
+        if (base.is_equal(vars_[v].symbol)) {
+          term.exps[v] += static_cast<int>(k);
+          return;
+        }
+      for (const auto& cv : vars_)
+        if (f.has(cv.symbol)) throw std::logic_error("optimize: expression is not a polynomial in the code variables");
+      term.coeff *= f;
+    };
+    if (GiNaC::is_a<GiNaC::mul>(t))
+      for (size_t k = 0; k < t.nops(); ++k) factor(t.op(k));
+    else
+      factor(t);
+    out.push_back(term);
+  };
+  if (GiNaC::is_a<GiNaC::add>(e))
+    for (size_t k = 0; k < e.nops(); ++k) one(e.op(k));
+  else
+    one(e);
+  std::sort(out.begin(), out.end(), [](const Term& a, const Term& b) { return a.exps > b.exps; });
+  // Merge equal monomials (possible with non-rational constant factors).
+  std::vector<Term> merged;
+  for (auto& t : out) {
+    if (!merged.empty() && merged.back().exps == t.exps) merged.back().coeff += t.coeff;
+    else merged.push_back(t);
+  }
+  merged.erase(std::remove_if(merged.begin(), merged.end(), [](const Term& t) { return t.coeff.expand().is_zero(); }),
+               merged.end());
+  return merged;
+}
+
+int Dag::intern(Kind k, int a, int b, double v) {
+  if ((k == Add || k == Mul) && a > b) std::swap(a, b);  // commutative: one canonical order
+  auto key = std::make_tuple(static_cast<int>(k), a, b, v);
+  auto it = index_.find(key);
+  if (it != index_.end()) return it->second;
+  nodes_.push_back(Node{k, a, b, v});
+  int id = static_cast<int>(nodes_.size()) - 1;
+  index_.emplace(key, id);
+  return id;
+}
+
+Dag::Signed Dag::constant(const ex& c) {
+  ex f = GiNaC::evalf(c);
+  if (!GiNaC::is_a<GiNaC::numeric>(f)) throw std::logic_error("optimize: non-numeric coefficient");
+  double v = GiNaC::ex_to<GiNaC::numeric>(f).to_double();
+  return {intern(Const, -1, -1, std::fabs(v)), v < 0};
+}
+
+Dag::Signed Dag::add(Signed a, Signed b) {
+  if (a.neg && b.neg) return {intern(Add, a.node, b.node), true};
+  if (a.neg) return {intern(Sub, b.node, a.node), false};
+  if (b.neg) return {intern(Sub, a.node, b.node), false};
+  return {intern(Add, a.node, b.node), false};
+}
+Dag::Signed Dag::mul(Signed a, Signed b) { return {intern(Mul, a.node, b.node), a.neg != b.neg}; }
+
+Dag::Signed Dag::product(const Term& t) {
+  Signed r{-1, false};
+  for (size_t v = 0; v < t.exps.size(); ++v)
+    for (int k = 0; k < t.exps[v]; ++k) {
+      Signed x{intern(Var, static_cast<int>(v), -1), false};
+      r = r.node < 0 ? x : mul(r, x);
+    }
+  ex f = GiNaC::evalf(t.coeff);
+  double c = GiNaC::ex_to<GiNaC::numeric>(f).to_double();
+  if (r.node < 0) return constant(t.coeff);
+  if (c == 1) return r;
+  if (c == -1) return {r.node, !r.neg};
+  return mul(constant(t.coeff), r);
+}
+
+Dag::Signed Dag::sum(const std::vector<Term>& terms) {
+  Signed r = product(terms[0]);
+  for (size_t k = 1; k < terms.size(); ++k) r = add(r, product(terms[k]));
+  return r;
+}
+
+Dag::Signed Dag::horner(std::vector<Term> terms) {
+  if (terms.size() == 1) return product(terms[0]);
+  // The variable present in most terms is factored out: P = x*Q + R. Ties: lowest index.
+  std::vector<int> cnt(vars_.size(), 0);
+  for (const auto& t : terms)
+    for (size_t v = 0; v < t.exps.size(); ++v) cnt[v] += t.exps[v] > 0;
+  int best = -1;
+  for (size_t v = 0; v < cnt.size(); ++v)
+    if (cnt[v] >= 2 && (best < 0 || cnt[v] > cnt[best])) best = static_cast<int>(v);
+  if (best < 0) return sum(terms);
+  std::vector<Term> Q, R;
+  for (auto& t : terms) {
+    if (t.exps[best] > 0) {
+      --t.exps[best];
+      Q.push_back(std::move(t));
+    } else {
+      R.push_back(std::move(t));
+    }
+  }
+  Signed x{intern(Var, best, -1), false};
+  Signed xq = mul(x, horner(std::move(Q)));
+  if (R.empty()) return xq;
+  return add(xq, horner(std::move(R)));
+}
+
+int Dag::add_output(const ex& e, bool use_horner) {
+  std::vector<Term> t = terms_of(e);
+  if (t.empty()) return -1;
+  Signed r = use_horner ? horner(std::move(t)) : sum(t);
+  return r.neg ? intern(Neg, r.node, -1) : r.node;
+}
+
+OpCount Dag::count(const std::vector<int>& outputs) const {
+  OpCount c;
+  std::vector<char> seen(nodes_.size(), 0), var_seen(vars_.size(), 0);
+  std::vector<int> stack;
+  for (int o : outputs)
+    if (o >= 0) stack.push_back(o);
+  while (!stack.empty()) {
+    int id = stack.back();
+    stack.pop_back();
+    if (seen[id]) continue;
+    seen[id] = 1;
+    const Node& nd = nodes_[id];
+    switch (nd.kind) {
+      case Add:
+      case Sub: ++c.add; break;
+      case Mul: ++c.mul; break;
+      case Var: var_seen[nd.a] = 1; break;
+      default: break;
+    }
+    if (nd.kind != Var && nd.a >= 0) stack.push_back(nd.a);
+    if (nd.b >= 0) stack.push_back(nd.b);
+  }
+  // sin/cos of an angle: one call each; the sum of joint angles that forms the angle: additions.
+  for (size_t v = 0; v < vars_.size(); ++v)
+    if (var_seen[v] && vars_[v].kind != CodeVar::input) {
+      ++c.calls;
+      bool twin = false;  // the angle sum is shared between the sine and the cosine
+      for (size_t w = 0; w < v; ++w)
+        twin = twin || (var_seen[w] && vars_[w].kind != CodeVar::input && vars_[w].angle == vars_[v].angle);
+      if (!twin) c.add += static_cast<long>(vars_[v].angle.size()) - 1;
+    }
+  return c;
+}
+
+OpCount naive_count(const std::vector<ex>& outputs, const std::vector<CodeVar>& vars) {
+  OpCount c;
+  Dag scratch(vars);
+  for (const auto& e : outputs) {
+    ex x = e.expand();
+    if (x.is_zero()) continue;
+    size_t nterms = GiNaC::is_a<GiNaC::add>(x) ? x.nops() : 1;
+    c.add += static_cast<long>(nterms) - 1;
+    for (size_t k = 0; k < nterms; ++k) {
+      ex t = GiNaC::is_a<GiNaC::add>(x) ? x.op(k) : x;
+      long factors = 0;
+      bool coeff = false;
+      auto factor = [&](const ex& f) {
+        ex base = f;
+        long p = 1;
+        if (GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1))) base = f.op(0), p = GiNaC::ex_to<GiNaC::numeric>(f.op(1)).to_long();
+        if (GiNaC::is_a<GiNaC::numeric>(f)) {
+          coeff = !(f.is_equal(1) || f.is_equal(-1));
+          return;
+        }
+        factors += p;
+        for (const auto& v : vars)
+          if (v.kind != CodeVar::input && base.is_equal(v.symbol)) {
+            c.calls += p;
+            c.add += p * (static_cast<long>(v.angle.size()) - 1);
+          }
+      };
+      if (GiNaC::is_a<GiNaC::mul>(t))
+        for (size_t i = 0; i < t.nops(); ++i) factor(t.op(i));
+      else
+        factor(t);
+      c.mul += std::max(0L, factors - 1) + (coeff && factors > 0 ? 1 : 0);
+    }
+  }
+  return c;
+}
+
+}  // namespace dynreg::gen

@@ -1,0 +1,77 @@
+#pragma once
+// Stage 5 of the generator pipeline: optimize.
+// Turns exact polynomial expressions into an expression DAG for straight-line code: each
+// polynomial is factored by a greedy multivariate Horner scheme, and identical subexpressions
+// are shared across all outputs of a function by hash-consing (GiNaC has no CSE of its own).
+// Each sine and cosine of an angle variable is one node, computed once.
+#include <ginac/ginac.h>
+
+#include <map>
+#include <tuple>
+#include <string>
+#include <vector>
+
+namespace dynreg::gen {
+
+struct OpCount {
+  long mul = 0, add = 0, calls = 0;  // multiplications, additions/subtractions, sin/cos calls
+  long total() const { return mul + add + calls; }
+};
+
+// A variable of the generated code: a C input like q[1], or sin/cos of a sum of inputs.
+struct CodeVar {
+  GiNaC::ex symbol;
+  enum Kind { input, sine, cosine } kind = input;
+  std::string c_name;                          // for input: "q[1]"; for sine/cosine: "s23"
+  std::vector<std::pair<int, std::string>> angle;  // for sine/cosine: sum of coeff * input
+};
+
+class Dag {
+ public:
+  enum Kind { Const, Var, Add, Sub, Mul, Neg };
+  struct Node {
+    Kind kind;
+    int a = -1, b = -1;  // operands (node ids); for Var: index into vars
+    double value = 0;    // for Const
+  };
+
+  explicit Dag(std::vector<CodeVar> vars) : vars_(std::move(vars)) {}
+  // Adds an output; the expression must be a polynomial in the vars' symbols with constant
+  // coefficients. Returns the node id, or -1 for an exact zero.
+  int add_output(const GiNaC::ex& e, bool horner = true);
+  const std::vector<Node>& nodes() const { return nodes_; }
+  const std::vector<CodeVar>& vars() const { return vars_; }
+  // Operation count of everything reachable from `outputs` (each node once).
+  OpCount count(const std::vector<int>& outputs) const;
+
+ private:
+  struct Term {
+    std::vector<int> exps;
+    GiNaC::ex coeff;
+  };
+  struct Signed {
+    int node;
+    bool neg;
+  };
+  std::vector<Term> terms_of(const GiNaC::ex& e) const;
+  Signed horner(std::vector<Term> terms);
+  Signed product(const Term& t);
+  Signed sum(const std::vector<Term>& terms);
+  Signed add(Signed a, Signed b);
+  Signed mul(Signed a, Signed b);
+  int intern(Kind k, int a, int b, double v = 0);
+  Signed constant(const GiNaC::ex& c);
+
+  std::vector<CodeVar> vars_;
+  std::vector<Node> nodes_;
+  std::map<std::tuple<int, int, int, double>, int> index_;
+};
+
+// Operation count of the expressions as they stand (expanded, nothing shared, every sin/cos
+// evaluated where it occurs): the "before optimization" figure.
+OpCount naive_count(const std::vector<GiNaC::ex>& outputs, const std::vector<CodeVar>& vars);
+
+// Prints a constant exactly enough for a double: shortest of %.17g that round-trips.
+std::string c_double(double v);
+
+}  // namespace dynreg::gen

@@ -1,0 +1,88 @@
+#pragma once
+// Stage 1 of the generator pipeline: parse.
+// Reads a robot description (YAML) into a RobotDescription. Every number is kept exact: decimals
+// become GiNaC rationals, `pi/2` is pi/2. Every error names file:line:column and the field.
+#include <ginac/ginac.h>
+
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace dynreg::gen {
+
+struct SourcePos {
+  std::string file;
+  int line = 0;    // 1-based; 0 = no position
+  int column = 0;  // 1-based
+  std::string str() const;
+};
+
+// Bad input: the message is already "file:line:column: what is wrong".
+class InputError : public std::runtime_error {
+ public:
+  InputError(const SourcePos& pos, const std::string& what);
+};
+
+enum class JointType { revolute, prismatic };
+enum class Convention { standard_dh, modified_dh };
+// Reference point of the link inertial parameters (first moments and inertia tensor).
+enum class InertialReference { own_frame, previous_frame };
+
+struct InertialData {  // nominal data of one augmented link, frame-i axes
+  GiNaC::ex mass;
+  GiNaC::ex com[3];      // centre of mass in frame i
+  GiNaC::ex inertia[6];  // about the centre of mass: Ixx, Iyy, Izz, Ixy, Ixz, Iyz (tensor elements)
+};
+
+struct RotorDesc {
+  GiNaC::ex gear_ratio;
+  std::optional<GiNaC::ex> inertia;  // nominal I_m
+  SourcePos pos;
+};
+
+struct JointDesc {
+  std::string name;
+  JointType type = JointType::revolute;
+  GiNaC::ex a, alpha, d, theta;  // DH constants; theta (revolute) or d (prismatic) is the offset
+  std::optional<RotorDesc> rotor;
+  std::optional<InertialData> inertial;
+  SourcePos pos;
+};
+
+struct DeclaredBaseParameter {
+  std::string name;
+  std::string text;  // expression over standard-parameter names and constants
+  SourcePos pos;     // of the expression
+};
+
+struct RobotDescription {
+  std::string name;
+  std::string file;
+  std::string file_sha256;
+  Convention convention = Convention::standard_dh;
+  InertialReference reference = InertialReference::own_frame;
+  GiNaC::ex gravity[3];
+  std::vector<std::pair<std::string, GiNaC::ex>> constants;  // in file order
+  std::vector<JointDesc> joints;
+  std::vector<DeclaredBaseParameter> declared_base;  // empty: automatic base parameters
+  SourcePos declared_base_pos;
+  std::vector<std::string> warnings;  // "file:line:column: ...", for the CLI to print
+};
+
+constexpr int max_joints = 12;
+
+RobotDescription parse_robot_file(const std::string& path);
+RobotDescription parse_robot_text(const std::string& text, const std::string& file_label);
+
+// Parses an exact expression: numbers, pi, names from `names`, + - * / ^, parentheses, sqrt, sin,
+// cos. Errors point at `pos` advanced to the offending character.
+GiNaC::ex parse_expression(const std::string& text, const std::map<std::string, GiNaC::ex>& names,
+                           const SourcePos& pos);
+
+std::string sha256_hex(const std::string& bytes);
+// Closest candidate by edit distance (for "did you mean"), or "" if none is close.
+std::string closest_name(const std::string& word, const std::vector<std::string>& candidates);
+
+}  // namespace dynreg::gen
