@@ -43,7 +43,7 @@ endif()
 
 if(DYNREG_BUILD_BENCH)
   find_package(benchmark QUIET)
-  if(benchmark_FOUND)
+  if(benchmark_FOUND AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
     add_subdirectory(bench)
   else()
     message(STATUS "Google Benchmark not found: bench/ is not built")

@@ -117,6 +117,17 @@ Dag::Signed Dag::sum(const std::vector<Term>& terms) {
 
 Dag::Signed Dag::horner(std::vector<Term> terms) {
   if (terms.size() == 1) return product(terms[0]);
+  // A coefficient common to all terms (up to sign) is multiplied once: 0.7 a + 0.7 b = 0.7 (a + b).
+  {
+    ex c0 = terms[0].coeff;
+    ex mag = ex(GiNaC::abs(c0)).eval();
+    bool common = GiNaC::is_a<GiNaC::numeric>(c0) && !mag.is_equal(1);
+    for (size_t k = 1; common && k < terms.size(); ++k) common = ex(GiNaC::abs(terms[k].coeff)).eval().is_equal(mag);
+    if (common) {
+      for (auto& t : terms) t.coeff = t.coeff / mag;
+      return mul(constant(mag), horner(std::move(terms)));
+    }
+  }
   // The variable present in most terms is factored out: P = x*Q + R. Ties: lowest index.
   std::vector<int> cnt(vars_.size(), 0);
   for (const auto& t : terms)

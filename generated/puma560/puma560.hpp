@@ -54,13 +54,13 @@
 //
 // Operation counts per call (mul, add = additions and subtractions, calls = sin/cos),
 // before optimization (expanded, nothing shared) and after (Horner, CSE, sincos once):
-// ops puma560_regressor            before mul=39706 add=13786 calls=28271  after mul=1951 add=2067 calls=10
-// ops puma560_regressor_id         before mul=26800 add=9207 calls=18695   after mul=1976 add=1845 calls=10
-// ops puma560_regressor_std        before mul=51040 add=18140 calls=36409  after mul=2262 add=2430 calls=10
+// ops puma560_regressor            before mul=39706 add=13786 calls=28271  after mul=1897 add=1832 calls=10
+// ops puma560_regressor_id         before mul=26800 add=9207 calls=18695   after mul=2084 add=1769 calls=10
+// ops puma560_regressor_std        before mul=51040 add=18140 calls=36409  after mul=2199 add=2149 calls=10
 // ops puma560_base_parameters      before mul=45 add=61 calls=0            after mul=34 add=61 calls=0
-// ops puma560_mass_matrix          before mul=5205 add=2201 calls=4302     after mul=403 add=397 calls=10
-// ops puma560_coriolis_matrix      before mul=34359 add=11551 calls=23827  after mul=2520 add=2296 calls=10
-// ops puma560_gravity              before mul=194 add=97 calls=142         after mul=48 add=27 calls=10
+// ops puma560_mass_matrix          before mul=5205 add=2201 calls=4302     after mul=409 add=366 calls=10
+// ops puma560_coriolis_matrix      before mul=34359 add=11551 calls=23827  after mul=2681 add=2208 calls=10
+// ops puma560_gravity              before mul=194 add=97 calls=142         after mul=36 add=27 calls=10
 // ops puma560_position             before mul=17 add=14 calls=17           after mul=10 add=7 calls=6
 // ops puma560_jacobian             before mul=39 add=31 calls=39           after mul=14 add=11 calls=6
 // ops puma560_jacobian_dot_times   before mul=209 add=96 calls=99          after mul=28 add=23 calls=6

@@ -48,16 +48,16 @@
 //
 // Operation counts per call (mul, add = additions and subtractions, calls = sin/cos),
 // before optimization (expanded, nothing shared) and after (Horner, CSE, sincos once):
-// ops smart3_regressor             before mul=301 add=180 calls=168        after mul=105 add=56 calls=4
-// ops smart3_regressor_id          before mul=241 add=139 calls=134        after mul=107 add=47 calls=4
-// ops smart3_regressor_std         before mul=358 add=205 calls=202        after mul=120 add=63 calls=4
+// ops smart3_regressor             before mul=301 add=180 calls=168        after mul=91 add=48 calls=4
+// ops smart3_regressor_id          before mul=241 add=139 calls=134        after mul=100 add=47 calls=4
+// ops smart3_regressor_std         before mul=358 add=205 calls=202        after mul=101 add=52 calls=4
 // ops smart3_base_parameters       before mul=7 add=11 calls=0             after mul=5 add=11 calls=0
-// ops smart3_mass_matrix           before mul=67 add=58 calls=48           after mul=35 add=24 calls=4
-// ops smart3_coriolis_matrix       before mul=228 add=129 calls=114        after mul=53 add=39 calls=4
-// ops smart3_gravity               before mul=12 add=8 calls=6             after mul=8 add=5 calls=4
+// ops smart3_mass_matrix           before mul=67 add=58 calls=48           after mul=31 add=22 calls=4
+// ops smart3_coriolis_matrix       before mul=228 add=129 calls=114        after mul=52 add=39 calls=4
+// ops smart3_gravity               before mul=12 add=8 calls=6             after mul=6 add=5 calls=4
 // ops smart3_position              before mul=10 add=6 calls=10            after mul=6 add=3 calls=6
 // ops smart3_jacobian              before mul=23 add=13 calls=23           after mul=12 add=3 calls=6
-// ops smart3_jacobian_dot_times    before mul=119 add=50 calls=57          after mul=28 add=14 calls=6
+// ops smart3_jacobian_dot_times    before mul=119 add=50 calls=57          after mul=24 add=14 calls=6
 // ops smart3_geometric_jacobian    before mul=23 add=13 calls=27           after mul=12 add=3 calls=6
 // ops smart3_nominal_standard_parameters before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
 #ifndef DYNREG_GENERATED_SMART3_H
