@@ -165,6 +165,18 @@ Dynamics derive_dynamics(const Model& m) {
       dyn.Y_std_id(i, p) = m.canon(yid);
     }
   }
+  // Friction at joint j: f_v * sigma_j (the reference velocity, as in the Slotine-Li adaptive
+  // law; qd_j in the inverse-dynamics form) and f_c * sign(qd_j). Not part of B, C, g.
+  for (int j = 0; j < n; ++j) {
+    if (m.viscous_index[j] >= 0) {
+      dyn.Y_std(j, m.viscous_index[j]) = m.sigma[j];
+      dyn.Y_std_id(j, m.viscous_index[j]) = m.qd[j];
+    }
+    if (m.coulomb_index[j] >= 0) {
+      dyn.Y_std(j, m.coulomb_index[j]) = m.sgn[j];
+      dyn.Y_std_id(j, m.coulomb_index[j]) = m.sgn[j];
+    }
+  }
   return dyn;
 }
 

@@ -195,6 +195,10 @@ GeneratedCode emit_code(const Model& m, const Kinematics& k, const Dynamics& d, 
 
   auto q_in = array_inputs("q", m.q), qd_in = array_inputs("qd", m.qd), qdd_in = array_inputs("qdd", m.qdd);
   auto s_in = array_inputs("sigma", m.sigma), sd_in = array_inputs("sigmad", m.sigmad);
+  // sign(qd_j), with sign(0) = 0, for Coulomb friction columns.
+  std::vector<std::pair<std::string, ex>> sgn_in;
+  for (int j = 0; j < n; ++j)
+    sgn_in.emplace_back(fmt::format("(qd[{0}] > 0.0 ? 1.0 : (qd[{0}] < 0.0 ? -1.0 : 0.0))", j), m.sgn[j]);
   auto cat = [](std::initializer_list<std::vector<std::pair<std::string, ex>>> l) {
     std::vector<std::pair<std::string, ex>> r;
     for (const auto& v : l) r.insert(r.end(), v.begin(), v.end());
@@ -221,14 +225,14 @@ GeneratedCode emit_code(const Model& m, const Kinematics& k, const Dynamics& d, 
                  fmt::format("Y ({} x {}, row-major): B(q) sigmad + C(q, qd) sigma + g(q) = Y pi, the Slotine-Li\n"
                              "regressor with C from the Christoffel symbols. Columns: the base parameters pi below.\n"
                              "Units: SI (rad, m, s); Y pi in N m (revolute) or N (prismatic).", n, p),
-                 cat({q_in, qd_in, s_in, sd_in}), mat_out("Y", bp.Y)});
+                 cat({q_in, qd_in, s_in, sd_in, sgn_in}), mat_out("Y", bp.Y)});
   fns.push_back({"regressor_id", fmt::format("{}, {}, const double qdd[{}], double Y[{}]", Q, QD, n, n * p),
                  fmt::format("Y ({} x {}): the regressor at sigma = qd, sigmad = qdd: inverse dynamics\n"
                              "tau = B(q) qdd + C(q, qd) qd + g(q) = Y pi.", n, p),
-                 cat({q_in, qd_in, qdd_in}), mat_out("Y", bp.Y_id)});
+                 cat({q_in, qd_in, qdd_in, sgn_in}), mat_out("Y", bp.Y_id)});
   fns.push_back({"regressor_std", fmt::format("{}, {}, {}, double Y[{}]", Q, QD, SG, n * N),
                  fmt::format("Y_std ({} x {}): as regressor, against the standard parameters theta below.", n, N),
-                 cat({q_in, qd_in, s_in, sd_in}), mat_out("Y", d.Y_std)});
+                 cat({q_in, qd_in, s_in, sd_in, sgn_in}), mat_out("Y", d.Y_std)});
   {
     std::vector<GiNaC::realsymbol> th;
     for (int j = 0; j < N; ++j) th.emplace_back("theta_" + std::to_string(j));
@@ -291,6 +295,13 @@ GeneratedCode emit_code(const Model& m, const Kinematics& k, const Dynamics& d, 
   head += fmt::format("// Robot '{}': n = {} joints ({} DH), {} standard parameters theta, {} base parameters pi.\n", m.name, n,
                       m.desc.convention == Convention::standard_dh ? "standard" : "modified", N, p);
   head += "// Joint variables q: rad (revolute) or m (prismatic). All arrays are row-major.\n";
+  {
+    bool fr = false;
+    for (int j = 0; j < n; ++j) fr = fr || m.viscous_index[j] >= 0 || m.coulomb_index[j] >= 0;
+    if (fr)
+      head += "// Friction columns: fv<j> multiplies sigma_j (qd_j in regressor_id), fc<j> multiplies\n"
+              "// sign(qd_j) with sign(0) = 0. Friction is in the regressors only, not in B, C, g.\n";
+  }
   head += fmt::format("// Inertial reference point of link i: origin of frame {}, axes of frame i.\n",
                       m.desc.reference == InertialReference::own_frame ? "i" : "i-1");
   head += "//\n// Standard parameters theta (per link: m, first moments m*c, inertia tensor elements with\n"

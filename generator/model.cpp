@@ -81,6 +81,7 @@ GiNaC::lst Model::variables() const {
   for (int j = 0; j < n; ++j) v.append(qdd[j]);
   for (int j = 0; j < n; ++j) v.append(sigma[j]);
   for (int j = 0; j < n; ++j) v.append(sigmad[j]);
+  for (int j = 0; j < n; ++j) v.append(sgn[j]);
   return v;
 }
 
@@ -113,6 +114,19 @@ Model build_model(const RobotDescription& desc) {
       m.rotor_index[j] = static_cast<int>(m.theta_names.size());
       m.theta_names.push_back("Im" + std::to_string(j + 1));
     }
+  m.viscous_index.assign(n, -1);
+  m.coulomb_index.assign(n, -1);
+  for (int j = 0; j < n; ++j) {
+    if (desc.joints[j].viscous) {
+      m.viscous_index[j] = static_cast<int>(m.theta_names.size());
+      m.theta_names.push_back("fv" + std::to_string(j + 1));
+    }
+    if (desc.joints[j].coulomb) {
+      m.coulomb_index[j] = static_cast<int>(m.theta_names.size());
+      m.theta_names.push_back("fc" + std::to_string(j + 1));
+    }
+  }
+  for (int j = 0; j < n; ++j) m.sgn.emplace_back("sgn" + std::to_string(j + 1));
   for (const auto& nm : m.theta_names) m.theta.emplace_back(nm);
 
   // Angle variables are created on demand, one per distinct coefficient vector.
@@ -241,6 +255,10 @@ std::vector<GiNaC::ex> nominal_standard_parameters(const Model& m, bool* complet
     const auto& rt = *m.desc.joints[j].rotor;
     if (rt.inertia) th[m.rotor_index[j]] = *rt.inertia;
     else all = false;
+  }
+  for (int j = 0; j < m.n; ++j) {
+    if (m.viscous_index[j] >= 0) th[m.viscous_index[j]] = *m.desc.joints[j].viscous;
+    if (m.coulomb_index[j] >= 0) th[m.coulomb_index[j]] = *m.desc.joints[j].coulomb;
   }
   if (complete) *complete = all;
   return th;

@@ -42,10 +42,14 @@ struct Model {
   std::vector<GiNaC::matrix> axis_point, axis_dir;
 
   // Standard parameters theta: per link m, mx, my, mz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz (first moments
-  // and inertia tensor elements about the reference point, frame-i axes), then I_m per rotor.
+  // and inertia tensor elements about the reference point, frame-i axes), then I_m per rotor,
+  // then friction coefficients f_v, f_c per joint that declares them.
   std::vector<std::string> theta_names;
   std::vector<GiNaC::realsymbol> theta;
   std::vector<int> rotor_index;  // per joint: index of its I_m in theta, or -1
+  // Friction parameters after the rotors, per joint in joint order: f_v then f_c (or -1).
+  std::vector<int> viscous_index, coulomb_index;
+  std::vector<GiNaC::realsymbol> sgn;  // sign(qd_j), with sign(0) = 0
   int N() const { return static_cast<int>(theta.size()); }
 
   // Derivative with respect to q_j, through the angle variables (d s/dphi = c, d c/dphi = -s).

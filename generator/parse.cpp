@@ -417,7 +417,7 @@ RobotDescription parse_robot_text(const std::string& text, const std::string& fi
   for (size_t i = 0; i < js.size(); ++i) {
     const YAML::Node& j = js[i];
     std::string where = "joint " + std::to_string(i + 1);
-    r.check_keys(j, where, {"type", "a", "alpha", "d", "theta"}, {"name", "rotor", "inertial"});
+    r.check_keys(j, where, {"type", "a", "alpha", "d", "theta"}, {"name", "rotor", "inertial", "friction"});
     JointDesc jd;
     jd.pos = r.at(j);
     jd.name = j["name"] ? r.scalar(j["name"], where + ".name") : "q" + std::to_string(i + 1);
@@ -470,6 +470,13 @@ RobotDescription parse_robot_text(const std::string& text, const std::string& fi
         rd.warnings.push_back(r.at(in["inertia"]).str() + ": warning: " + where +
                               ".inertial.inertia violates the triangle inequality of moments of inertia (kept as given)");
       jd.inertial = d;
+    }
+    if (j["friction"]) {
+      const YAML::Node& fr = j["friction"];
+      r.check_keys(fr, where + ".friction", {}, {"viscous", "coulomb"});
+      if (fr.size() == 0) r.fail(fr, where + ".friction is empty (give viscous and/or coulomb)");
+      if (fr["viscous"]) jd.viscous = r.nonnegative(fr["viscous"], where + ".friction.viscous");
+      if (fr["coulomb"]) jd.coulomb = r.nonnegative(fr["coulomb"], where + ".friction.coulomb");
     }
     rd.joints.push_back(std::move(jd));
   }

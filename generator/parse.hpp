@@ -48,6 +48,9 @@ struct JointDesc {
   GiNaC::ex a, alpha, d, theta;  // DH constants; theta (revolute) or d (prismatic) is the offset
   std::optional<RotorDesc> rotor;
   std::optional<InertialData> inertial;
+  // Friction (optional): viscous f_v*qd and Coulomb f_c*sign(qd) torques, each an extra standard
+  // and base parameter; the value given is the nominal one.
+  std::optional<GiNaC::ex> viscous, coulomb;
   SourcePos pos;
 };
 
