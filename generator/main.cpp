@@ -1,5 +1,5 @@
 // dynreg: the command line. generate | info | --help.
-#include "emit.hpp"
+#include "pipeline.hpp"
 
 #include <fmt/format.h>
 
@@ -7,6 +7,7 @@
 #include <condition_variable>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <mutex>
 #include <thread>
 
@@ -62,46 +63,19 @@ class Progress {
   bool done_ = false;
 };
 
-struct Pipeline {
-  RobotDescription desc;
-  Model model;
-  Kinematics kin;
-  Dynamics dyn;
-  BaseParameters base;
-  GeneratedCode code;
-  double t_parse = 0, t_derive = 0, t_reduce = 0, t_emit = 0;
-};
-
-Pipeline run(const std::string& file, const EmitOptions& opt) {
-  Pipeline p;
-  {
-    Progress pr("reading " + file);
-    p.desc = parse_robot_file(file);
-    p.model = build_model(p.desc);
-    p.t_parse = pr.finish();
-  }
+// Runs the pipeline with a "still running" reporter on stderr for each stage.
+PipelineResult run(const std::string& file, const EmitOptions& opt) {
+  std::unique_ptr<Progress> pr;
+  PipelineResult p = run_pipeline(file, opt, [&](const char* what) {
+    if (what) pr = std::make_unique<Progress>(what);
+    else pr.reset();
+  });
   for (const auto& w : p.desc.warnings) std::fprintf(stderr, "%s\n", w.c_str());
-  {
-    Progress pr("deriving kinematics and dynamics");
-    p.kin = derive_kinematics(p.model);
-    p.dyn = derive_dynamics(p.model);
-    p.t_derive = pr.finish();
-  }
-  {
-    Progress pr("finding base parameters");
-    p.base = reduce_base_parameters(p.model, p.dyn);
-    p.t_reduce = pr.finish();
-  }
-  {
-    Progress pr("optimizing and emitting code");
-    p.code = emit_code(p.model, p.kin, p.dyn, p.base, opt);
-    p.t_emit = pr.finish();
-  }
   return p;
 }
 
 int info(const std::string& file) {
-  Pipeline p = run(file, EmitOptions{});
+  PipelineResult p = run(file, EmitOptions{});
   const Model& m = p.model;
   fmt::print("robot: {} ({})\n", m.name, file);
   fmt::print("DOF: {}\nstandard parameters: {}\nbase parameters: {} ({})\n", m.n, m.N(), p.base.p(),
@@ -119,7 +93,7 @@ int info(const std::string& file) {
     fmt::print("  {:<28} {:>7} {:>7} {:>6} ->{:>7} {:>7} {:>6}\n", s.name, s.before.mul, s.before.add, s.before.calls,
                s.after.mul, s.after.add, s.after.calls);
   fmt::print("time: parse+model {:.3f} s, derive {:.3f} s, reduce {:.3f} s, optimize+emit {:.3f} s, total {:.3f} s\n",
-             p.t_parse, p.t_derive, p.t_reduce, p.t_emit, p.t_parse + p.t_derive + p.t_reduce + p.t_emit);
+             p.seconds_parse, p.seconds_derive, p.seconds_reduce, p.seconds_emit, p.seconds_total());
   return 0;
 }
 
@@ -163,7 +137,7 @@ int main(int argc, char** argv) {
         std::fputs("dynreg: usage: dynreg generate ROBOT.yaml -o DIR\n", stderr);
         return 2;
       }
-      Pipeline p = run(file, opt);
+      PipelineResult p = run(file, opt);
       try {
         write_files(dir, p.code.files);
       } catch (const std::exception& e) {
