@@ -1,5 +1,5 @@
 # The generator: parse -> model -> derive -> reduce -> optimize -> emit, then the `dynreg` CLI.
-add_library(dynreg_generator STATIC parse.cpp model.cpp derive.cpp reduce.cpp optimize.cpp emit.cpp pipeline.cpp)
+add_library(dynreg_generator STATIC parse.cpp model.cpp derive.cpp derive_ne.cpp reduce.cpp optimize.cpp emit.cpp pipeline.cpp)
 target_include_directories(dynreg_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dynreg_generator PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt)
 target_compile_definitions(dynreg_generator PUBLIC DYNREG_VERSION="${PROJECT_VERSION}")

@@ -1,6 +1,8 @@
 // Stage 6: emit. Straight-line C++ from the optimized DAGs, and atomic writing of the files.
 #include "emit.hpp"
 
+#include "derive_ne.hpp"
+
 #include <fmt/format.h>
 
 #include <cerrno>
@@ -32,6 +34,9 @@ struct FunctionSpec {
   std::string doc;        // comment lines (without //)
   std::vector<std::pair<std::string, ex>> inputs;  // symbol, C name
   std::vector<std::pair<std::string, ex>> outputs;  // lhs, expression
+  // When set (and optimizing), the outputs are computed by this program instead; `outputs`
+  // still gives the expanded expressions for the "before" operation count.
+  const StraightLineProgram* program = nullptr;
 };
 
 class Emitter {
@@ -65,15 +70,43 @@ class Emitter {
 
   std::string body(const FunctionSpec& f, FunctionStats& st) const {
     std::vector<CodeVar> vars = code_vars(f);
-    Dag dag(vars);
-    std::vector<int> out;
     std::vector<ex> exprs;
-    for (const auto& [lhs, e] : f.outputs) {
-      out.push_back(dag.add_output(e, opt_.optimize));
-      exprs.push_back(e);
-    }
+    for (const auto& [lhs, e] : f.outputs) exprs.push_back(e);
     st.name = f.name;
     st.before = naive_count(exprs, vars);
+    // Build the expression DAG from the program (if any) and from the expressions, and keep
+    // whichever needs fewer operations: Newton-Euler wins for longer chains, the factored
+    // Lagrangian expressions for short ones.
+    auto build = [&](bool with_program, std::vector<CodeVar>& vv, std::vector<int>& out) {
+      vv = vars;
+      size_t first_bound = 0;
+      if (with_program) {
+        for (const auto& t : f.program->trig) vv.push_back(t);
+        first_bound = vv.size();
+        for (const auto& [sym, e] : f.program->steps) vv.push_back(CodeVar{sym, CodeVar::bound, "", {}});
+      }
+      Dag dag(vv);
+      out.clear();
+      if (with_program) {
+        for (size_t k = 0; k < f.program->steps.size(); ++k) dag.bind(static_cast<int>(first_bound + k), f.program->steps[k].second);
+        const auto& Y = f.program->outputs;
+        for (unsigned i = 0; i < Y.rows(); ++i)
+          for (unsigned j = 0; j < Y.cols(); ++j) out.push_back(dag.add_output(Y(i, j), true));
+      } else {
+        for (const auto& e : exprs) out.push_back(dag.add_output(e, opt_.optimize));
+      }
+      return dag;
+    };
+    std::vector<CodeVar> vv;
+    std::vector<int> out;
+    Dag dag = build(false, vv, out);
+    if (f.program && opt_.optimize) {
+      std::vector<CodeVar> vv2;
+      std::vector<int> out2;
+      Dag dag2 = build(true, vv2, out2);
+      if (dag2.count(out2).total() < dag.count(out).total()) dag = std::move(dag2), out = out2, vv = vv2;
+    }
+    vars = vv;
     st.after = opt_.optimize ? dag.count(out) : st.before;
 
     const auto& nodes = dag.nodes();
@@ -188,6 +221,8 @@ std::string linear_combination_text(const Model& m, const matrix& P, int row) {
 GeneratedCode emit_code(const Model& m, const Kinematics& k, const Dynamics& d, const BaseParameters& bp,
                         const EmitOptions& opt) {
   const int n = m.n, p = bp.p(), N = m.N();
+  StraightLineProgram ne;
+  const bool have_ne = derive_regressor_id_newton_euler(m, d, bp, ne);
   const std::string r = m.name + opt.name_suffix;
   std::vector<GiNaC::realsymbol> pis, thetas;
   for (int i = 0; i < p; ++i) pis.emplace_back("pi_" + std::to_string(i + 1));
@@ -229,7 +264,7 @@ GeneratedCode emit_code(const Model& m, const Kinematics& k, const Dynamics& d, 
   fns.push_back({"regressor_id", fmt::format("{}, {}, const double qdd[{}], double Y[{}]", Q, QD, n, n * p),
                  fmt::format("Y ({} x {}): the regressor at sigma = qd, sigmad = qdd: inverse dynamics\n"
                              "tau = B(q) qdd + C(q, qd) qd + g(q) = Y pi.", n, p),
-                 cat({q_in, qd_in, qdd_in, sgn_in}), mat_out("Y", bp.Y_id)});
+                 cat({q_in, qd_in, qdd_in, sgn_in}), mat_out("Y", bp.Y_id), have_ne ? &ne : nullptr});
   fns.push_back({"regressor_std", fmt::format("{}, {}, {}, double Y[{}]", Q, QD, SG, n * N),
                  fmt::format("Y_std ({} x {}): as regressor, against the standard parameters theta below.", n, N),
                  cat({q_in, qd_in, s_in, sd_in, sgn_in}), mat_out("Y", d.Y_std)});

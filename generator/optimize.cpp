@@ -94,11 +94,16 @@ Dag::Signed Dag::add(Signed a, Signed b) {
 }
 Dag::Signed Dag::mul(Signed a, Signed b) { return {intern(Mul, a.node, b.node), a.neg != b.neg}; }
 
+Dag::Signed Dag::var_node(int v) {
+  if (vars_[v].kind == CodeVar::bound) return {vars_[v].node, vars_[v].negated};
+  return {intern(Var, v, -1), false};
+}
+
 Dag::Signed Dag::product(const Term& t) {
   Signed r{-1, false};
   for (size_t v = 0; v < t.exps.size(); ++v)
     for (int k = 0; k < t.exps[v]; ++k) {
-      Signed x{intern(Var, static_cast<int>(v), -1), false};
+      Signed x = var_node(static_cast<int>(v));
       r = r.node < 0 ? x : mul(r, x);
     }
   ex f = GiNaC::evalf(t.coeff);
@@ -145,10 +150,18 @@ Dag::Signed Dag::horner(std::vector<Term> terms) {
       R.push_back(std::move(t));
     }
   }
-  Signed x{intern(Var, best, -1), false};
+  Signed x = var_node(best);
   Signed xq = mul(x, horner(std::move(Q)));
   if (R.empty()) return xq;
   return add(xq, horner(std::move(R)));
+}
+
+void Dag::bind(int var, const ex& e) {
+  std::vector<Term> t = terms_of(e);
+  if (t.empty()) throw std::logic_error("optimize: an intermediate quantity is zero");
+  Signed r = horner(std::move(t));
+  vars_[var].node = r.node;
+  vars_[var].negated = r.neg;
 }
 
 int Dag::add_output(const ex& e, bool use_horner) {
@@ -182,11 +195,11 @@ OpCount Dag::count(const std::vector<int>& outputs) const {
   }
   // sin/cos of an angle: one call each; the sum of joint angles that forms the angle: additions.
   for (size_t v = 0; v < vars_.size(); ++v)
-    if (var_seen[v] && vars_[v].kind != CodeVar::input) {
+    if (var_seen[v] && (vars_[v].kind == CodeVar::sine || vars_[v].kind == CodeVar::cosine)) {
       ++c.calls;
       bool twin = false;  // the angle sum is shared between the sine and the cosine
       for (size_t w = 0; w < v; ++w)
-        twin = twin || (var_seen[w] && vars_[w].kind != CodeVar::input && vars_[w].angle == vars_[v].angle);
+        twin = twin || (var_seen[w] && (vars_[w].kind == CodeVar::sine || vars_[w].kind == CodeVar::cosine) && vars_[w].angle == vars_[v].angle);
       if (!twin) c.add += static_cast<long>(vars_[v].angle.size()) - 1;
     }
   return c;
@@ -214,7 +227,7 @@ OpCount naive_count(const std::vector<ex>& outputs, const std::vector<CodeVar>& 
         }
         factors += p;
         for (const auto& v : vars)
-          if (v.kind != CodeVar::input && base.is_equal(v.symbol)) {
+          if ((v.kind == CodeVar::sine || v.kind == CodeVar::cosine) && base.is_equal(v.symbol)) {
             c.calls += p;
             c.add += p * (static_cast<long>(v.angle.size()) - 1);
           }

@@ -21,9 +21,13 @@ struct OpCount {
 // A variable of the generated code: a C input like q[1], or sin/cos of a sum of inputs.
 struct CodeVar {
   GiNaC::ex symbol;
-  enum Kind { input, sine, cosine } kind = input;
+  // input/sine/cosine: read or computed at the top of the function; bound: an intermediate
+  // quantity of a straight-line program, standing for an already built DAG node.
+  enum Kind { input, sine, cosine, bound } kind = input;
   std::string c_name;                          // for input: "q[1]"; for sine/cosine: "s23"
   std::vector<std::pair<int, std::string>> angle;  // for sine/cosine: sum of coeff * input
+  int node = -1;          // for bound: the node, and whether it stands negated
+  bool negated = false;
 };
 
 class Dag {
@@ -39,6 +43,8 @@ class Dag {
   // Adds an output; the expression must be a polynomial in the vars' symbols with constant
   // coefficients. Returns the node id, or -1 for an exact zero.
   int add_output(const GiNaC::ex& e, bool horner = true);
+  // Builds the node of an intermediate quantity and binds variable `var` (kind bound) to it.
+  void bind(int var, const GiNaC::ex& e);
   const std::vector<Node>& nodes() const { return nodes_; }
   const std::vector<CodeVar>& vars() const { return vars_; }
   // Operation count of everything reachable from `outputs` (each node once).
@@ -61,6 +67,7 @@ class Dag {
   Signed mul(Signed a, Signed b);
   int intern(Kind k, int a, int b, double v = 0);
   Signed constant(const GiNaC::ex& c);
+  Signed var_node(int v);
 
   std::vector<CodeVar> vars_;
   std::vector<Node> nodes_;

@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cerrno>
 #include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -28,24 +30,58 @@ InputError::InputError(const SourcePos& pos, const std::string& what)
 // Exact expression parser (recursive descent).
 namespace {
 
+constexpr int max_expression_depth = 100;    // nesting of parentheses, signs and powers
+constexpr long max_power_exponent = 64;      // |n| in x^n
+constexpr long max_power_bits = 1L << 16;    // size of an exact numeric power, in bits
+constexpr double max_trig_argument = 1e6;    // |x| in sin(x), cos(x): beyond, evalf is noise
+
+// Whether d is zero: exactly for numbers, numerically (40 digits) for other constants such as
+// sin(1)^2 + cos(1)^2 - 1, which GiNaC does not simplify.
+bool is_zero_constant(const GiNaC::ex& d) {
+  if (d.is_zero()) return true;
+  if (GiNaC::is_a<GiNaC::numeric>(d)) return false;
+  long saved = GiNaC::Digits;
+  GiNaC::Digits = 40;
+  GiNaC::ex f;
+  try {
+    f = GiNaC::evalf(d);
+  } catch (...) {
+    GiNaC::Digits = saved;
+    throw;
+  }
+  GiNaC::Digits = saved;
+  if (!GiNaC::is_a<GiNaC::numeric>(f)) return false;
+  const GiNaC::numeric& v = GiNaC::ex_to<GiNaC::numeric>(f);
+  return GiNaC::abs(v) < GiNaC::numeric(1, 1) * GiNaC::pow(GiNaC::numeric(10), GiNaC::numeric(-30));
+}
+
 class ExprParser {
  public:
-  ExprParser(const std::string& t, const std::map<std::string, GiNaC::ex>& names, SourcePos pos)
-      : t_(t), names_(names), pos_(std::move(pos)) {}
+  // advance: pos is the position of the text's first character and errors point at the offending
+  // character (otherwise at pos). any_name: unknown identifiers become fresh symbols (syntax check).
+  ExprParser(const std::string& t, const std::map<std::string, GiNaC::ex>& names, SourcePos pos, bool advance,
+             bool any_name)
+      : t_(t), names_(names), pos_(std::move(pos)), advance_(advance), any_name_(any_name) {}
 
   GiNaC::ex parse() {
-    skip();
-    if (i_ >= t_.size()) fail("empty expression");
-    GiNaC::ex e = sum();
-    skip();
-    if (i_ < t_.size()) fail(std::string("unexpected '") + t_[i_] + "'");
-    return e;
+    try {
+      skip();
+      if (i_ >= t_.size()) fail("empty expression");
+      GiNaC::ex e = sum();
+      skip();
+      if (i_ < t_.size()) fail(std::string("unexpected '") + t_[i_] + "'");
+      return e;
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::exception& e) {  // GiNaC (pole_error, overflow, ...) on a valid syntax
+      fail(std::string("cannot evaluate (") + e.what() + ")");
+    }
   }
 
  private:
   [[noreturn]] void fail(const std::string& what) const {
     SourcePos p = pos_;
-    if (p.column > 0) p.column += static_cast<int>(i_);
+    if (p.column > 0 && advance_) p.column += static_cast<int>(i_);
     throw InputError(p, what + " in expression '" + t_ + "'");
   }
   void skip() {
@@ -59,6 +95,14 @@ class ExprParser {
     }
     return false;
   }
+  struct Depth {
+    ExprParser& p;
+    explicit Depth(ExprParser& pp) : p(pp) {
+      if (++p.depth_ > max_expression_depth)
+        p.fail("expression nested too deeply (more than " + std::to_string(max_expression_depth) + " levels)");
+    }
+    ~Depth() { --p.depth_; }
+  };
   GiNaC::ex sum() {
     GiNaC::ex e = product();
     for (;;) {
@@ -73,8 +117,13 @@ class ExprParser {
       if (eat('*')) {
         e *= unary();
       } else if (eat('/')) {
+        size_t at = i_;
         GiNaC::ex d = unary();
-        if (d.is_zero()) fail("division by zero");
+        if (is_zero_constant(d)) {
+          i_ = at;
+          skip();
+          fail("division by zero");
+        }
         e /= d;
       } else {
         return e;
@@ -82,6 +131,7 @@ class ExprParser {
     }
   }
   GiNaC::ex unary() {
+    Depth guard(*this);
     if (eat('-')) return -unary();
     if (eat('+')) return unary();
     return power();
@@ -89,12 +139,35 @@ class ExprParser {
   GiNaC::ex power() {
     GiNaC::ex b = primary();
     if (eat('^')) {
+      size_t at = i_;
       GiNaC::ex e = unary();
-      if (!GiNaC::is_a<GiNaC::numeric>(e) || !GiNaC::ex_to<GiNaC::numeric>(e).is_integer())
+      if (!GiNaC::is_a<GiNaC::numeric>(e) || !GiNaC::ex_to<GiNaC::numeric>(e).is_integer()) {
+        i_ = at;
+        skip();
         fail("only integer powers are supported");
+      }
+      const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(e);
+      if (GiNaC::abs(n) > max_power_exponent) {
+        i_ = at;
+        skip();
+        fail("exponent " + to_text(n) + " is too large (at most " + std::to_string(max_power_exponent) + ")");
+      }
+      if (n.is_zero() && is_zero_constant(b)) fail("0^0 is undefined");
+      if (n.is_negative() && is_zero_constant(b)) fail("division by zero (0 to a negative power)");
+      if (GiNaC::is_a<GiNaC::numeric>(b) && GiNaC::ex_to<GiNaC::numeric>(b).is_rational()) {
+        const GiNaC::numeric& r = GiNaC::ex_to<GiNaC::numeric>(b);
+        long bits = r.numer().int_length() + r.denom().int_length();
+        if (bits * n.to_long() > max_power_bits || -bits * n.to_long() > max_power_bits)
+          fail("power too large (more than " + std::to_string(max_power_bits) + " bits)");
+      }
       return GiNaC::pow(b, e);
     }
     return b;
+  }
+  static std::string to_text(const GiNaC::ex& e) {
+    std::ostringstream os;
+    os << e;
+    return os.str();
   }
   GiNaC::ex primary() {
     skip();
@@ -114,21 +187,36 @@ class ExprParser {
       if (id == "pi") return GiNaC::Pi;
       if (id == "sqrt" || id == "sin" || id == "cos") {
         if (!eat('(')) fail("'" + id + "' needs '('");
+        size_t at = i_;
         GiNaC::ex a = sum();
         if (!eat(')')) fail("missing ')'");
-        if (id == "sqrt") {
-          if (GiNaC::is_a<GiNaC::numeric>(a) && GiNaC::ex_to<GiNaC::numeric>(a).is_negative())
+        GiNaC::ex f = GiNaC::evalf(a);
+        if (GiNaC::is_a<GiNaC::numeric>(f) && GiNaC::ex_to<GiNaC::numeric>(f).is_real()) {
+          const GiNaC::numeric& v = GiNaC::ex_to<GiNaC::numeric>(f);
+          if (id == "sqrt" && v.is_negative()) {
+            i_ = at;
+            skip();
             fail("square root of a negative number");
-          return GiNaC::sqrt(a);
+          }
+          if (id != "sqrt" && GiNaC::abs(v) > GiNaC::numeric(static_cast<long>(max_trig_argument))) {
+            i_ = at;
+            skip();
+            fail("argument of " + id + " is too large (|x| > 1e6)");
+          }
         }
+        if (id == "sqrt") return GiNaC::sqrt(a);
         return id == "sin" ? GiNaC::sin(a) : GiNaC::cos(a);
+      }
+      std::string lower = id;
+      std::transform(lower.begin(), lower.end(), lower.begin(), ::tolower);
+      if (lower == "nan" || lower == "inf" || lower == "infinity") {
+        i_ = s;
+        fail("not a finite number: '" + id + "'");
       }
       auto it = names_.find(id);
       if (it == names_.end()) {
-        std::string lower = id;
-        std::transform(lower.begin(), lower.end(), lower.begin(), ::tolower);
+        if (any_name_) return fresh_.emplace(id, GiNaC::symbol(id)).first->second;
         i_ = s;
-        if (lower == "nan" || lower == "inf" || lower == "infinity") fail("not a finite number: '" + id + "'");
         std::vector<std::string> cands;
         for (auto& kv : names_) cands.push_back(kv.first);
         cands.push_back("pi");
@@ -152,7 +240,14 @@ class ExprParser {
     }
     if (!any) {
       i_ = s;
+      if (t_.compare(s, 4, ".nan") == 0 || t_.compare(s, 4, ".NaN") == 0 || t_.compare(s, 4, ".NAN") == 0 ||
+          t_.compare(s, 4, ".inf") == 0 || t_.compare(s, 4, ".Inf") == 0 || t_.compare(s, 4, ".INF") == 0)
+        fail("not a finite number: '" + t_.substr(s, 4) + "'");
       fail("malformed number");
+    }
+    if (digits.size() > 1000) {
+      i_ = s;
+      fail("number has more than 1000 digits");
     }
     if (i_ < t_.size() && (t_[i_] == 'e' || t_[i_] == 'E')) {
       ++i_;
@@ -173,6 +268,9 @@ class ExprParser {
       }
       exp10 += sign * e;
     }
+    // Leading zeros removed: GiNaC reads the digit string as a decimal integer.
+    size_t nz = digits.find_first_not_of('0');
+    digits = nz == std::string::npos ? "0" : digits.substr(nz);
     GiNaC::numeric v(digits.c_str());
     GiNaC::numeric ten(10);
     v *= GiNaC::pow(ten, GiNaC::numeric(exp10));
@@ -182,14 +280,22 @@ class ExprParser {
   const std::string& t_;
   const std::map<std::string, GiNaC::ex>& names_;
   SourcePos pos_;
+  bool advance_, any_name_;
+  std::map<std::string, GiNaC::symbol> fresh_;  // any_name: one symbol per unknown name
   size_t i_ = 0;
+  int depth_ = 0;
 };
+
+GiNaC::ex parse_expression_at(const std::string& text, const std::map<std::string, GiNaC::ex>& names,
+                              const SourcePos& pos, bool advance, bool any_name) {
+  return ExprParser(text, names, pos, advance, any_name).parse();
+}
 
 }  // namespace
 
 GiNaC::ex parse_expression(const std::string& text, const std::map<std::string, GiNaC::ex>& names,
                            const SourcePos& pos) {
-  return ExprParser(text, names, pos).parse();
+  return parse_expression_at(text, names, pos, true, false);
 }
 
 std::string closest_name(const std::string& word, const std::vector<std::string>& candidates) {
@@ -269,31 +375,110 @@ std::string sha256_hex(const std::string& bytes) {
 // The YAML reader.
 namespace {
 
+constexpr size_t max_file_bytes = 16u << 20;
+constexpr size_t max_quoted = 80;  // longest value text quoted whole in a message
+
+// `text` in quotes, shortened if long.
+std::string quote_text(const std::string& text) {
+  if (text.size() <= max_quoted) return "'" + text + "'";
+  return "'" + text.substr(0, max_quoted - 3) + "...'";
+}
+
+std::string ex_text(const GiNaC::ex& e) {
+  std::ostringstream os;
+  os << e;
+  return os.str();
+}
+
+bool valid_identifier(const std::string& s) {
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+}
+
+// The robot name becomes a C++ namespace and a prefix of C symbols and macros.
+bool is_cpp_keyword(const std::string& s) {
+  static const std::set<std::string> kw = {
+      "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break", "case", "catch",
+      "char", "char8_t", "char16_t", "char32_t", "class", "compl", "concept", "const", "consteval", "constexpr",
+      "constinit", "const_cast", "continue", "co_await", "co_return", "co_yield", "decltype", "default", "delete",
+      "do", "double", "dynamic_cast", "else", "enum", "explicit", "export", "extern", "false", "float", "for",
+      "friend", "goto", "if", "inline", "int", "long", "mutable", "namespace", "new", "noexcept", "not", "not_eq",
+      "nullptr", "operator", "or", "or_eq", "private", "protected", "public", "register", "reinterpret_cast",
+      "requires", "restrict", "return", "short", "signed", "sizeof", "static", "static_assert", "static_cast",
+      "struct", "switch", "template", "this", "thread_local", "throw", "true", "try", "typedef", "typeid",
+      "typename", "union", "unsigned", "using", "virtual", "void", "volatile", "wchar_t", "while", "xor", "xor_eq",
+      "_Bool", "_Complex", "_Imaginary", "_Alignas", "_Alignof", "_Atomic", "_Generic", "_Noreturn",
+      "_Static_assert", "_Thread_local", "std", "dynreg"};
+  return kw.count(s) > 0;
+}
+
+// Standard-parameter names (model.cpp: m1, mx1, ..., Izz1, Im1, fv1, fc1): base-parameter
+// expressions refer to them, so a constant may not be called like one.
+bool is_standard_parameter_name(const std::string& s) {
+  static const char* prefixes[] = {"m", "mx", "my", "mz", "Ixx", "Ixy", "Ixz", "Iyy", "Iyz", "Izz", "Im", "fv", "fc"};
+  for (const char* pr : prefixes) {
+    size_t n = std::strlen(pr);
+    if (s.size() > n && s.compare(0, n, pr) == 0 && s[n] != '0' &&
+        std::all_of(s.begin() + static_cast<long>(n), s.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }))
+      return true;
+  }
+  return false;
+}
+
 class Reader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
+  Reader(std::string file, const std::string& text) : file_(std::move(file)), text_(text) {}
 
   SourcePos at(const YAML::Node& n) const {
+    if (!n.IsDefined()) return {file_, 0, 0};
     auto m = n.Mark();
     if (m.line < 0) return {file_, 0, 0};
     return {file_, m.line + 1, m.column + 1};
   }
   [[noreturn]] void fail(const YAML::Node& n, const std::string& what) const { throw InputError(at(n), what); }
 
+  static std::string kind(const YAML::Node& n) {
+    if (n.IsSequence()) return "a list";
+    if (n.IsMap()) return "a mapping";
+    if (n.IsNull()) return "empty";
+    return "a scalar";
+  }
+
+  // Where an expression's text starts, and whether character offsets in it are columns in the
+  // source (a plain or simply quoted scalar on one line). Otherwise errors point at the scalar.
+  std::pair<SourcePos, bool> content_pos(const YAML::Node& n) const {
+    SourcePos p = at(n);
+    if (p.line == 0) return {p, false};
+    const YAML::Mark m = n.Mark();
+    const std::string& v = n.Scalar();
+    if (m.pos < 0 || static_cast<size_t>(m.pos) >= text_.size() || v.find('\n') != std::string::npos) return {p, false};
+    size_t pos = static_cast<size_t>(m.pos);
+    char q = text_[pos];
+    if (q == '"' || q == '\'') {
+      size_t end = pos + 1 + v.size();
+      if (end < text_.size() && text_.compare(pos + 1, v.size(), v) == 0 && text_[end] == q) {
+        p.column += 1;
+        return {p, true};
+      }
+      return {p, false};
+    }
+    return {p, text_.compare(pos, v.size(), v) == 0};
+  }
+
   // Checks a map's keys against the allowed ones: unknown keys ("did you mean"), duplicates and
   // missing required keys are errors.
   void check_keys(const YAML::Node& map, const std::string& what, const std::vector<std::string>& required,
                   const std::vector<std::string>& optional) const {
-    if (!map.IsMap()) fail(map, what + " must be a mapping");
+    if (!map.IsMap()) fail(map, what + " must be a mapping, not " + kind(map));
     std::vector<std::string> all = required;
     all.insert(all.end(), optional.begin(), optional.end());
     std::set<std::string> seen;
     for (auto it = map.begin(); it != map.end(); ++it) {
-      if (!it->first.IsScalar()) fail(it->first, "keys of " + what + " must be plain names");
+      if (!it->first.IsScalar()) fail(it->first.IsNull() ? map : it->first, "keys of " + what + " must be plain names");
       std::string key = it->first.Scalar();
       if (std::find(all.begin(), all.end(), key) == all.end()) {
         std::string near = closest_name(key, all);
-        fail(it->first, "unknown key '" + key + "' in " + what + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+        fail(it->first, "unknown key " + quote_text(key) + " in " + what + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
       }
       if (!seen.insert(key).second) fail(it->first, "duplicate key '" + key + "' in " + what);
     }
@@ -302,35 +487,59 @@ class Reader {
   }
 
   std::string scalar(const YAML::Node& n, const std::string& field) const {
-    if (!n.IsScalar()) fail(n, "'" + field + "' must be a scalar");
+    if (n.IsNull()) fail(n, "'" + field + "' has no value");
+    if (!n.IsScalar()) fail(n, "'" + field + "' must be a scalar, not " + kind(n));
     return n.Scalar();
   }
 
-  // A number or an exact expression, over the constants defined so far.
+  // A number or an exact expression, over the constants defined so far: a finite real number.
   GiNaC::ex value(const YAML::Node& n, const std::string& field) const {
-    if (!n.IsScalar()) fail(n, "'" + field + "' must be a number or an expression");
+    if (n.IsNull()) fail(n, "'" + field + "' has no value");
+    if (!n.IsScalar()) fail(n, "'" + field + "' must be a number or an expression, not " + kind(n));
     std::string text = n.Scalar();
     if (text.empty()) fail(n, "'" + field + "' is empty");
-    GiNaC::ex v = parse_expression(text, names, at(n));
-    if (!is_constant(v)) fail(n, "'" + field + "' is not a constant");
+    std::string lower = text;
+    std::transform(lower.begin(), lower.end(), lower.begin(), ::tolower);
+    if (lower == ".nan" || lower == ".inf" || lower == "-.inf" || lower == "+.inf")
+      fail(n, "'" + field + "' must be a finite number, got " + quote_text(text));
+    if (lower == "true" || lower == "false")
+      fail(n, "'" + field + "' must be a number or an expression, got the boolean " + quote_text(text));
+    auto [p, advance] = content_pos(n);
+    GiNaC::ex v = parse_expression_at(text, names, p, advance, false);
+    GiNaC::ex f;
+    try {
+      f = GiNaC::evalf(v);
+    } catch (const std::exception& e) {
+      fail(n, "'" + field + "' cannot be evaluated (" + e.what() + "): " + quote_text(text));
+    }
+    if (!GiNaC::is_a<GiNaC::numeric>(f)) fail(n, "'" + field + "' is not a constant: " + quote_text(text));
+    const GiNaC::numeric& x = GiNaC::ex_to<GiNaC::numeric>(f);
+    if (!x.is_real()) fail(n, "'" + field + "' is not a real number: " + quote_text(text));
+    // The generated code computes in double: keep products of a few values finite and nonzero.
+    GiNaC::numeric a = GiNaC::abs(x);
+    if (a > GiNaC::pow(GiNaC::numeric(10), GiNaC::numeric(100)))
+      fail(n, "'" + field + "' is out of range (|value| > 1e100): " + quote_text(text));
+    if (!a.is_zero() && a < GiNaC::pow(GiNaC::numeric(10), GiNaC::numeric(-100)))
+      fail(n, "'" + field + "' is out of range (0 < |value| < 1e-100): " + quote_text(text));
     return v;
+  }
+  std::string got(const YAML::Node& n, const GiNaC::ex& v) const {
+    std::string t = ex_text(v);
+    return t == n.Scalar() ? quote_text(t) : quote_text(n.Scalar()) + " = " + quote_text(t);
   }
   GiNaC::ex positive(const YAML::Node& n, const std::string& field) const {
     GiNaC::ex v = value(n, field);
-    if (!(GiNaC::evalf(v) > 0)) fail(n, "'" + field + "' must be positive, got " + n.Scalar());
+    if (!(GiNaC::evalf(v) > 0)) fail(n, "'" + field + "' must be positive, got " + got(n, v));
     return v;
   }
   GiNaC::ex nonnegative(const YAML::Node& n, const std::string& field) const {
     GiNaC::ex v = value(n, field);
-    if (GiNaC::evalf(v) < 0) fail(n, "'" + field + "' must not be negative, got " + n.Scalar());
+    if (GiNaC::evalf(v) < 0) fail(n, "'" + field + "' must not be negative, got " + got(n, v));
     return v;
   }
-  static bool is_constant(const GiNaC::ex& v) {
-    GiNaC::ex f = GiNaC::evalf(v);
-    return GiNaC::is_a<GiNaC::numeric>(f) && GiNaC::ex_to<GiNaC::numeric>(f).is_real();
-  }
   std::vector<GiNaC::ex> vector(const YAML::Node& n, const std::string& field, size_t len) const {
-    if (!n.IsSequence()) fail(n, "'" + field + "' must be a list of " + std::to_string(len) + " numbers");
+    if (!n.IsSequence())
+      fail(n, "'" + field + "' must be a list of " + std::to_string(len) + " numbers, not " + kind(n));
     if (n.size() != len)
       fail(n, "'" + field + "' must have " + std::to_string(len) + " elements, got " + std::to_string(n.size()));
     std::vector<GiNaC::ex> v;
@@ -340,11 +549,34 @@ class Reader {
 
   std::map<std::string, GiNaC::ex> names;  // constants usable in expressions
   std::string file_;
+  const std::string& text_;
 };
 
-bool valid_identifier(const std::string& s) {
-  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
-  return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+// The inertia tensor about the centre of mass [[xx xy xz] [xy yy yz] [xz yz zz]] is positive
+// semidefinite iff all seven principal minors are >= 0 (exact for rational entries; a relative
+// tolerance for irrational ones, which are compared in floating point).
+bool inertia_psd(const std::vector<GiNaC::ex>& I) {
+  std::vector<GiNaC::numeric> v;
+  bool exact = true;
+  for (const auto& e : I) {
+    if (GiNaC::is_a<GiNaC::numeric>(e) && GiNaC::ex_to<GiNaC::numeric>(e).is_rational()) {
+      v.push_back(GiNaC::ex_to<GiNaC::numeric>(e));
+    } else {
+      exact = false;
+      v.push_back(GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e)));
+    }
+  }
+  const GiNaC::numeric &xx = v[0], &yy = v[1], &zz = v[2], &xy = v[3], &xz = v[4], &yz = v[5];
+  GiNaC::numeric scale = 0;
+  for (const auto& x : v)
+    if (GiNaC::abs(x) > scale) scale = GiNaC::abs(x);
+  GiNaC::numeric tol = exact ? GiNaC::numeric(0) : GiNaC::numeric(1, 1000000000) * GiNaC::numeric(1, 1000);
+  auto ok = [&](const GiNaC::numeric& minor, int order) {
+    return minor >= -tol * scale.power(order);
+  };
+  return ok(xx, 1) && ok(yy, 1) && ok(zz, 1) && ok(xx * yy - xy * xy, 2) && ok(xx * zz - xz * xz, 2) &&
+         ok(yy * zz - yz * yz, 2) &&
+         ok(xx * (yy * zz - yz * yz) - xy * (xy * zz - yz * xz) + xz * (xy * yz - yy * xz), 3);
 }
 
 }  // namespace
@@ -353,19 +585,35 @@ RobotDescription parse_robot_text(const std::string& text, const std::string& fi
   RobotDescription rd;
   rd.file = file;
   rd.file_sha256 = sha256_hex(text);
-  Reader r(file);
-  YAML::Node root;
+  Reader r(file, text);
+  std::vector<YAML::Node> docs;
   try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw InputError({file, e.mark.line + 1, e.mark.column + 1}, "YAML syntax error: " + e.msg);
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    SourcePos p{file, e.mark.line >= 0 ? e.mark.line + 1 : 0, e.mark.column >= 0 ? e.mark.column + 1 : 0};
+    throw InputError(p, "YAML syntax error: " + e.msg);
   }
-  if (!root.IsMap()) throw InputError({file, 1, 1}, "a robot file must be a YAML mapping");
+  if (docs.empty() || (docs.size() == 1 && docs[0].IsNull()))
+    throw InputError({file, 1, 1}, "the robot file is empty: it must be a YAML mapping with 'name' and 'joints'");
+  if (docs.size() > 1) {
+    SourcePos p = r.at(docs[1]);
+    if (p.line == 0) p = {file, 0, 0};
+    throw InputError(p, "the robot file has " + std::to_string(docs.size()) + " YAML documents; it must have one");
+  }
+  const YAML::Node root = docs[0];
+  if (!root.IsMap()) {
+    SourcePos p = r.at(root);
+    if (p.line == 0) p = {file, 1, 1};
+    throw InputError(p, "a robot file must be a YAML mapping with 'name' and 'joints', not " + Reader::kind(root));
+  }
   r.check_keys(root, "the robot file", {"name", "joints"},
                {"convention", "inertial_reference", "gravity", "constants", "base_parameters", "description"});
 
   rd.name = r.scalar(root["name"], "name");
-  if (!valid_identifier(rd.name)) r.fail(root["name"], "'name' must be a C identifier (letters, digits, _), got '" + rd.name + "'");
+  if (!valid_identifier(rd.name))
+    r.fail(root["name"], "'name' must be a C identifier (letters, digits, _), got " + quote_text(rd.name));
+  if (is_cpp_keyword(rd.name))
+    r.fail(root["name"], "'name' must not be a C or C++ keyword (it names a namespace and C symbols), got '" + rd.name + "'");
 
   if (root["convention"]) {
     std::string c = r.scalar(root["convention"], "convention");
@@ -373,7 +621,7 @@ RobotDescription parse_robot_text(const std::string& text, const std::string& fi
     else if (c == "modified_dh") rd.convention = Convention::modified_dh;
     else {
       std::string near = closest_name(c, {"standard_dh", "modified_dh"});
-      r.fail(root["convention"], "unknown convention '" + c + "'" + (near.empty() ? " (standard_dh or modified_dh)" : " (did you mean '" + near + "'?)"));
+      r.fail(root["convention"], "unknown convention " + quote_text(c) + (near.empty() ? " (standard_dh or modified_dh)" : " (did you mean '" + near + "'?)"));
     }
   }
   if (root["inertial_reference"]) {
@@ -382,18 +630,24 @@ RobotDescription parse_robot_text(const std::string& text, const std::string& fi
     else if (c == "previous_frame") rd.reference = InertialReference::previous_frame;
     else {
       std::string near = closest_name(c, {"own_frame", "previous_frame"});
-      r.fail(root["inertial_reference"], "unknown inertial_reference '" + c + "'" + (near.empty() ? " (own_frame or previous_frame)" : " (did you mean '" + near + "'?)"));
+      r.fail(root["inertial_reference"], "unknown inertial_reference " + quote_text(c) + (near.empty() ? " (own_frame or previous_frame)" : " (did you mean '" + near + "'?)"));
     }
   }
 
   if (root["constants"]) {
-    const YAML::Node& cs = root["constants"];
-    if (!cs.IsMap()) r.fail(cs, "'constants' must be a mapping of name: value");
+    const YAML::Node cs = root["constants"];
+    if (!cs.IsMap()) r.fail(cs, "'constants' must be a mapping of name: value, not " + Reader::kind(cs));
     std::set<std::string> seen;
     for (auto it = cs.begin(); it != cs.end(); ++it) {
-      std::string nm = r.scalar(it->first, "constants");
-      if (!valid_identifier(nm)) r.fail(it->first, "constant name '" + nm + "' is not an identifier");
-      if (nm == "pi" || nm == "sqrt" || nm == "sin" || nm == "cos") r.fail(it->first, "constant name '" + nm + "' is reserved");
+      if (!it->first.IsScalar()) r.fail(it->first.IsNull() ? cs : it->first, "constant names must be plain names");
+      std::string nm = it->first.Scalar();
+      if (!valid_identifier(nm)) r.fail(it->first, "constant name " + quote_text(nm) + " is not an identifier");
+      std::string lower = nm;
+      std::transform(lower.begin(), lower.end(), lower.begin(), ::tolower);
+      if (nm == "pi" || nm == "sqrt" || nm == "sin" || nm == "cos" || lower == "nan" || lower == "inf" || lower == "infinity")
+        r.fail(it->first, "constant name '" + nm + "' is reserved");
+      if (is_standard_parameter_name(nm))
+        r.fail(it->first, "constant name '" + nm + "' is reserved for a standard parameter (base-parameter expressions use it)");
       if (!seen.insert(nm).second) r.fail(it->first, "duplicate constant '" + nm + "'");
       GiNaC::ex v = r.value(it->second, "constants." + nm);
       rd.constants.emplace_back(nm, v);
@@ -408,45 +662,48 @@ RobotDescription parse_robot_text(const std::string& text, const std::string& fi
     rd.gravity[0] = 0, rd.gravity[1] = 0, rd.gravity[2] = GiNaC::numeric(-981, 100);
   }
 
-  const YAML::Node& js = root["joints"];
-  if (!js.IsSequence()) r.fail(js, "'joints' must be a list");
+  const YAML::Node js = root["joints"];
+  if (!js.IsSequence()) r.fail(js, "'joints' must be a list, not " + Reader::kind(js));
   if (js.size() == 0) r.fail(js, "'joints' is empty: a robot needs at least one joint");
   if (js.size() > static_cast<size_t>(max_joints))
     r.fail(js, "'joints' has " + std::to_string(js.size()) + " joints; dynreg supports at most " + std::to_string(max_joints));
-  std::set<std::string> joint_names;
+  std::map<std::string, size_t> joint_names;  // name -> 1-based joint index
   for (size_t i = 0; i < js.size(); ++i) {
-    const YAML::Node& j = js[i];
+    const YAML::Node j = js[i];
     std::string where = "joint " + std::to_string(i + 1);
     r.check_keys(j, where, {"type", "a", "alpha", "d", "theta"}, {"name", "rotor", "inertial", "friction"});
     JointDesc jd;
     jd.pos = r.at(j);
-    jd.name = j["name"] ? r.scalar(j["name"], where + ".name") : "q" + std::to_string(i + 1);
-    if (!valid_identifier(jd.name)) r.fail(j["name"], "joint name '" + jd.name + "' is not an identifier");
-    if (!joint_names.insert(jd.name).second) r.fail(j["name"], "duplicate joint name '" + jd.name + "'");
+    const bool named = static_cast<bool>(j["name"]);
+    jd.name = named ? r.scalar(j["name"], where + ".name") : "q" + std::to_string(i + 1);
+    if (!valid_identifier(jd.name)) r.fail(j["name"], "joint name " + quote_text(jd.name) + " is not an identifier");
+    auto [prev, fresh] = joint_names.emplace(jd.name, i + 1);
+    if (!fresh) {
+      if (named) r.fail(j["name"], "duplicate joint name '" + jd.name + "' (also joint " + std::to_string(prev->second) + ")");
+      r.fail(j, where + " has no name and its default name '" + jd.name + "' is taken by joint " + std::to_string(prev->second));
+    }
     std::string type = r.scalar(j["type"], where + ".type");
     if (type == "revolute") jd.type = JointType::revolute;
     else if (type == "prismatic") jd.type = JointType::prismatic;
     else {
       std::string near = closest_name(type, {"revolute", "prismatic"});
-      r.fail(j["type"], "unknown joint type '" + type + "'" + (near.empty() ? " (revolute or prismatic)" : " (did you mean '" + near + "'?)"));
+      r.fail(j["type"], "unknown joint type " + quote_text(type) + (near.empty() ? " (revolute or prismatic)" : " (did you mean '" + near + "'?)"));
     }
     jd.a = r.value(j["a"], where + ".a");
     jd.alpha = r.value(j["alpha"], where + ".alpha");
     jd.d = r.value(j["d"], where + ".d");
     jd.theta = r.value(j["theta"], where + ".theta");
     if (j["rotor"]) {
-      const YAML::Node& rt = j["rotor"];
+      const YAML::Node rt = j["rotor"];
       r.check_keys(rt, where + ".rotor", {"gear_ratio"}, {"inertia"});
       RotorDesc rdsc;
       rdsc.pos = r.at(rt);
-      GiNaC::ex kr = r.value(rt["gear_ratio"], where + ".rotor.gear_ratio");
-      if (!(GiNaC::evalf(kr) > 0)) r.fail(rt["gear_ratio"], where + ".rotor.gear_ratio must be positive, got " + rt["gear_ratio"].Scalar());
-      rdsc.gear_ratio = kr;
+      rdsc.gear_ratio = r.positive(rt["gear_ratio"], where + ".rotor.gear_ratio");
       if (rt["inertia"]) rdsc.inertia = r.positive(rt["inertia"], where + ".rotor.inertia");
       jd.rotor = rdsc;
     }
     if (j["inertial"]) {
-      const YAML::Node& in = j["inertial"];
+      const YAML::Node in = j["inertial"];
       r.check_keys(in, where + ".inertial", {"mass", "com", "inertia"}, {});
       InertialData d;
       d.mass = r.nonnegative(in["mass"], where + ".inertial.mass");
@@ -454,25 +711,20 @@ RobotDescription parse_robot_text(const std::string& text, const std::string& fi
       auto I = r.vector(in["inertia"], where + ".inertial.inertia", 6);
       for (int k = 0; k < 3; ++k) d.com[k] = com[k];
       for (int k = 0; k < 6; ++k) d.inertia[k] = I[k];
-      // Physical consistency of the inertia about the centre of mass: positive definite and the
-      // triangle inequalities of the principal moments (checked on the diagonal form).
+      // Physical consistency of the inertia about the centre of mass. A massless placeholder link
+      // may carry a rotational inertia only about some axes, so semidefinite is enough.
+      if (!inertia_psd(I))
+        r.fail(in["inertia"], "'" + where + ".inertial.inertia' is not positive semidefinite (Ixx, Iyy, Izz, Ixy, Ixz, Iyz)");
       double xx = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(I[0])).to_double();
       double yy = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(I[1])).to_double();
       double zz = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(I[2])).to_double();
-      double xy = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(I[3])).to_double();
-      double xz = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(I[4])).to_double();
-      double yz = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(I[5])).to_double();
-      double m1 = xx, m2 = xx * yy - xy * xy, m3 = xx * (yy * zz - yz * yz) - xy * (xy * zz - yz * xz) + xz * (xy * yz - yy * xz);
-      // A massless placeholder link may carry a rotational inertia only about some axes.
-      bool psd = m1 >= 0 && m2 >= 0 && m3 >= 0 && yy >= 0 && zz >= 0;
-      if (!psd) r.fail(in["inertia"], where + ".inertial.inertia is not positive semidefinite");
       if (!(xx + yy >= zz && yy + zz >= xx && xx + zz >= yy))
         rd.warnings.push_back(r.at(in["inertia"]).str() + ": warning: " + where +
                               ".inertial.inertia violates the triangle inequality of moments of inertia (kept as given)");
       jd.inertial = d;
     }
     if (j["friction"]) {
-      const YAML::Node& fr = j["friction"];
+      const YAML::Node fr = j["friction"];
       r.check_keys(fr, where + ".friction", {}, {"viscous", "coulomb"});
       if (fr.size() == 0) r.fail(fr, where + ".friction is empty (give viscous and/or coulomb)");
       if (fr["viscous"]) jd.viscous = r.nonnegative(fr["viscous"], where + ".friction.viscous");
@@ -482,20 +734,26 @@ RobotDescription parse_robot_text(const std::string& text, const std::string& fi
   }
 
   if (root["base_parameters"]) {
-    const YAML::Node& bp = root["base_parameters"];
+    const YAML::Node bp = root["base_parameters"];
     rd.declared_base_pos = r.at(bp);
-    if (!bp.IsSequence()) r.fail(bp, "'base_parameters' must be a list of 'name: expression' entries");
+    if (!bp.IsSequence())
+      r.fail(bp, "'base_parameters' must be a list of 'name: expression' entries, not " + Reader::kind(bp));
     std::set<std::string> seen;
     for (size_t i = 0; i < bp.size(); ++i) {
-      const YAML::Node& e = bp[i];
+      const YAML::Node e = bp[i];
       if (!e.IsMap() || e.size() != 1) r.fail(e, "base_parameters entry " + std::to_string(i + 1) + " must be one 'name: expression'");
       auto it = e.begin();
       DeclaredBaseParameter d;
-      d.name = r.scalar(it->first, "base_parameters");
-      if (!valid_identifier(d.name)) r.fail(it->first, "base parameter name '" + d.name + "' is not an identifier");
+      if (!it->first.IsScalar()) r.fail(it->first.IsNull() ? e : it->first, "base parameter names must be plain names");
+      d.name = it->first.Scalar();
+      if (!valid_identifier(d.name)) r.fail(it->first, "base parameter name " + quote_text(d.name) + " is not an identifier");
       if (!seen.insert(d.name).second) r.fail(it->first, "duplicate base parameter '" + d.name + "'");
       d.text = r.scalar(it->second, "base_parameters." + d.name);
-      d.pos = r.at(it->second);
+      auto [p, advance] = r.content_pos(it->second);
+      if (!advance) p.column = 0;  // offsets in the text are not columns: point at the line only
+      d.pos = p;
+      // Syntax now (the standard-parameter names are checked after the derivation, in reduce).
+      parse_expression_at(d.text, r.names, p, advance, true);
       rd.declared_base.push_back(d);
     }
     if (rd.declared_base.empty()) r.fail(bp, "'base_parameters' is empty (omit it for automatic base parameters)");
@@ -505,12 +763,16 @@ RobotDescription parse_robot_text(const std::string& text, const std::string& fi
 
 RobotDescription parse_robot_file(const std::string& path) {
   struct stat st {};
-  if (stat(path.c_str(), &st) != 0) throw InputError({path, 0, 0}, "cannot open robot file");
+  if (stat(path.c_str(), &st) != 0) throw InputError({path, 0, 0}, std::string("cannot open robot file: ") + std::strerror(errno));
+  if (S_ISDIR(st.st_mode)) throw InputError({path, 0, 0}, "is a directory, not a robot file");
   if (!S_ISREG(st.st_mode)) throw InputError({path, 0, 0}, "not a regular file");
+  if (static_cast<unsigned long long>(st.st_size) > max_file_bytes)
+    throw InputError({path, 0, 0}, "robot file too large (" + std::to_string(st.st_size) + " bytes; at most 16 MiB)");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path, 0, 0}, "cannot open robot file");
+  if (!in) throw InputError({path, 0, 0}, std::string("cannot open robot file: ") + std::strerror(errno));
   std::stringstream ss;
   ss << in.rdbuf();
+  if (in.bad()) throw InputError({path, 0, 0}, "cannot read robot file");
   return parse_robot_text(ss.str(), path);
 }
 

@@ -271,6 +271,8 @@ BaseParameters reduce_base_parameters(const Model& m, const Dynamics& dyn) {
       bp.values.push_back(v);
     }
   }
+  bp.lead = ind;
+  bp.Minv = Minv;
   // Y = Y_a M^-1 (M = 1 for the automatic set), likewise B, C, g.
   std::vector<matrix> Ycols(N), Yidcols(N);
   for (int j = 0; j < N; ++j) {

@@ -19,6 +19,11 @@ struct BaseParameters {
   GiNaC::matrix Y, Y_id;            // n x p
   std::vector<GiNaC::matrix> B, C, g;  // per base parameter
   std::vector<int> unidentifiable;  // standard parameters with a zero column (drop out entirely)
+  // Y = Y_std[:, lead] * Minv: the independent standard columns and the change of basis to the
+  // declared set (identity for the automatic set). Lets other formulations (derive_ne) produce
+  // the base regressor from standard-parameter columns.
+  std::vector<int> lead;
+  GiNaC::matrix Minv;
   int p() const { return static_cast<int>(names.size()); }
 };
 
