@@ -8,6 +8,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <set>
@@ -25,6 +26,48 @@ std::string SourcePos::str() const {
 
 InputError::InputError(const SourcePos& pos, const std::string& what)
     : std::runtime_error(pos.str() + ": " + what) {}
+
+// ---------------------------------------------------------------------------------------------
+// Quoting input text in messages: control characters escaped, long text shortened.
+namespace {
+
+constexpr size_t max_quoted = 80;  // longest input text quoted whole in a message
+
+std::string printable(const std::string& text) {
+  std::string out;
+  size_t n = std::min(text.size(), max_quoted);
+  while (n < text.size() && n > 0 && (static_cast<unsigned char>(text[n]) & 0xc0) == 0x80) --n;  // whole UTF-8
+  for (size_t i = 0; i < n; ++i) {
+    unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c == '\n') out += "\\n";
+    else if (c == '\t') out += "\\t";
+    else if (c < 0x20 || c == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", c);
+      out += buf;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  if (n < text.size()) out += "...";
+  return out;
+}
+
+// One offending character: printable, or its byte value.
+std::string char_text(char ch) {
+  unsigned char c = static_cast<unsigned char>(ch);
+  if (c >= 0x80) {
+    char buf[8];
+    std::snprintf(buf, sizeof buf, "\\x%02x", c);
+    return std::string("byte ") + buf;
+  }
+  return "'" + printable(std::string(1, ch)) + "'";
+}
+
+// `text` in quotes, escaped and shortened.
+std::string quote_text(const std::string& text) { return "'" + printable(text) + "'"; }
+
+}  // namespace
 
 // ---------------------------------------------------------------------------------------------
 // Exact expression parser (recursive descent).
@@ -69,7 +112,7 @@ class ExprParser {
       if (i_ >= t_.size()) fail("empty expression");
       GiNaC::ex e = sum();
       skip();
-      if (i_ < t_.size()) fail(std::string("unexpected '") + t_[i_] + "'");
+      if (i_ < t_.size()) fail("unexpected " + char_text(t_[i_]));
       return e;
     } catch (const InputError&) {
       throw;
@@ -82,7 +125,7 @@ class ExprParser {
   [[noreturn]] void fail(const std::string& what) const {
     SourcePos p = pos_;
     if (p.column > 0 && advance_) p.column += static_cast<int>(i_);
-    throw InputError(p, what + " in expression '" + t_ + "'");
+    throw InputError(p, what + " in expression " + quote_text(t_));
   }
   void skip() {
     while (i_ < t_.size() && std::isspace(static_cast<unsigned char>(t_[i_]))) ++i_;
@@ -225,7 +268,7 @@ class ExprParser {
       }
       return it->second;
     }
-    fail(std::string("unexpected '") + c + "'");
+    fail("unexpected " + char_text(c));
   }
   // Decimal literal -> exact rational: 5.0e-4 -> 1/2000.
   GiNaC::ex number() {
@@ -376,13 +419,7 @@ std::string sha256_hex(const std::string& bytes) {
 namespace {
 
 constexpr size_t max_file_bytes = 16u << 20;
-constexpr size_t max_quoted = 80;  // longest value text quoted whole in a message
 
-// `text` in quotes, shortened if long.
-std::string quote_text(const std::string& text) {
-  if (text.size() <= max_quoted) return "'" + text + "'";
-  return "'" + text.substr(0, max_quoted - 3) + "...'";
-}
 
 std::string ex_text(const GiNaC::ex& e) {
   std::ostringstream os;
