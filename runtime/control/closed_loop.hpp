@@ -31,6 +31,7 @@ struct Sample {
   Vector3d f_true;           // the plane's force at the sample (equals step.f without faults)
   LyapunovTerms lyapunov;    // V of eq. (31)
   double param_error_norm;   // ‖θ̂ − θ‖ (θ = π_true)
+  Vector3d f_observer;       // the monitor's momentum-observer estimate f̂ of the contact force
 };
 
 enum class RunStatus { Completed, Fault, SimulationFailure };

@@ -1,0 +1,261 @@
+// The paper's claims (section 6, Figures 1-4), asserted on the simulated case study.
+// Each case runs once per binary at the default settings (shared below); the step-halving and
+// sampling-time checks run their own variants once.
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <unistd.h>
+
+#include "case_study.hpp"
+#include "control/smart3_model.hpp"
+#include "outputs.hpp"
+
+using namespace dynreg;
+using namespace dynreg::control;
+using casestudy::CaseResult;
+
+namespace {
+const Manipulator& arm() {
+  static const Manipulator a(smart3_model());
+  return a;
+}
+const casestudy::CaseStudyConfig& config() {
+  static const casestudy::CaseStudyConfig c = casestudy::default_config(arm());
+  return c;
+}
+const CaseResult& result(char id) {
+  static std::map<char, CaseResult> cache;
+  auto it = cache.find(id);
+  if (it == cache.end()) it = cache.emplace(id, casestudy::run_case(arm(), config(), id)).first;
+  return it->second;
+}
+const CaseResult& halved(char id) {  // same case, RK4 step halved
+  static std::map<char, CaseResult> cache;
+  auto it = cache.find(id);
+  if (it == cache.end()) {
+    casestudy::RunOptions o;
+    o.substeps = 2 * config().substeps;
+    it = cache.emplace(id, casestudy::run_case(arm(), config(), id, o)).first;
+  }
+  return it->second;
+}
+// Last time at which |f_n − 30| exceeded `band` (the settling time into that band).
+double settling_time(const RunResult& run, double band) {
+  double t = 0;
+  for (const auto& s : run.samples)
+    if (std::abs(s.step.f.x() - 30.0) > band) t = s.step.t;
+  return t;
+}
+double max_V_increase_after(const RunResult& run, double t0, double* V0) {
+  double worst = 0;
+  bool first = true;
+  for (size_t k = 1; k < run.samples.size(); ++k) {
+    if (run.samples[k - 1].step.t < t0 - 1e-9) continue;
+    if (first) *V0 = run.samples[k - 1].lyapunov.V, first = false;
+    worst = std::max(worst, run.samples[k].lyapunov.V - run.samples[k - 1].lyapunov.V);
+  }
+  return worst;
+}
+const double kApproachEnd = 1.5;  // s: from here on n'x_d is constant (assumption of eq. (32))
+}  // namespace
+
+TEST_CASE("all three cases complete without faults, one contact, no loss", "[runtime][casestudy]") {
+  for (char id : {'a', 'b', 'c'}) {
+    const auto& r = result(id);
+    INFO("case " << id << ": " << r.run.message);
+    CHECK(r.run.status == RunStatus::Completed);
+    CHECK(r.run.t_end == Approx(3.0));
+    REQUIRE(r.run.events.size() == 1);
+    CHECK(r.run.events[0].kind == MonitorEventKind::ContactSensed);
+    for (const auto& s : r.run.samples) REQUIRE((s.step.tau.allFinite() && s.step.theta_hat.allFinite()));
+  }
+}
+
+TEST_CASE("contact happens where the desired path crosses the real plane", "[runtime][casestudy]") {
+  // Closed form: s(t) of the approach trapezoid reaches 0.07 m (x = 0.97 m) in its deceleration:
+  // 0.06 + 0.12 τ − 0.09 τ² = 0.07 with τ = t − 5/6.
+  const double tau = (0.12 - std::sqrt(0.12 * 0.12 - 4 * 0.09 * 0.01)) / (2 * 0.09);
+  const double t_cross = 5.0 / 6.0 + tau;
+  for (char id : {'a', 'b', 'c'}) {
+    INFO("case " << id);
+    CHECK(result(id).summary.contact_time_s >= t_cross);
+    CHECK(result(id).summary.contact_time_s <= t_cross + 0.01);
+  }
+}
+
+TEST_CASE("the contact force settles at 30 N in all three cases (Fig. 1)", "[runtime][casestudy][claim]") {
+  // Tolerance: within ±1.5 N of 30 N from t = 1.6 s on (0.1 s after the end of the approach),
+  // sliding included; within ±0.05 N at the end (t = 3 s).
+  for (char id : {'a', 'b', 'c'}) {
+    const auto& s = result(id).summary;
+    INFO("case " << id << ": settling time into ±1.5 N " << settling_time(result(id).run, 1.5) << " s, final "
+                 << s.force_final_N << " N, rms in sliding " << s.force_rms_error_sliding_N << " N");
+    CHECK(settling_time(result(id).run, 1.5) <= 1.6);
+    CHECK(s.force_final_N == Approx(30.0).margin(0.05));
+    CHECK(s.force_rms_error_sliding_N < 0.5);
+    CHECK(s.force_peak_N > 100.0);  // the approach overshoot of Fig. 1 is there
+  }
+  // "practically the same in the three cases": the histories differ by little after 1.6 s.
+  double worst = 0;
+  const auto& A = result('a').run.samples;
+  for (char id : {'b', 'c'}) {
+    const auto& B = result(id).run.samples;
+    for (size_t k = 0; k < A.size(); ++k)
+      if (A[k].step.t >= 1.6) worst = std::max(worst, std::abs(A[k].step.f.x() - B[k].step.f.x()));
+  }
+  CHECK(worst < 2.0);
+}
+
+TEST_CASE("the normal position settles where eq. (15) puts it: x0 + f_d/k", "[runtime][casestudy]") {
+  for (char id : {'a', 'b', 'c'}) {
+    INFO("case " << id);
+    CHECK(result(id).run.samples.back().step.x.x() == Approx(0.97 + 30.0 / 1e5).margin(2e-6));
+  }
+}
+
+TEST_CASE("z error in sliding: (b) clearly larger than (a) and (c); (c) recovers (Fig. 3)", "[runtime][casestudy][claim]") {
+  const auto &a = result('a').summary, &b = result('b').summary, &c = result('c').summary;
+  INFO("max |z error| in sliding: a " << a.z_error_max_sliding_m << ", b " << b.z_error_max_sliding_m << ", c "
+                                      << c.z_error_max_sliding_m << " m; final: a " << a.z_error_final_m << ", b "
+                                      << b.z_error_final_m << ", c " << c.z_error_final_m);
+  // Margin: at least 10x. (b) sags under the uncompensated 12 kg: about m g / (λ1 k_D) = 1.5 mm.
+  CHECK(b.z_error_max_sliding_m > 10.0 * a.z_error_max_sliding_m);
+  CHECK(b.z_error_max_sliding_m > 10.0 * c.z_error_max_sliding_m);
+  CHECK(b.z_error_max_sliding_m == Approx(12.0 * 9.81 / (200.0 * 400.0)).epsilon(0.1));
+  // (c) recovers: its final z error is within 10 µm of (a)'s and below 2 % of (b)'s.
+  CHECK(std::abs(c.z_error_final_m - a.z_error_final_m) < 1e-5);
+  CHECK(std::abs(c.z_error_final_m) < 0.02 * std::abs(b.z_error_final_m));
+  // ... and it did start like (b): early in the approach its error was of (b)'s order.
+  double early_c = 0;
+  for (const auto& s : result('c').run.samples)
+    if (s.step.t < 0.3) early_c = std::max(early_c, std::abs(s.step.x.z() - s.step.desired.x.z()));
+  CHECK(early_c > 0.3 * b.z_error_max_sliding_m);
+}
+
+TEST_CASE("the parameter-error norm stays bounded in (c) (Fig. 4)", "[runtime][casestudy][claim]") {
+  const auto& r = result('c');
+  const auto& s = r.summary;
+  CHECK(std::isfinite(s.param_error_norm_max));
+  CHECK(s.param_error_norm_initial == Approx((result('b').pi_true - casestudy::case_parameters(arm(), config()).pi_nominal).norm()));
+  CHECK(s.param_error_norm_max <= 1.5 * s.param_error_norm_initial);
+  // The Lyapunov bound: for t ≥ t1, ½θ̃ᵀΓ⁻¹θ̃ ≤ V(t) ≤ V(t1), so ‖θ̃‖ ≤ sqrt(2 V(t1) λmax(Γ)).
+  double V1 = 0;
+  for (const auto& smp : r.run.samples)
+    if (smp.step.t >= kApproachEnd - 1e-9) {
+      V1 = smp.lyapunov.V;
+      break;
+    }
+  const double bound = std::sqrt(2.0 * V1 * (1.0 + 1e-6) * config().gamma_diagonal.maxCoeff());
+  for (const auto& smp : r.run.samples)
+    if (smp.step.t >= kApproachEnd) REQUIRE(smp.param_error_norm <= bound);
+  // (a) has no error, (b) a constant one.
+  CHECK(result('a').summary.param_error_norm_max == 0.0);
+  CHECK(result('b').summary.param_error_norm_final == result('b').summary.param_error_norm_initial);
+}
+
+TEST_CASE("case (a): after contact, V of eq. (31) does not increase beyond discretisation tolerance", "[runtime][casestudy][claim]") {
+  // From the end of the approach (contact kept, f_d constant, nᵀẋ_d = 0: the assumptions of
+  // eq. (32)), V may increase from one sample to the next by at most 1e-3 V(1.5 s); the increase
+  // is a sampling effect: it shrinks when T_s is halved.
+  double V0 = 0;
+  const double inc = max_V_increase_after(result('a').run, kApproachEnd, &V0);
+  INFO("V(1.5 s) = " << V0 << ", largest one-step increase " << inc);
+  CHECK(V0 > 0.0);
+  CHECK(inc <= 1e-3 * V0);
+  CHECK(result('a').run.samples.back().lyapunov.V < 1e-3 * V0);  // and it does decrease
+
+  auto cfg = config();
+  cfg.Ts = 0.001;
+  const auto fine = casestudy::run_case(arm(), cfg, 'a');
+  double V0f = 0;
+  const double incf = max_V_increase_after(fine.run, kApproachEnd, &V0f);
+  INFO("T_s = 1 ms: V(1.5 s) = " << V0f << ", largest one-step increase " << incf);
+  CHECK(incf / V0f < 0.5 * inc / V0);
+  // Case (c), parameter term included: the same holds.
+  double Vc = 0;
+  const double inc_c = max_V_increase_after(result('c').run, kApproachEnd, &Vc);
+  CHECK(Vc > 1.0);
+  CHECK(inc_c <= 1e-5 * Vc);
+}
+
+TEST_CASE("halving the integration step changes the results by less than the tolerance", "[runtime][casestudy][claim]") {
+  // Tolerance: 0.1 N on the whole force history (issue 4), 1 µm on z, 1e-4 on ‖θ̂ − θ‖.
+  for (char id : {'a', 'b', 'c'}) {
+    const auto &r1 = result(id).run, &r2 = halved(id).run;
+    REQUIRE(r1.samples.size() == r2.samples.size());
+    double df = 0, dz = 0, dp = 0;
+    for (size_t k = 0; k < r1.samples.size(); ++k) {
+      df = std::max(df, (r1.samples[k].step.f - r2.samples[k].step.f).norm());
+      dz = std::max(dz, std::abs(r1.samples[k].step.x.z() - r2.samples[k].step.x.z()));
+      dp = std::max(dp, std::abs(r1.samples[k].param_error_norm - r2.samples[k].param_error_norm));
+    }
+    INFO("case " << id << ": max |Δf| " << df << " N, |Δz| " << dz << " m, |Δ‖θ̃‖| " << dp);
+    CHECK(df < 0.1);
+    CHECK(dz < 1e-6);
+    CHECK(dp < 1e-4);
+    CHECK(result(id).summary.force_peak_N == Approx(halved(id).summary.force_peak_N).margin(0.1));
+    CHECK(result(id).summary.z_error_max_sliding_m == Approx(halved(id).summary.z_error_max_sliding_m).margin(1e-6));
+  }
+}
+
+TEST_CASE("the other reading of the lapse (from the force switch) keeps the claims", "[runtime][casestudy]") {
+  auto cfg = config();
+  cfg.trajectory.lapse_from = SegmentStart::AfterForceSwitch;
+  const auto b = casestudy::run_case(arm(), cfg, 'b'), c = casestudy::run_case(arm(), cfg, 'c');
+  CHECK(b.summary.slide_start_s == Approx(b.summary.contact_time_s + 0.4));
+  CHECK(b.run.status == RunStatus::Completed);
+  CHECK(c.run.status == RunStatus::Completed);
+  CHECK(b.summary.force_final_N == Approx(30.0).margin(0.05));
+  CHECK(c.summary.force_final_N == Approx(30.0).margin(0.05));
+  CHECK(b.summary.z_error_max_sliding_m > 10.0 * c.summary.z_error_max_sliding_m);
+}
+
+TEST_CASE("outputs: CSV columns, summary.json and figures, and nothing left by a failed write", "[runtime][casestudy][outputs]") {
+  namespace fs = std::filesystem;
+  const std::vector<CaseResult> all = {result('a'), result('b'), result('c')};
+  std::ostringstream csv;
+  casestudy::write_csv(csv, all[0]);
+  const std::string text = csv.str();
+  const std::string header = text.substr(0, text.find('\n'));
+  for (const char* col : {"t,", ",q1,", ",qd3,", ",x,", ",z_d,", ",f_x,", ",f_d_x,", ",tau3,", ",theta_hat16,",
+                          ",param_error_norm,", ",V"})
+    CHECK_THAT(header, Catch::Matchers::Contains(col));
+  CHECK(std::count(text.begin(), text.end(), '\n') == long(all[0].run.samples.size()) + 1);
+
+  const std::string json = casestudy::summary_json(all, config());
+  for (const char* key : {"\"cases\"", "\"a\"", "\"b\"", "\"c\"", "\"contact_time_s\"", "\"force_peak_N\"", "\"force_final_N\"",
+                          "\"force_rms_error_sliding_N\"", "\"z_error_max_sliding_m\"", "\"z_error_final_m\"",
+                          "\"param_error_norm_initial\"", "\"param_error_norm_max\"", "\"param_error_norm_final\"",
+                          "\"wall_time_s\""})
+    CHECK_THAT(json, Catch::Matchers::Contains(key));
+
+  const fs::path base = fs::temp_directory_path() / fs::path("dynreg_runtime_outputs_" + std::to_string(::getpid()));
+  fs::remove_all(base);
+  casestudy::write_outputs(base.string(), all, config());
+  for (const auto& f : casestudy::output_files(all)) {
+    INFO(f);
+    CHECK(fs::file_size(base / f) > 0);
+  }
+  size_t entries = 0;
+  for (const auto& e : fs::directory_iterator(base)) entries += (void(e), 1);
+  CHECK(entries == casestudy::output_files(all).size());  // no staging left behind
+  // PNG signature.
+  std::ifstream png(base / "fig1_contact_force.png", std::ios::binary);
+  char sig[8] = {};
+  png.read(sig, 8);
+  CHECK(std::string(sig + 1, 3) == "PNG");
+
+  // A failing figure step (gnuplot missing) writes nothing, and says so.
+  const fs::path fresh = base / "fresh";
+  CHECK_THROWS_WITH(casestudy::write_outputs(fresh.string(), all, config(), "/nonexistent/gnuplot"),
+                    Catch::Matchers::Contains("no output written"));
+  CHECK(fs::is_empty(fresh));
+  // A path below a regular file cannot be created.
+  CHECK_THROWS_WITH(casestudy::write_outputs((base / "summary.json" / "sub").string(), all, config()),
+                    Catch::Matchers::Contains("cannot create output directory"));
+  fs::remove_all(base);
+}
