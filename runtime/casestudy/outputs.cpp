@@ -160,7 +160,7 @@ std::string gnuplot_script(const std::vector<CaseResult>& results, const std::st
   const Fig figs[4] = {{kFigures[0], "Fig. 1  Contact force", "time [s]", "force f_x [N]"},
                        {kFigures[1], "Fig. 2  Desired (dashed) and actual paths in the xz plane", "x [m]", "z [m]"},
                        {kFigures[2], "Fig. 3  z component of the position error", "time [s]", "z - z_d [m]"},
-                       {kFigures[3], "Fig. 4  Norm of the parameter error", "time [s]", "||theta_hat - theta||"}};
+                       {kFigures[3], "Fig. 4  Norm of the parameter error", "time [s]", "parameter error norm"}};
   for (int f = 0; f < 4; ++f) {
     std::ostringstream plot;
     plot << "plot ";
