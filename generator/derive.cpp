@@ -85,6 +85,19 @@ Dynamics derive_dynamics(const Model& m) {
                            " is not fixed in link " + std::to_string(i) + " (use own_frame)");
     const matrix& R = m.frames[i].R;
     matrix pref = reference_point(m, i);
+    // The reference point must be fixed in link i (constant coordinates in frame i). With
+    // previous_frame and modified DH, the origin of frame i-1 lies on joint i's axis only when
+    // a_{i-1} = 0; otherwise it moves relative to link i as q_i changes.
+    if (m.desc.reference == InertialReference::previous_frame) {
+      matrix rel = in_frame(m, R, sub(pref, m.frames[i].p));
+      for (int k = 0; k < 3; ++k)
+        if (!m.is_constant(rel(k, 0)))
+          throw InputError(m.desc.joints[i - 1].pos,
+                           "inertial_reference previous_frame: the origin of frame " + std::to_string(i - 1) +
+                               " is not fixed in link " + std::to_string(i) +
+                               " (with modified DH it must lie on joint " + std::to_string(i) +
+                               "'s axis, i.e. a = 0 on joint " + std::to_string(i) + "; use own_frame)");
+    }
     std::vector<matrix> Jv0, Jw0, Jv(n), Jw(n);
     point_jacobian(m, pref, i, Jv0, Jw0);
     for (int j = 0; j < n; ++j) Jv[j] = in_frame(m, R, Jv0[j]), Jw[j] = in_frame(m, R, Jw0[j]);
