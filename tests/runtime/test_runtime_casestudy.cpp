@@ -175,6 +175,15 @@ TEST_CASE("case (a): after contact, V of eq. (31) does not increase beyond discr
   const double incf = max_V_increase_after(fine.run, kApproachEnd, &V0f);
   INFO("T_s = 1 ms: V(1.5 s) = " << V0f << ", largest one-step increase " << incf);
   CHECK(incf / V0f < 0.5 * inc / V0);
+  // Between contact and 1.5 s the set point still moves along n and the impact falls between
+  // two samples: V does rise after the f_d switch, but by an amount of order T_s that halves
+  // with T_s (2 ms: 0.016, 1 ms: 0.008), i.e. a sampling effect that vanishes as T_s → 0.
+  const double tc = result('a').summary.contact_time_s, tcf = fine.summary.contact_time_s;
+  double dummy = 0;
+  const double inc_c2 = max_V_increase_after(result('a').run, tc + 0.002, &dummy);
+  const double inc_c1 = max_V_increase_after(fine.run, tcf + 0.001, &dummy);
+  INFO("after contact: largest one-step increase " << inc_c2 << " (2 ms), " << inc_c1 << " (1 ms)");
+  CHECK(inc_c1 < 0.6 * inc_c2);
   // Case (c), parameter term included: the same holds.
   double Vc = 0;
   const double inc_c = max_V_increase_after(result('c').run, kApproachEnd, &Vc);
