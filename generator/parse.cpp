@@ -1,6 +1,7 @@
 // Stage 1: parse. YAML robot description -> RobotDescription (exact numbers, checked fields).
 #include "parse.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -102,9 +103,11 @@ class ExprParser {
  public:
   // advance: pos is the position of the text's first character and errors point at the offending
   // character (otherwise at pos). any_name: unknown identifiers become fresh symbols (syntax check).
+  // context: prefix of every message (e.g. "'joint 1.a': ").
   ExprParser(const std::string& t, const std::map<std::string, GiNaC::ex>& names, SourcePos pos, bool advance,
-             bool any_name)
-      : t_(t), names_(names), pos_(std::move(pos)), advance_(advance), any_name_(any_name) {}
+             bool any_name, std::string context, const std::set<std::string>* later = nullptr)
+      : t_(t), names_(names), pos_(std::move(pos)), advance_(advance), any_name_(any_name), context_(std::move(context)),
+        later_(later) {}
 
   GiNaC::ex parse() {
     try {
@@ -125,7 +128,7 @@ class ExprParser {
   [[noreturn]] void fail(const std::string& what) const {
     SourcePos p = pos_;
     if (p.column > 0 && advance_) p.column += static_cast<int>(i_);
-    throw InputError(p, what + " in expression " + quote_text(t_));
+    throw InputError(p, context_ + what + " in expression " + quote_text(t_));
   }
   void skip() {
     while (i_ < t_.size() && std::isspace(static_cast<unsigned char>(t_[i_]))) ++i_;
@@ -260,6 +263,8 @@ class ExprParser {
       if (it == names_.end()) {
         if (any_name_) return fresh_.emplace(id, GiNaC::symbol(id)).first->second;
         i_ = s;
+        if (later_ && later_->count(id))
+          fail("constant '" + id + "' is defined further down (a constant can use only the constants above it)");
         std::vector<std::string> cands;
         for (auto& kv : names_) cands.push_back(kv.first);
         cands.push_back("pi");
@@ -324,14 +329,17 @@ class ExprParser {
   const std::map<std::string, GiNaC::ex>& names_;
   SourcePos pos_;
   bool advance_, any_name_;
+  std::string context_;
+  const std::set<std::string>* later_;  // constants defined further down (not usable yet)
   std::map<std::string, GiNaC::symbol> fresh_;  // any_name: one symbol per unknown name
   size_t i_ = 0;
   int depth_ = 0;
 };
 
 GiNaC::ex parse_expression_at(const std::string& text, const std::map<std::string, GiNaC::ex>& names,
-                              const SourcePos& pos, bool advance, bool any_name) {
-  return ExprParser(text, names, pos, advance, any_name).parse();
+                              const SourcePos& pos, bool advance, bool any_name, const std::string& context = "",
+                              const std::set<std::string>* later = nullptr) {
+  return ExprParser(text, names, pos, advance, any_name, context, later).parse();
 }
 
 }  // namespace
@@ -342,22 +350,26 @@ GiNaC::ex parse_expression(const std::string& text, const std::map<std::string, 
 }
 
 std::string closest_name(const std::string& word, const std::vector<std::string>& candidates) {
+  // Optimal string alignment distance (a swap of two neighbours is one edit), case-insensitive.
   auto dist = [](const std::string& a, const std::string& b) {
-    std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
-    for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-    for (size_t i = 1; i <= a.size(); ++i) {
-      cur[0] = i;
+    auto eq = [](char x, char y) { return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y)); };
+    std::vector<std::vector<size_t>> d(a.size() + 1, std::vector<size_t>(b.size() + 1));
+    for (size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+    for (size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+    for (size_t i = 1; i <= a.size(); ++i)
       for (size_t j = 1; j <= b.size(); ++j) {
-        size_t sub = prev[j - 1] + (std::tolower(a[i - 1]) == std::tolower(b[j - 1]) ? 0 : 1);
-        cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
+        d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (eq(a[i - 1], b[j - 1]) ? 0 : 1)});
+        if (i > 1 && j > 1 && eq(a[i - 1], b[j - 2]) && eq(a[i - 2], b[j - 1])) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
       }
-      std::swap(prev, cur);
-    }
-    return prev[b.size()];
+    return d[a.size()][b.size()];
   };
+  if (word.empty() || word.size() > 64) return "";  // not a typo of a name
+  // Edits allowed: 1 up to 4 characters, 2 up to 8, then 3; never the whole word.
+  const size_t limit = std::min(word.size() <= 4 ? size_t(1) : word.size() <= 8 ? size_t(2) : size_t(3), word.size() - 1);
   std::string best;
-  size_t bestd = std::max<size_t>(2, word.size() / 3) + 1;
+  size_t bestd = limit + 1;
   for (const auto& c : candidates) {
+    if (c.size() > 64) continue;
     size_t d = dist(word, c);
     if (d < bestd) bestd = d, best = c;
   }
@@ -468,11 +480,20 @@ class Reader {
 
   SourcePos at(const YAML::Node& n) const {
     if (!n.IsDefined()) return {file_, 0, 0};
+    if (n.IsNull())  // an empty value's own mark is where the next token starts: use its key's
+      for (const auto& [v, k] : null_values_)
+        if (v.is(n)) return at(k);
     auto m = n.Mark();
     if (m.line < 0) return {file_, 0, 0};
     return {file_, m.line + 1, m.column + 1};
   }
   [[noreturn]] void fail(const YAML::Node& n, const std::string& what) const { throw InputError(at(n), what); }
+  // Remembers the keys of a map's empty values, for at().
+  void note_null_values(const YAML::Node& map) {
+    if (!map.IsMap()) return;
+    for (auto it = map.begin(); it != map.end(); ++it)
+      if (it->second.IsNull() && !it->first.IsNull()) null_values_.emplace_back(it->second, it->first);
+  }
 
   static std::string kind(const YAML::Node& n) {
     if (n.IsSequence()) return "a list";
@@ -505,8 +526,9 @@ class Reader {
   // Checks a map's keys against the allowed ones: unknown keys ("did you mean"), duplicates and
   // missing required keys are errors.
   void check_keys(const YAML::Node& map, const std::string& what, const std::vector<std::string>& required,
-                  const std::vector<std::string>& optional) const {
+                  const std::vector<std::string>& optional) {
     if (!map.IsMap()) fail(map, what + " must be a mapping, not " + kind(map));
+    note_null_values(map);
     std::vector<std::string> all = required;
     all.insert(all.end(), optional.begin(), optional.end());
     std::set<std::string> seen;
@@ -542,7 +564,7 @@ class Reader {
     if (lower == "true" || lower == "false")
       fail(n, "'" + field + "' must be a number or an expression, got the boolean " + quote_text(text));
     auto [p, advance] = content_pos(n);
-    GiNaC::ex v = parse_expression_at(text, names, p, advance, false);
+    GiNaC::ex v = parse_expression_at(text, names, p, advance, false, "'" + field + "': ", &later_constants);
     GiNaC::ex f;
     try {
       f = GiNaC::evalf(v);
@@ -585,8 +607,10 @@ class Reader {
   }
 
   std::map<std::string, GiNaC::ex> names;  // constants usable in expressions
+  std::set<std::string> later_constants;    // while reading 'constants': the ones below
   std::string file_;
   const std::string& text_;
+  std::vector<std::pair<YAML::Node, YAML::Node>> null_values_;  // (empty value, its key)
 };
 
 // The inertia tensor about the centre of mass [[xx xy xz] [xy yy yz] [xz yz zz]] is positive
@@ -616,6 +640,45 @@ bool inertia_psd(const std::vector<GiNaC::ex>& I) {
          ok(xx * (yy * zz - yz * yz) - xy * (xy * zz - yz * xz) + xz * (xy * yz - yy * xz), 3);
 }
 
+// The number of YAML documents in text, and where the second starts. yaml-cpp's LoadAll loops
+// forever (allocating without bound) on a ',' outside a flow collection, as in ", a" (found by the
+// fuzzer): its parser then returns the same empty document again and again without consuming
+// input. That is reported here as the syntax error it is.
+struct DocumentCount {
+  int n = 0;
+  SourcePos second;
+};
+
+DocumentCount count_documents(const std::string& text, const std::string& file) {
+  struct Starts : YAML::EventHandler {
+    YAML::Mark start;
+    void OnDocumentStart(const YAML::Mark& m) override { start = m; }
+    void OnDocumentEnd() override {}
+    void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+    void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+    void OnSequenceEnd() override {}
+    void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+    void OnMapEnd() override {}
+  } h;
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentCount dc;
+  YAML::Mark previous;
+  bool any = false;
+  while (parser.HandleNextDocument(h)) {
+    if (any && h.start.pos == previous.pos) {  // no progress
+      char c = h.start.pos >= 0 && static_cast<size_t>(h.start.pos) < text.size() ? text[static_cast<size_t>(h.start.pos)] : ' ';
+      throw YAML::ParserException(h.start, c == ',' ? "',' outside a flow collection ([...] or {...})" : "unexpected character");
+    }
+    any = true;
+    previous = h.start;
+    if (++dc.n == 2) dc.second = {file, h.start.line + 1, h.start.column + 1};
+  }
+  return dc;
+}
+
 }  // namespace
 
 RobotDescription parse_robot_text(const std::string& text, const std::string& file) {
@@ -623,21 +686,19 @@ RobotDescription parse_robot_text(const std::string& text, const std::string& fi
   rd.file = file;
   rd.file_sha256 = sha256_hex(text);
   Reader r(file, text);
-  std::vector<YAML::Node> docs;
+  YAML::Node root;
+  DocumentCount documents;
   try {
-    docs = YAML::LoadAll(text);
+    root = YAML::Load(text);
+    documents = count_documents(text, file);
   } catch (const YAML::Exception& e) {
     SourcePos p{file, e.mark.line >= 0 ? e.mark.line + 1 : 0, e.mark.column >= 0 ? e.mark.column + 1 : 0};
     throw InputError(p, "YAML syntax error: " + e.msg);
   }
-  if (docs.empty() || (docs.size() == 1 && docs[0].IsNull()))
+  if (documents.n > 1)
+    throw InputError(documents.second, "the robot file has " + std::to_string(documents.n) + " YAML documents; it must have one");
+  if (root.IsNull())
     throw InputError({file, 1, 1}, "the robot file is empty: it must be a YAML mapping with 'name' and 'joints'");
-  if (docs.size() > 1) {
-    SourcePos p = r.at(docs[1]);
-    if (p.line == 0) p = {file, 0, 0};
-    throw InputError(p, "the robot file has " + std::to_string(docs.size()) + " YAML documents; it must have one");
-  }
-  const YAML::Node root = docs[0];
   if (!root.IsMap()) {
     SourcePos p = r.at(root);
     if (p.line == 0) p = {file, 1, 1};
@@ -674,6 +735,9 @@ RobotDescription parse_robot_text(const std::string& text, const std::string& fi
   if (root["constants"]) {
     const YAML::Node cs = root["constants"];
     if (!cs.IsMap()) r.fail(cs, "'constants' must be a mapping of name: value, not " + Reader::kind(cs));
+    r.note_null_values(cs);
+    for (auto it = cs.begin(); it != cs.end(); ++it)
+      if (it->first.IsScalar()) r.later_constants.insert(it->first.Scalar());
     std::set<std::string> seen;
     for (auto it = cs.begin(); it != cs.end(); ++it) {
       if (!it->first.IsScalar()) r.fail(it->first.IsNull() ? cs : it->first, "constant names must be plain names");
@@ -686,6 +750,7 @@ RobotDescription parse_robot_text(const std::string& text, const std::string& fi
       if (is_standard_parameter_name(nm))
         r.fail(it->first, "constant name '" + nm + "' is reserved for a standard parameter (base-parameter expressions use it)");
       if (!seen.insert(nm).second) r.fail(it->first, "duplicate constant '" + nm + "'");
+      r.later_constants.erase(nm);
       GiNaC::ex v = r.value(it->second, "constants." + nm);
       rd.constants.emplace_back(nm, v);
       r.names[nm] = v;
@@ -763,7 +828,7 @@ RobotDescription parse_robot_text(const std::string& text, const std::string& fi
     if (j["friction"]) {
       const YAML::Node fr = j["friction"];
       r.check_keys(fr, where + ".friction", {}, {"viscous", "coulomb"});
-      if (fr.size() == 0) r.fail(fr, where + ".friction is empty (give viscous and/or coulomb)");
+      if (fr.size() == 0) r.fail(fr, "'" + where + ".friction' is empty (give viscous and/or coulomb)");
       if (fr["viscous"]) jd.viscous = r.nonnegative(fr["viscous"], where + ".friction.viscous");
       if (fr["coulomb"]) jd.coulomb = r.nonnegative(fr["coulomb"], where + ".friction.coulomb");
     }
@@ -779,6 +844,7 @@ RobotDescription parse_robot_text(const std::string& text, const std::string& fi
     for (size_t i = 0; i < bp.size(); ++i) {
       const YAML::Node e = bp[i];
       if (!e.IsMap() || e.size() != 1) r.fail(e, "base_parameters entry " + std::to_string(i + 1) + " must be one 'name: expression'");
+      r.note_null_values(e);
       auto it = e.begin();
       DeclaredBaseParameter d;
       if (!it->first.IsScalar()) r.fail(it->first.IsNull() ? e : it->first, "base parameter names must be plain names");
@@ -790,7 +856,7 @@ RobotDescription parse_robot_text(const std::string& text, const std::string& fi
       if (!advance) p.column = 0;  // offsets in the text are not columns: point at the line only
       d.pos = p;
       // Syntax now (the standard-parameter names are checked after the derivation, in reduce).
-      parse_expression_at(d.text, r.names, p, advance, true);
+      parse_expression_at(d.text, r.names, p, advance, true, "base parameter '" + d.name + "': ");
       rd.declared_base.push_back(d);
     }
     if (rd.declared_base.empty()) r.fail(bp, "'base_parameters' is empty (omit it for automatic base parameters)");
