@@ -1,0 +1,2 @@
+name: bad
+gravity: [0, 0, -9.81]

@@ -1,0 +1,6 @@
+name: bad
+constants:
+  a1: 0.5
+  a1: 0.6
+joints:
+  - {name: q1, type: revolute, a: 0.5, alpha: 0, d: 0, theta: 0}

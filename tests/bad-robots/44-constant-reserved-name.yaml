@@ -1,0 +1,4 @@
+name: bad
+constants: {pi: 3.14}
+joints:
+  - {name: q1, type: revolute, a: 0.5, alpha: 0, d: 0, theta: 0}

@@ -1,0 +1,4 @@
+name: bad
+gravity: [0, -9.81]
+joints:
+  - {name: q1, type: revolute, a: 0.5, alpha: 0, d: 0, theta: 0}

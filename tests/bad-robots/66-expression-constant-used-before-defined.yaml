@@ -1,0 +1,6 @@
+name: bad
+constants:
+  l1: 2*l2
+  l2: 0.25
+joints:
+  - {name: q1, type: revolute, a: 0.5, alpha: 0, d: 0, theta: 0}

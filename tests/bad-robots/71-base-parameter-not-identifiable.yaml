@@ -1,0 +1,9 @@
+name: bad
+joints:
+  - {name: q1, type: revolute, a: 0.5, alpha: 0, d: 0, theta: 0}
+  - {name: q2, type: revolute, a: 0.4, alpha: 0, d: 0, theta: 0}
+base_parameters:
+  - pi1: Izz1
+  - pi2: 2/5*m2 + mx2
+  - pi3: my2
+  - pi4: -4/25*m2 + Izz2

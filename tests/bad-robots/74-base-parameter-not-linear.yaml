@@ -1,0 +1,6 @@
+name: bad
+joints:
+  - {name: q1, type: revolute, a: 0.5, alpha: 0, d: 0, theta: 0}
+  - {name: q2, type: revolute, a: 0.4, alpha: 0, d: 0, theta: 0}
+base_parameters:
+  - pi1: my2*mx2
