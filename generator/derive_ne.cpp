@@ -51,8 +51,8 @@ V3 tmul(const M3& R, const V3& v) {  // R^T v
 
 }  // namespace
 
-bool derive_regressor_id_newton_euler(const Model& m, const Dynamics& dyn, const BaseParameters& bp,
-                                      StraightLineProgram& out) {
+bool derive_regressor_newton_euler(const Model& m, const Dynamics& dyn, const BaseParameters& bp, bool slotine_li,
+                                   bool standard, StraightLineProgram& out) {
   const bool mdh = m.desc.convention == Convention::modified_dh;
   const bool prev = m.desc.reference == InertialReference::previous_frame;
   if (mdh && prev) return false;
@@ -98,46 +98,71 @@ bool derive_regressor_id_newton_euler(const Model& m, const Dynamics& dyn, const
     r[j] = P.let(tmul(R[j], pvec[j]));
   }
 
-  // Forward recursion.
-  V3 w{0, 0, 0}, dw{0, 0, 0};
-  V3 a{-m.desc.gravity[0], -m.desc.gravity[1], -m.desc.gravity[2]};  // base acceleration = -g0
-  std::vector<V3> W(n), DW(n), Aref(n);
-  const V3 ez{0, 0, 1};
-  for (int j = 0; j < n; ++j) {
-    const bool rev = m.desc.joints[j].type == JointType::revolute;
-    const ex qd = m.qd[j], qdd = m.qdd[j];
-    V3 wn, dwn, an;
-    if (!mdh) {
-      if (rev) {
-        wn = P.let(tmul(R[j], add(w, scale(qd, ez))));
-        dwn = P.let(tmul(R[j], add(add(dw, scale(qdd, ez)), scale(qd, cross(w, ez)))));
-        an = tmul(R[j], a);
+  // Forward recursion for one "state": joint velocities u, accelerations ud, with or without
+  // gravity. Gives each link's angular velocity, angular acceleration and the acceleration of
+  // its inertial reference point (minus gravity), in link-frame axes.
+  struct LinkMotion {
+    std::vector<V3> W, DW, Aref;
+  };
+  auto forward = [&](const std::vector<ex>& u, const std::vector<ex>& ud, bool gravity) {
+    V3 w{0, 0, 0}, dw{0, 0, 0};
+    V3 a{0, 0, 0};
+    if (gravity) a = {-m.desc.gravity[0], -m.desc.gravity[1], -m.desc.gravity[2]};  // base acceleration = -g0
+    LinkMotion lm{std::vector<V3>(n), std::vector<V3>(n), std::vector<V3>(n)};
+    const V3 ez{0, 0, 1};
+    for (int j = 0; j < n; ++j) {
+      const bool rev = m.desc.joints[j].type == JointType::revolute;
+      const ex qd = P.let(u[j]), qdd = P.let(ud[j]);
+      V3 wn, dwn, an;
+      if (!mdh) {
+        V3 a_prev_in_j = P.let(tmul(R[j], a));
+        if (rev) {
+          wn = P.let(tmul(R[j], add(w, scale(qd, ez))));
+          dwn = P.let(tmul(R[j], add(add(dw, scale(qdd, ez)), scale(qd, cross(w, ez)))));
+          an = a_prev_in_j;
+        } else {
+          wn = P.let(tmul(R[j], w));
+          dwn = P.let(tmul(R[j], dw));
+          V3 zj = tmul(R[j], ez);
+          an = add(add(a_prev_in_j, scale(qdd, zj)), scale(2 * qd, cross(wn, zj)));
+        }
+        an = P.let(add(add(an, cross(dwn, r[j])), cross(wn, cross(wn, r[j]))));
+        lm.Aref[j] = prev ? a_prev_in_j : an;
       } else {
-        wn = P.let(tmul(R[j], w));
-        dwn = P.let(tmul(R[j], dw));
-        V3 zj = tmul(R[j], ez);
-        an = add(add(tmul(R[j], add(a, scale(qdd, ez))), scale(2 * qd, cross(wn, zj))), V3{0, 0, 0});
+        V3 wp = P.let(tmul(R[j], w));
+        V3 ap = tmul(R[j], add(add(a, cross(dw, pvec[j])), cross(w, cross(w, pvec[j]))));
+        if (rev) {
+          wn = P.let(add(wp, scale(qd, ez)));
+          dwn = P.let(add(add(tmul(R[j], dw), scale(qd, cross(wp, ez))), scale(qdd, ez)));
+          an = P.let(ap);
+        } else {
+          wn = wp;
+          dwn = P.let(tmul(R[j], dw));
+          an = P.let(add(add(ap, scale(2 * qd, cross(wn, ez))), scale(qdd, ez)));
+        }
+        lm.Aref[j] = an;
       }
-      V3 a_prev_in_j = P.let(tmul(R[j], a));
-      if (rev) an = a_prev_in_j;
-      an = P.let(add(add(an, cross(dwn, r[j])), cross(wn, cross(wn, r[j]))));
-      Aref[j] = prev ? a_prev_in_j : an;
-    } else {
-      V3 wp = P.let(tmul(R[j], w));
-      V3 ap = tmul(R[j], add(add(a, cross(dw, pvec[j])), cross(w, cross(w, pvec[j]))));
-      if (rev) {
-        wn = P.let(add(wp, scale(qd, ez)));
-        dwn = P.let(add(add(tmul(R[j], dw), scale(qd, cross(wp, ez))), scale(qdd, ez)));
-        an = P.let(ap);
-      } else {
-        wn = wp;
-        dwn = P.let(tmul(R[j], dw));
-        an = P.let(add(add(ap, scale(2 * qd, cross(wn, ez))), scale(qdd, ez)));
-      }
-      Aref[j] = an;
+      lm.W[j] = wn, lm.DW[j] = dwn;
+      w = wn, dw = dwn, a = an;
     }
-    W[j] = wn, DW[j] = dwn;
-    w = wn, dw = dwn, a = an;
+    return lm;
+  };
+  // Inverse dynamics: one state (qd, qdd, gravity). Slotine-Li with C from the Christoffel
+  // symbols: C(q, qd) sigma is the symmetric bilinear form Gamma(qd, sigma) of the Coriolis
+  // vector c(q, v) = C(q, v) v, which is quadratic in v, so by polarization
+  //   Gamma(qd, sigma) = 1/4 [c(qd + sigma) - c(qd - sigma)],
+  // and B sigmad + C sigma + g = NE(q; 0, sigmad, gravity) + 1/4 NE(q; qd + sigma, 0)
+  //                                                      - 1/4 NE(q; qd - sigma, 0).
+  std::vector<std::pair<ex, LinkMotion>> states;
+  std::vector<ex> zero(n, ex(0));
+  if (!slotine_li) {
+    states.emplace_back(1, forward(std::vector<ex>(m.qd.begin(), m.qd.end()), std::vector<ex>(m.qdd.begin(), m.qdd.end()), true));
+  } else {
+    std::vector<ex> up(n), um(n);
+    for (int j = 0; j < n; ++j) up[j] = m.qd[j] + m.sigma[j], um[j] = m.qd[j] - m.sigma[j];
+    states.emplace_back(1, forward(zero, std::vector<ex>(m.sigmad.begin(), m.sigmad.end()), true));
+    states.emplace_back(GiNaC::numeric(1, 4), forward(up, zero, false));
+    states.emplace_back(GiNaC::numeric(-1, 4), forward(um, zero, false));
   }
 
   // Which standard columns are needed (the leads of the base set, link parameters only).
@@ -145,22 +170,25 @@ bool derive_regressor_id_newton_euler(const Model& m, const Dynamics& dyn, const
   GiNaC::matrix Ystd(n, N);
   std::vector<char> need(N, 0);
   for (int j : bp.lead) need[j] = 1;
+  if (standard) need.assign(N, 1);
   for (int col = 10 * n; col < N; ++col)
-    for (int i = 0; i < n; ++i) Ystd(i, col) = dyn.Y_std_id(i, col);  // rotors, friction
+    for (int i = 0; i < n; ++i) Ystd(i, col) = slotine_li ? dyn.Y_std(i, col) : dyn.Y_std_id(i, col);  // rotors, friction
 
   for (int j = 0; j < n; ++j) {
-    const V3 &wv = W[j], &dv = DW[j], &av = Aref[j];
     for (int k = 0; k < 10; ++k) {
       const int col = 10 * j + k;
       if (!need[col]) continue;
       V3 f{0, 0, 0}, nn{0, 0, 0};
+      for (const auto& [weight, lm] : states) {
+      const V3 &wv = lm.W[j], &dv = lm.DW[j], &av = lm.Aref[j];
+      V3 fs{0, 0, 0}, ns{0, 0, 0};
       if (k == 0) {
-        f = av;
+        fs = av;
       } else if (k <= 3) {
         V3 e{0, 0, 0};
         e[k - 1] = 1;
-        f = add(cross(dv, e), cross(wv, cross(wv, e)));
-        nn = cross(e, av);
+        fs = add(cross(dv, e), cross(wv, cross(wv, e)));
+        ns = cross(e, av);
       } else {
         // Unit inertia tensors in the order Ixx, Ixy, Ixz, Iyy, Iyz, Izz.
         static const int ij[6][2] = {{0, 0}, {0, 1}, {0, 2}, {1, 1}, {1, 2}, {2, 2}};
@@ -171,7 +199,10 @@ bool derive_regressor_id_newton_euler(const Model& m, const Dynamics& dyn, const
           if (u != v) y[v] = y[v] + x[u];
           return y;
         };
-        nn = add(Iv(dv), cross(wv, Iv(wv)));
+        ns = add(Iv(dv), cross(wv, Iv(wv)));
+      }
+      f = add(f, scale(weight, fs));
+      nn = add(nn, scale(weight, ns));
       }
       f = P.let(f);
       nn = P.let(nn);
@@ -198,6 +229,10 @@ bool derive_regressor_id_newton_euler(const Model& m, const Dynamics& dyn, const
         f = f2, nn = n2, frame -= 1;
       }
     }
+  }
+  if (standard) {
+    out.outputs = Ystd;
+    return true;
   }
   out.outputs = GiNaC::matrix(n, p);
   for (int d = 0; d < p; ++d)

@@ -221,8 +221,10 @@ std::string linear_combination_text(const Model& m, const matrix& P, int row) {
 GeneratedCode emit_code(const Model& m, const Kinematics& k, const Dynamics& d, const BaseParameters& bp,
                         const EmitOptions& opt) {
   const int n = m.n, p = bp.p(), N = m.N();
-  StraightLineProgram ne;
-  const bool have_ne = derive_regressor_id_newton_euler(m, d, bp, ne);
+  StraightLineProgram ne, ne_sl, ne_std;
+  const bool have_ne = derive_regressor_newton_euler(m, d, bp, false, false, ne);
+  const bool have_ne_sl = derive_regressor_newton_euler(m, d, bp, true, false, ne_sl);
+  const bool have_ne_std = derive_regressor_newton_euler(m, d, bp, true, true, ne_std);
   const std::string r = m.name + opt.name_suffix;
   std::vector<GiNaC::realsymbol> pis, thetas;
   for (int i = 0; i < p; ++i) pis.emplace_back("pi_" + std::to_string(i + 1));
@@ -260,14 +262,14 @@ GeneratedCode emit_code(const Model& m, const Kinematics& k, const Dynamics& d, 
                  fmt::format("Y ({} x {}, row-major): B(q) sigmad + C(q, qd) sigma + g(q) = Y pi, the Slotine-Li\n"
                              "regressor with C from the Christoffel symbols. Columns: the base parameters pi below.\n"
                              "Units: SI (rad, m, s); Y pi in N m (revolute) or N (prismatic).", n, p),
-                 cat({q_in, qd_in, s_in, sd_in, sgn_in}), mat_out("Y", bp.Y)});
+                 cat({q_in, qd_in, s_in, sd_in, sgn_in}), mat_out("Y", bp.Y), have_ne_sl ? &ne_sl : nullptr});
   fns.push_back({"regressor_id", fmt::format("{}, {}, const double qdd[{}], double Y[{}]", Q, QD, n, n * p),
                  fmt::format("Y ({} x {}): the regressor at sigma = qd, sigmad = qdd: inverse dynamics\n"
                              "tau = B(q) qdd + C(q, qd) qd + g(q) = Y pi.", n, p),
                  cat({q_in, qd_in, qdd_in, sgn_in}), mat_out("Y", bp.Y_id), have_ne ? &ne : nullptr});
   fns.push_back({"regressor_std", fmt::format("{}, {}, {}, double Y[{}]", Q, QD, SG, n * N),
                  fmt::format("Y_std ({} x {}): as regressor, against the standard parameters theta below.", n, N),
-                 cat({q_in, qd_in, s_in, sd_in, sgn_in}), mat_out("Y", d.Y_std)});
+                 cat({q_in, qd_in, s_in, sd_in, sgn_in}), mat_out("Y", d.Y_std), have_ne_std ? &ne_std : nullptr});
   {
     std::vector<GiNaC::realsymbol> th;
     for (int j = 0; j < N; ++j) th.emplace_back("theta_" + std::to_string(j));

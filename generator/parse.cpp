@@ -79,13 +79,13 @@ constexpr long max_power_exponent = 64;      // |n| in x^n
 constexpr long max_power_bits = 1L << 16;    // size of an exact numeric power, in bits
 constexpr double max_trig_argument = 1e6;    // |x| in sin(x), cos(x): beyond, evalf is noise
 
-// Whether d is zero: exactly for numbers, numerically (40 digits) for other constants such as
-// sin(1)^2 + cos(1)^2 - 1, which GiNaC does not simplify.
+// Whether d is zero: exactly for numbers, numerically (60 digits, |d| < 1e-45) for other
+// constants such as sin(1)^2 + cos(1)^2 - 1, which GiNaC does not simplify.
 bool is_zero_constant(const GiNaC::ex& d) {
   if (d.is_zero()) return true;
   if (GiNaC::is_a<GiNaC::numeric>(d)) return false;
   long saved = GiNaC::Digits;
-  GiNaC::Digits = 40;
+  GiNaC::Digits = 60;
   GiNaC::ex f;
   try {
     f = GiNaC::evalf(d);
@@ -96,7 +96,7 @@ bool is_zero_constant(const GiNaC::ex& d) {
   GiNaC::Digits = saved;
   if (!GiNaC::is_a<GiNaC::numeric>(f)) return false;
   const GiNaC::numeric& v = GiNaC::ex_to<GiNaC::numeric>(f);
-  return GiNaC::abs(v) < GiNaC::numeric(1, 1) * GiNaC::pow(GiNaC::numeric(10), GiNaC::numeric(-30));
+  return GiNaC::abs(v) < GiNaC::pow(GiNaC::numeric(10), GiNaC::numeric(-45));
 }
 
 class ExprParser {

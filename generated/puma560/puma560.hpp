@@ -54,9 +54,9 @@
 //
 // Operation counts per call (mul, add = additions and subtractions, calls = sin/cos),
 // before optimization (expanded, nothing shared) and after (Horner, CSE, sincos once):
-// ops puma560_regressor            before mul=39706 add=13786 calls=28271  after mul=1897 add=1832 calls=10
+// ops puma560_regressor            before mul=39706 add=13786 calls=28271  after mul=941 add=725 calls=10
 // ops puma560_regressor_id         before mul=26800 add=9207 calls=18695   after mul=654 add=423 calls=10
-// ops puma560_regressor_std        before mul=51040 add=18140 calls=36409  after mul=2199 add=2149 calls=10
+// ops puma560_regressor_std        before mul=51040 add=18140 calls=36409  after mul=1290 add=962 calls=10
 // ops puma560_base_parameters      before mul=45 add=61 calls=0            after mul=34 add=61 calls=0
 // ops puma560_mass_matrix          before mul=5205 add=2201 calls=4302     after mul=409 add=366 calls=10
 // ops puma560_coriolis_matrix      before mul=34359 add=11551 calls=23827  after mul=2681 add=2208 calls=10
