@@ -99,12 +99,19 @@ class Emitter {
     };
     std::vector<CodeVar> vv;
     std::vector<int> out;
-    Dag dag = build(false, vv, out);
+    Dag dag(vars);
     if (f.program && opt_.optimize) {
-      std::vector<CodeVar> vv2;
-      std::vector<int> out2;
-      Dag dag2 = build(true, vv2, out2);
-      if (dag2.count(out2).total() < dag.count(out).total()) dag = std::move(dag2), out = out2, vv = vv2;
+      dag = build(true, vv, out);
+      // Factoring the expanded expressions can beat the program only when they are not much
+      // longer than it; past that, skip the (slow) attempt.
+      if (st.before.total() < 8 * dag.count(out).total()) {
+        std::vector<CodeVar> vv2;
+        std::vector<int> out2;
+        Dag dag2 = build(false, vv2, out2);
+        if (dag2.count(out2).total() < dag.count(out).total()) dag = std::move(dag2), out = out2, vv = vv2;
+      }
+    } else {
+      dag = build(false, vv, out);
     }
     vars = vv;
     st.after = opt_.optimize ? dag.count(out) : st.before;
@@ -443,11 +450,24 @@ GeneratedCode emit_code(const Model& m, const Kinematics& k, const Dynamics& d, 
 // a crash inside the rename loop can leave a mix; the old files are then in .<name>.bak<pid>.
 void write_files(const std::string& dir, const std::vector<GeneratedFile>& files) {
   struct stat st {};
-  bool created = false;
+  std::vector<std::string> created;  // directories this call made (like mkdir -p), outermost first
   if (stat(dir.c_str(), &st) != 0) {
-    if (errno != ENOENT || mkdir(dir.c_str(), 0777) != 0)
+    std::vector<std::string> missing;
+    for (std::string d = dir; !d.empty() && d != "/" && d != "." && stat(d.c_str(), &st) != 0 && errno == ENOENT;) {
+      missing.push_back(d);
+      size_t slash = d.find_last_of('/');
+      d = slash == std::string::npos ? "" : d.substr(0, slash);
+    }
+    for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
+      if (mkdir(it->c_str(), 0777) != 0) {
+        int err = errno;
+        for (auto c = created.rbegin(); c != created.rend(); ++c) rmdir(c->c_str());
+        throw std::runtime_error(dir + ": cannot create output directory: " + std::strerror(err));
+      }
+      created.push_back(*it);
+    }
+    if (stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
       throw std::runtime_error(dir + ": cannot create output directory: " + std::strerror(errno));
-    created = true;
   } else if (!S_ISDIR(st.st_mode)) {
     throw std::runtime_error(dir + ": output path exists and is not a directory");
   }
@@ -474,7 +494,7 @@ void write_files(const std::string& dir, const std::vector<GeneratedFile>& files
       if (e.tmp_live) std::remove(e.tmp.c_str());
       if (e.bak_live && !e.replaced) std::remove(e.bak.c_str());
     }
-    if (created) rmdir(dir.c_str());
+    for (auto c = created.rbegin(); c != created.rend(); ++c) rmdir(c->c_str());
     return left;
   };
   auto fail = [&](const std::string& what) {
