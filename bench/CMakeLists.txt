@@ -1,0 +1,57 @@
+# bench/: Google Benchmark (Debian's libbenchmark-dev) of the generated regressors against the
+# naive print of the same expressions, GiNaC evaluating them, the paper's hand-written SMART-3
+# regressor, a numeric recursive Newton-Euler regressor and Orocos KDL; plus the runtime's
+# control step, the whole case study and the generation time of every shipped robot.
+# Run it with bench/run.sh (see docs/performance.md).
+find_package(orocos_kdl QUIET)
+if(NOT orocos_kdl_FOUND)
+  message(STATUS "Orocos KDL not found (liborocos-kdl-dev): bench/ is not built")
+  return()
+endif()
+
+# The naive variant of the two benchmarked robots: `dynreg generate --naive --suffix _naive`
+# into the build tree at build time (never checked in), regenerated when the robot file or the
+# generator changes.
+set(DYNREG_BENCH_NAIVE_ROBOTS smart3 puma560)
+set(naive_sources "")
+foreach(robot IN LISTS DYNREG_BENCH_NAIVE_ROBOTS)
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/naive/${robot}_naive)
+  add_custom_command(
+    OUTPUT ${dir}/${robot}_naive.h ${dir}/${robot}_naive.cpp ${dir}/${robot}_naive.hpp
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${dir}
+    COMMAND $<TARGET_FILE:dynreg> generate ${PROJECT_SOURCE_DIR}/robots/${robot}.yaml -o ${dir} --naive --suffix _naive
+    DEPENDS dynreg ${PROJECT_SOURCE_DIR}/robots/${robot}.yaml
+    COMMENT "dynreg generate --naive ${robot}"
+    VERBATIM)
+  list(APPEND naive_sources ${dir}/${robot}_naive.cpp)
+endforeach()
+add_library(dynreg_bench_naive STATIC ${naive_sources})
+target_include_directories(dynreg_bench_naive PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/naive)
+
+if(TARGET dynreg_casestudy)
+  set(casestudy_source casestudy_bench.cpp)
+else()
+  set(casestudy_source casestudy_bench_stub.cpp)
+endif()
+
+add_executable(dynreg_bench bench_main.cpp ${casestudy_source})
+target_include_directories(dynreg_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(dynreg_bench PRIVATE dynreg_smart3 dynreg_puma560 dynreg_bench_naive dynreg_paper
+                      dynreg_generator ${orocos_kdl_LIBRARIES} benchmark::benchmark)
+if(TARGET dynreg_casestudy)
+  target_link_libraries(dynreg_bench PRIVATE dynreg_casestudy)
+endif()
+string(REPLACE ";" "," bench_robot_list "${DYNREG_ROBOTS}")
+string(TOUPPER "${CMAKE_BUILD_TYPE}" bench_build_type)
+target_compile_definitions(dynreg_bench PRIVATE
+  DYNREG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  DYNREG_BENCH_ROBOTS="${bench_robot_list}"
+  DYNREG_BENCH_FLAGS="${CMAKE_BUILD_TYPE}: ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${bench_build_type}}")
+
+# Smoke test: every variant agrees with the generated code (the start-up checks) and one
+# benchmark runs. The measurements themselves are bench/run.sh's job, not CI's.
+if(DYNREG_BUILD_TESTS)
+  add_test(NAME "bench: variants agree with the generated code, smoke run"
+           COMMAND dynreg_bench --benchmark_filter=^smart3_id/generated$ --benchmark_min_time=0.01)
+  set_tests_properties("bench: variants agree with the generated code, smoke run" PROPERTIES TIMEOUT 120)
+endif()

@@ -1,0 +1,133 @@
+#!/usr/bin/env bash
+# Instructions per call of every regressor variant, counted by valgrind's callgrind.
+#
+# For each variant a tiny driver (bench/callgrind_driver.cpp) is built with -O2 -mno-avx512f
+# (valgrind 3.19 stops on AVX-512 code) against the generated code compiled with the same flags,
+# run under `valgrind --tool=callgrind` once with K calls and once with 0 calls, and
+# (Ir(K) - Ir(0)) / K is reported: set-up cancels out; the libm sin/cos that a variant calls and
+# the driver loop's few instructions stay in.
+#
+# usage: bench/callgrind.sh [-b BUILD_DIR] [-o OUT_DIR] [-k K] [-f "FLAGS"]
+#   BUILD_DIR  a configured and built dynreg tree (needs generator/dynreg, bench/dynreg_bench);
+#              default: ./build
+#   OUT_DIR    where the drivers, the callgrind files and callgrind.md go; default BUILD_DIR/callgrind
+#   K          calls per measured run (default 1000)
+#   FLAGS      compiler flags of the drivers and the code under test; default
+#              "-O2 -march=native -mno-avx512f" (this machine's instruction set without AVX-512);
+#              "-O2 -mno-avx512f" gives the x86-64 baseline (SSE2) code
+# Prints a Markdown table (also written to OUT_DIR/callgrind.md).
+set -euo pipefail
+repo="$(cd "$(dirname "$0")/.." && pwd)"
+build="$repo/build"
+out=""
+K=1000
+user_flags="-O2 -march=native -mno-avx512f"
+while getopts "b:o:k:f:h" opt; do
+  case "$opt" in
+    b) build="$(cd "$OPTARG" && pwd)" ;;
+    o) out="$OPTARG" ;;
+    k) K="$OPTARG" ;;
+    f) user_flags="$OPTARG" ;;
+    *) sed -n '2,19p' "$0"; exit 2 ;;
+  esac
+done
+[ -n "$out" ] || out="$build/callgrind"
+mkdir -p "$out"
+out="$(cd "$out" && pwd)"
+dynreg="$build/generator/dynreg"
+benchbin="$build/bench/dynreg_bench"
+for f in "$dynreg" "$benchbin"; do
+  [ -x "$f" ] || { echo "callgrind.sh: $f is missing: build the tree first (bench/run.sh does)" >&2; exit 1; }
+done
+command -v valgrind >/dev/null || { echo "callgrind.sh: valgrind is not installed" >&2; exit 1; }
+
+CXX="${CXX:-g++}"
+read -r -a FLAGS <<< "$user_flags"
+FLAGS+=(-std=c++17 -DNDEBUG)
+work="$out/work"
+mkdir -p "$work/obj" "$work/bin" "$work/naive"
+INC=(-I"$repo/generated" -I"$repo/runtime" -I"$repo/bench" -I"$work/naive" -I/usr/include/eigen3)
+
+# Inputs from the robot files: naive code and the numeric geometry.
+for r in smart3 puma560; do
+  "$dynreg" generate "$repo/robots/$r.yaml" -o "$work/naive/${r}_naive" --naive --suffix _naive 2>/dev/null
+  "$benchbin" --dump-geometry "$repo/robots/$r.yaml" > "$work/$r.geom"
+done
+
+# The code under test, compiled once with the driver's flags (two at a time).
+compile() { "$CXX" "${FLAGS[@]}" "${INC[@]}" -c "$1" -o "$2"; }
+sources=("$repo/generated/smart3/smart3.cpp:smart3.o" "$repo/generated/puma560/puma560.cpp:puma560.o"
+         "$work/naive/smart3_naive/smart3_naive.cpp:smart3_naive.o" "$work/naive/puma560_naive/puma560_naive.cpp:puma560_naive.o"
+         "$repo/runtime/paper/smart3_paper.cpp:smart3_paper.o")
+echo "callgrind.sh: compiling the generated code with ${FLAGS[*]} ..." >&2
+pids=()
+for s in "${sources[@]}"; do
+  compile "${s%%:*}" "$work/obj/${s##*:}" &
+  pids+=($!)
+  if ((${#pids[@]} >= 2)); then wait "${pids[0]}"; pids=("${pids[@]:1}"); fi
+done
+for p in "${pids[@]}"; do wait "$p"; done
+
+variants=(
+  smart3_slotine_li/generated smart3_slotine_li/naive smart3_slotine_li/paper
+  smart3_id/generated smart3_id/naive smart3_id/paper smart3_id/generated_std smart3_id/numeric_rnea_std
+  puma560_id/generated puma560_id/naive puma560_id/generated_std puma560_id/numeric_rnea_std
+  puma560_tau/generated puma560_tau/naive puma560_tau/numeric_rnea puma560_tau/kdl_rne
+  smart3_tau/generated smart3_tau/numeric_rnea
+)
+
+# Symbols are bound at start-up (LD_BIND_NOW) so that lazy binding does not count in one run
+# and not in the other.
+ir_of() {  # total Ir of one callgrind run
+  LD_BIND_NOW=1 valgrind -q --tool=callgrind --callgrind-out-file="$1" "${@:2}" >/dev/null
+  grep -E '^(summary|totals):' "$1" | head -1 | awk '{print $2}'
+}
+libm_of() {  # Ir spent in libm's sin/cos/sincos in one callgrind run
+  callgrind_annotate --inclusive=no --threshold=100 "$1" 2>/dev/null |
+    awk '/s_sin\.c|sincos|__sin|__cos|s_sincos/ { gsub(",", "", $1); s += $1 } END { print s + 0 }'
+}
+
+declare -A per_call
+table="| benchmark | variant | instructions/call | of which libm sin/cos | x generated |
+|---|---|---:|---:|---:|"
+for v in "${variants[@]}"; do
+  id="${v//\//_}"
+  robot="${v%%_*}"
+  [ "$robot" = puma560 ] || robot=smart3
+  defs=(-DDYNREG_VARIANT_"$id")
+  libs=()
+  [[ "$v" == */naive ]] && defs+=(-DDYNREG_NAIVE)
+  [[ "$v" == */kdl_rne ]] && libs+=(-lorocos-kdl)
+  "$CXX" "${FLAGS[@]}" "${INC[@]}" "${defs[@]}" "$repo/bench/callgrind_driver.cpp" \
+    "$work/obj/smart3.o" "$work/obj/puma560.o" "$work/obj/smart3_naive.o" "$work/obj/puma560_naive.o" \
+    "$work/obj/smart3_paper.o" "${libs[@]}" -o "$work/bin/$id"
+  irK=$(ir_of "$work/$id.K.out" "$work/bin/$id" "$K" "$work/$robot.geom")
+  ir0=$(ir_of "$work/$id.0.out" "$work/bin/$id" 0 "$work/$robot.geom")
+  pc=$(awk -v a="$irK" -v b="$ir0" -v k="$K" 'BEGIN { printf "%.0f", (a - b) / k }')
+  lm=$(awk -v a="$(libm_of "$work/$id.K.out")" -v b="$(libm_of "$work/$id.0.out")" -v k="$K" 'BEGIN { printf "%.0f", (a - b) / k }')
+  per_call[$v]=$pc
+  group="${v%/*}"
+  ref="${per_call[$group/generated]:-}"
+  ratio=$(awk -v a="$pc" -v b="$ref" 'BEGIN { if (b > 0) printf "%.2f", a / b; else print "-" }')
+  table+="
+| $group | ${v#*/} | $pc | $lm | $ratio |"
+  echo "callgrind.sh: $v: $pc instructions/call ($lm in libm sin/cos)" >&2
+done
+
+# The issue's goal for the Puma 560 inverse-dynamics base regressor, against published figures
+# (SymPyBotics ~2 500 instructions/call, Pinocchio's numeric regressor ~20 700).
+pu="${per_call[puma560_id/generated]}"
+pu_numeric="${per_call[puma560_id/numeric_rnea_std]}"
+goal=$(awk -v x="$pu" 'BEGIN { printf "puma560_regressor_id: %d instructions/call = %.2f x SymPyBotics (about 2 500; goal <= 0.70) and 1/%.1f of Pinocchio'"'"'s numeric regressor (about 20 700; goal >= 10)", x, x / 2500, 20700 / x }')
+goal2=$(awk -v x="$pu" -v y="$pu_numeric" 'BEGIN { printf "against the numeric RNEA regressor of bench/ measured here (%d instructions/call): 1/%.1f", y, y / x }')
+ops=$(grep -E '^// ops puma560_regressor_id ' "$repo/generated/puma560/puma560.h" | sed 's|^// ops ||')
+
+{
+  echo "Instructions per call (valgrind --tool=callgrind, (Ir(K) - Ir(0)) / K, K = $K; drivers and generated code built with ${FLAGS[*]}, $("$CXX" --version | head -1)):"
+  echo
+  echo "$table"
+  echo
+  echo "$goal"
+  echo "$goal2"
+  echo "op counts from generated/puma560/puma560.h: $ops"
+} | tee "$out/callgrind.md"
