@@ -49,3 +49,6 @@ if(DYNREG_BUILD_BENCH)
     message(STATUS "Google Benchmark not found: bench/ is not built")
   endif()
 endif()
+
+# Installation, the CMake package (find_package(dynreg)), dynreg_generate() and pkg-config files.
+include(cmake/DynregInstall.cmake)
