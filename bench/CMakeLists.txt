@@ -12,21 +12,29 @@ endif()
 # The naive variant of the two benchmarked robots: `dynreg generate --naive --suffix _naive`
 # into the build tree at build time (never checked in), regenerated when the robot file or the
 # generator changes.
+#
+# The same naive code once more as <robot>_naive_calls, compiled with -fno-builtin-sin/cos: GCC
+# then cannot merge the repeated sin/cos calls of the naive print (which it does for the plain
+# naive variant, see docs/performance.md), so this variant shows what not sharing the
+# trigonometric functions costs when the compiler does not step in.
 set(DYNREG_BENCH_NAIVE_ROBOTS smart3 puma560)
-set(naive_sources "")
-foreach(robot IN LISTS DYNREG_BENCH_NAIVE_ROBOTS)
-  set(dir ${CMAKE_CURRENT_BINARY_DIR}/naive/${robot}_naive)
-  add_custom_command(
-    OUTPUT ${dir}/${robot}_naive.h ${dir}/${robot}_naive.cpp ${dir}/${robot}_naive.hpp
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${dir}
-    COMMAND $<TARGET_FILE:dynreg> generate ${PROJECT_SOURCE_DIR}/robots/${robot}.yaml -o ${dir} --naive --suffix _naive
-    DEPENDS dynreg ${PROJECT_SOURCE_DIR}/robots/${robot}.yaml
-    COMMENT "dynreg generate --naive ${robot}"
-    VERBATIM)
-  list(APPEND naive_sources ${dir}/${robot}_naive.cpp)
+foreach(suffix _naive _naive_calls)
+  set(naive_sources "")
+  foreach(robot IN LISTS DYNREG_BENCH_NAIVE_ROBOTS)
+    set(dir ${CMAKE_CURRENT_BINARY_DIR}/naive/${robot}${suffix})
+    add_custom_command(
+      OUTPUT ${dir}/${robot}${suffix}.h ${dir}/${robot}${suffix}.cpp ${dir}/${robot}${suffix}.hpp
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${dir}
+      COMMAND $<TARGET_FILE:dynreg> generate ${PROJECT_SOURCE_DIR}/robots/${robot}.yaml -o ${dir} --naive --suffix ${suffix}
+      DEPENDS dynreg ${PROJECT_SOURCE_DIR}/robots/${robot}.yaml
+      COMMENT "dynreg generate --naive --suffix ${suffix} ${robot}"
+      VERBATIM)
+    list(APPEND naive_sources ${dir}/${robot}${suffix}.cpp)
+  endforeach()
+  add_library(dynreg_bench${suffix} STATIC ${naive_sources})
+  target_include_directories(dynreg_bench${suffix} PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/naive)
 endforeach()
-add_library(dynreg_bench_naive STATIC ${naive_sources})
-target_include_directories(dynreg_bench_naive PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/naive)
+target_compile_options(dynreg_bench_naive_calls PRIVATE -fno-builtin-sin -fno-builtin-cos -fno-builtin-sincos)
 
 if(TARGET dynreg_casestudy)
   set(casestudy_source casestudy_bench.cpp)
@@ -36,7 +44,7 @@ endif()
 
 add_executable(dynreg_bench bench_main.cpp ${casestudy_source})
 target_include_directories(dynreg_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${orocos_kdl_INCLUDE_DIRS})
-target_link_libraries(dynreg_bench PRIVATE dynreg_smart3 dynreg_puma560 dynreg_bench_naive dynreg_paper
+target_link_libraries(dynreg_bench PRIVATE dynreg_smart3 dynreg_puma560 dynreg_bench_naive dynreg_bench_naive_calls dynreg_paper
                       dynreg_generator ${orocos_kdl_LIBRARIES} benchmark::benchmark)
 if(TARGET dynreg_casestudy)
   target_link_libraries(dynreg_bench PRIVATE dynreg_casestudy)

@@ -10,7 +10,9 @@
 //   generated      dynreg's default output (generated/<robot>/, Horner + CSE + sincos once)
 //   naive          the same expressions printed expanded, without CSE, sin/cos inline
 //                  (`dynreg generate --naive --suffix _naive`, built from the robot file at build
-//                  time)
+//                  time). GCC merges its repeated sin/cos calls by itself;
+//   naive_calls    the same, compiled with -fno-builtin-sin/cos so that every sin/cos is called
+//                  as printed (the cost of not sharing the trigonometric functions)
 //   ginac          GiNaC substituting the state into the symbolic regressor and evaluating it,
 //                  the interpreted baseline (pipeline run at start-up)
 //   paper          the paper's hand-written SMART-3 regressor (runtime/paper)
@@ -52,8 +54,10 @@
 #include "pipeline.hpp"
 #include "puma560/puma560.h"
 #include "puma560_naive/puma560_naive.h"
+#include "puma560_naive_calls/puma560_naive_calls.h"
 #include "smart3/smart3.h"
 #include "smart3_naive/smart3_naive.h"
+#include "smart3_naive_calls/smart3_naive_calls.h"
 
 #ifndef DYNREG_SOURCE_DIR
 #define DYNREG_SOURCE_DIR "."
@@ -278,6 +282,9 @@ void setup_and_check(Robots& R, bool with_ginac) {
   const Fn gen_s3_sl = [](const State& s, double* Y) { smart3_regressor(s.q, s.qd, s.sigma, s.sigmad, Y); };
   check_same("smart3 slotine_li naive", [](const State& s, double* Y) { smart3_naive_regressor(s.q, s.qd, s.sigma, s.sigmad, Y); },
              gen_s3_sl, 48, R.s3, kStates);
+  check_same("smart3 slotine_li naive_calls", [](const State& s, double* Y) {
+    smart3_naive_calls_regressor(s.q, s.qd, s.sigma, s.sigmad, Y);
+  }, gen_s3_sl, 48, R.s3, kStates);
   const auto paper = R.paper;
   check_same("smart3 slotine_li paper (corrected)", [paper](const State& s, double* Y) {
     dynreg::paper::smart3_regressor(paper, s.q, s.qd, s.sigma, s.sigmad, Y);
@@ -285,6 +292,8 @@ void setup_and_check(Robots& R, bool with_ginac) {
   // SMART-3 inverse dynamics.
   const Fn gen_s3_id = [](const State& s, double* Y) { smart3_regressor_id(s.q, s.qd, s.qdd, Y); };
   check_same("smart3 id naive", [](const State& s, double* Y) { smart3_naive_regressor_id(s.q, s.qd, s.qdd, Y); },
+             gen_s3_id, 48, R.s3, kStates);
+  check_same("smart3 id naive_calls", [](const State& s, double* Y) { smart3_naive_calls_regressor_id(s.q, s.qd, s.qdd, Y); },
              gen_s3_id, 48, R.s3, kStates);
   check_same("smart3 id paper (sigma = qd, sigmad = qdd)", [paper](const State& s, double* Y) {
     dynreg::paper::smart3_regressor(paper, s.q, s.qd, s.qd, s.qdd, Y);
@@ -297,6 +306,8 @@ void setup_and_check(Robots& R, bool with_ginac) {
   const Fn gen_pu_id = [](const State& s, double* Y) { puma560_regressor_id(s.q, s.qd, s.qdd, Y); };
   check_same("puma560 id naive", [](const State& s, double* Y) { puma560_naive_regressor_id(s.q, s.qd, s.qdd, Y); },
              gen_pu_id, 216, R.pu, kStates);
+  check_same("puma560 id naive_calls", [](const State& s, double* Y) { puma560_naive_calls_regressor_id(s.q, s.qd, s.qdd, Y); },
+             gen_pu_id, 216, R.pu, 16);
   check_same("puma560 id numeric_rnea (standard params)", [pug](const State& s, double* Y) {
     rnea_regressor_std(*pug, s.q, s.qd, s.qdd, Y);
   }, [](const State& s, double* Y) { puma560_regressor_std(s.q, s.qd, s.qd, s.qdd, Y); }, pu_std, R.pu, kStates);
@@ -342,6 +353,8 @@ void register_regressor_benchmarks(Robots& R, bool with_ginac) {
              [](const State& s, double* Y) { smart3_regressor(s.q, s.qd, s.sigma, s.sigmad, Y); });
   reg_direct("smart3_slotine_li/naive", s3, 48,
              [](const State& s, double* Y) { smart3_naive_regressor(s.q, s.qd, s.sigma, s.sigmad, Y); });
+  reg_direct("smart3_slotine_li/naive_calls", s3, 48,
+             [](const State& s, double* Y) { smart3_naive_calls_regressor(s.q, s.qd, s.sigma, s.sigmad, Y); });
   if (with_ginac) reg_fn("smart3_slotine_li/ginac", s3, 48, GinacRegressor(R.s3_sym, R.s3_sym->base.Y), benchmark::kMicrosecond);
   reg_direct("smart3_slotine_li/paper", s3, 48, [paper](const State& s, double* Y) {
     dynreg::paper::smart3_regressor(paper, s.q, s.qd, s.sigma, s.sigmad, Y);
@@ -350,6 +363,8 @@ void register_regressor_benchmarks(Robots& R, bool with_ginac) {
   // SMART-3, inverse-dynamics form Y(q, qd, qdd), 3 x 16 (numeric: 3 x 33 standard).
   reg_direct("smart3_id/generated", s3, 48, [](const State& s, double* Y) { smart3_regressor_id(s.q, s.qd, s.qdd, Y); });
   reg_direct("smart3_id/naive", s3, 48, [](const State& s, double* Y) { smart3_naive_regressor_id(s.q, s.qd, s.qdd, Y); });
+  reg_direct("smart3_id/naive_calls", s3, 48,
+             [](const State& s, double* Y) { smart3_naive_calls_regressor_id(s.q, s.qd, s.qdd, Y); });
   if (with_ginac) reg_fn("smart3_id/ginac", s3, 48, GinacRegressor(R.s3_sym, R.s3_sym->base.Y_id), benchmark::kMicrosecond);
   reg_direct("smart3_id/paper", s3, 48, [paper](const State& s, double* Y) {
     dynreg::paper::smart3_regressor(paper, s.q, s.qd, s.qd, s.qdd, Y);
@@ -362,6 +377,8 @@ void register_regressor_benchmarks(Robots& R, bool with_ginac) {
   // Puma 560, inverse-dynamics form, 6 x 36 (standard: 6 x 60).
   reg_direct("puma560_id/generated", pu, 216, [](const State& s, double* Y) { puma560_regressor_id(s.q, s.qd, s.qdd, Y); });
   reg_direct("puma560_id/naive", pu, 216, [](const State& s, double* Y) { puma560_naive_regressor_id(s.q, s.qd, s.qdd, Y); });
+  reg_direct("puma560_id/naive_calls", pu, 216,
+             [](const State& s, double* Y) { puma560_naive_calls_regressor_id(s.q, s.qd, s.qdd, Y); });
   if (with_ginac) reg_fn("puma560_id/ginac", pu, 216, GinacRegressor(R.pu_sym, R.pu_sym->base.Y_id), benchmark::kMillisecond);
   reg_direct("puma560_id/generated_std", pu, puma560_DOF * puma560_NUM_STD_PARAMS,
              [](const State& s, double* Y) { puma560_regressor_std(s.q, s.qd, s.qd, s.qdd, Y); });

@@ -50,14 +50,25 @@ INC=(-I"$repo/generated" -I"$repo/runtime" -I"$repo/bench" -I"$work/naive" -I/us
 
 # Inputs from the robot files: naive code and the numeric geometry.
 for r in smart3 puma560; do
-  "$dynreg" generate "$repo/robots/$r.yaml" -o "$work/naive/${r}_naive" --naive --suffix _naive 2>/dev/null
+  for suffix in _naive _naive_calls; do
+    "$dynreg" generate "$repo/robots/$r.yaml" -o "$work/naive/$r$suffix" --naive --suffix $suffix 2>/dev/null
+  done
   "$benchbin" --dump-geometry "$repo/robots/$r.yaml" > "$work/$r.geom"
 done
 
 # The code under test, compiled once with the driver's flags (two at a time).
-compile() { "$CXX" "${FLAGS[@]}" "${INC[@]}" -c "$1" -o "$2"; }
+# The *_naive_calls copies are compiled with -fno-builtin-sin/cos so that GCC cannot merge the
+# repeated sin/cos calls of the naive print (it does for the plain naive variant).
+compile() {
+  local extra=()
+  [[ "$1" == *_naive_calls.cpp ]] && extra=(-fno-builtin-sin -fno-builtin-cos -fno-builtin-sincos)
+  "$CXX" "${FLAGS[@]}" "${extra[@]}" "${INC[@]}" -c "$1" -o "$2"
+}
+objects=(smart3.o puma560.o smart3_naive.o puma560_naive.o smart3_naive_calls.o puma560_naive_calls.o smart3_paper.o)
 sources=("$repo/generated/smart3/smart3.cpp:smart3.o" "$repo/generated/puma560/puma560.cpp:puma560.o"
          "$work/naive/smart3_naive/smart3_naive.cpp:smart3_naive.o" "$work/naive/puma560_naive/puma560_naive.cpp:puma560_naive.o"
+         "$work/naive/smart3_naive_calls/smart3_naive_calls.cpp:smart3_naive_calls.o"
+         "$work/naive/puma560_naive_calls/puma560_naive_calls.cpp:puma560_naive_calls.o"
          "$repo/runtime/paper/smart3_paper.cpp:smart3_paper.o")
 echo "callgrind.sh: compiling the generated code with ${FLAGS[*]} ..." >&2
 pids=()
@@ -69,9 +80,10 @@ done
 for p in "${pids[@]}"; do wait "$p"; done
 
 variants=(
-  smart3_slotine_li/generated smart3_slotine_li/naive smart3_slotine_li/paper
-  smart3_id/generated smart3_id/naive smart3_id/paper smart3_id/generated_std smart3_id/numeric_rnea_std
-  puma560_id/generated puma560_id/naive puma560_id/generated_std puma560_id/numeric_rnea_std
+  smart3_slotine_li/generated smart3_slotine_li/naive smart3_slotine_li/naive_calls smart3_slotine_li/paper
+  smart3_id/generated smart3_id/naive smart3_id/naive_calls smart3_id/paper smart3_id/generated_std
+  smart3_id/numeric_rnea_std
+  puma560_id/generated puma560_id/naive puma560_id/naive_calls puma560_id/generated_std puma560_id/numeric_rnea_std
   puma560_tau/generated puma560_tau/naive puma560_tau/numeric_rnea puma560_tau/kdl_rne
   smart3_tau/generated smart3_tau/numeric_rnea
 )
@@ -96,15 +108,17 @@ for v in "${variants[@]}"; do
   [ "$robot" = puma560 ] || robot=smart3
   defs=(-DDYNREG_VARIANT_"$id")
   libs=()
-  [[ "$v" == */naive ]] && defs+=(-DDYNREG_NAIVE)
+  [[ "$v" == */naive* ]] && defs+=(-DDYNREG_NAIVE)
   [[ "$v" == */kdl_rne ]] && libs+=(-lorocos-kdl)
+  # The naive_calls variants make thousands of libm calls per call: fewer calls are enough.
+  k="$K"
+  [[ "$v" == */naive_calls ]] && k=$(( K / 20 > 10 ? K / 20 : 10 ))
   "$CXX" "${FLAGS[@]}" "${INC[@]}" "${defs[@]}" "$repo/bench/callgrind_driver.cpp" \
-    "$work/obj/smart3.o" "$work/obj/puma560.o" "$work/obj/smart3_naive.o" "$work/obj/puma560_naive.o" \
-    "$work/obj/smart3_paper.o" "${libs[@]}" -o "$work/bin/$id"
-  irK=$(ir_of "$work/$id.K.out" "$work/bin/$id" "$K" "$work/$robot.geom")
+    "${objects[@]/#/$work/obj/}" "${libs[@]}" -o "$work/bin/$id"
+  irK=$(ir_of "$work/$id.K.out" "$work/bin/$id" "$k" "$work/$robot.geom")
   ir0=$(ir_of "$work/$id.0.out" "$work/bin/$id" 0 "$work/$robot.geom")
-  pc=$(awk -v a="$irK" -v b="$ir0" -v k="$K" 'BEGIN { printf "%.0f", (a - b) / k }')
-  lm=$(awk -v a="$(libm_of "$work/$id.K.out")" -v b="$(libm_of "$work/$id.0.out")" -v k="$K" 'BEGIN { printf "%.0f", (a - b) / k }')
+  pc=$(awk -v a="$irK" -v b="$ir0" -v k="$k" 'BEGIN { printf "%.0f", (a - b) / k }')
+  lm=$(awk -v a="$(libm_of "$work/$id.K.out")" -v b="$(libm_of "$work/$id.0.out")" -v k="$k" 'BEGIN { printf "%.0f", (a - b) / k }')
   per_call[$v]=$pc
   group="${v%/*}"
   ref="${per_call[$group/generated]:-}"

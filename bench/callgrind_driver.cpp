@@ -26,7 +26,9 @@
 #include "smart3/smart3.h"
 #if defined(DYNREG_NAIVE)
 #include "puma560_naive/puma560_naive.h"
+#include "puma560_naive_calls/puma560_naive_calls.h"
 #include "smart3_naive/smart3_naive.h"
+#include "smart3_naive_calls/smart3_naive_calls.h"
 #endif
 
 using namespace dynreg::bench;
@@ -106,12 +108,16 @@ int main(int argc, char** argv) {
     smart3_regressor(s.q, s.qd, s.sigma, s.sigmad, out);
 #elif defined(DYNREG_VARIANT_smart3_slotine_li_naive)
     smart3_naive_regressor(s.q, s.qd, s.sigma, s.sigmad, out);
+#elif defined(DYNREG_VARIANT_smart3_slotine_li_naive_calls)
+    smart3_naive_calls_regressor(s.q, s.qd, s.sigma, s.sigmad, out);
 #elif defined(DYNREG_VARIANT_smart3_slotine_li_paper)
     dynreg::paper::smart3_regressor(paper, s.q, s.qd, s.sigma, s.sigmad, out);
 #elif defined(DYNREG_VARIANT_smart3_id_generated)
     smart3_regressor_id(s.q, s.qd, s.qdd, out);
 #elif defined(DYNREG_VARIANT_smart3_id_naive)
     smart3_naive_regressor_id(s.q, s.qd, s.qdd, out);
+#elif defined(DYNREG_VARIANT_smart3_id_naive_calls)
+    smart3_naive_calls_regressor_id(s.q, s.qd, s.qdd, out);
 #elif defined(DYNREG_VARIANT_smart3_id_paper)
     dynreg::paper::smart3_regressor(paper, s.q, s.qd, s.qd, s.qdd, out);
 #elif defined(DYNREG_VARIANT_smart3_id_generated_std)
@@ -122,6 +128,8 @@ int main(int argc, char** argv) {
     puma560_regressor_id(s.q, s.qd, s.qdd, out);
 #elif defined(DYNREG_VARIANT_puma560_id_naive)
     puma560_naive_regressor_id(s.q, s.qd, s.qdd, out);
+#elif defined(DYNREG_VARIANT_puma560_id_naive_calls)
+    puma560_naive_calls_regressor_id(s.q, s.qd, s.qdd, out);
 #elif defined(DYNREG_VARIANT_puma560_id_generated_std)
     puma560_regressor_std(s.q, s.qd, s.qd, s.qdd, out);
 #elif defined(DYNREG_VARIANT_puma560_id_numeric_rnea_std)
