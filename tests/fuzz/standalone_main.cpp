@@ -1,5 +1,8 @@
 // Runs the fuzz target on files given on the command line, without libFuzzer: the kept
-// regression inputs run this way under ctest (tests/robustness) with any compiler.
+// regression inputs run this way under ctest (tests/robustness) with any compiler. Each input
+// gets 60 s (SIGALRM ends the process): a hang fails fast instead of at the ctest timeout.
+#include <unistd.h>
+
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
@@ -21,7 +24,9 @@ int main(int argc, char** argv) {
     }
     std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     std::fprintf(stderr, "running %s (%zu bytes)\n", argv[i], s.size());
+    alarm(60);
     LLVMFuzzerTestOneInput(reinterpret_cast<const uint8_t*>(s.data()), s.size());
+    alarm(0);
   }
   std::fprintf(stderr, "%d input(s) ok\n", argc - 1);
   return 0;
