@@ -1,0 +1,203 @@
+// Every shipped robot's generated code against the independent numeric oracle
+// (tests/oracle/numeric_dynamics.hpp: energy path with complex-step derivatives, and RNEA), the
+// base-parameter counts against the numeric rank of stacked regressors, and the friction columns.
+#include <catch2/catch.hpp>
+
+#include "robot_table.hpp"
+
+using namespace robots_test;
+
+namespace {
+
+constexpr int kStates = 100;
+constexpr double kTol = 1e-10;
+
+std::vector<RobotSpec> standard_dh_robots() {
+  std::vector<RobotSpec> v;
+  for (auto& r : shipped_robots())
+    if (!r.modified_dh) v.push_back(r);
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("the hand-typed robot table matches the generated sizes", "[robots]") {
+  for (const auto& r : shipped_robots()) {
+    INFO(r.name);
+    CHECK(r.abi.n == r.n());
+    CHECK(r.abi.N == r.N());
+    CHECK(r.abi.p == r.expected_base);
+  }
+}
+
+TEST_CASE("Slotine-Li regressor Y(q, qd, sigma, sigmad) pi(theta) equals the oracle", "[robots][oracle]") {
+  for (const auto& r : standard_dh_robots()) {
+    INFO(r.name);
+    const oracle::Robot o = r.oracle();
+    std::mt19937_64 rng(1234);
+    double worst = 0;
+    for (int k = 0; k < kStates; ++k) {
+      const Vec th = random_theta(r, rng, true, false);  // rotors yes, friction 0 (tested below)
+      const Vec pi = base_of(r, th);
+      const State s = random_state(r, rng);
+      const Vec ref = oracle::slotine_li_torque(o, s.q, s.qd, s.sigma, s.sigmad, oracle_theta(r, th));
+      worst = std::max(worst, rel_err(tau_sl(r, s, pi), ref));
+    }
+    CHECK(worst < kTol);
+    UNSCOPED_INFO(r.name << ": Slotine-Li worst relative error " << worst);
+  }
+}
+
+TEST_CASE("inverse-dynamics regressor, B, C and g equal the oracle", "[robots][oracle]") {
+  for (const auto& r : standard_dh_robots()) {
+    INFO(r.name);
+    const oracle::Robot o = r.oracle();
+    std::mt19937_64 rng(99);
+    double w_id = 0, w_B = 0, w_C = 0, w_g = 0;
+    for (int k = 0; k < kStates; ++k) {
+      const Vec th = random_theta(r, rng, true, false);
+      const Vec thO = oracle_theta(r, th);
+      const Vec pi = base_of(r, th);
+      const State s = random_state(r, rng);
+      w_id = std::max(w_id, rel_err(tau_id(r, s, pi), oracle::rnea(o, s.q, s.qd, s.qdd, thO)));
+      w_B = std::max(w_B, rel_err(mass(r, s.q, pi), oracle::mass_matrix(o, s.q, thO)));
+      w_C = std::max(w_C, rel_err(coriolis(r, s.q, s.qd, pi), oracle::coriolis_christoffel(o, s.q, s.qd, thO)));
+      w_g = std::max(w_g, rel_err(grav(r, s.q, pi), oracle::gravity(o, s.q, thO)));
+    }
+    CHECK(w_id < kTol);
+    CHECK(w_B < kTol);
+    CHECK(w_C < kTol);
+    CHECK(w_g < kTol);
+  }
+}
+
+TEST_CASE("regressor_std theta equals regressor base_parameters(theta)", "[robots]") {
+  for (const auto& r : shipped_robots()) {
+    INFO(r.name);
+    std::mt19937_64 rng(7);
+    const int n = r.abi.n, N = r.abi.N;
+    double worst = 0;
+    for (int k = 0; k < 20; ++k) {
+      const Vec th = random_theta(r, rng);
+      const State s = random_state(r, rng);
+      Vec Ys(n * N);
+      r.abi.regressor_std(s.q.data(), s.qd.data(), s.sigma.data(), s.sigmad.data(), Ys.data());
+      worst = std::max(worst, rel_err(tau_sl(r, s, base_of(r, th)), matvec(Ys, th, n)));
+    }
+    CHECK(worst < kTol);
+  }
+}
+
+// Each robot's base-parameter count, checked against numerics the generator does not share: the
+// rank of Y_std stacked over 4N random states, and full column rank of the stacked base regressor.
+TEST_CASE("base-parameter counts equal the numeric rank of stacked regressors", "[robots][rank]") {
+  for (const auto& r : shipped_robots()) {
+    INFO(r.name);
+    const int n = r.abi.n, N = r.abi.N, p = r.abi.p, K = 4 * N;
+    Eigen::MatrixXd Ystd(K * n, N), Yb(K * n, p);
+    std::mt19937_64 rng(2024);
+    for (int k = 0; k < K; ++k) {
+      const State s = random_state(r, rng);
+      Vec a(n * N), b(n * p);
+      r.abi.regressor_std(s.q.data(), s.qd.data(), s.sigma.data(), s.sigmad.data(), a.data());
+      r.abi.regressor(s.q.data(), s.qd.data(), s.sigma.data(), s.sigmad.data(), b.data());
+      for (int i = 0; i < n; ++i) {
+        for (int c = 0; c < N; ++c) Ystd(k * n + i, c) = a[i * N + c];
+        for (int c = 0; c < p; ++c) Yb(k * n + i, c) = b[i * p + c];
+      }
+    }
+    const RankResult rs = numeric_rank(Ystd), rb = numeric_rank(Yb);
+    UNSCOPED_INFO(r.name << ": N = " << N << ", p = " << p << ", rank(Y_std) = " << rs.rank
+                         << " (smallest kept " << rs.gap_lo << ", largest dropped " << rs.gap_hi
+                         << "), rank(Y) = " << rb.rank << " (smallest " << rb.gap_lo << ")");
+    CHECK(rs.rank == r.expected_base);
+    CHECK(rb.rank == p);
+    CHECK(p == r.expected_base);
+    // A clear gap: what is kept is far above the threshold, what is dropped far below it.
+    CHECK(rs.gap_lo > 1e-7);
+    CHECK(rs.gap_hi < 1e-12);
+    CHECK(rb.gap_lo > 1e-7);
+  }
+}
+
+// Friction: Y pi = oracle torque (links, rotors) + f_v sigma + f_c sign(qd), sign(0) = 0, and in
+// the inverse-dynamics form f_v qd + f_c sign(qd). Every robot with friction, including states with
+// some qd_j exactly 0.
+TEST_CASE("friction columns: viscous sigma (qd) and Coulomb sign(qd), sign(0) = 0", "[robots][friction]") {
+  int robots_with_friction = 0;
+  for (const auto& r : standard_dh_robots()) {
+    if (!r.has_friction()) continue;
+    ++robots_with_friction;
+    INFO(r.name);
+    const oracle::Robot o = r.oracle();
+    std::mt19937_64 rng(555);
+    double w_sl = 0, w_id = 0;
+    int zero_velocities = 0;
+    for (int k = 0; k < kStates; ++k) {
+      const Vec th = random_theta(r, rng, true, true);
+      const Vec thO = oracle_theta(r, th);
+      State s = random_state(r, rng);
+      if (k % 2 == 0)  // every other state: some joints at rest (k % 4 == 0: all of them)
+        for (int j = 0; j < r.n(); ++j)
+          if (k % 4 == 0 || (j + k / 2) % 2 == 0) s.qd[j] = 0.0, ++zero_velocities;
+      Vec ref_sl = oracle::slotine_li_torque(o, s.q, s.qd, s.sigma, s.sigmad, thO);
+      Vec ref_id = oracle::rnea(o, s.q, s.qd, s.qdd, thO);
+      std::size_t idx = 10 * r.n() + r.rotors();
+      for (int j = 0; j < r.n(); ++j) {
+        const double sgn = s.qd[j] > 0 ? 1.0 : (s.qd[j] < 0 ? -1.0 : 0.0);
+        if (r.joints[j].viscous) {
+          ref_sl[j] += th[idx] * s.sigma[j];
+          ref_id[j] += th[idx] * s.qd[j];
+          ++idx;
+        }
+        if (r.joints[j].coulomb) {
+          ref_sl[j] += th[idx] * sgn;
+          ref_id[j] += th[idx] * sgn;
+          ++idx;
+        }
+      }
+      const Vec pi = base_of(r, th);
+      w_sl = std::max(w_sl, rel_err(tau_sl(r, s, pi), ref_sl));
+      w_id = std::max(w_id, rel_err(tau_id(r, s, pi), ref_id));
+    }
+    CHECK(zero_velocities > 0);
+    CHECK(w_sl < kTol);
+    CHECK(w_id < kTol);
+
+    // Each friction column alone, exactly: at qd_j = 0 the Coulomb column is exactly 0.
+    const int n = r.abi.n, N = r.abi.N;
+    State s = random_state(r, rng);
+    s.qd[0] = 0.0;
+    Vec Ys(n * N);
+    r.abi.regressor_std(s.q.data(), s.qd.data(), s.sigma.data(), s.sigmad.data(), Ys.data());
+    std::size_t idx = 10 * r.n() + r.rotors();
+    for (int j = 0; j < n; ++j) {
+      const double sgn = s.qd[j] > 0 ? 1.0 : (s.qd[j] < 0 ? -1.0 : 0.0);
+      for (int kind = 0; kind < 2; ++kind) {
+        if (kind == 0 ? !r.joints[j].viscous : !r.joints[j].coulomb) continue;
+        for (int i = 0; i < n; ++i) {
+          INFO("column " << idx << " row " << i);
+          CHECK(Ys[i * N + idx] == (i == j ? (kind == 0 ? s.sigma[j] : sgn) : 0.0));
+        }
+        ++idx;
+      }
+    }
+  }
+  CHECK(robots_with_friction >= 2);
+}
+
+TEST_CASE("nominal standard parameters are physically plausible and drive sane torques", "[robots]") {
+  for (const auto& r : shipped_robots()) {
+    INFO(r.name);
+    Vec th(r.abi.N);
+    r.abi.nominal_standard_parameters(th.data());
+    for (int i = 0; i < r.n(); ++i) CHECK(th[10 * i] >= 0.0);  // masses
+    // B(q) from the nominal parameters is positive definite at random q.
+    std::mt19937_64 rng(3);
+    const Vec pi = base_of(r, th);
+    for (int k = 0; k < 20; ++k) {
+      const State s = random_state(r, rng);
+      CHECK(oracle::is_positive_definite(mass(r, s.q, pi), r.n()));
+    }
+  }
+}
