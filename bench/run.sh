@@ -34,6 +34,10 @@ while [ $# -gt 0 ]; do
 done
 mkdir -p "$out"
 out="$(cd "$out" && pwd)"
+if [ "$callgrind" = 1 ] && ! command -v valgrind >/dev/null; then
+  echo "run.sh: valgrind not installed (apt-get install valgrind): no instruction counts" >&2
+  callgrind=0
+fi
 
 cmake -S "$repo" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$build" -j2 --target dynreg dynreg_bench
