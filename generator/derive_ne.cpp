@@ -81,13 +81,16 @@ bool derive_regressor_newton_euler(const Model& m, const Dynamics& dyn, const Ba
         out.trig.push_back(CodeVar{cc, CodeVar::cosine, "c" + std::to_string(j + 1), ang});
         s = ss, c = cc;
       }
-      ct = c * GiNaC::cos(off) - s * GiNaC::sin(off);
-      st = s * GiNaC::cos(off) + c * GiNaC::sin(off);
+      ex so, co;
+      exact_sin_cos(off, so, co);
+      ct = c * co - s * so;
+      st = s * co + c * so;
     } else {
-      ct = GiNaC::cos(off), st = GiNaC::sin(off);
+      exact_sin_cos(off, st, ct);
     }
     ex d = jd.type == JointType::prismatic ? ex(m.q[j]) + jd.d : jd.d;
-    ex ca = GiNaC::cos(jd.alpha), sa = GiNaC::sin(jd.alpha);
+    ex ca, sa;
+    exact_sin_cos(jd.alpha, sa, ca);
     if (!mdh) {
       R[j] = {ct, -st * ca, st * sa, st, ct * ca, -ct * sa, 0, sa, ca};
       pvec[j] = {jd.a * ct, jd.a * st, d};

@@ -1,6 +1,8 @@
 // Stage 2: model. Symbols, the standard-parameter ordering and exact frames.
 #include "model.hpp"
 
+#include <cmath>
+
 namespace dynreg::gen {
 
 using GiNaC::ex;
@@ -11,7 +13,8 @@ namespace {
 // Rotation about z by an angle whose sine and cosine are given.
 matrix rot_z(const ex& s, const ex& c) { return matrix(3, 3, GiNaC::lst{c, -s, 0, s, c, 0, 0, 0, 1}); }
 matrix rot_x(const ex& beta) {
-  ex s = GiNaC::sin(beta), c = GiNaC::cos(beta);
+  ex s, c;
+  exact_sin_cos(beta, s, c);
   return matrix(3, 3, GiNaC::lst{1, 0, 0, 0, c, -s, 0, s, c});
 }
 
@@ -32,6 +35,21 @@ struct PendingRotation {
 };
 
 }  // namespace
+
+void exact_sin_cos(const ex& angle, ex& s, ex& c) {
+  s = GiNaC::sin(angle);
+  c = GiNaC::cos(angle);
+  auto opaque = [](const ex& e) { return e.has(GiNaC::sin(GiNaC::wild())) || e.has(GiNaC::cos(GiNaC::wild())); };
+  if (!opaque(s) && !opaque(c)) return;
+  // t as the exact rational value of the double nearest to tan(angle/2).
+  double t = std::tan(GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(angle)).to_double() / 2);
+  int e2 = 0;
+  double mant = std::frexp(t, &e2);  // t = mant * 2^e2, |mant| in [0.5, 1)
+  long long mi = static_cast<long long>(std::ldexp(mant, 53));
+  GiNaC::numeric tr = GiNaC::numeric(static_cast<long>(mi)) * GiNaC::pow(GiNaC::numeric(2), GiNaC::numeric(e2 - 53));
+  s = 2 * tr / (1 + tr * tr);
+  c = (1 - tr * tr) / (1 + tr * tr);
+}
 
 GiNaC::ex Model::dq(const ex& f, int j) const {
   ex r = 0;
@@ -146,11 +164,12 @@ Model build_model(const RobotDescription& desc) {
     ex s, c;
     if (any) {
       const AngleVar& a = angle_of(pr.coeff);
-      ex so = GiNaC::sin(pr.offset), co = GiNaC::cos(pr.offset);
+      ex so, co;
+      exact_sin_cos(pr.offset, so, co);
       s = a.s * co + a.c * so;
       c = a.c * co - a.s * so;
     } else {
-      s = GiNaC::sin(pr.offset), c = GiNaC::cos(pr.offset);
+      exact_sin_cos(pr.offset, s, c);
     }
     matrix R = pr.Q.mul(rot_z(s, c)).mul(rot_x(pr.beta));
     for (unsigned r = 0; r < 3; ++r)

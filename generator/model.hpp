@@ -63,6 +63,14 @@ struct Model {
 
 Model build_model(const RobotDescription& desc);
 
+// Exact sine and cosine of a constant angle. Multiples of pi/12 and the like come out exact from
+// GiNaC (0, 1, sqrt(3)/2 ...). Any other angle (alpha = 0.3) would stay as the opaque constants
+// sin(3/10), cos(3/10), whose squares GiNaC cannot see sum to 1 -- base-parameter dependencies
+// would be missed. Such an angle is replaced by the exact rational point of the unit circle
+// (2t/(1+t^2), (1-t^2)/(1+t^2)) with t = the double nearest tan(angle/2), taken exactly, which
+// moves the angle by about one unit in the last place of a double.
+void exact_sin_cos(const GiNaC::ex& angle, GiNaC::ex& s, GiNaC::ex& c);
+
 // The reference point of link i's inertial parameters (1-based link index), in frame 0.
 GiNaC::matrix reference_point(const Model& m, int link);
 

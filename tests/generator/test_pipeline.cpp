@@ -2,7 +2,12 @@
 // message, determinism of the emitted bytes, and the staleness check of generated/.
 #include <catch2/catch.hpp>
 
+#include "numeric_dynamics.hpp"
 #include "pipeline.hpp"
+
+#include <Eigen/Dense>
+
+#include <random>
 
 #include <fstream>
 #include <sstream>
@@ -117,4 +122,35 @@ TEST_CASE("generated/ is byte-for-byte what the generator emits now", "[generato
     }
   }
   CHECK(checked >= 6);
+}
+
+TEST_CASE("angles that are not multiples of pi/12 still give the minimal base set", "[generator][base]") {
+  // With alpha = 0.3 GiNaC would keep sin(3/10), cos(3/10) opaque and miss s^2 + c^2 = 1; the
+  // model replaces them by an exact rational point of the unit circle. Count checked against the
+  // numeric rank of the oracle's stacked standard regressor (an independent code path).
+  const std::string text =
+      "name: slanted\ngravity: [0, -3, -9]\njoints:\n"
+      "  - {type: revolute, a: 0.2, alpha: 0.3, d: 0.1, theta: 0}\n"
+      "  - {type: revolute, a: 0.2, alpha: 0.3, d: 0.1, theta: 0.25}\n"
+      "  - {type: revolute, a: 0.2, alpha: 0.3, d: 0.1, theta: 0}\n";
+  BaseParameters b = base_from_text(text, "slanted.yaml");
+  oracle::Robot R;
+  R.gravity[0] = 0, R.gravity[1] = -3, R.gravity[2] = -9;
+  for (int j = 0; j < 3; ++j) R.joints.push_back(oracle::Joint{false, 0.2, 0.3, 0.1, j == 1 ? 0.25 : 0.0, false, 1.0});
+  const int n = 3, N = oracle::num_std(R), states = 4 * N;
+  Eigen::MatrixXd S(n * states, N);
+  std::mt19937_64 rng(3);
+  for (int s = 0; s < states; ++s) {
+    oracle::Vec q = oracle::random_vector(rng, n, -3, 3), qd = oracle::random_vector(rng, n, -2, 2);
+    oracle::Vec sg = oracle::random_vector(rng, n, -2, 2), sgd = oracle::random_vector(rng, n, -2, 2);
+    oracle::Vec Y = oracle::regressor_std(R, q, qd, sg, sgd);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < N; ++j) S(n * s + i, j) = Y[i * N + j];
+  }
+  for (int j = 0; j < N; ++j)
+    if (S.col(j).norm() > 0) S.col(j) /= S.col(j).norm();
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(S);
+  int rank = 0;
+  for (int i = 0; i < svd.singularValues().size(); ++i) rank += svd.singularValues()(i) > 1e-9 * svd.singularValues()(0);
+  CHECK(b.p() == rank);
 }
