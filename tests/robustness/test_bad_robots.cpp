@@ -14,11 +14,11 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -160,12 +160,21 @@ RunResult run(const std::vector<std::string>& args, const fs::path& cwd, const f
 }
 
 // "dynreg: <step> ... N s" lines are progress reports of slow steps (slow machines, sanitizers).
+bool is_progress(const std::string& line) {
+  const std::string head = "dynreg: ", tail = " s";
+  if (line.compare(0, head.size(), head) != 0 || line.size() < head.size() + tail.size() ||
+      line.compare(line.size() - tail.size(), tail.size(), tail) != 0)
+    return false;
+  size_t end = line.size() - tail.size(), b = end;
+  while (b > 0 && std::isdigit(static_cast<unsigned char>(line[b - 1]))) --b;
+  return b < end && b >= 5 && line.compare(b - 5, 5, " ... ") == 0;
+}
+
 std::string without_progress(const std::string& s) {
-  static const std::regex progress("^dynreg: .* \\.\\.\\. [0-9]+ s$");
   std::istringstream in(s);
   std::string line, r;
   while (std::getline(in, line))
-    if (!std::regex_match(line, progress)) r += line + "\n";
+    if (!is_progress(line)) r += line + "\n";
   return r;
 }
 
