@@ -11,6 +11,7 @@ packages=(
   libbenchmark-dev                 # bench/
   liborocos-kdl-dev                # external oracle in tests and bench
   gnuplot-nox                      # figures of the case study
+  valgrind                         # bench/callgrind.sh instruction counts
 )
 missing=()
 for p in "${packages[@]}"; do
