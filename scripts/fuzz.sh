@@ -42,7 +42,7 @@ echo "fuzz.sh: linking $exe" >&2
   "${libs[@]}" -lpthread -o "$exe"
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
-export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/tests/fuzz/lsan.supp}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/tests/fuzz/lsan.supp:print_suppressions=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 regress=("$root"/tests/fuzz/regressions/*)
 if [[ $mode == regress ]]; then

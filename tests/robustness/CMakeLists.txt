@@ -10,7 +10,7 @@ set(bad_robots ${PROJECT_SOURCE_DIR}/tests/bad-robots)
 set(fuzz_dir ${PROJECT_SOURCE_DIR}/tests/fuzz)
 # CLN keeps a few allocations until exit on purpose; without this, LeakSanitizer (sanitizer build)
 # turns every run of a GiNaC program into a failure. Harmless without sanitizers.
-set(robustness_env "LSAN_OPTIONS=suppressions=${fuzz_dir}/lsan.supp")
+set(robustness_env "LSAN_OPTIONS=suppressions=${fuzz_dir}/lsan.supp:print_suppressions=0")
 
 add_executable(test_bad_robots test_bad_robots.cpp)
 target_link_libraries(test_bad_robots PRIVATE Catch2::Catch2)
