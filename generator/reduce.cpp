@@ -238,8 +238,11 @@ BaseParameters reduce_base_parameters(const Model& m, const Dynamics& dyn) {
         ex r = Pd(d, j);
         for (int k = 0; k < p; ++k) r -= M(d, k) * Pa(k, j);
         if (!zero(r))
-          throw InputError(decl[d].pos, "base parameter '" + decl[d].name + "' is not identifiable: the dynamics cannot separate its '" +
-                                            m.theta_names[j] + "' term from the rest (its coefficient is off by " + ex_str(r.normal()) + ")");
+          throw InputError(decl[d].pos, "base parameter '" + decl[d].name +
+                                            "' is not identifiable: standard parameters enter the dynamics only in fixed "
+                                            "combinations, and with the terms it has it would also need " +
+                                            ex_str((Pd(d, j) - r).normal()) + "*" + m.theta_names[j] + " (it has " +
+                                            ex_str(Pd(d, j)) + "*" + m.theta_names[j] + ")");
       }
     }
     RowSpace rs;
