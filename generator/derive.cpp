@@ -22,7 +22,6 @@ matrix in_frame(const Model& m, const matrix& R, const matrix& a) {
   for (int k = 0; k < 3; ++k) r(k, 0) = m.canon(R(0, k) * a(0, 0) + R(1, k) * a(1, 0) + R(2, k) * a(2, 0));
   return r;
 }
-matrix column(const matrix& M, int j) { return matrix(3, 1, GiNaC::lst{M(0, j), M(1, j), M(2, j)}); }
 
 // Linear velocity of a point fixed in link `link` (joints 1..link move it) per unit qd_j,
 // and the link's angular velocity per unit qd_j, both in frame 0.

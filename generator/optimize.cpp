@@ -207,7 +207,6 @@ OpCount Dag::count(const std::vector<int>& outputs) const {
 
 OpCount naive_count(const std::vector<ex>& outputs, const std::vector<CodeVar>& vars) {
   OpCount c;
-  Dag scratch(vars);
   for (const auto& e : outputs) {
     ex x = e.expand();
     if (x.is_zero()) continue;
