@@ -146,27 +146,29 @@ std::vector<std::string> split(const std::string& s, char sep) {
 
 class GinacRegressor {
  public:
-  GinacRegressor(std::shared_ptr<const gen::PipelineResult> p, const GiNaC::matrix& M) : p_(std::move(p)), M_(M) {}
+  // Evaluates the generated function `name`'s program (the regressor of the base parameters) by
+  // substituting the numbers step by step, as a symbolic tool evaluating at run time would.
+  GinacRegressor(std::shared_ptr<const gen::PipelineResult> p, const std::string& name) : p_(std::move(p)) {
+    for (const auto& f : p_->functions)
+      if (f.name == name) prog_ = &f.program;
+    if (!prog_) throw std::runtime_error("GiNaC baseline: no function " + name);
+  }
   void operator()(const State& s, double* Y) const {
     const gen::Model& m = p_->model;
     GiNaC::exmap mp;
-    for (const auto& a : m.angles) {
-      double phi = 0;
-      for (int j = 0; j < m.n; ++j) phi += a.coeff[j] * s.q[j];
-      mp[a.s] = GiNaC::numeric(std::sin(phi));
-      mp[a.c] = GiNaC::numeric(std::cos(phi));
-    }
     for (int j = 0; j < m.n; ++j) {
+      mp[m.s[j]] = GiNaC::numeric(std::sin(s.q[j]));
+      mp[m.c[j]] = GiNaC::numeric(std::cos(s.q[j]));
       mp[m.q[j]] = GiNaC::numeric(s.q[j]);
       mp[m.qd[j]] = GiNaC::numeric(s.qd[j]);
       mp[m.qdd[j]] = GiNaC::numeric(s.qdd[j]);
       mp[m.sigma[j]] = GiNaC::numeric(s.sigma[j]);
       mp[m.sigmad[j]] = GiNaC::numeric(s.sigmad[j]);
+      mp[m.sgn[j]] = GiNaC::numeric(s.qd[j] > 0 ? 1 : (s.qd[j] < 0 ? -1 : 0));
     }
-    const GiNaC::ex r = GiNaC::evalf(M_.subs(mp));
-    const GiNaC::matrix& R = GiNaC::ex_to<GiNaC::matrix>(r);
-    for (unsigned i = 0; i < R.nops(); ++i) {
-      const GiNaC::ex& e = R.op(i);
+    for (const auto& st : prog_->steps) mp[st.symbol] = GiNaC::evalf(st.value.subs(mp));
+    for (size_t i = 0; i < prog_->outputs.size(); ++i) {
+      const GiNaC::ex e = GiNaC::evalf(prog_->outputs[i].value.subs(mp));
       if (!GiNaC::is_a<GiNaC::numeric>(e)) throw std::runtime_error("GiNaC baseline: entry did not evaluate");
       Y[i] = GiNaC::ex_to<GiNaC::numeric>(e).to_double();
     }
@@ -174,7 +176,7 @@ class GinacRegressor {
 
  private:
   std::shared_ptr<const gen::PipelineResult> p_;
-  GiNaC::matrix M_;
+  const gen::Program* prog_ = nullptr;
 };
 
 // ------------------------------------------------------------------------------------------------
@@ -334,9 +336,9 @@ void setup_and_check(Robots& R, bool with_ginac) {
   if (with_ginac) {
     R.s3_sym = std::make_shared<gen::PipelineResult>(gen::run_pipeline(robot_file("smart3"), gen::EmitOptions{}));
     R.pu_sym = std::make_shared<gen::PipelineResult>(gen::run_pipeline(robot_file("puma560"), gen::EmitOptions{}));
-    check_same("smart3 slotine_li ginac", GinacRegressor(R.s3_sym, R.s3_sym->base.Y), gen_s3_sl, 48, R.s3, 8);
-    check_same("smart3 id ginac", GinacRegressor(R.s3_sym, R.s3_sym->base.Y_id), gen_s3_id, 48, R.s3, 8);
-    check_same("puma560 id ginac", GinacRegressor(R.pu_sym, R.pu_sym->base.Y_id), gen_pu_id, 216, R.pu, 2);
+    check_same("smart3 slotine_li ginac", GinacRegressor(R.s3_sym, "regressor"), gen_s3_sl, 48, R.s3, 8);
+    check_same("smart3 id ginac", GinacRegressor(R.s3_sym, "regressor_id"), gen_s3_id, 48, R.s3, 8);
+    check_same("puma560 id ginac", GinacRegressor(R.pu_sym, "regressor_id"), gen_pu_id, 216, R.pu, 2);
   }
 }
 
@@ -355,7 +357,7 @@ void register_regressor_benchmarks(Robots& R, bool with_ginac) {
              [](const State& s, double* Y) { smart3_naive_regressor(s.q, s.qd, s.sigma, s.sigmad, Y); });
   reg_direct("smart3_slotine_li/naive_calls", s3, 48,
              [](const State& s, double* Y) { smart3_naive_calls_regressor(s.q, s.qd, s.sigma, s.sigmad, Y); });
-  if (with_ginac) reg_fn("smart3_slotine_li/ginac", s3, 48, GinacRegressor(R.s3_sym, R.s3_sym->base.Y), benchmark::kMicrosecond);
+  if (with_ginac) reg_fn("smart3_slotine_li/ginac", s3, 48, GinacRegressor(R.s3_sym, "regressor"), benchmark::kMicrosecond);
   reg_direct("smart3_slotine_li/paper", s3, 48, [paper](const State& s, double* Y) {
     dynreg::paper::smart3_regressor(paper, s.q, s.qd, s.sigma, s.sigmad, Y);
   });
@@ -365,7 +367,7 @@ void register_regressor_benchmarks(Robots& R, bool with_ginac) {
   reg_direct("smart3_id/naive", s3, 48, [](const State& s, double* Y) { smart3_naive_regressor_id(s.q, s.qd, s.qdd, Y); });
   reg_direct("smart3_id/naive_calls", s3, 48,
              [](const State& s, double* Y) { smart3_naive_calls_regressor_id(s.q, s.qd, s.qdd, Y); });
-  if (with_ginac) reg_fn("smart3_id/ginac", s3, 48, GinacRegressor(R.s3_sym, R.s3_sym->base.Y_id), benchmark::kMicrosecond);
+  if (with_ginac) reg_fn("smart3_id/ginac", s3, 48, GinacRegressor(R.s3_sym, "regressor_id"), benchmark::kMicrosecond);
   reg_direct("smart3_id/paper", s3, 48, [paper](const State& s, double* Y) {
     dynreg::paper::smart3_regressor(paper, s.q, s.qd, s.qd, s.qdd, Y);
   });
@@ -379,7 +381,7 @@ void register_regressor_benchmarks(Robots& R, bool with_ginac) {
   reg_direct("puma560_id/naive", pu, 216, [](const State& s, double* Y) { puma560_naive_regressor_id(s.q, s.qd, s.qdd, Y); });
   reg_direct("puma560_id/naive_calls", pu, 216,
              [](const State& s, double* Y) { puma560_naive_calls_regressor_id(s.q, s.qd, s.qdd, Y); });
-  if (with_ginac) reg_fn("puma560_id/ginac", pu, 216, GinacRegressor(R.pu_sym, R.pu_sym->base.Y_id), benchmark::kMillisecond);
+  if (with_ginac) reg_fn("puma560_id/ginac", pu, 216, GinacRegressor(R.pu_sym, "regressor_id"), benchmark::kMillisecond);
   reg_direct("puma560_id/generated_std", pu, puma560_DOF * puma560_NUM_STD_PARAMS,
              [](const State& s, double* Y) { puma560_regressor_std(s.q, s.qd, s.qd, s.qdd, Y); });
   reg_direct("puma560_id/numeric_rnea_std", pu, puma560_DOF * puma560_NUM_STD_PARAMS,
@@ -445,7 +447,7 @@ void register_generation_benchmarks(const std::vector<std::string>& robots) {
       for (auto _ : st) {
         gen::PipelineResult p = gen::run_pipeline(file, gen::EmitOptions{});
         benchmark::DoNotOptimize(p.code.files.data());
-        parse += p.seconds_parse, derive += p.seconds_derive, reduce += p.seconds_reduce, emit += p.seconds_emit;
+        parse += p.seconds_parse, derive += p.seconds_derive, reduce += p.seconds_reduce, emit += p.seconds_optimize + p.seconds_emit;
       }
       const double k = static_cast<double>(st.iterations());
       st.counters["parse_s"] = parse / k;

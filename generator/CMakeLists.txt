@@ -1,5 +1,16 @@
-# The generator: parse -> model -> derive -> reduce -> optimize -> emit, then the `dynreg` CLI.
-add_library(dynreg_generator STATIC parse.cpp model.cpp derive.cpp derive_ne.cpp reduce.cpp optimize.cpp emit.cpp pipeline.cpp)
+# The generator, in pipeline order: parse -> model -> derive -> reduce -> optimize -> emit ->
+# write, then the `dynreg` CLI.
+add_library(dynreg_generator STATIC
+  parse.cpp
+  model.cpp
+  program.cpp
+  derive_motion.cpp derive_kinematics.cpp derive_regressor.cpp derive_rnea.cpp derive_crba.cpp derive.cpp
+  reduce.cpp reduce_programs.cpp
+  abi.cpp
+  optimize.cpp
+  emit.cpp
+  write.cpp
+  pipeline.cpp)
 target_include_directories(dynreg_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dynreg_generator PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt)
 target_compile_definitions(dynreg_generator PUBLIC DYNREG_VERSION="${PROJECT_VERSION}")

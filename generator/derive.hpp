@@ -1,36 +1,48 @@
 #pragma once
 // Stage 3 of the generator pipeline: derive.
-// Kinematics and dynamics, linear in the standard parameters theta:
-//   B(q) = sum_p B_p theta_p from the kinetic energy of every link (about its reference point)
-//          and of every rotor (the paper's model: rotor i on link i-1, spinning at k_ri qd_i);
-//   C(q, qd) from the Christoffel symbols of B, so Bdot - 2C is skew-symmetric;
-//   g(q) = dU/dq;
-//   Y_std(q, qd, sigma, sigmad) with column p = B_p sigmad + C_p sigma + g_p (Slotine-Li form).
-// Everything is kept in the model's canonical form, so equal expressions read equal.
+// Every function of the C ABI as a straight-line program obtained by a recursive formulation,
+// over the standard parameters theta (the next stage expresses them in the base parameters):
+//   kinematics           forward composition of the joint transforms (derive_kinematics.cpp);
+//   regressors           recursive Newton-Euler per standard parameter, Slotine-Li form by
+//                        symmetrization (derive_motion.hpp), Y^T v by virtual power
+//                        (derive_regressor.cpp);
+//   tau, Y theta, C, g   recursive Newton-Euler with the parameters as symbols (derive_rnea.cpp);
+//   B                    composite rigid bodies (derive_crba.cpp).
+// Nothing is derived from the Lagrangian: no energy is expanded, no expression is differentiated.
 #include "model.hpp"
-
-#include <ginac/ginac.h>
-
-#include <vector>
+#include "program.hpp"
 
 namespace dynreg::gen {
 
-struct Kinematics {
-  GiNaC::matrix position{3, 1};             // origin of the last frame, frame 0
-  GiNaC::matrix jacobian;                   // 3 x n, position Jacobian of `position`
-  GiNaC::matrix geometric_jacobian;         // 6 x n: linear velocity of `position`, then angular
-  GiNaC::matrix jacobian_dot_times{3, 1};   // Jdot(q, qd) * v, v = Model-independent symbols below
-  std::vector<GiNaC::realsymbol> v;         // the vector multiplying Jdot
+// Programs over theta: outputs are listed row-major, a regressor's with one column per standard
+// parameter (lhs "Y[i*N + j]").
+struct DerivedPrograms {
+  Program regressor_std;           // Y_std(q, qd, sigma, sigmad), n x N (Slotine-Li)
+  Program regressor_std_id;        // Y_std(q, qd, qd, qdd), n x N
+  Program regressor_std_transpose;  // Y_std(q, qd, sigma, sigmad)^T v, N
+  Program inverse_dynamics;        // tau(q, qd, qdd; theta), n
+  Program regressor_times;         // Y_std(q, qd, sigma, sigmad) theta, n
+  Program mass_matrix;             // B(q; theta), n x n
+  Program coriolis_matrix;         // C(q, qd; theta), n x n, Christoffel
+  Program gravity;                 // g(q; theta), n
+  Program position;                // x(q), 3: origin of the last frame
+  Program jacobian;                // J(q), 3 x n
+  Program jacobian_dot_times;      // Jdot(q, qd) v, 3
+  Program geometric_jacobian;      // J_g(q), 6 x n
 };
 
-struct Dynamics {
-  // Per standard parameter p (N of them): B_p (n x n), C_p (n x n, depends on qd), g_p (n).
-  std::vector<GiNaC::matrix> B, C, g;
-  GiNaC::matrix Y_std;     // n x N, Slotine-Li: depends on q, qd, sigma, sigmad
-  GiNaC::matrix Y_std_id;  // n x N, sigma = qd, sigmad = qdd
+// The symbols of the inputs that are not the model's own: v of Y^T v and of Jdot v.
+struct ExtraInputs {
+  std::vector<GiNaC::realsymbol> v;
 };
 
-Kinematics derive_kinematics(const Model& m);
-Dynamics derive_dynamics(const Model& m);
+ExtraInputs extra_inputs(const Model& m);  // v1..vn
+DerivedPrograms derive_programs(const Model& m, const ExtraInputs& in);
+
+// The individual derivations (one file each).
+void derive_kinematics(const Model& m, const ExtraInputs& in, DerivedPrograms& out);
+void derive_regressors(const Model& m, const ExtraInputs& in, DerivedPrograms& out);
+void derive_rnea(const Model& m, DerivedPrograms& out);
+void derive_crba(const Model& m, DerivedPrograms& out);
 
 }  // namespace dynreg::gen

@@ -1,11 +1,13 @@
 #pragma once
-// Stage 6 of the generator pipeline: emit.
+// Stage 6 of the generator pipeline: emit (printing only).
 // Prints the C ABI header (<robot>.h, standard library only), its source (<robot>.cpp) and a
-// thin Eigen layer (<robot>.hpp) as straight-line code, with a header that says where it came
-// from: generator version, input file and hash, shapes, orderings, base-parameter definitions
-// and operation counts before and after optimization.
-#include "optimize.hpp"
-#include "reduce.hpp"
+// thin Eigen layer (<robot>.hpp) from the ABI table and the optimized programs, with a header
+// that says where the code came from: generator version, input file and hash, shapes,
+// orderings, base-parameter definitions and operation counts before and after optimization.
+// Bodies read like the derivation: one commented block per pass and link, per-link names
+// (w3_x: angular velocity of link 3), and every store says which entry it is.
+#include "abi.hpp"
+#include "write.hpp"
 
 #include <string>
 #include <vector>
@@ -17,14 +19,12 @@ struct FunctionStats {
   OpCount before, after;
 };
 
-struct EmitOptions {
-  bool optimize = true;      // false: expanded expressions, sin/cos inline, nothing shared
-  std::string name_suffix;   // appended to the robot name in every symbol (e.g. "_naive")
-};
+// How the code is printed: optimized, or --naive (expanded expressions, sin/cos inline).
+enum class Print { optimized, naive };
 
-struct GeneratedFile {
-  std::string name;     // e.g. "smart3.h"
-  std::string content;
+struct EmitOptions {
+  Print print = Print::optimized;
+  std::string name_suffix;   // appended to the robot name in every symbol (e.g. "_naive")
 };
 
 struct GeneratedCode {
@@ -32,12 +32,8 @@ struct GeneratedCode {
   std::vector<FunctionStats> stats;
 };
 
-GeneratedCode emit_code(const Model& m, const Kinematics& k, const Dynamics& d, const BaseParameters& bp,
-                        const EmitOptions& opt);
-
-// Writes all files into dir (created if missing) atomically: each to a temporary file first,
-// renamed into place only when every file was written. On failure nothing is changed.
-void write_files(const std::string& dir, const std::vector<GeneratedFile>& files);
+GeneratedCode emit_code(const Model& m, const BaseParameters& bp, const std::vector<AbiFunction>& fns,
+                        const std::vector<OptimizedProgram>& code, const EmitOptions& opt);
 
 // "Iyy1 + Iyy2 + 49/100*m3": a linear combination of the standard parameters, in theta order.
 std::string linear_combination_text(const Model& m, const GiNaC::matrix& P, int row);

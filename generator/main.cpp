@@ -16,7 +16,7 @@ using namespace dynreg::gen;
 namespace {
 
 const char* usage =
-    "dynreg " DYNREG_VERSION " - DH robot description -> verified, optimized dynamics code\n"
+    "dynreg " DYNREG_VERSION " - robot description -> verified, optimized dynamics code\n"
     "\n"
     "Usage:\n"
     "  dynreg generate ROBOT.yaml -o DIR [--naive] [--suffix S]\n"
@@ -92,8 +92,9 @@ int info(const std::string& file) {
   for (const auto& s : p.code.stats)
     fmt::print("  {:<28} {:>7} {:>7} {:>6} ->{:>7} {:>7} {:>6}\n", s.name, s.before.mul, s.before.add, s.before.calls,
                s.after.mul, s.after.add, s.after.calls);
-  fmt::print("time: parse+model {:.3f} s, derive {:.3f} s, reduce {:.3f} s, optimize+emit {:.3f} s, total {:.3f} s\n",
-             p.seconds_parse, p.seconds_derive, p.seconds_reduce, p.seconds_emit, p.seconds_total());
+  fmt::print("base parameters decided exactly on {} random rational states\n", p.base.samples);
+  fmt::print("time: parse+model {:.3f} s, derive {:.3f} s, reduce {:.3f} s, optimize {:.3f} s, emit {:.3f} s, total {:.3f} s\n",
+             p.seconds_parse, p.seconds_derive, p.seconds_reduce, p.seconds_optimize, p.seconds_emit, p.seconds_total());
   return 0;
 }
 
@@ -122,7 +123,7 @@ int main(int argc, char** argv) {
       EmitOptions opt;
       for (size_t i = 1; i < args.size(); ++i) {
         if (args[i] == "-o" && i + 1 < args.size()) dir = args[++i];
-        else if (args[i] == "--naive") opt.optimize = false;
+        else if (args[i] == "--naive") opt.print = Print::naive;
         else if (args[i] == "--suffix" && i + 1 < args.size()) opt.name_suffix = args[++i];
         else if (!args[i].empty() && args[i][0] == '-') {
           std::fprintf(stderr, "dynreg: unknown option '%s'\n", args[i].c_str());

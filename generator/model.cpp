@@ -1,4 +1,4 @@
-// Stage 2: model. Symbols, the standard-parameter ordering and exact frames.
+// Stage 2: model. Symbols, the standard-parameter ordering and one exact transform per joint.
 #include "model.hpp"
 
 #include <cmath>
@@ -6,35 +6,6 @@
 namespace dynreg::gen {
 
 using GiNaC::ex;
-using GiNaC::matrix;
-
-namespace {
-
-// Rotation about z by an angle whose sine and cosine are given.
-matrix rot_z(const ex& s, const ex& c) { return matrix(3, 3, GiNaC::lst{c, -s, 0, s, c, 0, 0, 0, 1}); }
-matrix rot_x(const ex& beta) {
-  ex s, c;
-  exact_sin_cos(beta, s, c);
-  return matrix(3, 3, GiNaC::lst{1, 0, 0, 0, c, -s, 0, s, c});
-}
-
-// beta modulo 2 pi is exactly 0 (returns 0), exactly pi (returns 1), or neither (-1).
-int multiple_of_pi(const ex& beta) {
-  ex r = (beta / GiNaC::Pi).normal();
-  if (!GiNaC::is_a<GiNaC::numeric>(r) || !GiNaC::ex_to<GiNaC::numeric>(r).is_integer()) return -1;
-  return GiNaC::ex_to<GiNaC::numeric>(r).is_even() ? 0 : 1;
-}
-
-// R = Q * Rz(psi) * Rx(beta), psi = sum_j coeff_j q_j + offset: the orientation of a chain whose
-// trailing revolute axes are all parallel (folded into psi).
-struct PendingRotation {
-  matrix Q = GiNaC::ex_to<matrix>(GiNaC::unit_matrix(3));
-  std::vector<int> coeff;
-  ex offset = 0;
-  ex beta = 0;
-};
-
-}  // namespace
 
 void exact_sin_cos(const ex& angle, ex& s, ex& c) {
   s = GiNaC::sin(angle);
@@ -51,62 +22,99 @@ void exact_sin_cos(const ex& angle, ex& s, ex& c) {
   c = (1 - tr * tr) / (1 + tr * tr);
 }
 
-GiNaC::ex Model::dq(const ex& f, int j) const {
-  ex r = 0;
-  for (const auto& a : angles) {
-    if (a.coeff[j] == 0) continue;
-    r += a.coeff[j] * (a.c * f.diff(a.s) - a.s * f.diff(a.c));
-  }
-  if (desc.joints[j].type == JointType::prismatic) r += f.diff(q[j]);
-  return r;
-}
-
 namespace {
+
 struct ReduceSquares : public GiNaC::map_function {
-  const std::vector<AngleVar>& angles;
-  explicit ReduceSquares(const std::vector<AngleVar>& a) : angles(a) {}
+  const std::vector<GiNaC::realsymbol>& s;
+  const std::vector<GiNaC::realsymbol>& c;
+  ReduceSquares(const std::vector<GiNaC::realsymbol>& s_, const std::vector<GiNaC::realsymbol>& c_) : s(s_), c(c_) {}
   ex operator()(const ex& e) override {
     if (GiNaC::is_a<GiNaC::power>(e)) {
-      for (const auto& a : angles) {
-        if (e.op(0).is_equal(a.s) && GiNaC::is_a<GiNaC::numeric>(e.op(1))) {
-          GiNaC::numeric k = GiNaC::ex_to<GiNaC::numeric>(e.op(1));
-          if (k.is_integer() && k >= 2) {
-            long kk = k.to_long();
-            return GiNaC::pow(a.s, kk % 2) * GiNaC::pow(1 - GiNaC::pow(a.c, 2), kk / 2);
-          }
+      if (!GiNaC::is_a<GiNaC::numeric>(e.op(1))) return e;
+      GiNaC::numeric k = GiNaC::ex_to<GiNaC::numeric>(e.op(1));
+      if (!k.is_integer() || k < 2) return e;
+      for (size_t j = 0; j < s.size(); ++j)
+        if (e.op(0).is_equal(s[j])) {
+          long kk = k.to_long();
+          return GiNaC::pow(s[j], kk % 2) * GiNaC::pow(1 - GiNaC::pow(c[j], 2), kk / 2);
         }
-      }
       return e;
     }
     if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) return e.map(*this);
     return e;
   }
 };
+
+bool depends_on_joint(const Model& m, const ex& e, int j) {
+  return e.has(m.q[j]) || e.has(m.s[j]) || e.has(m.c[j]);
+}
+
+// The transform of joint j (0-based) from its DH row. Standard DH: A = Rz(theta) Tz(d) Tx(a)
+// Rx(alpha), the joint moving about z_{j-1}. Modified DH (Craig): A = Rx(alpha) Tx(a) Rz(theta)
+// Tz(d), where the robot file gives a_{j-1}, alpha_{j-1} on joint j; the joint moves about z_j.
+JointTransform dh_transform(const Model& m, int j) {
+  const JointDesc& jd = m.desc.joints[j];
+  ex ct, st;
+  if (jd.type == JointType::revolute) {
+    ex so, co;
+    exact_sin_cos(jd.theta, so, co);
+    ct = m.c[j] * co - m.s[j] * so;
+    st = m.s[j] * co + m.c[j] * so;
+  } else {
+    exact_sin_cos(jd.theta, st, ct);
+  }
+  const ex d = jd.type == JointType::prismatic ? ex(m.q[j]) + jd.d : jd.d;
+  ex ca, sa;
+  exact_sin_cos(jd.alpha, sa, ca);
+  JointTransform t;
+  if (m.desc.convention == Convention::standard_dh) {
+    t.R = {ct, -st * ca, st * sa, st, ct * ca, -ct * sa, 0, sa, ca};
+    t.p = {jd.a * ct, jd.a * st, d};
+    t.axis = {0, sa, ca};  // z_{j-1} in frame j: the last row of R
+    t.axis_at = AxisAt::parent_origin;
+    t.rotor_axis = {0, 0, 1};
+  } else {
+    t.R = {ct, -st, 0, ca * st, ca * ct, -sa, sa * st, sa * ct, ca};
+    t.p = {jd.a, -sa * d, ca * d};
+    t.axis = {0, 0, 1};
+    t.axis_at = AxisAt::own_origin;
+    t.rotor_axis = {0, -sa, ca};  // z_j in frame j-1: the last column of R
+  }
+  for (auto& e : t.R) e = m.canon(e);
+  for (auto& e : t.p) e = m.canon(e);
+  return t;
+}
+
+// Link j's reference point relative to o_j. previous_frame puts it at o_{j-1}, which must be a
+// point fixed in link j: on joint j's axis, so joint j must be revolute, and with modified DH
+// the axis must pass through o_{j-1} (a = 0 on joint j).
+void set_reference(const Model& m, int j, JointTransform& t) {
+  t.ref = {0, 0, 0};
+  t.ref_is_origin = m.desc.reference == InertialReference::own_frame;
+  if (t.ref_is_origin) return;
+  const JointDesc& jd = m.desc.joints[j];
+  const std::string i = std::to_string(j + 1), i0 = std::to_string(j);
+  if (jd.type == JointType::prismatic)
+    throw InputError(jd.pos, "inertial_reference previous_frame needs joint " + i +
+                                 " to be revolute: the origin of frame " + i0 + " is not fixed in link " + i +
+                                 " (use own_frame)");
+  for (int k = 0; k < 3; ++k) {
+    // -(R^T p)_k: o_{j-1} - o_j in frame j axes.
+    t.ref[k] = m.canon(-(t.R[k] * t.p[0] + t.R[3 + k] * t.p[1] + t.R[6 + k] * t.p[2]));
+    if (depends_on_joint(m, t.ref[k], j))
+      throw InputError(jd.pos, "inertial_reference previous_frame: the origin of frame " + i0 + " is not fixed in link " +
+                                   i + " (with modified DH it must lie on joint " + i + "'s axis, i.e. a = 0 on joint " + i +
+                                   "; use own_frame)");
+  }
+}
+
 }  // namespace
 
 GiNaC::ex Model::canon(const ex& f) const {
-  ReduceSquares rs(angles);
+  ReduceSquares rs(s, c);
   ex e = f.expand();
   ex r = rs(e);
   return r.is_equal(e) ? e : r.expand();
-}
-
-GiNaC::lst Model::variables() const {
-  GiNaC::lst v;
-  for (const auto& a : angles) v.append(a.s), v.append(a.c);
-  for (int j = 0; j < n; ++j) v.append(q[j]);
-  for (int j = 0; j < n; ++j) v.append(qd[j]);
-  for (int j = 0; j < n; ++j) v.append(qdd[j]);
-  for (int j = 0; j < n; ++j) v.append(sigma[j]);
-  for (int j = 0; j < n; ++j) v.append(sigmad[j]);
-  for (int j = 0; j < n; ++j) v.append(sgn[j]);
-  return v;
-}
-
-bool Model::is_constant(const ex& f) const {
-  for (const auto& v : variables())
-    if (f.has(v)) return false;
-  return true;
 }
 
 Model build_model(const RobotDescription& desc) {
@@ -122,6 +130,9 @@ Model build_model(const RobotDescription& desc) {
     m.qdd.emplace_back("qdd" + k);
     m.sigma.emplace_back("sigma" + k);
     m.sigmad.emplace_back("sigmad" + k);
+    m.s.emplace_back("s" + k);
+    m.c.emplace_back("c" + k);
+    m.sgn.emplace_back("sgn" + k);
   }
   static const char* pnames[10] = {"m", "mx", "my", "mz", "Ixx", "Ixy", "Ixz", "Iyy", "Iyz", "Izz"};
   for (int i = 1; i <= n; ++i)
@@ -144,120 +155,31 @@ Model build_model(const RobotDescription& desc) {
       m.theta_names.push_back("fc" + std::to_string(j + 1));
     }
   }
-  for (int j = 0; j < n; ++j) m.sgn.emplace_back("sgn" + std::to_string(j + 1));
   for (const auto& nm : m.theta_names) m.theta.emplace_back(nm);
-
-  // Angle variables are created on demand, one per distinct coefficient vector.
-  auto angle_of = [&](const std::vector<int>& coeff) -> const AngleVar& {
-    for (const auto& a : m.angles)
-      if (a.coeff == coeff) return a;
-    std::string idx;
-    for (int j = 0; j < n; ++j)
-      if (coeff[j] != 0) idx += std::to_string(j + 1);
-    AngleVar a{GiNaC::realsymbol("s" + idx), GiNaC::realsymbol("c" + idx), coeff};
-    m.angles.push_back(a);
-    return m.angles.back();
-  };
-  auto materialize = [&](const PendingRotation& pr) -> matrix {
-    bool any = false;
-    for (int c : pr.coeff) any = any || c != 0;
-    ex s, c;
-    if (any) {
-      const AngleVar& a = angle_of(pr.coeff);
-      ex so, co;
-      exact_sin_cos(pr.offset, so, co);
-      s = a.s * co + a.c * so;
-      c = a.c * co - a.s * so;
-    } else {
-      exact_sin_cos(pr.offset, s, c);
-    }
-    matrix R = pr.Q.mul(rot_z(s, c)).mul(rot_x(pr.beta));
-    for (unsigned r = 0; r < 3; ++r)
-      for (unsigned k = 0; k < 3; ++k) R(r, k) = m.canon(R(r, k));
-    return R;
-  };
-
-  PendingRotation pr;
-  pr.coeff.assign(n, 0);
-  // Applies Rz(psi) with psi = coeff_j q_j + offset on the right of the pending rotation.
-  auto apply_rz = [&](int joint, const ex& offset) {
-    int k = multiple_of_pi(pr.beta);
-    if (k < 0) {
-      pr.Q = materialize(pr);
-      pr.coeff.assign(n, 0);
-      pr.offset = 0;
-      pr.beta = 0;
-      k = 0;
-    }
-    int sgn = k == 0 ? 1 : -1;  // Rx(pi) Rz(t) = Rz(-t) Rx(pi)
-    if (joint >= 0) pr.coeff[joint] += sgn;
-    pr.offset += sgn * offset;
-  };
-
-  m.frames.resize(n + 1);
-  m.frames[0].R = GiNaC::ex_to<matrix>(GiNaC::unit_matrix(3));
-  m.frames[0].p = matrix(3, 1);
-  m.axis_point.resize(n);
-  m.axis_dir.resize(n);
-  auto col = [](const matrix& R, int c) { return matrix(3, 1, GiNaC::lst{R(0, c), R(1, c), R(2, c)}); };
-  for (int i = 1; i <= n; ++i) {
-    const JointDesc& jd = desc.joints[i - 1];
-    const bool rev = jd.type == JointType::revolute;
-    const Frame& prev = m.frames[i - 1];
-    Frame& f = m.frames[i];
-    ex dvar = rev ? jd.d : ex(m.q[i - 1]) + jd.d;
-    if (desc.convention == Convention::standard_dh) {
-      // A_i = Rz(theta_i) Tz(d_i) Tx(a_i) Rx(alpha_i); joint i moves about z_{i-1} through o_{i-1}.
-      m.axis_point[i - 1] = prev.p;
-      m.axis_dir[i - 1] = col(prev.R, 2);
-      apply_rz(rev ? i - 1 : -1, jd.theta);
-      pr.beta += jd.alpha;
-      f.R = materialize(pr);
-      matrix x = col(f.R, 0), zprev = col(prev.R, 2);
-      for (int r = 0; r < 3; ++r) f.p(r, 0) = m.canon(prev.p(r, 0) + dvar * zprev(r, 0) + jd.a * x(r, 0));
-    } else {
-      // Modified DH (Craig): A_i = Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(theta_i) Tz(d_i), where the
-      // robot file gives a_{i-1}, alpha_{i-1} on joint i. Joint i moves about z_i through o_i.
-      matrix xprev = col(prev.R, 0);
-      pr.beta += jd.alpha;
-      apply_rz(rev ? i - 1 : -1, jd.theta);
-      f.R = materialize(pr);
-      matrix z = col(f.R, 2);
-      for (int r = 0; r < 3; ++r) f.p(r, 0) = m.canon(prev.p(r, 0) + jd.a * xprev(r, 0) + dvar * z(r, 0));
-      matrix pa(3, 1);
-      for (int r = 0; r < 3; ++r) pa(r, 0) = m.canon(prev.p(r, 0) + jd.a * xprev(r, 0));
-      m.axis_point[i - 1] = pa;
-      m.axis_dir[i - 1] = z;
-    }
+  for (int k = 0; k < 3; ++k) m.gravity[k] = desc.gravity[k];
+  for (int j = 0; j < n; ++j) {
+    JointTransform t = dh_transform(m, j);
+    set_reference(m, j, t);
+    m.joints.push_back(t);
   }
   return m;
-}
-
-GiNaC::matrix reference_point(const Model& m, int link) {
-  if (m.desc.reference == InertialReference::own_frame) return m.frames[link].p;
-  return m.frames[link - 1].p;
 }
 
 std::vector<GiNaC::ex> nominal_standard_parameters(const Model& m, bool* complete) {
   std::vector<ex> th(m.N(), ex(0));
   bool all = true;
-  for (int i = 1; i <= m.n; ++i) {
-    const JointDesc& jd = m.desc.joints[i - 1];
+  for (int i = 0; i < m.n; ++i) {
+    const JointDesc& jd = m.desc.joints[i];
     if (!jd.inertial) {
       all = false;
       continue;
     }
     const InertialData& d = *jd.inertial;
-    // Reference point in frame-i coordinates (constant: checked when the model is derived).
-    matrix pref = reference_point(m, i), pi = m.frames[i].p, R = m.frames[i].R;
+    // The centre of mass relative to the reference point, frame-i axes.
     ex r[3];
-    for (int k = 0; k < 3; ++k) {
-      ex o = 0;
-      for (int l = 0; l < 3; ++l) o += R(l, k) * (pref(l, 0) - pi(l, 0));
-      r[k] = d.com[k] - m.canon(o);
-    }
+    for (int k = 0; k < 3; ++k) r[k] = (d.com[k] - m.joints[i].ref[k]).expand();
     const ex& mass = d.mass;
-    ex* t = &th[10 * (i - 1)];
+    ex* t = &th[10 * i];
     t[0] = mass;
     t[1] = mass * r[0], t[2] = mass * r[1], t[3] = mass * r[2];
     // Parallel-axis theorem for tensor elements (I_xy = -int xy dm).

@@ -1,45 +1,53 @@
 #pragma once
 // Stage 2 of the generator pipeline: model.
-// Turns a RobotDescription into symbols and frames: joint variables, the standard-parameter
-// ordering, and every frame's rotation and origin as exact expressions.
+// Turns a RobotDescription into symbols and joint transforms: the joint variables, the
+// standard-parameter ordering, and for every joint the transform from the frame of the previous
+// link to its own as small exact expressions in the sine and cosine of that one joint's angle.
+// Nothing here multiplies transforms together: the derivation (stage 3) composes them
+// recursively, one link at a time, so no expression grows with the length of the chain.
 //
-// Coordinates. Revolute joints enter only through sines and cosines of "angle variables"
-// phi_k = sum_j L_kj q_j. Consecutive parallel revolute axes are merged into one absolute angle
-// (q2 + q3 for the SMART-3), so the angle sums of parallel axes are computed once and directly.
-// L is triangular with +-1 on the diagonal, so phi is just another set of independent
-// coordinates: s_k, c_k are then independent except for s_k^2 + c_k^2 = 1, and reducing every
-// s_k^e (e >= 2) with it gives a canonical form in which an expression is zero iff it reads 0.
-// That is what lets the base parameters be decided exactly, with no floating-point threshold.
+// Trigonometry. A revolute joint j enters only through s_j = sin(q_j), c_j = cos(q_j). These are
+// independent except for s_j^2 + c_j^2 = 1; canon() reduces every s_j^e (e >= 2) with it, so an
+// expression that is identically zero reads 0 once expanded and canonical.
 #include "parse.hpp"
 
 #include <ginac/ginac.h>
 
+#include <array>
 #include <string>
 #include <vector>
 
 namespace dynreg::gen {
 
-struct AngleVar {
-  GiNaC::realsymbol s, c;  // sin(phi), cos(phi)
-  std::vector<int> coeff;  // phi = sum_j coeff[j] * q_j
-};
+using V3 = std::array<GiNaC::ex, 3>;
+using M3 = std::array<GiNaC::ex, 9>;  // row-major
 
-struct Frame {
-  GiNaC::matrix R{3, 3};  // orientation of the frame in frame 0
-  GiNaC::matrix p{3, 1};  // origin in frame 0
+// Joint j moves link j relative to link j-1 (link 0 = the base). Its axis passes through the
+// origin of frame j-1 (standard DH: axis z_{j-1}) or of frame j (modified DH: axis z_j).
+enum class AxisAt { parent_origin, own_origin };
+
+struct JointTransform {
+  M3 R;   // orientation of frame j in frame j-1 (entries in s_j, c_j and constants)
+  V3 p;   // o_j - o_{j-1} in frame j-1 axes (depends on q_j for a prismatic joint)
+  V3 axis;  // unit axis of the joint in frame j axes (constant)
+  AxisAt axis_at = AxisAt::parent_origin;
+  // Link j's inertial reference point minus o_j, in frame j axes (constant; zero for own_frame).
+  V3 ref;
+  bool ref_is_origin = true;
+  // For a rotor on this joint: its spin axis in the axes of the link it sits on (link j-1).
+  V3 rotor_axis;
 };
 
 struct Model {
   RobotDescription desc;
   std::string name;
-  int n = 0;                                // degrees of freedom
-  std::vector<GiNaC::realsymbol> q;         // joint variables (only prismatic ones appear polynomially)
-  std::vector<GiNaC::realsymbol> qd, qdd;   // joint velocities, accelerations
-  std::vector<GiNaC::realsymbol> sigma, sigmad;  // reference velocity sigma and its derivative
-  std::vector<AngleVar> angles;
-  std::vector<Frame> frames;                // frames[0] = base, frames[i] = frame of link i
-  // axis_point[i], axis_dir[i]: joint i+1's axis (a point on it and its unit direction), frame 0.
-  std::vector<GiNaC::matrix> axis_point, axis_dir;
+  int n = 0;                                      // degrees of freedom
+  std::vector<GiNaC::realsymbol> q, qd, qdd;      // joint variables and their derivatives
+  std::vector<GiNaC::realsymbol> sigma, sigmad;   // reference velocity sigma and its derivative
+  std::vector<GiNaC::realsymbol> s, c;            // sin(q_j), cos(q_j) (revolute joints only)
+  std::vector<GiNaC::realsymbol> sgn;             // sign(qd_j), with sign(0) = 0
+  std::vector<JointTransform> joints;
+  V3 gravity;                                     // g0 in frame 0
 
   // Standard parameters theta: per link m, mx, my, mz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz (first moments
   // and inertia tensor elements about the reference point, frame-i axes), then I_m per rotor,
@@ -49,16 +57,11 @@ struct Model {
   std::vector<int> rotor_index;  // per joint: index of its I_m in theta, or -1
   // Friction parameters after the rotors, per joint in joint order: f_v then f_c (or -1).
   std::vector<int> viscous_index, coulomb_index;
-  std::vector<GiNaC::realsymbol> sgn;  // sign(qd_j), with sign(0) = 0
   int N() const { return static_cast<int>(theta.size()); }
+  bool revolute(int j) const { return desc.joints[j].type == JointType::revolute; }
 
-  // Derivative with respect to q_j, through the angle variables (d s/dphi = c, d c/dphi = -s).
-  GiNaC::ex dq(const GiNaC::ex& f, int j) const;
-  // Canonical form: expanded, with every s_k^e (e >= 2) reduced by s_k^2 = 1 - c_k^2.
+  // Canonical form: expanded, with every s_j^e (e >= 2) reduced by s_j^2 = 1 - c_j^2.
   GiNaC::ex canon(const GiNaC::ex& f) const;
-  // The variables an expression may depend on, for monomial extraction.
-  GiNaC::lst variables() const;
-  bool is_constant(const GiNaC::ex& f) const;
 };
 
 Model build_model(const RobotDescription& desc);
@@ -70,9 +73,6 @@ Model build_model(const RobotDescription& desc);
 // (2t/(1+t^2), (1-t^2)/(1+t^2)) with t = the double nearest tan(angle/2), taken exactly, which
 // moves the angle by about one unit in the last place of a double.
 void exact_sin_cos(const GiNaC::ex& angle, GiNaC::ex& s, GiNaC::ex& c);
-
-// The reference point of link i's inertial parameters (1-based link index), in frame 0.
-GiNaC::matrix reference_point(const Model& m, int link);
 
 // Nominal standard parameters theta from the robot file's inertial data (exact). Links without
 // data and rotors without inertia give zeros; `complete` tells whether everything was given.

@@ -158,7 +158,7 @@ Dag::Signed Dag::horner(std::vector<Term> terms) {
 
 void Dag::bind(int var, const ex& e) {
   std::vector<Term> t = terms_of(e);
-  if (t.empty()) throw std::logic_error("optimize: an intermediate quantity is zero");
+  if (t.empty()) throw std::logic_error("optimize: an intermediate quantity is zero (simplify the program first)");
   Signed r = horner(std::move(t));
   vars_[var].node = r.node;
   vars_[var].negated = r.neg;
@@ -203,6 +203,29 @@ OpCount Dag::count(const std::vector<int>& outputs) const {
       if (!twin) c.add += static_cast<long>(vars_[v].angle.size()) - 1;
     }
   return c;
+}
+
+OptimizedProgram optimize_program(const Program& p, const std::vector<CodeVar>& inputs, Factoring f) {
+  std::vector<CodeVar> vars = inputs;
+  std::vector<int> step_var;
+  for (const auto& st : p.steps) {
+    step_var.push_back(static_cast<int>(vars.size()));
+    vars.push_back(CodeVar{st.symbol, CodeVar::bound, st.name, {}});
+  }
+  std::vector<ex> all;
+  for (const auto& st : p.steps) all.push_back(st.value);
+  for (const auto& o : p.outputs) all.push_back(o.value);
+  OptimizedProgram r{Dag(vars), {}, step_var, {}, naive_count(all, inputs), {}};
+  for (size_t k = 0; k < p.steps.size(); ++k) {
+    const size_t before = r.dag.nodes().size();
+    r.dag.bind(step_var[k], p.steps[k].value);
+    r.node_step.resize(r.dag.nodes().size(), -1);
+    for (size_t id = before; id < r.dag.nodes().size(); ++id) r.node_step[id] = static_cast<int>(k);
+  }
+  for (const auto& o : p.outputs) r.outputs.push_back(r.dag.add_output(o.value, f == Factoring::horner));
+  r.node_step.resize(r.dag.nodes().size(), -1);
+  r.after = r.dag.count(r.outputs);
+  return r;
 }
 
 OpCount naive_count(const std::vector<ex>& outputs, const std::vector<CodeVar>& vars) {

@@ -4,6 +4,8 @@
 // polynomial is factored by a greedy multivariate Horner scheme, and identical subexpressions
 // are shared across all outputs of a function by hash-consing (GiNaC has no CSE of its own).
 // Each sine and cosine of an angle variable is one node, computed once.
+#include "program.hpp"
+
 #include <ginac/ginac.h>
 
 #include <map>
@@ -73,6 +75,21 @@ class Dag {
   std::vector<Node> nodes_;
   std::map<std::tuple<int, int, int, double>, int> index_;
 };
+
+// A program as an expression DAG: every step Horner-factored and bound to its node, every
+// identical subexpression shared (hash-consing), sines and cosines one node each.
+struct OptimizedProgram {
+  Dag dag;
+  std::vector<int> outputs;     // node of each program output (-1: exact zero)
+  std::vector<int> step_var;    // var index of each program step
+  std::vector<int> node_step;   // per node: the step whose binding created it (-1: none)
+  OpCount before, after;        // as derived (each step expanded, nothing shared) / optimized
+};
+
+// `inputs`: the program's input symbols as code variables (C names), then sin/cos of joints.
+// Factoring::none keeps every output an expanded sum (the --naive print).
+enum class Factoring { horner, none };
+OptimizedProgram optimize_program(const Program& p, const std::vector<CodeVar>& inputs, Factoring f);
 
 // Operation count of the expressions as they stand (expanded, nothing shared, every sin/cos
 // evaluated where it occurs): the "before optimization" figure.

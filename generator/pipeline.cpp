@@ -4,6 +4,21 @@
 
 namespace dynreg::gen {
 
+std::vector<OptimizedProgram> optimize_functions(const Model& m, const std::vector<AbiFunction>& fns, Print print) {
+  std::vector<OptimizedProgram> out;
+  for (const auto& f : fns) {
+    if (print == Print::optimized) {
+      out.push_back(optimize_program(f.program, f.inputs, Factoring::horner));
+      continue;
+    }
+    Program flat;
+    std::vector<GiNaC::ex> e = flatten(f.program, [&](const GiNaC::ex& x) { return m.canon(x); });
+    for (size_t k = 0; k < e.size(); ++k) flat.outputs.push_back(Output{f.program.outputs[k].lhs, e[k], f.program.outputs[k].comment});
+    out.push_back(optimize_program(flat, f.inputs, Factoring::none));
+  }
+  return out;
+}
+
 PipelineResult run_pipeline(const std::string& file, const EmitOptions& opt, const std::function<void(const char*)>& stage) {
   PipelineResult p;
   auto step = [&](const char* what, double& seconds, auto&& fn) {
@@ -13,17 +28,20 @@ PipelineResult run_pipeline(const std::string& file, const EmitOptions& opt, con
     seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (stage) stage(nullptr);
   };
+  DerivedPrograms derived;
+  std::vector<OptimizedProgram> optimized;
   step("reading the robot file", p.seconds_parse, [&] {
     p.desc = parse_robot_file(file);
     p.model = build_model(p.desc);
+    p.extra = extra_inputs(p.model);
   });
-  step("deriving kinematics and dynamics", p.seconds_derive, [&] {
-    p.kinematics = derive_kinematics(p.model);
-    p.dynamics = derive_dynamics(p.model);
+  step("deriving the recursive programs", p.seconds_derive, [&] { derived = derive_programs(p.model, p.extra); });
+  step("finding base parameters", p.seconds_reduce, [&] {
+    p.base = reduce_base_parameters(p.model, derived.regressor_std_id);
+    p.functions = abi_functions(p.model, express_in_base_parameters(p.model, derived, p.base), p.extra);
   });
-  step("finding base parameters", p.seconds_reduce, [&] { p.base = reduce_base_parameters(p.model, p.dynamics); });
-  step("optimizing and emitting code", p.seconds_emit,
-       [&] { p.code = emit_code(p.model, p.kinematics, p.dynamics, p.base, opt); });
+  step("optimizing", p.seconds_optimize, [&] { optimized = optimize_functions(p.model, p.functions, opt.print); });
+  step("emitting code", p.seconds_emit, [&] { p.code = emit_code(p.model, p.base, p.functions, optimized, opt); });
   return p;
 }
 

@@ -1,6 +1,8 @@
 #pragma once
-// The whole generator pipeline in one call: parse -> model -> derive -> reduce -> optimize/emit.
-// Used by the CLI, the tests (staleness, determinism) and bench (generation time, GiNaC baseline).
+// The whole generator pipeline in one call:
+//   parse -> model -> derive (programs) -> reduce (base parameters) -> optimize -> emit.
+// (write is the caller's: the CLI writes the files, the tests compare them.)
+// Used by the CLI, the tests (staleness, determinism) and bench (generation time).
 #include "emit.hpp"
 
 #include <functional>
@@ -11,17 +13,21 @@ namespace dynreg::gen {
 struct PipelineResult {
   RobotDescription desc;
   Model model;
-  Kinematics kinematics;
-  Dynamics dynamics;
+  ExtraInputs extra;
   BaseParameters base;
+  std::vector<AbiFunction> functions;
   GeneratedCode code;
-  double seconds_parse = 0, seconds_derive = 0, seconds_reduce = 0, seconds_emit = 0;
-  double seconds_total() const { return seconds_parse + seconds_derive + seconds_reduce + seconds_emit; }
+  double seconds_parse = 0, seconds_derive = 0, seconds_reduce = 0, seconds_optimize = 0, seconds_emit = 0;
+  double seconds_total() const { return seconds_parse + seconds_derive + seconds_reduce + seconds_optimize + seconds_emit; }
 };
 
 // `stage` is called with a description before each stage and with nullptr after it, so a caller
 // can report progress; it may be empty.
 PipelineResult run_pipeline(const std::string& robot_file, const EmitOptions& opt,
                             const std::function<void(const char*)>& stage = {});
+
+// Stage 5 for every function: the optimized DAG of its program (the flattened program, nothing
+// factored, for Print::naive).
+std::vector<OptimizedProgram> optimize_functions(const Model& m, const std::vector<AbiFunction>& fns, Print print);
 
 }  // namespace dynreg::gen

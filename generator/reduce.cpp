@@ -2,6 +2,7 @@
 #include "reduce.hpp"
 
 #include <algorithm>
+#include <random>
 #include <map>
 #include <sstream>
 
@@ -22,38 +23,59 @@ struct KeyLess {
 };
 using SparseVec = std::map<Key, ex, KeyLess>;
 
-bool zero(const ex& e) { return e.is_zero() || e.normal().is_zero(); }
+// Exact arithmetic: rationals stay GiNaC numbers (no normal() needed); algebraic constants such
+// as sqrt(3) from a DH angle are brought to normal form.
+ex simplify(const ex& e) { return GiNaC::is_a<GiNaC::numeric>(e) ? e : e.normal(); }
+bool zero(const ex& e) { return e.is_zero() || (!GiNaC::is_a<GiNaC::numeric>(e) && e.normal().is_zero()); }
 
-SparseVec to_sparse(const Model& m, const matrix& Y, int col) {
-  SparseVec v;
-  GiNaC::lst vars = m.variables();
-  auto has_var = [&](const ex& f) {
-    for (const auto& x : vars)
-      if (f.has(x)) return true;
-    return false;
-  };
-  for (unsigned i = 0; i < Y.rows(); ++i) {
-    ex e = Y(i, col);
-    if (e.is_zero()) continue;
-    auto add_term = [&](const ex& t) {
-      ex coeff = 1, mono = 1;
-      if (GiNaC::is_a<GiNaC::mul>(t)) {
-        for (size_t k = 0; k < t.nops(); ++k) (has_var(t.op(k)) ? mono : coeff) *= t.op(k);
-      } else {
-        (has_var(t) ? mono : coeff) = t;
-      }
-      Key key{static_cast<int>(i), mono};
-      auto it = v.find(key);
-      if (it == v.end()) v.emplace(key, coeff);
-      else it->second += coeff;
-    };
-    if (GiNaC::is_a<GiNaC::add>(e))
-      for (size_t k = 0; k < e.nops(); ++k) add_term(e.op(k));
-    else
-      add_term(e);
+// Exact random states for the regressor program: sin and cos of every revolute joint as the
+// rational point (2t/(1+t^2), (1-t^2)/(1+t^2)) of t = a/b, the other inputs small rationals.
+// The generator is seeded, so the decision is the same on every run.
+class ExactSampler {
+ public:
+  explicit ExactSampler(const Model& m) : m_(m), rng_(20260601u) {}
+  ExactValues next() {
+    ExactValues v;
+    for (int j = 0; j < m_.n; ++j) {
+      GiNaC::numeric t = rational(), d = 1 + t * t;
+      v[m_.s[j]] = 2 * t / d;
+      v[m_.c[j]] = (1 - t * t) / d;
+      v[m_.q[j]] = rational();
+      v[m_.qd[j]] = integer();
+      v[m_.qdd[j]] = integer();
+      v[m_.sgn[j]] = (rng_() & 1) ? 1 : -1;
+    }
+    return v;
   }
-  for (auto it = v.begin(); it != v.end();) it = zero(it->second) ? v.erase(it) : std::next(it);
-  return v;
+
+ private:
+  // Small heights keep the exact arithmetic fast (the numbers grow along the chain); the rank
+  // is still decided on many more rows than columns, and confirmed on extra states.
+  GiNaC::numeric rational() {
+    long a = static_cast<long>(rng_() % 61) - 30, b = static_cast<long>(rng_() % 29) + 1;
+    return GiNaC::numeric(a, b);
+  }
+  GiNaC::numeric integer() { return GiNaC::numeric(static_cast<long>(rng_() % 19) - 9); }
+  const Model& m_;
+  std::mt19937 rng_;
+};
+
+// The regressor's columns, stacked over `samples` exact states: column j as (row, 1) -> value.
+std::vector<SparseVec> sampled_columns(const Model& m, const Program& Y, int samples, ExactSampler& sampler,
+                                       std::vector<SparseVec> cols) {
+  const int n = m.n, N = m.N();
+  cols.resize(N);
+  int row0 = 0;
+  for (const auto& c : cols)
+    for (const auto& [k, val] : c) row0 = std::max(row0, k.first + 1);
+  row0 = (row0 + n - 1) / n * n;
+  for (int s = 0; s < samples; ++s) {
+    std::vector<ex> y = evaluate_exactly(Y, sampler.next());
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < N; ++j)
+        if (!zero(y[i * N + j])) cols[j].emplace(Key{row0 + s * n + i, ex(1)}, y[i * N + j]);
+  }
+  return cols;
 }
 
 void axpy(SparseVec& v, const ex& a, const SparseVec& b) {  // v -= a b
@@ -61,7 +83,7 @@ void axpy(SparseVec& v, const ex& a, const SparseVec& b) {  // v -= a b
     auto it = v.find(k);
     if (it == v.end()) v.emplace(k, -a * c);
     else {
-      it->second = (it->second - a * c).normal();
+      it->second = simplify(it->second - a * c);
       if (zero(it->second)) v.erase(it);
     }
   }
@@ -76,7 +98,7 @@ struct RowSpace {
     for (size_t b = 0; b < rows.size(); ++b) {
       ex a = r[pivot[b]];
       if (zero(a)) continue;
-      for (size_t j = 0; j < r.size(); ++j) r[j] = (r[j] - a * rows[b][j]).normal();
+      for (size_t j = 0; j < r.size(); ++j) r[j] = simplify(r[j] - a * rows[b][j]);
     }
     for (const auto& x : r)
       if (!zero(x)) return false;
@@ -87,11 +109,11 @@ struct RowSpace {
     int pv = 0;
     while (zero(r[pv])) ++pv;
     ex s = r[pv];
-    for (auto& x : r) x = (x / s).normal();
+    for (auto& x : r) x = simplify(x / s);
     for (auto& row : rows) {  // keep the basis reduced at the new pivot too
       ex a = row[pv];
       if (zero(a)) continue;
-      for (size_t j = 0; j < row.size(); ++j) row[j] = (row[j] - a * r[j]).normal();
+      for (size_t j = 0; j < row.size(); ++j) row[j] = simplify(row[j] - a * r[j]);
     }
     rows.push_back(r);
     pivot.push_back(pv);
@@ -99,38 +121,70 @@ struct RowSpace {
   }
 };
 
-matrix combine(const std::vector<matrix>& cols, const std::vector<int>& idx, const matrix& Minv, int d,
-               const Model& m) {
-  matrix r(cols[0].rows(), cols[0].cols());
-  for (size_t k = 0; k < idx.size(); ++k) {
-    ex w = Minv(k, d);
-    if (w.is_zero()) continue;
-    r = r.add(cols[idx[k]].mul_scalar(w));
-  }
-  for (unsigned i = 0; i < r.rows(); ++i)
-    for (unsigned j = 0; j < r.cols(); ++j) r(i, j) = m.canon(r(i, j));
-  return r;
-}
-
 std::string ex_str(const ex& e) {
   std::ostringstream os;
   os << e;
   return os.str();
 }
 
-}  // namespace
+// Forward elimination over the columns in `order`: the independent ones, and every dependent
+// column as a combination of the independent ones before it.
+struct Elimination {
+  std::vector<int> ind;                  // independent columns
+  std::vector<std::vector<ex>> beta;     // column j = sum_l beta[j][l] * column ind[l]
+  std::vector<int> zero_columns;
+};
 
-BaseParameters reduce_base_parameters(const Model& m, const Dynamics& dyn) {
-  const int N = m.N(), n = m.n;
-  // --- automatic: forward elimination over the columns of Y_std in parameter order ---
+Elimination eliminate(const std::vector<SparseVec>& cols, const std::vector<int>& order) {
   struct BasisVec {
     SparseVec v;
     Key pivot;
     std::vector<ex> T;  // v = sum_l T[l] * (independent column l)
   };
   std::vector<BasisVec> basis;
-  std::vector<int> ind;                                   // independent columns
-  std::vector<std::vector<ex>> beta(N, std::vector<ex>());  // column j = sum_l beta[j][l] * column ind[l]
+  Elimination el;
+  el.beta.assign(cols.size(), std::vector<ex>());
+  for (int j : order) {
+    SparseVec v = cols[j];
+    if (v.empty()) {
+      el.zero_columns.push_back(j);
+      continue;
+    }
+    std::vector<ex> alpha(basis.size());
+    for (size_t b = 0; b < basis.size(); ++b) {
+      auto it = v.find(basis[b].pivot);
+      alpha[b] = it == v.end() ? ex(0) : it->second;
+      if (!zero(alpha[b])) axpy(v, alpha[b], basis[b].v);
+    }
+    // column j = sum_b alpha_b basis_b + v
+    std::vector<ex> comb(el.ind.size() + 1, ex(0));
+    for (size_t b = 0; b < basis.size(); ++b)
+      for (size_t l = 0; l < basis[b].T.size(); ++l) comb[l] += alpha[b] * basis[b].T[l];
+    if (v.empty()) {
+      comb.pop_back();
+      for (auto& c : comb) c = simplify(c);
+      el.beta[j] = comb;
+      continue;
+    }
+    BasisVec nb;
+    nb.pivot = v.begin()->first;
+    ex s = v.begin()->second;
+    for (auto& [k, c] : v) c = simplify(c / s);
+    nb.v = v;
+    nb.T.assign(el.ind.size() + 1, ex(0));
+    for (size_t l = 0; l < el.ind.size(); ++l) nb.T[l] = simplify(-comb[l] / s);
+    nb.T[el.ind.size()] = 1 / s;
+    for (auto& bv : basis) bv.T.push_back(0);
+    el.ind.push_back(j);
+    basis.push_back(std::move(nb));
+  }
+  return el;
+}
+
+}  // namespace
+
+BaseParameters reduce_base_parameters(const Model& m, const Program& regressor_std_id) {
+  const int N = m.N(), n = m.n;
   BaseParameters bp;
   // Processing order decides which parameter of a group leads it (the earliest independent one).
   // Link by link, with m, mz, Iyy last and rotors at the very end: these are the ones the
@@ -142,40 +196,25 @@ BaseParameters reduce_base_parameters(const Model& m, const Dynamics& dyn) {
   for (int i = 0; i < n; ++i)
     for (int k : within) order.push_back(10 * i + k);
   for (int j = 10 * n; j < N; ++j) order.push_back(j);
-  for (int j : order) {
-    SparseVec v = to_sparse(m, dyn.Y_std, j);
-    if (v.empty()) {
-      bp.unidentifiable.push_back(j);
-      continue;
-    }
-    std::vector<ex> alpha(basis.size());
-    for (size_t b = 0; b < basis.size(); ++b) {
-      auto it = v.find(basis[b].pivot);
-      alpha[b] = it == v.end() ? ex(0) : it->second;
-      if (!zero(alpha[b])) axpy(v, alpha[b], basis[b].v);
-    }
-    // column j = sum_b alpha_b basis_b + v
-    std::vector<ex> comb(ind.size() + 1, ex(0));
-    for (size_t b = 0; b < basis.size(); ++b)
-      for (size_t l = 0; l < basis[b].T.size(); ++l) comb[l] += alpha[b] * basis[b].T[l];
-    if (v.empty()) {
-      comb.pop_back();
-      for (auto& c : comb) c = c.normal();
-      beta[j] = comb;
-      continue;
-    }
-    BasisVec nb;
-    nb.pivot = v.begin()->first;
-    ex s = v.begin()->second;
-    for (auto& [k, c] : v) c = (c / s).normal();
-    nb.v = v;
-    nb.T.assign(ind.size() + 1, ex(0));
-    for (size_t l = 0; l < ind.size(); ++l) nb.T[l] = (-comb[l] / s).normal();
-    nb.T[ind.size()] = 1 / s;
-    for (auto& b : basis) b.T.push_back(0);
-    ind.push_back(j);
-    basis.push_back(std::move(nb));
+  // Enough states for N columns, then two more at a time until the rank stops growing: a
+  // dependency found on random states holds as an identity unless every extra state happens
+  // to lie on a proper algebraic subset.
+  ExactSampler sampler(m);
+  int samples = (N + n - 1) / n + 2;
+  std::vector<SparseVec> cols = sampled_columns(m, regressor_std_id, samples, sampler, {});
+  Elimination el = eliminate(cols, order);
+  for (;;) {
+    cols = sampled_columns(m, regressor_std_id, 2, sampler, cols);
+    samples += 2;
+    Elimination more = eliminate(cols, order);
+    const bool stable = more.ind == el.ind;
+    el = std::move(more);
+    if (stable) break;
   }
+  bp.samples = samples;
+  bp.unidentifiable = el.zero_columns;
+  std::vector<int> ind = el.ind;
+  std::vector<std::vector<ex>>& beta = el.beta;
   const int p = static_cast<int>(ind.size());
   // P_a: pi_k = theta_ind[k] + sum_{dependent j} beta[j][k] theta_j
   // Base parameters in standard-parameter order of their leads.
@@ -276,22 +315,6 @@ BaseParameters reduce_base_parameters(const Model& m, const Dynamics& dyn) {
   }
   bp.lead = ind;
   bp.Minv = Minv;
-  // Y = Y_a M^-1 (M = 1 for the automatic set), likewise B, C, g.
-  std::vector<matrix> Ycols(N), Yidcols(N);
-  for (int j = 0; j < N; ++j) {
-    Ycols[j] = matrix(n, 1);
-    Yidcols[j] = matrix(n, 1);
-    for (int i = 0; i < n; ++i) Ycols[j](i, 0) = dyn.Y_std(i, j), Yidcols[j](i, 0) = dyn.Y_std_id(i, j);
-  }
-  bp.Y = matrix(n, p);
-  bp.Y_id = matrix(n, p);
-  for (int d = 0; d < p; ++d) {
-    matrix y = combine(Ycols, ind, Minv, d, m), yid = combine(Yidcols, ind, Minv, d, m);
-    for (int i = 0; i < n; ++i) bp.Y(i, d) = y(i, 0), bp.Y_id(i, d) = yid(i, 0);
-    bp.B.push_back(combine(dyn.B, ind, Minv, d, m));
-    bp.C.push_back(combine(dyn.C, ind, Minv, d, m));
-    bp.g.push_back(combine(dyn.g, ind, Minv, d, m));
-  }
   return bp;
 }
 

@@ -1,9 +1,17 @@
 #pragma once
 // Stage 4 of the generator pipeline: reduce (base parameters).
-// Finds a minimal set of base parameters pi = P theta with Y_std = Y P, exactly: the columns of
-// Y_std are vectors over the rationals in the basis of canonical monomials, and exact Gaussian
-// elimination (no floating-point rank threshold) decides which are independent. A declared set
-// (robot file `base_parameters`) is verified against it: same span, minimal, and then Y = Y_a M^-1.
+// Finds a minimal set of base parameters pi = P theta with Y_std = Y P, exactly and without
+// expanding the regressor: the standard-parameter regressor program is evaluated exactly (in
+// rational arithmetic) at random rational states -- sines and cosines as rational points of the
+// unit circle -- and exact Gaussian elimination over the stacked values decides which columns
+// are independent and gives every dependent column as an exact combination of earlier ones. No
+// floating-point threshold decides anything; a dependency is accepted only when more samples
+// leave the rank unchanged. A declared set (robot file `base_parameters`) is verified against
+// it: same span, minimal, and then Y = Y_a M^-1.
+//
+// Then every program of the derivation is expressed in the base parameters: regressor columns
+// are recombined, and programs with the parameters as symbols get theta = theta*(pi), a
+// standard-parameter vector with P theta* = pi (the lead parameters of the groups).
 #include "derive.hpp"
 
 #include <string>
@@ -16,17 +24,28 @@ struct BaseParameters {
   std::vector<std::string> names;   // pi_1..pi_p
   std::vector<GiNaC::ex> values;    // pi_k as an expression of the standard-parameter symbols
   GiNaC::matrix P;                  // p x N, exact: pi = P theta
-  GiNaC::matrix Y, Y_id;            // n x p
-  std::vector<GiNaC::matrix> B, C, g;  // per base parameter
   std::vector<int> unidentifiable;  // standard parameters with a zero column (drop out entirely)
   // Y = Y_std[:, lead] * Minv: the independent standard columns and the change of basis to the
-  // declared set (identity for the automatic set). Lets other formulations (derive_ne) produce
-  // the base regressor from standard-parameter columns.
+  // declared set (identity for the automatic set).
   std::vector<int> lead;
   GiNaC::matrix Minv;
+  int samples = 0;                  // states the decision was taken on
   int p() const { return static_cast<int>(names.size()); }
 };
 
-BaseParameters reduce_base_parameters(const Model& m, const Dynamics& dyn);
+BaseParameters reduce_base_parameters(const Model& m, const Program& regressor_std_id);
+
+// The programs of the C ABI over the base parameters pi (symbols `pi`).
+struct BasePrograms {
+  Program regressor, regressor_id, regressor_std, regressor_transpose_times;
+  Program inverse_dynamics, regressor_times, mass_matrix, coriolis_matrix, gravity;
+  Program base_parameters, nominal_standard_parameters;
+  Program position, jacobian, jacobian_dot_times, geometric_jacobian;
+  std::vector<GiNaC::realsymbol> pi;     // inputs of the programs that take pi
+  std::vector<GiNaC::realsymbol> theta;  // inputs of base_parameters
+  bool nominal_complete = false;         // the robot file gave every inertial value
+};
+
+BasePrograms express_in_base_parameters(const Model& m, const DerivedPrograms& d, const BaseParameters& bp);
 
 }  // namespace dynreg::gen

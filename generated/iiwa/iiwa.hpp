@@ -4,6 +4,9 @@
 // Robot 'iiwa': n = 7 joints (standard DH), 70 standard parameters theta, 43 base parameters pi.
 // Joint variables q: rad (revolute) or m (prismatic). All arrays are row-major.
 // Inertial reference point of link i: origin of frame i, axes of frame i.
+// Every function is a recursive formulation printed as straight-line code: Newton-Euler
+// (the Slotine-Li form by symmetrizing its velocity products, which gives Christoffel's
+// C), composite rigid bodies for B, forward composition for the kinematics.
 //
 // Standard parameters theta (per link: m, first moments m*c, inertia tensor elements with
 // Ixy = -int xy dm, about the reference point; then rotor inertias I_m in joint order):
@@ -60,20 +63,24 @@
 //    pi43 = Izz7
 // Standard parameters with no effect on the dynamics: Ixx1 Ixy1 Ixz1 Iyz1 Izz1 mx1 my1 mz1 m1 my2 m2
 //
-// Operation counts per call (mul, add = additions and subtractions, calls = sin/cos),
-// before optimization (expanded, nothing shared) and after (Horner, CSE, sincos once):
-// ops iiwa_regressor               before mul=386866 add=51918 calls=305115 after mul=1033 add=801 calls=12
-// ops iiwa_regressor_id            before mul=244508 add=32423 calls=189493 after mul=719 add=459 calls=12
-// ops iiwa_regressor_std           before mul=517157 add=70026 calls=408380 after mul=1354 add=1013 calls=12
-// ops iiwa_base_parameters         before mul=33 add=55 calls=0            after mul=21 add=55 calls=0
-// ops iiwa_mass_matrix             before mul=31612 add=5310 calls=27877   after mul=552 add=567 calls=12
-// ops iiwa_coriolis_matrix         before mul=354618 add=46546 calls=276602 after mul=12923 add=10068 calls=12
-// ops iiwa_gravity                 before mul=788 add=146 calls=636        after mul=83 add=58 calls=12
-// ops iiwa_position                before mul=126 add=30 calls=126         after mul=26 add=13 calls=12
-// ops iiwa_jacobian                before mul=540 add=109 calls=540        after mul=86 add=36 calls=12
-// ops iiwa_jacobian_dot_times      before mul=3528 add=537 calls=2448      after mul=333 add=241 calls=12
-// ops iiwa_geometric_jacobian      before mul=678 add=144 calls=730        after mul=120 add=52 calls=12
-// ops iiwa_nominal_standard_parameters before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
+// Operation counts per call (mul, add = additions and subtractions, calls = sin/cos), as
+// derived (every step of the program expanded, nothing shared) and after optimization
+// (Horner, common subexpressions, each sin/cos once):
+// ops iiwa_regressor                     before mul=3517 add=1465 calls=2159     after mul=852 add=539 calls=12
+// ops iiwa_regressor_id                  before mul=2639 add=1218 calls=1947     after mul=719 add=460 calls=12
+// ops iiwa_regressor_std                 before mul=3517 add=1465 calls=2159     after mul=1112 add=701 calls=12
+// ops iiwa_inverse_dynamics              before mul=596 add=347 calls=149        after mul=361 add=311 calls=12
+// ops iiwa_regressor_times               before mul=1054 add=474 calls=193       after mul=499 add=390 calls=12
+// ops iiwa_regressor_transpose_times     before mul=984 add=404 calls=169        after mul=509 add=345 calls=12
+// ops iiwa_base_parameters               before mul=33 add=55 calls=0            after mul=21 add=55 calls=0
+// ops iiwa_mass_matrix                   before mul=524 add=283 calls=432        after mul=175 add=160 calls=12
+// ops iiwa_coriolis_matrix               before mul=3571 add=1628 calls=973      after mul=1730 add=1350 calls=12
+// ops iiwa_gravity                       before mul=72 add=39 calls=50           after mul=70 add=38 calls=12
+// ops iiwa_position                      before mul=71 add=35 calls=75           after mul=47 add=23 calls=12
+// ops iiwa_jacobian                      before mul=141 add=79 calls=83          after mul=87 add=54 calls=12
+// ops iiwa_jacobian_dot_times            before mul=616 add=254 calls=96         after mul=213 add=182 calls=12
+// ops iiwa_geometric_jacobian            before mul=141 add=79 calls=86          after mul=87 add=54 calls=12
+// ops iiwa_nominal_standard_parameters   before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
 #pragma once
 
 #include "iiwa.h"
@@ -106,6 +113,21 @@ inline Mat<dof, num_std> regressor_std(const Joints& q, const Joints& qd, const 
   iiwa_regressor_std(q.data(), qd.data(), sigma.data(), sigmad.data(), Y.data());
   return Y;
 }
+inline Joints inverse_dynamics(const Joints& q, const Joints& qd, const Joints& qdd, const Base& pi) {
+  Joints tau;
+  iiwa_inverse_dynamics(q.data(), qd.data(), qdd.data(), pi.data(), tau.data());
+  return tau;
+}
+inline Joints regressor_times(const Joints& q, const Joints& qd, const Joints& sigma, const Joints& sigmad, const Base& pi) {
+  Joints tau;
+  iiwa_regressor_times(q.data(), qd.data(), sigma.data(), sigmad.data(), pi.data(), tau.data());
+  return tau;
+}
+inline Base regressor_transpose_times(const Joints& q, const Joints& qd, const Joints& sigma, const Joints& sigmad, const Joints& v) {
+  Base w;
+  iiwa_regressor_transpose_times(q.data(), qd.data(), sigma.data(), sigmad.data(), v.data(), w.data());
+  return w;
+}
 inline Base base_parameters(const Standard& theta) {
   Base pi;
   iiwa_base_parameters(theta.data(), pi.data());
@@ -137,9 +159,9 @@ inline Mat<3, dof> jacobian(const Joints& q) {
   return J;
 }
 inline Point jacobian_dot_times(const Joints& q, const Joints& qd, const Joints& v) {
-  Point r;
-  iiwa_jacobian_dot_times(q.data(), qd.data(), v.data(), r.data());
-  return r;
+  Point Jdv;
+  iiwa_jacobian_dot_times(q.data(), qd.data(), v.data(), Jdv.data());
+  return Jdv;
 }
 inline Mat<6, dof> geometric_jacobian(const Joints& q) {
   Mat<6, dof> J;
@@ -147,9 +169,9 @@ inline Mat<6, dof> geometric_jacobian(const Joints& q) {
   return J;
 }
 inline Standard nominal_standard_parameters() {
-  Standard t;
-  iiwa_nominal_standard_parameters(t.data());
-  return t;
+  Standard theta;
+  iiwa_nominal_standard_parameters(theta.data());
+  return theta;
 }
 
 }  // namespace dynreg::generated::iiwa

@@ -4,6 +4,9 @@
 // Robot 'puma560': n = 6 joints (standard DH), 60 standard parameters theta, 36 base parameters pi.
 // Joint variables q: rad (revolute) or m (prismatic). All arrays are row-major.
 // Inertial reference point of link i: origin of frame i, axes of frame i.
+// Every function is a recursive formulation printed as straight-line code: Newton-Euler
+// (the Slotine-Li form by symmetrizing its velocity products, which gives Christoffel's
+// C), composite rigid bodies for B, forward composition for the kinematics.
 //
 // Standard parameters theta (per link: m, first moments m*c, inertia tensor elements with
 // Ixy = -int xy dm, about the reference point; then rotor inertias I_m in joint order):
@@ -52,19 +55,23 @@
 //    pi36 = Izz6
 // Standard parameters with no effect on the dynamics: Ixx1 Ixy1 Ixz1 Iyz1 Izz1 mx1 my1 mz1 m1
 //
-// Operation counts per call (mul, add = additions and subtractions, calls = sin/cos),
-// before optimization (expanded, nothing shared) and after (Horner, CSE, sincos once):
-// ops puma560_regressor            before mul=39706 add=13786 calls=28271  after mul=941 add=725 calls=10
-// ops puma560_regressor_id         before mul=26800 add=9207 calls=18695   after mul=654 add=423 calls=10
-// ops puma560_regressor_std        before mul=51040 add=18140 calls=36409  after mul=1290 add=962 calls=10
-// ops puma560_base_parameters      before mul=45 add=61 calls=0            after mul=34 add=61 calls=0
-// ops puma560_mass_matrix          before mul=5205 add=2201 calls=4302     after mul=409 add=366 calls=10
-// ops puma560_coriolis_matrix      before mul=34359 add=11551 calls=23827  after mul=2681 add=2208 calls=10
-// ops puma560_gravity              before mul=194 add=97 calls=142         after mul=36 add=27 calls=10
-// ops puma560_position             before mul=17 add=14 calls=17           after mul=10 add=7 calls=6
-// ops puma560_jacobian             before mul=39 add=31 calls=39           after mul=14 add=11 calls=6
-// ops puma560_jacobian_dot_times   before mul=209 add=96 calls=99          after mul=28 add=23 calls=6
-// ops puma560_geometric_jacobian   before mul=65 add=50 calls=85           after mul=35 add=17 calls=10
+// Operation counts per call (mul, add = additions and subtractions, calls = sin/cos), as
+// derived (every step of the program expanded, nothing shared) and after optimization
+// (Horner, common subexpressions, each sin/cos once):
+// ops puma560_regressor                  before mul=2875 add=1207 calls=1664     after mul=709 add=486 calls=10
+// ops puma560_regressor_id               before mul=2119 add=991 calls=1484      after mul=587 add=409 calls=10
+// ops puma560_regressor_std              before mul=2877 add=1207 calls=1664     after mul=944 add=647 calls=10
+// ops puma560_inverse_dynamics           before mul=517 add=302 calls=124        after mul=326 add=276 calls=10
+// ops puma560_regressor_times            before mul=903 add=410 calls=160        after mul=443 add=345 calls=10
+// ops puma560_regressor_transpose_times  before mul=872 add=365 calls=140        after mul=442 add=306 calls=10
+// ops puma560_base_parameters            before mul=45 add=61 calls=0            after mul=34 add=61 calls=0
+// ops puma560_mass_matrix                before mul=455 add=245 calls=358        after mul=158 add=154 calls=10
+// ops puma560_coriolis_matrix            before mul=2404 add=1118 calls=712      after mul=1127 add=900 calls=10
+// ops puma560_gravity                    before mul=56 add=29 calls=40           after mul=52 add=28 calls=10
+// ops puma560_position                   before mul=72 add=33 calls=77           after mul=29 add=14 calls=6
+// ops puma560_jacobian                   before mul=98 add=48 calls=91           after mul=44 add=28 calls=6
+// ops puma560_jacobian_dot_times         before mul=303 add=138 calls=119        after mul=113 add=96 calls=6
+// ops puma560_geometric_jacobian         before mul=98 add=48 calls=95           after mul=61 add=38 calls=10
 // ops puma560_nominal_standard_parameters before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
 #ifndef DYNREG_GENERATED_PUMA560_H
 #define DYNREG_GENERATED_PUMA560_H
@@ -92,6 +99,17 @@ void puma560_regressor_id(const double q[6], const double qd[6], const double qd
 
 /* Y_std (6 x 60): as regressor, against the standard parameters theta below. */
 void puma560_regressor_std(const double q[6], const double qd[6], const double sigma[6], const double sigmad[6], double Y[360]);
+
+/* tau (6) = Y(q, qd, qd, qdd) pi, by recursive Newton-Euler (Y is not formed). */
+void puma560_inverse_dynamics(const double q[6], const double qd[6], const double qdd[6], const double pi[36], double tau[6]);
+
+/* tau (6) = Y(q, qd, sigma, sigmad) pi = B sigmad + C(q, qd) sigma + g (+ friction), */
+/* without forming Y. */
+void puma560_regressor_times(const double q[6], const double qd[6], const double sigma[6], const double sigmad[6], const double pi[36], double tau[6]);
+
+/* w (36) = Y(q, qd, sigma, sigmad)^T v, without forming Y: the product of the adaptation */
+/* law, pi_hat_dot = -Gamma Y^T (qd - sigma). */
+void puma560_regressor_transpose_times(const double q[6], const double qd[6], const double sigma[6], const double sigmad[6], const double v[6], double w[36]);
 
 /* pi = P theta (36 base parameters from 60 standard parameters). */
 void puma560_base_parameters(const double theta[60], double pi[36]);

@@ -4,6 +4,9 @@
 // Robot 'puma560_mdh': n = 6 joints (modified DH), 60 standard parameters theta, 36 base parameters pi.
 // Joint variables q: rad (revolute) or m (prismatic). All arrays are row-major.
 // Inertial reference point of link i: origin of frame i, axes of frame i.
+// Every function is a recursive formulation printed as straight-line code: Newton-Euler
+// (the Slotine-Li form by symmetrizing its velocity products, which gives Christoffel's
+// C), composite rigid bodies for B, forward composition for the kinematics.
 //
 // Standard parameters theta (per link: m, first moments m*c, inertia tensor elements with
 // Ixy = -int xy dm, about the reference point; then rotor inertias I_m in joint order):
@@ -52,19 +55,23 @@
 //    pi36 = Izz6
 // Standard parameters with no effect on the dynamics: Ixx1 Ixy1 Ixz1 Iyz1 mx1 my1 Iyy1 mz1 m1 mz2 m2
 //
-// Operation counts per call (mul, add = additions and subtractions, calls = sin/cos),
-// before optimization (expanded, nothing shared) and after (Horner, CSE, sincos once):
-// ops puma560_mdh_regressor        before mul=39599 add=13724 calls=28227  after mul=827 add=663 calls=10
-// ops puma560_mdh_regressor_id     before mul=26723 add=9162 calls=18663   after mul=551 add=380 calls=10
-// ops puma560_mdh_regressor_std    before mul=50748 add=17967 calls=36273  after mul=1065 add=843 calls=10
-// ops puma560_mdh_base_parameters  before mul=40 add=56 calls=0            after mul=32 add=56 calls=0
-// ops puma560_mdh_mass_matrix      before mul=5188 add=2188 calls=4294     after mul=410 add=360 calls=10
-// ops puma560_mdh_coriolis_matrix  before mul=34269 add=11500 calls=23791  after mul=2696 add=2231 calls=10
-// ops puma560_mdh_gravity          before mul=194 add=97 calls=142         after mul=36 add=27 calls=10
-// ops puma560_mdh_position         before mul=17 add=14 calls=17           after mul=10 add=7 calls=6
-// ops puma560_mdh_jacobian         before mul=39 add=31 calls=39           after mul=14 add=11 calls=6
-// ops puma560_mdh_jacobian_dot_times before mul=209 add=96 calls=99          after mul=28 add=23 calls=6
-// ops puma560_mdh_geometric_jacobian before mul=65 add=50 calls=85           after mul=35 add=17 calls=10
+// Operation counts per call (mul, add = additions and subtractions, calls = sin/cos), as
+// derived (every step of the program expanded, nothing shared) and after optimization
+// (Horner, common subexpressions, each sin/cos once):
+// ops puma560_mdh_regressor              before mul=2682 add=1091 calls=1396     after mul=723 add=488 calls=10
+// ops puma560_mdh_regressor_id           before mul=1857 add=854 calls=1204      after mul=602 add=401 calls=10
+// ops puma560_mdh_regressor_std          before mul=2702 add=1096 calls=1396     after mul=963 add=641 calls=10
+// ops puma560_mdh_inverse_dynamics       before mul=577 add=316 calls=160        after mul=322 add=273 calls=10
+// ops puma560_mdh_regressor_times        before mul=987 add=430 calls=208        after mul=446 add=349 calls=10
+// ops puma560_mdh_regressor_transpose_times before mul=944 add=379 calls=198        after mul=448 add=310 calls=10
+// ops puma560_mdh_base_parameters        before mul=40 add=56 calls=0            after mul=32 add=56 calls=0
+// ops puma560_mdh_mass_matrix            before mul=376 add=210 calls=294        after mul=167 add=153 calls=10
+// ops puma560_mdh_coriolis_matrix        before mul=2438 add=1104 calls=755      after mul=1093 add=866 calls=10
+// ops puma560_mdh_gravity                before mul=56 add=29 calls=40           after mul=52 add=28 calls=10
+// ops puma560_mdh_position               before mul=61 add=30 calls=65           after mul=27 add=14 calls=6
+// ops puma560_mdh_jacobian               before mul=75 add=36 calls=79           after mul=35 add=19 calls=6
+// ops puma560_mdh_jacobian_dot_times     before mul=184 add=87 calls=107         after mul=79 add=53 calls=6
+// ops puma560_mdh_geometric_jacobian     before mul=75 add=36 calls=83           after mul=51 add=26 calls=10
 // ops puma560_mdh_nominal_standard_parameters before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
 #ifndef DYNREG_GENERATED_PUMA560_MDH_H
 #define DYNREG_GENERATED_PUMA560_MDH_H
@@ -92,6 +99,17 @@ void puma560_mdh_regressor_id(const double q[6], const double qd[6], const doubl
 
 /* Y_std (6 x 60): as regressor, against the standard parameters theta below. */
 void puma560_mdh_regressor_std(const double q[6], const double qd[6], const double sigma[6], const double sigmad[6], double Y[360]);
+
+/* tau (6) = Y(q, qd, qd, qdd) pi, by recursive Newton-Euler (Y is not formed). */
+void puma560_mdh_inverse_dynamics(const double q[6], const double qd[6], const double qdd[6], const double pi[36], double tau[6]);
+
+/* tau (6) = Y(q, qd, sigma, sigmad) pi = B sigmad + C(q, qd) sigma + g (+ friction), */
+/* without forming Y. */
+void puma560_mdh_regressor_times(const double q[6], const double qd[6], const double sigma[6], const double sigmad[6], const double pi[36], double tau[6]);
+
+/* w (36) = Y(q, qd, sigma, sigmad)^T v, without forming Y: the product of the adaptation */
+/* law, pi_hat_dot = -Gamma Y^T (qd - sigma). */
+void puma560_mdh_regressor_transpose_times(const double q[6], const double qd[6], const double sigma[6], const double sigmad[6], const double v[6], double w[36]);
 
 /* pi = P theta (36 base parameters from 60 standard parameters). */
 void puma560_mdh_base_parameters(const double theta[60], double pi[36]);

@@ -6,6 +6,9 @@
 // Friction columns: fv<j> multiplies sigma_j (qd_j in regressor_id), fc<j> multiplies
 // sign(qd_j) with sign(0) = 0. Friction is in the regressors only, not in B, C, g.
 // Inertial reference point of link i: origin of frame i, axes of frame i.
+// Every function is a recursive formulation printed as straight-line code: Newton-Euler
+// (the Slotine-Li form by symmetrizing its velocity products, which gives Christoffel's
+// C), composite rigid bodies for B, forward composition for the kinematics.
 //
 // Standard parameters theta (per link: m, first moments m*c, inertia tensor elements with
 // Ixy = -int xy dm, about the reference point; then rotor inertias I_m in joint order):
@@ -72,19 +75,23 @@
 //    pi52 = fc6
 // Standard parameters with no effect on the dynamics: Ixx1 Ixy1 Ixz1 Iyz1 Izz1 mx1 my1 mz1 m1
 //
-// Operation counts per call (mul, add = additions and subtractions, calls = sin/cos),
-// before optimization (expanded, nothing shared) and after (Horner, CSE, sincos once):
-// ops puma560_rotors_regressor     before mul=40210 add=13987 calls=28523  after mul=1079 add=789 calls=12
-// ops puma560_rotors_regressor_id  before mul=27079 add=9315 calls=18836   after mul=739 add=463 calls=12
-// ops puma560_rotors_regressor_std before mul=51546 add=18341 calls=36661  after mul=1430 add=1026 calls=12
-// ops puma560_rotors_base_parameters before mul=47 add=63 calls=0            after mul=36 add=63 calls=0
-// ops puma560_rotors_mass_matrix   before mul=5259 add=2233 calls=4332     after mul=399 add=374 calls=10
-// ops puma560_rotors_coriolis_matrix before mul=34809 add=11737 calls=24049  after mul=2642 add=2228 calls=10
-// ops puma560_rotors_gravity       before mul=194 add=97 calls=142         after mul=36 add=27 calls=10
-// ops puma560_rotors_position      before mul=17 add=14 calls=17           after mul=10 add=7 calls=6
-// ops puma560_rotors_jacobian      before mul=39 add=31 calls=39           after mul=14 add=11 calls=6
-// ops puma560_rotors_jacobian_dot_times before mul=209 add=96 calls=99          after mul=28 add=23 calls=6
-// ops puma560_rotors_geometric_jacobian before mul=65 add=50 calls=85           after mul=35 add=17 calls=10
+// Operation counts per call (mul, add = additions and subtractions, calls = sin/cos), as
+// derived (every step of the program expanded, nothing shared) and after optimization
+// (Horner, common subexpressions, each sin/cos once):
+// ops puma560_rotors_regressor           before mul=3026 add=1256 calls=1736     after mul=763 add=512 calls=10
+// ops puma560_rotors_regressor_id        before mul=2228 add=1025 calls=1544     after mul=646 add=428 calls=10
+// ops puma560_rotors_regressor_std       before mul=3030 add=1256 calls=1736     after mul=1000 add=673 calls=10
+// ops puma560_rotors_inverse_dynamics    before mul=577 add=334 calls=124        after mul=366 add=309 calls=10
+// ops puma560_rotors_regressor_times     before mul=987 add=450 calls=160        after mul=546 add=395 calls=10
+// ops puma560_rotors_regressor_transpose_times before mul=956 add=389 calls=140        after mul=502 add=328 calls=10
+// ops puma560_rotors_base_parameters     before mul=47 add=63 calls=0            after mul=36 add=63 calls=0
+// ops puma560_rotors_mass_matrix         before mul=507 add=279 calls=396        after mul=189 add=172 calls=10
+// ops puma560_rotors_coriolis_matrix     before mul=2494 add=1156 calls=719      after mul=1171 add=931 calls=10
+// ops puma560_rotors_gravity             before mul=56 add=29 calls=40           after mul=52 add=28 calls=10
+// ops puma560_rotors_position            before mul=72 add=33 calls=77           after mul=29 add=14 calls=6
+// ops puma560_rotors_jacobian            before mul=98 add=48 calls=91           after mul=44 add=28 calls=6
+// ops puma560_rotors_jacobian_dot_times  before mul=303 add=138 calls=119        after mul=113 add=96 calls=6
+// ops puma560_rotors_geometric_jacobian  before mul=98 add=48 calls=95           after mul=61 add=38 calls=10
 // ops puma560_rotors_nominal_standard_parameters before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
 #pragma once
 
@@ -118,6 +125,21 @@ inline Mat<dof, num_std> regressor_std(const Joints& q, const Joints& qd, const 
   puma560_rotors_regressor_std(q.data(), qd.data(), sigma.data(), sigmad.data(), Y.data());
   return Y;
 }
+inline Joints inverse_dynamics(const Joints& q, const Joints& qd, const Joints& qdd, const Base& pi) {
+  Joints tau;
+  puma560_rotors_inverse_dynamics(q.data(), qd.data(), qdd.data(), pi.data(), tau.data());
+  return tau;
+}
+inline Joints regressor_times(const Joints& q, const Joints& qd, const Joints& sigma, const Joints& sigmad, const Base& pi) {
+  Joints tau;
+  puma560_rotors_regressor_times(q.data(), qd.data(), sigma.data(), sigmad.data(), pi.data(), tau.data());
+  return tau;
+}
+inline Base regressor_transpose_times(const Joints& q, const Joints& qd, const Joints& sigma, const Joints& sigmad, const Joints& v) {
+  Base w;
+  puma560_rotors_regressor_transpose_times(q.data(), qd.data(), sigma.data(), sigmad.data(), v.data(), w.data());
+  return w;
+}
 inline Base base_parameters(const Standard& theta) {
   Base pi;
   puma560_rotors_base_parameters(theta.data(), pi.data());
@@ -149,9 +171,9 @@ inline Mat<3, dof> jacobian(const Joints& q) {
   return J;
 }
 inline Point jacobian_dot_times(const Joints& q, const Joints& qd, const Joints& v) {
-  Point r;
-  puma560_rotors_jacobian_dot_times(q.data(), qd.data(), v.data(), r.data());
-  return r;
+  Point Jdv;
+  puma560_rotors_jacobian_dot_times(q.data(), qd.data(), v.data(), Jdv.data());
+  return Jdv;
 }
 inline Mat<6, dof> geometric_jacobian(const Joints& q) {
   Mat<6, dof> J;
@@ -159,9 +181,9 @@ inline Mat<6, dof> geometric_jacobian(const Joints& q) {
   return J;
 }
 inline Standard nominal_standard_parameters() {
-  Standard t;
-  puma560_rotors_nominal_standard_parameters(t.data());
-  return t;
+  Standard theta;
+  puma560_rotors_nominal_standard_parameters(theta.data());
+  return theta;
 }
 
 }  // namespace dynreg::generated::puma560_rotors

@@ -6,6 +6,9 @@
 // Friction columns: fv<j> multiplies sigma_j (qd_j in regressor_id), fc<j> multiplies
 // sign(qd_j) with sign(0) = 0. Friction is in the regressors only, not in B, C, g.
 // Inertial reference point of link i: origin of frame i, axes of frame i.
+// Every function is a recursive formulation printed as straight-line code: Newton-Euler
+// (the Slotine-Li form by symmetrizing its velocity products, which gives Christoffel's
+// C), composite rigid bodies for B, forward composition for the kinematics.
 //
 // Standard parameters theta (per link: m, first moments m*c, inertia tensor elements with
 // Ixy = -int xy dm, about the reference point; then rotor inertias I_m in joint order):
@@ -32,20 +35,24 @@
 //    pi15 = fv4
 // Standard parameters with no effect on the dynamics: Ixx1 Ixy1 Ixz1 Iyz1 my1 Iyy1 mz1 Ixx2 Ixy2 Ixz2 Iyz2 Iyy2 mz2 Ixx3 Ixy3 Ixz3 Iyz3 Iyy3 mz3 Ixx4 Ixy4 Ixz4 Iyz4 Iyy4 mz4
 //
-// Operation counts per call (mul, add = additions and subtractions, calls = sin/cos),
-// before optimization (expanded, nothing shared) and after (Horner, CSE, sincos once):
-// ops scara_regressor              before mul=698 add=621 calls=380        after mul=117 add=73 calls=6
-// ops scara_regressor_id           before mul=546 add=493 calls=304        after mul=95 add=51 calls=6
-// ops scara_regressor_std          before mul=912 add=740 calls=492        after mul=160 add=96 calls=6
-// ops scara_base_parameters        before mul=5 add=9 calls=0              after mul=5 add=9 calls=0
-// ops scara_mass_matrix            before mul=218 add=237 calls=140        after mul=47 add=39 calls=6
-// ops scara_coriolis_matrix        before mul=480 add=384 calls=240        after mul=81 add=51 calls=6
-// ops scara_gravity                before mul=1 add=0 calls=0              after mul=1 add=0 calls=0
-// ops scara_position               before mul=4 add=5 calls=4              after mul=4 add=4 calls=4
-// ops scara_jacobian               before mul=6 add=6 calls=6              after mul=4 add=3 calls=4
-// ops scara_jacobian_dot_times     before mul=30 add=16 calls=10           after mul=10 add=5 calls=4
-// ops scara_geometric_jacobian     before mul=6 add=6 calls=6              after mul=4 add=3 calls=4
-// ops scara_nominal_standard_parameters before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
+// Operation counts per call (mul, add = additions and subtractions, calls = sin/cos), as
+// derived (every step of the program expanded, nothing shared) and after optimization
+// (Horner, common subexpressions, each sin/cos once):
+// ops scara_regressor                    before mul=503 add=231 calls=352        after mul=41 add=30 calls=4
+// ops scara_regressor_id                 before mul=503 add=229 calls=352        after mul=41 add=28 calls=4
+// ops scara_regressor_std                before mul=507 add=231 calls=352        after mul=55 add=39 calls=4
+// ops scara_inverse_dynamics             before mul=80 add=52 calls=30           after mul=52 add=37 calls=4
+// ops scara_regressor_times              before mul=80 add=54 calls=30           after mul=52 add=39 calls=4
+// ops scara_regressor_transpose_times    before mul=53 add=28 calls=14           after mul=50 add=28 calls=4
+// ops scara_base_parameters              before mul=5 add=9 calls=0              after mul=5 add=9 calls=0
+// ops scara_mass_matrix                  before mul=200 add=100 calls=132        after mul=16 add=18 calls=4
+// ops scara_coriolis_matrix              before mul=108 add=52 calls=56          after mul=44 add=28 calls=4
+// ops scara_gravity                      before mul=19 add=8 calls=10            after mul=1 add=0 calls=0
+// ops scara_position                     before mul=26 add=14 calls=34           after mul=7 add=5 calls=4
+// ops scara_jacobian                     before mul=28 add=16 calls=36           after mul=9 add=5 calls=4
+// ops scara_jacobian_dot_times           before mul=42 add=24 calls=38           after mul=19 add=12 calls=4
+// ops scara_geometric_jacobian           before mul=28 add=16 calls=36           after mul=9 add=5 calls=4
+// ops scara_nominal_standard_parameters  before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
 #include "scara.h"
 
 #include <cmath>
@@ -55,514 +62,637 @@ const char* const scara_standard_parameter_names[47] = {"m1", "mx1", "my1", "mz1
 
 // regressor
 void scara_regressor(const double q[4], const double qd[4], const double sigma[4], const double sigmad[4], double Y[60]) {
-  const double s1 = std::sin(q[0]);
-  const double c1 = std::cos(q[0]);
   const double s2 = std::sin(q[1]);
   const double c2 = std::cos(q[1]);
   const double s4 = std::sin(q[3]);
   const double c4 = std::cos(q[3]);
-  const double t0 = (s1 * s1 + c1 * c1) * 0.4;
-  const double t1 = (s2 * s2 + c2 * c2) * 0.25;
-  const double t2 = t0 * sigmad[0];
-  const double t3 = s2 * t2;
-  const double t4 = sigmad[0] + sigmad[1];
-  const double t5 = c2 * t2 + t1 * t4;
-  const double t6 = sigmad[2] - 9.81;
-  const double t7 = sigmad[3] - t4;
-  const double t8 = qd[0] + sigma[0];
-  const double t9 = t8 * (t0 * t8);
-  const double t10 = s2 * t9;
-  const double t11 = t8 + qd[1] + sigma[1];
-  const double t12 = c2 * t9 + t11 * (t1 * t11);
-  const double t13 = qd[3] + sigma[3] - t11;
-  const double t14 = qd[0] - sigma[0];
-  const double t15 = t14 * (t0 * t14);
-  const double t16 = s2 * t15;
-  const double t17 = t14 + qd[1] - sigma[1];
-  const double t18 = c2 * t15 + t17 * (t1 * t17);
-  const double t19 = qd[3] - sigma[3] - t17;
-  const double t20 = 0.25 * (t17 * t17 - t11 * t11);
-  const double t21 = 0.25 * t16 - (t5 + 0.25 * t10);
-  const double t22 = s2 * t4;
-  const double t23 = c2 * t20;
-  const double t24 = t23 - t22;
-  const double t25 = s2 * t20 + c2 * t4;
-  const double t26 = 0.25 * (c2 * t25) - 0.25 * (s2 * t24) - t21;
-  const double t27 = s1 * t25;
-  const double t28 = c1 * t25;
-  const double t29 = t26 + 0.4 * (c1 * (s1 * t24 + t28)) - 0.4 * (s1 * (c1 * t24 - t27));
-  const double t30 = 0.25 * t12;
-  const double t31 = 0.25 * t18;
-  const double t32 = t22 - t23;
-  const double t33 = 0.25 * (c2 * t32) - 0.25 * (s2 * t25) - (t30 - t3 - t31);
-  const double t34 = t33 + 0.4 * (c1 * (t27 + c1 * t32)) - 0.4 * (s1 * (t28 - s1 * t32));
-  const double t35 = t31 + t3 - t30;
-  const double t36 = s2 * t21 + c2 * t35;
-  const double t37 = s2 * t35 - c2 * t21;
-  const double t38 = 0.25 * (c2 * t37 - s2 * t36);
-  const double t39 = t38 + 0.4 * (c1 * (s1 * t36 + c1 * t37)) - 0.4 * (s1 * (c1 * t36 - s1 * t37));
-  const double t40 = 0.25 * (t19 * t19 - t13 * t13);
-  const double t41 = 0.25 * (s4 * t12 - c4 * t10) - (t3 * s4 + t5 * c4) - 0.25 * (s4 * t18 - c4 * t16);
-  const double t42 = c4 * t40 - s4 * t7;
-  const double t43 = s4 * t40 + c4 * t7;
-  const double t44 = s2 * t43 + c2 * t42;
-  const double t45 = s2 * t42 - c2 * t43;
-  const double t46 = 0.25 * (c2 * t45) - 0.25 * (s2 * t44) - t41;
-  const double t47 = s1 * t45;
-  const double t48 = c1 * t44;
-  const double t49 = s1 * t44 + c1 * t45;
-  const double t50 = t46 + 0.4 * (c1 * t49) - 0.4 * (s1 * (t48 - t47));
-  const double t51 = 0.25 * (s4 * t10 + c4 * t12) - (t3 * c4 - t5 * s4) - 0.25 * (s4 * t16 + c4 * t18);
-  const double t52 = t51 + 0.25 * (s2 * t45) + 0.25 * (c2 * t44);
-  const double t53 = 0.4 * (c1 * (t47 - t48)) - 0.4 * (s1 * t49) - t52;
-  const double t54 = -(t7);
-  const double t55 = -(t52);
-  Y[0] = sigmad[0];
-  Y[1] = t29;
-  Y[2] = t34;
-  Y[3] = t4;
-  Y[4] = t39;
-  Y[5] = t50;
-  Y[6] = t53;
-  Y[7] = t54;
-  Y[8] = sigma[0];
-  Y[9] = (qd[0] > 0.0 ? 1.0 : (qd[0] < 0.0 ? -1.0 : 0.0));
-  Y[10] = 0.0;
-  Y[11] = 0.0;
-  Y[12] = 0.0;
-  Y[13] = 0.0;
-  Y[14] = 0.0;
-  Y[15] = 0.0;
-  Y[16] = t26;
-  Y[17] = t33;
-  Y[18] = t4;
-  Y[19] = t38;
-  Y[20] = t46;
-  Y[21] = t55;
-  Y[22] = t54;
-  Y[23] = 0.0;
-  Y[24] = 0.0;
-  Y[25] = sigma[1];
-  Y[26] = (qd[1] > 0.0 ? 1.0 : (qd[1] < 0.0 ? -1.0 : 0.0));
-  Y[27] = 0.0;
-  Y[28] = 0.0;
-  Y[29] = 0.0;
-  Y[30] = 0.0;
-  Y[31] = 0.0;
-  Y[32] = 0.0;
-  Y[33] = 0.0;
-  Y[34] = t6;
-  Y[35] = 0.0;
-  Y[36] = 0.0;
-  Y[37] = 0.0;
-  Y[38] = 0.0;
-  Y[39] = 0.0;
-  Y[40] = 0.0;
-  Y[41] = 0.0;
-  Y[42] = sigma[2];
-  Y[43] = (qd[2] > 0.0 ? 1.0 : (qd[2] < 0.0 ? -1.0 : 0.0));
-  Y[44] = 0.0;
-  Y[45] = 0.0;
-  Y[46] = 0.0;
-  Y[47] = 0.0;
-  Y[48] = 0.0;
-  Y[49] = 0.0;
-  Y[50] = t41;
-  Y[51] = t51;
-  Y[52] = t7;
-  Y[53] = 0.0;
-  Y[54] = 0.0;
-  Y[55] = 0.0;
-  Y[56] = 0.0;
-  Y[57] = 0.0;
-  Y[58] = 0.0;
-  Y[59] = sigma[3];
+  // angular velocities for qd
+  const double wq2_z = qd[0] + qd[1];
+  const double wq4_z = qd[3] - wq2_z;
+  // angular velocities for sigma
+  const double ws2_z = sigma[0] + sigma[1];
+  const double ws4_z = sigma[3] - ws2_z;
+  // forward pass: angular and linear accelerations of every link
+  const double a1_x = qd[0] * sigma[0] * 0.4;
+  const double dw2_z = sigmad[0] + sigmad[1];
+  const double t0 = wq2_z * ws2_z * 0.25;
+  const double a2_x = 0.4 * (sigmad[0] * s2) - a1_x * c2 - t0;
+  const double t1 = dw2_z * 0.25;
+  const double a2_y = 0.4 * (sigmad[0] * c2) + a1_x * s2 + t1;
+  const double a3_z = sigmad[2] - 9.81;
+  const double dw4_z = sigmad[3] - dw2_z;
+  const double a4_x = a2_x * c4 - a2_y * s4;
+  const double a4_y = a2_x * s4 + a2_y * c4;
+  // link 2: parameter columns, backward pass
+  const double m2_f1_y = s2 * a2_x + c2 * a2_y;
+  const double t2 = 0.25 * a2_y;
+  const double m2_n0_z = t2 + 0.4 * m2_f1_y;
+  const double mx2_f1_x = dw2_z * s2 + ws2_z * (wq2_z * c2);
+  const double mx2_f1_y = dw2_z * c2 - ws2_z * (wq2_z * s2);
+  const double mx2_n1_z = t1 + a2_y;
+  const double mx2_n0_z = mx2_n1_z + 0.4 * mx2_f1_y;
+  const double my2_n1_z = t0 + a2_x;
+  const double my2_n0_z = my2_n1_z + 0.4 * mx2_f1_x;
+  // link 4: parameter columns, backward pass
+  const double mx4_f3_x = dw4_z * s4 + ws4_z * (wq4_z * c4);
+  const double t3 = ws4_z * (wq4_z * s4);
+  const double t4 = dw4_z * c4;
+  const double mx4_f3_y = t4 - t3;
+  const double mx4_f1_y = s2 * mx4_f3_x + c2 * mx4_f3_y;
+  const double mx4_n1_z = a4_y - 0.25 * mx4_f3_y;
+  const double mx4_n0_z = mx4_n1_z - 0.4 * mx4_f1_y;
+  const double my4_f3_x = t3 - t4;
+  const double my4_f1_y = c2 * mx4_f3_x + s2 * my4_f3_x;
+  const double my4_n1_z = a4_x + 0.25 * mx4_f3_x;
+  const double my4_n0_z = my4_n1_z + 0.4 * my4_f1_y;
+  const double t5 = -(dw4_z);
+  const double t6 = -(a4_y);
+  const double t7 = -(a4_x);
+  // stores
+  Y[0] = sigmad[0];  // row 1, pi1
+  Y[1] = mx2_n0_z;  // row 1, pi2
+  Y[2] = my2_n0_z;  // row 1, pi3
+  Y[3] = dw2_z;  // row 1, pi4
+  Y[4] = m2_n0_z;  // row 1, pi5
+  Y[5] = mx4_n0_z;  // row 1, pi6
+  Y[6] = my4_n0_z;  // row 1, pi7
+  Y[7] = t5;  // row 1, pi8
+  Y[8] = sigma[0];  // row 1, pi9
+  Y[9] = (qd[0] > 0.0 ? 1.0 : (qd[0] < 0.0 ? -1.0 : 0.0));  // row 1, pi10
+  Y[10] = 0.0;  // row 1, pi11
+  Y[11] = 0.0;  // row 1, pi12
+  Y[12] = 0.0;  // row 1, pi13
+  Y[13] = 0.0;  // row 1, pi14
+  Y[14] = 0.0;  // row 1, pi15
+  Y[15] = 0.0;  // row 2, pi1
+  Y[16] = mx2_n1_z;  // row 2, pi2
+  Y[17] = my2_n1_z;  // row 2, pi3
+  Y[18] = dw2_z;  // row 2, pi4
+  Y[19] = t2;  // row 2, pi5
+  Y[20] = mx4_n1_z;  // row 2, pi6
+  Y[21] = my4_n1_z;  // row 2, pi7
+  Y[22] = t5;  // row 2, pi8
+  Y[23] = 0.0;  // row 2, pi9
+  Y[24] = 0.0;  // row 2, pi10
+  Y[25] = sigma[1];  // row 2, pi11
+  Y[26] = (qd[1] > 0.0 ? 1.0 : (qd[1] < 0.0 ? -1.0 : 0.0));  // row 2, pi12
+  Y[27] = 0.0;  // row 2, pi13
+  Y[28] = 0.0;  // row 2, pi14
+  Y[29] = 0.0;  // row 2, pi15
+  Y[30] = 0.0;  // row 3, pi1
+  Y[31] = 0.0;  // row 3, pi2
+  Y[32] = 0.0;  // row 3, pi3
+  Y[33] = 0.0;  // row 3, pi4
+  Y[34] = a3_z;  // row 3, pi5
+  Y[35] = 0.0;  // row 3, pi6
+  Y[36] = 0.0;  // row 3, pi7
+  Y[37] = 0.0;  // row 3, pi8
+  Y[38] = 0.0;  // row 3, pi9
+  Y[39] = 0.0;  // row 3, pi10
+  Y[40] = 0.0;  // row 3, pi11
+  Y[41] = 0.0;  // row 3, pi12
+  Y[42] = sigma[2];  // row 3, pi13
+  Y[43] = (qd[2] > 0.0 ? 1.0 : (qd[2] < 0.0 ? -1.0 : 0.0));  // row 3, pi14
+  Y[44] = 0.0;  // row 3, pi15
+  Y[45] = 0.0;  // row 4, pi1
+  Y[46] = 0.0;  // row 4, pi2
+  Y[47] = 0.0;  // row 4, pi3
+  Y[48] = 0.0;  // row 4, pi4
+  Y[49] = 0.0;  // row 4, pi5
+  Y[50] = t6;  // row 4, pi6
+  Y[51] = t7;  // row 4, pi7
+  Y[52] = dw4_z;  // row 4, pi8
+  Y[53] = 0.0;  // row 4, pi9
+  Y[54] = 0.0;  // row 4, pi10
+  Y[55] = 0.0;  // row 4, pi11
+  Y[56] = 0.0;  // row 4, pi12
+  Y[57] = 0.0;  // row 4, pi13
+  Y[58] = 0.0;  // row 4, pi14
+  Y[59] = sigma[3];  // row 4, pi15
 }
 
 // regressor_id
 void scara_regressor_id(const double q[4], const double qd[4], const double qdd[4], double Y[60]) {
-  const double s1 = std::sin(q[0]);
-  const double c1 = std::cos(q[0]);
   const double s2 = std::sin(q[1]);
   const double c2 = std::cos(q[1]);
   const double s4 = std::sin(q[3]);
   const double c4 = std::cos(q[3]);
-  const double t0 = (s1 * s1 + c1 * c1) * 0.4;
-  const double t1 = (s2 * s2 + c2 * c2) * 0.25;
-  const double t2 = t0 * (qd[0] * qd[0]);
-  const double t3 = t0 * qdd[0];
-  const double t4 = qd[0] + qd[1];
-  const double t5 = qdd[0] + qdd[1];
-  const double t6 = s2 * t3 - c2 * t2 - t4 * (t1 * t4);
-  const double t7 = s2 * t2 + c2 * t3 + t1 * t5;
-  const double t8 = qdd[2] - 9.81;
-  const double t9 = t6 * c4 - t7 * s4;
-  const double t10 = t6 * s4 + t7 * c4;
-  const double t11 = qd[3] - t4;
-  const double t12 = qdd[3] - t5;
-  const double t13 = t4 * t4;
-  const double t14 = s2 * t5 + c2 * t13;
-  const double t15 = c2 * t5 - s2 * t13;
-  const double t16 = t7 + 0.25 * (s2 * t14) + 0.25 * (c2 * t15);
-  const double t17 = s1 * t15 + c1 * t14;
-  const double t18 = c1 * t15 - s1 * t14;
-  const double t19 = t16 + 0.4 * (s1 * t17) + 0.4 * (c1 * t18);
-  const double t20 = t6 + 0.25 * (c2 * t14) - 0.25 * (s2 * t15);
-  const double t21 = t20 + 0.4 * (c1 * t17) - 0.4 * (s1 * t18);
-  const double t22 = c2 * t6 - s2 * t7;
-  const double t23 = s2 * t6 + c2 * t7;
-  const double t24 = 0.25 * (c2 * t23 - s2 * t22);
-  const double t25 = t24 + 0.4 * (c1 * (s1 * t22 + c1 * t23)) - 0.4 * (s1 * (c1 * t22 - s1 * t23));
-  const double t26 = t11 * t11;
-  const double t27 = s4 * t12 + c4 * t26;
-  const double t28 = s4 * t26;
-  const double t29 = c4 * t12;
-  const double t30 = t29 - t28;
-  const double t31 = c2 * t27;
-  const double t32 = s2 * t30 - t31;
-  const double t33 = s2 * t27;
-  const double t34 = t33 + c2 * t30;
-  const double t35 = t10 - (0.25 * (s2 * t32) + 0.25 * (c2 * t34));
-  const double t36 = t35 + 0.4 * (c1 * (s1 * t32 - c1 * t34)) - 0.4 * (s1 * (s1 * t34 + c1 * t32));
-  const double t37 = t28 - t29;
-  const double t38 = c2 * t37 - t33;
-  const double t39 = t31 + s2 * t37;
-  const double t40 = t9 + 0.25 * (c2 * t39) - 0.25 * (s2 * t38);
-  const double t41 = t40 + 0.4 * (c1 * (s1 * t38 + c1 * t39)) - 0.4 * (s1 * (c1 * t38 - s1 * t39));
-  const double t42 = -(t12);
-  const double t43 = -(t10);
-  const double t44 = -(t9);
-  Y[0] = qdd[0];
-  Y[1] = t19;
-  Y[2] = t21;
-  Y[3] = t5;
-  Y[4] = t25;
-  Y[5] = t36;
-  Y[6] = t41;
-  Y[7] = t42;
-  Y[8] = qd[0];
-  Y[9] = (qd[0] > 0.0 ? 1.0 : (qd[0] < 0.0 ? -1.0 : 0.0));
-  Y[10] = 0.0;
-  Y[11] = 0.0;
-  Y[12] = 0.0;
-  Y[13] = 0.0;
-  Y[14] = 0.0;
-  Y[15] = 0.0;
-  Y[16] = t16;
-  Y[17] = t20;
-  Y[18] = t5;
-  Y[19] = t24;
-  Y[20] = t35;
-  Y[21] = t40;
-  Y[22] = t42;
-  Y[23] = 0.0;
-  Y[24] = 0.0;
-  Y[25] = qd[1];
-  Y[26] = (qd[1] > 0.0 ? 1.0 : (qd[1] < 0.0 ? -1.0 : 0.0));
-  Y[27] = 0.0;
-  Y[28] = 0.0;
-  Y[29] = 0.0;
-  Y[30] = 0.0;
-  Y[31] = 0.0;
-  Y[32] = 0.0;
-  Y[33] = 0.0;
-  Y[34] = t8;
-  Y[35] = 0.0;
-  Y[36] = 0.0;
-  Y[37] = 0.0;
-  Y[38] = 0.0;
-  Y[39] = 0.0;
-  Y[40] = 0.0;
-  Y[41] = 0.0;
-  Y[42] = qd[2];
-  Y[43] = (qd[2] > 0.0 ? 1.0 : (qd[2] < 0.0 ? -1.0 : 0.0));
-  Y[44] = 0.0;
-  Y[45] = 0.0;
-  Y[46] = 0.0;
-  Y[47] = 0.0;
-  Y[48] = 0.0;
-  Y[49] = 0.0;
-  Y[50] = t43;
-  Y[51] = t44;
-  Y[52] = t12;
-  Y[53] = 0.0;
-  Y[54] = 0.0;
-  Y[55] = 0.0;
-  Y[56] = 0.0;
-  Y[57] = 0.0;
-  Y[58] = 0.0;
-  Y[59] = qd[3];
+  // angular velocities for qd
+  const double w2_z = qd[0] + qd[1];
+  const double w4_z = qd[3] - w2_z;
+  // forward pass: angular and linear accelerations of every link
+  const double a1_x = qd[0] * qd[0] * 0.4;
+  const double dw2_z = qdd[0] + qdd[1];
+  const double t0 = w2_z * w2_z * 0.25;
+  const double a2_x = 0.4 * (qdd[0] * s2) - a1_x * c2 - t0;
+  const double t1 = dw2_z * 0.25;
+  const double a2_y = 0.4 * (qdd[0] * c2) + a1_x * s2 + t1;
+  const double a3_z = qdd[2] - 9.81;
+  const double dw4_z = qdd[3] - dw2_z;
+  const double a4_x = a2_x * c4 - a2_y * s4;
+  const double a4_y = a2_x * s4 + a2_y * c4;
+  // link 2: parameter columns, backward pass
+  const double m2_f1_y = s2 * a2_x + c2 * a2_y;
+  const double t2 = 0.25 * a2_y;
+  const double m2_n0_z = t2 + 0.4 * m2_f1_y;
+  const double mx2_f1_x = dw2_z * s2 + w2_z * (w2_z * c2);
+  const double mx2_f1_y = dw2_z * c2 - w2_z * (w2_z * s2);
+  const double mx2_n1_z = t1 + a2_y;
+  const double mx2_n0_z = mx2_n1_z + 0.4 * mx2_f1_y;
+  const double my2_n1_z = t0 + a2_x;
+  const double my2_n0_z = my2_n1_z + 0.4 * mx2_f1_x;
+  // link 4: parameter columns, backward pass
+  const double mx4_f3_x = dw4_z * s4 + w4_z * (w4_z * c4);
+  const double t3 = w4_z * (w4_z * s4);
+  const double t4 = dw4_z * c4;
+  const double mx4_f3_y = t4 - t3;
+  const double mx4_f1_y = s2 * mx4_f3_x + c2 * mx4_f3_y;
+  const double mx4_n1_z = a4_y - 0.25 * mx4_f3_y;
+  const double mx4_n0_z = mx4_n1_z - 0.4 * mx4_f1_y;
+  const double my4_f3_x = t3 - t4;
+  const double my4_f1_y = c2 * mx4_f3_x + s2 * my4_f3_x;
+  const double my4_n1_z = a4_x + 0.25 * mx4_f3_x;
+  const double my4_n0_z = my4_n1_z + 0.4 * my4_f1_y;
+  const double t5 = -(dw4_z);
+  const double t6 = -(a4_y);
+  const double t7 = -(a4_x);
+  // stores
+  Y[0] = qdd[0];  // row 1, pi1
+  Y[1] = mx2_n0_z;  // row 1, pi2
+  Y[2] = my2_n0_z;  // row 1, pi3
+  Y[3] = dw2_z;  // row 1, pi4
+  Y[4] = m2_n0_z;  // row 1, pi5
+  Y[5] = mx4_n0_z;  // row 1, pi6
+  Y[6] = my4_n0_z;  // row 1, pi7
+  Y[7] = t5;  // row 1, pi8
+  Y[8] = qd[0];  // row 1, pi9
+  Y[9] = (qd[0] > 0.0 ? 1.0 : (qd[0] < 0.0 ? -1.0 : 0.0));  // row 1, pi10
+  Y[10] = 0.0;  // row 1, pi11
+  Y[11] = 0.0;  // row 1, pi12
+  Y[12] = 0.0;  // row 1, pi13
+  Y[13] = 0.0;  // row 1, pi14
+  Y[14] = 0.0;  // row 1, pi15
+  Y[15] = 0.0;  // row 2, pi1
+  Y[16] = mx2_n1_z;  // row 2, pi2
+  Y[17] = my2_n1_z;  // row 2, pi3
+  Y[18] = dw2_z;  // row 2, pi4
+  Y[19] = t2;  // row 2, pi5
+  Y[20] = mx4_n1_z;  // row 2, pi6
+  Y[21] = my4_n1_z;  // row 2, pi7
+  Y[22] = t5;  // row 2, pi8
+  Y[23] = 0.0;  // row 2, pi9
+  Y[24] = 0.0;  // row 2, pi10
+  Y[25] = qd[1];  // row 2, pi11
+  Y[26] = (qd[1] > 0.0 ? 1.0 : (qd[1] < 0.0 ? -1.0 : 0.0));  // row 2, pi12
+  Y[27] = 0.0;  // row 2, pi13
+  Y[28] = 0.0;  // row 2, pi14
+  Y[29] = 0.0;  // row 2, pi15
+  Y[30] = 0.0;  // row 3, pi1
+  Y[31] = 0.0;  // row 3, pi2
+  Y[32] = 0.0;  // row 3, pi3
+  Y[33] = 0.0;  // row 3, pi4
+  Y[34] = a3_z;  // row 3, pi5
+  Y[35] = 0.0;  // row 3, pi6
+  Y[36] = 0.0;  // row 3, pi7
+  Y[37] = 0.0;  // row 3, pi8
+  Y[38] = 0.0;  // row 3, pi9
+  Y[39] = 0.0;  // row 3, pi10
+  Y[40] = 0.0;  // row 3, pi11
+  Y[41] = 0.0;  // row 3, pi12
+  Y[42] = qd[2];  // row 3, pi13
+  Y[43] = (qd[2] > 0.0 ? 1.0 : (qd[2] < 0.0 ? -1.0 : 0.0));  // row 3, pi14
+  Y[44] = 0.0;  // row 3, pi15
+  Y[45] = 0.0;  // row 4, pi1
+  Y[46] = 0.0;  // row 4, pi2
+  Y[47] = 0.0;  // row 4, pi3
+  Y[48] = 0.0;  // row 4, pi4
+  Y[49] = 0.0;  // row 4, pi5
+  Y[50] = t6;  // row 4, pi6
+  Y[51] = t7;  // row 4, pi7
+  Y[52] = dw4_z;  // row 4, pi8
+  Y[53] = 0.0;  // row 4, pi9
+  Y[54] = 0.0;  // row 4, pi10
+  Y[55] = 0.0;  // row 4, pi11
+  Y[56] = 0.0;  // row 4, pi12
+  Y[57] = 0.0;  // row 4, pi13
+  Y[58] = 0.0;  // row 4, pi14
+  Y[59] = qd[3];  // row 4, pi15
 }
 
 // regressor_std
 void scara_regressor_std(const double q[4], const double qd[4], const double sigma[4], const double sigmad[4], double Y[188]) {
-  const double s1 = std::sin(q[0]);
-  const double c1 = std::cos(q[0]);
   const double s2 = std::sin(q[1]);
   const double c2 = std::cos(q[1]);
   const double s4 = std::sin(q[3]);
   const double c4 = std::cos(q[3]);
-  const double t0 = (s1 * s1 + c1 * c1) * 0.4;
-  const double t1 = (s2 * s2 + c2 * c2) * 0.25;
-  const double t2 = t0 * sigmad[0];
-  const double t3 = s2 * t2;
-  const double t4 = sigmad[0] + sigmad[1];
-  const double t5 = c2 * t2 + t1 * t4;
-  const double t6 = sigmad[2] - 9.81;
-  const double t7 = t3 * c4 - t5 * s4;
-  const double t8 = sigmad[3] - t4;
-  const double t9 = qd[0] + sigma[0];
-  const double t10 = t9 * (t0 * t9);
-  const double t11 = s2 * t10;
-  const double t12 = t9 + qd[1] + sigma[1];
-  const double t13 = c2 * t10 + t12 * (t1 * t12);
-  const double t14 = qd[3] + sigma[3] - t12;
-  const double t15 = qd[0] - sigma[0];
-  const double t16 = t15 * (t0 * t15);
-  const double t17 = s2 * t16;
-  const double t18 = t15 + qd[1] - sigma[1];
-  const double t19 = c2 * t16 + t18 * (t1 * t18);
-  const double t20 = qd[3] - sigma[3] - t18;
-  const double t21 = 0.25 * (t16 - t10);
-  const double t22 = 0.4 * (c1 * (s1 * t21 + c1 * t2) - s1 * (c1 * t21 - s1 * t2));
-  const double t23 = 0.25 * (t15 * t15 - t9 * t9);
-  const double t24 = c1 * t23 - s1 * sigmad[0];
-  const double t25 = c1 * sigmad[0] + s1 * t23;
-  const double t26 = t2 + 0.4 * (c1 * t25) - 0.4 * (s1 * t24);
-  const double t27 = 0.25 * (t10 - t16) + 0.4 * (s1 * t25) + 0.4 * (c1 * t24);
-  const double t28 = 0.25 * t13;
-  const double t29 = 0.25 * t19;
-  const double t30 = t3 - t28 + t29;
-  const double t31 = 0.25 * t17 - (t5 + 0.25 * t11);
-  const double t32 = s2 * t31 + c2 * t30;
-  const double t33 = s2 * t30 - c2 * t31;
-  const double t34 = 0.25 * (c2 * t33 - s2 * t32);
-  const double t35 = t34 + 0.4 * (c1 * (s1 * t32 + c1 * t33)) - 0.4 * (s1 * (c1 * t32 - s1 * t33));
-  const double t36 = 0.25 * (t18 * t18 - t12 * t12);
-  const double t37 = s2 * t4;
-  const double t38 = c2 * t36;
-  const double t39 = t38 - t37;
-  const double t40 = s2 * t36 + c2 * t4;
-  const double t41 = 0.25 * (c2 * t40) - 0.25 * (s2 * t39) - t31;
-  const double t42 = s1 * t40;
-  const double t43 = c1 * t40;
-  const double t44 = t41 + 0.4 * (c1 * (s1 * t39 + t43)) - 0.4 * (s1 * (c1 * t39 - t42));
-  const double t45 = t37 - t38;
-  const double t46 = 0.25 * (c2 * t45) - 0.25 * (s2 * t40) - (t28 - t3 - t29);
-  const double t47 = t46 + 0.4 * (c1 * (t42 + c1 * t45)) - 0.4 * (s1 * (t43 - s1 * t45));
-  const double t48 = 0.25 * (s4 * t11 + c4 * t13);
-  const double t49 = 0.25 * (s4 * t17 + c4 * t19);
-  const double t50 = t7 - t48 + t49;
-  const double t51 = 0.25 * (s4 * t13 - c4 * t11) - (t3 * s4 + t5 * c4) - 0.25 * (s4 * t19 - c4 * t17);
-  const double t52 = c4 * t50 - s4 * t51;
-  const double t53 = s4 * t50 + c4 * t51;
-  const double t54 = s2 * t53 + c2 * t52;
-  const double t55 = s2 * t52 - c2 * t53;
-  const double t56 = 0.25 * (c2 * t55 - s2 * t54);
-  const double t57 = t56 + 0.4 * (c1 * (s1 * t54 + c1 * t55)) - 0.4 * (s1 * (c1 * t54 - s1 * t55));
-  const double t58 = 0.25 * (t20 * t20 - t14 * t14);
-  const double t59 = c4 * t58 - s4 * t8;
-  const double t60 = s4 * t58 + c4 * t8;
-  const double t61 = s2 * t60 + c2 * t59;
-  const double t62 = s2 * t59 - c2 * t60;
-  const double t63 = 0.25 * (c2 * t62) - 0.25 * (s2 * t61) - t51;
-  const double t64 = s1 * t62;
-  const double t65 = c1 * t61;
-  const double t66 = s1 * t61 + c1 * t62;
-  const double t67 = t63 + 0.4 * (c1 * t66) - 0.4 * (s1 * (t65 - t64));
-  const double t68 = t48 - t7 - t49;
-  const double t69 = t68 + 0.25 * (s2 * t62) + 0.25 * (c2 * t61);
-  const double t70 = 0.4 * (c1 * (t64 - t65)) - 0.4 * (s1 * t66) - t69;
-  const double t71 = -(t8);
-  const double t72 = -(t69);
-  Y[0] = t22;
-  Y[1] = t26;
-  Y[2] = t27;
-  Y[3] = 0.0;
-  Y[4] = 0.0;
-  Y[5] = 0.0;
-  Y[6] = 0.0;
-  Y[7] = 0.0;
-  Y[8] = 0.0;
-  Y[9] = sigmad[0];
-  Y[10] = t35;
-  Y[11] = t44;
-  Y[12] = t47;
-  Y[13] = 0.0;
-  Y[14] = 0.0;
-  Y[15] = 0.0;
-  Y[16] = 0.0;
-  Y[17] = 0.0;
-  Y[18] = 0.0;
-  Y[19] = t4;
-  Y[20] = t35;
-  Y[21] = t44;
-  Y[22] = t47;
-  Y[23] = 0.0;
-  Y[24] = 0.0;
-  Y[25] = 0.0;
-  Y[26] = 0.0;
-  Y[27] = 0.0;
-  Y[28] = 0.0;
-  Y[29] = t4;
-  Y[30] = t57;
-  Y[31] = t67;
-  Y[32] = t70;
-  Y[33] = 0.0;
-  Y[34] = 0.0;
-  Y[35] = 0.0;
-  Y[36] = 0.0;
-  Y[37] = 0.0;
-  Y[38] = 0.0;
-  Y[39] = t71;
-  Y[40] = sigma[0];
-  Y[41] = (qd[0] > 0.0 ? 1.0 : (qd[0] < 0.0 ? -1.0 : 0.0));
-  Y[42] = 0.0;
-  Y[43] = 0.0;
-  Y[44] = 0.0;
-  Y[45] = 0.0;
-  Y[46] = 0.0;
-  Y[47] = 0.0;
-  Y[48] = 0.0;
-  Y[49] = 0.0;
-  Y[50] = 0.0;
-  Y[51] = 0.0;
-  Y[52] = 0.0;
-  Y[53] = 0.0;
-  Y[54] = 0.0;
-  Y[55] = 0.0;
-  Y[56] = 0.0;
-  Y[57] = t34;
-  Y[58] = t41;
-  Y[59] = t46;
-  Y[60] = 0.0;
-  Y[61] = 0.0;
-  Y[62] = 0.0;
-  Y[63] = 0.0;
-  Y[64] = 0.0;
-  Y[65] = 0.0;
-  Y[66] = t4;
-  Y[67] = t34;
-  Y[68] = t41;
-  Y[69] = t46;
-  Y[70] = 0.0;
-  Y[71] = 0.0;
-  Y[72] = 0.0;
-  Y[73] = 0.0;
-  Y[74] = 0.0;
-  Y[75] = 0.0;
-  Y[76] = t4;
-  Y[77] = t56;
-  Y[78] = t63;
-  Y[79] = t72;
-  Y[80] = 0.0;
-  Y[81] = 0.0;
-  Y[82] = 0.0;
-  Y[83] = 0.0;
-  Y[84] = 0.0;
-  Y[85] = 0.0;
-  Y[86] = t71;
-  Y[87] = 0.0;
-  Y[88] = 0.0;
-  Y[89] = sigma[1];
-  Y[90] = (qd[1] > 0.0 ? 1.0 : (qd[1] < 0.0 ? -1.0 : 0.0));
-  Y[91] = 0.0;
-  Y[92] = 0.0;
-  Y[93] = 0.0;
-  Y[94] = 0.0;
-  Y[95] = 0.0;
-  Y[96] = 0.0;
-  Y[97] = 0.0;
-  Y[98] = 0.0;
-  Y[99] = 0.0;
-  Y[100] = 0.0;
-  Y[101] = 0.0;
-  Y[102] = 0.0;
-  Y[103] = 0.0;
-  Y[104] = 0.0;
-  Y[105] = 0.0;
-  Y[106] = 0.0;
-  Y[107] = 0.0;
-  Y[108] = 0.0;
-  Y[109] = 0.0;
-  Y[110] = 0.0;
-  Y[111] = 0.0;
-  Y[112] = 0.0;
-  Y[113] = 0.0;
-  Y[114] = t6;
-  Y[115] = 0.0;
-  Y[116] = 0.0;
-  Y[117] = 0.0;
-  Y[118] = 0.0;
-  Y[119] = 0.0;
-  Y[120] = 0.0;
-  Y[121] = 0.0;
-  Y[122] = 0.0;
-  Y[123] = 0.0;
-  Y[124] = t6;
-  Y[125] = 0.0;
-  Y[126] = 0.0;
-  Y[127] = 0.0;
-  Y[128] = 0.0;
-  Y[129] = 0.0;
-  Y[130] = 0.0;
-  Y[131] = 0.0;
-  Y[132] = 0.0;
-  Y[133] = 0.0;
-  Y[134] = 0.0;
-  Y[135] = 0.0;
-  Y[136] = 0.0;
-  Y[137] = 0.0;
-  Y[138] = sigma[2];
-  Y[139] = (qd[2] > 0.0 ? 1.0 : (qd[2] < 0.0 ? -1.0 : 0.0));
-  Y[140] = 0.0;
-  Y[141] = 0.0;
-  Y[142] = 0.0;
-  Y[143] = 0.0;
-  Y[144] = 0.0;
-  Y[145] = 0.0;
-  Y[146] = 0.0;
-  Y[147] = 0.0;
-  Y[148] = 0.0;
-  Y[149] = 0.0;
-  Y[150] = 0.0;
-  Y[151] = 0.0;
-  Y[152] = 0.0;
-  Y[153] = 0.0;
-  Y[154] = 0.0;
-  Y[155] = 0.0;
-  Y[156] = 0.0;
-  Y[157] = 0.0;
-  Y[158] = 0.0;
-  Y[159] = 0.0;
-  Y[160] = 0.0;
-  Y[161] = 0.0;
-  Y[162] = 0.0;
-  Y[163] = 0.0;
-  Y[164] = 0.0;
-  Y[165] = 0.0;
-  Y[166] = 0.0;
-  Y[167] = 0.0;
-  Y[168] = 0.0;
-  Y[169] = 0.0;
-  Y[170] = 0.0;
-  Y[171] = 0.0;
-  Y[172] = t51;
-  Y[173] = t68;
-  Y[174] = 0.0;
-  Y[175] = 0.0;
-  Y[176] = 0.0;
-  Y[177] = 0.0;
-  Y[178] = 0.0;
-  Y[179] = 0.0;
-  Y[180] = t8;
-  Y[181] = 0.0;
-  Y[182] = 0.0;
-  Y[183] = 0.0;
-  Y[184] = 0.0;
-  Y[185] = 0.0;
-  Y[186] = 0.0;
-  Y[187] = sigma[3];
+  // angular velocities for qd
+  const double wq2_z = qd[0] + qd[1];
+  const double wq4_z = qd[3] - wq2_z;
+  // angular velocities for sigma
+  const double ws2_z = sigma[0] + sigma[1];
+  const double ws4_z = sigma[3] - ws2_z;
+  // forward pass: angular and linear accelerations of every link
+  const double a1_x = qd[0] * sigma[0] * 0.4;
+  const double dw2_z = sigmad[0] + sigmad[1];
+  const double t0 = wq2_z * ws2_z;
+  const double t1 = t0 * 0.25;
+  const double a2_x = 0.4 * (sigmad[0] * s2) - a1_x * c2 - t1;
+  const double t2 = dw2_z * 0.25;
+  const double a2_y = 0.4 * (sigmad[0] * c2) + a1_x * s2 + t2;
+  const double a3_z = sigmad[2] - 9.81;
+  const double dw4_z = sigmad[3] - dw2_z;
+  const double a4_x = a2_x * c4 - a2_y * s4;
+  const double a4_y = a2_x * s4 + a2_y * c4;
+  // link 1: parameter columns, backward pass
+  const double my1_n0_z = a1_x - a1_x;
+  // link 2: parameter columns, backward pass
+  const double m2_f1_y = s2 * a2_x + c2 * a2_y;
+  const double t3 = 0.25 * a2_y;
+  const double m2_n0_z = t3 + 0.4 * m2_f1_y;
+  const double t4 = dw2_z * s2;
+  const double mx2_f1_x = t4 + ws2_z * (wq2_z * c2);
+  const double t5 = dw2_z * c2;
+  const double mx2_f1_y = t5 - ws2_z * (wq2_z * s2);
+  const double mx2_n1_z = t2 + a2_y;
+  const double mx2_n0_z = mx2_n1_z + 0.4 * mx2_f1_y;
+  const double my2_n1_z = t1 + a2_x;
+  const double my2_n0_z = my2_n1_z + 0.4 * mx2_f1_x;
+  // link 3: parameter columns, backward pass
+  const double mx3_f1_x = t4 + c2 * t0;
+  const double mx3_f1_y = t5 - s2 * t0;
+  const double mx3_n0_z = mx2_n1_z + 0.4 * mx3_f1_y;
+  const double my3_n0_z = my2_n1_z + 0.4 * mx3_f1_x;
+  // link 4: parameter columns, backward pass
+  const double m4_f3_x = s4 * a4_y + c4 * a4_x;
+  const double m4_f3_y = s4 * a4_x - c4 * a4_y;
+  const double m4_f1_y = s2 * m4_f3_x - c2 * m4_f3_y;
+  const double t6 = 0.25 * m4_f3_y;
+  const double m4_n0_z = 0.4 * m4_f1_y - t6;
+  const double mx4_f3_x = dw4_z * s4 + ws4_z * (wq4_z * c4);
+  const double t7 = ws4_z * (wq4_z * s4);
+  const double t8 = dw4_z * c4;
+  const double mx4_f3_y = t8 - t7;
+  const double mx4_f1_y = s2 * mx4_f3_x + c2 * mx4_f3_y;
+  const double mx4_n1_z = a4_y - 0.25 * mx4_f3_y;
+  const double mx4_n0_z = mx4_n1_z - 0.4 * mx4_f1_y;
+  const double my4_f3_x = t7 - t8;
+  const double my4_f1_y = c2 * mx4_f3_x + s2 * my4_f3_x;
+  const double my4_n1_z = a4_x + 0.25 * mx4_f3_x;
+  const double my4_n0_z = my4_n1_z + 0.4 * my4_f1_y;
+  const double t9 = sigmad[0] * 0.16;
+  const double t10 = sigmad[0] * 0.8;
+  const double t11 = -(dw4_z);
+  const double t12 = -(t6);
+  const double t13 = -(a4_y);
+  const double t14 = -(a4_x);
+  // stores
+  Y[0] = t9;  // row 1, m1
+  Y[1] = t10;  // row 1, mx1
+  Y[2] = my1_n0_z;  // row 1, my1
+  Y[3] = 0.0;  // row 1, mz1
+  Y[4] = 0.0;  // row 1, Ixx1
+  Y[5] = 0.0;  // row 1, Ixy1
+  Y[6] = 0.0;  // row 1, Ixz1
+  Y[7] = 0.0;  // row 1, Iyy1
+  Y[8] = 0.0;  // row 1, Iyz1
+  Y[9] = sigmad[0];  // row 1, Izz1
+  Y[10] = m2_n0_z;  // row 1, m2
+  Y[11] = mx2_n0_z;  // row 1, mx2
+  Y[12] = my2_n0_z;  // row 1, my2
+  Y[13] = 0.0;  // row 1, mz2
+  Y[14] = 0.0;  // row 1, Ixx2
+  Y[15] = 0.0;  // row 1, Ixy2
+  Y[16] = 0.0;  // row 1, Ixz2
+  Y[17] = 0.0;  // row 1, Iyy2
+  Y[18] = 0.0;  // row 1, Iyz2
+  Y[19] = dw2_z;  // row 1, Izz2
+  Y[20] = m2_n0_z;  // row 1, m3
+  Y[21] = mx3_n0_z;  // row 1, mx3
+  Y[22] = my3_n0_z;  // row 1, my3
+  Y[23] = 0.0;  // row 1, mz3
+  Y[24] = 0.0;  // row 1, Ixx3
+  Y[25] = 0.0;  // row 1, Ixy3
+  Y[26] = 0.0;  // row 1, Ixz3
+  Y[27] = 0.0;  // row 1, Iyy3
+  Y[28] = 0.0;  // row 1, Iyz3
+  Y[29] = dw2_z;  // row 1, Izz3
+  Y[30] = m4_n0_z;  // row 1, m4
+  Y[31] = mx4_n0_z;  // row 1, mx4
+  Y[32] = my4_n0_z;  // row 1, my4
+  Y[33] = 0.0;  // row 1, mz4
+  Y[34] = 0.0;  // row 1, Ixx4
+  Y[35] = 0.0;  // row 1, Ixy4
+  Y[36] = 0.0;  // row 1, Ixz4
+  Y[37] = 0.0;  // row 1, Iyy4
+  Y[38] = 0.0;  // row 1, Iyz4
+  Y[39] = t11;  // row 1, Izz4
+  Y[40] = sigma[0];  // row 1, fv1
+  Y[41] = (qd[0] > 0.0 ? 1.0 : (qd[0] < 0.0 ? -1.0 : 0.0));  // row 1, fc1
+  Y[42] = 0.0;  // row 1, fv2
+  Y[43] = 0.0;  // row 1, fc2
+  Y[44] = 0.0;  // row 1, fv3
+  Y[45] = 0.0;  // row 1, fc3
+  Y[46] = 0.0;  // row 1, fv4
+  Y[47] = 0.0;  // row 2, m1
+  Y[48] = 0.0;  // row 2, mx1
+  Y[49] = 0.0;  // row 2, my1
+  Y[50] = 0.0;  // row 2, mz1
+  Y[51] = 0.0;  // row 2, Ixx1
+  Y[52] = 0.0;  // row 2, Ixy1
+  Y[53] = 0.0;  // row 2, Ixz1
+  Y[54] = 0.0;  // row 2, Iyy1
+  Y[55] = 0.0;  // row 2, Iyz1
+  Y[56] = 0.0;  // row 2, Izz1
+  Y[57] = t3;  // row 2, m2
+  Y[58] = mx2_n1_z;  // row 2, mx2
+  Y[59] = my2_n1_z;  // row 2, my2
+  Y[60] = 0.0;  // row 2, mz2
+  Y[61] = 0.0;  // row 2, Ixx2
+  Y[62] = 0.0;  // row 2, Ixy2
+  Y[63] = 0.0;  // row 2, Ixz2
+  Y[64] = 0.0;  // row 2, Iyy2
+  Y[65] = 0.0;  // row 2, Iyz2
+  Y[66] = dw2_z;  // row 2, Izz2
+  Y[67] = t3;  // row 2, m3
+  Y[68] = mx2_n1_z;  // row 2, mx3
+  Y[69] = my2_n1_z;  // row 2, my3
+  Y[70] = 0.0;  // row 2, mz3
+  Y[71] = 0.0;  // row 2, Ixx3
+  Y[72] = 0.0;  // row 2, Ixy3
+  Y[73] = 0.0;  // row 2, Ixz3
+  Y[74] = 0.0;  // row 2, Iyy3
+  Y[75] = 0.0;  // row 2, Iyz3
+  Y[76] = dw2_z;  // row 2, Izz3
+  Y[77] = t12;  // row 2, m4
+  Y[78] = mx4_n1_z;  // row 2, mx4
+  Y[79] = my4_n1_z;  // row 2, my4
+  Y[80] = 0.0;  // row 2, mz4
+  Y[81] = 0.0;  // row 2, Ixx4
+  Y[82] = 0.0;  // row 2, Ixy4
+  Y[83] = 0.0;  // row 2, Ixz4
+  Y[84] = 0.0;  // row 2, Iyy4
+  Y[85] = 0.0;  // row 2, Iyz4
+  Y[86] = t11;  // row 2, Izz4
+  Y[87] = 0.0;  // row 2, fv1
+  Y[88] = 0.0;  // row 2, fc1
+  Y[89] = sigma[1];  // row 2, fv2
+  Y[90] = (qd[1] > 0.0 ? 1.0 : (qd[1] < 0.0 ? -1.0 : 0.0));  // row 2, fc2
+  Y[91] = 0.0;  // row 2, fv3
+  Y[92] = 0.0;  // row 2, fc3
+  Y[93] = 0.0;  // row 2, fv4
+  Y[94] = 0.0;  // row 3, m1
+  Y[95] = 0.0;  // row 3, mx1
+  Y[96] = 0.0;  // row 3, my1
+  Y[97] = 0.0;  // row 3, mz1
+  Y[98] = 0.0;  // row 3, Ixx1
+  Y[99] = 0.0;  // row 3, Ixy1
+  Y[100] = 0.0;  // row 3, Ixz1
+  Y[101] = 0.0;  // row 3, Iyy1
+  Y[102] = 0.0;  // row 3, Iyz1
+  Y[103] = 0.0;  // row 3, Izz1
+  Y[104] = 0.0;  // row 3, m2
+  Y[105] = 0.0;  // row 3, mx2
+  Y[106] = 0.0;  // row 3, my2
+  Y[107] = 0.0;  // row 3, mz2
+  Y[108] = 0.0;  // row 3, Ixx2
+  Y[109] = 0.0;  // row 3, Ixy2
+  Y[110] = 0.0;  // row 3, Ixz2
+  Y[111] = 0.0;  // row 3, Iyy2
+  Y[112] = 0.0;  // row 3, Iyz2
+  Y[113] = 0.0;  // row 3, Izz2
+  Y[114] = a3_z;  // row 3, m3
+  Y[115] = 0.0;  // row 3, mx3
+  Y[116] = 0.0;  // row 3, my3
+  Y[117] = 0.0;  // row 3, mz3
+  Y[118] = 0.0;  // row 3, Ixx3
+  Y[119] = 0.0;  // row 3, Ixy3
+  Y[120] = 0.0;  // row 3, Ixz3
+  Y[121] = 0.0;  // row 3, Iyy3
+  Y[122] = 0.0;  // row 3, Iyz3
+  Y[123] = 0.0;  // row 3, Izz3
+  Y[124] = a3_z;  // row 3, m4
+  Y[125] = 0.0;  // row 3, mx4
+  Y[126] = 0.0;  // row 3, my4
+  Y[127] = 0.0;  // row 3, mz4
+  Y[128] = 0.0;  // row 3, Ixx4
+  Y[129] = 0.0;  // row 3, Ixy4
+  Y[130] = 0.0;  // row 3, Ixz4
+  Y[131] = 0.0;  // row 3, Iyy4
+  Y[132] = 0.0;  // row 3, Iyz4
+  Y[133] = 0.0;  // row 3, Izz4
+  Y[134] = 0.0;  // row 3, fv1
+  Y[135] = 0.0;  // row 3, fc1
+  Y[136] = 0.0;  // row 3, fv2
+  Y[137] = 0.0;  // row 3, fc2
+  Y[138] = sigma[2];  // row 3, fv3
+  Y[139] = (qd[2] > 0.0 ? 1.0 : (qd[2] < 0.0 ? -1.0 : 0.0));  // row 3, fc3
+  Y[140] = 0.0;  // row 3, fv4
+  Y[141] = 0.0;  // row 4, m1
+  Y[142] = 0.0;  // row 4, mx1
+  Y[143] = 0.0;  // row 4, my1
+  Y[144] = 0.0;  // row 4, mz1
+  Y[145] = 0.0;  // row 4, Ixx1
+  Y[146] = 0.0;  // row 4, Ixy1
+  Y[147] = 0.0;  // row 4, Ixz1
+  Y[148] = 0.0;  // row 4, Iyy1
+  Y[149] = 0.0;  // row 4, Iyz1
+  Y[150] = 0.0;  // row 4, Izz1
+  Y[151] = 0.0;  // row 4, m2
+  Y[152] = 0.0;  // row 4, mx2
+  Y[153] = 0.0;  // row 4, my2
+  Y[154] = 0.0;  // row 4, mz2
+  Y[155] = 0.0;  // row 4, Ixx2
+  Y[156] = 0.0;  // row 4, Ixy2
+  Y[157] = 0.0;  // row 4, Ixz2
+  Y[158] = 0.0;  // row 4, Iyy2
+  Y[159] = 0.0;  // row 4, Iyz2
+  Y[160] = 0.0;  // row 4, Izz2
+  Y[161] = 0.0;  // row 4, m3
+  Y[162] = 0.0;  // row 4, mx3
+  Y[163] = 0.0;  // row 4, my3
+  Y[164] = 0.0;  // row 4, mz3
+  Y[165] = 0.0;  // row 4, Ixx3
+  Y[166] = 0.0;  // row 4, Ixy3
+  Y[167] = 0.0;  // row 4, Ixz3
+  Y[168] = 0.0;  // row 4, Iyy3
+  Y[169] = 0.0;  // row 4, Iyz3
+  Y[170] = 0.0;  // row 4, Izz3
+  Y[171] = 0.0;  // row 4, m4
+  Y[172] = t13;  // row 4, mx4
+  Y[173] = t14;  // row 4, my4
+  Y[174] = 0.0;  // row 4, mz4
+  Y[175] = 0.0;  // row 4, Ixx4
+  Y[176] = 0.0;  // row 4, Ixy4
+  Y[177] = 0.0;  // row 4, Ixz4
+  Y[178] = 0.0;  // row 4, Iyy4
+  Y[179] = 0.0;  // row 4, Iyz4
+  Y[180] = dw4_z;  // row 4, Izz4
+  Y[181] = 0.0;  // row 4, fv1
+  Y[182] = 0.0;  // row 4, fc1
+  Y[183] = 0.0;  // row 4, fv2
+  Y[184] = 0.0;  // row 4, fc2
+  Y[185] = 0.0;  // row 4, fv3
+  Y[186] = 0.0;  // row 4, fc3
+  Y[187] = sigma[3];  // row 4, fv4
+}
+
+// inverse_dynamics
+void scara_inverse_dynamics(const double q[4], const double qd[4], const double qdd[4], const double pi[15], double tau[4]) {
+  const double s2 = std::sin(q[1]);
+  const double c2 = std::cos(q[1]);
+  const double s4 = std::sin(q[3]);
+  const double c4 = std::cos(q[3]);
+  // angular velocities
+  const double w2_z = qd[0] + qd[1];
+  const double w4_z = qd[3] - w2_z;
+  // forward pass
+  const double a1_x = qd[0] * qd[0] * 0.4;
+  const double dw2_z = qdd[0] + qdd[1];
+  const double a2_x = 0.4 * (qdd[0] * s2) - a1_x * c2 - w2_z * w2_z * 0.25;
+  const double a2_y = 0.4 * (qdd[0] * c2) + a1_x * s2 + dw2_z * 0.25;
+  const double a3_z = qdd[2] - 9.81;
+  const double dw4_z = qdd[3] - dw2_z;
+  const double a4_x = a2_x * c4 - a2_y * s4;
+  const double a4_y = a2_x * s4 + a2_y * c4;
+  // link 4, backward pass
+  const double F4_x = w4_z * (w4_z * pi[5]) + dw4_z * pi[6];
+  const double F4_y = dw4_z * pi[5] - w4_z * (w4_z * pi[6]);
+  const double N4_z = dw4_z * pi[7] - (a4_y * pi[5] + a4_x * pi[6]);
+  const double Fp4_x = s4 * F4_y + c4 * F4_x;
+  const double Fp4_y = c4 * F4_y - s4 * F4_x;
+  // link 3, backward pass
+  const double F3_x = a2_x * pi[4] - Fp4_x;
+  const double F3_y = Fp4_y - a2_y * pi[4];
+  const double F3_z = a3_z * pi[4];
+  // link 2, backward pass
+  const double F2_x = F3_x + dw2_z * pi[2] - w2_z * (w2_z * pi[1]);
+  const double F2_y = F3_y - (dw2_z * pi[1] + w2_z * (w2_z * pi[2]));
+  const double N2_z = N4_z - (a2_y * pi[1] + a2_x * pi[2] + dw2_z * pi[3]);
+  const double Fp2_y = s2 * F2_x - c2 * F2_y;
+  const double Np2_z = N2_z + 0.25 * F2_y;
+  // link 1, backward pass
+  const double N1_z = qdd[0] * pi[0] - Np2_z;
+  const double t0 = N1_z + qd[0] * pi[8] + pi[9] * (qd[0] > 0.0 ? 1.0 : (qd[0] < 0.0 ? -1.0 : 0.0)) + 0.4 * Fp2_y;
+  const double t1 = qd[1] * pi[10] + pi[11] * (qd[1] > 0.0 ? 1.0 : (qd[1] < 0.0 ? -1.0 : 0.0)) - Np2_z;
+  const double t2 = F3_z + qd[2] * pi[12] + pi[13] * (qd[2] > 0.0 ? 1.0 : (qd[2] < 0.0 ? -1.0 : 0.0));
+  const double t3 = N4_z + qd[3] * pi[14];
+  // stores
+  tau[0] = t0;  // joint 1
+  tau[1] = t1;  // joint 2
+  tau[2] = t2;  // joint 3
+  tau[3] = t3;  // joint 4
+}
+
+// regressor_times
+void scara_regressor_times(const double q[4], const double qd[4], const double sigma[4], const double sigmad[4], const double pi[15], double tau[4]) {
+  const double s2 = std::sin(q[1]);
+  const double c2 = std::cos(q[1]);
+  const double s4 = std::sin(q[3]);
+  const double c4 = std::cos(q[3]);
+  // angular velocities
+  const double wq2_z = qd[0] + qd[1];
+  const double wq4_z = qd[3] - wq2_z;
+  const double ws2_z = sigma[0] + sigma[1];
+  const double ws4_z = sigma[3] - ws2_z;
+  // forward pass
+  const double a1_x = qd[0] * sigma[0] * 0.4;
+  const double dw2_z = sigmad[0] + sigmad[1];
+  const double a2_x = 0.4 * (sigmad[0] * s2) - a1_x * c2 - wq2_z * ws2_z * 0.25;
+  const double a2_y = 0.4 * (sigmad[0] * c2) + a1_x * s2 + dw2_z * 0.25;
+  const double a3_z = sigmad[2] - 9.81;
+  const double dw4_z = sigmad[3] - dw2_z;
+  const double a4_x = a2_x * c4 - a2_y * s4;
+  const double a4_y = a2_x * s4 + a2_y * c4;
+  // link 4, backward pass
+  const double F4_x = ws4_z * (wq4_z * pi[5]) + dw4_z * pi[6];
+  const double F4_y = dw4_z * pi[5] - ws4_z * (wq4_z * pi[6]);
+  const double N4_z = dw4_z * pi[7] - (a4_y * pi[5] + a4_x * pi[6]);
+  const double Fp4_x = s4 * F4_y + c4 * F4_x;
+  const double Fp4_y = c4 * F4_y - s4 * F4_x;
+  // link 3, backward pass
+  const double F3_x = a2_x * pi[4] - Fp4_x;
+  const double F3_y = Fp4_y - a2_y * pi[4];
+  const double F3_z = a3_z * pi[4];
+  // link 2, backward pass
+  const double F2_x = F3_x + dw2_z * pi[2] - ws2_z * (wq2_z * pi[1]);
+  const double F2_y = F3_y - (dw2_z * pi[1] + ws2_z * (wq2_z * pi[2]));
+  const double N2_z = N4_z - (a2_y * pi[1] + a2_x * pi[2] + dw2_z * pi[3]);
+  const double Fp2_y = s2 * F2_x - c2 * F2_y;
+  const double Np2_z = N2_z + 0.25 * F2_y;
+  // link 1, backward pass
+  const double N1_z = sigmad[0] * pi[0] - Np2_z;
+  const double t0 = N1_z + sigma[0] * pi[8] + pi[9] * (qd[0] > 0.0 ? 1.0 : (qd[0] < 0.0 ? -1.0 : 0.0)) + 0.4 * Fp2_y;
+  const double t1 = sigma[1] * pi[10] + pi[11] * (qd[1] > 0.0 ? 1.0 : (qd[1] < 0.0 ? -1.0 : 0.0)) - Np2_z;
+  const double t2 = F3_z + sigma[2] * pi[12] + pi[13] * (qd[2] > 0.0 ? 1.0 : (qd[2] < 0.0 ? -1.0 : 0.0));
+  const double t3 = N4_z + sigma[3] * pi[14];
+  // stores
+  tau[0] = t0;  // joint 1
+  tau[1] = t1;  // joint 2
+  tau[2] = t2;  // joint 3
+  tau[3] = t3;  // joint 4
+}
+
+// regressor_transpose_times
+void scara_regressor_transpose_times(const double q[4], const double qd[4], const double sigma[4], const double sigmad[4], const double v[4], double w[15]) {
+  const double s2 = std::sin(q[1]);
+  const double c2 = std::cos(q[1]);
+  const double s4 = std::sin(q[3]);
+  const double c4 = std::cos(q[3]);
+  // angular velocities for qd
+  const double wq2_z = qd[0] + qd[1];
+  const double wq4_z = qd[3] - wq2_z;
+  // angular velocities for sigma
+  const double ws2_z = sigma[0] + sigma[1];
+  const double ws4_z = sigma[3] - ws2_z;
+  // forward pass: angular and linear accelerations of every link
+  const double a1_x = qd[0] * sigma[0] * 0.4;
+  const double dw2_z = sigmad[0] + sigmad[1];
+  const double t0 = wq2_z * ws2_z;
+  const double a2_x = 0.4 * (sigmad[0] * s2) - a1_x * c2 - t0 * 0.25;
+  const double a2_y = 0.4 * (sigmad[0] * c2) + a1_x * s2 + dw2_z * 0.25;
+  const double a3_z = sigmad[2] - 9.81;
+  const double dw4_z = sigmad[3] - dw2_z;
+  const double a4_x = a2_x * c4 - a2_y * s4;
+  const double a4_y = a2_x * s4 + a2_y * c4;
+  // velocities of every link for joint rates v
+  const double Wv2_z = v[0] + v[1];
+  const double Vv2_x = 0.4 * (s2 * v[0]);
+  const double Vv2_y = 0.4 * (c2 * v[0]) + 0.25 * Wv2_z;
+  const double Wv4_z = v[3] - Wv2_z;
+  const double Vv4_x = c4 * Vv2_x - s4 * Vv2_y;
+  const double Vv4_y = s4 * Vv2_x + c4 * Vv2_y;
+  const double t1 = sigmad[0] * v[0];
+  const double t2 = dw2_z * Vv2_y - t0 * Vv2_x + a2_y * Wv2_z;
+  const double t3 = t0 * Vv2_y + dw2_z * Vv2_x + a2_x * Wv2_z;
+  const double t4 = dw2_z * Wv2_z;
+  const double t5 = a3_z * v[2] + a2_x * Vv2_x + a2_y * Vv2_y;
+  const double t6 = wq4_z * ws4_z;
+  const double t7 = -(Vv4_x * t6 + dw4_z * Vv4_y + a4_y * Wv4_z);
+  const double t8 = Vv4_y * t6 - dw4_z * Vv4_x - a4_x * Wv4_z;
+  const double t9 = dw4_z * Wv4_z;
+  const double t10 = sigma[0] * v[0];
+  const double t11 = v[0] * (qd[0] > 0.0 ? 1.0 : (qd[0] < 0.0 ? -1.0 : 0.0));
+  const double t12 = sigma[1] * v[1];
+  const double t13 = v[1] * (qd[1] > 0.0 ? 1.0 : (qd[1] < 0.0 ? -1.0 : 0.0));
+  const double t14 = v[2] * sigma[2];
+  const double t15 = v[2] * (qd[2] > 0.0 ? 1.0 : (qd[2] < 0.0 ? -1.0 : 0.0));
+  const double t16 = sigma[3] * v[3];
+  // stores
+  w[0] = t1;  // pi1
+  w[1] = t2;  // pi2
+  w[2] = t3;  // pi3
+  w[3] = t4;  // pi4
+  w[4] = t5;  // pi5
+  w[5] = t7;  // pi6
+  w[6] = t8;  // pi7
+  w[7] = t9;  // pi8
+  w[8] = t10;  // pi9
+  w[9] = t11;  // pi10
+  w[10] = t12;  // pi11
+  w[11] = t13;  // pi12
+  w[12] = t14;  // pi13
+  w[13] = t15;  // pi14
+  w[14] = t16;  // pi15
 }
 
 // base_parameters
@@ -572,235 +702,267 @@ void scara_base_parameters(const double theta[47], double pi[15]) {
   const double t2 = theta[12] + theta[22];
   const double t3 = theta[19] - theta[10] * 0.0625 + theta[29];
   const double t4 = theta[20] + theta[30];
-  pi[0] = t0;
-  pi[1] = t1;
-  pi[2] = t2;
-  pi[3] = t3;
-  pi[4] = t4;
-  pi[5] = theta[31];
-  pi[6] = theta[32];
-  pi[7] = theta[39];
-  pi[8] = theta[40];
-  pi[9] = theta[41];
-  pi[10] = theta[42];
-  pi[11] = theta[43];
-  pi[12] = theta[44];
-  pi[13] = theta[45];
-  pi[14] = theta[46];
+  pi[0] = t0;  // pi1
+  pi[1] = t1;  // pi2
+  pi[2] = t2;  // pi3
+  pi[3] = t3;  // pi4
+  pi[4] = t4;  // pi5
+  pi[5] = theta[31];  // pi6
+  pi[6] = theta[32];  // pi7
+  pi[7] = theta[39];  // pi8
+  pi[8] = theta[40];  // pi9
+  pi[9] = theta[41];  // pi10
+  pi[10] = theta[42];  // pi11
+  pi[11] = theta[43];  // pi12
+  pi[12] = theta[44];  // pi13
+  pi[13] = theta[45];  // pi14
+  pi[14] = theta[46];  // pi15
 }
 
 // mass_matrix
 void scara_mass_matrix(const double q[4], const double pi[15], double B[16]) {
-  const double s1 = std::sin(q[0]);
-  const double c1 = std::cos(q[0]);
-  const double q12 = q[0] + q[1];
-  const double s12 = std::sin(q12);
-  const double c12 = std::cos(q12);
-  const double q124 = q[0] + q[1] - q[3];
-  const double s124 = std::sin(q124);
-  const double c124 = std::cos(q124);
-  const double t0 = pi[1] * 0.8 + pi[4] * 0.2;
-  const double t1 = pi[5] * s124 - pi[2] * c12 - pi[6] * c124;
-  const double t2 = s12 * pi[2] + pi[5] * c124 + s124 * pi[6];
-  const double t3 = s12 * s124 + c12 * c124;
-  const double t4 = pi[5] * (t3 * 0.5);
-  const double t5 = s12 * c124;
-  const double t6 = c12 * s124;
-  const double t7 = pi[6] * (0.5 * (t6 - t5));
-  const double t8 = pi[1] * 0.5;
-  const double t9 = s1 * (s12 * t0 + 0.8 * t1) + c1 * (t0 * c12 + 0.8 * t2) + t4 + t7 + pi[0] + t8 + pi[3] + pi[4] * 0.2225 + pi[7];
-  const double t10 = pi[1] * 0.4 + pi[4] * 0.1;
-  const double t11 = t4 + t7 + pi[7] + t8 + pi[3] + pi[4] * 0.0625;
-  const double t12 = s1 * (s12 * t10 + t1 * 0.4) + c1 * (c12 * t10 + t2 * 0.4) + t11;
-  const double t13 = s1 * 0.4 + s12 * 0.25;
-  const double t14 = c1 * 0.4 + c12 * 0.25;
-  const double t15 = pi[6] * (c124 * t13 - s124 * t14) - pi[7] - pi[5] * (s124 * t13 + c124 * t14);
-  const double t16 = pi[6] * (0.25 * (t5 - t6)) - pi[7] - pi[5] * (t3 * 0.25);
-  B[0] = t9;
-  B[1] = t12;
-  B[2] = 0.0;
-  B[3] = t15;
-  B[4] = t12;
-  B[5] = t11;
-  B[6] = 0.0;
-  B[7] = t16;
-  B[8] = 0.0;
-  B[9] = 0.0;
-  B[10] = pi[4];
-  B[11] = 0.0;
-  B[12] = t15;
-  B[13] = t16;
-  B[14] = 0.0;
-  B[15] = pi[7];
+  const double s2 = std::sin(q[1]);
+  const double c2 = std::cos(q[1]);
+  const double s4 = std::sin(q[3]);
+  const double c4 = std::cos(q[3]);
+  // link 3, backward pass: composite body of links 3..4
+  const double Hc3_x = pi[5] * c4 - pi[6] * s4;
+  const double Hc3_y = pi[5] * s4 + c4 * pi[6];
+  // link 2, backward pass: composite body of links 2..4
+  const double Hc2_x = Hc3_x + pi[1];
+  const double Hc2_y = Hc3_y + pi[2];
+  const double Ic2_zz = pi[3] + pi[7];
+  // link 1, backward pass: composite body of links 1..4
+  const double Hc1_x = c2 * (Hc2_x + pi[4] * 0.25) + Hc2_y * s2;
+  const double t0 = pi[4] * 0.0625;
+  const double t1 = Hc2_x * 0.5;
+  const double Ic1_zz = Ic2_zz + t1 + t0 + pi[0];
+  // column 1: unit acceleration of joint 1
+  const double B1_n0_z = Ic1_zz + pi[4] * 0.16 + Hc1_x * 0.8;
+  // column 2: unit acceleration of joint 2
+  const double B2_n1_z = Ic2_zz + t0 + t1;
+  const double B2_n0_z = B2_n1_z + Hc1_x * 0.4;
+  // column 4: unit acceleration of joint 4
+  const double B4_f1_y = Hc3_y * s2 + Hc3_x * c2;
+  const double B4_n1_z = pi[7] + Hc3_x * 0.25;
+  const double B4_n0_z = B4_n1_z + 0.4 * B4_f1_y;
+  const double t2 = -(B4_n0_z);
+  const double t3 = -(B4_n1_z);
+  // stores
+  B[0] = B1_n0_z;  // row 1, column 1
+  B[1] = B2_n0_z;  // row 1, column 2
+  B[2] = 0.0;  // row 1, column 3
+  B[3] = t2;  // row 1, column 4
+  B[4] = B2_n0_z;  // row 2, column 1
+  B[5] = B2_n1_z;  // row 2, column 2
+  B[6] = 0.0;  // row 2, column 3
+  B[7] = t3;  // row 2, column 4
+  B[8] = 0.0;  // row 3, column 1
+  B[9] = 0.0;  // row 3, column 2
+  B[10] = pi[4];  // row 3, column 3
+  B[11] = 0.0;  // row 3, column 4
+  B[12] = t2;  // row 4, column 1
+  B[13] = t3;  // row 4, column 2
+  B[14] = 0.0;  // row 4, column 3
+  B[15] = pi[7];  // row 4, column 4
 }
 
 // coriolis_matrix
 void scara_coriolis_matrix(const double q[4], const double qd[4], const double pi[15], double C[16]) {
-  const double s1 = std::sin(q[0]);
-  const double c1 = std::cos(q[0]);
-  const double q12 = q[0] + q[1];
-  const double s12 = std::sin(q12);
-  const double c12 = std::cos(q12);
-  const double q124 = q[0] + q[1] - q[3];
-  const double s124 = std::sin(q124);
-  const double c124 = std::cos(q124);
-  const double t0 = pi[1] * 0.4 + pi[4] * 0.1;
-  const double t1 = pi[5] * c124;
-  const double t2 = pi[6] * s124;
-  const double t3 = c12 * t0 + 0.4 * (pi[2] * s12 + t1 + t2);
-  const double t4 = s1 * t3;
-  const double t5 = t0 * s12;
-  const double t6 = c12 * pi[2];
-  const double t7 = pi[5] * s124;
-  const double t8 = c124 * pi[6];
-  const double t9 = 0.4 * (t6 - t7 + t8) - t5;
-  const double t10 = 0.4 * c1 + c12 * 0.25;
-  const double t11 = s124 * t10;
-  const double t12 = s1 * 0.4 + s12 * 0.25;
-  const double t13 = c124 * t12;
-  const double t14 = pi[6] * (s124 * t12 + c124 * t10);
-  const double t15 = qd[1] * (t4 + c1 * t9) + qd[3] * (pi[5] * (t11 - t13) - t14);
-  const double t16 = s12 * c124;
-  const double t17 = c12 * s124;
-  const double t18 = pi[6] * (s12 * s124 + c12 * c124);
-  const double t19 = 0.25 * (qd[3] * (pi[5] * (t17 - t16) - t18));
-  const double t20 = s1 * (t3 * qd[0] + qd[1] * t3 - 0.4 * (qd[3] * (t1 + t2))) + c1 * (t9 * qd[0] + qd[1] * t9 + 0.4 * (qd[3] * (t7 - t8))) + t19;
-  const double t21 = qd[1] + qd[0];
-  const double t22 = t21 - qd[3];
-  const double t23 = qd[3] - t21;
-  const double t24 = 0.4 * t23;
-  const double t25 = s1 * t24 + 0.25 * (s12 * t23);
-  const double t26 = pi[5] * (s124 * (c1 * (0.4 * t22) + 0.25 * (c12 * t22)) + c124 * t25) + pi[6] * (s124 * t25 + c124 * (c1 * t24 + 0.25 * (c12 * t23)));
-  const double t27 = t19 + qd[0] * (c1 * (t5 + 0.4 * (t7 - t6 - t8)) - t4);
-  const double t28 = c124 * t23;
-  const double t29 = 0.25 * (pi[5] * (s12 * t28 + c12 * (s124 * t22)) + pi[6] * (s12 * (s124 * t23) + c12 * t28));
-  const double t30 = t18 + pi[5] * (t16 - t17);
-  const double t31 = qd[1] * t30;
-  const double t32 = qd[0] * (t14 + pi[5] * (t13 - t11)) + 0.25 * t31;
-  const double t33 = 0.25 * (t31 + qd[0] * t30);
-  C[0] = t15;
-  C[1] = t20;
-  C[2] = 0.0;
-  C[3] = t26;
-  C[4] = t27;
-  C[5] = t19;
-  C[6] = 0.0;
-  C[7] = t29;
-  C[8] = 0.0;
-  C[9] = 0.0;
-  C[10] = 0.0;
-  C[11] = 0.0;
-  C[12] = t32;
-  C[13] = t33;
-  C[14] = 0.0;
-  C[15] = 0.0;
+  const double s2 = std::sin(q[1]);
+  const double c2 = std::cos(q[1]);
+  const double s4 = std::sin(q[3]);
+  const double c4 = std::cos(q[3]);
+  // angular velocities for qd
+  const double w2_z = qd[0] + qd[1];
+  const double w4_z = qd[3] - w2_z;
+  // column 1: forward pass
+  const double a2_c1_x = qd[0] * c2 * 0.4 + w2_z * 0.25;
+  const double a2_c1_y = 0.4 * (qd[0] * s2);
+  const double a4_c1_x = a2_c1_y * s4 + a2_c1_x * c4;
+  const double a4_c1_y = a2_c1_x * s4 - a2_c1_y * c4;
+  // link 4, backward pass (c1)
+  const double F4_c1_x = w4_z * pi[5];
+  const double F4_c1_y = w4_z * pi[6];
+  const double N4_c1_z = a4_c1_y * pi[5] + a4_c1_x * pi[6];
+  const double t0 = s4 * F4_c1_y;
+  const double t1 = c4 * F4_c1_x;
+  const double Fp4_c1_x = t1 - t0;
+  const double Fp4_c1_y = s4 * F4_c1_x + c4 * F4_c1_y;
+  // link 3, backward pass (c1)
+  const double F3_c1_x = Fp4_c1_x - a2_c1_x * pi[4];
+  const double F3_c1_y = Fp4_c1_y - a2_c1_y * pi[4];
+  // link 2, backward pass (c1)
+  const double t2 = w2_z * pi[1];
+  const double F2_c1_x = F3_c1_x - t2;
+  const double t3 = w2_z * pi[2];
+  const double F2_c1_y = F3_c1_y - t3;
+  const double N2_c1_z = N4_c1_z + a2_c1_x * pi[2] - a2_c1_y * pi[1];
+  const double Fp2_c1_y = s2 * F2_c1_x - c2 * F2_c1_y;
+  const double Np2_c1_z = N2_c1_z + 0.25 * F2_c1_y;
+  // column 2: forward pass
+  const double a4_c2_x = 0.25 * (w2_z * c4);
+  const double a4_c2_y = 0.25 * (w2_z * s4);
+  // link 4, backward pass (c2)
+  const double N4_c2_z = pi[5] * a4_c2_y + pi[6] * a4_c2_x;
+  // link 3, backward pass (c2)
+  const double F3_c2_x = Fp4_c1_x - 0.25 * (w2_z * pi[4]);
+  // link 2, backward pass (c2)
+  const double F2_c2_x = F3_c2_x - t2;
+  const double F2_c2_y = Fp4_c1_y - t3;
+  const double N2_c2_z = N4_c2_z + 0.25 * t3;
+  const double Fp2_c2_y = s2 * F2_c2_x - c2 * F2_c2_y;
+  const double Np2_c2_z = N2_c2_z + 0.25 * F2_c2_y;
+  // link 4, backward pass (c4)
+  const double Fp4_c4_x = t0 - t1;
+  // link 2, backward pass (c4)
+  const double Fp2_c4_y = s2 * Fp4_c4_x + c2 * Fp4_c1_y;
+  const double t4 = 0.4 * Fp2_c1_y - Np2_c1_z;
+  const double t5 = 0.4 * Fp2_c2_y - Np2_c2_z;
+  const double t6 = 0.25 * Fp4_c1_y;
+  const double t7 = t6 + 0.4 * Fp2_c4_y;
+  const double t8 = -(Np2_c1_z);
+  const double t9 = -(Np2_c2_z);
+  // stores
+  C[0] = t4;  // row 1, column 1
+  C[1] = t5;  // row 1, column 2
+  C[2] = 0.0;  // row 1, column 3
+  C[3] = t7;  // row 1, column 4
+  C[4] = t8;  // row 2, column 1
+  C[5] = t9;  // row 2, column 2
+  C[6] = 0.0;  // row 2, column 3
+  C[7] = t6;  // row 2, column 4
+  C[8] = 0.0;  // row 3, column 1
+  C[9] = 0.0;  // row 3, column 2
+  C[10] = 0.0;  // row 3, column 3
+  C[11] = 0.0;  // row 3, column 4
+  C[12] = N4_c1_z;  // row 4, column 1
+  C[13] = N4_c2_z;  // row 4, column 2
+  C[14] = 0.0;  // row 4, column 3
+  C[15] = 0.0;  // row 4, column 4
 }
 
 // gravity
 void scara_gravity(const double q[4], const double pi[15], double g[4]) {
-  const double t0 = -(pi[4] * 9.81);
-  g[0] = 0.0;
-  g[1] = 0.0;
-  g[2] = t0;
-  g[3] = 0.0;
+  const double t0 = -(9.81 * pi[4]);
+  g[0] = 0.0;  // joint 1
+  g[1] = 0.0;  // joint 2
+  g[2] = t0;  // joint 3
+  g[3] = 0.0;  // joint 4
 }
 
 // position
 void scara_position(const double q[4], double x[3]) {
   const double s1 = std::sin(q[0]);
   const double c1 = std::cos(q[0]);
-  const double q12 = q[0] + q[1];
-  const double s12 = std::sin(q12);
-  const double c12 = std::cos(q12);
-  const double t0 = c1 * 0.4 + c12 * 0.25;
-  const double t1 = 0.4 * s1 + 0.25 * s12;
-  const double t2 = 0.3 - q[2];
-  x[0] = t0;
-  x[1] = t1;
-  x[2] = t2;
+  const double s2 = std::sin(q[1]);
+  const double c2 = std::cos(q[1]);
+  // frame 2
+  const double t0 = c2 * 0.25 + 0.4;
+  const double o2_x = c1 * t0 - 0.25 * (s1 * s2);
+  const double o2_y = t0 * s1 + 0.25 * (c1 * s2);
+  // frame 3
+  const double o3_z = 0.35 - q[2];
+  // frame 4
+  const double o4_z = o3_z - 0.05;
+  // stores
+  x[0] = o2_x;  // x
+  x[1] = o2_y;  // y
+  x[2] = o4_z;  // z
 }
 
 // jacobian
 void scara_jacobian(const double q[4], double J[12]) {
   const double s1 = std::sin(q[0]);
   const double c1 = std::cos(q[0]);
-  const double q12 = q[0] + q[1];
-  const double s12 = std::sin(q12);
-  const double c12 = std::cos(q12);
-  const double t0 = s12 * 0.25;
-  const double t1 = -(s1 * 0.4 + t0);
-  const double t2 = -(t0);
-  const double t3 = 0.25 * c12;
-  const double t4 = 0.4 * c1 + t3;
-  const double t5 = -(1.0);
-  J[0] = t1;
-  J[1] = t2;
-  J[2] = 0.0;
-  J[3] = 0.0;
-  J[4] = t4;
-  J[5] = t3;
-  J[6] = 0.0;
-  J[7] = 0.0;
-  J[8] = 0.0;
-  J[9] = 0.0;
-  J[10] = t5;
-  J[11] = 0.0;
+  const double s2 = std::sin(q[1]);
+  const double c2 = std::cos(q[1]);
+  // frame 2
+  const double t0 = c2 * 0.25 + 0.4;
+  const double o2_x = c1 * t0 - 0.25 * (s1 * s2);
+  const double o2_y = t0 * s1 + 0.25 * (c1 * s2);
+  const double t1 = -(o2_y);
+  const double t2 = 0.4 * s1 - o2_y;
+  const double t3 = o2_x - c1 * 0.4;
+  const double t4 = -(1.0);
+  // stores
+  J[0] = t1;  // row 1, joint 1
+  J[1] = t2;  // row 1, joint 2
+  J[2] = 0.0;  // row 1, joint 3
+  J[3] = 0.0;  // row 1, joint 4
+  J[4] = o2_x;  // row 2, joint 1
+  J[5] = t3;  // row 2, joint 2
+  J[6] = 0.0;  // row 2, joint 3
+  J[7] = 0.0;  // row 2, joint 4
+  J[8] = 0.0;  // row 3, joint 1
+  J[9] = 0.0;  // row 3, joint 2
+  J[10] = t4;  // row 3, joint 3
+  J[11] = 0.0;  // row 3, joint 4
 }
 
 // jacobian_dot_times
 void scara_jacobian_dot_times(const double q[4], const double qd[4], const double v[4], double Jdv[3]) {
   const double s1 = std::sin(q[0]);
   const double c1 = std::cos(q[0]);
-  const double q12 = q[0] + q[1];
-  const double s12 = std::sin(q12);
-  const double c12 = std::cos(q12);
-  const double t0 = v[0] + v[1];
-  const double t1 = (qd[0] * t0 + t0 * qd[1]) * 0.25;
-  const double t2 = qd[0] * v[0];
-  const double t3 = -(c12 * t1 + t2 * c1 * 0.4);
-  const double t4 = -(t1 * s12 + 0.4 * (t2 * s1));
-  Jdv[0] = t3;
-  Jdv[1] = t4;
-  Jdv[2] = 0.0;
+  const double s2 = std::sin(q[1]);
+  const double c2 = std::cos(q[1]);
+  // frame 2
+  const double t0 = c2 * 0.25 + 0.4;
+  const double o2_x = c1 * t0 - 0.25 * (s1 * s2);
+  const double o2_y = t0 * s1 + 0.25 * (c1 * s2);
+  // angular velocities and origin velocities in frame 0
+  const double od0_1_x = 0.4 * (s1 * qd[0]);
+  const double od0_1_y = 0.4 * (c1 * qd[0]);
+  const double w0_2_z = qd[0] + qd[1];
+  const double od0_2_x = w0_2_z * (0.4 * s1 - o2_y) - od0_1_x;
+  const double od0_2_y = od0_1_y + w0_2_z * (o2_x - c1 * 0.4);
+  const double t1 = v[1] * (od0_1_y - od0_2_y) - od0_2_y * v[0];
+  const double t2 = v[1] * (od0_1_x + od0_2_x) + od0_2_x * v[0];
+  // stores
+  Jdv[0] = t1;  // x
+  Jdv[1] = t2;  // y
+  Jdv[2] = 0.0;  // z
 }
 
 // geometric_jacobian
 void scara_geometric_jacobian(const double q[4], double J[24]) {
   const double s1 = std::sin(q[0]);
   const double c1 = std::cos(q[0]);
-  const double q12 = q[0] + q[1];
-  const double s12 = std::sin(q12);
-  const double c12 = std::cos(q12);
-  const double t0 = s12 * 0.25;
-  const double t1 = -(s1 * 0.4 + t0);
-  const double t2 = -(t0);
-  const double t3 = 0.25 * c12;
-  const double t4 = 0.4 * c1 + t3;
-  const double t5 = -(1.0);
-  J[0] = t1;
-  J[1] = t2;
-  J[2] = 0.0;
-  J[3] = 0.0;
-  J[4] = t4;
-  J[5] = t3;
-  J[6] = 0.0;
-  J[7] = 0.0;
-  J[8] = 0.0;
-  J[9] = 0.0;
-  J[10] = t5;
-  J[11] = 0.0;
-  J[12] = 0.0;
-  J[13] = 0.0;
-  J[14] = 0.0;
-  J[15] = 0.0;
-  J[16] = 0.0;
-  J[17] = 0.0;
-  J[18] = 0.0;
-  J[19] = 0.0;
-  J[20] = 1.0;
-  J[21] = 1.0;
-  J[22] = 0.0;
-  J[23] = t5;
+  const double s2 = std::sin(q[1]);
+  const double c2 = std::cos(q[1]);
+  // frame 2
+  const double t0 = c2 * 0.25 + 0.4;
+  const double o2_x = c1 * t0 - 0.25 * (s1 * s2);
+  const double o2_y = t0 * s1 + 0.25 * (c1 * s2);
+  const double t1 = -(o2_y);
+  const double t2 = 0.4 * s1 - o2_y;
+  const double t3 = o2_x - c1 * 0.4;
+  const double t4 = -(1.0);
+  // stores
+  J[0] = t1;  // row 1, joint 1
+  J[1] = t2;  // row 1, joint 2
+  J[2] = 0.0;  // row 1, joint 3
+  J[3] = 0.0;  // row 1, joint 4
+  J[4] = o2_x;  // row 2, joint 1
+  J[5] = t3;  // row 2, joint 2
+  J[6] = 0.0;  // row 2, joint 3
+  J[7] = 0.0;  // row 2, joint 4
+  J[8] = 0.0;  // row 3, joint 1
+  J[9] = 0.0;  // row 3, joint 2
+  J[10] = t4;  // row 3, joint 3
+  J[11] = 0.0;  // row 3, joint 4
+  J[12] = 0.0;  // row 4, joint 1
+  J[13] = 0.0;  // row 4, joint 2
+  J[14] = 0.0;  // row 4, joint 3
+  J[15] = 0.0;  // row 4, joint 4
+  J[16] = 0.0;  // row 5, joint 1
+  J[17] = 0.0;  // row 5, joint 2
+  J[18] = 0.0;  // row 5, joint 3
+  J[19] = 0.0;  // row 5, joint 4
+  J[20] = 1.0;  // row 6, joint 1
+  J[21] = 1.0;  // row 6, joint 2
+  J[22] = 0.0;  // row 6, joint 3
+  J[23] = t4;  // row 6, joint 4
 }
 
 // nominal_standard_parameters
@@ -812,51 +974,51 @@ void scara_nominal_standard_parameters(double theta[47]) {
   const double t4 = -(0.0024);
   const double t5 = -(0.225);
   const double t6 = -(0.012);
-  theta[0] = 9.0;
-  theta[1] = t0;
-  theta[2] = 0.0;
-  theta[3] = t1;
-  theta[4] = 0.0525;
-  theta[5] = 0.0;
-  theta[6] = t2;
-  theta[7] = 0.5325;
-  theta[8] = 0.0;
-  theta[9] = 0.52;
-  theta[10] = 6.0;
-  theta[11] = t3;
-  theta[12] = 0.06;
-  theta[13] = 0.24;
-  theta[14] = 0.0302;
-  theta[15] = 0.0082;
-  theta[16] = 0.0288;
-  theta[17] = 0.146;
-  theta[18] = t4;
-  theta[19] = 0.147;
-  theta[20] = 1.5;
-  theta[21] = 0.0;
-  theta[22] = 0.0;
-  theta[23] = t5;
-  theta[24] = 0.04575;
-  theta[25] = 0.0;
-  theta[26] = 0.0;
-  theta[27] = 0.04575;
-  theta[28] = 0.0;
-  theta[29] = 0.0004;
-  theta[30] = 0.6;
-  theta[31] = 0.0;
-  theta[32] = 0.003;
-  theta[33] = t6;
-  theta[34] = 0.000855;
-  theta[35] = 0.0;
-  theta[36] = 0.0;
-  theta[37] = 0.00084;
-  theta[38] = 6e-05;
-  theta[39] = 0.000315;
-  theta[40] = 1.2;
-  theta[41] = 2.0;
-  theta[42] = 0.6;
-  theta[43] = 1.1;
-  theta[44] = 8.0;
-  theta[45] = 6.0;
-  theta[46] = 0.05;
+  theta[0] = 9.0;  // m1
+  theta[1] = t0;  // mx1
+  theta[2] = 0.0;  // my1
+  theta[3] = t1;  // mz1
+  theta[4] = 0.0525;  // Ixx1
+  theta[5] = 0.0;  // Ixy1
+  theta[6] = t2;  // Ixz1
+  theta[7] = 0.5325;  // Iyy1
+  theta[8] = 0.0;  // Iyz1
+  theta[9] = 0.52;  // Izz1
+  theta[10] = 6.0;  // m2
+  theta[11] = t3;  // mx2
+  theta[12] = 0.06;  // my2
+  theta[13] = 0.24;  // mz2
+  theta[14] = 0.0302;  // Ixx2
+  theta[15] = 0.0082;  // Ixy2
+  theta[16] = 0.0288;  // Ixz2
+  theta[17] = 0.146;  // Iyy2
+  theta[18] = t4;  // Iyz2
+  theta[19] = 0.147;  // Izz2
+  theta[20] = 1.5;  // m3
+  theta[21] = 0.0;  // mx3
+  theta[22] = 0.0;  // my3
+  theta[23] = t5;  // mz3
+  theta[24] = 0.04575;  // Ixx3
+  theta[25] = 0.0;  // Ixy3
+  theta[26] = 0.0;  // Ixz3
+  theta[27] = 0.04575;  // Iyy3
+  theta[28] = 0.0;  // Iyz3
+  theta[29] = 0.0004;  // Izz3
+  theta[30] = 0.6;  // m4
+  theta[31] = 0.0;  // mx4
+  theta[32] = 0.003;  // my4
+  theta[33] = t6;  // mz4
+  theta[34] = 0.000855;  // Ixx4
+  theta[35] = 0.0;  // Ixy4
+  theta[36] = 0.0;  // Ixz4
+  theta[37] = 0.00084;  // Iyy4
+  theta[38] = 6e-05;  // Iyz4
+  theta[39] = 0.000315;  // Izz4
+  theta[40] = 1.2;  // fv1
+  theta[41] = 2.0;  // fc1
+  theta[42] = 0.6;  // fv2
+  theta[43] = 1.1;  // fc2
+  theta[44] = 8.0;  // fv3
+  theta[45] = 6.0;  // fc3
+  theta[46] = 0.05;  // fv4
 }

@@ -6,6 +6,9 @@
 // Friction columns: fv<j> multiplies sigma_j (qd_j in regressor_id), fc<j> multiplies
 // sign(qd_j) with sign(0) = 0. Friction is in the regressors only, not in B, C, g.
 // Inertial reference point of link i: origin of frame i, axes of frame i.
+// Every function is a recursive formulation printed as straight-line code: Newton-Euler
+// (the Slotine-Li form by symmetrizing its velocity products, which gives Christoffel's
+// C), composite rigid bodies for B, forward composition for the kinematics.
 //
 // Standard parameters theta (per link: m, first moments m*c, inertia tensor elements with
 // Ixy = -int xy dm, about the reference point; then rotor inertias I_m in joint order):
@@ -32,20 +35,24 @@
 //    pi15 = fv4
 // Standard parameters with no effect on the dynamics: Ixx1 Ixy1 Ixz1 Iyz1 my1 Iyy1 mz1 Ixx2 Ixy2 Ixz2 Iyz2 Iyy2 mz2 Ixx3 Ixy3 Ixz3 Iyz3 Iyy3 mz3 Ixx4 Ixy4 Ixz4 Iyz4 Iyy4 mz4
 //
-// Operation counts per call (mul, add = additions and subtractions, calls = sin/cos),
-// before optimization (expanded, nothing shared) and after (Horner, CSE, sincos once):
-// ops scara_regressor              before mul=698 add=621 calls=380        after mul=117 add=73 calls=6
-// ops scara_regressor_id           before mul=546 add=493 calls=304        after mul=95 add=51 calls=6
-// ops scara_regressor_std          before mul=912 add=740 calls=492        after mul=160 add=96 calls=6
-// ops scara_base_parameters        before mul=5 add=9 calls=0              after mul=5 add=9 calls=0
-// ops scara_mass_matrix            before mul=218 add=237 calls=140        after mul=47 add=39 calls=6
-// ops scara_coriolis_matrix        before mul=480 add=384 calls=240        after mul=81 add=51 calls=6
-// ops scara_gravity                before mul=1 add=0 calls=0              after mul=1 add=0 calls=0
-// ops scara_position               before mul=4 add=5 calls=4              after mul=4 add=4 calls=4
-// ops scara_jacobian               before mul=6 add=6 calls=6              after mul=4 add=3 calls=4
-// ops scara_jacobian_dot_times     before mul=30 add=16 calls=10           after mul=10 add=5 calls=4
-// ops scara_geometric_jacobian     before mul=6 add=6 calls=6              after mul=4 add=3 calls=4
-// ops scara_nominal_standard_parameters before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
+// Operation counts per call (mul, add = additions and subtractions, calls = sin/cos), as
+// derived (every step of the program expanded, nothing shared) and after optimization
+// (Horner, common subexpressions, each sin/cos once):
+// ops scara_regressor                    before mul=503 add=231 calls=352        after mul=41 add=30 calls=4
+// ops scara_regressor_id                 before mul=503 add=229 calls=352        after mul=41 add=28 calls=4
+// ops scara_regressor_std                before mul=507 add=231 calls=352        after mul=55 add=39 calls=4
+// ops scara_inverse_dynamics             before mul=80 add=52 calls=30           after mul=52 add=37 calls=4
+// ops scara_regressor_times              before mul=80 add=54 calls=30           after mul=52 add=39 calls=4
+// ops scara_regressor_transpose_times    before mul=53 add=28 calls=14           after mul=50 add=28 calls=4
+// ops scara_base_parameters              before mul=5 add=9 calls=0              after mul=5 add=9 calls=0
+// ops scara_mass_matrix                  before mul=200 add=100 calls=132        after mul=16 add=18 calls=4
+// ops scara_coriolis_matrix              before mul=108 add=52 calls=56          after mul=44 add=28 calls=4
+// ops scara_gravity                      before mul=19 add=8 calls=10            after mul=1 add=0 calls=0
+// ops scara_position                     before mul=26 add=14 calls=34           after mul=7 add=5 calls=4
+// ops scara_jacobian                     before mul=28 add=16 calls=36           after mul=9 add=5 calls=4
+// ops scara_jacobian_dot_times           before mul=42 add=24 calls=38           after mul=19 add=12 calls=4
+// ops scara_geometric_jacobian           before mul=28 add=16 calls=36           after mul=9 add=5 calls=4
+// ops scara_nominal_standard_parameters  before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
 #ifndef DYNREG_GENERATED_SCARA_H
 #define DYNREG_GENERATED_SCARA_H
 
@@ -72,6 +79,17 @@ void scara_regressor_id(const double q[4], const double qd[4], const double qdd[
 
 /* Y_std (4 x 47): as regressor, against the standard parameters theta below. */
 void scara_regressor_std(const double q[4], const double qd[4], const double sigma[4], const double sigmad[4], double Y[188]);
+
+/* tau (4) = Y(q, qd, qd, qdd) pi, by recursive Newton-Euler (Y is not formed). */
+void scara_inverse_dynamics(const double q[4], const double qd[4], const double qdd[4], const double pi[15], double tau[4]);
+
+/* tau (4) = Y(q, qd, sigma, sigmad) pi = B sigmad + C(q, qd) sigma + g (+ friction), */
+/* without forming Y. */
+void scara_regressor_times(const double q[4], const double qd[4], const double sigma[4], const double sigmad[4], const double pi[15], double tau[4]);
+
+/* w (15) = Y(q, qd, sigma, sigmad)^T v, without forming Y: the product of the adaptation */
+/* law, pi_hat_dot = -Gamma Y^T (qd - sigma). */
+void scara_regressor_transpose_times(const double q[4], const double qd[4], const double sigma[4], const double sigmad[4], const double v[4], double w[15]);
 
 /* pi = P theta (15 base parameters from 47 standard parameters). */
 void scara_base_parameters(const double theta[47], double pi[15]);

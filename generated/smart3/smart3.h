@@ -4,6 +4,9 @@
 // Robot 'smart3': n = 3 joints (standard DH), 33 standard parameters theta, 16 base parameters pi.
 // Joint variables q: rad (revolute) or m (prismatic). All arrays are row-major.
 // Inertial reference point of link i: origin of frame i-1, axes of frame i.
+// Every function is a recursive formulation printed as straight-line code: Newton-Euler
+// (the Slotine-Li form by symmetrizing its velocity products, which gives Christoffel's
+// C), composite rigid bodies for B, forward composition for the kinematics.
 //
 // Standard parameters theta (per link: m, first moments m*c, inertia tensor elements with
 // Ixy = -int xy dm, about the reference point; then rotor inertias I_m in joint order):
@@ -46,19 +49,23 @@
 //           (declared as Im3)
 // Standard parameters with no effect on the dynamics: Ixx1 Ixy1 Ixz1 Iyz1 Izz1 mx1 my1 mz1 m1 mz2 m2
 //
-// Operation counts per call (mul, add = additions and subtractions, calls = sin/cos),
-// before optimization (expanded, nothing shared) and after (Horner, CSE, sincos once):
-// ops smart3_regressor             before mul=301 add=180 calls=168        after mul=91 add=48 calls=4
-// ops smart3_regressor_id          before mul=241 add=139 calls=134        after mul=100 add=47 calls=4
-// ops smart3_regressor_std         before mul=358 add=205 calls=202        after mul=101 add=52 calls=4
-// ops smart3_base_parameters       before mul=7 add=11 calls=0             after mul=5 add=11 calls=0
-// ops smart3_mass_matrix           before mul=67 add=58 calls=48           after mul=31 add=22 calls=4
-// ops smart3_coriolis_matrix       before mul=228 add=129 calls=114        after mul=52 add=39 calls=4
-// ops smart3_gravity               before mul=12 add=8 calls=6             after mul=6 add=5 calls=4
-// ops smart3_position              before mul=10 add=6 calls=10            after mul=6 add=3 calls=6
-// ops smart3_jacobian              before mul=23 add=13 calls=23           after mul=12 add=3 calls=6
-// ops smart3_jacobian_dot_times    before mul=119 add=50 calls=57          after mul=24 add=14 calls=6
-// ops smart3_geometric_jacobian    before mul=23 add=13 calls=27           after mul=12 add=3 calls=6
+// Operation counts per call (mul, add = additions and subtractions, calls = sin/cos), as
+// derived (every step of the program expanded, nothing shared) and after optimization
+// (Horner, common subexpressions, each sin/cos once):
+// ops smart3_regressor                   before mul=801 add=301 calls=416        after mul=144 add=92 calls=4
+// ops smart3_regressor_id                before mul=517 add=222 calls=350        after mul=104 add=70 calls=4
+// ops smart3_regressor_std               before mul=805 add=301 calls=416        after mul=169 add=104 calls=4
+// ops smart3_inverse_dynamics            before mul=263 add=135 calls=50         after mul=142 add=108 calls=4
+// ops smart3_regressor_times             before mul=437 add=184 calls=62         after mul=217 add=140 calls=4
+// ops smart3_regressor_transpose_times   before mul=330 add=129 calls=50         after mul=162 add=100 calls=4
+// ops smart3_base_parameters             before mul=7 add=11 calls=0             after mul=5 add=11 calls=0
+// ops smart3_mass_matrix                 before mul=141 add=73 calls=108         after mul=35 add=41 calls=4
+// ops smart3_coriolis_matrix             before mul=490 add=220 calls=146        after mul=242 add=167 calls=4
+// ops smart3_gravity                     before mul=22 add=7 calls=18            after mul=12 add=5 calls=4
+// ops smart3_position                    before mul=33 add=12 calls=37           after mul=18 add=6 calls=6
+// ops smart3_jacobian                    before mul=47 add=18 calls=51           after mul=27 add=11 calls=6
+// ops smart3_jacobian_dot_times          before mul=147 add=60 calls=79          after mul=71 add=45 calls=6
+// ops smart3_geometric_jacobian          before mul=47 add=18 calls=55           after mul=27 add=11 calls=6
 // ops smart3_nominal_standard_parameters before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
 #ifndef DYNREG_GENERATED_SMART3_H
 #define DYNREG_GENERATED_SMART3_H
@@ -86,6 +93,17 @@ void smart3_regressor_id(const double q[3], const double qd[3], const double qdd
 
 /* Y_std (3 x 33): as regressor, against the standard parameters theta below. */
 void smart3_regressor_std(const double q[3], const double qd[3], const double sigma[3], const double sigmad[3], double Y[99]);
+
+/* tau (3) = Y(q, qd, qd, qdd) pi, by recursive Newton-Euler (Y is not formed). */
+void smart3_inverse_dynamics(const double q[3], const double qd[3], const double qdd[3], const double pi[16], double tau[3]);
+
+/* tau (3) = Y(q, qd, sigma, sigmad) pi = B sigmad + C(q, qd) sigma + g (+ friction), */
+/* without forming Y. */
+void smart3_regressor_times(const double q[3], const double qd[3], const double sigma[3], const double sigmad[3], const double pi[16], double tau[3]);
+
+/* w (16) = Y(q, qd, sigma, sigmad)^T v, without forming Y: the product of the adaptation */
+/* law, pi_hat_dot = -Gamma Y^T (qd - sigma). */
+void smart3_regressor_transpose_times(const double q[3], const double qd[3], const double sigma[3], const double sigmad[3], const double v[3], double w[16]);
 
 /* pi = P theta (16 base parameters from 33 standard parameters). */
 void smart3_base_parameters(const double theta[33], double pi[16]);

@@ -4,6 +4,9 @@
 // Robot 'smart3': n = 3 joints (standard DH), 33 standard parameters theta, 16 base parameters pi.
 // Joint variables q: rad (revolute) or m (prismatic). All arrays are row-major.
 // Inertial reference point of link i: origin of frame i-1, axes of frame i.
+// Every function is a recursive formulation printed as straight-line code: Newton-Euler
+// (the Slotine-Li form by symmetrizing its velocity products, which gives Christoffel's
+// C), composite rigid bodies for B, forward composition for the kinematics.
 //
 // Standard parameters theta (per link: m, first moments m*c, inertia tensor elements with
 // Ixy = -int xy dm, about the reference point; then rotor inertias I_m in joint order):
@@ -46,19 +49,23 @@
 //           (declared as Im3)
 // Standard parameters with no effect on the dynamics: Ixx1 Ixy1 Ixz1 Iyz1 Izz1 mx1 my1 mz1 m1 mz2 m2
 //
-// Operation counts per call (mul, add = additions and subtractions, calls = sin/cos),
-// before optimization (expanded, nothing shared) and after (Horner, CSE, sincos once):
-// ops smart3_regressor             before mul=301 add=180 calls=168        after mul=91 add=48 calls=4
-// ops smart3_regressor_id          before mul=241 add=139 calls=134        after mul=100 add=47 calls=4
-// ops smart3_regressor_std         before mul=358 add=205 calls=202        after mul=101 add=52 calls=4
-// ops smart3_base_parameters       before mul=7 add=11 calls=0             after mul=5 add=11 calls=0
-// ops smart3_mass_matrix           before mul=67 add=58 calls=48           after mul=31 add=22 calls=4
-// ops smart3_coriolis_matrix       before mul=228 add=129 calls=114        after mul=52 add=39 calls=4
-// ops smart3_gravity               before mul=12 add=8 calls=6             after mul=6 add=5 calls=4
-// ops smart3_position              before mul=10 add=6 calls=10            after mul=6 add=3 calls=6
-// ops smart3_jacobian              before mul=23 add=13 calls=23           after mul=12 add=3 calls=6
-// ops smart3_jacobian_dot_times    before mul=119 add=50 calls=57          after mul=24 add=14 calls=6
-// ops smart3_geometric_jacobian    before mul=23 add=13 calls=27           after mul=12 add=3 calls=6
+// Operation counts per call (mul, add = additions and subtractions, calls = sin/cos), as
+// derived (every step of the program expanded, nothing shared) and after optimization
+// (Horner, common subexpressions, each sin/cos once):
+// ops smart3_regressor                   before mul=801 add=301 calls=416        after mul=144 add=92 calls=4
+// ops smart3_regressor_id                before mul=517 add=222 calls=350        after mul=104 add=70 calls=4
+// ops smart3_regressor_std               before mul=805 add=301 calls=416        after mul=169 add=104 calls=4
+// ops smart3_inverse_dynamics            before mul=263 add=135 calls=50         after mul=142 add=108 calls=4
+// ops smart3_regressor_times             before mul=437 add=184 calls=62         after mul=217 add=140 calls=4
+// ops smart3_regressor_transpose_times   before mul=330 add=129 calls=50         after mul=162 add=100 calls=4
+// ops smart3_base_parameters             before mul=7 add=11 calls=0             after mul=5 add=11 calls=0
+// ops smart3_mass_matrix                 before mul=141 add=73 calls=108         after mul=35 add=41 calls=4
+// ops smart3_coriolis_matrix             before mul=490 add=220 calls=146        after mul=242 add=167 calls=4
+// ops smart3_gravity                     before mul=22 add=7 calls=18            after mul=12 add=5 calls=4
+// ops smart3_position                    before mul=33 add=12 calls=37           after mul=18 add=6 calls=6
+// ops smart3_jacobian                    before mul=47 add=18 calls=51           after mul=27 add=11 calls=6
+// ops smart3_jacobian_dot_times          before mul=147 add=60 calls=79          after mul=71 add=45 calls=6
+// ops smart3_geometric_jacobian          before mul=47 add=18 calls=55           after mul=27 add=11 calls=6
 // ops smart3_nominal_standard_parameters before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
 #pragma once
 
@@ -92,6 +99,21 @@ inline Mat<dof, num_std> regressor_std(const Joints& q, const Joints& qd, const 
   smart3_regressor_std(q.data(), qd.data(), sigma.data(), sigmad.data(), Y.data());
   return Y;
 }
+inline Joints inverse_dynamics(const Joints& q, const Joints& qd, const Joints& qdd, const Base& pi) {
+  Joints tau;
+  smart3_inverse_dynamics(q.data(), qd.data(), qdd.data(), pi.data(), tau.data());
+  return tau;
+}
+inline Joints regressor_times(const Joints& q, const Joints& qd, const Joints& sigma, const Joints& sigmad, const Base& pi) {
+  Joints tau;
+  smart3_regressor_times(q.data(), qd.data(), sigma.data(), sigmad.data(), pi.data(), tau.data());
+  return tau;
+}
+inline Base regressor_transpose_times(const Joints& q, const Joints& qd, const Joints& sigma, const Joints& sigmad, const Joints& v) {
+  Base w;
+  smart3_regressor_transpose_times(q.data(), qd.data(), sigma.data(), sigmad.data(), v.data(), w.data());
+  return w;
+}
 inline Base base_parameters(const Standard& theta) {
   Base pi;
   smart3_base_parameters(theta.data(), pi.data());
@@ -123,9 +145,9 @@ inline Mat<3, dof> jacobian(const Joints& q) {
   return J;
 }
 inline Point jacobian_dot_times(const Joints& q, const Joints& qd, const Joints& v) {
-  Point r;
-  smart3_jacobian_dot_times(q.data(), qd.data(), v.data(), r.data());
-  return r;
+  Point Jdv;
+  smart3_jacobian_dot_times(q.data(), qd.data(), v.data(), Jdv.data());
+  return Jdv;
 }
 inline Mat<6, dof> geometric_jacobian(const Joints& q) {
   Mat<6, dof> J;
@@ -133,9 +155,9 @@ inline Mat<6, dof> geometric_jacobian(const Joints& q) {
   return J;
 }
 inline Standard nominal_standard_parameters() {
-  Standard t;
-  smart3_nominal_standard_parameters(t.data());
-  return t;
+  Standard theta;
+  smart3_nominal_standard_parameters(theta.data());
+  return theta;
 }
 
 }  // namespace dynreg::generated::smart3

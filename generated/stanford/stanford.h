@@ -4,6 +4,9 @@
 // Robot 'stanford': n = 6 joints (standard DH), 60 standard parameters theta, 33 base parameters pi.
 // Joint variables q: rad (revolute) or m (prismatic). All arrays are row-major.
 // Inertial reference point of link i: origin of frame i, axes of frame i.
+// Every function is a recursive formulation printed as straight-line code: Newton-Euler
+// (the Slotine-Li form by symmetrizing its velocity products, which gives Christoffel's
+// C), composite rigid bodies for B, forward composition for the kinematics.
 //
 // Standard parameters theta (per link: m, first moments m*c, inertia tensor elements with
 // Ixy = -int xy dm, about the reference point; then rotor inertias I_m in joint order):
@@ -49,19 +52,23 @@
 //    pi33 = Izz6
 // Standard parameters with no effect on the dynamics: Ixx1 Ixy1 Ixz1 Iyz1 Izz1 mx1 my1 mz1 m1
 //
-// Operation counts per call (mul, add = additions and subtractions, calls = sin/cos),
-// before optimization (expanded, nothing shared) and after (Horner, CSE, sincos once):
-// ops stanford_regressor           before mul=23894 add=4564 calls=17241   after mul=640 add=552 calls=8
-// ops stanford_regressor_id        before mul=16345 add=3056 calls=11472   after mul=410 add=292 calls=8
-// ops stanford_regressor_std       before mul=31603 add=6106 calls=22713   after mul=820 add=701 calls=8
-// ops stanford_base_parameters     before mul=7 add=31 calls=0             after mul=5 add=31 calls=0
-// ops stanford_mass_matrix         before mul=3049 add=769 calls=2543      after mul=214 add=209 calls=8
-// ops stanford_coriolis_matrix     before mul=20736 add=3803 calls=14590   after mul=1798 add=1427 calls=8
-// ops stanford_gravity             before mul=149 add=35 calls=108         after mul=35 add=24 calls=8
-// ops stanford_position            before mul=32 add=11 calls=32           after mul=15 add=8 calls=8
-// ops stanford_jacobian            before mul=94 add=21 calls=97           after mul=45 add=12 calls=8
-// ops stanford_jacobian_dot_times  before mul=502 add=99 calls=308         after mul=92 add=54 calls=8
-// ops stanford_geometric_jacobian  before mul=120 add=28 calls=141         after mul=51 add=16 calls=8
+// Operation counts per call (mul, add = additions and subtractions, calls = sin/cos), as
+// derived (every step of the program expanded, nothing shared) and after optimization
+// (Horner, common subexpressions, each sin/cos once):
+// ops stanford_regressor                 before mul=2522 add=1076 calls=1362     after mul=521 add=372 calls=8
+// ops stanford_regressor_id              before mul=1850 add=881 calls=1222      after mul=429 add=309 calls=8
+// ops stanford_regressor_std             before mul=2522 add=1076 calls=1362     after mul=667 add=473 calls=8
+// ops stanford_inverse_dynamics          before mul=462 add=274 calls=96         after mul=291 add=247 calls=8
+// ops stanford_regressor_times           before mul=800 add=369 calls=124        after mul=375 add=302 calls=8
+// ops stanford_regressor_transpose_times before mul=772 add=327 calls=110        after mul=372 add=268 calls=8
+// ops stanford_base_parameters           before mul=7 add=31 calls=0             after mul=5 add=31 calls=0
+// ops stanford_mass_matrix               before mul=365 add=206 calls=268        after mul=122 add=118 calls=8
+// ops stanford_coriolis_matrix           before mul=1833 add=862 calls=544       after mul=949 add=729 calls=8
+// ops stanford_gravity                   before mul=75 add=36 calls=48           after mul=63 add=31 calls=8
+// ops stanford_position                  before mul=46 add=22 calls=53           after mul=23 add=11 calls=8
+// ops stanford_jacobian                  before mul=88 add=52 calls=64           after mul=50 add=30 calls=8
+// ops stanford_jacobian_dot_times        before mul=424 add=182 calls=89         after mul=153 add=124 calls=8
+// ops stanford_geometric_jacobian        before mul=88 add=52 calls=67           after mul=50 add=30 calls=8
 // ops stanford_nominal_standard_parameters before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
 #ifndef DYNREG_GENERATED_STANFORD_H
 #define DYNREG_GENERATED_STANFORD_H
@@ -89,6 +96,17 @@ void stanford_regressor_id(const double q[6], const double qd[6], const double q
 
 /* Y_std (6 x 60): as regressor, against the standard parameters theta below. */
 void stanford_regressor_std(const double q[6], const double qd[6], const double sigma[6], const double sigmad[6], double Y[360]);
+
+/* tau (6) = Y(q, qd, qd, qdd) pi, by recursive Newton-Euler (Y is not formed). */
+void stanford_inverse_dynamics(const double q[6], const double qd[6], const double qdd[6], const double pi[33], double tau[6]);
+
+/* tau (6) = Y(q, qd, sigma, sigmad) pi = B sigmad + C(q, qd) sigma + g (+ friction), */
+/* without forming Y. */
+void stanford_regressor_times(const double q[6], const double qd[6], const double sigma[6], const double sigmad[6], const double pi[33], double tau[6]);
+
+/* w (33) = Y(q, qd, sigma, sigmad)^T v, without forming Y: the product of the adaptation */
+/* law, pi_hat_dot = -Gamma Y^T (qd - sigma). */
+void stanford_regressor_transpose_times(const double q[6], const double qd[6], const double sigma[6], const double sigmad[6], const double v[6], double w[33]);
 
 /* pi = P theta (33 base parameters from 60 standard parameters). */
 void stanford_base_parameters(const double theta[60], double pi[33]);

@@ -35,9 +35,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     RobotDescription rd = parse_robot_text(text, label);
     Model m = build_model(rd);
     if (size <= max_derive_input && rd.joints.size() <= max_derive_joints) {
-      Dynamics dyn = derive_dynamics(m);
-      (void)derive_kinematics(m);
-      (void)reduce_base_parameters(m, dyn);
+      DerivedPrograms d = derive_programs(m, extra_inputs(m));
+      (void)reduce_base_parameters(m, d.regressor_std_id);
     }
   } catch (const InputError& e) {
     // Every rejection names the file; a message without it would not tell the user where.

@@ -6,6 +6,7 @@
 #include "pipeline.hpp"
 
 #include <Eigen/Dense>
+#include <fmt/format.h>
 
 #include <random>
 
@@ -27,8 +28,7 @@ const std::string src = DYNREG_SOURCE_DIR;
 BaseParameters base_from_text(const std::string& text, const std::string& label) {
   RobotDescription d = parse_robot_text(text, label);
   Model m = build_model(d);
-  Dynamics dyn = derive_dynamics(m);
-  return reduce_base_parameters(m, dyn);
+  return reduce_base_parameters(m, derive_programs(m, extra_inputs(m)).regressor_std_id);
 }
 
 // The SMART-3 file with its declared base set replaced by `decl` (YAML list lines), or removed.
@@ -153,4 +153,33 @@ TEST_CASE("angles that are not multiples of pi/12 still give the minimal base se
   int rank = 0;
   for (int i = 0; i < svd.singularValues().size(); ++i) rank += svd.singularValues()(i) > 1e-9 * svd.singularValues()(0);
   CHECK(b.p() == rank);
+}
+
+TEST_CASE("base parameters of every shipped robot are the ones the Lagrangian derivation found", "[generator][base]") {
+  // tests/generator/base_parameters/<robot>.txt were recorded with `dynreg info` by the first
+  // generator, which decided the base parameters on the fully expanded Lagrangian regressor
+  // (canonical monomials, exact elimination). Today's generator never expands anything: it
+  // evaluates the recursive regressor program exactly at random rational states. Both must give
+  // the same pi definitions, character for character.
+  std::istringstream robots(DYNREG_ROBOT_LIST);
+  std::string robot;
+  int checked = 0;
+  while (std::getline(robots, robot, ',')) {
+    const std::string golden = src + "/tests/generator/base_parameters/" + robot + ".txt";
+    std::ifstream probe(golden);
+    if (!probe) continue;  // robots added after the Lagrangian generator was retired
+    Model m = build_model(parse_robot_file(src + "/robots/" + robot + ".yaml"));
+    BaseParameters b = reduce_base_parameters(m, derive_programs(m, extra_inputs(m)).regressor_std_id);
+    std::string text;
+    for (int i = 0; i < b.p(); ++i) text += fmt::format("  {:>6} = {}\n", b.names[i], linear_combination_text(m, b.P, i));
+    if (!b.unidentifiable.empty()) {
+      text += "no effect on the dynamics:";
+      for (int j : b.unidentifiable) text += " " + m.theta_names[j];
+      text += "\n";
+    }
+    INFO(robot);
+    CHECK(text == read(golden));
+    ++checked;
+  }
+  CHECK(checked == 7);
 }

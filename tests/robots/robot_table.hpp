@@ -36,12 +36,17 @@ struct Abi {
   void (*gravity)(const double*, const double*, double*);
   void (*position)(const double*, double*);
   void (*nominal_standard_parameters)(double*);
+  // Fused products: Y_id pi, Y pi and Y^T v without forming Y.
+  void (*inverse_dynamics)(const double*, const double*, const double*, const double*, double*);
+  void (*regressor_times)(const double*, const double*, const double*, const double*, const double*, double*);
+  void (*regressor_transpose_times)(const double*, const double*, const double*, const double*, const double*, double*);
 };
 #define ROBOTS_TEST_ABI(r)                                                                        \
   robots_test::Abi {                                                                              \
     r##_DOF, r##_NUM_BASE_PARAMS, r##_NUM_STD_PARAMS, r##_regressor, r##_regressor_id,            \
         r##_regressor_std, r##_base_parameters, r##_mass_matrix, r##_coriolis_matrix, r##_gravity, \
-        r##_position, r##_nominal_standard_parameters                                             \
+        r##_position, r##_nominal_standard_parameters, r##_inverse_dynamics, r##_regressor_times, \
+        r##_regressor_transpose_times                                                             \
   }
 
 struct JointSpec {
@@ -219,6 +224,16 @@ inline Vec tau_sl(const RobotSpec& r, const State& s, const Vec& pi) {
   Vec Y(r.abi.n * r.abi.p);
   r.abi.regressor(s.q.data(), s.qd.data(), s.sigma.data(), s.sigmad.data(), Y.data());
   return matvec(Y, pi, r.abi.n);
+}
+inline Vec fused_inverse_dynamics(const RobotSpec& r, const State& s, const Vec& pi) {
+  Vec tau(r.abi.n);
+  r.abi.inverse_dynamics(s.q.data(), s.qd.data(), s.qdd.data(), pi.data(), tau.data());
+  return tau;
+}
+inline Vec fused_regressor_times(const RobotSpec& r, const State& s, const Vec& pi) {
+  Vec tau(r.abi.n);
+  r.abi.regressor_times(s.q.data(), s.qd.data(), s.sigma.data(), s.sigmad.data(), pi.data(), tau.data());
+  return tau;
 }
 inline Vec mass(const RobotSpec& r, const Vec& q, const Vec& pi) {
   Vec B(r.abi.n * r.abi.n);

@@ -117,7 +117,7 @@ void check_against_kdl(const RobotSpec& r) {
   INFO(r.name);
   const int n = r.n();
   std::mt19937_64 rng(31337);
-  double w_x = 0, w_id = 0, w_B = 0, w_g = 0, w_c = 0;
+  double w_x = 0, w_id = 0, w_fused = 0, w_B = 0, w_g = 0, w_c = 0;
   for (int k = 0; k < 100; ++k) {
     // Rigid part only: rotor inertias and friction 0.
     const Vec th = random_theta(r, rng, false, false);
@@ -136,6 +136,7 @@ void check_against_kdl(const RobotSpec& r) {
     const KDL::Wrenches f_ext(kdl.chain.getNrOfSegments(), KDL::Wrench::Zero());
     REQUIRE(kdl.id->CartToJnt(jnt(s.q), jnt(s.qd), jnt(s.qdd), f_ext, tau) >= 0);
     w_id = std::max(w_id, rel_err(tau_id(r, s, pi), vec(tau)));
+    w_fused = std::max(w_fused, rel_err(fused_inverse_dynamics(r, s, pi), vec(tau)));
 
     KDL::JntSpaceInertiaMatrix H(n);
     REQUIRE(kdl.dyn->JntToMass(jnt(s.q), H) >= 0);
@@ -151,10 +152,11 @@ void check_against_kdl(const RobotSpec& r) {
     REQUIRE(kdl.dyn->JntToCoriolis(jnt(s.q), jnt(s.qd), cq) >= 0);
     w_c = std::max(w_c, rel_err(matvec(coriolis(r, s.q, s.qd, pi), s.qd, n), vec(cq)));
   }
-  UNSCOPED_INFO(r.name << " vs KDL, worst relative errors: x " << w_x << ", tau " << w_id << ", B " << w_B
+  UNSCOPED_INFO(r.name << " vs KDL, worst relative errors: x " << w_x  << ", tau " << w_id << ", inverse_dynamics " << w_fused << ", B " << w_B
                        << ", g " << w_g << ", C qd " << w_c);
   CHECK(w_x < 1e-12);
   CHECK(w_id < 1e-10);
+  CHECK(w_fused < 1e-10);
   CHECK(w_B < 1e-10);
   CHECK(w_g < 1e-10);
   CHECK(w_c < 1e-10);

@@ -71,6 +71,59 @@ TEST_CASE("inverse-dynamics regressor, B, C and g equal the oracle", "[robots][o
   }
 }
 
+TEST_CASE("fused products: inverse_dynamics equals RNEA, regressor_times equals B sigmad + C sigma + g", "[robots][oracle][fused]") {
+  for (const auto& r : standard_dh_robots()) {
+    INFO(r.name);
+    const oracle::Robot o = r.oracle();
+    std::mt19937_64 rng(2718);
+    double w_id = 0, w_sl = 0;
+    for (int k = 0; k < kStates; ++k) {
+      const Vec th = random_theta(r, rng, true, false);  // friction: next test case
+      const Vec thO = oracle_theta(r, th);
+      const Vec pi = base_of(r, th);
+      const State s = random_state(r, rng);
+      w_id = std::max(w_id, rel_err(fused_inverse_dynamics(r, s, pi), oracle::rnea(o, s.q, s.qd, s.qdd, thO)));
+      // The oracle's B, Christoffel C (complex step) and g, assembled here.
+      const int n = r.n();
+      const Vec B = oracle::mass_matrix(o, s.q, thO), C = oracle::coriolis_christoffel(o, s.q, s.qd, thO);
+      const Vec g = oracle::gravity(o, s.q, thO), Bs = matvec(B, s.sigmad, n), Cs = matvec(C, s.sigma, n);
+      Vec ref(n);
+      for (int i = 0; i < n; ++i) ref[i] = Bs[i] + Cs[i] + g[i];
+      w_sl = std::max(w_sl, rel_err(fused_regressor_times(r, s, pi), ref));
+    }
+    UNSCOPED_INFO(r.name << ": worst relative error inverse_dynamics " << w_id << ", regressor_times " << w_sl);
+    CHECK(w_id < kTol);
+    CHECK(w_sl < kTol);
+  }
+}
+
+TEST_CASE("fused products equal the explicit products with the regressor, friction included", "[robots][fused]") {
+  for (const auto& r : shipped_robots()) {
+    INFO(r.name);
+    std::mt19937_64 rng(161803);
+    const int n = r.n(), p = r.abi.p;
+    double w_id = 0, w_sl = 0, w_t = 0;
+    for (int k = 0; k < kStates; ++k) {
+      const Vec pi = base_of(r, random_theta(r, rng, true, true));
+      State s = random_state(r, rng);
+      if (k % 10 == 0) s.qd[k % n] = 0.0;  // sign(0) = 0 of the Coulomb columns
+      w_id = std::max(w_id, rel_err(fused_inverse_dynamics(r, s, pi), tau_id(r, s, pi)));
+      w_sl = std::max(w_sl, rel_err(fused_regressor_times(r, s, pi), tau_sl(r, s, pi)));
+      Vec v(n), w(p), Y(n * p), ref(p, 0.0);
+      for (auto& x : v) x = oracle::uniform(rng, -2.0, 2.0);
+      r.abi.regressor_transpose_times(s.q.data(), s.qd.data(), s.sigma.data(), s.sigmad.data(), v.data(), w.data());
+      r.abi.regressor(s.q.data(), s.qd.data(), s.sigma.data(), s.sigmad.data(), Y.data());
+      for (int i = 0; i < n; ++i)
+        for (int c = 0; c < p; ++c) ref[c] += Y[i * p + c] * v[i];
+      w_t = std::max(w_t, rel_err(w, ref));
+    }
+    UNSCOPED_INFO(r.name << ": worst relative error Y_id pi " << w_id << ", Y pi " << w_sl << ", Y^T v " << w_t);
+    CHECK(w_id < kTol);
+    CHECK(w_sl < kTol);
+    CHECK(w_t < kTol);
+  }
+}
+
 TEST_CASE("regressor_std theta equals regressor base_parameters(theta)", "[robots]") {
   for (const auto& r : shipped_robots()) {
     INFO(r.name);

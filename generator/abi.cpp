@@ -1,0 +1,105 @@
+// The C ABI table: names, parameters, documentation and programs of every generated function.
+#include "abi.hpp"
+
+#include <fmt/format.h>
+
+namespace dynreg::gen {
+
+using GiNaC::ex;
+
+std::string AbiFunction::signature() const {
+  std::string s;
+  for (const auto& p : params)
+    s += fmt::format("{}{}double {}[{}]", s.empty() ? "" : ", ", p.direction == AbiParam::in ? "const " : "", p.name, p.size);
+  return s;
+}
+
+namespace {
+
+template <class S>
+std::vector<CodeVar> array_vars(const std::string& c, const std::vector<S>& s) {
+  std::vector<CodeVar> r;
+  for (size_t j = 0; j < s.size(); ++j) r.push_back(CodeVar{s[j], CodeVar::input, fmt::format("{}[{}]", c, j), {}});
+  return r;
+}
+
+std::vector<CodeVar> cat(std::initializer_list<std::vector<CodeVar>> l) {
+  std::vector<CodeVar> r;
+  for (const auto& v : l) r.insert(r.end(), v.begin(), v.end());
+  return r;
+}
+
+}  // namespace
+
+std::vector<AbiFunction> abi_functions(const Model& m, const BasePrograms& b, const ExtraInputs& in) {
+  const int n = m.n, N = m.N(), p = static_cast<int>(b.pi.size());
+  // sin/cos of every revolute joint, computed at the top of a function that needs them.
+  std::vector<CodeVar> trig;
+  for (int j = 0; j < n; ++j) {
+    if (!m.revolute(j)) continue;
+    std::vector<std::pair<int, std::string>> ang{{1, fmt::format("q[{}]", j)}};
+    trig.push_back(CodeVar{m.s[j], CodeVar::sine, fmt::format("s{}", j + 1), ang});
+    trig.push_back(CodeVar{m.c[j], CodeVar::cosine, fmt::format("c{}", j + 1), ang});
+  }
+  std::vector<CodeVar> sgn;  // sign(qd_j), with sign(0) = 0, for Coulomb friction columns
+  for (int j = 0; j < n; ++j)
+    sgn.push_back(CodeVar{m.sgn[j], CodeVar::input, fmt::format("(qd[{0}] > 0.0 ? 1.0 : (qd[{0}] < 0.0 ? -1.0 : 0.0))", j), {}});
+  const auto q = array_vars("q", m.q), qd = array_vars("qd", m.qd), qdd = array_vars("qdd", m.qdd);
+  const auto sg = array_vars("sigma", m.sigma), sgd = array_vars("sigmad", m.sigmad);
+  const auto pi = array_vars("pi", b.pi), v = array_vars("v", in.v), th = array_vars("theta", b.theta);
+  const AbiParam Q{"q", n, "Joints"}, QD{"qd", n, "Joints"}, QDD{"qdd", n, "Joints"}, S{"sigma", n, "Joints"},
+      SD{"sigmad", n, "Joints"}, PI{"pi", p, "Base"}, V{"v", n, "Joints"};
+  auto out = [](const std::string& nm, int size, const std::string& eigen) { return AbiParam{nm, size, eigen, AbiParam::out}; };
+  std::vector<AbiFunction> f;
+  f.push_back({"regressor", {Q, QD, S, SD, out("Y", n * p, "Mat<dof, num_base>")},
+               fmt::format("Y ({} x {}, row-major): B(q) sigmad + C(q, qd) sigma + g(q) = Y pi, the Slotine-Li\n"
+                           "regressor with C from the Christoffel symbols. Columns: the base parameters pi below.\n"
+                           "Units: SI (rad, m, s); Y pi in N m (revolute) or N (prismatic).", n, p),
+               cat({q, qd, sg, sgd, sgn, trig}), b.regressor});
+  f.push_back({"regressor_id", {Q, QD, QDD, out("Y", n * p, "Mat<dof, num_base>")},
+               fmt::format("Y ({} x {}): the regressor at sigma = qd, sigmad = qdd: inverse dynamics\n"
+                           "tau = B(q) qdd + C(q, qd) qd + g(q) = Y pi.", n, p),
+               cat({q, qd, qdd, sgn, trig}), b.regressor_id});
+  f.push_back({"regressor_std", {Q, QD, S, SD, out("Y", n * N, "Mat<dof, num_std>")},
+               fmt::format("Y_std ({} x {}): as regressor, against the standard parameters theta below.", n, N),
+               cat({q, qd, sg, sgd, sgn, trig}), b.regressor_std});
+  f.push_back({"inverse_dynamics", {Q, QD, QDD, PI, out("tau", n, "Joints")},
+               fmt::format("tau ({}) = Y(q, qd, qd, qdd) pi, by recursive Newton-Euler (Y is not formed).", n),
+               cat({q, qd, qdd, pi, sgn, trig}), b.inverse_dynamics});
+  f.push_back({"regressor_times", {Q, QD, S, SD, PI, out("tau", n, "Joints")},
+               fmt::format("tau ({}) = Y(q, qd, sigma, sigmad) pi = B sigmad + C(q, qd) sigma + g (+ friction),\n"
+                           "without forming Y.", n),
+               cat({q, qd, sg, sgd, pi, sgn, trig}), b.regressor_times});
+  f.push_back({"regressor_transpose_times", {Q, QD, S, SD, V, out("w", p, "Base")},
+               fmt::format("w ({}) = Y(q, qd, sigma, sigmad)^T v, without forming Y: the product of the adaptation\n"
+                           "law, pi_hat_dot = -Gamma Y^T (qd - sigma).", p),
+               cat({q, qd, sg, sgd, v, sgn, trig}), b.regressor_transpose_times});
+  f.push_back({"base_parameters", {AbiParam{"theta", N, "Standard"}, out("pi", p, "Base")},
+               fmt::format("pi = P theta ({} base parameters from {} standard parameters).", p, N), th, b.base_parameters});
+  f.push_back({"mass_matrix", {Q, PI, out("B", n * n, "Mat<dof, dof>")},
+               fmt::format("B(q) ({} x {}, symmetric positive definite), from the base parameters.", n, n), cat({q, pi, trig}),
+               b.mass_matrix});
+  f.push_back({"coriolis_matrix", {Q, QD, PI, out("C", n * n, "Mat<dof, dof>")},
+               fmt::format("C(q, qd) ({} x {}) from the Christoffel symbols: Bdot - 2C is skew-symmetric.", n, n),
+               cat({q, qd, pi, trig}), b.coriolis_matrix});
+  f.push_back({"gravity", {Q, PI, out("g", n, "Joints")}, fmt::format("g(q) ({}): gravity torques, dU/dq.", n), cat({q, pi, trig}),
+               b.gravity});
+  f.push_back({"position", {Q, out("x", 3, "Point")}, "x(q) (3): origin of the last frame in frame 0 [m].", cat({q, trig}),
+               b.position});
+  f.push_back({"jacobian", {Q, out("J", 3 * n, "Mat<3, dof>")},
+               fmt::format("J(q) (3 x {}): position Jacobian of x, dx/dt = J qd.", n), cat({q, trig}), b.jacobian});
+  f.push_back({"jacobian_dot_times", {Q, QD, V, out("Jdv", 3, "Point")},
+               "Jdot(q, qd) v (3): time derivative of the position Jacobian times v.", cat({q, qd, v, trig}),
+               b.jacobian_dot_times});
+  f.push_back({"geometric_jacobian", {Q, out("J", 6 * n, "Mat<6, dof>")},
+               fmt::format("J_g(q) (6 x {}): linear velocity of x (rows 0-2), angular velocity of the last link (rows 3-5).", n),
+               cat({q, trig}), b.geometric_jacobian});
+  f.push_back({"nominal_standard_parameters", {out("theta", N, "Standard")},
+               b.nominal_complete ? "theta (N): the nominal standard parameters of the robot file's inertial data."
+                                  : "theta (N): the nominal standard parameters of the robot file's inertial data\n"
+                                    "(INCOMPLETE: links or rotors without data give 0).",
+               {}, b.nominal_standard_parameters});
+  return f;
+}
+
+}  // namespace dynreg::gen

@@ -1,0 +1,33 @@
+#pragma once
+// The C ABI, in one table: every generated function with its parameters, its documentation, its
+// inputs as code variables and the program that computes it. The optimizer reads the inputs, the
+// emitter prints the signatures, the C header, the Eigen layer and the bodies from it.
+#include "optimize.hpp"
+#include "reduce.hpp"
+
+#include <string>
+#include <vector>
+
+namespace dynreg::gen {
+
+// A parameter of a C function: `const double name[size]` (input) or `double name[size]`
+// (output). `eigen` is its type in the Eigen layer (<robot>.hpp).
+struct AbiParam {
+  std::string name;
+  int size;
+  std::string eigen;
+  enum Direction { in, out } direction = in;
+};
+
+struct AbiFunction {
+  std::string name;  // without the robot prefix
+  std::vector<AbiParam> params;
+  std::string doc;   // comment lines (without //)
+  std::vector<CodeVar> inputs;  // the program's input symbols with their C names, then sin/cos
+  Program program;
+  std::string signature() const;
+};
+
+std::vector<AbiFunction> abi_functions(const Model& m, const BasePrograms& b, const ExtraInputs& in);
+
+}  // namespace dynreg::gen

@@ -1,0 +1,98 @@
+// The straight-line program: building it, evaluating it exactly, flattening it.
+#include "program.hpp"
+
+#include <stdexcept>
+
+namespace dynreg::gen {
+
+using GiNaC::ex;
+
+namespace {
+
+bool trivial(const ex& e) {
+  if (GiNaC::is_a<GiNaC::numeric>(e) || GiNaC::is_a<GiNaC::symbol>(e)) return true;
+  if (GiNaC::is_a<GiNaC::mul>(e) && e.nops() == 2)
+    return (GiNaC::is_a<GiNaC::numeric>(e.op(0)) && GiNaC::is_a<GiNaC::symbol>(e.op(1))) ||
+           (GiNaC::is_a<GiNaC::numeric>(e.op(1)) && GiNaC::is_a<GiNaC::symbol>(e.op(0)));
+  return false;
+}
+
+ex eval_node(const ex& e, const ExactValues& v) {
+  if (GiNaC::is_a<GiNaC::symbol>(e)) {
+    auto it = v.find(e);
+    if (it == v.end()) throw std::logic_error("evaluate_exactly: no value for " + GiNaC::ex_to<GiNaC::symbol>(e).get_name());
+    return it->second;
+  }
+  if (GiNaC::is_a<GiNaC::add>(e)) {
+    ex r = 0;
+    for (size_t k = 0; k < e.nops(); ++k) r += eval_node(e.op(k), v);
+    return r;
+  }
+  if (GiNaC::is_a<GiNaC::mul>(e)) {
+    ex r = 1;
+    for (size_t k = 0; k < e.nops(); ++k) r *= eval_node(e.op(k), v);
+    return r.expand();
+  }
+  if (GiNaC::is_a<GiNaC::power>(e)) {
+    const ex& x = e.op(1);
+    if (!GiNaC::is_a<GiNaC::numeric>(x) || !GiNaC::ex_to<GiNaC::numeric>(x).is_integer()) {
+      // A constant like sqrt(3): evaluated by GiNaC itself.
+      bool constant = true;
+      for (const auto& [sym, val] : v) constant = constant && !e.has(sym);
+      if (constant) return e;
+      throw std::logic_error("evaluate_exactly: non-integer power of a variable");
+    }
+    return GiNaC::pow(eval_node(e.op(0), v), x).expand();
+  }
+  return e;  // a number or a constant
+}
+
+}  // namespace
+
+void ProgramBuilder::block(const std::string& title) { p_.blocks.push_back(title); }
+
+GiNaC::ex ProgramBuilder::let(const ex& e0, const std::string& name) {
+  ex e = canon_(e0);
+  if (trivial(e)) return e;
+  std::string nm = name;
+  int& k = used_[name];
+  if (k++ > 0) nm += "_" + std::to_string(k);
+  GiNaC::realsymbol t(nm);
+  if (p_.blocks.empty()) p_.blocks.push_back("");
+  p_.steps.push_back(Step{t, e, nm, static_cast<int>(p_.blocks.size()) - 1});
+  return t;
+}
+
+void ProgramBuilder::output(const std::string& lhs, const ex& e, const std::string& comment) {
+  p_.outputs.push_back(Output{lhs, canon_(e), comment});
+}
+
+Program simplified(const Program& p, GiNaC::exmap sub, const std::function<GiNaC::ex(const GiNaC::ex&)>& canon) {
+  Program r;
+  r.blocks = p.blocks;
+  for (const auto& st : p.steps) {
+    ex v = canon(st.value.subs(sub));
+    if (trivial(v)) sub[st.symbol] = v;
+    else r.steps.push_back(Step{st.symbol, v, st.name, st.block});
+  }
+  for (const auto& o : p.outputs) r.outputs.push_back(Output{o.lhs, canon(o.value.subs(sub)), o.comment});
+  return r;
+}
+
+std::vector<GiNaC::ex> evaluate_exactly(const Program& p, const ExactValues& inputs) {
+  ExactValues v = inputs;
+  for (const auto& st : p.steps) v[st.symbol] = eval_node(st.value, v);
+  std::vector<ex> out;
+  for (const auto& o : p.outputs) out.push_back(eval_node(o.value, v));
+  return out;
+}
+
+std::vector<GiNaC::ex> flatten(const Program& p, const std::function<GiNaC::ex(const GiNaC::ex&)>& canon) {
+  GiNaC::exmap sub;
+  for (const auto& st : p.steps) sub[st.symbol] = canon(st.value.subs(sub));
+  std::vector<ex> out;
+  for (const auto& o : p.outputs) out.push_back(canon(o.value.subs(sub)));
+  return out;
+}
+
+}  // namespace dynreg::gen

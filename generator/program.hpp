@@ -1,0 +1,70 @@
+#pragma once
+// The straight-line program: what the derivation (stage 3) produces and every later stage reads.
+// A program computes its outputs from its inputs through named intermediate quantities
+// ("w3_x = angular velocity of link 3, x"), each a small exact polynomial of the inputs and of
+// the quantities before it, grouped in blocks ("link 3, forward pass"). Programs grow linearly
+// or quadratically with the number of joints, never exponentially: nothing is ever expanded
+// through the chain.
+#include <ginac/ginac.h>
+
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace dynreg::gen {
+
+struct Step {
+  GiNaC::realsymbol symbol;
+  GiNaC::ex value;     // polynomial in the inputs and the symbols of earlier steps
+  std::string name;    // C identifier, unique in the program
+  int block = 0;       // index into Program::blocks
+};
+
+struct Output {
+  std::string lhs;      // C lvalue, e.g. "Y[5]"
+  GiNaC::ex value;      // polynomial in the inputs and the steps' symbols
+  std::string comment;  // what the entry is, e.g. "row 1, pi6"
+};
+
+struct Program {
+  std::vector<std::string> blocks;  // block titles, e.g. "link 3, forward pass"
+  std::vector<Step> steps;
+  std::vector<Output> outputs;
+};
+
+// Builds a program step by step. `canon` puts every step into the model's canonical form
+// (expanded, sin^2 reduced), so identities inside a step (s^2 + c^2) vanish on the spot.
+class ProgramBuilder {
+ public:
+  explicit ProgramBuilder(std::function<GiNaC::ex(const GiNaC::ex&)> canon) : canon_(std::move(canon)) {}
+  // Starts a new block; the steps that follow belong to it.
+  void block(const std::string& title);
+  // Names a non-trivial quantity; numbers and (signed, scaled) symbols stay inline. The name
+  // is made unique by a suffix when needed.
+  GiNaC::ex let(const GiNaC::ex& e, const std::string& name);
+  void output(const std::string& lhs, const GiNaC::ex& e, const std::string& comment);
+  Program take() { return std::move(p_); }
+  const Program& program() const { return p_; }
+
+ private:
+  std::function<GiNaC::ex(const GiNaC::ex&)> canon_;
+  Program p_;
+  std::map<std::string, int> used_;
+};
+
+// The program with `sub` applied to every step and output, canonical again; steps that became
+// numbers or (scaled) symbols are substituted into the rest instead of being kept.
+Program simplified(const Program& p, GiNaC::exmap sub, const std::function<GiNaC::ex(const GiNaC::ex&)>& canon);
+
+// Exact value of every output of `p` for exact values of its inputs (symbol -> number): the
+// steps are evaluated in order, nothing is expanded symbolically. Values are GiNaC numbers
+// (rationals, or algebraic numbers where the robot has them).
+using ExactValues = std::map<GiNaC::ex, GiNaC::ex, GiNaC::ex_is_less>;
+std::vector<GiNaC::ex> evaluate_exactly(const Program& p, const ExactValues& inputs);
+
+// Every output with the steps substituted in, expanded and canonical: the "naive" form, whose
+// size grows exponentially with the chain (used for --naive on short chains only).
+std::vector<GiNaC::ex> flatten(const Program& p, const std::function<GiNaC::ex(const GiNaC::ex&)>& canon);
+
+}  // namespace dynreg::gen
