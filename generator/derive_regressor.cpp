@@ -26,17 +26,56 @@ std::vector<LinkMotion> regressor_forward(const Model& m, ProgramBuilder& P, con
   return forward_motion(m, P, r, wu, ww);
 }
 
+// The unit motion of every joint i <= k seen from link k: the angular velocity and the velocity of
+// link k's reference point, frame-k axes, when joint i moves at unit rate (the columns of link
+// k's body Jacobian). By virtual power the generalized force of joint i from a wrench (f, n)
+// on link k (about its reference point) is f . v_i + n . w_i, so a regressor entry is one dot
+// product and no wrench is carried down the chain column by column.
+struct Twist {
+  V3 w, v;
+};
+std::vector<std::vector<Twist>> joint_twists(const Model& m, ProgramBuilder& P) {
+  const int n = m.n;
+  std::vector<std::vector<Twist>> at_origin(n), at_ref(n);
+  for (int k = 0; k < n; ++k) {
+    const JointTransform& J = m.joints[k];
+    P.block(fmt::format("link {}: unit motions of joints 1..{} seen from link {}", k + 1, k + 1, k + 1));
+    for (int i = 0; i < k; ++i) {  // carried from link k-1: v at o_k = R^T (v + w x p)
+      const Twist& t = at_origin[k - 1][i];
+      const std::string id = fmt::format("{}_{}", i + 1, k + 1);
+      V3 w = let3(P, tmul(J.R, t.w), "Sw" + id);
+      V3 v = let3(P, tmul(J.R, t.v + cross(t.w, J.p)), "Sv" + id);
+      at_origin[k].push_back(Twist{w, v});
+    }
+    Twist own;
+    if (m.revolute(k)) {
+      own.w = J.axis;
+      own.v = J.axis_at == AxisAt::parent_origin ? cross(J.axis, tmul(J.R, J.p)) : zero3();
+    } else {
+      own.w = zero3();
+      own.v = J.axis;
+    }
+    own.v = let3(P, own.v, fmt::format("Sv{0}_{0}", k + 1));
+    at_origin[k].push_back(own);
+    for (int i = 0; i <= k; ++i) {
+      const Twist& t = at_origin[k][i];
+      at_ref[k].push_back(J.ref_is_origin ? t
+                                          : Twist{t.w, let3(P, t.v + cross(t.w, J.ref), fmt::format("Svref{}_{}", i + 1, k + 1))});
+    }
+  }
+  return at_ref;
+}
+
 // Column `col` of the regressor: the generalized forces of one standard parameter.
-std::vector<ex> column(const Model& m, ProgramBuilder& P, const Rates& r, const std::vector<LinkMotion>& lm, int col) {
+std::vector<ex> column(const Model& m, const Rates& r, const std::vector<LinkMotion>& lm,
+                       const std::vector<std::vector<Twist>>& S, int col) {
   const int n = m.n;
   std::vector<ex> tau(n, ex(0));
-  const std::string& name = m.theta_names[col];
   if (col < 10 * n) {
     const int k = col / 10;
     V3 f, nref;
     wrench_regressor(r, lm[k], col % 10, f, nref);
-    std::vector<ex> t = transport_to_joints(m, P, k, f, moment_about_origin(m, k, f, nref), name);
-    for (int j = 0; j <= k; ++j) tau[j] = t[j];
+    for (int i = 0; i <= k; ++i) tau[i] = dot(f, S[k][i].v) + dot(nref, S[k][i].w);
     return tau;
   }
   for (int j = 0; j < n; ++j) {
@@ -44,10 +83,7 @@ std::vector<ex> column(const Model& m, ProgramBuilder& P, const Rates& r, const 
       V3 moment;
       ex torque;
       rotor_regressor(m, r, lm, j, moment, torque);
-      if (j > 0) {
-        std::vector<ex> t = transport_to_joints(m, P, j - 1, zero3(), moment, name);
-        for (int i = 0; i < j; ++i) tau[i] = t[i];
-      }
+      for (int i = 0; i < j; ++i) tau[i] = dot(moment, S[j - 1][i].w);
       tau[j] = torque;
     }
     if (m.viscous_index[j] == col) tau[j] = r.w[j];  // f_v multiplies sigma_j (qd_j in the ID form)
@@ -59,13 +95,10 @@ std::vector<ex> column(const Model& m, ProgramBuilder& P, const Rates& r, const 
 Program regressor_program(const Model& m, const Rates& r) {
   ProgramBuilder P([&](const ex& e) { return m.canon(e); });
   std::vector<LinkMotion> lm = regressor_forward(m, P, r);
+  const std::vector<std::vector<Twist>> S = joint_twists(m, P);
   const int n = m.n, N = m.N();
   std::vector<std::vector<ex>> Y(N);
-  for (int col = 0; col < N; ++col) {
-    if (col < 10 * n && col % 10 == 0) P.block(fmt::format("link {}: parameter columns, backward pass", col / 10 + 1));
-    if (col == 10 * n) P.block("rotor and friction columns");
-    Y[col] = column(m, P, r, lm, col);
-  }
+  for (int col = 0; col < N; ++col) Y[col] = column(m, r, lm, S, col);
   for (int i = 0; i < n; ++i)
     for (int col = 0; col < N; ++col)
       P.output(fmt::format("Y[{}]", i * N + col), Y[col][i], fmt::format("row {}, {}", i + 1, m.theta_names[col]));

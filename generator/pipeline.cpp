@@ -7,7 +7,10 @@ namespace dynreg::gen {
 std::vector<OptimizedProgram> optimize_functions(const Model& m, const std::vector<AbiFunction>& fns, Print print) {
   std::vector<OptimizedProgram> out;
   for (const auto& f : fns) {
-    if (print == Print::optimized) {
+    // --naive is a baseline for the regressors (what the optimizer gains over printing the
+    // expanded expressions); the expanded form of the other functions only grows the file.
+    const bool baseline = f.name == "regressor" || f.name == "regressor_id";
+    if (print == Print::optimized || !baseline) {
       out.push_back(optimize_program(f.program, f.inputs, Factoring::horner));
       continue;
     }

@@ -26,8 +26,8 @@ struct PipelineResult {
 PipelineResult run_pipeline(const std::string& robot_file, const EmitOptions& opt,
                             const std::function<void(const char*)>& stage = {});
 
-// Stage 5 for every function: the optimized DAG of its program (the flattened program, nothing
-// factored, for Print::naive).
+// Stage 5 for every function: the optimized DAG of its program (for Print::naive, the flattened
+// program with nothing factored for regressor and regressor_id, the two naive baselines).
 std::vector<OptimizedProgram> optimize_functions(const Model& m, const std::vector<AbiFunction>& fns, Print print);
 
 }  // namespace dynreg::gen

@@ -66,9 +66,9 @@
 // Operation counts per call (mul, add = additions and subtractions, calls = sin/cos), as
 // derived (every step of the program expanded, nothing shared) and after optimization
 // (Horner, common subexpressions, each sin/cos once):
-// ops iiwa_regressor                     before mul=3517 add=1465 calls=2159     after mul=852 add=539 calls=12
-// ops iiwa_regressor_id                  before mul=2639 add=1218 calls=1947     after mul=719 add=460 calls=12
-// ops iiwa_regressor_std                 before mul=3517 add=1465 calls=2159     after mul=1112 add=701 calls=12
+// ops iiwa_regressor                     before mul=2691 add=1042 calls=544      after mul=1000 add=654 calls=12
+// ops iiwa_regressor_id                  before mul=1517 add=729 calls=433       after mul=934 add=636 calls=12
+// ops iiwa_regressor_std                 before mul=3358 add=1302 calls=612      after mul=1249 add=826 calls=12
 // ops iiwa_inverse_dynamics              before mul=596 add=347 calls=149        after mul=361 add=311 calls=12
 // ops iiwa_regressor_times               before mul=1054 add=474 calls=193       after mul=499 add=390 calls=12
 // ops iiwa_regressor_transpose_times     before mul=984 add=404 calls=169        after mul=509 add=345 calls=12

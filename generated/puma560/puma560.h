@@ -58,9 +58,9 @@
 // Operation counts per call (mul, add = additions and subtractions, calls = sin/cos), as
 // derived (every step of the program expanded, nothing shared) and after optimization
 // (Horner, common subexpressions, each sin/cos once):
-// ops puma560_regressor                  before mul=2875 add=1207 calls=1664     after mul=709 add=486 calls=10
-// ops puma560_regressor_id               before mul=2119 add=991 calls=1484      after mul=587 add=409 calls=10
-// ops puma560_regressor_std              before mul=2877 add=1207 calls=1664     after mul=944 add=647 calls=10
+// ops puma560_regressor                  before mul=1841 add=722 calls=395       after mul=633 add=429 calls=10
+// ops puma560_regressor_id               before mul=1024 add=498 calls=308       after mul=569 add=399 calls=10
+// ops puma560_regressor_std              before mul=2294 add=898 calls=444       after mul=780 add=538 calls=10
 // ops puma560_inverse_dynamics           before mul=517 add=302 calls=124        after mul=326 add=276 calls=10
 // ops puma560_regressor_times            before mul=903 add=410 calls=160        after mul=443 add=345 calls=10
 // ops puma560_regressor_transpose_times  before mul=872 add=365 calls=140        after mul=442 add=306 calls=10

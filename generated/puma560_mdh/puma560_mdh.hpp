@@ -58,9 +58,9 @@
 // Operation counts per call (mul, add = additions and subtractions, calls = sin/cos), as
 // derived (every step of the program expanded, nothing shared) and after optimization
 // (Horner, common subexpressions, each sin/cos once):
-// ops puma560_mdh_regressor              before mul=2682 add=1091 calls=1396     after mul=723 add=488 calls=10
-// ops puma560_mdh_regressor_id           before mul=1857 add=854 calls=1204      after mul=602 add=401 calls=10
-// ops puma560_mdh_regressor_std          before mul=2702 add=1096 calls=1396     after mul=963 add=641 calls=10
+// ops puma560_mdh_regressor              before mul=1897 add=728 calls=445       after mul=633 add=433 calls=10
+// ops puma560_mdh_regressor_id           before mul=1069 add=502 calls=345       after mul=564 add=392 calls=10
+// ops puma560_mdh_regressor_std          before mul=2333 add=897 calls=496       after mul=776 add=534 calls=10
 // ops puma560_mdh_inverse_dynamics       before mul=577 add=316 calls=160        after mul=322 add=273 calls=10
 // ops puma560_mdh_regressor_times        before mul=987 add=430 calls=208        after mul=446 add=349 calls=10
 // ops puma560_mdh_regressor_transpose_times before mul=944 add=379 calls=198        after mul=448 add=310 calls=10

@@ -78,9 +78,9 @@
 // Operation counts per call (mul, add = additions and subtractions, calls = sin/cos), as
 // derived (every step of the program expanded, nothing shared) and after optimization
 // (Horner, common subexpressions, each sin/cos once):
-// ops puma560_rotors_regressor           before mul=3026 add=1256 calls=1736     after mul=763 add=512 calls=10
-// ops puma560_rotors_regressor_id        before mul=2228 add=1025 calls=1544     after mul=646 add=428 calls=10
-// ops puma560_rotors_regressor_std       before mul=3030 add=1256 calls=1736     after mul=1000 add=673 calls=10
+// ops puma560_rotors_regressor           before mul=1966 add=757 calls=412       after mul=690 add=455 calls=10
+// ops puma560_rotors_regressor_id        before mul=1099 add=515 calls=318       after mul=609 add=410 calls=10
+// ops puma560_rotors_regressor_std       before mul=2421 add=933 calls=461       after mul=831 add=560 calls=10
 // ops puma560_rotors_inverse_dynamics    before mul=577 add=334 calls=124        after mul=366 add=309 calls=10
 // ops puma560_rotors_regressor_times     before mul=987 add=450 calls=160        after mul=546 add=395 calls=10
 // ops puma560_rotors_regressor_transpose_times before mul=956 add=389 calls=140        after mul=502 add=328 calls=10

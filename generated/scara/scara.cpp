@@ -38,9 +38,9 @@
 // Operation counts per call (mul, add = additions and subtractions, calls = sin/cos), as
 // derived (every step of the program expanded, nothing shared) and after optimization
 // (Horner, common subexpressions, each sin/cos once):
-// ops scara_regressor                    before mul=503 add=231 calls=352        after mul=41 add=30 calls=4
-// ops scara_regressor_id                 before mul=503 add=229 calls=352        after mul=41 add=28 calls=4
-// ops scara_regressor_std                before mul=507 add=231 calls=352        after mul=55 add=39 calls=4
+// ops scara_regressor                    before mul=53 add=31 calls=22           after mul=48 add=31 calls=4
+// ops scara_regressor_id                 before mul=53 add=29 calls=22           after mul=48 add=29 calls=4
+// ops scara_regressor_std                before mul=78 add=41 calls=27           after mul=55 add=34 calls=4
 // ops scara_inverse_dynamics             before mul=80 add=52 calls=30           after mul=52 add=37 calls=4
 // ops scara_regressor_times              before mul=80 add=54 calls=30           after mul=52 add=39 calls=4
 // ops scara_regressor_transpose_times    before mul=53 add=28 calls=14           after mul=50 add=28 calls=4
@@ -75,48 +75,43 @@ void scara_regressor(const double q[4], const double qd[4], const double sigma[4
   // forward pass: angular and linear accelerations of every link
   const double a1_x = qd[0] * sigma[0] * 0.4;
   const double dw2_z = sigmad[0] + sigmad[1];
-  const double t0 = wq2_z * ws2_z * 0.25;
-  const double a2_x = 0.4 * (sigmad[0] * s2) - a1_x * c2 - t0;
-  const double t1 = dw2_z * 0.25;
-  const double a2_y = 0.4 * (sigmad[0] * c2) + a1_x * s2 + t1;
+  const double t0 = wq2_z * ws2_z;
+  const double t1 = t0 * 0.25;
+  const double a2_x = 0.4 * (sigmad[0] * s2) - a1_x * c2 - t1;
+  const double t2 = dw2_z * 0.25;
+  const double a2_y = 0.4 * (sigmad[0] * c2) + a1_x * s2 + t2;
   const double a3_z = sigmad[2] - 9.81;
   const double dw4_z = sigmad[3] - dw2_z;
   const double a4_x = a2_x * c4 - a2_y * s4;
   const double a4_y = a2_x * s4 + a2_y * c4;
-  // link 2: parameter columns, backward pass
-  const double m2_f1_y = s2 * a2_x + c2 * a2_y;
-  const double t2 = 0.25 * a2_y;
-  const double m2_n0_z = t2 + 0.4 * m2_f1_y;
-  const double mx2_f1_x = dw2_z * s2 + ws2_z * (wq2_z * c2);
-  const double mx2_f1_y = dw2_z * c2 - ws2_z * (wq2_z * s2);
-  const double mx2_n1_z = t1 + a2_y;
-  const double mx2_n0_z = mx2_n1_z + 0.4 * mx2_f1_y;
-  const double my2_n1_z = t0 + a2_x;
-  const double my2_n0_z = my2_n1_z + 0.4 * mx2_f1_x;
-  // link 4: parameter columns, backward pass
-  const double mx4_f3_x = dw4_z * s4 + ws4_z * (wq4_z * c4);
-  const double t3 = ws4_z * (wq4_z * s4);
-  const double t4 = dw4_z * c4;
-  const double mx4_f3_y = t4 - t3;
-  const double mx4_f1_y = s2 * mx4_f3_x + c2 * mx4_f3_y;
-  const double mx4_n1_z = a4_y - 0.25 * mx4_f3_y;
-  const double mx4_n0_z = mx4_n1_z - 0.4 * mx4_f1_y;
-  const double my4_f3_x = t3 - t4;
-  const double my4_f1_y = c2 * mx4_f3_x + s2 * my4_f3_x;
-  const double my4_n1_z = a4_x + 0.25 * mx4_f3_x;
-  const double my4_n0_z = my4_n1_z + 0.4 * my4_f1_y;
-  const double t5 = -(dw4_z);
-  const double t6 = -(a4_y);
-  const double t7 = -(a4_x);
+  // link 2: unit motions of joints 1..2 seen from link 2
+  const double Sv1_2_y = 0.25 + 0.4 * c2;
+  // link 4: unit motions of joints 1..4 seen from link 4
+  const double Sv1_4_x = 0.4 * (s2 * c4) - s4 * Sv1_2_y;
+  const double Sv1_4_y = 0.4 * (s2 * s4) + c4 * Sv1_2_y;
+  const double t3 = a2_y + dw2_z * Sv1_2_y - 0.4 * (ws2_z * (wq2_z * s2));
+  const double t4 = a2_x + 0.4 * (dw2_z * s2) + t0 * Sv1_2_y;
+  const double t5 = 0.4 * (s2 * a2_x) + a2_y * Sv1_2_y;
+  const double t6 = wq4_z * ws4_z;
+  const double t7 = a4_y - (Sv1_4_x * t6 + dw4_z * Sv1_4_y);
+  const double t8 = a4_x + Sv1_4_y * t6 - dw4_z * Sv1_4_x;
+  const double t9 = -(dw4_z);
+  const double t10 = t2 + a2_y;
+  const double t11 = t1 + a2_x;
+  const double t12 = 0.25 * a2_y;
+  const double t13 = a4_y + 0.25 * (ws4_z * (wq4_z * s4)) - 0.25 * (dw4_z * c4);
+  const double t14 = a4_x + 0.25 * (dw4_z * s4) + 0.25 * (ws4_z * (wq4_z * c4));
+  const double t15 = -(a4_y);
+  const double t16 = -(a4_x);
   // stores
   Y[0] = sigmad[0];  // row 1, pi1
-  Y[1] = mx2_n0_z;  // row 1, pi2
-  Y[2] = my2_n0_z;  // row 1, pi3
+  Y[1] = t3;  // row 1, pi2
+  Y[2] = t4;  // row 1, pi3
   Y[3] = dw2_z;  // row 1, pi4
-  Y[4] = m2_n0_z;  // row 1, pi5
-  Y[5] = mx4_n0_z;  // row 1, pi6
-  Y[6] = my4_n0_z;  // row 1, pi7
-  Y[7] = t5;  // row 1, pi8
+  Y[4] = t5;  // row 1, pi5
+  Y[5] = t7;  // row 1, pi6
+  Y[6] = t8;  // row 1, pi7
+  Y[7] = t9;  // row 1, pi8
   Y[8] = sigma[0];  // row 1, pi9
   Y[9] = (qd[0] > 0.0 ? 1.0 : (qd[0] < 0.0 ? -1.0 : 0.0));  // row 1, pi10
   Y[10] = 0.0;  // row 1, pi11
@@ -125,13 +120,13 @@ void scara_regressor(const double q[4], const double qd[4], const double sigma[4
   Y[13] = 0.0;  // row 1, pi14
   Y[14] = 0.0;  // row 1, pi15
   Y[15] = 0.0;  // row 2, pi1
-  Y[16] = mx2_n1_z;  // row 2, pi2
-  Y[17] = my2_n1_z;  // row 2, pi3
+  Y[16] = t10;  // row 2, pi2
+  Y[17] = t11;  // row 2, pi3
   Y[18] = dw2_z;  // row 2, pi4
-  Y[19] = t2;  // row 2, pi5
-  Y[20] = mx4_n1_z;  // row 2, pi6
-  Y[21] = my4_n1_z;  // row 2, pi7
-  Y[22] = t5;  // row 2, pi8
+  Y[19] = t12;  // row 2, pi5
+  Y[20] = t13;  // row 2, pi6
+  Y[21] = t14;  // row 2, pi7
+  Y[22] = t9;  // row 2, pi8
   Y[23] = 0.0;  // row 2, pi9
   Y[24] = 0.0;  // row 2, pi10
   Y[25] = sigma[1];  // row 2, pi11
@@ -159,8 +154,8 @@ void scara_regressor(const double q[4], const double qd[4], const double sigma[4
   Y[47] = 0.0;  // row 4, pi3
   Y[48] = 0.0;  // row 4, pi4
   Y[49] = 0.0;  // row 4, pi5
-  Y[50] = t6;  // row 4, pi6
-  Y[51] = t7;  // row 4, pi7
+  Y[50] = t15;  // row 4, pi6
+  Y[51] = t16;  // row 4, pi7
   Y[52] = dw4_z;  // row 4, pi8
   Y[53] = 0.0;  // row 4, pi9
   Y[54] = 0.0;  // row 4, pi10
@@ -183,48 +178,43 @@ void scara_regressor_id(const double q[4], const double qd[4], const double qdd[
   // forward pass: angular and linear accelerations of every link
   const double a1_x = qd[0] * qd[0] * 0.4;
   const double dw2_z = qdd[0] + qdd[1];
-  const double t0 = w2_z * w2_z * 0.25;
-  const double a2_x = 0.4 * (qdd[0] * s2) - a1_x * c2 - t0;
-  const double t1 = dw2_z * 0.25;
-  const double a2_y = 0.4 * (qdd[0] * c2) + a1_x * s2 + t1;
+  const double t0 = w2_z * w2_z;
+  const double t1 = t0 * 0.25;
+  const double a2_x = 0.4 * (qdd[0] * s2) - a1_x * c2 - t1;
+  const double t2 = dw2_z * 0.25;
+  const double a2_y = 0.4 * (qdd[0] * c2) + a1_x * s2 + t2;
   const double a3_z = qdd[2] - 9.81;
   const double dw4_z = qdd[3] - dw2_z;
   const double a4_x = a2_x * c4 - a2_y * s4;
   const double a4_y = a2_x * s4 + a2_y * c4;
-  // link 2: parameter columns, backward pass
-  const double m2_f1_y = s2 * a2_x + c2 * a2_y;
-  const double t2 = 0.25 * a2_y;
-  const double m2_n0_z = t2 + 0.4 * m2_f1_y;
-  const double mx2_f1_x = dw2_z * s2 + w2_z * (w2_z * c2);
-  const double mx2_f1_y = dw2_z * c2 - w2_z * (w2_z * s2);
-  const double mx2_n1_z = t1 + a2_y;
-  const double mx2_n0_z = mx2_n1_z + 0.4 * mx2_f1_y;
-  const double my2_n1_z = t0 + a2_x;
-  const double my2_n0_z = my2_n1_z + 0.4 * mx2_f1_x;
-  // link 4: parameter columns, backward pass
-  const double mx4_f3_x = dw4_z * s4 + w4_z * (w4_z * c4);
-  const double t3 = w4_z * (w4_z * s4);
-  const double t4 = dw4_z * c4;
-  const double mx4_f3_y = t4 - t3;
-  const double mx4_f1_y = s2 * mx4_f3_x + c2 * mx4_f3_y;
-  const double mx4_n1_z = a4_y - 0.25 * mx4_f3_y;
-  const double mx4_n0_z = mx4_n1_z - 0.4 * mx4_f1_y;
-  const double my4_f3_x = t3 - t4;
-  const double my4_f1_y = c2 * mx4_f3_x + s2 * my4_f3_x;
-  const double my4_n1_z = a4_x + 0.25 * mx4_f3_x;
-  const double my4_n0_z = my4_n1_z + 0.4 * my4_f1_y;
-  const double t5 = -(dw4_z);
-  const double t6 = -(a4_y);
-  const double t7 = -(a4_x);
+  // link 2: unit motions of joints 1..2 seen from link 2
+  const double Sv1_2_y = 0.25 + 0.4 * c2;
+  // link 4: unit motions of joints 1..4 seen from link 4
+  const double Sv1_4_x = 0.4 * (s2 * c4) - s4 * Sv1_2_y;
+  const double Sv1_4_y = 0.4 * (s2 * s4) + c4 * Sv1_2_y;
+  const double t3 = a2_y + dw2_z * Sv1_2_y - 0.4 * (w2_z * (w2_z * s2));
+  const double t4 = a2_x + 0.4 * (dw2_z * s2) + t0 * Sv1_2_y;
+  const double t5 = 0.4 * (s2 * a2_x) + a2_y * Sv1_2_y;
+  const double t6 = w4_z * w4_z;
+  const double t7 = a4_y - (Sv1_4_x * t6 + dw4_z * Sv1_4_y);
+  const double t8 = a4_x + Sv1_4_y * t6 - dw4_z * Sv1_4_x;
+  const double t9 = -(dw4_z);
+  const double t10 = t2 + a2_y;
+  const double t11 = t1 + a2_x;
+  const double t12 = 0.25 * a2_y;
+  const double t13 = a4_y + 0.25 * (w4_z * (w4_z * s4)) - 0.25 * (dw4_z * c4);
+  const double t14 = a4_x + 0.25 * (dw4_z * s4) + 0.25 * (w4_z * (w4_z * c4));
+  const double t15 = -(a4_y);
+  const double t16 = -(a4_x);
   // stores
   Y[0] = qdd[0];  // row 1, pi1
-  Y[1] = mx2_n0_z;  // row 1, pi2
-  Y[2] = my2_n0_z;  // row 1, pi3
+  Y[1] = t3;  // row 1, pi2
+  Y[2] = t4;  // row 1, pi3
   Y[3] = dw2_z;  // row 1, pi4
-  Y[4] = m2_n0_z;  // row 1, pi5
-  Y[5] = mx4_n0_z;  // row 1, pi6
-  Y[6] = my4_n0_z;  // row 1, pi7
-  Y[7] = t5;  // row 1, pi8
+  Y[4] = t5;  // row 1, pi5
+  Y[5] = t7;  // row 1, pi6
+  Y[6] = t8;  // row 1, pi7
+  Y[7] = t9;  // row 1, pi8
   Y[8] = qd[0];  // row 1, pi9
   Y[9] = (qd[0] > 0.0 ? 1.0 : (qd[0] < 0.0 ? -1.0 : 0.0));  // row 1, pi10
   Y[10] = 0.0;  // row 1, pi11
@@ -233,13 +223,13 @@ void scara_regressor_id(const double q[4], const double qd[4], const double qdd[
   Y[13] = 0.0;  // row 1, pi14
   Y[14] = 0.0;  // row 1, pi15
   Y[15] = 0.0;  // row 2, pi1
-  Y[16] = mx2_n1_z;  // row 2, pi2
-  Y[17] = my2_n1_z;  // row 2, pi3
+  Y[16] = t10;  // row 2, pi2
+  Y[17] = t11;  // row 2, pi3
   Y[18] = dw2_z;  // row 2, pi4
-  Y[19] = t2;  // row 2, pi5
-  Y[20] = mx4_n1_z;  // row 2, pi6
-  Y[21] = my4_n1_z;  // row 2, pi7
-  Y[22] = t5;  // row 2, pi8
+  Y[19] = t12;  // row 2, pi5
+  Y[20] = t13;  // row 2, pi6
+  Y[21] = t14;  // row 2, pi7
+  Y[22] = t9;  // row 2, pi8
   Y[23] = 0.0;  // row 2, pi9
   Y[24] = 0.0;  // row 2, pi10
   Y[25] = qd[1];  // row 2, pi11
@@ -267,8 +257,8 @@ void scara_regressor_id(const double q[4], const double qd[4], const double qdd[
   Y[47] = 0.0;  // row 4, pi3
   Y[48] = 0.0;  // row 4, pi4
   Y[49] = 0.0;  // row 4, pi5
-  Y[50] = t6;  // row 4, pi6
-  Y[51] = t7;  // row 4, pi7
+  Y[50] = t15;  // row 4, pi6
+  Y[51] = t16;  // row 4, pi7
   Y[52] = dw4_z;  // row 4, pi8
   Y[53] = 0.0;  // row 4, pi9
   Y[54] = 0.0;  // row 4, pi10
@@ -303,52 +293,34 @@ void scara_regressor_std(const double q[4], const double qd[4], const double sig
   const double dw4_z = sigmad[3] - dw2_z;
   const double a4_x = a2_x * c4 - a2_y * s4;
   const double a4_y = a2_x * s4 + a2_y * c4;
-  // link 1: parameter columns, backward pass
-  const double my1_n0_z = a1_x - a1_x;
-  // link 2: parameter columns, backward pass
-  const double m2_f1_y = s2 * a2_x + c2 * a2_y;
-  const double t3 = 0.25 * a2_y;
-  const double m2_n0_z = t3 + 0.4 * m2_f1_y;
-  const double t4 = dw2_z * s2;
-  const double mx2_f1_x = t4 + ws2_z * (wq2_z * c2);
-  const double t5 = dw2_z * c2;
-  const double mx2_f1_y = t5 - ws2_z * (wq2_z * s2);
-  const double mx2_n1_z = t2 + a2_y;
-  const double mx2_n0_z = mx2_n1_z + 0.4 * mx2_f1_y;
-  const double my2_n1_z = t1 + a2_x;
-  const double my2_n0_z = my2_n1_z + 0.4 * mx2_f1_x;
-  // link 3: parameter columns, backward pass
-  const double mx3_f1_x = t4 + c2 * t0;
-  const double mx3_f1_y = t5 - s2 * t0;
-  const double mx3_n0_z = mx2_n1_z + 0.4 * mx3_f1_y;
-  const double my3_n0_z = my2_n1_z + 0.4 * mx3_f1_x;
-  // link 4: parameter columns, backward pass
-  const double m4_f3_x = s4 * a4_y + c4 * a4_x;
-  const double m4_f3_y = s4 * a4_x - c4 * a4_y;
-  const double m4_f1_y = s2 * m4_f3_x - c2 * m4_f3_y;
-  const double t6 = 0.25 * m4_f3_y;
-  const double m4_n0_z = 0.4 * m4_f1_y - t6;
-  const double mx4_f3_x = dw4_z * s4 + ws4_z * (wq4_z * c4);
-  const double t7 = ws4_z * (wq4_z * s4);
-  const double t8 = dw4_z * c4;
-  const double mx4_f3_y = t8 - t7;
-  const double mx4_f1_y = s2 * mx4_f3_x + c2 * mx4_f3_y;
-  const double mx4_n1_z = a4_y - 0.25 * mx4_f3_y;
-  const double mx4_n0_z = mx4_n1_z - 0.4 * mx4_f1_y;
-  const double my4_f3_x = t7 - t8;
-  const double my4_f1_y = c2 * mx4_f3_x + s2 * my4_f3_x;
-  const double my4_n1_z = a4_x + 0.25 * mx4_f3_x;
-  const double my4_n0_z = my4_n1_z + 0.4 * my4_f1_y;
-  const double t9 = sigmad[0] * 0.16;
-  const double t10 = sigmad[0] * 0.8;
-  const double t11 = -(dw4_z);
-  const double t12 = -(t6);
-  const double t13 = -(a4_y);
-  const double t14 = -(a4_x);
+  // link 2: unit motions of joints 1..2 seen from link 2
+  const double Sv1_2_y = 0.25 + 0.4 * c2;
+  // link 4: unit motions of joints 1..4 seen from link 4
+  const double Sv1_4_x = 0.4 * (s2 * c4) - s4 * Sv1_2_y;
+  const double Sv1_4_y = 0.4 * (s2 * s4) + c4 * Sv1_2_y;
+  const double t3 = sigmad[0] * 0.16;
+  const double t4 = sigmad[0] * 0.8;
+  const double t5 = a1_x - a1_x;
+  const double t6 = 0.4 * (s2 * a2_x) + a2_y * Sv1_2_y;
+  const double t7 = a2_y + dw2_z * Sv1_2_y - 0.4 * (ws2_z * (wq2_z * s2));
+  const double t8 = a2_x + 0.4 * (dw2_z * s2) + t0 * Sv1_2_y;
+  const double t9 = a4_x * Sv1_4_x + a4_y * Sv1_4_y;
+  const double t10 = wq4_z * ws4_z;
+  const double t11 = a4_y - (Sv1_4_x * t10 + dw4_z * Sv1_4_y);
+  const double t12 = a4_x + Sv1_4_y * t10 - dw4_z * Sv1_4_x;
+  const double t13 = -(dw4_z);
+  const double t14 = 0.25 * a2_y;
+  const double t15 = t2 + a2_y;
+  const double t16 = t1 + a2_x;
+  const double t17 = 0.25 * (c4 * a4_y - s4 * a4_x);
+  const double t18 = a4_y + 0.25 * (ws4_z * (wq4_z * s4)) - 0.25 * (dw4_z * c4);
+  const double t19 = a4_x + 0.25 * (dw4_z * s4) + 0.25 * (ws4_z * (wq4_z * c4));
+  const double t20 = -(a4_y);
+  const double t21 = -(a4_x);
   // stores
-  Y[0] = t9;  // row 1, m1
-  Y[1] = t10;  // row 1, mx1
-  Y[2] = my1_n0_z;  // row 1, my1
+  Y[0] = t3;  // row 1, m1
+  Y[1] = t4;  // row 1, mx1
+  Y[2] = t5;  // row 1, my1
   Y[3] = 0.0;  // row 1, mz1
   Y[4] = 0.0;  // row 1, Ixx1
   Y[5] = 0.0;  // row 1, Ixy1
@@ -356,9 +328,9 @@ void scara_regressor_std(const double q[4], const double qd[4], const double sig
   Y[7] = 0.0;  // row 1, Iyy1
   Y[8] = 0.0;  // row 1, Iyz1
   Y[9] = sigmad[0];  // row 1, Izz1
-  Y[10] = m2_n0_z;  // row 1, m2
-  Y[11] = mx2_n0_z;  // row 1, mx2
-  Y[12] = my2_n0_z;  // row 1, my2
+  Y[10] = t6;  // row 1, m2
+  Y[11] = t7;  // row 1, mx2
+  Y[12] = t8;  // row 1, my2
   Y[13] = 0.0;  // row 1, mz2
   Y[14] = 0.0;  // row 1, Ixx2
   Y[15] = 0.0;  // row 1, Ixy2
@@ -366,9 +338,9 @@ void scara_regressor_std(const double q[4], const double qd[4], const double sig
   Y[17] = 0.0;  // row 1, Iyy2
   Y[18] = 0.0;  // row 1, Iyz2
   Y[19] = dw2_z;  // row 1, Izz2
-  Y[20] = m2_n0_z;  // row 1, m3
-  Y[21] = mx3_n0_z;  // row 1, mx3
-  Y[22] = my3_n0_z;  // row 1, my3
+  Y[20] = t6;  // row 1, m3
+  Y[21] = t7;  // row 1, mx3
+  Y[22] = t8;  // row 1, my3
   Y[23] = 0.0;  // row 1, mz3
   Y[24] = 0.0;  // row 1, Ixx3
   Y[25] = 0.0;  // row 1, Ixy3
@@ -376,16 +348,16 @@ void scara_regressor_std(const double q[4], const double qd[4], const double sig
   Y[27] = 0.0;  // row 1, Iyy3
   Y[28] = 0.0;  // row 1, Iyz3
   Y[29] = dw2_z;  // row 1, Izz3
-  Y[30] = m4_n0_z;  // row 1, m4
-  Y[31] = mx4_n0_z;  // row 1, mx4
-  Y[32] = my4_n0_z;  // row 1, my4
+  Y[30] = t9;  // row 1, m4
+  Y[31] = t11;  // row 1, mx4
+  Y[32] = t12;  // row 1, my4
   Y[33] = 0.0;  // row 1, mz4
   Y[34] = 0.0;  // row 1, Ixx4
   Y[35] = 0.0;  // row 1, Ixy4
   Y[36] = 0.0;  // row 1, Ixz4
   Y[37] = 0.0;  // row 1, Iyy4
   Y[38] = 0.0;  // row 1, Iyz4
-  Y[39] = t11;  // row 1, Izz4
+  Y[39] = t13;  // row 1, Izz4
   Y[40] = sigma[0];  // row 1, fv1
   Y[41] = (qd[0] > 0.0 ? 1.0 : (qd[0] < 0.0 ? -1.0 : 0.0));  // row 1, fc1
   Y[42] = 0.0;  // row 1, fv2
@@ -403,9 +375,9 @@ void scara_regressor_std(const double q[4], const double qd[4], const double sig
   Y[54] = 0.0;  // row 2, Iyy1
   Y[55] = 0.0;  // row 2, Iyz1
   Y[56] = 0.0;  // row 2, Izz1
-  Y[57] = t3;  // row 2, m2
-  Y[58] = mx2_n1_z;  // row 2, mx2
-  Y[59] = my2_n1_z;  // row 2, my2
+  Y[57] = t14;  // row 2, m2
+  Y[58] = t15;  // row 2, mx2
+  Y[59] = t16;  // row 2, my2
   Y[60] = 0.0;  // row 2, mz2
   Y[61] = 0.0;  // row 2, Ixx2
   Y[62] = 0.0;  // row 2, Ixy2
@@ -413,9 +385,9 @@ void scara_regressor_std(const double q[4], const double qd[4], const double sig
   Y[64] = 0.0;  // row 2, Iyy2
   Y[65] = 0.0;  // row 2, Iyz2
   Y[66] = dw2_z;  // row 2, Izz2
-  Y[67] = t3;  // row 2, m3
-  Y[68] = mx2_n1_z;  // row 2, mx3
-  Y[69] = my2_n1_z;  // row 2, my3
+  Y[67] = t14;  // row 2, m3
+  Y[68] = t15;  // row 2, mx3
+  Y[69] = t16;  // row 2, my3
   Y[70] = 0.0;  // row 2, mz3
   Y[71] = 0.0;  // row 2, Ixx3
   Y[72] = 0.0;  // row 2, Ixy3
@@ -423,16 +395,16 @@ void scara_regressor_std(const double q[4], const double qd[4], const double sig
   Y[74] = 0.0;  // row 2, Iyy3
   Y[75] = 0.0;  // row 2, Iyz3
   Y[76] = dw2_z;  // row 2, Izz3
-  Y[77] = t12;  // row 2, m4
-  Y[78] = mx4_n1_z;  // row 2, mx4
-  Y[79] = my4_n1_z;  // row 2, my4
+  Y[77] = t17;  // row 2, m4
+  Y[78] = t18;  // row 2, mx4
+  Y[79] = t19;  // row 2, my4
   Y[80] = 0.0;  // row 2, mz4
   Y[81] = 0.0;  // row 2, Ixx4
   Y[82] = 0.0;  // row 2, Ixy4
   Y[83] = 0.0;  // row 2, Ixz4
   Y[84] = 0.0;  // row 2, Iyy4
   Y[85] = 0.0;  // row 2, Iyz4
-  Y[86] = t11;  // row 2, Izz4
+  Y[86] = t13;  // row 2, Izz4
   Y[87] = 0.0;  // row 2, fv1
   Y[88] = 0.0;  // row 2, fc1
   Y[89] = sigma[1];  // row 2, fv2
@@ -518,8 +490,8 @@ void scara_regressor_std(const double q[4], const double qd[4], const double sig
   Y[169] = 0.0;  // row 4, Iyz3
   Y[170] = 0.0;  // row 4, Izz3
   Y[171] = 0.0;  // row 4, m4
-  Y[172] = t13;  // row 4, mx4
-  Y[173] = t14;  // row 4, my4
+  Y[172] = t20;  // row 4, mx4
+  Y[173] = t21;  // row 4, my4
   Y[174] = 0.0;  // row 4, mz4
   Y[175] = 0.0;  // row 4, Ixx4
   Y[176] = 0.0;  // row 4, Ixy4

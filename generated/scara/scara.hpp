@@ -38,9 +38,9 @@
 // Operation counts per call (mul, add = additions and subtractions, calls = sin/cos), as
 // derived (every step of the program expanded, nothing shared) and after optimization
 // (Horner, common subexpressions, each sin/cos once):
-// ops scara_regressor                    before mul=503 add=231 calls=352        after mul=41 add=30 calls=4
-// ops scara_regressor_id                 before mul=503 add=229 calls=352        after mul=41 add=28 calls=4
-// ops scara_regressor_std                before mul=507 add=231 calls=352        after mul=55 add=39 calls=4
+// ops scara_regressor                    before mul=53 add=31 calls=22           after mul=48 add=31 calls=4
+// ops scara_regressor_id                 before mul=53 add=29 calls=22           after mul=48 add=29 calls=4
+// ops scara_regressor_std                before mul=78 add=41 calls=27           after mul=55 add=34 calls=4
 // ops scara_inverse_dynamics             before mul=80 add=52 calls=30           after mul=52 add=37 calls=4
 // ops scara_regressor_times              before mul=80 add=54 calls=30           after mul=52 add=39 calls=4
 // ops scara_regressor_transpose_times    before mul=53 add=28 calls=14           after mul=50 add=28 calls=4

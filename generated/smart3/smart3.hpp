@@ -52,9 +52,9 @@
 // Operation counts per call (mul, add = additions and subtractions, calls = sin/cos), as
 // derived (every step of the program expanded, nothing shared) and after optimization
 // (Horner, common subexpressions, each sin/cos once):
-// ops smart3_regressor                   before mul=801 add=301 calls=416        after mul=144 add=92 calls=4
-// ops smart3_regressor_id                before mul=517 add=222 calls=350        after mul=104 add=70 calls=4
-// ops smart3_regressor_std               before mul=805 add=301 calls=416        after mul=169 add=104 calls=4
+// ops smart3_regressor                   before mul=313 add=121 calls=88         after mul=136 add=88 calls=4
+// ops smart3_regressor_id                before mul=171 add=79 calls=66          after mul=95 add=64 calls=4
+// ops smart3_regressor_std               before mul=366 add=137 calls=95         after mul=156 add=99 calls=4
 // ops smart3_inverse_dynamics            before mul=263 add=135 calls=50         after mul=142 add=108 calls=4
 // ops smart3_regressor_times             before mul=437 add=184 calls=62         after mul=217 add=140 calls=4
 // ops smart3_regressor_transpose_times   before mul=330 add=129 calls=50         after mul=162 add=100 calls=4

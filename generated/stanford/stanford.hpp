@@ -55,9 +55,9 @@
 // Operation counts per call (mul, add = additions and subtractions, calls = sin/cos), as
 // derived (every step of the program expanded, nothing shared) and after optimization
 // (Horner, common subexpressions, each sin/cos once):
-// ops stanford_regressor                 before mul=2522 add=1076 calls=1362     after mul=521 add=372 calls=8
-// ops stanford_regressor_id              before mul=1850 add=881 calls=1222      after mul=429 add=309 calls=8
-// ops stanford_regressor_std             before mul=2522 add=1076 calls=1362     after mul=667 add=473 calls=8
+// ops stanford_regressor                 before mul=1505 add=586 calls=358       after mul=553 add=379 calls=8
+// ops stanford_regressor_id              before mul=857 add=407 calls=279        after mul=490 add=349 calls=8
+// ops stanford_regressor_std             before mul=1946 add=753 calls=440       after mul=673 add=472 calls=8
 // ops stanford_inverse_dynamics          before mul=462 add=274 calls=96         after mul=291 add=247 calls=8
 // ops stanford_regressor_times           before mul=800 add=369 calls=124        after mul=375 add=302 calls=8
 // ops stanford_regressor_transpose_times before mul=772 add=327 calls=110        after mul=372 add=268 calls=8

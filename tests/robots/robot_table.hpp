@@ -3,6 +3,7 @@
 // of function pointers) next to an INDEPENDENT description of the same robot, typed in here from
 // the DH tables of robots/*.yaml (deliberately not parsed with the generator's parser, so a
 // parse/model slip cannot hide behind a shared reading of the file).
+#include "chain12/chain12.h"
 #include "iiwa/iiwa.h"
 #include "puma560/puma560.h"
 #include "puma560_mdh/puma560_mdh.h"
@@ -139,6 +140,16 @@ inline std::vector<RobotSpec> shipped_robots() {
     RobotSpec r{"iiwa", false, false, {0, 0, -9.81}, {}, 43, ROBOTS_TEST_ABI(iiwa)};
     const double al[7] = {h, -h, -h, h, h, -h, 0}, d[7] = {0.36, 0, 0.42, 0, 0.4, 0, 0.126};
     for (int i = 0; i < 7; ++i) r.joints.push_back({false, 0, al[i], d[i], 0});
+    v.push_back(r);
+  }
+  {
+    RobotSpec r{"chain12", false, false, {0, 0, -9.81}, {}, 72, ROBOTS_TEST_ABI(chain12)};
+    r.joints = {{false, 0, h, 0.30, 0},    {false, 0.35, 0, 0, 0},   {false, 0.05, -h, 0.02, 0},
+                {true, 0, h, 0.10, 0},     {false, 0.02, -h, 0.25, 0}, {false, 0.30, 0, 0, 0},
+                {false, 0, h, 0.04, 0},    {false, 0, -h, 0.22, 0},  {true, 0.03, 0, 0.05, h},
+                {false, 0, h, 0.12, 0},    {false, 0.08, -h, 0, 0},  {false, 0, 0, 0.09, 0}};
+    r.joints[3].qmin = 0.0, r.joints[3].qmax = 0.4;
+    r.joints[8].qmin = 0.0, r.joints[8].qmax = 0.3;
     v.push_back(r);
   }
   return v;
