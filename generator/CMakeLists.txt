@@ -5,7 +5,7 @@ add_library(dynreg_generator STATIC
   model.cpp
   program.cpp
   derive_motion.cpp derive_kinematics.cpp derive_regressor.cpp derive_rnea.cpp derive_crba.cpp derive.cpp
-  reduce.cpp reduce_programs.cpp
+  reduce_modular.cpp reduce.cpp reduce_programs.cpp
   abi.cpp
   optimize.cpp
   emit.cpp

@@ -92,7 +92,11 @@ int info(const std::string& file) {
   for (const auto& s : p.code.stats)
     fmt::print("  {:<28} {:>7} {:>7} {:>6} ->{:>7} {:>7} {:>6}\n", s.name, s.before.mul, s.before.add, s.before.calls,
                s.after.mul, s.after.add, s.after.calls);
-  fmt::print("base parameters decided exactly on {} random rational states\n", p.base.samples);
+  if (p.base.decision == BaseParameters::Decision::modular)
+    fmt::print("base parameters decided exactly over F_p for two primes ({} random states each), verified on a third\n",
+               p.base.samples);
+  else
+    fmt::print("base parameters decided in exact algebraic arithmetic on {} random rational states\n", p.base.samples);
   fmt::print("time: parse+model {:.3f} s, derive {:.3f} s, reduce {:.3f} s, optimize {:.3f} s, emit {:.3f} s, total {:.3f} s\n",
              p.seconds_parse, p.seconds_derive, p.seconds_reduce, p.seconds_optimize, p.seconds_emit, p.seconds_total());
   return 0;

@@ -1,7 +1,10 @@
 // Stage 4: reduce. Exact base parameters; verification of a declared set.
 #include "reduce.hpp"
 
+#include "reduce_modular.hpp"
+
 #include <algorithm>
+#include <optional>
 #include <random>
 #include <map>
 #include <sstream>
@@ -196,22 +199,28 @@ BaseParameters reduce_base_parameters(const Model& m, const Program& regressor_s
   for (int i = 0; i < n; ++i)
     for (int k : within) order.push_back(10 * i + k);
   for (int j = 10 * n; j < N; ++j) order.push_back(j);
-  // Enough states for N columns, then two more at a time until the rank stops growing: a
-  // dependency found on random states holds as an identity unless every extra state happens
-  // to lie on a proper algebraic subset.
-  ExactSampler sampler(m);
-  int samples = (N + n - 1) / n + 2;
-  std::vector<SparseVec> cols = sampled_columns(m, regressor_std_id, samples, sampler, {});
-  Elimination el = eliminate(cols, order);
-  for (;;) {
-    cols = sampled_columns(m, regressor_std_id, 2, sampler, cols);
-    samples += 2;
-    Elimination more = eliminate(cols, order);
-    const bool stable = more.ind == el.ind;
-    el = std::move(more);
-    if (stable) break;
+  Elimination el;
+  if (std::optional<ColumnDependencies> d = modular_dependencies(m, regressor_std_id, order)) {
+    el = Elimination{d->independent, d->beta, d->zero_columns};
+    bp.samples = d->samples;
+  } else {
+    // A robot constant that is not rational (sqrt(3)): exact algebraic arithmetic on rational
+    // states. Enough states for N columns, then two more at a time until the rank stops growing.
+    ExactSampler sampler(m);
+    int samples = (N + n - 1) / n + 2;
+    std::vector<SparseVec> cols = sampled_columns(m, regressor_std_id, samples, sampler, {});
+    el = eliminate(cols, order);
+    for (;;) {
+      cols = sampled_columns(m, regressor_std_id, 2, sampler, cols);
+      samples += 2;
+      Elimination more = eliminate(cols, order);
+      const bool stable = more.ind == el.ind;
+      el = std::move(more);
+      if (stable) break;
+    }
+    bp.samples = samples;
+    bp.decision = BaseParameters::Decision::rational;
   }
-  bp.samples = samples;
   bp.unidentifiable = el.zero_columns;
   std::vector<int> ind = el.ind;
   std::vector<std::vector<ex>>& beta = el.beta;

@@ -30,6 +30,9 @@ struct BaseParameters {
   std::vector<int> lead;
   GiNaC::matrix Minv;
   int samples = 0;                  // states the decision was taken on
+  // modular: over F_p for two primes, verified on a third (every rational robot); rational:
+  // exact arithmetic with the robot's algebraic constants (sqrt(3) from alpha = pi/3).
+  enum class Decision { modular, rational } decision = Decision::modular;
   int p() const { return static_cast<int>(names.size()); }
 };
 

@@ -124,22 +124,22 @@ TEST_CASE("generated/ is byte-for-byte what the generator emits now", "[generato
   CHECK(checked >= 6);
 }
 
-TEST_CASE("angles that are not multiples of pi/12 still give the minimal base set", "[generator][base]") {
-  // With alpha = 0.3 GiNaC would keep sin(3/10), cos(3/10) opaque and miss s^2 + c^2 = 1; the
-  // model replaces them by an exact rational point of the unit circle. Count checked against the
-  // numeric rank of the oracle's stacked standard regressor (an independent code path).
-  const std::string text =
-      "name: slanted\ngravity: [0, -3, -9]\njoints:\n"
-      "  - {type: revolute, a: 0.2, alpha: 0.3, d: 0.1, theta: 0}\n"
-      "  - {type: revolute, a: 0.2, alpha: 0.3, d: 0.1, theta: 0.25}\n"
-      "  - {type: revolute, a: 0.2, alpha: 0.3, d: 0.1, theta: 0}\n";
+namespace {
+
+// Base-parameter count of a 3R chain with twist `alpha` (robot-file text and its value in rad)
+// against the numeric rank of the oracle's stacked standard regressor (an independent code path).
+void check_slanted_chain(const std::string& alpha_text, double alpha, BaseParameters::Decision expected) {
+  const std::string row = "{type: revolute, a: 0.2, alpha: " + alpha_text + ", d: 0.1, theta: ";
+  const std::string text = "name: slanted\ngravity: [0, -3, -9]\njoints:\n  - " + row + "0}\n  - " + row + "0.25}\n  - " +
+                           row + "0}\n";
   BaseParameters b = base_from_text(text, "slanted.yaml");
+  CHECK(b.decision == expected);
   oracle::Robot R;
   R.gravity[0] = 0, R.gravity[1] = -3, R.gravity[2] = -9;
-  for (int j = 0; j < 3; ++j) R.joints.push_back(oracle::Joint{false, 0.2, 0.3, 0.1, j == 1 ? 0.25 : 0.0, false, 1.0});
+  for (int j = 0; j < 3; ++j) R.joints.push_back(oracle::Joint{false, 0.2, alpha, 0.1, j == 1 ? 0.25 : 0.0, false, 1.0});
   const int n = 3, N = oracle::num_std(R), states = 4 * N;
   Eigen::MatrixXd S(n * states, N);
-  std::mt19937_64 rng(3);
+  std::mt19937_64 rng(7);
   for (int s = 0; s < states; ++s) {
     oracle::Vec q = oracle::random_vector(rng, n, -3, 3), qd = oracle::random_vector(rng, n, -2, 2);
     oracle::Vec sg = oracle::random_vector(rng, n, -2, 2), sgd = oracle::random_vector(rng, n, -2, 2);
@@ -153,6 +153,20 @@ TEST_CASE("angles that are not multiples of pi/12 still give the minimal base se
   int rank = 0;
   for (int i = 0; i < svd.singularValues().size(); ++i) rank += svd.singularValues()(i) > 1e-9 * svd.singularValues()(0);
   CHECK(b.p() == rank);
+}
+
+}  // namespace
+
+TEST_CASE("angles that are not multiples of pi/12 still give the minimal base set", "[generator][base]") {
+  // With alpha = 0.3 GiNaC would keep sin(3/10), cos(3/10) opaque and miss s^2 + c^2 = 1; the
+  // model replaces them by an exact rational point of the unit circle. That point's numerator
+  // and denominator have about 108 bits, so the dependency coefficients are beyond what two
+  // 62-bit primes reconstruct: the modular path must notice and hand over to exact arithmetic.
+  check_slanted_chain("0.3", 0.3, BaseParameters::Decision::rational);
+}
+
+TEST_CASE("an algebraic DH constant (alpha = pi/3, sqrt(3)/2) is decided in exact algebraic arithmetic", "[generator][base]") {
+  check_slanted_chain("pi/3", 3.14159265358979323846 / 3, BaseParameters::Decision::rational);
 }
 
 TEST_CASE("base parameters of every shipped robot are the ones the Lagrangian derivation found", "[generator][base]") {
