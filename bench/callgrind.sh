@@ -84,8 +84,9 @@ variants=(
   smart3_id/generated smart3_id/naive smart3_id/naive_calls smart3_id/paper smart3_id/generated_std
   smart3_id/numeric_rnea_std
   puma560_id/generated puma560_id/naive puma560_id/naive_calls puma560_id/generated_std puma560_id/numeric_rnea_std
-  puma560_tau/generated puma560_tau/naive puma560_tau/numeric_rnea puma560_tau/kdl_rne
-  smart3_tau/generated smart3_tau/numeric_rnea
+  puma560_tau/generated puma560_tau/fused puma560_tau/naive puma560_tau/numeric_rnea puma560_tau/kdl_rne
+  puma560_B/generated puma560_C/generated
+  smart3_tau/generated smart3_tau/fused smart3_tau/numeric_rnea
 )
 
 # Symbols are bound at start-up (LD_BIND_NOW) so that lazy binding does not count in one run

@@ -80,11 +80,14 @@ int main(int argc, char** argv) {
   (void)pi;
 
 #if defined(DYNREG_VARIANT_puma560_tau_generated) || defined(DYNREG_VARIANT_puma560_tau_naive) || \
+    defined(DYNREG_VARIANT_puma560_tau_fused) || defined(DYNREG_VARIANT_puma560_B_generated) || \
+    defined(DYNREG_VARIANT_puma560_C_generated) || \
     defined(DYNREG_VARIANT_puma560_tau_numeric_rnea) || defined(DYNREG_VARIANT_puma560_tau_kdl_rne)
   puma560_nominal_standard_parameters(theta);
   puma560_base_parameters(theta, pi);
 #endif
-#if defined(DYNREG_VARIANT_smart3_tau_generated) || defined(DYNREG_VARIANT_smart3_tau_numeric_rnea)
+#if defined(DYNREG_VARIANT_smart3_tau_generated) || defined(DYNREG_VARIANT_smart3_tau_numeric_rnea) || \
+    defined(DYNREG_VARIANT_smart3_tau_fused)
   smart3_nominal_standard_parameters(theta);
   smart3_base_parameters(theta, pi);
 #endif
@@ -138,6 +141,12 @@ int main(int argc, char** argv) {
     double Y[216];
     puma560_regressor_id(s.q, s.qd, s.qdd, Y);
     matvec(Y, pi, 6, 36, out);
+#elif defined(DYNREG_VARIANT_puma560_tau_fused)
+    puma560_inverse_dynamics(s.q, s.qd, s.qdd, pi, out);
+#elif defined(DYNREG_VARIANT_puma560_B_generated)
+    puma560_mass_matrix(s.q, pi, out);
+#elif defined(DYNREG_VARIANT_puma560_C_generated)
+    puma560_coriolis_matrix(s.q, s.qd, pi, out);
 #elif defined(DYNREG_VARIANT_puma560_tau_naive)
     double Y[216];
     puma560_naive_regressor_id(s.q, s.qd, s.qdd, Y);
@@ -152,6 +161,8 @@ int main(int argc, char** argv) {
     double Y[48];
     smart3_regressor_id(s.q, s.qd, s.qdd, Y);
     matvec(Y, pi, 3, 16, out);
+#elif defined(DYNREG_VARIANT_smart3_tau_fused)
+    smart3_inverse_dynamics(s.q, s.qd, s.qdd, pi, out);
 #elif defined(DYNREG_VARIANT_smart3_tau_numeric_rnea)
     rnea_tau(robot, s.q, s.qd, s.qdd, theta, out);
 #else

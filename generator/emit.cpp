@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+#include <cstring>
 #include <functional>
 #include <sstream>
 #include <stdexcept>
@@ -22,11 +24,63 @@ std::string num_text(const ex& c) {
 
 std::string ops_text(const OpCount& c) { return fmt::format("mul={} add={} calls={}", c.mul, c.add, c.calls); }
 
+// The robot's constants, each printed once at the top of the .cpp under its own name: the robot
+// file's `constants`, then the DH lengths a<i>, d<i>, the gear ratios kr<i> and gravity g0.
+// A literal of the bodies that has exactly such a value prints as its name. 0.5, 2 and 0.25 are
+// never named: the symmetrization and the Coriolis factor 2 produce them too.
+using ConstantNames = std::vector<std::pair<std::string, double>>;
+ConstantNames robot_constants(const Model& m, const std::vector<AbiFunction>& fns) {
+  ConstantNames names;
+  // A name the bodies use for their own quantities (s3, c3, t12, Mc3, w3_x) would be shadowed.
+  // So would a parameter of a function (g, x, pi ...).
+  auto clashes = [&](const std::string& name) {
+    if (name.find('_') != std::string::npos) return true;
+    for (const auto& f : fns)
+      for (const auto& p : f.params)
+        if (p.name == name) return true;
+    for (const char* prefix : {"s", "c", "t", "Mc"}) {
+      const size_t k = std::strlen(prefix);
+      if (name.size() > k && name.compare(0, k, prefix) == 0 &&
+          name.find_first_not_of("0123456789", k) == std::string::npos)
+        return true;
+    }
+    return false;
+  };
+  auto add = [&](const std::string& name, const ex& value) {
+    if (clashes(name)) return;
+    ex v = GiNaC::evalf(value);
+    if (!GiNaC::is_a<GiNaC::numeric>(v)) return;
+    double d = std::fabs(GiNaC::ex_to<GiNaC::numeric>(v).to_double());
+    if (d == 0 || d == 1 || d == 0.5 || d == 2 || d == 0.25) return;
+    for (const auto& [n, x] : names)
+      if (n == name || x == d) return;
+    names.emplace_back(name, d);
+  };
+  for (const auto& [name, value] : m.desc.constants) add(name, value);
+  for (int j = 0; j < m.n; ++j) {
+    const JointDesc& jd = m.desc.joints[j];
+    add(fmt::format("a{}", j + 1), jd.a);
+    add(fmt::format("d{}", j + 1), jd.d);
+    if (jd.rotor) add(fmt::format("kr{}", j + 1), jd.rotor->gear_ratio);
+  }
+  for (int k = 0; k < 3; ++k)
+    if (!m.gravity[k].is_zero()) add("g0", m.gravity[k]);
+  return names;
+}
+
+std::string constants_block(const ConstantNames& names, const std::string& file) {
+  if (names.empty()) return "";
+  std::string c = fmt::format("namespace {{\n// The constants of {}, named once.\n", file);
+  for (const auto& [n, v] : names) c += fmt::format("constexpr double {} = {};\n", n, c_double(v));
+  return c + "}  // namespace\n";
+}
+
 // Prints one function body from its DAG: sin/cos first, then one line per named quantity of the
 // program (and per shared subexpression, t<k>), under the comment of its block, then the stores.
 class BodyPrinter {
  public:
-  BodyPrinter(const AbiFunction& f, const OptimizedProgram& o, Print print) : f_(f), o_(o), print_(print) {
+  BodyPrinter(const AbiFunction& f, const OptimizedProgram& o, Print print, const ConstantNames& constants)
+      : f_(f), o_(o), print_(print), constants_(constants) {
     const auto& nodes = o.dag.nodes();
     uses_.assign(nodes.size(), 0);
     alive_.assign(nodes.size(), 0);
@@ -92,6 +146,13 @@ class BodyPrinter {
     return code;
   }
 
+  std::string constant_text(double v) const {
+    if (print_ == Print::optimized)
+      for (const auto& [n, x] : constants_)
+        if (x == v) return n;
+    return c_double(v);
+  }
+
   std::string var_text(int v) const {
     const CodeVar& cv = o_.dag.vars()[v];
     if (cv.kind == CodeVar::input || print_ == Print::optimized) return cv.c_name;
@@ -103,7 +164,7 @@ class BodyPrinter {
     const auto& nd = o_.dag.nodes()[id];
     if (!name_[id].empty()) return name_[id];
     switch (nd.kind) {
-      case Dag::Const: return c_double(nd.value);
+      case Dag::Const: return constant_text(nd.value);
       case Dag::Var: return var_text(nd.a);
       case Dag::Neg: return "-(" + text(nd.a, 0, false) + ")";
       case Dag::Mul: {
@@ -122,6 +183,7 @@ class BodyPrinter {
   const AbiFunction& f_;
   const OptimizedProgram& o_;
   Print print_;
+  const ConstantNames& constants_;
   std::vector<int> uses_, step_of_;
   std::vector<char> alive_;
   std::vector<std::string> name_;
@@ -255,6 +317,8 @@ GeneratedCode emit_code(const Model& m, const BaseParameters& bp, const std::vec
 
   std::string c = head;
   c += fmt::format("#include \"{}.h\"\n\n#include <cmath>\n\n", r);
+  const ConstantNames constants = opt.print == Print::optimized ? robot_constants(m, fns) : ConstantNames{};
+  c += constants_block(constants, m.desc.file.substr(m.desc.file.find_last_of('/') + 1));
   c += fmt::format("const char* const {}_base_parameter_names[{}] = {{", r, bp.p());
   for (int i = 0; i < bp.p(); ++i) c += fmt::format("{}\"{}\"", i ? ", " : "", bp.names[i]);
   c += "};\n";
@@ -263,7 +327,7 @@ GeneratedCode emit_code(const Model& m, const BaseParameters& bp, const std::vec
   c += "};\n";
   for (size_t f = 0; f < fns.size(); ++f) {
     c += fmt::format("\n// {}\nvoid {}_{}({}) {{\n", fns[f].name, r, fns[f].name, fns[f].signature());
-    c += BodyPrinter(fns[f], code[f], opt.print).print();
+    c += BodyPrinter(fns[f], code[f], opt.print, constants).print();
     c += "}\n";
   }
   gc.files = {{r + ".h", c_header(head, m, bp, fns, r)}, {r + ".cpp", c}, {r + ".hpp", eigen_layer(head, m, bp, fns, r)}};

@@ -17,6 +17,11 @@ std::string c_double(double v) {
     if (std::strtod(buf, nullptr) == v) break;
   }
   std::string s = buf;
+  // Whole numbers print as such (100.0, not 1e+02).
+  if (s.find_first_of("eE") != std::string::npos && std::fabs(v) < 1e15 && v == std::floor(v)) {
+    std::snprintf(buf, sizeof buf, "%.1f", v);
+    s = buf;
+  }
   if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
   return s;
 }

@@ -85,6 +85,14 @@
 
 #include <cmath>
 
+namespace {
+// The constants of iiwa.yaml, named once.
+constexpr double d1 = 0.36;
+constexpr double d3 = 0.42;
+constexpr double d5 = 0.4;
+constexpr double d7 = 0.126;
+constexpr double g0 = 9.81;
+}  // namespace
 const char* const iiwa_base_parameter_names[43] = {"pi1", "pi2", "pi3", "pi4", "pi5", "pi6", "pi7", "pi8", "pi9", "pi10", "pi11", "pi12", "pi13", "pi14", "pi15", "pi16", "pi17", "pi18", "pi19", "pi20", "pi21", "pi22", "pi23", "pi24", "pi25", "pi26", "pi27", "pi28", "pi29", "pi30", "pi31", "pi32", "pi33", "pi34", "pi35", "pi36", "pi37", "pi38", "pi39", "pi40", "pi41", "pi42", "pi43"};
 const char* const iiwa_standard_parameter_names[70] = {"m1", "mx1", "my1", "mz1", "Ixx1", "Ixy1", "Ixz1", "Iyy1", "Iyz1", "Izz1", "m2", "mx2", "my2", "mz2", "Ixx2", "Ixy2", "Ixz2", "Iyy2", "Iyz2", "Izz2", "m3", "mx3", "my3", "mz3", "Ixx3", "Ixy3", "Ixz3", "Iyy3", "Iyz3", "Izz3", "m4", "mx4", "my4", "mz4", "Ixx4", "Ixy4", "Ixz4", "Iyy4", "Iyz4", "Izz4", "m5", "mx5", "my5", "mz5", "Ixx5", "Ixy5", "Ixz5", "Iyy5", "Iyz5", "Izz5", "m6", "mx6", "my6", "mz6", "Ixx6", "Ixy6", "Ixz6", "Iyy6", "Iyz6", "Izz6", "m7", "mx7", "my7", "mz7", "Ixx7", "Ixy7", "Ixz7", "Iyy7", "Iyz7", "Izz7"};
 
@@ -150,17 +158,17 @@ void iiwa_regressor(const double q[7], const double qd[7], const double sigma[7]
   const double t3 = s2 * c3;
   const double t4 = wq3_x * ws3_y;
   const double t5 = wq3_y * ws3_x;
-  const double a3_x = t3 * 9.81 + t4 * 0.21 + 0.21 * t5 + dw3_z * 0.42;
-  const double t6 = c2 * 9.81;
+  const double a3_x = t3 * g0 + t4 * 0.21 + 0.21 * t5 + dw3_z * d3;
+  const double t6 = c2 * g0;
   const double t7 = wq3_x * ws3_x;
-  const double t8 = 0.42 * t7;
+  const double t8 = d3 * t7;
   const double t9 = wq3_z * ws3_z;
-  const double t10 = 0.42 * t9;
+  const double t10 = d3 * t9;
   const double a3_y = t8 - t6 + t10;
   const double t11 = s2 * s3;
   const double t12 = wq3_y * ws3_z;
   const double t13 = wq3_z * ws3_y;
-  const double a3_z = 9.81 * t11 + 0.21 * t12 + 0.21 * t13 + dw3_x * 0.42;
+  const double a3_z = g0 * t11 + 0.21 * t12 + 0.21 * t13 + dw3_x * d3;
   const double t14 = dw3_y + 0.5 * (qd[3] * ws3_x) + 0.5 * (wq3_x * sigma[3]);
   const double t15 = dw3_x - (0.5 * (qd[3] * ws3_y) + 0.5 * (wq3_y * sigma[3]));
   const double dw4_x = c4 * t15 - s4 * t14;
@@ -175,15 +183,15 @@ void iiwa_regressor(const double q[7], const double qd[7], const double sigma[7]
   const double dw5_z = s5 * t17 + c5 * (t16 - dw4_y);
   const double t18 = wq5_x * ws5_y;
   const double t19 = wq5_y * ws5_x;
-  const double a5_x = c5 * a4_x - s5 * a3_z + t18 * 0.2 + 0.2 * t19 - dw5_z * 0.4;
+  const double a5_x = c5 * a4_x - s5 * a3_z + t18 * 0.2 + 0.2 * t19 - dw5_z * d5;
   const double t20 = wq5_x * ws5_x;
-  const double t21 = 0.4 * t20;
+  const double t21 = d5 * t20;
   const double t22 = wq5_z * ws5_z;
-  const double t23 = 0.4 * t22;
+  const double t23 = d5 * t22;
   const double a5_y = a4_z - (t21 + t23);
   const double t24 = wq5_y * ws5_z;
   const double t25 = wq5_z * ws5_y;
-  const double a5_z = s5 * a4_x + c5 * a3_z + 0.2 * t24 + 0.2 * t25 + dw5_x * 0.4;
+  const double a5_z = s5 * a4_x + c5 * a3_z + 0.2 * t24 + 0.2 * t25 + dw5_x * d5;
   const double t26 = dw5_y - (0.5 * (qd[5] * ws5_x) + 0.5 * (wq5_x * sigma[5]));
   const double t27 = dw5_x + 0.5 * (qd[5] * ws5_y) + 0.5 * (wq5_y * sigma[5]);
   const double dw6_x = s6 * t26 + c6 * t27;
@@ -198,18 +206,18 @@ void iiwa_regressor(const double q[7], const double qd[7], const double sigma[7]
   const double dw7_z = dw6_z + sigmad[6];
   const double t30 = wq7_x * ws7_z;
   const double t31 = wq7_z * ws7_x;
-  const double a7_x = c7 * a6_x - s7 * a5_z + t30 * 0.063 + 0.063 * t31 + dw7_y * 0.126;
+  const double a7_x = c7 * a6_x - s7 * a5_z + t30 * 0.063 + 0.063 * t31 + dw7_y * d7;
   const double t32 = wq7_y * ws7_z;
   const double t33 = wq7_z * ws7_y;
-  const double a7_y = s7 * a6_x + c7 * a5_z + 0.063 * t32 + 0.063 * t33 + dw7_x * 0.126;
+  const double a7_y = s7 * a6_x + c7 * a5_z + 0.063 * t32 + 0.063 * t33 + dw7_x * d7;
   const double t34 = wq7_x * ws7_x;
-  const double t35 = 0.126 * t34;
+  const double t35 = d7 * t34;
   const double t36 = wq7_y * ws7_y;
-  const double t37 = 0.126 * t36;
+  const double t37 = d7 * t36;
   const double a7_z = a6_z - (t35 + t37);
   // link 3: unit motions of joints 1..3 seen from link 3
-  const double Sv1_3_x = 0.42 * t11;
-  const double Sv1_3_z = t3 * 0.42;
+  const double Sv1_3_x = d3 * t11;
+  const double Sv1_3_z = t3 * d3;
   // link 4: unit motions of joints 1..4 seen from link 4
   const double Sw1_4_x = c4 * t3 - c2 * s4;
   const double Sw1_4_z = c2 * c4 + s4 * t3;
@@ -217,25 +225,25 @@ void iiwa_regressor(const double q[7], const double qd[7], const double sigma[7]
   const double Sv1_4_z = s4 * Sv1_3_x;
   const double Sw2_4_x = s3 * c4;
   const double Sw2_4_z = s3 * s4;
-  const double Sv2_4_x = 0.42 * (c3 * c4);
-  const double Sv2_4_z = 0.42 * (c3 * s4);
+  const double Sv2_4_x = d3 * (c3 * c4);
+  const double Sv2_4_z = d3 * (c3 * s4);
   // link 5: unit motions of joints 1..5 seen from link 5
   const double Sw1_5_x = c5 * Sw1_4_x - s5 * t11;
   const double Sw1_5_z = s5 * Sw1_4_x + c5 * t11;
-  const double t38 = Sv1_3_z + 0.4 * Sw1_4_x;
-  const double t39 = Sv1_4_x + t11 * 0.4;
+  const double t38 = Sv1_3_z + d5 * Sw1_4_x;
+  const double t39 = Sv1_4_x + t11 * d5;
   const double Sv1_5_x = s5 * t38 + c5 * t39;
   const double Sv1_5_z = c5 * t38 - s5 * t39;
   const double Sw2_5_x = c3 * s5 + c5 * Sw2_4_x;
   const double Sw2_5_z = c3 * c5 - s5 * Sw2_4_x;
-  const double t40 = s3 * 0.42 + 0.4 * Sw2_4_x;
-  const double t41 = Sv2_4_x + c3 * 0.4;
+  const double t40 = s3 * d3 + d5 * Sw2_4_x;
+  const double t41 = Sv2_4_x + c3 * d5;
   const double Sv2_5_x = s5 * t40 - c5 * t41;
   const double Sv2_5_z = s5 * t41 + c5 * t40;
   const double Sw3_5_x = s4 * c5;
   const double Sw3_5_z = s4 * s5;
-  const double Sv3_5_x = 0.4 * Sw3_5_z;
-  const double Sv3_5_z = 0.4 * Sw3_5_x;
+  const double Sv3_5_x = d5 * Sw3_5_z;
+  const double Sv3_5_z = d5 * Sw3_5_x;
   // link 6: unit motions of joints 1..6 seen from link 6
   const double Sw1_6_x = s6 * Sw1_4_z + c6 * Sw1_5_x;
   const double Sw1_6_z = c6 * Sw1_4_z - s6 * Sw1_5_x;
@@ -251,37 +259,37 @@ void iiwa_regressor(const double q[7], const double qd[7], const double sigma[7]
   const double Sv3_6_z = s6 * Sv3_5_x;
   const double Sw4_6_x = s5 * c6;
   const double Sw4_6_z = s5 * s6;
-  const double Sv4_6_x = 0.4 * (c5 * c6);
-  const double Sv4_6_z = 0.4 * (c5 * s6);
+  const double Sv4_6_x = d5 * (c5 * c6);
+  const double Sv4_6_z = d5 * (c5 * s6);
   // link 7: unit motions of joints 1..7 seen from link 7
   const double Sw1_7_x = c7 * Sw1_6_x - s7 * Sw1_5_z;
   const double Sw1_7_y = s7 * Sw1_6_x + c7 * Sw1_5_z;
-  const double t42 = Sv1_5_z + 0.126 * Sw1_6_x;
-  const double t43 = Sv1_6_x + 0.126 * Sw1_5_z;
+  const double t42 = Sv1_5_z + d7 * Sw1_6_x;
+  const double t43 = Sv1_6_x + d7 * Sw1_5_z;
   const double Sv1_7_x = s7 * t42 + c7 * t43;
   const double Sv1_7_y = s7 * t43 - c7 * t42;
   const double Sw2_7_x = s7 * Sw2_5_z + c7 * Sw2_6_x;
   const double Sw2_7_y = s7 * Sw2_6_x - c7 * Sw2_5_z;
-  const double t44 = Sv2_5_z + 0.126 * Sw2_6_x;
-  const double t45 = 0.126 * Sw2_5_z;
+  const double t44 = Sv2_5_z + d7 * Sw2_6_x;
+  const double t45 = d7 * Sw2_5_z;
   const double Sv2_7_x = s7 * t44 + c7 * (Sv2_6_x - t45);
   const double Sv2_7_y = s7 * (t45 - Sv2_6_x) + c7 * t44;
   const double Sw3_7_x = s7 * Sw3_5_z + c7 * Sw3_6_x;
   const double Sw3_7_y = c7 * Sw3_5_z - s7 * Sw3_6_x;
-  const double t46 = Sv3_5_z - 0.126 * Sw3_6_x;
-  const double t47 = Sv3_6_x + 0.126 * Sw3_5_z;
+  const double t46 = Sv3_5_z - d7 * Sw3_6_x;
+  const double t47 = Sv3_6_x + d7 * Sw3_5_z;
   const double Sv3_7_x = s7 * t46 + c7 * t47;
   const double Sv3_7_y = c7 * t46 - s7 * t47;
   const double Sw4_7_x = c5 * s7 + c7 * Sw4_6_x;
   const double Sw4_7_y = c5 * c7 - s7 * Sw4_6_x;
-  const double t48 = s5 * 0.4 + 0.126 * Sw4_6_x;
-  const double t49 = Sv4_6_x + c5 * 0.126;
+  const double t48 = s5 * d5 + d7 * Sw4_6_x;
+  const double t49 = Sv4_6_x + c5 * d7;
   const double Sv4_7_x = c7 * t49 - s7 * t48;
   const double Sv4_7_y = s7 * t49 + c7 * t48;
   const double Sw5_7_x = s6 * c7;
   const double Sw5_7_y = s6 * s7;
-  const double Sv5_7_x = 0.126 * Sw5_7_y;
-  const double Sv5_7_y = 0.126 * Sw5_7_x;
+  const double Sv5_7_x = d7 * Sw5_7_y;
+  const double Sv5_7_y = d7 * Sw5_7_x;
   const double t50 = qd[1] * ws2_x;
   const double t51 = wq2_x * sigma[1];
   const double t52 = c2 * (0.5 * (t50 + t51)) + s2 * dw2_x;
@@ -432,14 +440,14 @@ void iiwa_regressor(const double q[7], const double qd[7], const double sigma[7]
   const double t197 = t36 - t181;
   const double t198 = Sw1_6_z * t196 + Sw1_7_x * t197 - Sw1_7_y * t186;
   const double t199 = wq7_z * (0.5 * (ws7_x * Sw1_7_y - ws7_y * Sw1_7_x)) + ws7_z * (0.5 * (wq7_x * Sw1_7_y - wq7_y * Sw1_7_x)) + dw7_z * Sw1_6_z;
-  const double t200 = -(s2 * 9.81);
+  const double t200 = -(s2 * g0);
   const double t201 = -(0.5 * (t53 + t55));
   const double t202 = t61 - dw2_x;
   const double t203 = t58 - t64;
   const double t204 = -(dw2_z + t60);
   const double t205 = 0.21 * t66 + 0.21 * t67;
-  const double t206 = dw3_y * 0.42;
-  const double t207 = 0.42 * t70;
+  const double t206 = dw3_y * d3;
+  const double t207 = d3 * t70;
   const double t208 = s3 * (t206 - t205) + c3 * (t10 + t207 - a3_y);
   const double t209 = s3 * (a3_y - (t8 + t207)) + c3 * (t205 + t206);
   const double t210 = -(c3 * t76 + s3 * dw3_x);
@@ -447,8 +455,8 @@ void iiwa_regressor(const double q[7], const double qd[7], const double sigma[7]
   const double t212 = s3 * (t81 - dw3_z) + c3 * (t78 - dw3_x);
   const double t213 = 0.5 * (s3 * (t12 + t13) + c3 * t75);
   const double t214 = c3 * t72 + s3 * (t9 - t70);
-  const double t215 = s3 * (0.21 * t87 + 0.21 * t88 + 0.42 * dw4_z) + Sv2_4_x * t97 + c3 * a4_z + a3_z * Sw2_4_z - Sv2_4_z * t94;
-  const double t216 = s3 * (0.21 * t99 + 0.21 * t100 - 0.42 * dw4_x) + Sv2_4_z * t104 - (c3 * a4_x + a3_z * Sw2_4_x) - Sv2_4_x * t102;
+  const double t215 = s3 * (0.21 * t87 + 0.21 * t88 + d3 * dw4_z) + Sv2_4_x * t97 + c3 * a4_z + a3_z * Sw2_4_z - Sv2_4_z * t94;
+  const double t216 = s3 * (0.21 * t99 + 0.21 * t100 - d3 * dw4_x) + Sv2_4_z * t104 - (c3 * a4_x + a3_z * Sw2_4_x) - Sv2_4_x * t102;
   const double t217 = 0.5 * (t91 + t92);
   const double t218 = t87 + t88;
   const double t219 = 0.5 * t218;
@@ -515,8 +523,8 @@ void iiwa_regressor(const double q[7], const double qd[7], const double sigma[7]
   const double t280 = dw7_z * Sw3_6_z - ws7_z * (0.5 * (wq7_x * Sw3_7_y + wq7_y * Sw3_7_x)) - wq7_z * (0.5 * (ws7_x * Sw3_7_y + ws7_y * Sw3_7_x));
   const double t281 = -(a4_z);
   const double t282 = 0.2 * t120 + 0.2 * t121;
-  const double t283 = dw5_y * 0.4;
-  const double t284 = 0.4 * t124;
+  const double t283 = dw5_y * d5;
+  const double t284 = d5 * t124;
   const double t285 = s5 * (t282 - t283) - c5 * (a5_y + t23 + t284);
   const double t286 = c5 * (t282 + t283) - s5 * (a5_y + t21 + t284);
   const double t287 = c5 * t261 + s5 * dw5_x;
@@ -524,8 +532,8 @@ void iiwa_regressor(const double q[7], const double qd[7], const double sigma[7]
   const double t289 = s5 * t119 + c5 * t128;
   const double t290 = -(0.5 * (s5 * (t24 + t25) + c5 * t260));
   const double t291 = s5 * t142 - c5 * t129;
-  const double t292 = s5 * (0.2 * t144 + 0.2 * t145 - 0.4 * dw6_z) + a5_z * Sw4_6_z - c5 * a6_z - Sv4_6_x * t154 - Sv4_6_z * t151;
-  const double t293 = s5 * (0.2 * t156 + 0.2 * t157 + 0.4 * dw6_x) + Sv4_6_x * t160 + Sv4_6_z * t162 + c5 * a6_x + a5_z * Sw4_6_x;
+  const double t292 = s5 * (0.2 * t144 + 0.2 * t145 - d5 * dw6_z) + a5_z * Sw4_6_z - c5 * a6_z - Sv4_6_x * t154 - Sv4_6_z * t151;
+  const double t293 = s5 * (0.2 * t156 + 0.2 * t157 + d5 * dw6_x) + Sv4_6_x * t160 + Sv4_6_z * t162 + c5 * a6_x + a5_z * Sw4_6_x;
   const double t294 = 0.5 * (t148 + t149);
   const double t295 = t144 + t145;
   const double t296 = 0.5 * t295;
@@ -563,8 +571,8 @@ void iiwa_regressor(const double q[7], const double qd[7], const double sigma[7]
   const double t328 = -(t294);
   const double t329 = -(t172);
   const double t330 = 0.063 * t177 + 0.063 * t178;
-  const double t331 = dw7_z * 0.126;
-  const double t332 = 0.126 * t181;
+  const double t331 = dw7_z * d7;
+  const double t332 = d7 * t181;
   const double t333 = s7 * (t331 - t330) + c7 * (a7_z + t37 + t332);
   const double t334 = c7 * (t330 + t331) - s7 * (a7_z + t35 + t332);
   const double t335 = -(c7 * t321 + s7 * dw7_x);
@@ -925,16 +933,16 @@ void iiwa_regressor_id(const double q[7], const double qd[7], const double qdd[7
   const double dw3_z = qd[2] * (t0 - t1) - (c3 * qdd[1] + s3 * dw2_x);
   const double t7 = s2 * c3;
   const double t8 = w3_x * w3_y;
-  const double a3_x = t7 * 9.81 + t8 * 0.42 + dw3_z * 0.42;
-  const double t9 = c2 * 9.81;
+  const double a3_x = t7 * g0 + t8 * d3 + dw3_z * d3;
+  const double t9 = c2 * g0;
   const double t10 = w3_x * w3_x;
-  const double t11 = 0.42 * t10;
+  const double t11 = d3 * t10;
   const double t12 = w3_z * w3_z;
-  const double t13 = 0.42 * t12;
+  const double t13 = d3 * t12;
   const double a3_y = t11 - t9 + t13;
   const double t14 = s2 * s3;
   const double t15 = w3_y * w3_z;
-  const double a3_z = 9.81 * t14 + 0.42 * t15 + dw3_x * 0.42;
+  const double a3_z = g0 * t14 + d3 * t15 + dw3_x * d3;
   const double dw4_x = c4 * dw3_x - s4 * dw3_y - qd[3] * w4_z;
   const double dw4_y = dw3_z + qdd[3];
   const double dw4_z = w4_x * qd[3] + s4 * dw3_x + c4 * dw3_y;
@@ -944,14 +952,14 @@ void iiwa_regressor_id(const double q[7], const double qd[7], const double qdd[7
   const double dw5_y = dw4_z + qdd[4];
   const double dw5_z = w5_x * qd[4] + s5 * dw4_x - c5 * dw4_y;
   const double t16 = w5_x * w5_y;
-  const double a5_x = c5 * a4_x - s5 * a3_z + t16 * 0.4 - dw5_z * 0.4;
+  const double a5_x = c5 * a4_x - s5 * a3_z + t16 * d5 - dw5_z * d5;
   const double t17 = w5_x * w5_x;
-  const double t18 = 0.4 * t17;
+  const double t18 = d5 * t17;
   const double t19 = w5_z * w5_z;
-  const double t20 = 0.4 * t19;
+  const double t20 = d5 * t19;
   const double a5_y = a4_z - (t18 + t20);
   const double t21 = w5_y * w5_z;
-  const double a5_z = s5 * a4_x + c5 * a3_z + 0.4 * t21 + dw5_x * 0.4;
+  const double a5_z = s5 * a4_x + c5 * a3_z + d5 * t21 + dw5_x * d5;
   const double dw6_x = qd[5] * w6_z + s6 * dw5_y + c6 * dw5_x;
   const double dw6_y = dw5_z + qdd[5];
   const double dw6_z = c6 * dw5_y - s6 * dw5_x - w6_x * qd[5];
@@ -961,17 +969,17 @@ void iiwa_regressor_id(const double q[7], const double qd[7], const double qdd[7
   const double dw7_y = qd[6] * (t4 - t5) - (s7 * dw6_x + c7 * dw6_y);
   const double dw7_z = dw6_z + qdd[6];
   const double t22 = w7_x * w7_z;
-  const double a7_x = c7 * a6_x - s7 * a5_z + t22 * 0.126 + dw7_y * 0.126;
+  const double a7_x = c7 * a6_x - s7 * a5_z + t22 * d7 + dw7_y * d7;
   const double t23 = w7_y * w7_z;
-  const double a7_y = s7 * a6_x + c7 * a5_z + 0.126 * t23 + dw7_x * 0.126;
+  const double a7_y = s7 * a6_x + c7 * a5_z + d7 * t23 + dw7_x * d7;
   const double t24 = w7_x * w7_x;
-  const double t25 = 0.126 * t24;
+  const double t25 = d7 * t24;
   const double t26 = w7_y * w7_y;
-  const double t27 = 0.126 * t26;
+  const double t27 = d7 * t26;
   const double a7_z = a6_z - (t25 + t27);
   // link 3: unit motions of joints 1..3 seen from link 3
-  const double Sv1_3_x = 0.42 * t14;
-  const double Sv1_3_z = t7 * 0.42;
+  const double Sv1_3_x = d3 * t14;
+  const double Sv1_3_z = t7 * d3;
   // link 4: unit motions of joints 1..4 seen from link 4
   const double Sw1_4_x = c4 * t7 - c2 * s4;
   const double Sw1_4_z = c2 * c4 + s4 * t7;
@@ -979,25 +987,25 @@ void iiwa_regressor_id(const double q[7], const double qd[7], const double qdd[7
   const double Sv1_4_z = s4 * Sv1_3_x;
   const double Sw2_4_x = s3 * c4;
   const double Sw2_4_z = s3 * s4;
-  const double Sv2_4_x = 0.42 * (c3 * c4);
-  const double Sv2_4_z = 0.42 * (c3 * s4);
+  const double Sv2_4_x = d3 * (c3 * c4);
+  const double Sv2_4_z = d3 * (c3 * s4);
   // link 5: unit motions of joints 1..5 seen from link 5
   const double Sw1_5_x = c5 * Sw1_4_x - s5 * t14;
   const double Sw1_5_z = s5 * Sw1_4_x + c5 * t14;
-  const double t28 = Sv1_3_z + 0.4 * Sw1_4_x;
-  const double t29 = Sv1_4_x + t14 * 0.4;
+  const double t28 = Sv1_3_z + d5 * Sw1_4_x;
+  const double t29 = Sv1_4_x + t14 * d5;
   const double Sv1_5_x = s5 * t28 + c5 * t29;
   const double Sv1_5_z = c5 * t28 - s5 * t29;
   const double Sw2_5_x = c3 * s5 + c5 * Sw2_4_x;
   const double Sw2_5_z = c3 * c5 - s5 * Sw2_4_x;
-  const double t30 = s3 * 0.42 + 0.4 * Sw2_4_x;
-  const double t31 = Sv2_4_x + c3 * 0.4;
+  const double t30 = s3 * d3 + d5 * Sw2_4_x;
+  const double t31 = Sv2_4_x + c3 * d5;
   const double Sv2_5_x = s5 * t30 - c5 * t31;
   const double Sv2_5_z = s5 * t31 + c5 * t30;
   const double Sw3_5_x = s4 * c5;
   const double Sw3_5_z = s4 * s5;
-  const double Sv3_5_x = 0.4 * Sw3_5_z;
-  const double Sv3_5_z = 0.4 * Sw3_5_x;
+  const double Sv3_5_x = d5 * Sw3_5_z;
+  const double Sv3_5_z = d5 * Sw3_5_x;
   // link 6: unit motions of joints 1..6 seen from link 6
   const double Sw1_6_x = s6 * Sw1_4_z + c6 * Sw1_5_x;
   const double Sw1_6_z = c6 * Sw1_4_z - s6 * Sw1_5_x;
@@ -1013,37 +1021,37 @@ void iiwa_regressor_id(const double q[7], const double qd[7], const double qdd[7
   const double Sv3_6_z = s6 * Sv3_5_x;
   const double Sw4_6_x = s5 * c6;
   const double Sw4_6_z = s5 * s6;
-  const double Sv4_6_x = 0.4 * (c5 * c6);
-  const double Sv4_6_z = 0.4 * (c5 * s6);
+  const double Sv4_6_x = d5 * (c5 * c6);
+  const double Sv4_6_z = d5 * (c5 * s6);
   // link 7: unit motions of joints 1..7 seen from link 7
   const double Sw1_7_x = c7 * Sw1_6_x - s7 * Sw1_5_z;
   const double Sw1_7_y = s7 * Sw1_6_x + c7 * Sw1_5_z;
-  const double t32 = Sv1_5_z + 0.126 * Sw1_6_x;
-  const double t33 = Sv1_6_x + 0.126 * Sw1_5_z;
+  const double t32 = Sv1_5_z + d7 * Sw1_6_x;
+  const double t33 = Sv1_6_x + d7 * Sw1_5_z;
   const double Sv1_7_x = s7 * t32 + c7 * t33;
   const double Sv1_7_y = s7 * t33 - c7 * t32;
   const double Sw2_7_x = s7 * Sw2_5_z + c7 * Sw2_6_x;
   const double Sw2_7_y = s7 * Sw2_6_x - c7 * Sw2_5_z;
-  const double t34 = Sv2_5_z + 0.126 * Sw2_6_x;
-  const double t35 = 0.126 * Sw2_5_z;
+  const double t34 = Sv2_5_z + d7 * Sw2_6_x;
+  const double t35 = d7 * Sw2_5_z;
   const double Sv2_7_x = s7 * t34 + c7 * (Sv2_6_x - t35);
   const double Sv2_7_y = s7 * (t35 - Sv2_6_x) + c7 * t34;
   const double Sw3_7_x = s7 * Sw3_5_z + c7 * Sw3_6_x;
   const double Sw3_7_y = c7 * Sw3_5_z - s7 * Sw3_6_x;
-  const double t36 = Sv3_5_z - 0.126 * Sw3_6_x;
-  const double t37 = Sv3_6_x + 0.126 * Sw3_5_z;
+  const double t36 = Sv3_5_z - d7 * Sw3_6_x;
+  const double t37 = Sv3_6_x + d7 * Sw3_5_z;
   const double Sv3_7_x = s7 * t36 + c7 * t37;
   const double Sv3_7_y = c7 * t36 - s7 * t37;
   const double Sw4_7_x = c5 * s7 + c7 * Sw4_6_x;
   const double Sw4_7_y = c5 * c7 - s7 * Sw4_6_x;
-  const double t38 = s5 * 0.4 + 0.126 * Sw4_6_x;
-  const double t39 = Sv4_6_x + c5 * 0.126;
+  const double t38 = s5 * d5 + d7 * Sw4_6_x;
+  const double t39 = Sv4_6_x + c5 * d7;
   const double Sv4_7_x = c7 * t39 - s7 * t38;
   const double Sv4_7_y = s7 * t39 + c7 * t38;
   const double Sw5_7_x = s6 * c7;
   const double Sw5_7_y = s6 * s7;
-  const double Sv5_7_x = 0.126 * Sw5_7_y;
-  const double Sv5_7_y = 0.126 * Sw5_7_x;
+  const double Sv5_7_x = d7 * Sw5_7_y;
+  const double Sv5_7_y = d7 * Sw5_7_x;
   const double t40 = w2_x * (c2 * qd[1]) + s2 * dw2_x;
   const double t41 = w2_x * w2_z;
   const double t42 = qd[1] * qd[1];
@@ -1114,17 +1122,17 @@ void iiwa_regressor_id(const double q[7], const double qd[7], const double qdd[7
   const double t107 = t26 - t98;
   const double t108 = w7_x * (w7_z * Sw1_6_z - w7_y * Sw1_7_y) + Sw1_7_x * t107 + dw7_y * Sw1_6_z - dw7_z * Sw1_7_y;
   const double t109 = w7_z * t105 + dw7_z * Sw1_6_z;
-  const double t110 = -(s2 * 9.81);
+  const double t110 = -(s2 * g0);
   const double t111 = -(t41);
   const double t112 = w2_z * qd[1] - dw2_x;
   const double t113 = t43 - t47;
   const double t114 = -(dw2_z + w2_x * qd[1]);
-  const double t115 = 0.42 * t50;
+  const double t115 = d3 * t50;
   const double t116 = w3_x * w3_z;
   const double t117 = s3 * (dw3_y - t116);
-  const double t118 = c3 * (t13 + t115 - a3_y) + 0.42 * t117;
+  const double t118 = c3 * (t13 + t115 - a3_y) + d3 * t117;
   const double t119 = c3 * (dw3_y + t116);
-  const double t120 = s3 * (a3_y - (t11 + t115)) + 0.42 * t119;
+  const double t120 = s3 * (a3_y - (t11 + t115)) + d3 * t119;
   const double t121 = c3 * w3_x;
   const double t122 = -(s3 * dw3_x + w3_y * t121);
   const double t123 = t117 + c3 * (t50 - t10);
@@ -1135,9 +1143,9 @@ void iiwa_regressor_id(const double q[7], const double qd[7], const double qdd[7
   const double t128 = dw4_z + t127;
   const double t129 = w4_x * Sv2_4_z;
   const double t130 = w4_z * Sv2_4_x;
-  const double t131 = s3 * (0.42 * t128) + w4_z * (t130 - t129) + c3 * a4_z + Sv2_4_x * t62 + a3_z * Sw2_4_z + dw4_y * Sv2_4_z;
+  const double t131 = s3 * (d3 * t128) + w4_z * (t130 - t129) + c3 * a4_z + Sv2_4_x * t62 + a3_z * Sw2_4_z + dw4_y * Sv2_4_z;
   const double t132 = w4_y * w4_z;
-  const double t133 = s3 * (0.42 * (t132 - dw4_x)) + w4_x * (t129 - t130) + Sv2_4_z * t62 - c3 * a4_x - a3_z * Sw2_4_x - dw4_y * Sv2_4_x;
+  const double t133 = s3 * (d3 * (t132 - dw4_x)) + w4_x * (t129 - t130) + Sv2_4_z * t62 - c3 * a4_x - a3_z * Sw2_4_x - dw4_y * Sv2_4_x;
   const double t134 = w4_x * (w4_y * Sw2_4_z - c3 * w4_z) - dw4_x * Sw2_4_x;
   const double t135 = dw4_x + t132;
   const double t136 = w4_z * Sw2_4_x - w4_x * Sw2_4_z;
@@ -1219,11 +1227,11 @@ void iiwa_regressor_id(const double q[7], const double qd[7], const double qdd[7
   const double t212 = -(a4_z);
   const double t213 = t63 - t138;
   const double t214 = dw4_z - t127;
-  const double t215 = 0.4 * t73;
+  const double t215 = d5 * t73;
   const double t216 = w5_x * w5_z;
-  const double t217 = 0.4 * (s5 * (t216 - dw5_y)) - c5 * (a5_y + t20 + t215);
+  const double t217 = d5 * (s5 * (t216 - dw5_y)) - c5 * (a5_y + t20 + t215);
   const double t218 = c5 * (dw5_y + t216);
-  const double t219 = 0.4 * t218 - s5 * (a5_y + t18 + t215);
+  const double t219 = d5 * t218 - s5 * (a5_y + t18 + t215);
   const double t220 = c5 * w5_x;
   const double t221 = s5 * dw5_x + w5_y * t220;
   const double t222 = s5 * (dw5_y - t216) + c5 * (t73 - t17);
@@ -1232,10 +1240,10 @@ void iiwa_regressor_id(const double q[7], const double qd[7], const double qdd[7
   const double t225 = s5 * t83 - t218;
   const double t226 = w6_x * w6_y;
   const double t227 = w6_x * Sv4_6_z + w6_z * Sv4_6_x;
-  const double t228 = s5 * (0.4 * (t226 - dw6_z)) + a5_z * Sw4_6_z - (c5 * a6_z + Sv4_6_x * t85) - dw6_y * Sv4_6_z - w6_z * t227;
+  const double t228 = s5 * (d5 * (t226 - dw6_z)) + a5_z * Sw4_6_z - (c5 * a6_z + Sv4_6_x * t85) - dw6_y * Sv4_6_z - w6_z * t227;
   const double t229 = w6_y * w6_z;
   const double t230 = dw6_x + t229;
-  const double t231 = s5 * (0.4 * t230) + w6_x * t227 + c5 * a6_x + Sv4_6_z * t85 + a5_z * Sw4_6_x - dw6_y * Sv4_6_x;
+  const double t231 = s5 * (d5 * t230) + w6_x * t227 + c5 * a6_x + Sv4_6_z * t85 + a5_z * Sw4_6_x - dw6_y * Sv4_6_x;
   const double t232 = w6_x * (c5 * w6_z - w6_y * Sw4_6_z) + dw6_x * Sw4_6_x;
   const double t233 = w6_x * Sw4_6_z + w6_z * Sw4_6_x;
   const double t234 = c5 * (dw6_x - t229) + Sw4_6_z * t85 - dw6_y * Sw4_6_x - w6_x * t233;
@@ -1280,11 +1288,11 @@ void iiwa_regressor_id(const double q[7], const double qd[7], const double qdd[7
   const double t273 = t229 - dw6_x;
   const double t274 = t235 - t86;
   const double t275 = -(t238);
-  const double t276 = 0.126 * t98;
+  const double t276 = d7 * t98;
   const double t277 = w7_x * w7_y;
-  const double t278 = c7 * (a7_z + t27 + t276) + 0.126 * (s7 * (dw7_z - t277));
+  const double t278 = c7 * (a7_z + t27 + t276) + d7 * (s7 * (dw7_z - t277));
   const double t279 = c7 * (dw7_z + t277);
-  const double t280 = 0.126 * t279 - s7 * (a7_z + t25 + t276);
+  const double t280 = d7 * t279 - s7 * (a7_z + t25 + t276);
   const double t281 = c7 * w7_x;
   const double t282 = -(s7 * dw7_x + w7_z * t281);
   const double t283 = s7 * (t22 - dw7_y) + c7 * (t23 - dw7_x);
@@ -1661,21 +1669,21 @@ void iiwa_regressor_std(const double q[7], const double qd[7], const double sigm
   const double t5 = t4 * 0.21;
   const double t6 = wq3_y * ws3_x;
   const double t7 = 0.21 * t6;
-  const double t8 = dw3_z * 0.42;
-  const double a3_x = t3 * 9.81 + t5 + t7 + t8;
-  const double t9 = c2 * 9.81;
+  const double t8 = dw3_z * d3;
+  const double a3_x = t3 * g0 + t5 + t7 + t8;
+  const double t9 = c2 * g0;
   const double t10 = wq3_x * ws3_x;
-  const double t11 = 0.42 * t10;
+  const double t11 = d3 * t10;
   const double t12 = wq3_z * ws3_z;
-  const double t13 = 0.42 * t12;
+  const double t13 = d3 * t12;
   const double a3_y = t11 - t9 + t13;
   const double t14 = s2 * s3;
   const double t15 = wq3_y * ws3_z;
   const double t16 = 0.21 * t15;
   const double t17 = wq3_z * ws3_y;
   const double t18 = 0.21 * t17;
-  const double t19 = dw3_x * 0.42;
-  const double a3_z = 9.81 * t14 + t16 + t18 + t19;
+  const double t19 = dw3_x * d3;
+  const double a3_z = g0 * t14 + t16 + t18 + t19;
   const double t20 = dw3_y + 0.5 * (qd[3] * ws3_x) + 0.5 * (wq3_x * sigma[3]);
   const double t21 = dw3_x - (0.5 * (qd[3] * ws3_y) + 0.5 * (wq3_y * sigma[3]));
   const double dw4_x = c4 * t21 - s4 * t20;
@@ -1692,18 +1700,18 @@ void iiwa_regressor_std(const double q[7], const double qd[7], const double sigm
   const double t25 = t24 * 0.2;
   const double t26 = wq5_y * ws5_x;
   const double t27 = 0.2 * t26;
-  const double t28 = dw5_z * 0.4;
+  const double t28 = dw5_z * d5;
   const double a5_x = c5 * a4_x - s5 * a3_z + t25 + t27 - t28;
   const double t29 = wq5_x * ws5_x;
-  const double t30 = 0.4 * t29;
+  const double t30 = d5 * t29;
   const double t31 = wq5_z * ws5_z;
-  const double t32 = 0.4 * t31;
+  const double t32 = d5 * t31;
   const double a5_y = a4_z - (t30 + t32);
   const double t33 = wq5_y * ws5_z;
   const double t34 = 0.2 * t33;
   const double t35 = wq5_z * ws5_y;
   const double t36 = 0.2 * t35;
-  const double t37 = dw5_x * 0.4;
+  const double t37 = dw5_x * d5;
   const double a5_z = s5 * a4_x + c5 * a3_z + t34 + t36 + t37;
   const double t38 = dw5_y - (0.5 * (qd[5] * ws5_x) + 0.5 * (wq5_x * sigma[5]));
   const double t39 = dw5_x + 0.5 * (qd[5] * ws5_y) + 0.5 * (wq5_y * sigma[5]);
@@ -1721,22 +1729,22 @@ void iiwa_regressor_std(const double q[7], const double qd[7], const double sigm
   const double t43 = t42 * 0.063;
   const double t44 = wq7_z * ws7_x;
   const double t45 = 0.063 * t44;
-  const double t46 = dw7_y * 0.126;
+  const double t46 = dw7_y * d7;
   const double a7_x = c7 * a6_x - s7 * a5_z + t43 + t45 + t46;
   const double t47 = wq7_y * ws7_z;
   const double t48 = 0.063 * t47;
   const double t49 = wq7_z * ws7_y;
   const double t50 = 0.063 * t49;
-  const double t51 = dw7_x * 0.126;
+  const double t51 = dw7_x * d7;
   const double a7_y = s7 * a6_x + c7 * a5_z + t48 + t50 + t51;
   const double t52 = wq7_x * ws7_x;
-  const double t53 = 0.126 * t52;
+  const double t53 = d7 * t52;
   const double t54 = wq7_y * ws7_y;
-  const double t55 = 0.126 * t54;
+  const double t55 = d7 * t54;
   const double a7_z = a6_z - (t53 + t55);
   // link 3: unit motions of joints 1..3 seen from link 3
-  const double Sv1_3_x = 0.42 * t14;
-  const double Sv1_3_z = t3 * 0.42;
+  const double Sv1_3_x = d3 * t14;
+  const double Sv1_3_z = t3 * d3;
   // link 4: unit motions of joints 1..4 seen from link 4
   const double Sw1_4_x = c4 * t3 - c2 * s4;
   const double Sw1_4_z = c2 * c4 + s4 * t3;
@@ -1744,25 +1752,25 @@ void iiwa_regressor_std(const double q[7], const double qd[7], const double sigm
   const double Sv1_4_z = s4 * Sv1_3_x;
   const double Sw2_4_x = s3 * c4;
   const double Sw2_4_z = s3 * s4;
-  const double Sv2_4_x = 0.42 * (c3 * c4);
-  const double Sv2_4_z = 0.42 * (c3 * s4);
+  const double Sv2_4_x = d3 * (c3 * c4);
+  const double Sv2_4_z = d3 * (c3 * s4);
   // link 5: unit motions of joints 1..5 seen from link 5
   const double Sw1_5_x = c5 * Sw1_4_x - s5 * t14;
   const double Sw1_5_z = s5 * Sw1_4_x + c5 * t14;
-  const double t56 = Sv1_3_z + 0.4 * Sw1_4_x;
-  const double t57 = Sv1_4_x + t14 * 0.4;
+  const double t56 = Sv1_3_z + d5 * Sw1_4_x;
+  const double t57 = Sv1_4_x + t14 * d5;
   const double Sv1_5_x = s5 * t56 + c5 * t57;
   const double Sv1_5_z = c5 * t56 - s5 * t57;
   const double Sw2_5_x = c3 * s5 + c5 * Sw2_4_x;
   const double Sw2_5_z = c3 * c5 - s5 * Sw2_4_x;
-  const double t58 = s3 * 0.42 + 0.4 * Sw2_4_x;
-  const double t59 = Sv2_4_x + c3 * 0.4;
+  const double t58 = s3 * d3 + d5 * Sw2_4_x;
+  const double t59 = Sv2_4_x + c3 * d5;
   const double Sv2_5_x = s5 * t58 - c5 * t59;
   const double Sv2_5_z = s5 * t59 + c5 * t58;
   const double Sw3_5_x = s4 * c5;
   const double Sw3_5_z = s4 * s5;
-  const double Sv3_5_x = 0.4 * Sw3_5_z;
-  const double Sv3_5_z = 0.4 * Sw3_5_x;
+  const double Sv3_5_x = d5 * Sw3_5_z;
+  const double Sv3_5_z = d5 * Sw3_5_x;
   // link 6: unit motions of joints 1..6 seen from link 6
   const double Sw1_6_x = s6 * Sw1_4_z + c6 * Sw1_5_x;
   const double Sw1_6_z = c6 * Sw1_4_z - s6 * Sw1_5_x;
@@ -1778,37 +1786,37 @@ void iiwa_regressor_std(const double q[7], const double qd[7], const double sigm
   const double Sv3_6_z = s6 * Sv3_5_x;
   const double Sw4_6_x = s5 * c6;
   const double Sw4_6_z = s5 * s6;
-  const double Sv4_6_x = 0.4 * (c5 * c6);
-  const double Sv4_6_z = 0.4 * (c5 * s6);
+  const double Sv4_6_x = d5 * (c5 * c6);
+  const double Sv4_6_z = d5 * (c5 * s6);
   // link 7: unit motions of joints 1..7 seen from link 7
   const double Sw1_7_x = c7 * Sw1_6_x - s7 * Sw1_5_z;
   const double Sw1_7_y = s7 * Sw1_6_x + c7 * Sw1_5_z;
-  const double t60 = Sv1_5_z + 0.126 * Sw1_6_x;
-  const double t61 = Sv1_6_x + 0.126 * Sw1_5_z;
+  const double t60 = Sv1_5_z + d7 * Sw1_6_x;
+  const double t61 = Sv1_6_x + d7 * Sw1_5_z;
   const double Sv1_7_x = s7 * t60 + c7 * t61;
   const double Sv1_7_y = s7 * t61 - c7 * t60;
   const double Sw2_7_x = s7 * Sw2_5_z + c7 * Sw2_6_x;
   const double Sw2_7_y = s7 * Sw2_6_x - c7 * Sw2_5_z;
-  const double t62 = Sv2_5_z + 0.126 * Sw2_6_x;
-  const double t63 = 0.126 * Sw2_5_z;
+  const double t62 = Sv2_5_z + d7 * Sw2_6_x;
+  const double t63 = d7 * Sw2_5_z;
   const double Sv2_7_x = s7 * t62 + c7 * (Sv2_6_x - t63);
   const double Sv2_7_y = s7 * (t63 - Sv2_6_x) + c7 * t62;
   const double Sw3_7_x = s7 * Sw3_5_z + c7 * Sw3_6_x;
   const double Sw3_7_y = c7 * Sw3_5_z - s7 * Sw3_6_x;
-  const double t64 = Sv3_5_z - 0.126 * Sw3_6_x;
-  const double t65 = Sv3_6_x + 0.126 * Sw3_5_z;
+  const double t64 = Sv3_5_z - d7 * Sw3_6_x;
+  const double t65 = Sv3_6_x + d7 * Sw3_5_z;
   const double Sv3_7_x = s7 * t64 + c7 * t65;
   const double Sv3_7_y = c7 * t64 - s7 * t65;
   const double Sw4_7_x = c5 * s7 + c7 * Sw4_6_x;
   const double Sw4_7_y = c5 * c7 - s7 * Sw4_6_x;
-  const double t66 = s5 * 0.4 + 0.126 * Sw4_6_x;
-  const double t67 = Sv4_6_x + c5 * 0.126;
+  const double t66 = s5 * d5 + d7 * Sw4_6_x;
+  const double t67 = Sv4_6_x + c5 * d7;
   const double Sv4_7_x = c7 * t67 - s7 * t66;
   const double Sv4_7_y = s7 * t67 + c7 * t66;
   const double Sw5_7_x = s6 * c7;
   const double Sw5_7_y = s6 * s7;
-  const double Sv5_7_x = 0.126 * Sw5_7_y;
-  const double Sv5_7_y = 0.126 * Sw5_7_x;
+  const double Sv5_7_x = d7 * Sw5_7_y;
+  const double Sv5_7_y = d7 * Sw5_7_x;
   const double t68 = qd[1] * ws2_x;
   const double t69 = wq2_x * sigma[1];
   const double t70 = c2 * (0.5 * (t68 + t69)) + s2 * dw2_x;
@@ -1989,17 +1997,17 @@ void iiwa_regressor_std(const double q[7], const double qd[7], const double sigm
   const double t245 = t54 - t226;
   const double t246 = Sw1_6_z * t234 + Sw1_7_x * t245 - Sw1_7_y * t231;
   const double t247 = wq7_z * (0.5 * (ws7_x * Sw1_7_y - ws7_y * Sw1_7_x)) + ws7_z * (0.5 * (wq7_x * Sw1_7_y - wq7_y * Sw1_7_x)) + dw7_z * Sw1_6_z;
-  const double t248 = -(s2 * 9.81);
+  const double t248 = -(s2 * g0);
   const double t249 = 0.5 * (t71 + t73);
   const double t250 = -(t249);
   const double t251 = t81 - dw2_x;
   const double t252 = t76 - t84;
   const double t253 = -(dw2_z + t78);
   const double t254 = s3 * a3_z;
-  const double t255 = -(0.42 * (t254 + c3 * a3_x));
+  const double t255 = -(d3 * (t254 + c3 * a3_x));
   const double t256 = 0.21 * t89 + 0.21 * t90;
-  const double t257 = dw3_y * 0.42;
-  const double t258 = 0.42 * t93;
+  const double t257 = dw3_y * d3;
+  const double t258 = d3 * t93;
   const double t259 = s3 * (t257 - t256) + c3 * (t13 + t258 - a3_y);
   const double t260 = s3 * (a3_z + t19 + t16 + t18) + c3 * (a3_x + t8 + t5 + t7);
   const double t261 = s3 * (a3_y - (t11 + t258)) + c3 * (t256 + t257);
@@ -2009,10 +2017,10 @@ void iiwa_regressor_std(const double q[7], const double qd[7], const double sigm
   const double t265 = 0.5 * (s3 * t112 + c3 * t104);
   const double t266 = c3 * t100 + s3 * (t12 - t93);
   const double t267 = -(s3 * t113 + c3 * dw3_z);
-  const double t268 = -(0.42 * t254 + a4_x * Sv2_4_x + a4_z * Sv2_4_z);
-  const double t269 = s3 * (0.21 * t116 + 0.21 * t117 + 0.42 * dw4_z) + Sv2_4_x * t126 + c3 * a4_z + a3_z * Sw2_4_z - Sv2_4_z * t123;
-  const double t270 = a4_x * Sw2_4_z - a4_z * Sw2_4_x - s3 * (0.42 * t134) - Sv2_4_z * t132 - Sv2_4_x * t128;
-  const double t271 = s3 * (0.21 * t129 + 0.21 * t130 - 0.42 * dw4_x) + Sv2_4_z * t137 - (c3 * a4_x + a3_z * Sw2_4_x) - Sv2_4_x * t136;
+  const double t268 = -(d3 * t254 + a4_x * Sv2_4_x + a4_z * Sv2_4_z);
+  const double t269 = s3 * (0.21 * t116 + 0.21 * t117 + d3 * dw4_z) + Sv2_4_x * t126 + c3 * a4_z + a3_z * Sw2_4_z - Sv2_4_z * t123;
+  const double t270 = a4_x * Sw2_4_z - a4_z * Sw2_4_x - s3 * (d3 * t134) - Sv2_4_z * t132 - Sv2_4_x * t128;
+  const double t271 = s3 * (0.21 * t129 + 0.21 * t130 - d3 * dw4_x) + Sv2_4_z * t137 - (c3 * a4_x + a3_z * Sw2_4_x) - Sv2_4_x * t136;
   const double t272 = 0.5 * (t120 + t121);
   const double t273 = c3 * t272;
   const double t274 = t116 + t117;
@@ -2110,10 +2118,10 @@ void iiwa_regressor_std(const double q[7], const double qd[7], const double sigm
   const double t366 = -(a4_z);
   const double t367 = -(t272);
   const double t368 = s5 * a5_z;
-  const double t369 = 0.4 * (t368 + c5 * a5_x);
+  const double t369 = d5 * (t368 + c5 * a5_x);
   const double t370 = 0.2 * t155 + 0.2 * t156;
-  const double t371 = dw5_y * 0.4;
-  const double t372 = 0.4 * t159;
+  const double t371 = dw5_y * d5;
+  const double t372 = d5 * t159;
   const double t373 = s5 * (t370 - t371) - c5 * (a5_y + t32 + t372);
   const double t374 = s5 * (a5_z + t37 + t34 + t36) + c5 * (a5_x + t25 + t27 - t28);
   const double t375 = c5 * (t370 + t371) - s5 * (a5_y + t30 + t372);
@@ -2123,10 +2131,10 @@ void iiwa_regressor_std(const double q[7], const double qd[7], const double sigm
   const double t379 = -(0.5 * (s5 * t343 + c5 * t336));
   const double t380 = s5 * t180 - c5 * t168;
   const double t381 = s5 * t344 - c5 * dw5_z;
-  const double t382 = 0.4 * t368 + a6_x * Sv4_6_x - a6_z * Sv4_6_z;
-  const double t383 = s5 * (0.2 * t184 + 0.2 * t185 - 0.4 * dw6_z) + a5_z * Sw4_6_z - c5 * a6_z - Sv4_6_x * t194 - Sv4_6_z * t191;
-  const double t384 = s5 * (0.4 * t202) + a6_x * Sw4_6_z + a6_z * Sw4_6_x - Sv4_6_z * t200 - Sv4_6_x * t196;
-  const double t385 = s5 * (0.2 * t197 + 0.2 * t198 + 0.4 * dw6_x) + Sv4_6_x * t205 + Sv4_6_z * t206 + c5 * a6_x + a5_z * Sw4_6_x;
+  const double t382 = d5 * t368 + a6_x * Sv4_6_x - a6_z * Sv4_6_z;
+  const double t383 = s5 * (0.2 * t184 + 0.2 * t185 - d5 * dw6_z) + a5_z * Sw4_6_z - c5 * a6_z - Sv4_6_x * t194 - Sv4_6_z * t191;
+  const double t384 = s5 * (d5 * t202) + a6_x * Sw4_6_z + a6_z * Sw4_6_x - Sv4_6_z * t200 - Sv4_6_x * t196;
+  const double t385 = s5 * (0.2 * t197 + 0.2 * t198 + d5 * dw6_x) + Sv4_6_x * t205 + Sv4_6_z * t206 + c5 * a6_x + a5_z * Sw4_6_x;
   const double t386 = 0.5 * (t188 + t189);
   const double t387 = c5 * t386;
   const double t388 = t184 + t185;
@@ -2179,10 +2187,10 @@ void iiwa_regressor_std(const double q[7], const double qd[7], const double sigm
   const double t435 = -(a6_x);
   const double t436 = -(t386);
   const double t437 = -(t196);
-  const double t438 = -(0.126 * (s7 * a7_y + c7 * a7_x));
+  const double t438 = -(d7 * (s7 * a7_y + c7 * a7_x));
   const double t439 = 0.063 * t222 + 0.063 * t223;
-  const double t440 = dw7_z * 0.126;
-  const double t441 = 0.126 * t226;
+  const double t440 = dw7_z * d7;
+  const double t441 = d7 * t226;
   const double t442 = s7 * (t440 - t439) + c7 * (a7_z + t55 + t441);
   const double t443 = c7 * (t439 + t440) - s7 * (a7_z + t53 + t441);
   const double t444 = -(s7 * (a7_y + t51 + t48 + t50) + c7 * (a7_x + t46 + t43 + t45));
@@ -2733,12 +2741,12 @@ void iiwa_inverse_dynamics(const double q[7], const double qd[7], const double q
   const double dw3_x = c3 * dw2_x - s3 * qdd[1] - qd[2] * w3_z;
   const double dw3_y = dw2_z + qdd[2];
   const double dw3_z = qd[2] * (t0 - t1) - (c3 * qdd[1] + s3 * dw2_x);
-  const double a3_x = s2 * c3 * 9.81 + w3_x * w3_y * 0.42 + dw3_z * 0.42;
+  const double a3_x = s2 * c3 * g0 + w3_x * w3_y * d3 + dw3_z * d3;
   const double t7 = w3_x * w3_x;
   const double t8 = w3_z * w3_z;
-  const double a3_y = 0.42 * t7 - c2 * 9.81 + 0.42 * t8;
+  const double a3_y = d3 * t7 - c2 * g0 + d3 * t8;
   const double t9 = w3_y * w3_z;
-  const double a3_z = 9.81 * (s2 * s3) + 0.42 * t9 + dw3_x * 0.42;
+  const double a3_z = g0 * (s2 * s3) + d3 * t9 + dw3_x * d3;
   const double dw4_x = c4 * dw3_x - s4 * dw3_y - qd[3] * w4_z;
   const double dw4_y = dw3_z + qdd[3];
   const double dw4_z = w4_x * qd[3] + s4 * dw3_x + c4 * dw3_y;
@@ -2748,12 +2756,12 @@ void iiwa_inverse_dynamics(const double q[7], const double qd[7], const double q
   const double dw5_y = dw4_z + qdd[4];
   const double dw5_z = w5_x * qd[4] + s5 * dw4_x - c5 * dw4_y;
   const double t10 = w5_x * w5_y;
-  const double a5_x = c5 * a4_x - s5 * a3_z + t10 * 0.4 - dw5_z * 0.4;
+  const double a5_x = c5 * a4_x - s5 * a3_z + t10 * d5 - dw5_z * d5;
   const double t11 = w5_x * w5_x;
   const double t12 = w5_z * w5_z;
-  const double a5_y = a4_z - (0.4 * t11 + 0.4 * t12);
+  const double a5_y = a4_z - (d5 * t11 + d5 * t12);
   const double t13 = w5_y * w5_z;
-  const double a5_z = s5 * a4_x + c5 * a3_z + 0.4 * t13 + dw5_x * 0.4;
+  const double a5_z = s5 * a4_x + c5 * a3_z + d5 * t13 + dw5_x * d5;
   const double dw6_x = qd[5] * w6_z + s6 * dw5_y + c6 * dw5_x;
   const double dw6_y = dw5_z + qdd[5];
   const double dw6_z = c6 * dw5_y - s6 * dw5_x - w6_x * qd[5];
@@ -2763,12 +2771,12 @@ void iiwa_inverse_dynamics(const double q[7], const double qd[7], const double q
   const double dw7_y = qd[6] * (t4 - t5) - (s7 * dw6_x + c7 * dw6_y);
   const double dw7_z = dw6_z + qdd[6];
   const double t14 = w7_x * w7_z;
-  const double a7_x = c7 * a6_x - s7 * a5_z + t14 * 0.126 + dw7_y * 0.126;
+  const double a7_x = c7 * a6_x - s7 * a5_z + t14 * d7 + dw7_y * d7;
   const double t15 = w7_y * w7_z;
-  const double a7_y = s7 * a6_x + c7 * a5_z + 0.126 * t15 + dw7_x * 0.126;
+  const double a7_y = s7 * a6_x + c7 * a5_z + d7 * t15 + dw7_x * d7;
   const double t16 = w7_x * w7_x;
   const double t17 = w7_y * w7_y;
-  const double a7_z = a6_z - (0.126 * t16 + 0.126 * t17);
+  const double a7_z = a6_z - (d7 * t16 + d7 * t17);
   // link 7, backward pass
   const double t18 = w7_z * w7_z;
   const double t19 = w7_x * w7_y;
@@ -2784,8 +2792,8 @@ void iiwa_inverse_dynamics(const double q[7], const double qd[7], const double q
   const double N7_z = w7_x * (t23 + w7_y * pi[38] + w7_x * pi[39]) + pi[40] * (dw7_x + t15) + dw7_y * pi[41] - (a7_y * pi[36] + a7_x * pi[37] + w7_y * (w7_y * pi[39])) + dw7_z * pi[42];
   const double Fp7_x = s7 * F7_y + c7 * F7_x;
   const double Fp7_y = c7 * F7_y - s7 * F7_x;
-  const double t24 = 0.126 * F7_x;
-  const double t25 = N7_x - 0.126 * F7_y;
+  const double t24 = d7 * F7_x;
+  const double t25 = N7_x - d7 * F7_y;
   const double Np7_x = s7 * (t24 - N7_y) + c7 * t25;
   const double Np7_y = s7 * t25 + c7 * (N7_y - t24);
   // link 6, backward pass
@@ -2821,8 +2829,8 @@ void iiwa_inverse_dynamics(const double q[7], const double qd[7], const double q
   const double N5_z = w5_x * (w5_y * (pi[27] - pi[24]) + t38 + w5_x * pi[25]) + pi[26] * (dw5_x - t13) + a5_y * pi[22] - w5_y * (w5_y * pi[25]) + dw5_y * pi[28] - N6_y;
   const double Fp5_x = s5 * F5_z + c5 * F5_x;
   const double Fp5_y = s5 * F5_x - c5 * F5_z;
-  const double t39 = 0.4 * F5_x;
-  const double t40 = N5_x + 0.4 * F5_z;
+  const double t39 = d5 * F5_x;
+  const double t40 = N5_x + d5 * F5_z;
   const double Np5_x = s5 * (N5_z - t39) + c5 * t40;
   const double Np5_y = s5 * t40 + c5 * (t39 - N5_z);
   // link 4, backward pass
@@ -2852,8 +2860,8 @@ void iiwa_inverse_dynamics(const double q[7], const double qd[7], const double q
   const double N3_x = pi[11] * (t48 - dw3_y) + Np4_x + dw3_x * pi[10] - a3_y * pi[9] + dw3_z * pi[12] - w3_z * t51 - w3_y * (t49 + w3_z * pi[13] - t50);
   const double N3_y = w3_x * (t50 - (t49 + w3_z * pi[10])) + pi[11] * (dw3_x + t9) + Np4_y + a3_z * pi[8] + a3_x * pi[9] + w3_z * (w3_z * pi[12]) - dw3_y * pi[13] + dw3_z * pi[14];
   const double N3_z = w3_x * (w3_x * pi[11] - t51 - w3_y * (pi[13] - pi[10])) + pi[12] * (dw3_x - t9) + N4_y + a3_y * pi[8] - w3_y * (w3_y * pi[11]) - dw3_y * pi[14];
-  const double t52 = N3_z + 0.42 * F3_x;
-  const double t53 = N3_x - 0.42 * F3_z;
+  const double t52 = N3_z + d3 * F3_x;
+  const double t53 = N3_x - d3 * F3_z;
   const double Np3_x = c3 * t53 - s3 * t52;
   const double Np3_y = s3 * t53 + c3 * t52;
   // link 2, backward pass
@@ -2862,7 +2870,7 @@ void iiwa_inverse_dynamics(const double q[7], const double qd[7], const double q
   const double t56 = w2_x * pi[5];
   const double N2_x = qd[1] * (t55 - t56 + w2_z * pi[6]) + Np3_x + dw2_x * pi[3] + dw2_z * pi[5] - w2_z * (w2_z * pi[7]) - (qdd[1] + t54) * pi[4];
   const double t57 = w2_z * pi[5];
-  const double N2_y = w2_x * (t55 + w2_z * pi[3] - t56) + pi[4] * (dw2_x - w2_z * qd[1]) + Np3_y + 9.81 * (s2 * pi[2]) - (qdd[1] * pi[6] + 9.81 * (c2 * pi[1])) + w2_z * t57 + dw2_z * pi[7];
+  const double N2_y = w2_x * (t55 + w2_z * pi[3] - t56) + pi[4] * (dw2_x - w2_z * qd[1]) + Np3_y + g0 * (s2 * pi[2]) - (qdd[1] * pi[6] + g0 * (c2 * pi[1])) + w2_z * t57 + dw2_z * pi[7];
   const double N2_z = qd[1] * (w2_x * (pi[3] - pi[6]) + t57 - qd[1] * pi[4]) + (t54 - qdd[1]) * pi[7] + w2_x * (w2_x * pi[4]) + dw2_x * pi[5] - N3_y;
   const double Np2_y = s2 * N2_x + c2 * N2_z;
   // link 1, backward pass
@@ -2940,13 +2948,13 @@ void iiwa_regressor_times(const double q[7], const double qd[7], const double si
   const double dw3_z = s3 * (t2 - dw2_x) - c3 * t1;
   const double t3 = wq3_x * ws3_y;
   const double t4 = wq3_y * ws3_x;
-  const double a3_x = s2 * c3 * 9.81 + t3 * 0.21 + 0.21 * t4 + dw3_z * 0.42;
+  const double a3_x = s2 * c3 * g0 + t3 * 0.21 + 0.21 * t4 + dw3_z * d3;
   const double t5 = wq3_x * ws3_x;
   const double t6 = wq3_z * ws3_z;
-  const double a3_y = 0.42 * t5 - c2 * 9.81 + 0.42 * t6;
+  const double a3_y = d3 * t5 - c2 * g0 + d3 * t6;
   const double t7 = wq3_y * ws3_z;
   const double t8 = wq3_z * ws3_y;
-  const double a3_z = 9.81 * (s2 * s3) + 0.21 * t7 + 0.21 * t8 + dw3_x * 0.42;
+  const double a3_z = g0 * (s2 * s3) + 0.21 * t7 + 0.21 * t8 + dw3_x * d3;
   const double t9 = dw3_y + 0.5 * (qd[3] * ws3_x) + 0.5 * (wq3_x * sigma[3]);
   const double t10 = dw3_x - (0.5 * (qd[3] * ws3_y) + 0.5 * (wq3_y * sigma[3]));
   const double dw4_x = c4 * t10 - s4 * t9;
@@ -2961,13 +2969,13 @@ void iiwa_regressor_times(const double q[7], const double qd[7], const double si
   const double dw5_z = s5 * t12 + c5 * (t11 - dw4_y);
   const double t13 = wq5_x * ws5_y;
   const double t14 = wq5_y * ws5_x;
-  const double a5_x = c5 * a4_x - s5 * a3_z + t13 * 0.2 + 0.2 * t14 - dw5_z * 0.4;
+  const double a5_x = c5 * a4_x - s5 * a3_z + t13 * 0.2 + 0.2 * t14 - dw5_z * d5;
   const double t15 = wq5_x * ws5_x;
   const double t16 = wq5_z * ws5_z;
-  const double a5_y = a4_z - (0.4 * t15 + 0.4 * t16);
+  const double a5_y = a4_z - (d5 * t15 + d5 * t16);
   const double t17 = wq5_y * ws5_z;
   const double t18 = wq5_z * ws5_y;
-  const double a5_z = s5 * a4_x + c5 * a3_z + 0.2 * t17 + 0.2 * t18 + dw5_x * 0.4;
+  const double a5_z = s5 * a4_x + c5 * a3_z + 0.2 * t17 + 0.2 * t18 + dw5_x * d5;
   const double t19 = dw5_y - (0.5 * (qd[5] * ws5_x) + 0.5 * (wq5_x * sigma[5]));
   const double t20 = dw5_x + 0.5 * (qd[5] * ws5_y) + 0.5 * (wq5_y * sigma[5]);
   const double dw6_x = s6 * t19 + c6 * t20;
@@ -2982,13 +2990,13 @@ void iiwa_regressor_times(const double q[7], const double qd[7], const double si
   const double dw7_z = dw6_z + sigmad[6];
   const double t23 = wq7_x * ws7_z;
   const double t24 = wq7_z * ws7_x;
-  const double a7_x = c7 * a6_x - s7 * a5_z + t23 * 0.063 + 0.063 * t24 + dw7_y * 0.126;
+  const double a7_x = c7 * a6_x - s7 * a5_z + t23 * 0.063 + 0.063 * t24 + dw7_y * d7;
   const double t25 = wq7_y * ws7_z;
   const double t26 = wq7_z * ws7_y;
-  const double a7_y = s7 * a6_x + c7 * a5_z + 0.063 * t25 + 0.063 * t26 + dw7_x * 0.126;
+  const double a7_y = s7 * a6_x + c7 * a5_z + 0.063 * t25 + 0.063 * t26 + dw7_x * d7;
   const double t27 = wq7_x * ws7_x;
   const double t28 = wq7_y * ws7_y;
-  const double a7_z = a6_z - (0.126 * t27 + 0.126 * t28);
+  const double a7_z = a6_z - (d7 * t27 + d7 * t28);
   // link 7, backward pass
   const double t29 = wq7_x * ws7_y;
   const double t30 = wq7_y * ws7_x;
@@ -3008,8 +3016,8 @@ void iiwa_regressor_times(const double q[7], const double qd[7], const double si
   const double N7_z = pi[40] * (dw7_x + t37) + pi[41] * (dw7_y + t35) + pi[38] * (0.5 * (t29 + t30)) + pi[39] * (t27 - t28) + dw7_z * pi[42] - (a7_y * pi[36] + a7_x * pi[37]);
   const double Fp7_x = s7 * F7_y + c7 * F7_x;
   const double Fp7_y = c7 * F7_y - s7 * F7_x;
-  const double t39 = 0.126 * F7_x;
-  const double t40 = N7_x - 0.126 * F7_y;
+  const double t39 = d7 * F7_x;
+  const double t40 = N7_x - d7 * F7_y;
   const double Np7_x = s7 * (t39 - N7_y) + c7 * t40;
   const double Np7_y = s7 * t40 + c7 * (N7_y - t39);
   // link 6, backward pass
@@ -3057,8 +3065,8 @@ void iiwa_regressor_times(const double q[7], const double qd[7], const double si
   const double N5_z = wq5_x * (ws5_y * t65 + ws5_x * pi[25] + 0.5 * (ws5_z * pi[28])) + wq5_y * (ws5_x * t65 - (ws5_y * pi[25] + 0.5 * (ws5_z * pi[26]))) + pi[26] * (dw5_x - t63) + pi[28] * (dw5_y + t58) + a5_y * pi[22] - N6_y;
   const double Fp5_x = s5 * F5_z + c5 * F5_x;
   const double Fp5_y = s5 * F5_x - c5 * F5_z;
-  const double t66 = 0.4 * F5_x;
-  const double t67 = N5_x + 0.4 * F5_z;
+  const double t66 = d5 * F5_x;
+  const double t67 = N5_x + d5 * F5_z;
   const double Np5_x = s5 * (N5_z - t66) + c5 * t67;
   const double Np5_y = s5 * t67 + c5 * (t66 - N5_z);
   // link 4, backward pass
@@ -3099,8 +3107,8 @@ void iiwa_regressor_times(const double q[7], const double qd[7], const double si
   const double N3_y = pi[11] * (dw3_x + 0.5 * t7 + t88) + pi[14] * (dw3_z + t87) + pi[12] * (t6 - t5) + Np4_y + a3_z * pi[8] + a3_x * pi[9] - dw3_y * pi[13] - pi[10] * (0.5 * (t82 + t83));
   const double t89 = 0.5 * (pi[13] - pi[10]);
   const double N3_z = wq3_x * (ws3_x * pi[11] - 0.5 * (ws3_z * pi[14]) - ws3_y * t89) + pi[12] * (dw3_x - t88) + N4_y + a3_y * pi[8] - pi[14] * (dw3_y + t84) - wq3_y * (ws3_x * t89 + ws3_y * pi[11] + 0.5 * (ws3_z * pi[12]));
-  const double t90 = N3_z + 0.42 * F3_x;
-  const double t91 = N3_x - 0.42 * F3_z;
+  const double t90 = N3_z + d3 * F3_x;
+  const double t91 = N3_x - d3 * F3_z;
   const double Np3_x = c3 * t91 - s3 * t90;
   const double Np3_y = s3 * t91 + c3 * t90;
   // link 2, backward pass
@@ -3109,7 +3117,7 @@ void iiwa_regressor_times(const double q[7], const double qd[7], const double si
   const double t94 = 0.5 * t93;
   const double t95 = 0.5 * (wq2_z * sigma[1]);
   const double N2_x = qd[1] * (sigma[1] * pi[7] - 0.5 * (ws2_x * pi[5]) + 0.5 * (ws2_z * pi[6])) + sigma[1] * (0.5 * (wq2_z * pi[6] - wq2_x * pi[5])) + Np3_x + dw2_x * pi[3] + dw2_z * pi[5] - ws2_z * (wq2_z * pi[7]) - (t94 + sigmad[1] + 0.5 * t92) * pi[4];
-  const double N2_y = pi[4] * (dw2_x - (0.5 * (qd[1] * ws2_z) + t95)) + pi[7] * (dw2_z + 0.5 * (qd[1] * ws2_x) + 0.5 * (wq2_x * sigma[1])) + pi[3] * (0.5 * (t92 + t93)) + pi[5] * (wq2_z * ws2_z - wq2_x * ws2_x) + Np3_y + 9.81 * (s2 * pi[2]) - (sigmad[1] * pi[6] + 9.81 * (c2 * pi[1]));
+  const double N2_y = pi[4] * (dw2_x - (0.5 * (qd[1] * ws2_z) + t95)) + pi[7] * (dw2_z + 0.5 * (qd[1] * ws2_x) + 0.5 * (wq2_x * sigma[1])) + pi[3] * (0.5 * (t92 + t93)) + pi[5] * (wq2_z * ws2_z - wq2_x * ws2_x) + Np3_y + g0 * (s2 * pi[2]) - (sigmad[1] * pi[6] + g0 * (c2 * pi[1]));
   const double t96 = 0.5 * (pi[3] - pi[6]);
   const double N2_z = qd[1] * (ws2_x * t96 + 0.5 * (ws2_z * pi[5]) - sigma[1] * pi[4]) + wq2_x * (sigma[1] * t96 + ws2_x * pi[4] + 0.5 * (ws2_z * pi[7])) + pi[5] * (dw2_x + t95) + pi[7] * (t94 - sigmad[1]) - N3_y;
   const double Np2_y = s2 * N2_x + c2 * N2_z;
@@ -3189,15 +3197,15 @@ void iiwa_regressor_transpose_times(const double q[7], const double qd[7], const
   const double dw3_z = s3 * (t2 - dw2_x) - c3 * t1;
   const double t3 = wq3_x * ws3_y;
   const double t4 = wq3_y * ws3_x;
-  const double a3_x = s2 * c3 * 9.81 + t3 * 0.21 + 0.21 * t4 + dw3_z * 0.42;
+  const double a3_x = s2 * c3 * g0 + t3 * 0.21 + 0.21 * t4 + dw3_z * d3;
   const double t5 = wq3_x * ws3_x;
-  const double t6 = 0.42 * t5;
+  const double t6 = d3 * t5;
   const double t7 = wq3_z * ws3_z;
-  const double t8 = 0.42 * t7;
-  const double a3_y = t6 - c2 * 9.81 + t8;
+  const double t8 = d3 * t7;
+  const double a3_y = t6 - c2 * g0 + t8;
   const double t9 = wq3_y * ws3_z;
   const double t10 = wq3_z * ws3_y;
-  const double a3_z = 9.81 * (s2 * s3) + 0.21 * t9 + 0.21 * t10 + dw3_x * 0.42;
+  const double a3_z = g0 * (s2 * s3) + 0.21 * t9 + 0.21 * t10 + dw3_x * d3;
   const double t11 = dw3_y + 0.5 * (qd[3] * ws3_x) + 0.5 * (wq3_x * sigma[3]);
   const double t12 = dw3_x - (0.5 * (qd[3] * ws3_y) + 0.5 * (wq3_y * sigma[3]));
   const double dw4_x = c4 * t12 - s4 * t11;
@@ -3212,13 +3220,13 @@ void iiwa_regressor_transpose_times(const double q[7], const double qd[7], const
   const double dw5_z = s5 * t14 + c5 * (t13 - dw4_y);
   const double t15 = wq5_x * ws5_y;
   const double t16 = wq5_y * ws5_x;
-  const double a5_x = c5 * a4_x - s5 * a3_z + t15 * 0.2 + 0.2 * t16 - dw5_z * 0.4;
+  const double a5_x = c5 * a4_x - s5 * a3_z + t15 * 0.2 + 0.2 * t16 - dw5_z * d5;
   const double t17 = wq5_x * ws5_x;
   const double t18 = wq5_z * ws5_z;
-  const double a5_y = a4_z - (0.4 * t17 + 0.4 * t18);
+  const double a5_y = a4_z - (d5 * t17 + d5 * t18);
   const double t19 = wq5_y * ws5_z;
   const double t20 = wq5_z * ws5_y;
-  const double a5_z = s5 * a4_x + c5 * a3_z + 0.2 * t19 + 0.2 * t20 + dw5_x * 0.4;
+  const double a5_z = s5 * a4_x + c5 * a3_z + 0.2 * t19 + 0.2 * t20 + dw5_x * d5;
   const double t21 = dw5_y - (0.5 * (qd[5] * ws5_x) + 0.5 * (wq5_x * sigma[5]));
   const double t22 = dw5_x + 0.5 * (qd[5] * ws5_y) + 0.5 * (wq5_y * sigma[5]);
   const double dw6_x = s6 * t21 + c6 * t22;
@@ -3233,13 +3241,13 @@ void iiwa_regressor_transpose_times(const double q[7], const double qd[7], const
   const double dw7_z = dw6_z + sigmad[6];
   const double t25 = wq7_x * ws7_z;
   const double t26 = wq7_z * ws7_x;
-  const double a7_x = c7 * a6_x - s7 * a5_z + t25 * 0.063 + 0.063 * t26 + dw7_y * 0.126;
+  const double a7_x = c7 * a6_x - s7 * a5_z + t25 * 0.063 + 0.063 * t26 + dw7_y * d7;
   const double t27 = wq7_y * ws7_z;
   const double t28 = wq7_z * ws7_y;
-  const double a7_y = s7 * a6_x + c7 * a5_z + 0.063 * t27 + 0.063 * t28 + dw7_x * 0.126;
+  const double a7_y = s7 * a6_x + c7 * a5_z + 0.063 * t27 + 0.063 * t28 + dw7_x * d7;
   const double t29 = wq7_x * ws7_x;
   const double t30 = wq7_y * ws7_y;
-  const double a7_z = a6_z - (0.126 * t29 + 0.126 * t30);
+  const double a7_z = a6_z - (d7 * t29 + d7 * t30);
   // velocities of every link for joint rates v
   const double Wv2_x = s2 * v[0];
   const double Wv2_z = c2 * v[0];
@@ -3249,13 +3257,13 @@ void iiwa_regressor_transpose_times(const double q[7], const double qd[7], const
   const double Wv4_x = c4 * Wv3_x - s4 * Wv3_y;
   const double Wv4_y = v[3] - Wv3_z;
   const double Wv4_z = s4 * Wv3_x + c4 * Wv3_y;
-  const double Vv4_x = 0.42 * (c4 * Wv3_z);
-  const double Vv4_z = 0.42 * (s4 * Wv3_z);
+  const double Vv4_x = d3 * (c4 * Wv3_z);
+  const double Vv4_z = d3 * (s4 * Wv3_z);
   const double Wv5_x = s5 * Wv4_y + c5 * Wv4_x;
   const double Wv5_y = Wv4_z + v[4];
   const double Wv5_z = s5 * Wv4_x - c5 * Wv4_y;
-  const double Vv5_x = 0.42 * (s5 * Wv3_x) + c5 * Vv4_x + 0.4 * Wv5_z;
-  const double Vv5_z = 0.42 * (c5 * Wv3_x) - s5 * Vv4_x + 0.4 * Wv5_x;
+  const double Vv5_x = d3 * (s5 * Wv3_x) + c5 * Vv4_x + d5 * Wv5_z;
+  const double Vv5_z = d3 * (c5 * Wv3_x) - s5 * Vv4_x + d5 * Wv5_x;
   const double Wv6_x = s6 * Wv5_y + c6 * Wv5_x;
   const double Wv6_y = Wv5_z + v[5];
   const double Wv6_z = c6 * Wv5_y - s6 * Wv5_x;
@@ -3264,11 +3272,11 @@ void iiwa_regressor_transpose_times(const double q[7], const double qd[7], const
   const double Wv7_x = c7 * Wv6_x - s7 * Wv6_y;
   const double Wv7_y = s7 * Wv6_x + c7 * Wv6_y;
   const double Wv7_z = Wv6_z + v[6];
-  const double Vv7_x = s7 * Vv5_z + c7 * Vv6_x + 0.126 * Wv7_y;
-  const double Vv7_y = s7 * Vv6_x - c7 * Vv5_z - 0.126 * Wv7_x;
+  const double Vv7_x = s7 * Vv5_z + c7 * Vv6_x + d7 * Wv7_y;
+  const double Vv7_y = s7 * Vv6_x - c7 * Vv5_z - d7 * Wv7_x;
   const double t31 = sigmad[0] * v[0];
-  const double t32 = 9.81 * (c2 * v[1]);
-  const double t33 = -(9.81 * (s2 * v[1]));
+  const double t32 = g0 * (c2 * v[1]);
+  const double t33 = -(g0 * (s2 * v[1]));
   const double t34 = wq2_x * ws2_z;
   const double t35 = wq2_z * ws2_x;
   const double t36 = qd[1] * ws2_x;
@@ -3288,9 +3296,9 @@ void iiwa_regressor_transpose_times(const double q[7], const double qd[7], const
   const double t50 = wq3_x * ws3_z;
   const double t51 = wq3_z * ws3_x;
   const double t52 = 0.21 * t50 + 0.21 * t51;
-  const double t53 = dw3_y * 0.42;
+  const double t53 = dw3_y * d3;
   const double t54 = wq3_y * ws3_y;
-  const double t55 = 0.42 * t54;
+  const double t55 = d3 * t54;
   const double t56 = Wv3_x * (t52 - t53) - (Wv3_z * (a3_y - (t8 + t55)) + a3_z * Wv3_y);
   const double t57 = Wv3_x * (t6 + t55 - a3_y) + Wv3_z * (t52 + t53) - a3_x * Wv3_y;
   const double t58 = wq3_x * (0.5 * (ws3_z * Wv3_y - ws3_y * Wv3_z)) + ws3_x * (0.5 * (wq3_z * Wv3_y - wq3_y * Wv3_z)) + dw3_x * Wv3_x;
@@ -3306,12 +3314,12 @@ void iiwa_regressor_transpose_times(const double q[7], const double qd[7], const
   const double t68 = 0.5 * (wq4_x * ws4_z) + 0.5 * (wq4_z * ws4_x);
   const double t69 = wq4_y * ws4_y;
   const double t70 = wq4_z * ws4_z;
-  const double t71 = Vv4_x * (t69 + t70) - (a3_z * Wv4_z + a4_z * Wv4_y) - Vv4_z * (t68 - dw4_y) - Wv3_x * (0.21 * t66 + 0.21 * t67 + 0.42 * dw4_z);
+  const double t71 = Vv4_x * (t69 + t70) - (a3_z * Wv4_z + a4_z * Wv4_y) - Vv4_z * (t68 - dw4_y) - Wv3_x * (0.21 * t66 + 0.21 * t67 + d3 * dw4_z);
   const double t72 = wq4_y * ws4_z;
   const double t73 = wq4_z * ws4_y;
   const double t74 = dw4_y + t68;
   const double t75 = wq4_x * ws4_x;
-  const double t76 = Wv3_x * (0.42 * dw4_x - (0.21 * t72 + 0.21 * t73)) + Vv4_z * (t69 + t75) + a3_z * Wv4_x + a4_x * Wv4_y - Vv4_x * t74;
+  const double t76 = Wv3_x * (d3 * dw4_x - (0.21 * t72 + 0.21 * t73)) + Vv4_z * (t69 + t75) + a3_z * Wv4_x + a4_x * Wv4_y - Vv4_x * t74;
   const double t77 = wq4_x * (0.5 * (ws4_z * Wv4_y - ws4_y * Wv4_z)) + ws4_x * (0.5 * (wq4_z * Wv4_y - wq4_y * Wv4_z)) + dw4_x * Wv4_x;
   const double t78 = 0.5 * t72 + 0.5 * t73;
   const double t79 = Wv4_x * (dw4_y - t68) + Wv4_y * (dw4_x + t78) + Wv4_z * (t75 - t69);
@@ -3411,7 +3419,7 @@ void iiwa_regressor_transpose_times(const double q[7], const double qd[7], const
 // base_parameters
 void iiwa_base_parameters(const double theta[70], double pi[43]) {
   const double t0 = theta[7] + theta[19];
-  const double t1 = theta[13] + theta[20] * 0.42 - theta[22] + 0.42 * theta[30] + 0.42 * theta[40] + 0.42 * theta[50] + 0.42 * theta[60];
+  const double t1 = theta[13] + theta[20] * d3 - theta[22] + d3 * theta[30] + d3 * theta[40] + d3 * theta[50] + d3 * theta[60];
   const double t2 = theta[20] * 0.1764;
   const double t3 = theta[22] * 0.84;
   const double t4 = theta[30] * 0.1764;
@@ -3423,7 +3431,7 @@ void iiwa_base_parameters(const double theta[70], double pi[43]) {
   const double t10 = theta[23] + theta[32];
   const double t11 = theta[24] - theta[29] + theta[39];
   const double t12 = theta[39] + theta[27];
-  const double t13 = theta[33] + theta[40] * 0.4 + theta[42] + theta[50] * 0.4 + theta[60] * 0.4;
+  const double t13 = theta[33] + theta[40] * d5 + theta[42] + theta[50] * d5 + theta[60] * d5;
   const double t14 = theta[40] * 0.16;
   const double t15 = theta[42] * 0.8;
   const double t16 = theta[50] * 0.16;
@@ -3433,7 +3441,7 @@ void iiwa_base_parameters(const double theta[70], double pi[43]) {
   const double t20 = theta[43] - theta[52];
   const double t21 = theta[44] - theta[49] + theta[59];
   const double t22 = theta[59] + theta[47];
-  const double t23 = theta[53] + theta[60] * 0.126 + theta[63];
+  const double t23 = theta[53] + theta[60] * d7 + theta[63];
   const double t24 = theta[60] * 0.015876;
   const double t25 = theta[63] * 0.252;
   const double t26 = theta[54] - theta[59] + t24 + t25 + theta[67];
@@ -3507,9 +3515,9 @@ void iiwa_mass_matrix(const double q[7], const double pi[43], double B[49]) {
   const double Ic6_xx = c7 * (c7 * pi[38] - t2 * 2.0) + pi[31];
   const double t3 = c7 * c7;
   const double Ic6_xy = pi[39] * (2.0 * t3 - 1.0) + pi[32] + c7 * (s7 * pi[38]);
-  const double t4 = pi[37] * 0.126;
+  const double t4 = pi[37] * d7;
   const double t5 = s7 * (t4 - pi[41]);
-  const double t6 = pi[40] - pi[36] * 0.126;
+  const double t6 = pi[40] - pi[36] * d7;
   const double t7 = c7 * t6;
   const double Ic6_xz = t5 + t7 + pi[33];
   const double Ic6_yy = pi[38] * (1.0 - t3) + pi[34] + 2.0 * (c7 * t2);
@@ -3546,9 +3554,9 @@ void iiwa_mass_matrix(const double q[7], const double pi[43], double B[49]) {
   const double t24 = Hc5_y * 0.8;
   const double Ic4_xx = c5 * (c5 * t22 + t23) + Ic6_yy + pi[17] + t24;
   const double Ic4_xy = c5 * (s5 * t22 - 2.0 * (Ic5_xz * c5)) + Ic5_xz + pi[18];
-  const double t25 = Hc5_z * 0.4;
+  const double t25 = Hc5_z * d5;
   const double t26 = s5 * (Ic5_yz - t25);
-  const double t27 = Ic5_xy - Hc5_x * 0.4;
+  const double t27 = Ic5_xy - Hc5_x * d5;
   const double t28 = c5 * t27;
   const double Ic4_xz = t26 + t28 + pi[19];
   const double Ic4_yy = c5 * (c5 * (Ic6_yy - Ic5_xx) - t23) + Ic5_xx + t24 + pi[20];
@@ -3578,9 +3586,9 @@ void iiwa_mass_matrix(const double q[7], const double pi[43], double B[49]) {
   const double t41 = Hc3_y * 0.84;
   const double Ic2_xx = c3 * (c3 * t39 - t40) + Ic4_yy + pi[3] - t41;
   const double Ic2_xy = c3 * (s3 * t39 + 2.0 * (Ic3_xz * c3)) + pi[4] - Ic3_xz;
-  const double t42 = Ic3_yz + Hc3_z * 0.42;
+  const double t42 = Ic3_yz + Hc3_z * d3;
   const double t43 = s3 * t42;
-  const double t44 = Ic3_xy + Hc3_x * 0.42;
+  const double t44 = Ic3_xy + Hc3_x * d3;
   const double t45 = c3 * t44;
   const double Ic2_xz = t43 + pi[5] - t45;
   const double Ic2_yy = c3 * (t40 + c3 * (Ic4_yy - Ic3_xx)) + Ic3_xx + pi[6] - t41;
@@ -3598,7 +3606,7 @@ void iiwa_mass_matrix(const double q[7], const double pi[43], double B[49]) {
   const double B4_f3_x = t32 - t31;
   const double B4_n3_x = t35 + t36;
   const double B4_n3_y = t37 - t38;
-  const double t48 = Ic4_yy + 0.42 * B4_f3_x;
+  const double t48 = Ic4_yy + d3 * B4_f3_x;
   const double B4_n2_x = c3 * B4_n3_x - s3 * t48;
   const double B4_n2_y = c3 * t48 + s3 * B4_n3_x;
   const double B4_n1_y = s2 * B4_n2_x - c2 * B4_n3_y;
@@ -3610,8 +3618,8 @@ void iiwa_mass_matrix(const double q[7], const double pi[43], double B[49]) {
   const double B5_f3_x = c4 * B5_f4_x;
   const double B5_n3_x = Ic5_yy * s4 + c4 * B5_n4_x;
   const double B5_n3_y = s4 * B5_n4_x - Ic5_yy * c4;
-  const double t49 = B5_n4_y + 0.42 * B5_f3_x;
-  const double t50 = B5_n3_x - 0.42 * B5_f4_y;
+  const double t49 = B5_n4_y + d3 * B5_f3_x;
+  const double t50 = B5_n3_x - d3 * B5_f4_y;
   const double B5_n2_x = c3 * t50 - s3 * t49;
   const double B5_n2_y = s3 * t50 + c3 * t49;
   const double B5_n1_y = s2 * B5_n2_x - c2 * B5_n3_y;
@@ -3621,14 +3629,14 @@ void iiwa_mass_matrix(const double q[7], const double pi[43], double B[49]) {
   const double B6_n5_y = t16 + t17;
   const double B6_f4_x = Hc5_y * c5;
   const double B6_f4_y = Hc5_y * s5;
-  const double t51 = Ic6_yy + Hc5_y * 0.4;
+  const double t51 = Ic6_yy + Hc5_y * d5;
   const double B6_n4_x = s5 * t51 + c5 * B6_n5_x;
   const double B6_n4_y = s5 * B6_n5_x - c5 * t51;
   const double B6_f3_x = s4 * B6_f5_y - c4 * B6_f4_x;
   const double B6_n3_x = c4 * B6_n4_x - s4 * B6_n5_y;
   const double B6_n3_y = s4 * B6_n4_x + c4 * B6_n5_y;
-  const double t52 = B6_n4_y + 0.42 * B6_f3_x;
-  const double t53 = B6_n3_x + 0.42 * B6_f4_y;
+  const double t52 = B6_n4_y + d3 * B6_f3_x;
+  const double t53 = B6_n3_x + d3 * B6_f4_y;
   const double B6_n2_x = c3 * t53 - s3 * t52;
   const double B6_n2_y = s3 * t53 + c3 * t52;
   const double B6_n1_y = s2 * B6_n2_x - c2 * B6_n3_y;
@@ -3642,15 +3650,15 @@ void iiwa_mass_matrix(const double q[7], const double pi[43], double B[49]) {
   const double B7_n5_y = c6 * pi[42] + s6 * B7_n6_x;
   const double B7_f4_x = s5 * B7_f6_y + c5 * B7_f5_x;
   const double B7_f4_y = c5 * B7_f6_y - s5 * B7_f5_x;
-  const double t54 = 0.4 * B7_f5_x;
-  const double t55 = B7_n5_x - 0.4 * B7_f6_y;
+  const double t54 = d5 * B7_f5_x;
+  const double t55 = B7_n5_x - d5 * B7_f6_y;
   const double B7_n4_x = s5 * (t54 - B7_n6_y) + c5 * t55;
   const double B7_n4_y = s5 * t55 + c5 * (B7_n6_y - t54);
   const double B7_f3_x = s4 * B7_f5_y + c4 * B7_f4_x;
   const double B7_n3_x = s4 * B7_n5_y + c4 * B7_n4_x;
   const double B7_n3_y = s4 * B7_n4_x - c4 * B7_n5_y;
-  const double t56 = 0.42 * B7_f3_x;
-  const double t57 = B7_n3_x - 0.42 * B7_f4_y;
+  const double t56 = d3 * B7_f3_x;
+  const double t57 = B7_n3_x - d3 * B7_f4_y;
   const double B7_n2_x = s3 * (t56 - B7_n4_y) + c3 * t57;
   const double B7_n2_y = s3 * t57 + c3 * (B7_n4_y - t56);
   const double B7_n1_y = s2 * B7_n2_x - c2 * B7_n3_y;
@@ -3776,13 +3784,13 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
   const double dw3_c1_z = 0.5 * (c3 * t8) + s3 * dw2_c1_x;
   const double t9 = c2 * w3_x;
   const double t10 = w3_y * we1_3_x;
-  const double a3_c1_x = t9 * 0.21 + 0.21 * t10 - dw3_c1_z * 0.42;
+  const double a3_c1_x = t9 * 0.21 + 0.21 * t10 - dw3_c1_z * d3;
   const double t11 = w3_x * we1_3_x;
   const double t12 = w3_z * we1_3_z;
-  const double a3_c1_y = 0.42 * (t11 + t12);
+  const double a3_c1_y = d3 * (t11 + t12);
   const double t13 = c2 * w3_z;
   const double t14 = w3_y * we1_3_z;
-  const double a3_c1_z = 0.21 * t13 + 0.21 * t14 + dw3_c1_x * 0.42;
+  const double a3_c1_z = 0.21 * t13 + 0.21 * t14 + dw3_c1_x * d3;
   const double dw4_c1_x = s4 * dw2_c1_z + c4 * dw3_c1_x - qd[3] * (we1_4_z * 0.5);
   const double dw4_c1_z = qd[3] * (we1_4_x * 0.5) + s4 * dw3_c1_x - c4 * dw2_c1_z;
   const double a4_c1_x = s4 * a3_c1_y + c4 * a3_c1_x;
@@ -3791,13 +3799,13 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
   const double dw5_c1_z = qd[4] * (we1_5_x * 0.5) + s5 * dw4_c1_x + c5 * dw3_c1_z;
   const double t15 = w5_x * we1_4_z;
   const double t16 = w5_y * we1_5_x;
-  const double a5_c1_x = c5 * a4_c1_x - s5 * a3_c1_z + t15 * 0.2 + 0.2 * t16 - dw5_c1_z * 0.4;
+  const double a5_c1_x = c5 * a4_c1_x - s5 * a3_c1_z + t15 * 0.2 + 0.2 * t16 - dw5_c1_z * d5;
   const double t17 = w5_x * we1_5_x;
   const double t18 = w5_z * we1_5_z;
-  const double a5_c1_y = a4_c1_z - (0.4 * t17 + 0.4 * t18);
+  const double a5_c1_y = a4_c1_z - (d5 * t17 + d5 * t18);
   const double t19 = w5_y * we1_5_z;
   const double t20 = w5_z * we1_4_z;
-  const double a5_c1_z = s5 * a4_c1_x + c5 * a3_c1_z + 0.2 * t19 + 0.2 * t20 + dw5_c1_x * 0.4;
+  const double a5_c1_z = s5 * a4_c1_x + c5 * a3_c1_z + 0.2 * t19 + 0.2 * t20 + dw5_c1_x * d5;
   const double dw6_c1_x = qd[5] * (we1_6_z * 0.5) + s6 * dw4_c1_z + c6 * dw5_c1_x;
   const double dw6_c1_z = c6 * dw4_c1_z - s6 * dw5_c1_x - qd[5] * (we1_6_x * 0.5);
   const double a6_c1_x = s6 * a5_c1_y + c6 * a5_c1_x;
@@ -3806,13 +3814,13 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
   const double dw7_c1_y = qd[6] * (0.5 * (t6 - t7)) - (s7 * dw6_c1_x + c7 * dw5_c1_z);
   const double t21 = w7_x * we1_6_z;
   const double t22 = w7_z * we1_7_x;
-  const double a7_c1_x = c7 * a6_c1_x - s7 * a5_c1_z + t21 * 0.063 + 0.063 * t22 + dw7_c1_y * 0.126;
+  const double a7_c1_x = c7 * a6_c1_x - s7 * a5_c1_z + t21 * 0.063 + 0.063 * t22 + dw7_c1_y * d7;
   const double t23 = w7_y * we1_6_z;
   const double t24 = w7_z * we1_7_y;
-  const double a7_c1_y = s7 * a6_c1_x + c7 * a5_c1_z + 0.063 * t23 + 0.063 * t24 + dw7_c1_x * 0.126;
+  const double a7_c1_y = s7 * a6_c1_x + c7 * a5_c1_z + 0.063 * t23 + 0.063 * t24 + dw7_c1_x * d7;
   const double t25 = w7_x * we1_7_x;
   const double t26 = w7_y * we1_7_y;
-  const double a7_c1_z = a6_c1_z - (0.126 * t25 + 0.126 * t26);
+  const double a7_c1_z = a6_c1_z - (d7 * t25 + d7 * t26);
   // link 7, backward pass (c1)
   const double t27 = w7_x * we1_7_y;
   const double t28 = w7_y * we1_7_x;
@@ -3832,8 +3840,8 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
   const double N7_c1_z = pi[40] * (dw7_c1_x + t35) + pi[41] * (dw7_c1_y + t33) + pi[38] * (0.5 * (t27 + t28)) + pi[39] * (t25 - t26) + dw6_c1_z * pi[42] - (a7_c1_y * pi[36] + a7_c1_x * pi[37]);
   const double Fp7_c1_x = s7 * F7_c1_y + c7 * F7_c1_x;
   const double Fp7_c1_y = c7 * F7_c1_y - s7 * F7_c1_x;
-  const double t37 = 0.126 * F7_c1_x;
-  const double t38 = N7_c1_x - 0.126 * F7_c1_y;
+  const double t37 = d7 * F7_c1_x;
+  const double t38 = N7_c1_x - d7 * F7_c1_y;
   const double Np7_c1_x = s7 * (t37 - N7_c1_y) + c7 * t38;
   const double Np7_c1_y = s7 * t38 + c7 * (N7_c1_y - t37);
   // link 6, backward pass (c1)
@@ -3882,8 +3890,8 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
   const double N5_c1_z = w5_x * (we1_4_z * t64 + we1_5_x * pi[25] + 0.5 * (we1_5_z * pi[28])) + w5_y * (we1_5_x * t64 - (we1_4_z * pi[25] + 0.5 * (we1_5_z * pi[26]))) + pi[26] * (dw5_c1_x - t62) + pi[28] * (dw4_c1_z + t57) + a5_c1_y * pi[22] - N6_c1_y;
   const double Fp5_c1_x = s5 * F5_c1_z + c5 * F5_c1_x;
   const double Fp5_c1_y = s5 * F5_c1_x - c5 * F5_c1_z;
-  const double t65 = 0.4 * F5_c1_x;
-  const double t66 = N5_c1_x + 0.4 * F5_c1_z;
+  const double t65 = d5 * F5_c1_x;
+  const double t66 = N5_c1_x + d5 * F5_c1_z;
   const double Np5_c1_x = s5 * (N5_c1_z - t65) + c5 * t66;
   const double Np5_c1_y = s5 * t66 + c5 * (t65 - N5_c1_z);
   // link 4, backward pass (c1)
@@ -3933,8 +3941,8 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
   const double t96 = w3_z * pi[14];
   const double t97 = 0.5 * t96;
   const double N3_c1_z = c2 * (t92 - (t93 + 0.5 * t94)) + we1_3_x * (t95 - t97 - w3_y * (0.5 * (pi[13] - pi[10]))) + pi[12] * (dw3_c1_x - t89) + pi[14] * (dw2_c1_z - t84) + N4_c1_y + a3_c1_y * pi[8];
-  const double t98 = N3_c1_z + 0.42 * F3_c1_x;
-  const double t99 = N3_c1_x - 0.42 * F3_c1_z;
+  const double t98 = N3_c1_z + d3 * F3_c1_x;
+  const double t99 = N3_c1_x - d3 * F3_c1_z;
   const double Np3_c1_x = c3 * t99 - s3 * t98;
   const double Np3_c1_y = s3 * t99 + c3 * t98;
   // link 2, backward pass (c1)
@@ -3965,10 +3973,10 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
   const double dw3_c2_x = c3 * (dw2_c2_x - t107);
   const double dw3_c2_z = s3 * (t107 - dw2_c2_x);
   const double t108 = s3 * w3_y;
-  const double a3_c2_x = 0.42 * dw3_c2_z - 0.21 * t108;
-  const double a3_c2_y = 0.42 * (c3 * w3_z - s3 * w3_x);
+  const double a3_c2_x = d3 * dw3_c2_z - 0.21 * t108;
+  const double a3_c2_y = d3 * (c3 * w3_z - s3 * w3_x);
   const double t109 = c3 * w3_y;
-  const double a3_c2_z = 0.21 * t109 + 0.42 * dw3_c2_x;
+  const double a3_c2_z = 0.21 * t109 + d3 * dw3_c2_x;
   const double t110 = dw2_c2_z + 0.5 * (s3 * qd[3]);
   const double dw4_c2_x = s4 * t110 + c4 * dw3_c2_x;
   const double dw4_c2_z = s4 * dw3_c2_x - c4 * t110;
@@ -3978,13 +3986,13 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
   const double dw5_c2_z = s5 * dw4_c2_x - c5 * dw3_c2_z - qd[4] * (0.5 * we2_5_x);
   const double t111 = w5_x * we2_4_z;
   const double t112 = w5_y * we2_5_x;
-  const double a5_c2_x = c5 * a4_c2_x - s5 * a3_c2_z - 0.2 * t111 - 0.2 * t112 - 0.4 * dw5_c2_z;
+  const double a5_c2_x = c5 * a4_c2_x - s5 * a3_c2_z - 0.2 * t111 - 0.2 * t112 - d5 * dw5_c2_z;
   const double t113 = w5_x * we2_5_x;
   const double t114 = w5_z * we2_5_z;
-  const double a5_c2_y = a4_c2_z + 0.4 * t113 - 0.4 * t114;
+  const double a5_c2_y = a4_c2_z + d5 * t113 - d5 * t114;
   const double t115 = w5_y * we2_5_z;
   const double t116 = w5_z * we2_4_z;
-  const double a5_c2_z = s5 * a4_c2_x + c5 * a3_c2_z + 0.2 * t115 - 0.2 * t116 + 0.4 * dw5_c2_x;
+  const double a5_c2_z = s5 * a4_c2_x + c5 * a3_c2_z + 0.2 * t115 - 0.2 * t116 + d5 * dw5_c2_x;
   const double dw6_c2_x = qd[5] * (0.5 * we2_6_z) + s6 * dw4_c2_z + c6 * dw5_c2_x;
   const double dw6_c2_z = qd[5] * (0.5 * we2_6_x) + c6 * dw4_c2_z - s6 * dw5_c2_x;
   const double a6_c2_x = s6 * a5_c2_y + c6 * a5_c2_x;
@@ -3993,13 +4001,13 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
   const double dw7_c2_y = qd[6] * (0.5 * we2_7_x) - (s7 * dw6_c2_x + c7 * dw5_c2_z);
   const double t117 = w7_x * we2_6_z;
   const double t118 = w7_z * we2_7_x;
-  const double a7_c2_x = c7 * a6_c2_x - s7 * a5_c2_z + 0.063 * t117 - 0.063 * t118 + 0.126 * dw7_c2_y;
+  const double a7_c2_x = c7 * a6_c2_x - s7 * a5_c2_z + 0.063 * t117 - 0.063 * t118 + d7 * dw7_c2_y;
   const double t119 = w7_y * we2_6_z;
   const double t120 = w7_z * we2_7_y;
-  const double a7_c2_y = 0.063 * t120 - (s7 * a6_c2_x + c7 * a5_c2_z + 0.063 * t119) - 0.126 * dw7_c2_x;
+  const double a7_c2_y = 0.063 * t120 - (s7 * a6_c2_x + c7 * a5_c2_z + 0.063 * t119) - d7 * dw7_c2_x;
   const double t121 = w7_x * we2_7_x;
   const double t122 = w7_y * we2_7_y;
-  const double a7_c2_z = a6_c2_z + 0.126 * t121 + 0.126 * t122;
+  const double a7_c2_z = a6_c2_z + d7 * t121 + d7 * t122;
   // link 7, backward pass (c2)
   const double t123 = w7_x * we2_7_y;
   const double t124 = w7_y * we2_7_x;
@@ -4020,8 +4028,8 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
   const double N7_c2_z = pi[40] * (dw7_c2_x + t132 - t133) + pi[41] * (dw7_c2_y + t131) + pi[39] * (t122 - t121) + pi[36] * a7_c2_y - pi[37] * a7_c2_x + pi[42] * dw6_c2_z - pi[38] * (0.5 * (t123 + t124));
   const double Fp7_c2_x = c7 * F7_c2_x - s7 * F7_c2_y;
   const double Fp7_c2_y = s7 * F7_c2_x + c7 * F7_c2_y;
-  const double t134 = N7_c2_y + 0.126 * F7_c2_x;
-  const double t135 = N7_c2_x - 0.126 * F7_c2_y;
+  const double t134 = N7_c2_y + d7 * F7_c2_x;
+  const double t135 = N7_c2_x - d7 * F7_c2_y;
   const double Np7_c2_x = c7 * t135 - s7 * t134;
   const double Np7_c2_y = s7 * t135 + c7 * t134;
   // link 6, backward pass (c2)
@@ -4069,8 +4077,8 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
   const double N5_c2_z = w5_x * (0.5 * (pi[28] * we2_5_z) - pi[25] * we2_5_x - t64 * we2_4_z) + w5_y * (pi[25] * we2_4_z - 0.5 * (pi[26] * we2_5_z) - t64 * we2_5_x) + pi[26] * (dw5_c2_x + t159) + pi[28] * (dw4_c2_z - t154) + pi[22] * a5_c2_y - N6_c2_y;
   const double Fp5_c2_x = s5 * F5_c2_z + c5 * F5_c2_x;
   const double Fp5_c2_y = s5 * F5_c2_x - c5 * F5_c2_z;
-  const double t161 = 0.4 * F5_c2_x;
-  const double t162 = N5_c2_x + 0.4 * F5_c2_z;
+  const double t161 = d5 * F5_c2_x;
+  const double t162 = N5_c2_x + d5 * F5_c2_z;
   const double Np5_c2_x = s5 * (N5_c2_z - t161) + c5 * t162;
   const double Np5_c2_y = s5 * t162 + c5 * (t161 - N5_c2_z);
   // link 4, backward pass (c2)
@@ -4112,8 +4120,8 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
   const double t185 = w3_y * pi[14];
   const double N3_c2_y = s3 * (0.5 * (w3_z * pi[10]) + w3_x * pi[12] - 0.5 * t185) + c3 * (t94 + 0.5 * t93 - 0.5 * (w3_x * pi[10])) + Np4_c2_y + pi[8] * a3_c2_z + pi[9] * a3_c2_x + pi[11] * dw3_c2_x + pi[13] * dw2_c2_z + pi[14] * dw3_c2_z;
   const double N3_c2_z = s3 * (t97 - t95 - w3_y * t91) + pi[12] * (dw3_c2_x - 0.5 * t109) + pi[14] * (dw2_c2_z - t183) + N4_c2_y + pi[8] * a3_c2_y;
-  const double t186 = N3_c2_z + 0.42 * F3_c2_x;
-  const double t187 = N3_c2_x - 0.42 * F3_c2_z;
+  const double t186 = N3_c2_z + d3 * F3_c2_x;
+  const double t187 = N3_c2_x - d3 * F3_c2_z;
   const double Np3_c2_x = c3 * t187 - s3 * t186;
   const double Np3_c2_y = s3 * t187 + c3 * t186;
   // link 2, backward pass (c2)
@@ -4133,8 +4141,8 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
   // column 3: forward pass
   const double dw3_c3_x = w3_z * 0.5;
   const double dw3_c3_z = 0.5 * (t0 - t1);
-  const double a3_c3_x = w3_x * 0.21 + 0.42 * dw3_c3_z;
-  const double a3_c3_z = 0.42 * dw3_c3_x - w3_z * 0.21;
+  const double a3_c3_x = w3_x * 0.21 + d3 * dw3_c3_z;
+  const double a3_c3_z = d3 * dw3_c3_x - w3_z * 0.21;
   const double t190 = dw3_c3_x + qd[3] * 0.5;
   const double dw4_c3_x = c4 * t190;
   const double dw4_c3_z = s4 * t190;
@@ -4145,13 +4153,13 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
   const double dw5_c3_z = c5 * t191 + s5 * dw4_c3_x;
   const double t192 = c4 * w5_x;
   const double t193 = w5_y * we3_5_x;
-  const double a5_c3_x = 0.2 * t192 + s5 * a3_c3_z + c5 * a4_c3_x - 0.2 * t193 + 0.4 * dw5_c3_z;
+  const double a5_c3_x = 0.2 * t192 + s5 * a3_c3_z + c5 * a4_c3_x - 0.2 * t193 + d5 * dw5_c3_z;
   const double t194 = w5_x * we3_5_x;
   const double t195 = w5_z * we3_5_z;
-  const double a5_c3_y = a4_c3_z + 0.4 * t194 + 0.4 * t195;
+  const double a5_c3_y = a4_c3_z + d5 * t194 + d5 * t195;
   const double t196 = c4 * w5_z;
   const double t197 = w5_y * we3_5_z;
-  const double a5_c3_z = 0.2 * t196 + s5 * a4_c3_x - c5 * a3_c3_z - 0.2 * t197 + 0.4 * dw5_c3_x;
+  const double a5_c3_z = 0.2 * t196 + s5 * a4_c3_x - c5 * a3_c3_z - 0.2 * t197 + d5 * dw5_c3_x;
   const double dw6_c3_x = qd[5] * (0.5 * we3_6_z) + c6 * dw5_c3_x - s6 * dw4_c3_z;
   const double dw6_c3_z = qd[5] * (0.5 * (t189 - t188)) - (s6 * dw5_c3_x + c6 * dw4_c3_z);
   const double a6_c3_x = s6 * a5_c3_y + c6 * a5_c3_x;
@@ -4160,13 +4168,13 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
   const double dw7_c3_y = c7 * dw5_c3_z - s7 * dw6_c3_x - qd[6] * (0.5 * we3_7_x);
   const double t198 = w7_x * we3_6_z;
   const double t199 = w7_z * we3_7_x;
-  const double a7_c3_x = c7 * a6_c3_x - s7 * a5_c3_z + 0.063 * t198 + 0.063 * t199 + 0.126 * dw7_c3_y;
+  const double a7_c3_x = c7 * a6_c3_x - s7 * a5_c3_z + 0.063 * t198 + 0.063 * t199 + d7 * dw7_c3_y;
   const double t200 = w7_y * we3_6_z;
   const double t201 = w7_z * we3_7_y;
-  const double a7_c3_y = 0.063 * t201 - (s7 * a6_c3_x + c7 * a5_c3_z + 0.063 * t200) - 0.126 * dw7_c3_x;
+  const double a7_c3_y = 0.063 * t201 - (s7 * a6_c3_x + c7 * a5_c3_z + 0.063 * t200) - d7 * dw7_c3_x;
   const double t202 = w7_x * we3_7_x;
   const double t203 = w7_y * we3_7_y;
-  const double a7_c3_z = a6_c3_z + 0.126 * t203 - 0.126 * t202;
+  const double a7_c3_z = a6_c3_z + d7 * t203 - d7 * t202;
   // link 7, backward pass (c3)
   const double t204 = w7_x * we3_7_y;
   const double t205 = w7_y * we3_7_x;
@@ -4185,8 +4193,8 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
   const double N7_c3_z = pi[40] * (dw7_c3_x + t211 - t212) + pi[41] * (dw7_c3_y + t210) + pi[38] * (0.5 * (t205 - t204)) + pi[39] * (t202 + t203) + pi[36] * a7_c3_y - pi[37] * a7_c3_x + pi[42] * dw6_c3_z;
   const double Fp7_c3_x = c7 * F7_c3_x - s7 * F7_c3_y;
   const double Fp7_c3_y = s7 * F7_c3_x + c7 * F7_c3_y;
-  const double t213 = N7_c3_y + 0.126 * F7_c3_x;
-  const double t214 = N7_c3_x - 0.126 * F7_c3_y;
+  const double t213 = N7_c3_y + d7 * F7_c3_x;
+  const double t214 = N7_c3_x - d7 * F7_c3_y;
   const double Np7_c3_x = c7 * t214 - s7 * t213;
   const double Np7_c3_y = s7 * t214 + c7 * t213;
   // link 6, backward pass (c3)
@@ -4238,8 +4246,8 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
   const double N5_c3_z = c4 * (t239 - (t240 + 0.5 * t241)) + pi[26] * (dw5_c3_x + t237) + pi[22] * a5_c3_y - N6_c3_y - pi[28] * (dw4_c3_z + t230) - we3_5_x * t243;
   const double Fp5_c3_x = s5 * F5_c3_z + c5 * F5_c3_x;
   const double Fp5_c3_y = s5 * F5_c3_x - c5 * F5_c3_z;
-  const double t244 = 0.4 * F5_c3_x;
-  const double t245 = N5_c3_x + 0.4 * F5_c3_z;
+  const double t244 = d5 * F5_c3_x;
+  const double t245 = N5_c3_x + d5 * F5_c3_z;
   const double Np5_c3_x = s5 * (N5_c3_z - t244) + c5 * t245;
   const double Np5_c3_y = s5 * t245 + c5 * (t244 - N5_c3_z);
   // link 4, backward pass (c3)
@@ -4265,8 +4273,8 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
   const double N3_c3_x = pi[12] * (dw3_c3_z - t252) + Np4_c3_x + t185 - (pi[10] * dw3_c3_x + 0.5 * (w3_z * pi[13]));
   const double N3_c3_y = pi[11] * (dw3_c3_x - dw3_c3_x) + pi[14] * (dw3_c3_z + t252) + Np4_c3_y + pi[9] * a3_c3_x - pi[8] * a3_c3_z;
   const double N3_c3_z = t92 + N4_c3_y - t93 - pi[12] * (dw3_c3_x + dw3_c3_x);
-  const double t253 = N3_c3_z + 0.42 * F3_c3_x;
-  const double t254 = N3_c3_x - 0.42 * F3_c3_z;
+  const double t253 = N3_c3_z + d3 * F3_c3_x;
+  const double t254 = N3_c3_x - d3 * F3_c3_z;
   const double Np3_c3_x = c3 * t254 - s3 * t253;
   const double Np3_c3_y = s3 * t254 + c3 * t253;
   // link 2, backward pass (c3)
@@ -4283,10 +4291,10 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
   const double dw5_c4_x = c5 * t255;
   const double dw5_c4_z = s5 * t255;
   const double t256 = s5 * w5_y;
-  const double a5_c4_x = 0.2 * t256 - 0.4 * dw5_c4_z;
-  const double a5_c4_y = 0.4 * (c5 * w5_z - s5 * w5_x);
+  const double a5_c4_x = 0.2 * t256 - d5 * dw5_c4_z;
+  const double a5_c4_y = d5 * (c5 * w5_z - s5 * w5_x);
   const double t257 = c5 * w5_y;
-  const double a5_c4_z = 0.4 * dw5_c4_x - 0.2 * t257;
+  const double a5_c4_z = d5 * dw5_c4_x - 0.2 * t257;
   const double t258 = dw4_c4_z - 0.5 * (s5 * qd[5]);
   const double dw6_c4_x = s6 * t258 + c6 * dw5_c4_x;
   const double dw6_c4_z = c6 * t258 - s6 * dw5_c4_x;
@@ -4296,13 +4304,13 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
   const double dw7_c4_y = qd[6] * (0.5 * we4_7_x) + s7 * dw6_c4_x + c7 * dw5_c4_z;
   const double t259 = w7_x * we4_6_z;
   const double t260 = w7_z * we4_7_x;
-  const double a7_c4_x = c7 * a6_c4_x - s7 * a5_c4_z - 0.063 * t259 + 0.063 * t260 - 0.126 * dw7_c4_y;
+  const double a7_c4_x = c7 * a6_c4_x - s7 * a5_c4_z - 0.063 * t259 + 0.063 * t260 - d7 * dw7_c4_y;
   const double t261 = w7_y * we4_6_z;
   const double t262 = w7_z * we4_7_y;
-  const double a7_c4_y = 0.063 * t261 - (s7 * a6_c4_x + c7 * a5_c4_z) + 0.063 * t262 - 0.126 * dw7_c4_x;
+  const double a7_c4_y = 0.063 * t261 - (s7 * a6_c4_x + c7 * a5_c4_z) + 0.063 * t262 - d7 * dw7_c4_x;
   const double t263 = w7_x * we4_7_x;
   const double t264 = w7_y * we4_7_y;
-  const double a7_c4_z = a6_c4_z + 0.126 * t264 - 0.126 * t263;
+  const double a7_c4_z = a6_c4_z + d7 * t264 - d7 * t263;
   // link 7, backward pass (c4)
   const double t265 = w7_x * we4_7_y;
   const double t266 = w7_y * we4_7_x;
@@ -4323,8 +4331,8 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
   const double N7_c4_z = pi[40] * (dw7_c4_x - t275) + pi[41] * (t273 - dw7_c4_y) + pi[38] * (0.5 * (t266 - t265)) + pi[39] * (t263 + t264) + pi[36] * a7_c4_y - pi[37] * a7_c4_x + pi[42] * dw6_c4_z;
   const double Fp7_c4_x = c7 * F7_c4_x - s7 * F7_c4_y;
   const double Fp7_c4_y = s7 * F7_c4_x + c7 * F7_c4_y;
-  const double t276 = N7_c4_y + 0.126 * F7_c4_x;
-  const double t277 = N7_c4_x - 0.126 * F7_c4_y;
+  const double t276 = N7_c4_y + d7 * F7_c4_x;
+  const double t277 = N7_c4_x - d7 * F7_c4_y;
   const double Np7_c4_x = c7 * t277 - s7 * t276;
   const double Np7_c4_y = s7 * t277 + c7 * t276;
   // link 6, backward pass (c4)
@@ -4372,8 +4380,8 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
   const double N5_c4_z = s5 * t243 + pi[26] * t301 + pi[28] * (dw4_c4_z - t298) + pi[22] * a5_c4_y - N6_c4_y;
   const double Fp5_c4_x = s5 * F5_c4_z + c5 * F5_c4_x;
   const double Fp5_c4_y = s5 * F5_c4_x - c5 * F5_c4_z;
-  const double t303 = 0.4 * F5_c4_x;
-  const double t304 = N5_c4_x + 0.4 * F5_c4_z;
+  const double t303 = d5 * F5_c4_x;
+  const double t304 = N5_c4_x + d5 * F5_c4_z;
   const double Np5_c4_x = s5 * (N5_c4_z - t303) + c5 * t304;
   const double Np5_c4_y = s5 * t304 + c5 * (t303 - N5_c4_z);
   // link 4, backward pass (c4)
@@ -4389,8 +4397,8 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
   const double Np4_c4_x = s4 * N4_c4_z + c4 * N4_c4_x;
   const double Np4_c4_y = s4 * N4_c4_x - c4 * N4_c4_z;
   // link 3, backward pass (c4)
-  const double t307 = N4_c4_y + 0.42 * Fp4_c4_x;
-  const double t308 = Np4_c4_x - 0.42 * F4_c4_y;
+  const double t307 = N4_c4_y + d3 * Fp4_c4_x;
+  const double t308 = Np4_c4_x - d3 * F4_c4_y;
   const double Np3_c4_x = c3 * t308 - s3 * t307;
   const double Np3_c4_y = s3 * t308 + c3 * t307;
   // link 2, backward pass (c4)
@@ -4401,8 +4409,8 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
   // column 5: forward pass
   const double dw5_c5_x = 0.5 * (t3 - t2);
   const double dw5_c5_z = w5_x * 0.5;
-  const double a5_c5_x = w5_x * 0.2 - 0.4 * dw5_c5_z;
-  const double a5_c5_z = w5_z * 0.2 + 0.4 * dw5_c5_x;
+  const double a5_c5_x = w5_x * 0.2 - d5 * dw5_c5_z;
+  const double a5_c5_z = w5_z * 0.2 + d5 * dw5_c5_x;
   const double t309 = dw5_c5_x + qd[5] * 0.5;
   const double dw6_c5_x = c6 * t309;
   const double dw6_c5_z = s6 * t309;
@@ -4413,13 +4421,13 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
   const double dw7_c5_y = c7 * t310 + s7 * dw6_c5_x;
   const double t311 = c6 * w7_x;
   const double t312 = w7_z * we5_7_x;
-  const double a7_c5_x = 0.063 * t311 - s7 * a5_c5_z + c7 * a6_c5_x + 0.063 * t312 - 0.126 * dw7_c5_y;
+  const double a7_c5_x = 0.063 * t311 - s7 * a5_c5_z + c7 * a6_c5_x + 0.063 * t312 - d7 * dw7_c5_y;
   const double t313 = c6 * w7_y;
   const double t314 = w7_z * we5_7_y;
-  const double a7_c5_y = 0.063 * t313 + s7 * a6_c5_x + c7 * a5_c5_z + 0.063 * t314 + 0.126 * dw7_c5_x;
+  const double a7_c5_y = 0.063 * t313 + s7 * a6_c5_x + c7 * a5_c5_z + 0.063 * t314 + d7 * dw7_c5_x;
   const double t315 = w7_x * we5_7_x;
   const double t316 = w7_y * we5_7_y;
-  const double a7_c5_z = a6_c5_z + 0.126 * t315 + 0.126 * t316;
+  const double a7_c5_z = a6_c5_z + d7 * t315 + d7 * t316;
   // link 7, backward pass (c5)
   const double t317 = w7_x * we5_7_y;
   const double t318 = 0.5 * t317;
@@ -4445,8 +4453,8 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
   const double N7_c5_z = pi[40] * (dw7_c5_x + t326) + pi[41] * (t323 - dw7_c5_y) + pi[38] * (0.5 * (t317 + t319)) + pi[39] * (t315 - t316) - (pi[36] * a7_c5_y + pi[37] * a7_c5_x + pi[42] * dw6_c5_z);
   const double Fp7_c5_x = s7 * F7_c5_y + c7 * F7_c5_x;
   const double Fp7_c5_y = s7 * F7_c5_x - c7 * F7_c5_y;
-  const double t333 = N7_c5_y + 0.126 * F7_c5_x;
-  const double t334 = N7_c5_x + 0.126 * F7_c5_y;
+  const double t333 = N7_c5_y + d7 * F7_c5_x;
+  const double t334 = N7_c5_x + d7 * F7_c5_y;
   const double Np7_c5_x = c7 * t334 - s7 * t333;
   const double Np7_c5_y = s7 * t334 + c7 * t333;
   // link 6, backward pass (c5)
@@ -4477,8 +4485,8 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
   const double N5_c5_z = pi[26] * (dw5_c5_x - t342) + t239 - (t240 + N6_c5_y);
   const double Fp5_c5_x = c5 * F5_c5_x - s5 * F5_c5_z;
   const double Fp5_c5_y = s5 * F5_c5_x + c5 * F5_c5_z;
-  const double t343 = 0.4 * F5_c5_x;
-  const double t344 = N5_c5_x - 0.4 * F5_c5_z;
+  const double t343 = d5 * F5_c5_x;
+  const double t344 = N5_c5_x - d5 * F5_c5_z;
   const double Np5_c5_x = s5 * (N5_c5_z - t343) + c5 * t344;
   const double Np5_c5_y = s5 * t344 + c5 * (t343 - N5_c5_z);
   // link 4, backward pass (c5)
@@ -4486,8 +4494,8 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
   const double Np4_c5_x = s4 * N5_c5_y + c4 * Np5_c5_x;
   const double Np4_c5_y = s4 * Np5_c5_x - c4 * N5_c5_y;
   // link 3, backward pass (c5)
-  const double t345 = Np5_c5_y + 0.42 * Fp4_c5_x;
-  const double t346 = Np4_c5_x - 0.42 * Fp5_c5_y;
+  const double t345 = Np5_c5_y + d3 * Fp4_c5_x;
+  const double t346 = Np4_c5_x - d3 * Fp5_c5_y;
   const double Np3_c5_x = c3 * t346 - s3 * t345;
   const double Np3_c5_y = s3 * t346 + c3 * t345;
   // link 2, backward pass (c5)
@@ -4499,10 +4507,10 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
   const double dw7_c6_x = c7 * (dw6_c6_x - t347);
   const double dw7_c6_y = s7 * (t347 - dw6_c6_x);
   const double t348 = s7 * w7_z;
-  const double a7_c6_x = 0.126 * dw7_c6_y - 0.063 * t348;
+  const double a7_c6_x = d7 * dw7_c6_y - 0.063 * t348;
   const double t349 = c7 * w7_z;
-  const double a7_c6_y = 0.063 * t349 + 0.126 * dw7_c6_x;
-  const double a7_c6_z = 0.126 * (s7 * w7_x - c7 * w7_y);
+  const double a7_c6_y = 0.063 * t349 + d7 * dw7_c6_x;
+  const double a7_c6_z = d7 * (s7 * w7_x - c7 * w7_y);
   // link 7, backward pass (c6)
   const double t350 = 0.5 * (c7 * w7_x);
   const double t351 = 0.5 * (s7 * w7_y) - t350;
@@ -4518,8 +4526,8 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
   const double N7_c6_z = c7 * (0.5 * (w7_x * pi[38]) - t328 + 0.5 * t329) + pi[40] * dw7_c6_x - (pi[36] * a7_c6_y + pi[37] * a7_c6_x) + pi[41] * dw7_c6_y - pi[42] * dw6_c6_z - s7 * (0.5 * (w7_y * pi[38]) + w7_x * pi[39] + 0.5 * t355);
   const double Fp7_c6_x = c7 * F7_c6_x - s7 * F7_c6_y;
   const double Fp7_c6_y = s7 * F7_c6_x + c7 * F7_c6_y;
-  const double t356 = N7_c6_y + 0.126 * F7_c6_x;
-  const double t357 = N7_c6_x - 0.126 * F7_c6_y;
+  const double t356 = N7_c6_y + d7 * F7_c6_x;
+  const double t357 = N7_c6_x - d7 * F7_c6_y;
   const double Np7_c6_x = c7 * t357 - s7 * t356;
   const double Np7_c6_y = s7 * t357 + c7 * t356;
   // link 6, backward pass (c6)
@@ -4538,8 +4546,8 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
   // link 5, backward pass (c6)
   const double Fp5_c6_x = c5 * Fp6_c6_x - s5 * F6_c6_y;
   const double Fp5_c6_y = s5 * Fp6_c6_x + c5 * F6_c6_y;
-  const double t360 = N6_c6_y + 0.4 * Fp6_c6_x;
-  const double t361 = Np6_c6_x - 0.4 * F6_c6_y;
+  const double t360 = N6_c6_y + d5 * Fp6_c6_x;
+  const double t361 = Np6_c6_x - d5 * F6_c6_y;
   const double Np5_c6_x = c5 * t361 - s5 * t360;
   const double Np5_c6_y = s5 * t361 + c5 * t360;
   // link 4, backward pass (c6)
@@ -4547,8 +4555,8 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
   const double Np4_c6_x = s4 * Np6_c6_y + c4 * Np5_c6_x;
   const double Np4_c6_y = s4 * Np5_c6_x - c4 * Np6_c6_y;
   // link 3, backward pass (c6)
-  const double t362 = Np5_c6_y + 0.42 * Fp4_c6_x;
-  const double t363 = Np4_c6_x - 0.42 * Fp5_c6_y;
+  const double t362 = Np5_c6_y + d3 * Fp4_c6_x;
+  const double t363 = Np4_c6_x - d3 * Fp5_c6_y;
   const double Np3_c6_x = c3 * t363 - s3 * t362;
   const double Np3_c6_y = s3 * t363 + c3 * t362;
   // link 2, backward pass (c6)
@@ -4556,8 +4564,8 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
   // column 7: forward pass
   const double dw7_c7_x = w7_y * 0.5;
   const double dw7_c7_y = 0.5 * (t4 - t5);
-  const double a7_c7_x = w7_x * 0.063 + 0.126 * dw7_c7_y;
-  const double a7_c7_y = 0.126 * dw7_c7_x - w7_y * 0.063;
+  const double a7_c7_x = w7_x * 0.063 + d7 * dw7_c7_y;
+  const double a7_c7_y = d7 * dw7_c7_x - w7_y * 0.063;
   // link 7, backward pass (c7)
   const double F7_c7_x = w7_z * pi[36];
   const double F7_c7_y = w7_z * pi[37];
@@ -4569,8 +4577,8 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
   const double N7_c7_z = pi[40] * (dw7_c7_x - dw7_c7_x) + pi[41] * (dw7_c7_y + t364) + pi[36] * a7_c7_y - pi[37] * a7_c7_x;
   const double Fp7_c7_x = s7 * F7_c7_y - c7 * F7_c7_x;
   const double Fp7_c7_y = s7 * F7_c7_x + c7 * F7_c7_y;
-  const double t366 = 0.126 * F7_c7_x;
-  const double t367 = N7_c7_x + 0.126 * F7_c7_y;
+  const double t366 = d7 * F7_c7_x;
+  const double t367 = N7_c7_x + d7 * F7_c7_y;
   const double Np7_c7_x = s7 * (t366 - N7_c7_y) + c7 * t367;
   const double Np7_c7_y = s7 * t367 + c7 * (N7_c7_y - t366);
   // link 6, backward pass (c7)
@@ -4581,8 +4589,8 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
   // link 5, backward pass (c7)
   const double Fp5_c7_x = s5 * Fp7_c7_y + c5 * Fp6_c7_x;
   const double Fp5_c7_y = s5 * Fp6_c7_x - c5 * Fp7_c7_y;
-  const double t368 = Np7_c7_y + 0.4 * Fp6_c7_x;
-  const double t369 = Np6_c7_x + 0.4 * Fp7_c7_y;
+  const double t368 = Np7_c7_y + d5 * Fp6_c7_x;
+  const double t369 = Np6_c7_x + d5 * Fp7_c7_y;
   const double Np5_c7_x = c5 * t369 - s5 * t368;
   const double Np5_c7_y = s5 * t369 + c5 * t368;
   // link 4, backward pass (c7)
@@ -4590,8 +4598,8 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
   const double Np4_c7_x = s4 * Np6_c7_y + c4 * Np5_c7_x;
   const double Np4_c7_y = s4 * Np5_c7_x - c4 * Np6_c7_y;
   // link 3, backward pass (c7)
-  const double t370 = Np5_c7_y + 0.42 * Fp4_c7_x;
-  const double t371 = Np4_c7_x - 0.42 * Fp5_c7_y;
+  const double t370 = Np5_c7_y + d3 * Fp4_c7_x;
+  const double t371 = Np4_c7_x - d3 * Fp5_c7_y;
   const double Np3_c7_x = c3 * t371 - s3 * t370;
   const double Np3_c7_y = s3 * t371 + c3 * t370;
   // link 2, backward pass (c7)
@@ -4684,10 +4692,10 @@ void iiwa_gravity(const double q[7], const double pi[43], double g[7]) {
   const double s7 = std::sin(q[6]);
   const double c7 = std::cos(q[6]);
   // forward pass: accelerations against gravity
-  const double a3_x = s2 * c3 * 9.81;
-  const double a3_z = 9.81 * (s2 * s3);
-  const double a4_x = a3_x * c4 - 9.81 * (c2 * s4);
-  const double a4_z = 9.81 * (c2 * c4) + a3_x * s4;
+  const double a3_x = s2 * c3 * g0;
+  const double a3_z = g0 * (s2 * s3);
+  const double a4_x = a3_x * c4 - g0 * (c2 * s4);
+  const double a4_z = g0 * (c2 * c4) + a3_x * s4;
   const double a5_x = a4_x * c5 - a3_z * s5;
   const double a5_z = a4_x * s5 + a3_z * c5;
   const double a6_x = a4_z * s6 + a5_x * c6;
@@ -4719,13 +4727,13 @@ void iiwa_gravity(const double q[7], const double pi[43], double g[7]) {
   const double Np4_x = s4 * N4_z + c4 * N4_x;
   const double Np4_y = s4 * N4_x - c4 * N4_z;
   // link 3, backward pass
-  const double N3_x = Np4_x + 9.81 * (c2 * pi[9]);
+  const double N3_x = Np4_x + g0 * (c2 * pi[9]);
   const double N3_y = Np4_y + a3_z * pi[8] + a3_x * pi[9];
-  const double N3_z = N4_y - 9.81 * (c2 * pi[8]);
+  const double N3_z = N4_y - g0 * (c2 * pi[8]);
   const double Np3_x = c3 * N3_x - s3 * N3_z;
   const double Np3_y = s3 * N3_x + c3 * N3_z;
   // link 2, backward pass
-  const double N2_y = Np3_y + 9.81 * (s2 * pi[2]) - 9.81 * (c2 * pi[1]);
+  const double N2_y = Np3_y + g0 * (s2 * pi[2]) - g0 * (c2 * pi[1]);
   const double Np2_y = s2 * Np3_x - c2 * N3_y;
   const double t0 = -(N2_y);
   const double t1 = -(N3_y);
@@ -4761,7 +4769,7 @@ void iiwa_position(const double q[7], double x[3]) {
   const double R2_yx = c2 * s1;
   const double R2_yz = s2 * s1;
   // frame 3
-  const double o3_z = c2 * 0.42 + 0.36;
+  const double o3_z = c2 * d3 + d1;
   const double R3_xx = R2_xx * c3 - s1 * s3;
   const double R3_xz = s1 * c3 + R2_xx * s3;
   const double R3_yx = c1 * s3 + R2_yx * c3;
@@ -4776,9 +4784,9 @@ void iiwa_position(const double q[7], double x[3]) {
   const double R4_zx = R3_zx * c4 - c2 * s4;
   const double R4_zz = c2 * c4 + R3_zx * s4;
   // frame 5
-  const double o5_x = R4_xz * 0.4 - R2_xz * 0.42;
-  const double o5_y = R4_yz * 0.4 - R2_yz * 0.42;
-  const double o5_z = o3_z + R4_zz * 0.4;
+  const double o5_x = R4_xz * d5 - R2_xz * d3;
+  const double o5_y = R4_yz * d5 - R2_yz * d3;
+  const double o5_z = o3_z + R4_zz * d5;
   const double R5_xx = R4_xx * c5 - R3_xz * s5;
   const double R5_yx = R3_yz * s5 + R4_yx * c5;
   const double R5_zx = R4_zx * c5 - R3_zz * s5;
@@ -4787,9 +4795,9 @@ void iiwa_position(const double q[7], double x[3]) {
   const double R6_yz = R4_yz * c6 - R5_yx * s6;
   const double R6_zz = R4_zz * c6 - R5_zx * s6;
   // frame 7
-  const double o7_x = o5_x + R6_xz * 0.126;
-  const double o7_y = o5_y + R6_yz * 0.126;
-  const double o7_z = o5_z + R6_zz * 0.126;
+  const double o7_x = o5_x + R6_xz * d7;
+  const double o7_y = o5_y + R6_yz * d7;
+  const double o7_z = o5_z + R6_zz * d7;
   // stores
   x[0] = o7_x;  // x
   x[1] = o7_y;  // y
@@ -4816,7 +4824,7 @@ void iiwa_jacobian(const double q[7], double J[21]) {
   const double R2_yx = c2 * s1;
   const double R2_yz = s2 * s1;
   // frame 3
-  const double o3_z = c2 * 0.42 + 0.36;
+  const double o3_z = c2 * d3 + d1;
   const double R3_xx = R2_xx * c3 - s1 * s3;
   const double R3_xz = s1 * c3 + R2_xx * s3;
   const double R3_yx = c1 * s3 + R2_yx * c3;
@@ -4831,11 +4839,11 @@ void iiwa_jacobian(const double q[7], double J[21]) {
   const double R4_zx = R3_zx * c4 - c2 * s4;
   const double R4_zz = c2 * c4 + R3_zx * s4;
   // frame 5
-  const double t0 = R2_xz * 0.42;
-  const double o5_x = R4_xz * 0.4 - t0;
-  const double t1 = R2_yz * 0.42;
-  const double o5_y = R4_yz * 0.4 - t1;
-  const double o5_z = o3_z + R4_zz * 0.4;
+  const double t0 = R2_xz * d3;
+  const double o5_x = R4_xz * d5 - t0;
+  const double t1 = R2_yz * d3;
+  const double o5_y = R4_yz * d5 - t1;
+  const double o5_z = o3_z + R4_zz * d5;
   const double R5_xx = R4_xx * c5 - R3_xz * s5;
   const double R5_xz = R4_xx * s5 + R3_xz * c5;
   const double R5_yx = R3_yz * s5 + R4_yx * c5;
@@ -4847,13 +4855,13 @@ void iiwa_jacobian(const double q[7], double J[21]) {
   const double R6_yz = R4_yz * c6 - R5_yx * s6;
   const double R6_zz = R4_zz * c6 - R5_zx * s6;
   // frame 7
-  const double o7_x = o5_x + R6_xz * 0.126;
-  const double o7_y = o5_y + R6_yz * 0.126;
-  const double o7_z = o5_z + R6_zz * 0.126;
+  const double o7_x = o5_x + R6_xz * d7;
+  const double o7_y = o5_y + R6_yz * d7;
+  const double o7_z = o5_z + R6_zz * d7;
   const double t2 = -(o7_y);
-  const double t3 = 0.36 - o7_z;
+  const double t3 = d1 - o7_z;
   const double t4 = c1 * t3;
-  const double t5 = -(R2_yz * (o7_z - 0.36) + c2 * o7_y);
+  const double t5 = -(R2_yz * (o7_z - d1) + c2 * o7_y);
   const double t6 = o7_z - o3_z;
   const double t7 = t1 + o7_y;
   const double t8 = R3_yz * t6 + R3_zz * t7;
@@ -4924,7 +4932,7 @@ void iiwa_jacobian_dot_times(const double q[7], const double qd[7], const double
   const double R2_yx = c2 * s1;
   const double R2_yz = s2 * s1;
   // frame 3
-  const double o3_z = c2 * 0.42 + 0.36;
+  const double o3_z = c2 * d3 + d1;
   const double R3_xx = R2_xx * c3 - s1 * s3;
   const double R3_xz = s1 * c3 + R2_xx * s3;
   const double R3_yx = c1 * s3 + R2_yx * c3;
@@ -4939,11 +4947,11 @@ void iiwa_jacobian_dot_times(const double q[7], const double qd[7], const double
   const double R4_zx = R3_zx * c4 - c2 * s4;
   const double R4_zz = c2 * c4 + R3_zx * s4;
   // frame 5
-  const double t0 = R2_xz * 0.42;
-  const double o5_x = R4_xz * 0.4 - t0;
-  const double t1 = R2_yz * 0.42;
-  const double o5_y = R4_yz * 0.4 - t1;
-  const double o5_z = o3_z + R4_zz * 0.4;
+  const double t0 = R2_xz * d3;
+  const double o5_x = R4_xz * d5 - t0;
+  const double t1 = R2_yz * d3;
+  const double o5_y = R4_yz * d5 - t1;
+  const double o5_z = o3_z + R4_zz * d5;
   const double R5_xx = R4_xx * c5 - R3_xz * s5;
   const double R5_xz = R4_xx * s5 + R3_xz * c5;
   const double R5_yx = R3_yz * s5 + R4_yx * c5;
@@ -4955,18 +4963,18 @@ void iiwa_jacobian_dot_times(const double q[7], const double qd[7], const double
   const double R6_yz = R4_yz * c6 - R5_yx * s6;
   const double R6_zz = R4_zz * c6 - R5_zx * s6;
   // frame 7
-  const double o7_x = o5_x + R6_xz * 0.126;
-  const double o7_y = o5_y + R6_yz * 0.126;
-  const double o7_z = o5_z + R6_zz * 0.126;
+  const double o7_x = o5_x + R6_xz * d7;
+  const double o7_y = o5_y + R6_yz * d7;
+  const double o7_z = o5_z + R6_zz * d7;
   // angular velocities and origin velocities in frame 0
   const double w0_2_x = s1 * qd[1];
   const double w0_2_y = c1 * qd[1];
   const double w0_3_x = w0_2_x - R2_xz * qd[2];
   const double w0_3_y = w0_2_y + R2_yz * qd[2];
   const double w0_3_z = qd[0] + c2 * qd[2];
-  const double od0_3_x = 0.42 * (R2_yz * w0_3_z) - w0_3_y * (o3_z - 0.36);
-  const double od0_3_y = w0_3_x * (0.36 - o3_z) - 0.42 * (R2_xz * w0_3_z);
-  const double od0_3_z = 0.42 * (R2_xz * w0_3_y + R2_yz * w0_3_x);
+  const double od0_3_x = d3 * (R2_yz * w0_3_z) - w0_3_y * (o3_z - d1);
+  const double od0_3_y = w0_3_x * (d1 - o3_z) - d3 * (R2_xz * w0_3_z);
+  const double od0_3_z = d3 * (R2_xz * w0_3_y + R2_yz * w0_3_x);
   const double w0_4_x = w0_3_x - R3_xz * qd[3];
   const double w0_4_y = R3_yz * qd[3] - w0_3_y;
   const double w0_4_z = w0_3_z - R3_zz * qd[3];
@@ -5008,8 +5016,8 @@ void iiwa_jacobian_dot_times(const double q[7], const double qd[7], const double
   const double t22 = od0_5_y - od0_7_y;
   const double t23 = w0_6_y * t8;
   const double t24 = w0_6_z * t4;
-  const double t25 = 0.36 - o7_z;
-  const double t26 = o7_z - 0.36;
+  const double t25 = d1 - o7_z;
+  const double t26 = o7_z - d1;
   const double t27 = qd[0] * t26;
   const double t28 = o7_y * w0_2_y;
   const double t29 = v[3] * (R3_yz * (t14 - w0_3_x * t10) - R3_zz * (w0_3_x * t15 + t16) - R3_xz * (t13 - t11)) + v[4] * (R4_xz * (t17 + t18) + R4_yz * (t14 - w0_4_x * t10) + R4_zz * (t16 + w0_4_x * t15)) + v[5] * (R5_xz * (t19 + t20) + R5_yz * (w0_5_x * t5 + t21) + R5_zz * (w0_5_x * t6 + t22)) + v[6] * (R6_xz * (t23 + t24) + R6_yz * (t21 + w0_6_x * t5) + R6_zz * (t22 + w0_6_x * t6)) + v[2] * (c2 * (w0_2_x * t25 - od0_7_y) - (R2_xz * (t27 - t28) + R2_yz * (od0_7_z - o7_y * w0_2_x))) + v[1] * (qd[0] * (s1 * t26) - c1 * od0_7_z) - od0_7_y * v[0];
@@ -5054,7 +5062,7 @@ void iiwa_geometric_jacobian(const double q[7], double J[42]) {
   const double R2_yx = c2 * s1;
   const double R2_yz = s2 * s1;
   // frame 3
-  const double o3_z = c2 * 0.42 + 0.36;
+  const double o3_z = c2 * d3 + d1;
   const double R3_xx = R2_xx * c3 - s1 * s3;
   const double R3_xz = s1 * c3 + R2_xx * s3;
   const double R3_yx = c1 * s3 + R2_yx * c3;
@@ -5069,11 +5077,11 @@ void iiwa_geometric_jacobian(const double q[7], double J[42]) {
   const double R4_zx = R3_zx * c4 - c2 * s4;
   const double R4_zz = c2 * c4 + R3_zx * s4;
   // frame 5
-  const double t0 = R2_xz * 0.42;
-  const double o5_x = R4_xz * 0.4 - t0;
-  const double t1 = R2_yz * 0.42;
-  const double o5_y = R4_yz * 0.4 - t1;
-  const double o5_z = o3_z + R4_zz * 0.4;
+  const double t0 = R2_xz * d3;
+  const double o5_x = R4_xz * d5 - t0;
+  const double t1 = R2_yz * d3;
+  const double o5_y = R4_yz * d5 - t1;
+  const double o5_z = o3_z + R4_zz * d5;
   const double R5_xx = R4_xx * c5 - R3_xz * s5;
   const double R5_xz = R4_xx * s5 + R3_xz * c5;
   const double R5_yx = R3_yz * s5 + R4_yx * c5;
@@ -5085,13 +5093,13 @@ void iiwa_geometric_jacobian(const double q[7], double J[42]) {
   const double R6_yz = R4_yz * c6 - R5_yx * s6;
   const double R6_zz = R4_zz * c6 - R5_zx * s6;
   // frame 7
-  const double o7_x = o5_x + R6_xz * 0.126;
-  const double o7_y = o5_y + R6_yz * 0.126;
-  const double o7_z = o5_z + R6_zz * 0.126;
+  const double o7_x = o5_x + R6_xz * d7;
+  const double o7_y = o5_y + R6_yz * d7;
+  const double o7_z = o5_z + R6_zz * d7;
   const double t2 = -(o7_y);
-  const double t3 = 0.36 - o7_z;
+  const double t3 = d1 - o7_z;
   const double t4 = c1 * t3;
-  const double t5 = -(R2_yz * (o7_z - 0.36) + c2 * o7_y);
+  const double t5 = -(R2_yz * (o7_z - d1) + c2 * o7_y);
   const double t6 = o7_z - o3_z;
   const double t7 = t1 + o7_y;
   const double t8 = R3_yz * t6 + R3_zz * t7;

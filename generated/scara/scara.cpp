@@ -57,6 +57,13 @@
 
 #include <cmath>
 
+namespace {
+// The constants of scara.yaml, named once.
+constexpr double a1 = 0.4;
+constexpr double d1 = 0.35;
+constexpr double d4 = 0.05;
+constexpr double g0 = 9.81;
+}  // namespace
 const char* const scara_base_parameter_names[15] = {"pi1", "pi2", "pi3", "pi4", "pi5", "pi6", "pi7", "pi8", "pi9", "pi10", "pi11", "pi12", "pi13", "pi14", "pi15"};
 const char* const scara_standard_parameter_names[47] = {"m1", "mx1", "my1", "mz1", "Ixx1", "Ixy1", "Ixz1", "Iyy1", "Iyz1", "Izz1", "m2", "mx2", "my2", "mz2", "Ixx2", "Ixy2", "Ixz2", "Iyy2", "Iyz2", "Izz2", "m3", "mx3", "my3", "mz3", "Ixx3", "Ixy3", "Ixz3", "Iyy3", "Iyz3", "Izz3", "m4", "mx4", "my4", "mz4", "Ixx4", "Ixy4", "Ixz4", "Iyy4", "Iyz4", "Izz4", "fv1", "fc1", "fv2", "fc2", "fv3", "fc3", "fv4"};
 
@@ -73,25 +80,25 @@ void scara_regressor(const double q[4], const double qd[4], const double sigma[4
   const double ws2_z = sigma[0] + sigma[1];
   const double ws4_z = sigma[3] - ws2_z;
   // forward pass: angular and linear accelerations of every link
-  const double a1_x = qd[0] * sigma[0] * 0.4;
+  const double a1_x = qd[0] * sigma[0] * a1;
   const double dw2_z = sigmad[0] + sigmad[1];
   const double t0 = wq2_z * ws2_z;
   const double t1 = t0 * 0.25;
-  const double a2_x = 0.4 * (sigmad[0] * s2) - a1_x * c2 - t1;
+  const double a2_x = a1 * (sigmad[0] * s2) - a1_x * c2 - t1;
   const double t2 = dw2_z * 0.25;
-  const double a2_y = 0.4 * (sigmad[0] * c2) + a1_x * s2 + t2;
-  const double a3_z = sigmad[2] - 9.81;
+  const double a2_y = a1 * (sigmad[0] * c2) + a1_x * s2 + t2;
+  const double a3_z = sigmad[2] - g0;
   const double dw4_z = sigmad[3] - dw2_z;
   const double a4_x = a2_x * c4 - a2_y * s4;
   const double a4_y = a2_x * s4 + a2_y * c4;
   // link 2: unit motions of joints 1..2 seen from link 2
-  const double Sv1_2_y = 0.25 + 0.4 * c2;
+  const double Sv1_2_y = 0.25 + a1 * c2;
   // link 4: unit motions of joints 1..4 seen from link 4
-  const double Sv1_4_x = 0.4 * (s2 * c4) - s4 * Sv1_2_y;
-  const double Sv1_4_y = 0.4 * (s2 * s4) + c4 * Sv1_2_y;
-  const double t3 = a2_y + dw2_z * Sv1_2_y - 0.4 * (ws2_z * (wq2_z * s2));
-  const double t4 = a2_x + 0.4 * (dw2_z * s2) + t0 * Sv1_2_y;
-  const double t5 = 0.4 * (s2 * a2_x) + a2_y * Sv1_2_y;
+  const double Sv1_4_x = a1 * (s2 * c4) - s4 * Sv1_2_y;
+  const double Sv1_4_y = a1 * (s2 * s4) + c4 * Sv1_2_y;
+  const double t3 = a2_y + dw2_z * Sv1_2_y - a1 * (ws2_z * (wq2_z * s2));
+  const double t4 = a2_x + a1 * (dw2_z * s2) + t0 * Sv1_2_y;
+  const double t5 = a1 * (s2 * a2_x) + a2_y * Sv1_2_y;
   const double t6 = wq4_z * ws4_z;
   const double t7 = a4_y - (Sv1_4_x * t6 + dw4_z * Sv1_4_y);
   const double t8 = a4_x + Sv1_4_y * t6 - dw4_z * Sv1_4_x;
@@ -176,25 +183,25 @@ void scara_regressor_id(const double q[4], const double qd[4], const double qdd[
   const double w2_z = qd[0] + qd[1];
   const double w4_z = qd[3] - w2_z;
   // forward pass: angular and linear accelerations of every link
-  const double a1_x = qd[0] * qd[0] * 0.4;
+  const double a1_x = qd[0] * qd[0] * a1;
   const double dw2_z = qdd[0] + qdd[1];
   const double t0 = w2_z * w2_z;
   const double t1 = t0 * 0.25;
-  const double a2_x = 0.4 * (qdd[0] * s2) - a1_x * c2 - t1;
+  const double a2_x = a1 * (qdd[0] * s2) - a1_x * c2 - t1;
   const double t2 = dw2_z * 0.25;
-  const double a2_y = 0.4 * (qdd[0] * c2) + a1_x * s2 + t2;
-  const double a3_z = qdd[2] - 9.81;
+  const double a2_y = a1 * (qdd[0] * c2) + a1_x * s2 + t2;
+  const double a3_z = qdd[2] - g0;
   const double dw4_z = qdd[3] - dw2_z;
   const double a4_x = a2_x * c4 - a2_y * s4;
   const double a4_y = a2_x * s4 + a2_y * c4;
   // link 2: unit motions of joints 1..2 seen from link 2
-  const double Sv1_2_y = 0.25 + 0.4 * c2;
+  const double Sv1_2_y = 0.25 + a1 * c2;
   // link 4: unit motions of joints 1..4 seen from link 4
-  const double Sv1_4_x = 0.4 * (s2 * c4) - s4 * Sv1_2_y;
-  const double Sv1_4_y = 0.4 * (s2 * s4) + c4 * Sv1_2_y;
-  const double t3 = a2_y + dw2_z * Sv1_2_y - 0.4 * (w2_z * (w2_z * s2));
-  const double t4 = a2_x + 0.4 * (dw2_z * s2) + t0 * Sv1_2_y;
-  const double t5 = 0.4 * (s2 * a2_x) + a2_y * Sv1_2_y;
+  const double Sv1_4_x = a1 * (s2 * c4) - s4 * Sv1_2_y;
+  const double Sv1_4_y = a1 * (s2 * s4) + c4 * Sv1_2_y;
+  const double t3 = a2_y + dw2_z * Sv1_2_y - a1 * (w2_z * (w2_z * s2));
+  const double t4 = a2_x + a1 * (dw2_z * s2) + t0 * Sv1_2_y;
+  const double t5 = a1 * (s2 * a2_x) + a2_y * Sv1_2_y;
   const double t6 = w4_z * w4_z;
   const double t7 = a4_y - (Sv1_4_x * t6 + dw4_z * Sv1_4_y);
   const double t8 = a4_x + Sv1_4_y * t6 - dw4_z * Sv1_4_x;
@@ -282,28 +289,28 @@ void scara_regressor_std(const double q[4], const double qd[4], const double sig
   const double ws2_z = sigma[0] + sigma[1];
   const double ws4_z = sigma[3] - ws2_z;
   // forward pass: angular and linear accelerations of every link
-  const double a1_x = qd[0] * sigma[0] * 0.4;
+  const double a1_x = qd[0] * sigma[0] * a1;
   const double dw2_z = sigmad[0] + sigmad[1];
   const double t0 = wq2_z * ws2_z;
   const double t1 = t0 * 0.25;
-  const double a2_x = 0.4 * (sigmad[0] * s2) - a1_x * c2 - t1;
+  const double a2_x = a1 * (sigmad[0] * s2) - a1_x * c2 - t1;
   const double t2 = dw2_z * 0.25;
-  const double a2_y = 0.4 * (sigmad[0] * c2) + a1_x * s2 + t2;
-  const double a3_z = sigmad[2] - 9.81;
+  const double a2_y = a1 * (sigmad[0] * c2) + a1_x * s2 + t2;
+  const double a3_z = sigmad[2] - g0;
   const double dw4_z = sigmad[3] - dw2_z;
   const double a4_x = a2_x * c4 - a2_y * s4;
   const double a4_y = a2_x * s4 + a2_y * c4;
   // link 2: unit motions of joints 1..2 seen from link 2
-  const double Sv1_2_y = 0.25 + 0.4 * c2;
+  const double Sv1_2_y = 0.25 + a1 * c2;
   // link 4: unit motions of joints 1..4 seen from link 4
-  const double Sv1_4_x = 0.4 * (s2 * c4) - s4 * Sv1_2_y;
-  const double Sv1_4_y = 0.4 * (s2 * s4) + c4 * Sv1_2_y;
+  const double Sv1_4_x = a1 * (s2 * c4) - s4 * Sv1_2_y;
+  const double Sv1_4_y = a1 * (s2 * s4) + c4 * Sv1_2_y;
   const double t3 = sigmad[0] * 0.16;
   const double t4 = sigmad[0] * 0.8;
   const double t5 = a1_x - a1_x;
-  const double t6 = 0.4 * (s2 * a2_x) + a2_y * Sv1_2_y;
-  const double t7 = a2_y + dw2_z * Sv1_2_y - 0.4 * (ws2_z * (wq2_z * s2));
-  const double t8 = a2_x + 0.4 * (dw2_z * s2) + t0 * Sv1_2_y;
+  const double t6 = a1 * (s2 * a2_x) + a2_y * Sv1_2_y;
+  const double t7 = a2_y + dw2_z * Sv1_2_y - a1 * (ws2_z * (wq2_z * s2));
+  const double t8 = a2_x + a1 * (dw2_z * s2) + t0 * Sv1_2_y;
   const double t9 = a4_x * Sv1_4_x + a4_y * Sv1_4_y;
   const double t10 = wq4_z * ws4_z;
   const double t11 = a4_y - (Sv1_4_x * t10 + dw4_z * Sv1_4_y);
@@ -518,11 +525,11 @@ void scara_inverse_dynamics(const double q[4], const double qd[4], const double 
   const double w2_z = qd[0] + qd[1];
   const double w4_z = qd[3] - w2_z;
   // forward pass
-  const double a1_x = qd[0] * qd[0] * 0.4;
+  const double a1_x = qd[0] * qd[0] * a1;
   const double dw2_z = qdd[0] + qdd[1];
-  const double a2_x = 0.4 * (qdd[0] * s2) - a1_x * c2 - w2_z * w2_z * 0.25;
-  const double a2_y = 0.4 * (qdd[0] * c2) + a1_x * s2 + dw2_z * 0.25;
-  const double a3_z = qdd[2] - 9.81;
+  const double a2_x = a1 * (qdd[0] * s2) - a1_x * c2 - w2_z * w2_z * 0.25;
+  const double a2_y = a1 * (qdd[0] * c2) + a1_x * s2 + dw2_z * 0.25;
+  const double a3_z = qdd[2] - g0;
   const double dw4_z = qdd[3] - dw2_z;
   const double a4_x = a2_x * c4 - a2_y * s4;
   const double a4_y = a2_x * s4 + a2_y * c4;
@@ -544,7 +551,7 @@ void scara_inverse_dynamics(const double q[4], const double qd[4], const double 
   const double Np2_z = N2_z + 0.25 * F2_y;
   // link 1, backward pass
   const double N1_z = qdd[0] * pi[0] - Np2_z;
-  const double t0 = N1_z + qd[0] * pi[8] + pi[9] * (qd[0] > 0.0 ? 1.0 : (qd[0] < 0.0 ? -1.0 : 0.0)) + 0.4 * Fp2_y;
+  const double t0 = N1_z + qd[0] * pi[8] + pi[9] * (qd[0] > 0.0 ? 1.0 : (qd[0] < 0.0 ? -1.0 : 0.0)) + a1 * Fp2_y;
   const double t1 = qd[1] * pi[10] + pi[11] * (qd[1] > 0.0 ? 1.0 : (qd[1] < 0.0 ? -1.0 : 0.0)) - Np2_z;
   const double t2 = F3_z + qd[2] * pi[12] + pi[13] * (qd[2] > 0.0 ? 1.0 : (qd[2] < 0.0 ? -1.0 : 0.0));
   const double t3 = N4_z + qd[3] * pi[14];
@@ -567,11 +574,11 @@ void scara_regressor_times(const double q[4], const double qd[4], const double s
   const double ws2_z = sigma[0] + sigma[1];
   const double ws4_z = sigma[3] - ws2_z;
   // forward pass
-  const double a1_x = qd[0] * sigma[0] * 0.4;
+  const double a1_x = qd[0] * sigma[0] * a1;
   const double dw2_z = sigmad[0] + sigmad[1];
-  const double a2_x = 0.4 * (sigmad[0] * s2) - a1_x * c2 - wq2_z * ws2_z * 0.25;
-  const double a2_y = 0.4 * (sigmad[0] * c2) + a1_x * s2 + dw2_z * 0.25;
-  const double a3_z = sigmad[2] - 9.81;
+  const double a2_x = a1 * (sigmad[0] * s2) - a1_x * c2 - wq2_z * ws2_z * 0.25;
+  const double a2_y = a1 * (sigmad[0] * c2) + a1_x * s2 + dw2_z * 0.25;
+  const double a3_z = sigmad[2] - g0;
   const double dw4_z = sigmad[3] - dw2_z;
   const double a4_x = a2_x * c4 - a2_y * s4;
   const double a4_y = a2_x * s4 + a2_y * c4;
@@ -593,7 +600,7 @@ void scara_regressor_times(const double q[4], const double qd[4], const double s
   const double Np2_z = N2_z + 0.25 * F2_y;
   // link 1, backward pass
   const double N1_z = sigmad[0] * pi[0] - Np2_z;
-  const double t0 = N1_z + sigma[0] * pi[8] + pi[9] * (qd[0] > 0.0 ? 1.0 : (qd[0] < 0.0 ? -1.0 : 0.0)) + 0.4 * Fp2_y;
+  const double t0 = N1_z + sigma[0] * pi[8] + pi[9] * (qd[0] > 0.0 ? 1.0 : (qd[0] < 0.0 ? -1.0 : 0.0)) + a1 * Fp2_y;
   const double t1 = sigma[1] * pi[10] + pi[11] * (qd[1] > 0.0 ? 1.0 : (qd[1] < 0.0 ? -1.0 : 0.0)) - Np2_z;
   const double t2 = F3_z + sigma[2] * pi[12] + pi[13] * (qd[2] > 0.0 ? 1.0 : (qd[2] < 0.0 ? -1.0 : 0.0));
   const double t3 = N4_z + sigma[3] * pi[14];
@@ -617,19 +624,19 @@ void scara_regressor_transpose_times(const double q[4], const double qd[4], cons
   const double ws2_z = sigma[0] + sigma[1];
   const double ws4_z = sigma[3] - ws2_z;
   // forward pass: angular and linear accelerations of every link
-  const double a1_x = qd[0] * sigma[0] * 0.4;
+  const double a1_x = qd[0] * sigma[0] * a1;
   const double dw2_z = sigmad[0] + sigmad[1];
   const double t0 = wq2_z * ws2_z;
-  const double a2_x = 0.4 * (sigmad[0] * s2) - a1_x * c2 - t0 * 0.25;
-  const double a2_y = 0.4 * (sigmad[0] * c2) + a1_x * s2 + dw2_z * 0.25;
-  const double a3_z = sigmad[2] - 9.81;
+  const double a2_x = a1 * (sigmad[0] * s2) - a1_x * c2 - t0 * 0.25;
+  const double a2_y = a1 * (sigmad[0] * c2) + a1_x * s2 + dw2_z * 0.25;
+  const double a3_z = sigmad[2] - g0;
   const double dw4_z = sigmad[3] - dw2_z;
   const double a4_x = a2_x * c4 - a2_y * s4;
   const double a4_y = a2_x * s4 + a2_y * c4;
   // velocities of every link for joint rates v
   const double Wv2_z = v[0] + v[1];
-  const double Vv2_x = 0.4 * (s2 * v[0]);
-  const double Vv2_y = 0.4 * (c2 * v[0]) + 0.25 * Wv2_z;
+  const double Vv2_x = a1 * (s2 * v[0]);
+  const double Vv2_y = a1 * (c2 * v[0]) + 0.25 * Wv2_z;
   const double Wv4_z = v[3] - Wv2_z;
   const double Vv4_x = c4 * Vv2_x - s4 * Vv2_y;
   const double Vv4_y = s4 * Vv2_x + c4 * Vv2_y;
@@ -713,11 +720,11 @@ void scara_mass_matrix(const double q[4], const double pi[15], double B[16]) {
   const double B1_n0_z = Ic1_zz + pi[4] * 0.16 + Hc1_x * 0.8;
   // column 2: unit acceleration of joint 2
   const double B2_n1_z = Ic2_zz + t0 + t1;
-  const double B2_n0_z = B2_n1_z + Hc1_x * 0.4;
+  const double B2_n0_z = B2_n1_z + Hc1_x * a1;
   // column 4: unit acceleration of joint 4
   const double B4_f1_y = Hc3_y * s2 + Hc3_x * c2;
   const double B4_n1_z = pi[7] + Hc3_x * 0.25;
-  const double B4_n0_z = B4_n1_z + 0.4 * B4_f1_y;
+  const double B4_n0_z = B4_n1_z + a1 * B4_f1_y;
   const double t2 = -(B4_n0_z);
   const double t3 = -(B4_n1_z);
   // stores
@@ -749,8 +756,8 @@ void scara_coriolis_matrix(const double q[4], const double qd[4], const double p
   const double w2_z = qd[0] + qd[1];
   const double w4_z = qd[3] - w2_z;
   // column 1: forward pass
-  const double a2_c1_x = qd[0] * c2 * 0.4 + w2_z * 0.25;
-  const double a2_c1_y = 0.4 * (qd[0] * s2);
+  const double a2_c1_x = qd[0] * c2 * a1 + w2_z * 0.25;
+  const double a2_c1_y = a1 * (qd[0] * s2);
   const double a4_c1_x = a2_c1_y * s4 + a2_c1_x * c4;
   const double a4_c1_y = a2_c1_x * s4 - a2_c1_y * c4;
   // link 4, backward pass (c1)
@@ -789,10 +796,10 @@ void scara_coriolis_matrix(const double q[4], const double qd[4], const double p
   const double Fp4_c4_x = t0 - t1;
   // link 2, backward pass (c4)
   const double Fp2_c4_y = s2 * Fp4_c4_x + c2 * Fp4_c1_y;
-  const double t4 = 0.4 * Fp2_c1_y - Np2_c1_z;
-  const double t5 = 0.4 * Fp2_c2_y - Np2_c2_z;
+  const double t4 = a1 * Fp2_c1_y - Np2_c1_z;
+  const double t5 = a1 * Fp2_c2_y - Np2_c2_z;
   const double t6 = 0.25 * Fp4_c1_y;
-  const double t7 = t6 + 0.4 * Fp2_c4_y;
+  const double t7 = t6 + a1 * Fp2_c4_y;
   const double t8 = -(Np2_c1_z);
   const double t9 = -(Np2_c2_z);
   // stores
@@ -816,7 +823,7 @@ void scara_coriolis_matrix(const double q[4], const double qd[4], const double p
 
 // gravity
 void scara_gravity(const double q[4], const double pi[15], double g[4]) {
-  const double t0 = -(9.81 * pi[4]);
+  const double t0 = -(g0 * pi[4]);
   g[0] = 0.0;  // joint 1
   g[1] = 0.0;  // joint 2
   g[2] = t0;  // joint 3
@@ -830,13 +837,13 @@ void scara_position(const double q[4], double x[3]) {
   const double s2 = std::sin(q[1]);
   const double c2 = std::cos(q[1]);
   // frame 2
-  const double t0 = c2 * 0.25 + 0.4;
+  const double t0 = c2 * 0.25 + a1;
   const double o2_x = c1 * t0 - 0.25 * (s1 * s2);
   const double o2_y = t0 * s1 + 0.25 * (c1 * s2);
   // frame 3
-  const double o3_z = 0.35 - q[2];
+  const double o3_z = d1 - q[2];
   // frame 4
-  const double o4_z = o3_z - 0.05;
+  const double o4_z = o3_z - d4;
   // stores
   x[0] = o2_x;  // x
   x[1] = o2_y;  // y
@@ -850,12 +857,12 @@ void scara_jacobian(const double q[4], double J[12]) {
   const double s2 = std::sin(q[1]);
   const double c2 = std::cos(q[1]);
   // frame 2
-  const double t0 = c2 * 0.25 + 0.4;
+  const double t0 = c2 * 0.25 + a1;
   const double o2_x = c1 * t0 - 0.25 * (s1 * s2);
   const double o2_y = t0 * s1 + 0.25 * (c1 * s2);
   const double t1 = -(o2_y);
-  const double t2 = 0.4 * s1 - o2_y;
-  const double t3 = o2_x - c1 * 0.4;
+  const double t2 = a1 * s1 - o2_y;
+  const double t3 = o2_x - c1 * a1;
   const double t4 = -(1.0);
   // stores
   J[0] = t1;  // row 1, joint 1
@@ -879,15 +886,15 @@ void scara_jacobian_dot_times(const double q[4], const double qd[4], const doubl
   const double s2 = std::sin(q[1]);
   const double c2 = std::cos(q[1]);
   // frame 2
-  const double t0 = c2 * 0.25 + 0.4;
+  const double t0 = c2 * 0.25 + a1;
   const double o2_x = c1 * t0 - 0.25 * (s1 * s2);
   const double o2_y = t0 * s1 + 0.25 * (c1 * s2);
   // angular velocities and origin velocities in frame 0
-  const double od0_1_x = 0.4 * (s1 * qd[0]);
-  const double od0_1_y = 0.4 * (c1 * qd[0]);
+  const double od0_1_x = a1 * (s1 * qd[0]);
+  const double od0_1_y = a1 * (c1 * qd[0]);
   const double w0_2_z = qd[0] + qd[1];
-  const double od0_2_x = w0_2_z * (0.4 * s1 - o2_y) - od0_1_x;
-  const double od0_2_y = od0_1_y + w0_2_z * (o2_x - c1 * 0.4);
+  const double od0_2_x = w0_2_z * (a1 * s1 - o2_y) - od0_1_x;
+  const double od0_2_y = od0_1_y + w0_2_z * (o2_x - c1 * a1);
   const double t1 = v[1] * (od0_1_y - od0_2_y) - od0_2_y * v[0];
   const double t2 = v[1] * (od0_1_x + od0_2_x) + od0_2_x * v[0];
   // stores
@@ -903,12 +910,12 @@ void scara_geometric_jacobian(const double q[4], double J[24]) {
   const double s2 = std::sin(q[1]);
   const double c2 = std::cos(q[1]);
   // frame 2
-  const double t0 = c2 * 0.25 + 0.4;
+  const double t0 = c2 * 0.25 + a1;
   const double o2_x = c1 * t0 - 0.25 * (s1 * s2);
   const double o2_y = t0 * s1 + 0.25 * (c1 * s2);
   const double t1 = -(o2_y);
-  const double t2 = 0.4 * s1 - o2_y;
-  const double t3 = o2_x - c1 * 0.4;
+  const double t2 = a1 * s1 - o2_y;
+  const double t3 = o2_x - c1 * a1;
   const double t4 = -(1.0);
   // stores
   J[0] = t1;  // row 1, joint 1
@@ -992,5 +999,5 @@ void scara_nominal_standard_parameters(double theta[47]) {
   theta[43] = 1.1;  // fc2
   theta[44] = 8.0;  // fv3
   theta[45] = 6.0;  // fc3
-  theta[46] = 0.05;  // fv4
+  theta[46] = d4;  // fv4
 }

@@ -71,6 +71,14 @@
 
 #include <cmath>
 
+namespace {
+// The constants of smart3.yaml, named once.
+constexpr double a2 = 0.7;
+constexpr double a3 = 0.8;
+constexpr double kr1 = 100.0;
+constexpr double kr3 = 60.0;
+constexpr double g0 = 9.81;
+}  // namespace
 const char* const smart3_base_parameter_names[16] = {"pi1", "pi2", "pi3", "pi4", "pi5", "pi6", "pi7", "pi8", "pi9", "pi10", "pi11", "pi12", "pi13", "pi14", "pi15", "pi16"};
 const char* const smart3_standard_parameter_names[33] = {"m1", "mx1", "my1", "mz1", "Ixx1", "Ixy1", "Ixz1", "Iyy1", "Iyz1", "Izz1", "m2", "mx2", "my2", "mz2", "Ixx2", "Ixy2", "Ixz2", "Iyy2", "Iyz2", "Izz2", "m3", "mx3", "my3", "mz3", "Ixx3", "Ixy3", "Ixz3", "Iyy3", "Iyz3", "Izz3", "Im1", "Im2", "Im3"};
 
@@ -97,16 +105,16 @@ void smart3_regressor(const double q[3], const double qd[3], const double sigma[
   const double dw2_x = c2 * t0 + s2 * sigmad[0];
   const double dw2_y = s2 * t0 - c2 * sigmad[0];
   const double t1 = qd[1] * sigma[1];
-  const double t2 = s2 * 9.81;
+  const double t2 = s2 * g0;
   const double t3 = wq2_y * ws2_y;
-  const double a2_x = t1 * 0.7 + t2 + 0.7 * t3;
-  const double t4 = c2 * 9.81;
+  const double a2_x = t1 * a2 + t2 + a2 * t3;
+  const double t4 = c2 * g0;
   const double t5 = wq2_x * ws2_y;
   const double t6 = wq2_y * ws2_x;
-  const double a2_y = 0.7 * sigmad[1] - t4 + t5 * 0.35 + 0.35 * t6;
+  const double a2_y = a2 * sigmad[1] - t4 + t5 * 0.35 + 0.35 * t6;
   const double t7 = qd[1] * ws2_x;
   const double t8 = wq2_x * sigma[1];
-  const double a2_z = 0.35 * t7 + 0.35 * t8 + dw2_y * 0.7;
+  const double a2_z = 0.35 * t7 + 0.35 * t8 + dw2_y * a2;
   const double t9 = dw2_y + 0.5 * (qd[2] * ws2_x) + 0.5 * (wq2_x * sigma[2]);
   const double t10 = dw2_x + 0.5 * (qd[2] * ws2_y) + 0.5 * (wq2_y * sigma[2]);
   const double dw3_x = s3 * t9 - c3 * t10;
@@ -124,10 +132,10 @@ void smart3_regressor(const double q[3], const double qd[3], const double sigma[
   const double Sw1_3_x = s2 * c3 + c2 * s3;
   const double t19 = s2 * s3;
   const double Sw1_3_z = c2 * c3 - t19;
-  const double Sv1_3_y = c2 * (0.7 + c3 * 0.8) - 0.8 * t19;
-  const double Sv2_3_z = 0.8 + c3 * 0.7;
-  const double Svref1_3_y = Sv1_3_y - 0.8 * Sw1_3_z;
-  const double Svref2_3_z = 0.8 - Sv2_3_z;
+  const double Sv1_3_y = c2 * (a2 + c3 * a3) - a3 * t19;
+  const double Sv2_3_z = a3 + c3 * a2;
+  const double Svref1_3_y = Sv1_3_y - a3 * Sw1_3_z;
+  const double Svref2_3_z = a3 - Sv2_3_z;
   const double t20 = c2 * (0.5 * (t7 + t8)) + s2 * dw2_x;
   const double t21 = 0.5 * t5;
   const double t22 = 0.5 * t6;
@@ -153,20 +161,20 @@ void smart3_regressor(const double q[3], const double qd[3], const double sigma[
   const double t42 = Sw1_3_x * t34 + Sw1_3_z * (dw3_x - t36);
   const double t43 = 0.5 * (wq3_y * (ws3_z * Sw1_3_x - ws3_x * Sw1_3_z) + ws3_y * (wq3_z * Sw1_3_x - wq3_x * Sw1_3_z));
   const double t44 = Sw1_3_z * (dw3_y - t38) - Sw1_3_x * (t12 - t13);
-  const double t45 = (qd[2] * t25 + sigma[2] * t26) * 3e+01;
+  const double t45 = (qd[2] * t25 + sigma[2] * t26) * 30.0;
   const double t46 = -(t4);
   const double t47 = -(0.5 * (t5 + t6));
   const double t48 = t30 - dw2_x;
   const double t49 = -(0.5 * (t17 + t18));
   const double t50 = t23 - t3;
   const double t51 = dw2_y - t29;
-  const double t52 = t16 - s3 * (0.7 * (t12 + t13)) - Svref2_3_z * t39;
-  const double t53 = s3 * (0.7 * dw3_y - (0.35 * t17 + 0.35 * t18)) + t11 - Svref2_3_z * (t12 + t40);
+  const double t52 = t16 - s3 * (a2 * (t12 + t13)) - Svref2_3_z * t39;
+  const double t53 = s3 * (a2 * dw3_y - (0.35 * t17 + 0.35 * t18)) + t11 - Svref2_3_z * (t12 + t40);
   const double t54 = dw3_x + t36;
   const double t55 = t13 - t40;
   const double t56 = t33 - dw3_z;
-  const double t57 = sigmad[2] * 6e+01;
-  const double t58 = sigmad[1] * 6e+01 + sigmad[2] * 3.6e+03;
+  const double t57 = sigmad[2] * kr3;
+  const double t58 = sigmad[1] * kr3 + sigmad[2] * 3600.0;
   // stores
   Y[0] = sigmad[0];  // row 1, pi1
   Y[1] = 0.0;  // row 1, pi2
@@ -237,14 +245,14 @@ void smart3_regressor_id(const double q[3], const double qd[3], const double qdd
   const double dw2_x = c2 * t2 + s2 * qdd[0];
   const double dw2_y = s2 * t2 - c2 * qdd[0];
   const double t3 = qd[1] * qd[1];
-  const double t4 = s2 * 9.81;
+  const double t4 = s2 * g0;
   const double t5 = w2_y * w2_y;
-  const double a2_x = t3 * 0.7 + t4 + 0.7 * t5;
-  const double t6 = c2 * 9.81;
+  const double a2_x = t3 * a2 + t4 + a2 * t5;
+  const double t6 = c2 * g0;
   const double t7 = w2_x * w2_y;
-  const double a2_y = 0.7 * qdd[1] - t6 + 0.7 * t7;
+  const double a2_y = a2 * qdd[1] - t6 + a2 * t7;
   const double t8 = w2_x * qd[1];
-  const double a2_z = 0.7 * (dw2_y + t8);
+  const double a2_z = a2 * (dw2_y + t8);
   const double dw3_x = qd[2] * (t0 - t1) + s3 * dw2_y - c3 * dw2_x;
   const double dw3_y = qdd[1] + qdd[2];
   const double dw3_z = w3_x * qd[2] + s3 * dw2_x + c3 * dw2_y;
@@ -258,10 +266,10 @@ void smart3_regressor_id(const double q[3], const double qd[3], const double qdd
   const double Sw1_3_x = s2 * c3 + c2 * s3;
   const double t15 = s2 * s3;
   const double Sw1_3_z = c2 * c3 - t15;
-  const double Sv1_3_y = c2 * (0.7 + c3 * 0.8) - 0.8 * t15;
-  const double Sv2_3_z = 0.8 + c3 * 0.7;
-  const double Svref1_3_y = Sv1_3_y - 0.8 * Sw1_3_z;
-  const double Svref2_3_z = 0.8 - Sv2_3_z;
+  const double Sv1_3_y = c2 * (a2 + c3 * a3) - a3 * t15;
+  const double Sv2_3_z = a3 + c3 * a2;
+  const double Svref1_3_y = Sv1_3_y - a3 * Sw1_3_z;
+  const double Svref2_3_z = a3 - Sv2_3_z;
   const double t16 = w2_x * (c2 * qd[1]) + s2 * dw2_x;
   const double t17 = w2_x * w2_x;
   const double t18 = c2 * (t17 - t3) - s2 * (qdd[1] + t7);
@@ -278,21 +286,21 @@ void smart3_regressor_id(const double q[3], const double qd[3], const double qdd
   const double t29 = w3_y * (w3_x * Sw1_3_x - w3_z * Sw1_3_z) + dw3_x * Sw1_3_z + dw3_z * Sw1_3_x;
   const double t30 = w3_y * t27;
   const double t31 = w3_z * t27 + dw3_y * Sw1_3_z - t10 * Sw1_3_x;
-  const double t32 = qd[2] * t19 * 6e+01;
+  const double t32 = qd[2] * t19 * kr3;
   const double t33 = -(t6);
   const double t34 = -(t7);
   const double t35 = w2_y * qd[1] - dw2_x;
   const double t36 = -(t14);
   const double t37 = t17 - t5;
   const double t38 = dw2_y - t8;
-  const double t39 = t13 - Svref2_3_z * (dw3_y + t14) - s3 * (0.7 * (t10 + t11));
+  const double t39 = t13 - Svref2_3_z * (dw3_y + t14) - s3 * (a2 * (t10 + t11));
   const double t40 = w3_x * w3_x;
-  const double t41 = s3 * (0.7 * (dw3_y - t14)) + t9 - Svref2_3_z * (t10 + t40);
+  const double t41 = s3 * (a2 * (dw3_y - t14)) + t9 - Svref2_3_z * (t10 + t40);
   const double t42 = dw3_x + t25;
   const double t43 = t11 - t40;
   const double t44 = t12 - dw3_z;
-  const double t45 = qdd[2] * 6e+01;
-  const double t46 = qdd[1] * 6e+01 + qdd[2] * 3.6e+03;
+  const double t45 = qdd[2] * kr3;
+  const double t46 = qdd[1] * kr3 + qdd[2] * 3600.0;
   // stores
   Y[0] = qdd[0];  // row 1, pi1
   Y[1] = 0.0;  // row 1, pi2
@@ -367,16 +375,16 @@ void smart3_regressor_std(const double q[3], const double qd[3], const double si
   const double dw2_x = c2 * t0 + s2 * sigmad[0];
   const double dw2_y = s2 * t0 - c2 * sigmad[0];
   const double t1 = qd[1] * sigma[1];
-  const double t2 = s2 * 9.81;
+  const double t2 = s2 * g0;
   const double t3 = wq2_y * ws2_y;
-  const double a2_x = t1 * 0.7 + t2 + 0.7 * t3;
-  const double t4 = c2 * 9.81;
+  const double a2_x = t1 * a2 + t2 + a2 * t3;
+  const double t4 = c2 * g0;
   const double t5 = wq2_x * ws2_y;
   const double t6 = wq2_y * ws2_x;
-  const double a2_y = 0.7 * sigmad[1] - t4 + t5 * 0.35 + 0.35 * t6;
+  const double a2_y = a2 * sigmad[1] - t4 + t5 * 0.35 + 0.35 * t6;
   const double t7 = qd[1] * ws2_x;
   const double t8 = wq2_x * sigma[1];
-  const double a2_z = 0.35 * t7 + 0.35 * t8 + dw2_y * 0.7;
+  const double a2_z = 0.35 * t7 + 0.35 * t8 + dw2_y * a2;
   const double t9 = dw2_y + 0.5 * (qd[2] * ws2_x) + 0.5 * (wq2_x * sigma[2]);
   const double t10 = dw2_x + 0.5 * (qd[2] * ws2_y) + 0.5 * (wq2_y * sigma[2]);
   const double dw3_x = s3 * t9 - c3 * t10;
@@ -394,10 +402,10 @@ void smart3_regressor_std(const double q[3], const double qd[3], const double si
   const double Sw1_3_x = s2 * c3 + c2 * s3;
   const double t19 = s2 * s3;
   const double Sw1_3_z = c2 * c3 - t19;
-  const double Sv1_3_y = c2 * (0.7 + c3 * 0.8) - 0.8 * t19;
-  const double Sv2_3_z = 0.8 + c3 * 0.7;
-  const double Svref1_3_y = Sv1_3_y - 0.8 * Sw1_3_z;
-  const double Svref2_3_z = 0.8 - Sv2_3_z;
+  const double Sv1_3_y = c2 * (a2 + c3 * a3) - a3 * t19;
+  const double Sv2_3_z = a3 + c3 * a2;
+  const double Svref1_3_y = Sv1_3_y - a3 * Sw1_3_z;
+  const double Svref2_3_z = a3 - Sv2_3_z;
   const double t20 = c2 * (0.5 * (t7 + t8)) + s2 * dw2_x;
   const double t21 = 0.5 * t7 + 0.5 * t8;
   const double t22 = qd[1] * ws2_y;
@@ -431,26 +439,26 @@ void smart3_regressor_std(const double q[3], const double qd[3], const double si
   const double t50 = 0.5 * (wq3_y * (ws3_z * Sw1_3_x - ws3_x * Sw1_3_z) + ws3_y * (wq3_z * Sw1_3_x - wq3_x * Sw1_3_z));
   const double t51 = Sw1_3_z * (dw3_y - t46) - Sw1_3_x * (t12 - t13);
   const double t52 = -(Sw1_3_x * (0.5 * (t41 + t42)) + dw3_z * Sw1_3_z);
-  const double t53 = sigmad[0] * 1e+04;
-  const double t54 = (qd[2] * t32 + sigma[2] * t33) * 3e+01;
+  const double t53 = sigmad[0] * 10000.0;
+  const double t54 = (qd[2] * t32 + sigma[2] * t33) * 30.0;
   const double t55 = -(t4);
   const double t56 = 0.5 * (t5 + t6);
   const double t57 = -(t56);
   const double t58 = t28 - t3;
   const double t59 = t24 - dw2_x;
   const double t60 = dw2_y - t21;
-  const double t61 = 0.7 * (s3 * t11) - t16 * Svref2_3_z;
-  const double t62 = t16 - s3 * (0.7 * (t12 + t13)) - Svref2_3_z * t47;
+  const double t61 = a2 * (s3 * t11) - t16 * Svref2_3_z;
+  const double t62 = t16 - s3 * (a2 * (t12 + t13)) - Svref2_3_z * t47;
   const double t63 = dw3_x + t43;
-  const double t64 = s3 * (0.7 * dw3_z - (0.35 * t14 + 0.35 * t15)) + Svref2_3_z * t63;
-  const double t65 = s3 * (0.7 * dw3_y - (0.35 * t17 + 0.35 * t18)) + t11 - Svref2_3_z * (t12 + t39);
+  const double t64 = s3 * (a2 * dw3_z - (0.35 * t14 + 0.35 * t15)) + Svref2_3_z * t63;
+  const double t65 = s3 * (a2 * dw3_y - (0.35 * t17 + 0.35 * t18)) + t11 - Svref2_3_z * (t12 + t39);
   const double t66 = 0.5 * (t17 + t18);
   const double t67 = -(t66);
   const double t68 = t13 - t39;
   const double t69 = t36 - dw3_z;
-  const double t70 = sigmad[1] * 1e+04;
-  const double t71 = sigmad[2] * 6e+01;
-  const double t72 = sigmad[1] * 6e+01 + sigmad[2] * 3.6e+03;
+  const double t70 = sigmad[1] * 10000.0;
+  const double t71 = sigmad[2] * kr3;
+  const double t72 = sigmad[1] * kr3 + sigmad[2] * 3600.0;
   // stores
   Y[0] = 0.0;  // row 1, m1
   Y[1] = 0.0;  // row 1, mx1
@@ -572,10 +580,10 @@ void smart3_inverse_dynamics(const double q[3], const double qd[3], const double
   const double dw2_x = c2 * t2 + s2 * qdd[0];
   const double dw2_y = s2 * t2 - c2 * qdd[0];
   const double t3 = qd[1] * qd[1];
-  const double a2_x = t3 * 0.7 + s2 * 9.81 + 0.7 * (w2_y * w2_y);
+  const double a2_x = t3 * a2 + s2 * g0 + a2 * (w2_y * w2_y);
   const double t4 = w2_x * w2_y;
-  const double a2_y = 0.7 * qdd[1] - c2 * 9.81 + 0.7 * t4;
-  const double a2_z = 0.7 * (dw2_y + w2_x * qd[1]);
+  const double a2_y = a2 * qdd[1] - c2 * g0 + a2 * t4;
+  const double a2_z = a2 * (dw2_y + w2_x * qd[1]);
   const double dw3_x = qd[2] * (t0 - t1) + s3 * dw2_y - c3 * dw2_x;
   const double dw3_y = qdd[1] + qdd[2];
   const double dw3_z = w3_x * qd[2] + s3 * dw2_x + c3 * dw2_y;
@@ -590,35 +598,35 @@ void smart3_inverse_dynamics(const double q[3], const double qd[3], const double
   const double F3_z = pi[9] * t9 + pi[10] * (t5 + w3_x * w3_x);
   const double t10 = w3_y * pi[14];
   const double N3_x = w3_y * (t10 - (w3_x * pi[12] + w3_z * pi[13])) + t9 * pi[11] + dw3_x * pi[5] + a2_z * pi[10] - dw3_z * pi[12] - w3_z * (w3_z * pi[14]);
-  const double t11 = pi[12] + 0.8 * pi[10];
-  const double t12 = pi[5] + 0.8 * pi[9];
-  const double N3_y = pi[9] * (s3 * a2_x + c3 * a2_y - dw3_y * 0.8) + (s3 * a2_y - c3 * a2_x - t5 * 0.8) * pi[10] + pi[11] * (dw3_x + t8) + w3_z * (w3_z * pi[12]) + dw3_y * pi[13] - dw3_z * pi[14] - w3_x * (w3_x * t11 + w3_z * t12 - t10);
-  const double N3_z = pi[9] * (dw3_z * 0.8 - a2_z) + t7 * pi[14] + dw3_x * t11 + w3_x * (w3_x * pi[11]) - w3_y * (w3_x * (pi[13] - t12) + w3_z * t11 + w3_y * pi[11]);
+  const double t11 = pi[12] + a3 * pi[10];
+  const double t12 = pi[5] + a3 * pi[9];
+  const double N3_y = pi[9] * (s3 * a2_x + c3 * a2_y - dw3_y * a3) + (s3 * a2_y - c3 * a2_x - t5 * a3) * pi[10] + pi[11] * (dw3_x + t8) + w3_z * (w3_z * pi[12]) + dw3_y * pi[13] - dw3_z * pi[14] - w3_x * (w3_x * t11 + w3_z * t12 - t10);
+  const double N3_z = pi[9] * (dw3_z * a3 - a2_z) + t7 * pi[14] + dw3_x * t11 + w3_x * (w3_x * pi[11]) - w3_y * (w3_x * (pi[13] - t12) + w3_z * t11 + w3_y * pi[11]);
   const double Fp3_y = s3 * F3_x + c3 * F3_z;
-  const double t13 = N3_z + 0.8 * F3_y;
+  const double t13 = N3_z + a3 * F3_y;
   const double Np3_x = s3 * t13 + c3 * N3_x;
   const double Np3_y = s3 * N3_x - c3 * t13;
-  const double Np3_z = N3_y + 0.8 * F3_z;
+  const double Np3_z = N3_y + a3 * F3_z;
   // link 2, backward pass
   const double F2_y = pi[1] * (qdd[1] + t4) + Fp3_y - pi[6] * (t3 + w2_x * w2_x);
   const double t14 = dw2_y * pi[1];
   const double F2_z = F3_y - (t14 + dw2_x * pi[6]) - qd[1] * (w2_x * pi[1] + w2_y * pi[6]);
-  const double t15 = qd[2] * pi[15] * 6e+01;
+  const double t15 = qd[2] * pi[15] * kr3;
   const double t16 = w2_x * pi[3];
   const double t17 = w2_y * pi[8];
   const double t18 = qd[1] * pi[8];
   const double N2_x = qd[1] * (w2_x * pi[7] - t18) + Np3_x + qdd[1] * pi[3] - dw2_x * pi[2] + dw2_y * pi[7] - w2_y * (qd[1] * pi[4] + t15 - t16 - t17);
-  const double t19 = 0.7 * pi[1];
+  const double t19 = a2 * pi[1];
   const double t20 = pi[2] + t19;
-  const double t21 = pi[7] + 0.7 * pi[6];
-  const double N2_y = qd[1] * (qd[1] * pi[3] - w2_y * t21 - w2_x * (t20 - pi[4])) + Np3_y + qdd[1] * pi[8] - 0.7 * t14 - dw2_x * t21 - w2_x * (t17 + t16 - t15);
-  const double N2_z = qd[1] * (0.7 * (qd[1] * pi[6]) + w2_y * pi[3]) + qdd[1] * (pi[4] - t19) + Np3_z + 6e+01 * (qdd[2] * pi[15]) - 9.81 * (c2 * pi[1]) - dw2_x * pi[3] + 9.81 * (s2 * pi[6]) - w2_y * (w2_y * pi[7]) + dw2_y * pi[8] - w2_x * (t18 + w2_y * t20 - w2_x * t21);
-  const double Np2_y = c2 * (N2_y - 0.7 * F2_z) + s2 * N2_x;
-  const double Np2_z = N2_z + 0.7 * F2_y;
+  const double t21 = pi[7] + a2 * pi[6];
+  const double N2_y = qd[1] * (qd[1] * pi[3] - w2_y * t21 - w2_x * (t20 - pi[4])) + Np3_y + qdd[1] * pi[8] - a2 * t14 - dw2_x * t21 - w2_x * (t17 + t16 - t15);
+  const double N2_z = qd[1] * (a2 * (qd[1] * pi[6]) + w2_y * pi[3]) + qdd[1] * (pi[4] - t19) + Np3_z + kr3 * (qdd[2] * pi[15]) - g0 * (c2 * pi[1]) - dw2_x * pi[3] + g0 * (s2 * pi[6]) - w2_y * (w2_y * pi[7]) + dw2_y * pi[8] - w2_x * (t18 + w2_y * t20 - w2_x * t21);
+  const double Np2_y = c2 * (N2_y - a2 * F2_z) + s2 * N2_x;
+  const double Np2_z = N2_z + a2 * F2_y;
   // link 1, backward pass
   const double N1_y = Np2_y - qdd[0] * pi[0];
   const double t22 = -(N1_y);
-  const double t23 = Np3_z + pi[15] * (qdd[1] * 6e+01 + qdd[2] * 3.6e+03);
+  const double t23 = Np3_z + pi[15] * (qdd[1] * kr3 + qdd[2] * 3600.0);
   // stores
   tau[0] = t22;  // joint 1
   tau[1] = Np2_z;  // joint 2
@@ -647,13 +655,13 @@ void smart3_regressor_times(const double q[3], const double qd[3], const double 
   const double dw2_x = c2 * t0 + s2 * sigmad[0];
   const double dw2_y = s2 * t0 - c2 * sigmad[0];
   const double t1 = qd[1] * sigma[1];
-  const double a2_x = t1 * 0.7 + s2 * 9.81 + 0.7 * (wq2_y * ws2_y);
+  const double a2_x = t1 * a2 + s2 * g0 + a2 * (wq2_y * ws2_y);
   const double t2 = wq2_x * ws2_y;
   const double t3 = wq2_y * ws2_x;
-  const double a2_y = 0.7 * sigmad[1] - c2 * 9.81 + t2 * 0.35 + 0.35 * t3;
+  const double a2_y = a2 * sigmad[1] - c2 * g0 + t2 * 0.35 + 0.35 * t3;
   const double t4 = qd[1] * ws2_x;
   const double t5 = wq2_x * sigma[1];
-  const double a2_z = 0.35 * t4 + 0.35 * t5 + dw2_y * 0.7;
+  const double a2_z = 0.35 * t4 + 0.35 * t5 + dw2_y * a2;
   const double t6 = dw2_y + 0.5 * (qd[2] * ws2_x) + 0.5 * (wq2_x * sigma[2]);
   const double t7 = dw2_x + 0.5 * (qd[2] * ws2_y) + 0.5 * (wq2_y * sigma[2]);
   const double dw3_x = s3 * t6 - c3 * t7;
@@ -671,44 +679,44 @@ void smart3_regressor_times(const double q[3], const double qd[3], const double 
   const double t14 = dw3_y + t10;
   const double F3_z = pi[9] * t14 + pi[10] * (t8 + wq3_x * ws3_x);
   const double N3_x = t14 * pi[11] + pi[14] * (t8 - t9) + dw3_x * pi[5] + a2_z * pi[10] - pi[13] * (0.5 * (t12 + t13)) - t11 * pi[12];
-  const double t15 = pi[12] + 0.8 * pi[10];
+  const double t15 = pi[12] + a3 * pi[10];
   const double t16 = 0.5 * pi[5] + 0.4 * pi[9];
   const double t17 = ws3_y * pi[11];
   const double t18 = 0.5 * (ws3_x * pi[14]);
-  const double N3_y = wq3_z * (0.5 * t17 + ws3_z * pi[12] - ws3_x * t16) + wq3_y * (0.5 * (ws3_z * pi[11]) - 0.8 * (ws3_y * pi[10]) + t18) + pi[9] * (s3 * a2_x + c3 * a2_y - dw3_y * 0.8) + (s3 * a2_y - c3 * a2_x) * pi[10] + dw3_x * pi[11] + dw3_y * pi[13] - dw3_z * pi[14] - wq3_x * (ws3_x * t15 + ws3_z * t16 - 0.5 * (ws3_y * pi[14]));
+  const double N3_y = wq3_z * (0.5 * t17 + ws3_z * pi[12] - ws3_x * t16) + wq3_y * (0.5 * (ws3_z * pi[11]) - a3 * (ws3_y * pi[10]) + t18) + pi[9] * (s3 * a2_x + c3 * a2_y - dw3_y * a3) + (s3 * a2_y - c3 * a2_x) * pi[10] + dw3_x * pi[11] + dw3_y * pi[13] - dw3_z * pi[14] - wq3_x * (ws3_x * t15 + ws3_z * t16 - 0.5 * (ws3_y * pi[14]));
   const double t19 = 0.5 * pi[13] - t16;
   const double t20 = 0.4 * pi[10] + 0.5 * pi[12];
-  const double N3_z = pi[9] * (dw3_z * 0.8 - a2_z) + dw3_x * t15 + dw3_y * pi[14] - wq3_z * (t18 + ws3_y * t20) - wq3_x * (ws3_y * t19 + 0.5 * (ws3_z * pi[14]) - ws3_x * pi[11]) - wq3_y * (ws3_x * t19 + t17 + ws3_z * t20);
+  const double N3_z = pi[9] * (dw3_z * a3 - a2_z) + dw3_x * t15 + dw3_y * pi[14] - wq3_z * (t18 + ws3_y * t20) - wq3_x * (ws3_y * t19 + 0.5 * (ws3_z * pi[14]) - ws3_x * pi[11]) - wq3_y * (ws3_x * t19 + t17 + ws3_z * t20);
   const double Fp3_y = s3 * F3_x + c3 * F3_z;
-  const double t21 = N3_z + 0.8 * F3_y;
+  const double t21 = N3_z + a3 * F3_y;
   const double Np3_x = s3 * t21 + c3 * N3_x;
   const double Np3_y = s3 * N3_x - c3 * t21;
-  const double Np3_z = N3_y + 0.8 * F3_z;
+  const double Np3_z = N3_y + a3 * F3_z;
   // link 2, backward pass
   const double t22 = sigmad[1] + 0.5 * t2;
   const double F2_y = pi[1] * (0.5 * t3 + t22) + Fp3_y - pi[6] * (t1 + wq2_x * ws2_x);
   const double t23 = 0.5 * t5;
   const double F2_z = F3_y - pi[6] * (dw2_x + 0.5 * (qd[1] * ws2_y) + 0.5 * (wq2_y * sigma[1])) - pi[1] * (dw2_y + 0.5 * t4 + t23);
-  const double t24 = sigma[2] * pi[15] * 3e+01;
+  const double t24 = sigma[2] * pi[15] * 30.0;
   const double t25 = ws2_x * pi[3];
   const double t26 = ws2_y * pi[8];
   const double t27 = sigma[1] * pi[8];
   const double t28 = qd[2] * pi[15];
-  const double N2_x = qd[1] * (0.5 * (ws2_x * pi[7]) - (t27 + 0.5 * (ws2_y * pi[4]))) + t22 * pi[3] + pi[7] * (dw2_y + t23) + Np3_x - (3e+01 * (ws2_y * t28) + dw2_x * pi[2]) - wq2_y * (0.5 * (sigma[1] * pi[4]) + t24 - 0.5 * t25 - t26);
+  const double N2_x = qd[1] * (0.5 * (ws2_x * pi[7]) - (t27 + 0.5 * (ws2_y * pi[4]))) + t22 * pi[3] + pi[7] * (dw2_y + t23) + Np3_x - (30.0 * (ws2_y * t28) + dw2_x * pi[2]) - wq2_y * (0.5 * (sigma[1] * pi[4]) + t24 - 0.5 * t25 - t26);
   const double t29 = 0.35 * pi[1] + 0.5 * pi[2];
   const double t30 = t29 - 0.5 * pi[4];
   const double t31 = 0.35 * pi[6] + 0.5 * pi[7];
   const double t32 = sigma[1] * pi[3];
   const double t33 = 0.5 * (ws2_x * pi[8]);
-  const double t34 = pi[7] + 0.7 * pi[6];
-  const double N2_y = qd[1] * (t32 - ws2_y * t31 - ws2_x * t30) + Np3_y + 3e+01 * (ws2_x * t28) + sigmad[1] * pi[8] - 0.7 * (dw2_y * pi[1]) - dw2_x * t34 - wq2_y * (sigma[1] * t31 + t33) - wq2_x * (sigma[1] * t30 + t25 - t24 + 0.5 * t26);
-  const double N2_z = qd[1] * (0.7 * (sigma[1] * pi[6]) + 0.5 * (ws2_y * pi[3]) - t33) + sigmad[1] * (pi[4] - 0.7 * pi[1]) + Np3_z + sigmad[2] * pi[15] * 6e+01 - 9.81 * (c2 * pi[1]) - dw2_x * pi[3] + 9.81 * (s2 * pi[6]) + dw2_y * pi[8] - wq2_y * (ws2_x * t29 + ws2_y * pi[7] - 0.5 * t32) - wq2_x * (ws2_y * t29 + 0.5 * t27 - ws2_x * t34);
-  const double Np2_y = c2 * (N2_y - 0.7 * F2_z) + s2 * N2_x;
-  const double Np2_z = N2_z + 0.7 * F2_y;
+  const double t34 = pi[7] + a2 * pi[6];
+  const double N2_y = qd[1] * (t32 - ws2_y * t31 - ws2_x * t30) + Np3_y + 30.0 * (ws2_x * t28) + sigmad[1] * pi[8] - a2 * (dw2_y * pi[1]) - dw2_x * t34 - wq2_y * (sigma[1] * t31 + t33) - wq2_x * (sigma[1] * t30 + t25 - t24 + 0.5 * t26);
+  const double N2_z = qd[1] * (a2 * (sigma[1] * pi[6]) + 0.5 * (ws2_y * pi[3]) - t33) + sigmad[1] * (pi[4] - a2 * pi[1]) + Np3_z + sigmad[2] * pi[15] * kr3 - g0 * (c2 * pi[1]) - dw2_x * pi[3] + g0 * (s2 * pi[6]) + dw2_y * pi[8] - wq2_y * (ws2_x * t29 + ws2_y * pi[7] - 0.5 * t32) - wq2_x * (ws2_y * t29 + 0.5 * t27 - ws2_x * t34);
+  const double Np2_y = c2 * (N2_y - a2 * F2_z) + s2 * N2_x;
+  const double Np2_z = N2_z + a2 * F2_y;
   // link 1, backward pass
   const double N1_y = Np2_y - sigmad[0] * pi[0];
   const double t35 = -(N1_y);
-  const double t36 = Np3_z + pi[15] * (sigmad[1] * 6e+01 + sigmad[2] * 3.6e+03);
+  const double t36 = Np3_z + pi[15] * (sigmad[1] * kr3 + sigmad[2] * 3600.0);
   // stores
   tau[0] = t35;  // joint 1
   tau[1] = Np2_z;  // joint 2
@@ -739,13 +747,13 @@ void smart3_regressor_transpose_times(const double q[3], const double qd[3], con
   const double dw2_y = s2 * t0 - c2 * sigmad[0];
   const double t1 = qd[1] * sigma[1];
   const double t2 = wq2_y * ws2_y;
-  const double a2_x = t1 * 0.7 + s2 * 9.81 + 0.7 * t2;
+  const double a2_x = t1 * a2 + s2 * g0 + a2 * t2;
   const double t3 = wq2_x * ws2_y;
   const double t4 = wq2_y * ws2_x;
-  const double a2_y = 0.7 * sigmad[1] - c2 * 9.81 + t3 * 0.35 + 0.35 * t4;
+  const double a2_y = a2 * sigmad[1] - c2 * g0 + t3 * 0.35 + 0.35 * t4;
   const double t5 = qd[1] * ws2_x;
   const double t6 = wq2_x * sigma[1];
-  const double a2_z = 0.35 * t5 + 0.35 * t6 + dw2_y * 0.7;
+  const double a2_z = 0.35 * t5 + 0.35 * t6 + dw2_y * a2;
   const double t7 = dw2_y + 0.5 * (qd[2] * ws2_x) + 0.5 * (wq2_x * sigma[2]);
   const double t8 = dw2_x + 0.5 * (qd[2] * ws2_y) + 0.5 * (wq2_y * sigma[2]);
   const double dw3_x = s3 * t7 - c3 * t8;
@@ -759,15 +767,15 @@ void smart3_regressor_transpose_times(const double q[3], const double qd[3], con
   const double Wv3_x = s3 * Wv2_y + c3 * Wv2_x;
   const double Wv3_y = v[1] + v[2];
   const double Wv3_z = c3 * Wv2_y - s3 * Wv2_x;
-  const double Vv3_x = 0.7 * (s3 * v[1]);
-  const double t11 = 0.8 * Wv3_z;
-  const double Vv3_y = 0.7 * Wv2_y + t11;
-  const double t12 = 0.8 * Wv3_y;
-  const double Vv3_z = 0.7 * (c3 * v[1]) + t12;
+  const double Vv3_x = a2 * (s3 * v[1]);
+  const double t11 = a3 * Wv3_z;
+  const double Vv3_y = a2 * Wv2_y + t11;
+  const double t12 = a3 * Wv3_y;
+  const double Vv3_z = a2 * (c3 * v[1]) + t12;
   const double Vvref3_y = Vv3_y - t11;
   const double Vvref3_z = t12 - Vv3_z;
   const double t13 = sigmad[0] * v[0];
-  const double t14 = -(9.81 * (c2 * v[1]));
+  const double t14 = -(g0 * (c2 * v[1]));
   const double t15 = Wv2_y * (0.5 * (t5 + t6)) + dw2_x * Wv2_x - v[1] * (0.5 * (t3 + t4));
   const double t16 = 0.5 * (qd[1] * ws2_y) + 0.5 * (wq2_y * sigma[1]);
   const double t17 = 0.5 * t3;
@@ -778,7 +786,7 @@ void smart3_regressor_transpose_times(const double q[3], const double qd[3], con
   const double t22 = wq2_y * Wv2_x - wq2_x * Wv2_y;
   const double t23 = qd[1] * (0.5 * t21) + sigma[1] * (0.5 * t22) + sigmad[1] * v[1];
   const double t24 = -(wq3_x * (0.5 * (ws3_z * Wv3_y - ws3_y * Wv3_z)) + ws3_x * (0.5 * (wq3_z * Wv3_y - wq3_y * Wv3_z)) + dw3_x * Wv3_x);
-  const double t25 = 9.81 * (s2 * v[1]);
+  const double t25 = g0 * (s2 * v[1]);
   const double t26 = 0.5 * t5 + 0.5 * t6;
   const double t27 = Wv2_y * (dw2_x + t16) + v[1] * (t19 - t2) - Wv2_x * (dw2_y + t26);
   const double t28 = v[1] * (dw2_y - t26) - (Wv2_y * (sigmad[1] - t17 - t18) + Wv2_x * (t2 - t1));
@@ -795,7 +803,7 @@ void smart3_regressor_transpose_times(const double q[3], const double qd[3], con
   const double t39 = Wv3_x * t30 + Wv3_z * (dw3_x - t35) + Wv3_y * (t10 - t36);
   const double t40 = wq3_y * (0.5 * (ws3_z * Wv3_x - ws3_x * Wv3_z)) + ws3_y * (0.5 * (wq3_z * Wv3_x - wq3_x * Wv3_z)) + dw3_y * Wv3_y;
   const double t41 = Wv3_y * (t29 - dw3_z) + Wv3_z * t34 - Wv3_x * (t9 - t10);
-  const double t42 = qd[2] * (t21 * 3e+01) + sigma[2] * (t22 * 3e+01) + sigmad[2] * (v[1] * 6e+01 + v[2] * 3.6e+03) + 6e+01 * (sigmad[1] * v[2]);
+  const double t42 = qd[2] * (t21 * 30.0) + sigma[2] * (t22 * 30.0) + sigmad[2] * (v[1] * kr3 + v[2] * 3600.0) + kr3 * (sigmad[1] * v[2]);
   // stores
   w[0] = t13;  // pi1
   w[1] = t14;  // pi2
@@ -818,11 +826,11 @@ void smart3_regressor_transpose_times(const double q[3], const double qd[3], con
 // base_parameters
 void smart3_base_parameters(const double theta[33], double pi[16]) {
   const double t0 = theta[20] * 0.49;
-  const double t1 = theta[7] + theta[17] + t0 + theta[29] + theta[30] * 1e+04;
-  const double t2 = theta[11] + theta[20] * 0.7;
+  const double t1 = theta[7] + theta[17] + t0 + theta[29] + theta[30] * 10000.0;
+  const double t2 = theta[11] + theta[20] * a2;
   const double t3 = theta[14] - theta[17] - t0;
-  const double t4 = theta[16] - 0.7 * theta[22];
-  const double t5 = t0 + theta[19] + 1e+04 * theta[31];
+  const double t4 = theta[16] - a2 * theta[22];
+  const double t5 = t0 + theta[19] + 10000.0 * theta[31];
   const double t6 = theta[24] - theta[29];
   pi[0] = t1;  // pi1
   pi[1] = t2;  // pi2
@@ -849,7 +857,7 @@ void smart3_mass_matrix(const double q[3], const double pi[16], double B[9]) {
   const double s3 = std::sin(q[2]);
   const double c3 = std::cos(q[2]);
   // link 3, backward pass: composite body of links 3..3
-  const double t0 = pi[10] * 0.8;
+  const double t0 = pi[10] * a3;
   const double Ic3_xz = t0 + pi[12];
   const double t1 = pi[9] * 1.6;
   const double Ic3_yy = pi[13] - t1;
@@ -863,7 +871,7 @@ void smart3_mass_matrix(const double q[3], const double pi[16], double B[9]) {
   const double t6 = c3 * pi[5];
   const double Ic2_xx = c3 * (s3 * (t5 - t4) + t6) + pi[2];
   const double t7 = t4 - t5;
-  const double Ic2_xy = c3 * (c3 * t7 + s3 * pi[5]) + Ic3_xz + pi[6] * 0.7 + pi[7] - t0;
+  const double Ic2_xy = c3 * (c3 * t7 + s3 * pi[5]) + Ic3_xz + pi[6] * a2 + pi[7] - t0;
   const double t8 = c3 * pi[11];
   const double t9 = s3 * pi[14];
   const double Ic2_xz = pi[3] + t8 + t9;
@@ -884,11 +892,11 @@ void smart3_mass_matrix(const double q[3], const double pi[16], double B[9]) {
   const double B3_n2_y = t11 - t12;
   const double B3_n2_z = t1 + Ic3_yy;
   const double B3_n1_y = s2 * B3_n2_x + c2 * B3_n2_y;
-  const double B3_n1_z = B3_n2_z + 0.7 * B3_f2_y;
+  const double B3_n1_z = B3_n2_z + a2 * B3_f2_y;
   const double t14 = -(Ic1_yz);
   const double t15 = -(B3_n1_y);
-  const double t16 = B3_n1_z + pi[15] * 6e+01;
-  const double t17 = B3_n2_z + pi[15] * 3.6e+03;
+  const double t16 = B3_n1_z + pi[15] * kr3;
+  const double t17 = B3_n2_z + pi[15] * 3600.0;
   // stores
   B[0] = Ic1_yy;  // row 1, column 1
   B[1] = t14;  // row 1, column 2
@@ -924,10 +932,10 @@ void smart3_coriolis_matrix(const double q[3], const double qd[3], const double 
   const double dw2_c1_x = c2 * qd[1] * 0.5;
   const double t4 = s2 * qd[1];
   const double dw2_c1_y = 0.5 * t4;
-  const double a2_c1_x = c2 * w2_y * 0.7;
+  const double a2_c1_x = c2 * w2_y * a2;
   const double t5 = s2 * w2_y + w2_x * c2;
   const double a2_c1_y = t5 * 0.35;
-  const double a2_c1_z = t4 * 0.35 + dw2_c1_y * 0.7;
+  const double a2_c1_z = t4 * 0.35 + dw2_c1_y * a2;
   const double dw3_c1_x = qd[2] * (0.5 * (t2 - t3)) + s3 * dw2_c1_y - c3 * dw2_c1_x;
   const double dw3_c1_z = qd[2] * (we1_3_x * 0.5) + s3 * dw2_c1_x + c3 * dw2_c1_y;
   // link 3, backward pass (c1)
@@ -938,43 +946,43 @@ void smart3_coriolis_matrix(const double q[3], const double qd[3], const double 
   const double F3_c1_z = t6 * pi[9] + we1_3_x * (w3_x * pi[10]);
   const double t8 = w3_x * pi[11];
   const double N3_c1_x = we1_3_z * (0.5 * t8 - 0.5 * (w3_y * pi[13]) - w3_z * pi[14]) + dw3_c1_x * pi[5] + a2_c1_z * pi[10] + 0.5 * (we1_3_x * (w3_z * pi[11])) - t7 * pi[12];
-  const double t9 = pi[12] + 0.8 * pi[10];
+  const double t9 = pi[12] + a3 * pi[10];
   const double t10 = 0.5 * pi[5] + 0.4 * pi[9];
   const double t11 = w3_y * pi[14];
   const double t12 = w3_y * pi[11];
   const double N3_c1_y = we1_3_z * (0.5 * t12 + w3_z * pi[12] - w3_x * t10) + (s3 * a2_c1_x + c3 * a2_c1_y) * pi[9] + (s3 * a2_c1_y - c3 * a2_c1_x) * pi[10] + dw3_c1_x * pi[11] - dw3_c1_z * pi[14] - we1_3_x * (w3_x * t9 + w3_z * t10 - 0.5 * t11);
   const double t13 = 0.5 * pi[13] - t10;
-  const double N3_c1_z = pi[9] * (dw3_c1_z * 0.8 - a2_c1_z) + dw3_c1_x * t9 + we1_3_x * t8 - t6 * pi[14] - w3_y * (we1_3_x * t13 + we1_3_z * (0.4 * pi[10] + 0.5 * pi[12]));
+  const double N3_c1_z = pi[9] * (dw3_c1_z * a3 - a2_c1_z) + dw3_c1_x * t9 + we1_3_x * t8 - t6 * pi[14] - w3_y * (we1_3_x * t13 + we1_3_z * (0.4 * pi[10] + 0.5 * pi[12]));
   const double Fp3_c1_y = c3 * F3_c1_z - s3 * F3_c1_x;
-  const double t14 = N3_c1_z + 0.8 * F3_c1_y;
+  const double t14 = N3_c1_z + a3 * F3_c1_y;
   const double Np3_c1_x = s3 * t14 + c3 * N3_c1_x;
   const double Np3_c1_y = s3 * N3_c1_x - c3 * t14;
-  const double Np3_c1_z = N3_c1_y + 0.8 * F3_c1_z;
+  const double Np3_c1_z = N3_c1_y + a3 * F3_c1_z;
   // link 2, backward pass (c1)
   const double F2_c1_y = 0.5 * t5 * pi[1] + Fp3_c1_y - w2_x * (s2 * pi[6]);
   const double t15 = dw2_c1_y * pi[1];
   const double F2_c1_z = F3_c1_y - (t15 + dw2_c1_x * pi[6]) - qd[1] * (0.5 * (s2 * pi[1] + c2 * pi[6]));
-  const double t16 = qd[2] * pi[15] * 3e+01;
+  const double t16 = qd[2] * pi[15] * 30.0;
   const double t17 = w2_x * pi[3];
   const double t18 = w2_y * pi[8];
   const double N2_c1_x = c2 * (0.5 * t17 - (0.5 * (qd[1] * pi[4]) + t16) + t18) + pi[7] * (dw2_c1_y + dw2_c1_y) + Np3_c1_x + 0.5 * (w2_y * (s2 * pi[3])) - dw2_c1_x * pi[2];
   const double t19 = 0.35 * pi[1] + 0.5 * pi[2];
   const double t20 = 0.5 * pi[4];
-  const double t21 = pi[7] + 0.7 * pi[6];
-  const double N2_c1_y = s2 * (qd[1] * (t20 - t19) + t16 - t17 - 0.5 * t18) + Np3_c1_y - 0.7 * t15 - dw2_c1_x * t21 - c2 * (qd[1] * (0.35 * pi[6] + 0.5 * pi[7]) + 0.5 * (w2_x * pi[8]));
+  const double t21 = pi[7] + a2 * pi[6];
+  const double N2_c1_y = s2 * (qd[1] * (t20 - t19) + t16 - t17 - 0.5 * t18) + Np3_c1_y - a2 * t15 - dw2_c1_x * t21 - c2 * (qd[1] * (0.35 * pi[6] + 0.5 * pi[7]) + 0.5 * (w2_x * pi[8]));
   const double t22 = qd[1] * pi[8];
   const double t23 = qd[1] * pi[3];
   const double N2_c1_z = s2 * (w2_x * t21 - (w2_y * t19 + 0.5 * t22)) + c2 * (0.5 * t23 - w2_y * pi[7] - w2_x * t19) + Np3_c1_z + dw2_c1_y * pi[8] - dw2_c1_x * pi[3];
-  const double Np2_c1_y = c2 * (N2_c1_y - 0.7 * F2_c1_z) + s2 * N2_c1_x;
-  const double Np2_c1_z = N2_c1_z + 0.7 * F2_c1_y;
+  const double Np2_c1_y = c2 * (N2_c1_y - a2 * F2_c1_z) + s2 * N2_c1_x;
+  const double Np2_c1_z = N2_c1_z + a2 * F2_c1_y;
   // column 2: forward pass
   const double dw2_c2_x = w2_y * 0.5;
   const double dw2_c2_y = w2_x * 0.5;
-  const double a2_c2_z = w2_x * 0.35 + 0.7 * dw2_c2_y;
+  const double a2_c2_z = w2_x * 0.35 + a2 * dw2_c2_y;
   const double dw3_c2_x = s3 * dw2_c2_y - c3 * dw2_c2_x;
   const double dw3_c2_z = s3 * dw2_c2_x + c3 * dw2_c2_y;
-  const double a3_c2_x = 0.7 * (c3 * qd[1]) + w3_y * 0.8;
-  const double a3_c2_z = 0.7 * (s3 * qd[1]);
+  const double a3_c2_x = a2 * (c3 * qd[1]) + w3_y * a3;
+  const double a3_c2_z = a2 * (s3 * qd[1]);
   // link 3, backward pass (c2)
   const double F3_c2_x = w3_y * pi[9];
   const double t24 = w3_x * 0.5;
@@ -986,12 +994,12 @@ void smart3_coriolis_matrix(const double q[3], const double qd[3], const double 
   const double N3_c2_x = t11 + pi[5] * dw3_c2_x + pi[10] * a2_c2_z - t27 - pi[12] * t25;
   const double N3_c2_y = pi[11] * (dw3_c2_x + t26) + pi[14] * (t24 - dw3_c2_z) + pi[9] * a3_c2_z - pi[10] * a3_c2_x;
   const double t28 = w3_z * 0.4;
-  const double N3_c2_z = pi[9] * (0.8 * dw3_c2_z + w3_x * 0.4 - a2_c2_z) + pi[10] * (0.8 * dw3_c2_x - t28) + pi[12] * (dw3_c2_x - t26) - (t12 + w3_x * (0.5 * (pi[13] - pi[5])));
+  const double N3_c2_z = pi[9] * (a3 * dw3_c2_z + w3_x * 0.4 - a2_c2_z) + pi[10] * (a3 * dw3_c2_x - t28) + pi[12] * (dw3_c2_x - t26) - (t12 + w3_x * (0.5 * (pi[13] - pi[5])));
   const double Fp3_c2_y = c3 * F3_c2_z - s3 * F3_c2_x;
-  const double t29 = N3_c2_z + 0.8 * F3_c2_y;
+  const double t29 = N3_c2_z + a3 * F3_c2_y;
   const double Np3_c2_x = s3 * t29 + c3 * N3_c2_x;
   const double Np3_c2_y = s3 * N3_c2_x - c3 * t29;
-  const double t30 = 0.8 * F3_c2_z;
+  const double t30 = a3 * F3_c2_z;
   const double Np3_c2_z = N3_c2_y + t30;
   // link 2, backward pass (c2)
   const double t31 = qd[1] * pi[6];
@@ -1000,10 +1008,10 @@ void smart3_coriolis_matrix(const double q[3], const double qd[3], const double 
   const double t33 = dw2_c2_x + dw2_c2_x;
   const double F2_c2_z = F3_c2_y - pi[6] * t33 - pi[1] * t32;
   const double N2_c2_x = pi[7] * t32 + Np3_c2_x - (t22 + pi[2] * dw2_c2_x + 0.5 * (w2_y * pi[4]));
-  const double N2_c2_y = Np3_c2_y + t23 - 0.7 * (pi[1] * dw2_c2_y) - pi[7] * t33 - pi[6] * (w2_y * 0.35 + 0.7 * dw2_c2_x) - w2_x * (t19 - t20);
-  const double N2_c2_z = pi[3] * (dw2_c2_x - dw2_c2_x) + pi[8] * (dw2_c2_y - dw2_c2_y) + Np3_c2_z + 0.7 * t31;
-  const double Np2_c2_y = c2 * (N2_c2_y - 0.7 * F2_c2_z) + s2 * N2_c2_x;
-  const double Np2_c2_z = N2_c2_z + 0.7 * F2_c2_y;
+  const double N2_c2_y = Np3_c2_y + t23 - a2 * (pi[1] * dw2_c2_y) - pi[7] * t33 - pi[6] * (w2_y * 0.35 + a2 * dw2_c2_x) - w2_x * (t19 - t20);
+  const double N2_c2_z = pi[3] * (dw2_c2_x - dw2_c2_x) + pi[8] * (dw2_c2_y - dw2_c2_y) + Np3_c2_z + a2 * t31;
+  const double Np2_c2_y = c2 * (N2_c2_y - a2 * F2_c2_z) + s2 * N2_c2_x;
+  const double Np2_c2_z = N2_c2_z + a2 * F2_c2_y;
   // column 3: forward pass
   const double dw3_c3_x = 0.5 * (t0 - t1);
   // link 3, backward pass (c3)
@@ -1011,16 +1019,16 @@ void smart3_coriolis_matrix(const double q[3], const double qd[3], const double 
   const double F3_c3_y = pi[10] * (t26 - dw3_c3_x) - pi[9] * t34;
   const double N3_c3_x = t11 + pi[5] * dw3_c3_x - t27 - pi[12] * t34;
   const double N3_c3_y = pi[11] * (t26 + dw3_c3_x) + pi[14] * (t24 - t24) - t30;
-  const double N3_c3_z = pi[10] * (0.8 * dw3_c3_x - t28) + pi[12] * (dw3_c3_x - t26) + 0.8 * (pi[9] * t24) - t12 - w3_x * t13;
-  const double t35 = N3_c3_z + 0.8 * F3_c3_y;
+  const double N3_c3_z = pi[10] * (a3 * dw3_c3_x - t28) + pi[12] * (dw3_c3_x - t26) + a3 * (pi[9] * t24) - t12 - w3_x * t13;
+  const double t35 = N3_c3_z + a3 * F3_c3_y;
   const double Np3_c3_x = s3 * t35 + c3 * N3_c3_x;
   const double Np3_c3_y = s3 * N3_c3_x - c3 * t35;
   const double Np3_c3_z = t30 + N3_c3_y;
   // link 2, backward pass (c3)
-  const double N2_c3_x = Np3_c3_x - 3e+01 * (w2_y * pi[15]);
-  const double N2_c3_y = Np3_c3_y + 3e+01 * (w2_x * pi[15]);
-  const double Np2_c3_y = c2 * (N2_c3_y - 0.7 * F3_c3_y) + s2 * N2_c3_x;
-  const double Np2_c3_z = Np3_c3_z + 0.7 * Fp3_c2_y;
+  const double N2_c3_x = Np3_c3_x - 30.0 * (w2_y * pi[15]);
+  const double N2_c3_y = Np3_c3_y + 30.0 * (w2_x * pi[15]);
+  const double Np2_c3_y = c2 * (N2_c3_y - a2 * F3_c3_y) + s2 * N2_c3_x;
+  const double Np2_c3_z = Np3_c3_z + a2 * Fp3_c2_y;
   const double t36 = -(Np2_c1_y);
   const double t37 = -(Np2_c2_y);
   const double t38 = -(Np2_c3_y);
@@ -1043,12 +1051,12 @@ void smart3_gravity(const double q[3], const double pi[16], double g[3]) {
   const double s3 = std::sin(q[2]);
   const double c3 = std::cos(q[2]);
   // forward pass: accelerations against gravity
-  const double a3_x = (s2 * c3 + c2 * s3) * 9.81;
-  const double a3_z = 9.81 * (c3 * c2 - s2 * s3);
+  const double a3_x = (s2 * c3 + c2 * s3) * g0;
+  const double a3_z = g0 * (c3 * c2 - s2 * s3);
   // link 3, backward pass
   const double N3_y = a3_z * pi[9] + a3_x * pi[10];
   // link 2, backward pass
-  const double N2_z = 9.81 * (s2 * pi[6]) - 9.81 * (c2 * pi[1]) - N3_y;
+  const double N2_z = g0 * (s2 * pi[6]) - g0 * (c2 * pi[1]) - N3_y;
   const double t0 = -(N3_y);
   // stores
   g[0] = 0.0;  // joint 1
@@ -1066,15 +1074,15 @@ void smart3_position(const double q[3], double x[3]) {
   const double c3 = std::cos(q[2]);
   // frame 2
   const double t0 = c1 * c2;
-  const double o2_x = t0 * 0.7;
+  const double o2_x = t0 * a2;
   const double t1 = c2 * s1;
-  const double o2_y = 0.7 * t1;
+  const double o2_y = a2 * t1;
   const double R2_xy = c1 * s2;
   const double R2_yy = s1 * s2;
   // frame 3
-  const double o3_x = o2_x + 0.8 * (t0 * c3) - R2_xy * s3 * 0.8;
-  const double o3_y = o2_y + 0.8 * (t1 * c3) - 0.8 * (R2_yy * s3);
-  const double o3_z = s2 * (0.7 + 0.8 * c3) + 0.8 * (c2 * s3);
+  const double o3_x = o2_x + a3 * (t0 * c3) - R2_xy * s3 * a3;
+  const double o3_y = o2_y + a3 * (t1 * c3) - a3 * (R2_yy * s3);
+  const double o3_z = s2 * (a2 + a3 * c3) + a3 * (c2 * s3);
   const double t2 = -(o3_z);
   // stores
   x[0] = o3_x;  // x
@@ -1092,18 +1100,18 @@ void smart3_jacobian(const double q[3], double J[9]) {
   const double c3 = std::cos(q[2]);
   // frame 2
   const double t0 = c1 * c2;
-  const double o2_x = t0 * 0.7;
+  const double o2_x = t0 * a2;
   const double t1 = c2 * s1;
-  const double o2_y = 0.7 * t1;
+  const double o2_y = a2 * t1;
   const double R2_xy = c1 * s2;
   const double R2_yy = s1 * s2;
   // frame 3
-  const double o3_x = o2_x + 0.8 * (t0 * c3) - R2_xy * s3 * 0.8;
-  const double o3_y = o2_y + 0.8 * (t1 * c3) - 0.8 * (R2_yy * s3);
-  const double o3_z = s2 * (0.7 + 0.8 * c3) + 0.8 * (c2 * s3);
+  const double o3_x = o2_x + a3 * (t0 * c3) - R2_xy * s3 * a3;
+  const double o3_y = o2_y + a3 * (t1 * c3) - a3 * (R2_yy * s3);
+  const double o3_z = s2 * (a2 + a3 * c3) + a3 * (c2 * s3);
   const double t2 = -(o3_y);
   const double t3 = -(c1 * o3_z);
-  const double t4 = 0.7 * s2 - o3_z;
+  const double t4 = a2 * s2 - o3_z;
   const double t5 = c1 * t4;
   const double t6 = -(s1 * o3_z);
   const double t7 = s1 * t4;
@@ -1131,25 +1139,25 @@ void smart3_jacobian_dot_times(const double q[3], const double qd[3], const doub
   const double c3 = std::cos(q[2]);
   // frame 2
   const double t0 = c1 * c2;
-  const double o2_x = t0 * 0.7;
+  const double o2_x = t0 * a2;
   const double t1 = c2 * s1;
-  const double o2_y = 0.7 * t1;
+  const double o2_y = a2 * t1;
   const double R2_xy = c1 * s2;
   const double R2_yy = s1 * s2;
   // frame 3
-  const double o3_x = o2_x + 0.8 * (t0 * c3) - R2_xy * s3 * 0.8;
-  const double o3_y = o2_y + 0.8 * (t1 * c3) - 0.8 * (R2_yy * s3);
-  const double o3_z = s2 * (0.7 + 0.8 * c3) + 0.8 * (c2 * s3);
+  const double o3_x = o2_x + a3 * (t0 * c3) - R2_xy * s3 * a3;
+  const double o3_y = o2_y + a3 * (t1 * c3) - a3 * (R2_yy * s3);
+  const double o3_z = s2 * (a2 + a3 * c3) + a3 * (c2 * s3);
   // angular velocities and origin velocities in frame 0
   const double w0_2_x = s1 * qd[1];
   const double w0_2_y = c1 * qd[1];
-  const double od0_2_x = o2_y * qd[0] + 0.7 * (s2 * w0_2_y);
-  const double od0_2_y = o2_x * qd[0] - 0.7 * (s2 * w0_2_x);
+  const double od0_2_x = o2_y * qd[0] + a2 * (s2 * w0_2_y);
+  const double od0_2_y = o2_x * qd[0] - a2 * (s2 * w0_2_x);
   const double od0_2_z = o2_x * w0_2_y + o2_y * w0_2_x;
   const double w0_3_x = w0_2_x + s1 * qd[2];
   const double w0_3_y = w0_2_y + c1 * qd[2];
   const double t2 = o2_y - o3_y;
-  const double t3 = 0.7 * s2;
+  const double t3 = a2 * s2;
   const double t4 = t3 - o3_z;
   const double od0_3_x = qd[0] * t2 + w0_3_y * t4 - od0_2_x;
   const double t5 = o3_x - o2_x;
@@ -1176,18 +1184,18 @@ void smart3_geometric_jacobian(const double q[3], double J[18]) {
   const double c3 = std::cos(q[2]);
   // frame 2
   const double t0 = c1 * c2;
-  const double o2_x = t0 * 0.7;
+  const double o2_x = t0 * a2;
   const double t1 = c2 * s1;
-  const double o2_y = 0.7 * t1;
+  const double o2_y = a2 * t1;
   const double R2_xy = c1 * s2;
   const double R2_yy = s1 * s2;
   // frame 3
-  const double o3_x = o2_x + 0.8 * (t0 * c3) - R2_xy * s3 * 0.8;
-  const double o3_y = o2_y + 0.8 * (t1 * c3) - 0.8 * (R2_yy * s3);
-  const double o3_z = s2 * (0.7 + 0.8 * c3) + 0.8 * (c2 * s3);
+  const double o3_x = o2_x + a3 * (t0 * c3) - R2_xy * s3 * a3;
+  const double o3_y = o2_y + a3 * (t1 * c3) - a3 * (R2_yy * s3);
+  const double o3_z = s2 * (a2 + a3 * c3) + a3 * (c2 * s3);
   const double t2 = -(o3_y);
   const double t3 = -(c1 * o3_z);
-  const double t4 = 0.7 * s2 - o3_z;
+  const double t4 = a2 * s2 - o3_z;
   const double t5 = c1 * t4;
   const double t6 = -(s1 * o3_z);
   const double t7 = s1 * t4;
@@ -1219,7 +1227,7 @@ void smart3_geometric_jacobian(const double q[3], double J[18]) {
 void smart3_nominal_standard_parameters(double theta[33]) {
   const double t0 = -(0.4175);
   const double t1 = -(0.14);
-  theta[0] = 4e+01;  // m1
+  theta[0] = 40.0;  // m1
   theta[1] = 0.0;  // mx1
   theta[2] = 3.2;  // my1
   theta[3] = 0.0;  // mz1

@@ -74,6 +74,14 @@
 
 #include <cmath>
 
+namespace {
+// The constants of stanford.yaml, named once.
+constexpr double d1 = 0.412;
+constexpr double d2 = 0.154;
+constexpr double a3 = 0.0203;
+constexpr double d6 = 0.263;
+constexpr double g0 = 9.81;
+}  // namespace
 const char* const stanford_base_parameter_names[33] = {"pi1", "pi2", "pi3", "pi4", "pi5", "pi6", "pi7", "pi8", "pi9", "pi10", "pi11", "pi12", "pi13", "pi14", "pi15", "pi16", "pi17", "pi18", "pi19", "pi20", "pi21", "pi22", "pi23", "pi24", "pi25", "pi26", "pi27", "pi28", "pi29", "pi30", "pi31", "pi32", "pi33"};
 const char* const stanford_standard_parameter_names[60] = {"m1", "mx1", "my1", "mz1", "Ixx1", "Ixy1", "Ixz1", "Iyy1", "Iyz1", "Izz1", "m2", "mx2", "my2", "mz2", "Ixx2", "Ixy2", "Ixz2", "Iyy2", "Iyz2", "Izz2", "m3", "mx3", "my3", "mz3", "Ixx3", "Ixy3", "Ixz3", "Iyy3", "Iyz3", "Izz3", "m4", "mx4", "my4", "mz4", "Ixx4", "Ixy4", "Ixz4", "Iyy4", "Iyz4", "Izz4", "m5", "mx5", "my5", "mz5", "Ixx5", "Ixy5", "Ixz5", "Iyy5", "Iyz5", "Izz5", "m6", "mx6", "my6", "mz6", "Ixx6", "Ixy6", "Ixz6", "Iyy6", "Iyz6", "Izz6"};
 
@@ -117,27 +125,27 @@ void stanford_regressor(const double q[6], const double qd[6], const double sigm
   const double dw2_z = c2 * sigmad[0] - s2 * t0;
   const double t1 = qd[1] * ws2_x;
   const double t2 = wq2_x * sigma[1];
-  const double a2_x = t1 * 0.077 + 0.077 * t2 + s2 * 9.81 + dw2_z * 0.154;
+  const double a2_x = t1 * 0.077 + 0.077 * t2 + s2 * g0 + dw2_z * d2;
   const double t3 = wq2_x * ws2_x;
   const double t4 = wq2_z * ws2_z;
   const double t5 = t3 + t4;
-  const double a2_y = 0.154 * t5;
+  const double a2_y = d2 * t5;
   const double t6 = qd[1] * ws2_z;
   const double t7 = wq2_z * sigma[1];
-  const double a2_z = 0.077 * t6 + 0.077 * t7 + c2 * 9.81 - dw2_x * 0.154;
+  const double a2_z = 0.077 * t6 + 0.077 * t7 + c2 * g0 - dw2_x * d2;
   const double t8 = 0.5 * t6 + 0.5 * t7;
   const double t9 = dw2_x + t8;
-  const double a3_x = a2_y - (ws2_x * qd[2] + t4 * 0.0203) - wq2_x * (sigma[2] + ws2_x * 0.0203) - q[2] * t9;
+  const double a3_x = a2_y - (ws2_x * qd[2] + t4 * a3) - wq2_x * (sigma[2] + ws2_x * a3) - q[2] * t9;
   const double t10 = wq2_x * ws2_z;
   const double t11 = 0.5 * t10;
   const double t12 = wq2_z * ws2_x;
   const double t13 = 0.5 * t12;
   const double t14 = sigmad[1] - t11 - t13;
   const double t15 = q[2] * t14;
-  const double a3_y = t15 + qd[1] * (sigma[2] + ws2_x * 0.01015) + sigma[1] * (qd[2] + wq2_x * 0.01015) + dw2_z * 0.0203 - a2_x;
+  const double a3_y = t15 + qd[1] * (sigma[2] + ws2_x * 0.01015) + sigma[1] * (qd[2] + wq2_x * 0.01015) + dw2_z * a3 - a2_x;
   const double t16 = qd[1] * sigma[1];
   const double t17 = t3 + t16;
-  const double a3_z = a2_z + sigmad[2] - (t6 * 0.01015 + t7 * 0.01015) + dw2_x * 0.0203 - q[2] * t17;
+  const double a3_z = a2_z + sigmad[2] - (t6 * 0.01015 + t7 * 0.01015) + dw2_x * a3 - q[2] * t17;
   const double t18 = 0.5 * (qd[1] * sigma[3]) + 0.5 * (qd[3] * sigma[1]) - dw2_x;
   const double t19 = sigmad[1] + 0.5 * (qd[3] * ws2_x) + 0.5 * (wq2_x * sigma[3]);
   const double dw4_x = s4 * t18 - c4 * t19;
@@ -159,14 +167,14 @@ void stanford_regressor(const double q[6], const double qd[6], const double sigm
   const double dw6_z = dw5_z + sigmad[5];
   const double t24 = wq6_x * ws6_z;
   const double t25 = wq6_z * ws6_x;
-  const double a6_x = s6 * a4_z + c6 * a5_x + t24 * 0.1315 + 0.1315 * t25 + dw6_y * 0.263;
+  const double a6_x = s6 * a4_z + c6 * a5_x + t24 * 0.1315 + 0.1315 * t25 + dw6_y * d6;
   const double t26 = wq6_y * ws6_z;
   const double t27 = wq6_z * ws6_y;
-  const double a6_y = c6 * a4_z - s6 * a5_x + 0.1315 * t26 + 0.1315 * t27 - dw6_x * 0.263;
+  const double a6_y = c6 * a4_z - s6 * a5_x + 0.1315 * t26 + 0.1315 * t27 - dw6_x * d6;
   const double t28 = wq6_x * ws6_x;
-  const double t29 = 0.263 * t28;
+  const double t29 = d6 * t28;
   const double t30 = wq6_y * ws6_y;
-  const double t31 = 0.263 * t30;
+  const double t31 = d6 * t30;
   const double a6_z = a5_z - (t29 + t31);
   // link 3: unit motions of joints 1..3 seen from link 3
   const double Sv1_3_x = s2 * q[2];
@@ -189,26 +197,26 @@ void stanford_regressor(const double q[6], const double qd[6], const double sigm
   // link 6: unit motions of joints 1..6 seen from link 6
   const double Sw1_6_x = s6 * Sw1_4_z + c6 * Sw1_5_x;
   const double Sw1_6_y = s6 * Sw1_5_x - c6 * Sw1_4_z;
-  const double t32 = Sv1_4_z + 0.263 * Sw1_5_x;
-  const double t33 = 0.263 * Sw1_4_z;
+  const double t32 = Sv1_4_z + d6 * Sw1_5_x;
+  const double t33 = d6 * Sw1_4_z;
   const double Sv1_6_x = s6 * t32 + c6 * (Sv1_5_x - t33);
   const double Sv1_6_y = s6 * (t33 - Sv1_5_x) + c6 * t32;
   const double Sw2_6_x = s4 * s6 - c6 * Sw2_5_x;
   const double Sw2_6_y = s4 * c6 + s6 * Sw2_5_x;
-  const double t34 = Sv2_4_z + 0.263 * Sw2_5_x;
-  const double t35 = Sv2_5_x + s4 * 0.263;
+  const double t34 = Sv2_4_z + d6 * Sw2_5_x;
+  const double t35 = Sv2_5_x + s4 * d6;
   const double Sv2_6_x = s6 * t34 + c6 * t35;
   const double Sv2_6_y = c6 * t34 - s6 * t35;
   const double Sv3_6_x = s5 * c6;
   const double Sv3_6_y = s5 * s6;
-  const double Sv4_6_x = 0.263 * Sv3_6_y;
-  const double Sv4_6_y = 0.263 * Sv3_6_x;
-  const double t36 = 0.154 * sigmad[1];
+  const double Sv4_6_x = d6 * Sv3_6_y;
+  const double Sv4_6_y = d6 * Sv3_6_x;
+  const double t36 = d2 * sigmad[1];
   const double t37 = 0.077 * t10;
   const double t38 = 0.077 * t12;
-  const double t39 = 0.154 * t16;
-  const double t40 = s2 * (t36 + t37 + t38) + c2 * (t39 + 0.154 * t4 - a2_y);
-  const double t41 = s2 * (t39 + 0.154 * t3 - a2_y) + c2 * (t38 + t37 - t36);
+  const double t39 = d2 * t16;
+  const double t40 = s2 * (t36 + t37 + t38) + c2 * (t39 + d2 * t4 - a2_y);
+  const double t41 = s2 * (t39 + d2 * t3 - a2_y) + c2 * (t38 + t37 - t36);
   const double t42 = c2 * (0.5 * (t1 + t2)) + s2 * dw2_x;
   const double t43 = t13 + sigmad[1] + t11;
   const double t44 = c2 * (t3 - t16) - s2 * t43;
@@ -377,8 +385,8 @@ void stanford_regressor(const double q[6], const double qd[6], const double sigm
   const double t207 = -(a5_z);
   const double t208 = -(t166);
   const double t209 = 0.1315 * t123 + 0.1315 * t124;
-  const double t210 = dw6_z * 0.263;
-  const double t211 = 0.263 * t127;
+  const double t210 = dw6_z * d6;
+  const double t211 = d6 * t127;
   const double t212 = -(s6 * (t209 + t210) + c6 * (a6_z + t31 + t211));
   const double t213 = s6 * (a6_z + t29 + t211) + c6 * (t209 - t210);
   const double t214 = c6 * t201 + s6 * dw6_x;
@@ -620,23 +628,23 @@ void stanford_regressor_id(const double q[6], const double qd[6], const double q
   const double dw2_x = c2 * t4 + s2 * qdd[0];
   const double dw2_z = c2 * qdd[0] - s2 * t4;
   const double t5 = w2_x * qd[1];
-  const double a2_x = t5 * 0.154 + s2 * 9.81 + dw2_z * 0.154;
+  const double a2_x = t5 * d2 + s2 * g0 + dw2_z * d2;
   const double t6 = w2_x * w2_x;
   const double t7 = w2_z * w2_z;
   const double t8 = t6 + t7;
-  const double a2_y = 0.154 * t8;
+  const double a2_y = d2 * t8;
   const double t9 = w2_z * qd[1];
-  const double a2_z = 0.154 * t9 + c2 * 9.81 - dw2_x * 0.154;
+  const double a2_z = d2 * t9 + c2 * g0 - dw2_x * d2;
   const double t10 = dw2_x + t9;
-  const double t11 = qd[2] * 2.0 + w2_x * 0.0203;
-  const double a3_x = a2_y - t7 * 0.0203 - w2_x * t11 - q[2] * t10;
+  const double t11 = qd[2] * 2.0 + w2_x * a3;
+  const double a3_x = a2_y - t7 * a3 - w2_x * t11 - q[2] * t10;
   const double t12 = w2_x * w2_z;
   const double t13 = qdd[1] - t12;
   const double t14 = q[2] * t13;
-  const double a3_y = t14 + qd[1] * t11 + dw2_z * 0.0203 - a2_x;
+  const double a3_y = t14 + qd[1] * t11 + dw2_z * a3 - a2_x;
   const double t15 = qd[1] * qd[1];
   const double t16 = t6 + t15;
-  const double a3_z = a2_z + qdd[2] - t9 * 0.0203 + dw2_x * 0.0203 - q[2] * t16;
+  const double a3_z = a2_z + qdd[2] - t9 * a3 + dw2_x * a3 - q[2] * t16;
   const double dw4_x = qd[3] * w4_z - (c4 * qdd[1] + s4 * dw2_x);
   const double dw4_y = dw2_z + qdd[3];
   const double dw4_z = w4_x * qd[3] + s4 * qdd[1] - c4 * dw2_x;
@@ -651,13 +659,13 @@ void stanford_regressor_id(const double q[6], const double qd[6], const double q
   const double dw6_y = qd[5] * (t3 - t2) + c6 * dw5_y - s6 * dw5_x;
   const double dw6_z = dw5_z + qdd[5];
   const double t17 = w6_x * w6_z;
-  const double a6_x = s6 * a4_z + c6 * a5_x + t17 * 0.263 + dw6_y * 0.263;
+  const double a6_x = s6 * a4_z + c6 * a5_x + t17 * d6 + dw6_y * d6;
   const double t18 = w6_y * w6_z;
-  const double a6_y = c6 * a4_z - s6 * a5_x + 0.263 * t18 - dw6_x * 0.263;
+  const double a6_y = c6 * a4_z - s6 * a5_x + d6 * t18 - dw6_x * d6;
   const double t19 = w6_x * w6_x;
-  const double t20 = 0.263 * t19;
+  const double t20 = d6 * t19;
   const double t21 = w6_y * w6_y;
-  const double t22 = 0.263 * t21;
+  const double t22 = d6 * t21;
   const double a6_z = a5_z - (t20 + t22);
   // link 3: unit motions of joints 1..3 seen from link 3
   const double Sv1_3_x = s2 * q[2];
@@ -680,26 +688,26 @@ void stanford_regressor_id(const double q[6], const double qd[6], const double q
   // link 6: unit motions of joints 1..6 seen from link 6
   const double Sw1_6_x = s6 * Sw1_4_z + c6 * Sw1_5_x;
   const double Sw1_6_y = s6 * Sw1_5_x - c6 * Sw1_4_z;
-  const double t23 = Sv1_4_z + 0.263 * Sw1_5_x;
-  const double t24 = 0.263 * Sw1_4_z;
+  const double t23 = Sv1_4_z + d6 * Sw1_5_x;
+  const double t24 = d6 * Sw1_4_z;
   const double Sv1_6_x = s6 * t23 + c6 * (Sv1_5_x - t24);
   const double Sv1_6_y = s6 * (t24 - Sv1_5_x) + c6 * t23;
   const double Sw2_6_x = s4 * s6 - c6 * Sw2_5_x;
   const double Sw2_6_y = s4 * c6 + s6 * Sw2_5_x;
-  const double t25 = Sv2_4_z + 0.263 * Sw2_5_x;
-  const double t26 = Sv2_5_x + s4 * 0.263;
+  const double t25 = Sv2_4_z + d6 * Sw2_5_x;
+  const double t26 = Sv2_5_x + s4 * d6;
   const double Sv2_6_x = s6 * t25 + c6 * t26;
   const double Sv2_6_y = c6 * t25 - s6 * t26;
   const double Sv3_6_x = s5 * c6;
   const double Sv3_6_y = s5 * s6;
-  const double Sv4_6_x = 0.263 * Sv3_6_y;
-  const double Sv4_6_y = 0.263 * Sv3_6_x;
-  const double t27 = 0.154 * t15;
+  const double Sv4_6_x = d6 * Sv3_6_y;
+  const double Sv4_6_y = d6 * Sv3_6_x;
+  const double t27 = d2 * t15;
   const double t28 = qdd[1] + t12;
   const double t29 = s2 * t28;
-  const double t30 = c2 * (t27 + 0.154 * t7 - a2_y) + 0.154 * t29;
+  const double t30 = c2 * (t27 + d2 * t7 - a2_y) + d2 * t29;
   const double t31 = t12 - qdd[1];
-  const double t32 = s2 * (t27 + 0.154 * t6 - a2_y) + 0.154 * (c2 * t31);
+  const double t32 = s2 * (t27 + d2 * t6 - a2_y) + d2 * (c2 * t31);
   const double t33 = w2_x * (c2 * qd[1]) + s2 * dw2_x;
   const double t34 = c2 * (t6 - t15) - t29;
   const double t35 = qd[1] * (s2 * w2_x - c2 * w2_z) - (s2 * dw2_z + c2 * dw2_x);
@@ -837,11 +845,11 @@ void stanford_regressor_id(const double q[6], const double qd[6], const double q
   const double t167 = c5 * dw6_z - w6_z * t138;
   const double t168 = -(a5_z);
   const double t169 = -(t134);
-  const double t170 = 0.263 * t75;
+  const double t170 = d6 * t75;
   const double t171 = w6_x * w6_y;
   const double t172 = s6 * (dw6_z + t171);
-  const double t173 = -(c6 * (a6_z + t22 + t170) + 0.263 * t172);
-  const double t174 = s6 * (a6_z + t20 + t170) + 0.263 * (c6 * (t171 - dw6_z));
+  const double t173 = -(c6 * (a6_z + t22 + t170) + d6 * t172);
+  const double t174 = s6 * (a6_z + t20 + t170) + d6 * (c6 * (t171 - dw6_z));
   const double t175 = c6 * w6_x;
   const double t176 = s6 * dw6_x + w6_z * t175;
   const double t177 = s6 * (dw6_y - t17) + c6 * t142;
@@ -1092,30 +1100,30 @@ void stanford_regressor_std(const double q[6], const double qd[6], const double 
   const double t1 = qd[1] * ws2_x;
   const double t2 = wq2_x * sigma[1];
   const double t3 = t1 * 0.077 + 0.077 * t2;
-  const double t4 = dw2_z * 0.154;
-  const double a2_x = t3 + s2 * 9.81 + t4;
+  const double t4 = dw2_z * d2;
+  const double a2_x = t3 + s2 * g0 + t4;
   const double t5 = wq2_x * ws2_x;
   const double t6 = wq2_z * ws2_z;
   const double t7 = t5 + t6;
-  const double a2_y = 0.154 * t7;
+  const double a2_y = d2 * t7;
   const double t8 = qd[1] * ws2_z;
   const double t9 = wq2_z * sigma[1];
   const double t10 = 0.077 * t8 + 0.077 * t9;
-  const double t11 = dw2_x * 0.154;
-  const double a2_z = t10 + c2 * 9.81 - t11;
+  const double t11 = dw2_x * d2;
+  const double a2_z = t10 + c2 * g0 - t11;
   const double t12 = 0.5 * t8 + 0.5 * t9;
   const double t13 = dw2_x + t12;
-  const double a3_x = a2_y - (ws2_x * qd[2] + t6 * 0.0203) - wq2_x * (sigma[2] + ws2_x * 0.0203) - q[2] * t13;
+  const double a3_x = a2_y - (ws2_x * qd[2] + t6 * a3) - wq2_x * (sigma[2] + ws2_x * a3) - q[2] * t13;
   const double t14 = wq2_x * ws2_z;
   const double t15 = 0.5 * t14;
   const double t16 = wq2_z * ws2_x;
   const double t17 = 0.5 * t16;
   const double t18 = sigmad[1] - t15 - t17;
   const double t19 = q[2] * t18;
-  const double a3_y = t19 + qd[1] * (sigma[2] + ws2_x * 0.01015) + sigma[1] * (qd[2] + wq2_x * 0.01015) + dw2_z * 0.0203 - a2_x;
+  const double a3_y = t19 + qd[1] * (sigma[2] + ws2_x * 0.01015) + sigma[1] * (qd[2] + wq2_x * 0.01015) + dw2_z * a3 - a2_x;
   const double t20 = qd[1] * sigma[1];
   const double t21 = t5 + t20;
-  const double a3_z = a2_z + sigmad[2] - (t8 * 0.01015 + t9 * 0.01015) + dw2_x * 0.0203 - q[2] * t21;
+  const double a3_z = a2_z + sigmad[2] - (t8 * 0.01015 + t9 * 0.01015) + dw2_x * a3 - q[2] * t21;
   const double t22 = 0.5 * (qd[1] * sigma[3]) + 0.5 * (qd[3] * sigma[1]) - dw2_x;
   const double t23 = sigmad[1] + 0.5 * (qd[3] * ws2_x) + 0.5 * (wq2_x * sigma[3]);
   const double dw4_x = s4 * t22 - c4 * t23;
@@ -1139,18 +1147,18 @@ void stanford_regressor_std(const double q[6], const double qd[6], const double 
   const double t29 = t28 * 0.1315;
   const double t30 = wq6_z * ws6_x;
   const double t31 = 0.1315 * t30;
-  const double t32 = dw6_y * 0.263;
+  const double t32 = dw6_y * d6;
   const double a6_x = s6 * a4_z + c6 * a5_x + t29 + t31 + t32;
   const double t33 = wq6_y * ws6_z;
   const double t34 = 0.1315 * t33;
   const double t35 = wq6_z * ws6_y;
   const double t36 = 0.1315 * t35;
-  const double t37 = dw6_x * 0.263;
+  const double t37 = dw6_x * d6;
   const double a6_y = c6 * a4_z - s6 * a5_x + t34 + t36 - t37;
   const double t38 = wq6_x * ws6_x;
-  const double t39 = 0.263 * t38;
+  const double t39 = d6 * t38;
   const double t40 = wq6_y * ws6_y;
-  const double t41 = 0.263 * t40;
+  const double t41 = d6 * t40;
   const double a6_z = a5_z - (t39 + t41);
   // link 3: unit motions of joints 1..3 seen from link 3
   const double Sv1_3_x = s2 * q[2];
@@ -1173,28 +1181,28 @@ void stanford_regressor_std(const double q[6], const double qd[6], const double 
   // link 6: unit motions of joints 1..6 seen from link 6
   const double Sw1_6_x = s6 * Sw1_4_z + c6 * Sw1_5_x;
   const double Sw1_6_y = s6 * Sw1_5_x - c6 * Sw1_4_z;
-  const double t42 = Sv1_4_z + 0.263 * Sw1_5_x;
-  const double t43 = 0.263 * Sw1_4_z;
+  const double t42 = Sv1_4_z + d6 * Sw1_5_x;
+  const double t43 = d6 * Sw1_4_z;
   const double Sv1_6_x = s6 * t42 + c6 * (Sv1_5_x - t43);
   const double Sv1_6_y = s6 * (t43 - Sv1_5_x) + c6 * t42;
   const double Sw2_6_x = s4 * s6 - c6 * Sw2_5_x;
   const double Sw2_6_y = s4 * c6 + s6 * Sw2_5_x;
-  const double t44 = Sv2_4_z + 0.263 * Sw2_5_x;
-  const double t45 = Sv2_5_x + s4 * 0.263;
+  const double t44 = Sv2_4_z + d6 * Sw2_5_x;
+  const double t45 = Sv2_5_x + s4 * d6;
   const double Sv2_6_x = s6 * t44 + c6 * t45;
   const double Sv2_6_y = c6 * t44 - s6 * t45;
   const double Sv3_6_x = s5 * c6;
   const double Sv3_6_y = s5 * s6;
-  const double Sv4_6_x = 0.263 * Sv3_6_y;
-  const double Sv4_6_y = 0.263 * Sv3_6_x;
-  const double t46 = 0.154 * (c2 * a2_x - s2 * a2_z);
-  const double t47 = 0.154 * sigmad[1];
+  const double Sv4_6_x = d6 * Sv3_6_y;
+  const double Sv4_6_y = d6 * Sv3_6_x;
+  const double t46 = d2 * (c2 * a2_x - s2 * a2_z);
+  const double t47 = d2 * sigmad[1];
   const double t48 = 0.077 * t14;
   const double t49 = 0.077 * t16;
-  const double t50 = 0.154 * t20;
-  const double t51 = s2 * (t47 + t48 + t49) + c2 * (t50 + 0.154 * t6 - a2_y);
+  const double t50 = d2 * t20;
+  const double t51 = s2 * (t47 + t48 + t49) + c2 * (t50 + d2 * t6 - a2_y);
   const double t52 = s2 * (t11 - t10 - a2_z) + c2 * (a2_x + t3 + t4);
-  const double t53 = s2 * (t50 + 0.154 * t5 - a2_y) + c2 * (t49 + t48 - t47);
+  const double t53 = s2 * (t50 + d2 * t5 - a2_y) + c2 * (t49 + t48 - t47);
   const double t54 = c2 * (0.5 * (t1 + t2)) + s2 * dw2_x;
   const double t55 = t17 + sigmad[1] + t15;
   const double t56 = s2 * t55;
@@ -1413,10 +1421,10 @@ void stanford_regressor_std(const double q[6], const double qd[6], const double 
   const double t269 = c5 * dw6_z - ws6_z * (0.5 * (wq6_x * Sv3_6_y + wq6_y * Sv3_6_x)) - wq6_z * (0.5 * (ws6_x * Sv3_6_y + ws6_y * Sv3_6_x));
   const double t270 = -(a5_z);
   const double t271 = -(t210);
-  const double t272 = 0.263 * (c6 * a6_x - s6 * a6_y);
+  const double t272 = d6 * (c6 * a6_x - s6 * a6_y);
   const double t273 = 0.1315 * t154 + 0.1315 * t155;
-  const double t274 = dw6_z * 0.263;
-  const double t275 = 0.263 * t158;
+  const double t274 = dw6_z * d6;
+  const double t275 = d6 * t158;
   const double t276 = -(s6 * (t273 + t274) + c6 * (a6_z + t41 + t275));
   const double t277 = s6 * (a6_z + t39 + t275) + c6 * (t273 - t274);
   const double t278 = s6 * (t37 - (t34 + t36) - a6_y) + c6 * (a6_x + t32 + t29 + t31);
@@ -1821,21 +1829,21 @@ void stanford_inverse_dynamics(const double q[6], const double qd[6], const doub
   const double t4 = qd[0] * qd[1];
   const double dw2_x = c2 * t4 + s2 * qdd[0];
   const double dw2_z = c2 * qdd[0] - s2 * t4;
-  const double a2_x = w2_x * qd[1] * 0.154 + s2 * 9.81 + dw2_z * 0.154;
+  const double a2_x = w2_x * qd[1] * d2 + s2 * g0 + dw2_z * d2;
   const double t5 = w2_x * w2_x;
   const double t6 = w2_z * w2_z;
   const double t7 = t5 + t6;
-  const double a2_y = 0.154 * t7;
+  const double a2_y = d2 * t7;
   const double t8 = w2_z * qd[1];
-  const double a2_z = 0.154 * t8 + c2 * 9.81 - dw2_x * 0.154;
-  const double t9 = qd[2] * 2.0 + w2_x * 0.0203;
-  const double a3_x = a2_y - t6 * 0.0203 - w2_x * t9 - q[2] * (dw2_x + t8);
+  const double a2_z = d2 * t8 + c2 * g0 - dw2_x * d2;
+  const double t9 = qd[2] * 2.0 + w2_x * a3;
+  const double a3_x = a2_y - t6 * a3 - w2_x * t9 - q[2] * (dw2_x + t8);
   const double t10 = w2_x * w2_z;
   const double t11 = qdd[1] - t10;
-  const double a3_y = q[2] * t11 + qd[1] * t9 + dw2_z * 0.0203 - a2_x;
+  const double a3_y = q[2] * t11 + qd[1] * t9 + dw2_z * a3 - a2_x;
   const double t12 = qd[1] * qd[1];
   const double t13 = t5 + t12;
-  const double a3_z = a2_z + qdd[2] - t8 * 0.0203 + dw2_x * 0.0203 - q[2] * t13;
+  const double a3_z = a2_z + qdd[2] - t8 * a3 + dw2_x * a3 - q[2] * t13;
   const double dw4_x = qd[3] * w4_z - (c4 * qdd[1] + s4 * dw2_x);
   const double dw4_y = dw2_z + qdd[3];
   const double dw4_z = w4_x * qd[3] + s4 * qdd[1] - c4 * dw2_x;
@@ -1850,12 +1858,12 @@ void stanford_inverse_dynamics(const double q[6], const double qd[6], const doub
   const double dw6_y = qd[5] * (t3 - t2) + c6 * dw5_y - s6 * dw5_x;
   const double dw6_z = dw5_z + qdd[5];
   const double t14 = w6_x * w6_z;
-  const double a6_x = s6 * a4_z + c6 * a5_x + t14 * 0.263 + dw6_y * 0.263;
+  const double a6_x = s6 * a4_z + c6 * a5_x + t14 * d6 + dw6_y * d6;
   const double t15 = w6_y * w6_z;
-  const double a6_y = c6 * a4_z - s6 * a5_x + 0.263 * t15 - dw6_x * 0.263;
+  const double a6_y = c6 * a4_z - s6 * a5_x + d6 * t15 - dw6_x * d6;
   const double t16 = w6_x * w6_x;
   const double t17 = w6_y * w6_y;
-  const double a6_z = a5_z - (0.263 * t16 + 0.263 * t17);
+  const double a6_z = a5_z - (d6 * t16 + d6 * t17);
   // link 6, backward pass
   const double t18 = w6_z * w6_z;
   const double t19 = w6_x * w6_y;
@@ -1870,8 +1878,8 @@ void stanford_inverse_dynamics(const double q[6], const double qd[6], const doub
   const double N6_z = w6_x * (t22 + w6_x * pi[29] - w6_y * pi[28]) + pi[30] * (dw6_x - t15) + a6_y * pi[26] - a6_x * pi[27] - w6_y * (w6_y * pi[29]) + dw6_y * pi[31] + dw6_z * pi[32];
   const double Fp6_x = c6 * F6_x - s6 * F6_y;
   const double Fp6_y = s6 * F6_x + c6 * F6_y;
-  const double t23 = N6_y + 0.263 * F6_x;
-  const double t24 = N6_x - 0.263 * F6_y;
+  const double t23 = N6_y + d6 * F6_x;
+  const double t24 = N6_x - d6 * F6_y;
   const double Np6_x = c6 * t24 - s6 * t23;
   const double Np6_y = s6 * t24 + c6 * t23;
   // link 5, backward pass
@@ -1918,9 +1926,9 @@ void stanford_inverse_dynamics(const double q[6], const double qd[6], const doub
   const double N3_x = Np4_x + a3_z * pi[10] - a3_y * pi[11];
   const double N3_y = Np4_y + a3_x * pi[11] - a3_z * pi[9];
   const double N3_z = a3_y * pi[9] - a3_x * pi[10] - N4_y;
-  const double Np3_x = N3_y + q[2] * F3_x - 0.0203 * F3_z;
+  const double Np3_x = N3_y + q[2] * F3_x - a3 * F3_z;
   const double Np3_y = q[2] * F3_y - N3_x;
-  const double Np3_z = N3_z + 0.0203 * F3_y;
+  const double Np3_z = N3_z + a3 * F3_y;
   // link 2, backward pass
   const double F2_x = F3_y + t11 * pi[2] - pi[1] * (t6 + t12);
   const double F2_z = F3_z - t13 * pi[2] - t39 * pi[1];
@@ -1930,7 +1938,7 @@ void stanford_inverse_dynamics(const double q[6], const double qd[6], const doub
   const double t42 = w2_z * pi[5];
   const double N2_y = pi[4] * (t8 - dw2_x) + Np3_y + qdd[1] * pi[6] - a2_z * pi[1] - a2_x * pi[2] + w2_z * t42 + dw2_z * pi[7] - w2_x * (t41 + w2_z * pi[3] - t40);
   const double N2_z = t11 * pi[7] + Np3_z + w2_x * (w2_x * pi[4]) - a2_y * pi[1] - dw2_x * pi[5] - qd[1] * (w2_x * (pi[6] - pi[3]) + t42 + qd[1] * pi[4]);
-  const double Np2_y = s2 * (N2_x + 0.154 * F2_z) + c2 * (0.154 * F2_x - N2_z);
+  const double Np2_y = s2 * (N2_x + d2 * F2_z) + c2 * (d2 * F2_x - N2_z);
   // link 1, backward pass
   const double N1_y = Np2_y - qdd[0] * pi[0];
   const double t43 = -(N1_y);
@@ -1983,27 +1991,27 @@ void stanford_regressor_times(const double q[6], const double qd[6], const doubl
   const double dw2_z = c2 * sigmad[0] - s2 * t0;
   const double t1 = qd[1] * ws2_x;
   const double t2 = wq2_x * sigma[1];
-  const double a2_x = t1 * 0.077 + 0.077 * t2 + s2 * 9.81 + dw2_z * 0.154;
+  const double a2_x = t1 * 0.077 + 0.077 * t2 + s2 * g0 + dw2_z * d2;
   const double t3 = wq2_x * ws2_x;
   const double t4 = wq2_z * ws2_z;
   const double t5 = t3 + t4;
-  const double a2_y = 0.154 * t5;
+  const double a2_y = d2 * t5;
   const double t6 = qd[1] * ws2_z;
   const double t7 = wq2_z * sigma[1];
-  const double a2_z = 0.077 * t6 + 0.077 * t7 + c2 * 9.81 - dw2_x * 0.154;
+  const double a2_z = 0.077 * t6 + 0.077 * t7 + c2 * g0 - dw2_x * d2;
   const double t8 = 0.5 * t7;
   const double t9 = 0.5 * t6 + t8;
   const double t10 = dw2_x + t9;
-  const double a3_x = a2_y - (ws2_x * qd[2] + t4 * 0.0203) - wq2_x * (sigma[2] + ws2_x * 0.0203) - q[2] * t10;
+  const double a3_x = a2_y - (ws2_x * qd[2] + t4 * a3) - wq2_x * (sigma[2] + ws2_x * a3) - q[2] * t10;
   const double t11 = wq2_x * ws2_z;
   const double t12 = 0.5 * t11;
   const double t13 = wq2_z * ws2_x;
   const double t14 = 0.5 * t13;
   const double t15 = sigmad[1] - t12 - t14;
-  const double a3_y = q[2] * t15 + qd[1] * (sigma[2] + ws2_x * 0.01015) + sigma[1] * (qd[2] + wq2_x * 0.01015) + dw2_z * 0.0203 - a2_x;
+  const double a3_y = q[2] * t15 + qd[1] * (sigma[2] + ws2_x * 0.01015) + sigma[1] * (qd[2] + wq2_x * 0.01015) + dw2_z * a3 - a2_x;
   const double t16 = qd[1] * sigma[1];
   const double t17 = t3 + t16;
-  const double a3_z = a2_z + sigmad[2] - (t6 * 0.01015 + t7 * 0.01015) + dw2_x * 0.0203 - q[2] * t17;
+  const double a3_z = a2_z + sigmad[2] - (t6 * 0.01015 + t7 * 0.01015) + dw2_x * a3 - q[2] * t17;
   const double t18 = 0.5 * (qd[1] * sigma[3]) + 0.5 * (qd[3] * sigma[1]) - dw2_x;
   const double t19 = sigmad[1] + 0.5 * (qd[3] * ws2_x) + 0.5 * (wq2_x * sigma[3]);
   const double dw4_x = s4 * t18 - c4 * t19;
@@ -2025,13 +2033,13 @@ void stanford_regressor_times(const double q[6], const double qd[6], const doubl
   const double dw6_z = dw5_z + sigmad[5];
   const double t24 = wq6_x * ws6_z;
   const double t25 = wq6_z * ws6_x;
-  const double a6_x = s6 * a4_z + c6 * a5_x + t24 * 0.1315 + 0.1315 * t25 + dw6_y * 0.263;
+  const double a6_x = s6 * a4_z + c6 * a5_x + t24 * 0.1315 + 0.1315 * t25 + dw6_y * d6;
   const double t26 = wq6_y * ws6_z;
   const double t27 = wq6_z * ws6_y;
-  const double a6_y = c6 * a4_z - s6 * a5_x + 0.1315 * t26 + 0.1315 * t27 - dw6_x * 0.263;
+  const double a6_y = c6 * a4_z - s6 * a5_x + 0.1315 * t26 + 0.1315 * t27 - dw6_x * d6;
   const double t28 = wq6_x * ws6_x;
   const double t29 = wq6_y * ws6_y;
-  const double a6_z = a5_z - (0.263 * t28 + 0.263 * t29);
+  const double a6_z = a5_z - (d6 * t28 + d6 * t29);
   // link 6, backward pass
   const double t30 = wq6_x * ws6_y;
   const double t31 = wq6_y * ws6_x;
@@ -2051,8 +2059,8 @@ void stanford_regressor_times(const double q[6], const double qd[6], const doubl
   const double N6_z = pi[30] * (dw6_x - t38) + pi[31] * (dw6_y + t36) + pi[29] * (t28 - t29) + a6_y * pi[26] - a6_x * pi[27] + dw6_z * pi[32] - pi[28] * (0.5 * (t30 + t31));
   const double Fp6_x = c6 * F6_x - s6 * F6_y;
   const double Fp6_y = s6 * F6_x + c6 * F6_y;
-  const double t40 = N6_y + 0.263 * F6_x;
-  const double t41 = N6_x - 0.263 * F6_y;
+  const double t40 = N6_y + d6 * F6_x;
+  const double t41 = N6_x - d6 * F6_y;
   const double Np6_x = c6 * t41 - s6 * t40;
   const double Np6_y = s6 * t41 + c6 * t40;
   // link 5, backward pass
@@ -2117,9 +2125,9 @@ void stanford_regressor_times(const double q[6], const double qd[6], const doubl
   const double N3_x = Np4_x + a3_z * pi[10] - a3_y * pi[11];
   const double N3_y = Np4_y + a3_x * pi[11] - a3_z * pi[9];
   const double N3_z = a3_y * pi[9] - a3_x * pi[10] - N4_y;
-  const double Np3_x = N3_y + q[2] * F3_x - 0.0203 * F3_z;
+  const double Np3_x = N3_y + q[2] * F3_x - a3 * F3_z;
   const double Np3_y = q[2] * F3_y - N3_x;
-  const double Np3_z = N3_z + 0.0203 * F3_y;
+  const double Np3_z = N3_z + a3 * F3_y;
   // link 2, backward pass
   const double F2_x = t15 * pi[2] + F3_y - t73 * pi[1];
   const double F2_z = F3_z - t17 * pi[2] - t74 * pi[1];
@@ -2127,7 +2135,7 @@ void stanford_regressor_times(const double q[6], const double qd[6], const doubl
   const double N2_y = pi[4] * (t9 - dw2_x) + t72 * pi[7] + pi[5] * (t4 - t3) + Np3_y + sigmad[1] * pi[6] - a2_z * pi[1] - a2_x * pi[2] - pi[3] * (0.5 * (t11 + t13));
   const double t75 = 0.5 * (pi[6] - pi[3]);
   const double N2_z = pi[7] * (sigmad[1] - t14) + Np3_z - a2_y * pi[1] - pi[5] * (dw2_x + t8) - wq2_x * (sigma[1] * t75 + 0.5 * (ws2_z * pi[7]) - ws2_x * pi[4]) - qd[1] * (ws2_x * t75 + sigma[1] * pi[4] + 0.5 * (ws2_z * pi[5]));
-  const double Np2_y = s2 * (N2_x + 0.154 * F2_z) + c2 * (0.154 * F2_x - N2_z);
+  const double Np2_y = s2 * (N2_x + d2 * F2_z) + c2 * (d2 * F2_x - N2_z);
   // link 1, backward pass
   const double N1_y = Np2_y - sigmad[0] * pi[0];
   const double t76 = -(N1_y);
@@ -2181,26 +2189,26 @@ void stanford_regressor_transpose_times(const double q[6], const double qd[6], c
   const double dw2_z = c2 * sigmad[0] - s2 * t0;
   const double t1 = qd[1] * ws2_x;
   const double t2 = wq2_x * sigma[1];
-  const double a2_x = t1 * 0.077 + 0.077 * t2 + s2 * 9.81 + dw2_z * 0.154;
+  const double a2_x = t1 * 0.077 + 0.077 * t2 + s2 * g0 + dw2_z * d2;
   const double t3 = wq2_x * ws2_x;
   const double t4 = wq2_z * ws2_z;
   const double t5 = t3 + t4;
-  const double a2_y = 0.154 * t5;
+  const double a2_y = d2 * t5;
   const double t6 = qd[1] * ws2_z;
   const double t7 = wq2_z * sigma[1];
-  const double a2_z = 0.077 * t6 + 0.077 * t7 + c2 * 9.81 - dw2_x * 0.154;
+  const double a2_z = 0.077 * t6 + 0.077 * t7 + c2 * g0 - dw2_x * d2;
   const double t8 = 0.5 * t6 + 0.5 * t7;
   const double t9 = dw2_x + t8;
-  const double a3_x = a2_y - (ws2_x * qd[2] + t4 * 0.0203) - wq2_x * (sigma[2] + ws2_x * 0.0203) - q[2] * t9;
+  const double a3_x = a2_y - (ws2_x * qd[2] + t4 * a3) - wq2_x * (sigma[2] + ws2_x * a3) - q[2] * t9;
   const double t10 = wq2_x * ws2_z;
   const double t11 = 0.5 * t10;
   const double t12 = wq2_z * ws2_x;
   const double t13 = 0.5 * t12;
   const double t14 = sigmad[1] - t11 - t13;
-  const double a3_y = q[2] * t14 + qd[1] * (sigma[2] + ws2_x * 0.01015) + sigma[1] * (qd[2] + wq2_x * 0.01015) + dw2_z * 0.0203 - a2_x;
+  const double a3_y = q[2] * t14 + qd[1] * (sigma[2] + ws2_x * 0.01015) + sigma[1] * (qd[2] + wq2_x * 0.01015) + dw2_z * a3 - a2_x;
   const double t15 = qd[1] * sigma[1];
   const double t16 = t3 + t15;
-  const double a3_z = a2_z + sigmad[2] - (t6 * 0.01015 + t7 * 0.01015) + dw2_x * 0.0203 - q[2] * t16;
+  const double a3_z = a2_z + sigmad[2] - (t6 * 0.01015 + t7 * 0.01015) + dw2_x * a3 - q[2] * t16;
   const double t17 = 0.5 * (qd[1] * sigma[3]) + 0.5 * (qd[3] * sigma[1]) - dw2_x;
   const double t18 = sigmad[1] + 0.5 * (qd[3] * ws2_x) + 0.5 * (wq2_x * sigma[3]);
   const double dw4_x = s4 * t17 - c4 * t18;
@@ -2222,13 +2230,13 @@ void stanford_regressor_transpose_times(const double q[6], const double qd[6], c
   const double dw6_z = dw5_z + sigmad[5];
   const double t23 = wq6_x * ws6_z;
   const double t24 = wq6_z * ws6_x;
-  const double a6_x = s6 * a4_z + c6 * a5_x + t23 * 0.1315 + 0.1315 * t24 + dw6_y * 0.263;
+  const double a6_x = s6 * a4_z + c6 * a5_x + t23 * 0.1315 + 0.1315 * t24 + dw6_y * d6;
   const double t25 = wq6_y * ws6_z;
   const double t26 = wq6_z * ws6_y;
-  const double a6_y = c6 * a4_z - s6 * a5_x + 0.1315 * t25 + 0.1315 * t26 - dw6_x * 0.263;
+  const double a6_y = c6 * a4_z - s6 * a5_x + 0.1315 * t25 + 0.1315 * t26 - dw6_x * d6;
   const double t27 = wq6_x * ws6_x;
   const double t28 = wq6_y * ws6_y;
-  const double a6_z = a5_z - (0.263 * t27 + 0.263 * t28);
+  const double a6_z = a5_z - (d6 * t27 + d6 * t28);
   // velocities of every link for joint rates v
   const double Wv2_x = s2 * v[0];
   const double Wv2_z = c2 * v[0];
@@ -2248,15 +2256,15 @@ void stanford_regressor_transpose_times(const double q[6], const double qd[6], c
   const double Wv6_x = s6 * Wv5_y - c6 * Wv5_x;
   const double Wv6_y = s6 * Wv5_x + c6 * Wv5_y;
   const double Wv6_z = Wv5_z + v[5];
-  const double Vv6_x = s6 * Vv4_z + c6 * Vv5_x + 0.263 * Wv6_y;
-  const double Vv6_y = c6 * Vv4_z - s6 * Vv5_x - 0.263 * Wv6_x;
+  const double Vv6_x = s6 * Vv4_z + c6 * Vv5_x + d6 * Wv6_y;
+  const double Vv6_y = c6 * Vv4_z - s6 * Vv5_x - d6 * Wv6_x;
   const double t29 = sigmad[0] * v[0];
-  const double t30 = 0.154 * sigmad[1];
+  const double t30 = d2 * sigmad[1];
   const double t31 = 0.077 * t10;
   const double t32 = 0.077 * t12;
-  const double t33 = 0.154 * t15;
-  const double t34 = Wv2_x * (t30 + t31 + t32) + Wv2_z * (t33 + 0.154 * t4 - a2_y) - a2_z * v[1];
-  const double t35 = Wv2_z * (t32 + t31 - t30) - a2_x * v[1] - Wv2_x * (a2_y - (t33 + 0.154 * t3));
+  const double t33 = d2 * t15;
+  const double t34 = Wv2_x * (t30 + t31 + t32) + Wv2_z * (t33 + d2 * t4 - a2_y) - a2_z * v[1];
+  const double t35 = Wv2_z * (t32 + t31 - t30) - a2_x * v[1] - Wv2_x * (a2_y - (t33 + d2 * t3));
   const double t36 = Wv2_z * (0.5 * (t1 + t2)) + dw2_x * Wv2_x - v[1] * (0.5 * (t10 + t12));
   const double t37 = t13 + sigmad[1] + t11;
   const double t38 = v[1] * (t8 - dw2_x) + Wv2_z * (t3 - t15) - Wv2_x * t37;
@@ -2363,7 +2371,7 @@ void stanford_base_parameters(const double theta[60], double pi[33]) {
   const double t8 = theta[33] + theta[42];
   const double t9 = theta[34] - theta[39] + theta[49];
   const double t10 = theta[49] + theta[37];
-  const double t11 = theta[43] + theta[50] * 0.263 + theta[53];
+  const double t11 = theta[43] + theta[50] * d6 + theta[53];
   const double t12 = theta[50] * 0.069169;
   const double t13 = theta[53] * 0.526;
   const double t14 = theta[44] - theta[49] + t12 + t13 + theta[57];
@@ -2423,9 +2431,9 @@ void stanford_mass_matrix(const double q[6], const double pi[33], double B[36]) 
   const double Ic5_xx = c6 * (c6 * pi[28] - t2 * 2.0) + pi[21];
   const double t3 = c6 * c6;
   const double Ic5_xy = pi[29] * (2.0 * t3 - 1.0) + pi[22] + c6 * (s6 * pi[28]);
-  const double t4 = pi[27] * 0.263;
+  const double t4 = pi[27] * d6;
   const double t5 = s6 * (t4 - pi[31]);
-  const double t6 = pi[30] - pi[26] * 0.263;
+  const double t6 = pi[30] - pi[26] * d6;
   const double t7 = c6 * t6;
   const double Ic5_xz = t5 + t7 + pi[23];
   const double Ic5_yy = pi[28] * (1.0 - t3) + pi[24] + 2.0 * (c6 * t2);
@@ -2468,22 +2476,22 @@ void stanford_mass_matrix(const double q[6], const double pi[33], double B[36]) 
   const double Ic3_yz = Ic4_xy * s4 + Ic4_yz * c4;
   // link 2, backward pass: composite body of links 2..6
   const double Hc2_x = Hc3_y + pi[1];
-  const double Hc2_y = Hc3_x + pi[8] * 0.0203;
+  const double Hc2_y = Hc3_x + pi[8] * a3;
   const double t26 = pi[8] * q[2];
   const double Hc2_z = Hc3_z + t26 + pi[2];
   const double t27 = q[2] * (t26 + 2.0 * Hc3_z);
   const double t28 = pi[8] * 0.00041209;
   const double t29 = Hc3_x * 0.0406;
   const double Ic2_xx = t27 + Ic3_yy + pi[3] + t28 + t29;
-  const double Ic2_xy = pi[4] + Hc3_y * 0.0203 - Ic3_xy;
+  const double Ic2_xy = pi[4] + Hc3_y * a3 - Ic3_xy;
   const double Ic2_xz = pi[5] - Hc3_y * q[2] - Ic3_yz;
   const double Ic2_yy = t27 + Ic3_xx + pi[6];
-  const double Ic2_yz = Hc2_y * q[2] + pi[7] + Hc3_z * 0.0203 - Ic3_xz;
+  const double Ic2_yz = Hc2_y * q[2] + pi[7] + Hc3_z * a3 - Ic3_xz;
   const double Ic2_zz = t29 + Ic4_yy + t28;
   // link 1, backward pass: composite body of links 1..6
-  const double Hc1_z = pi[8] * 0.154 - Hc2_y;
+  const double Hc1_z = pi[8] * d2 - Hc2_y;
   const double Ic1_yy = c2 * (c2 * (Ic2_zz - Ic2_xx) - 2.0 * (Ic2_xz * s2)) + Ic2_xx + pi[8] * 0.023716 + pi[0] - Hc2_y * 0.308;
-  const double Ic1_yz = s2 * (Ic2_xy - Hc2_x * 0.154) + c2 * (Hc2_z * 0.154 - Ic2_yz);
+  const double Ic1_yz = s2 * (Ic2_xy - Hc2_x * d2) + c2 * (Hc2_z * d2 - Ic2_yz);
   // column 3: unit acceleration of joint 3
   const double B3_n1_y = s2 * Hc1_z;
   // column 4: unit acceleration of joint 4
@@ -2491,8 +2499,8 @@ void stanford_mass_matrix(const double q[6], const double pi[33], double B[36]) 
   const double B4_f3_y = t21 - t20;
   const double B4_n2_x = Ic3_yz + q[2] * B4_f3_x;
   const double B4_n2_y = q[2] * B4_f3_y - Ic3_xz;
-  const double B4_n2_z = Ic4_yy + 0.0203 * B4_f3_y;
-  const double B4_n1_y = c2 * (0.154 * B4_f3_y - B4_n2_z) - s2 * B4_n2_x;
+  const double B4_n2_z = Ic4_yy + a3 * B4_f3_y;
+  const double B4_n1_y = c2 * (d2 * B4_f3_y - B4_n2_z) - s2 * B4_n2_x;
   // column 5: unit acceleration of joint 5
   const double B5_f4_x = t12 - t13;
   const double B5_f4_y = t10 + t11;
@@ -2502,10 +2510,10 @@ void stanford_mass_matrix(const double q[6], const double pi[33], double B[36]) 
   const double B5_f3_y = s4 * B5_f4_x;
   const double B5_n3_x = c4 * B5_n4_x - Ic5_yy * s4;
   const double B5_n3_y = s4 * B5_n4_x + Ic5_yy * c4;
-  const double B5_n2_x = B5_n3_y + q[2] * B5_f3_x + 0.0203 * B5_f4_y;
+  const double B5_n2_x = B5_n3_y + q[2] * B5_f3_x + a3 * B5_f4_y;
   const double B5_n2_y = q[2] * B5_f3_y - B5_n3_x;
-  const double B5_n2_z = 0.0203 * B5_f3_y - B5_n4_y;
-  const double B5_n1_y = s2 * (B5_n2_x - 0.154 * B5_f4_y) + c2 * (0.154 * B5_f3_y - B5_n2_z);
+  const double B5_n2_z = a3 * B5_f3_y - B5_n4_y;
+  const double B5_n1_y = s2 * (B5_n2_x - d2 * B5_f4_y) + c2 * (d2 * B5_f3_y - B5_n2_z);
   // column 6: unit acceleration of joint 6
   const double B6_f5_y = t0 - t1;
   const double B6_n5_x = t5 + t7;
@@ -2518,10 +2526,10 @@ void stanford_mass_matrix(const double q[6], const double pi[33], double B[36]) 
   const double B6_f3_y = c4 * B6_f5_y - s4 * B6_f4_x;
   const double B6_n3_x = c4 * B6_n4_x - s4 * B6_n5_y;
   const double B6_n3_y = s4 * B6_n4_x + c4 * B6_n5_y;
-  const double B6_n2_x = B6_n3_y - (q[2] * B6_f3_x + 0.0203 * B6_f4_y);
+  const double B6_n2_x = B6_n3_y - (q[2] * B6_f3_x + a3 * B6_f4_y);
   const double B6_n2_y = q[2] * B6_f3_y - B6_n3_x;
-  const double B6_n2_z = 0.0203 * B6_f3_y - B6_n4_y;
-  const double B6_n1_y = s2 * (B6_n2_x + 0.154 * B6_f4_y) + c2 * (0.154 * B6_f3_y - B6_n2_z);
+  const double B6_n2_z = a3 * B6_f3_y - B6_n4_y;
+  const double B6_n1_y = s2 * (B6_n2_x + d2 * B6_f4_y) + c2 * (d2 * B6_f3_y - B6_n2_z);
   const double t30 = -(Ic1_yz);
   const double t31 = -(B3_n1_y);
   const double t32 = -(B4_n1_y);
@@ -2610,16 +2618,16 @@ void stanford_coriolis_matrix(const double q[6], const double qd[6], const doubl
   const double dw2_c1_x = t6 * 0.5;
   const double t7 = s2 * qd[1];
   const double dw2_c1_z = 0.5 * t7;
-  const double a2_c1_x = dw2_c1_z * 0.154 - t7 * 0.077;
+  const double a2_c1_x = dw2_c1_z * d2 - t7 * 0.077;
   const double t8 = c2 * w2_z;
   const double t9 = s2 * w2_x + t8;
-  const double a2_c1_y = 0.154 * t9;
-  const double a2_c1_z = t6 * 0.077 - dw2_c1_x * 0.154;
+  const double a2_c1_y = d2 * t9;
+  const double a2_c1_z = t6 * 0.077 - dw2_c1_x * d2;
   const double t10 = dw2_c1_x + dw2_c1_x;
-  const double a3_c1_x = a2_c1_y - t8 * 0.0203 - s2 * (qd[2] + w2_x * 0.0203) - q[2] * t10;
+  const double a3_c1_x = a2_c1_y - t8 * a3 - s2 * (qd[2] + w2_x * a3) - q[2] * t10;
   const double t11 = 0.5 * (s2 * w2_z + w2_x * c2);
-  const double a3_c1_y = a2_c1_x + t7 * 0.01015 - dw2_c1_z * 0.0203 - q[2] * t11;
-  const double a3_c1_z = a2_c1_z + dw2_c1_x * 0.0203 - (w2_x * (s2 * q[2]) + t6 * 0.01015);
+  const double a3_c1_y = a2_c1_x + t7 * 0.01015 - dw2_c1_z * a3 - q[2] * t11;
+  const double a3_c1_z = a2_c1_z + dw2_c1_x * a3 - (w2_x * (s2 * q[2]) + t6 * 0.01015);
   const double t12 = s2 * qd[3];
   const double dw4_c1_x = 0.5 * (c4 * t12) + s4 * dw2_c1_x;
   const double dw4_c1_z = 0.5 * (s4 * t12) - c4 * dw2_c1_x;
@@ -2633,13 +2641,13 @@ void stanford_coriolis_matrix(const double q[6], const double qd[6], const doubl
   const double dw6_c1_y = qd[5] * (we1_6_x * 0.5) + c6 * dw4_c1_z - s6 * dw5_c1_x;
   const double t13 = w6_x * we1_5_z;
   const double t14 = w6_z * we1_6_x;
-  const double a6_c1_x = s6 * a4_c1_z + c6 * a5_c1_x + t13 * 0.1315 - 0.1315 * t14 + dw6_c1_y * 0.263;
+  const double a6_c1_x = s6 * a4_c1_z + c6 * a5_c1_x + t13 * 0.1315 - 0.1315 * t14 + dw6_c1_y * d6;
   const double t15 = w6_y * we1_5_z;
   const double t16 = w6_z * we1_6_y;
-  const double a6_c1_y = c6 * a4_c1_z - s6 * a5_c1_x + 0.1315 * t15 + 0.1315 * t16 - dw6_c1_x * 0.263;
+  const double a6_c1_y = c6 * a4_c1_z - s6 * a5_c1_x + 0.1315 * t15 + 0.1315 * t16 - dw6_c1_x * d6;
   const double t17 = w6_x * we1_6_x;
   const double t18 = w6_y * we1_6_y;
-  const double a6_c1_z = a5_c1_z + 0.263 * t17 - 0.263 * t18;
+  const double a6_c1_z = a5_c1_z + d6 * t17 - d6 * t18;
   // link 6, backward pass (c1)
   const double t19 = w6_x * we1_6_y;
   const double t20 = w6_y * we1_6_x;
@@ -2661,8 +2669,8 @@ void stanford_coriolis_matrix(const double q[6], const double qd[6], const doubl
   const double N6_c1_z = pi[30] * (dw6_c1_x - t29) + pi[31] * (dw6_c1_y + t27) + pi[28] * (0.5 * (t20 - t19)) + a6_c1_y * pi[26] - a6_c1_x * pi[27] - dw5_c1_z * pi[32] - pi[29] * (t17 + t18);
   const double Fp6_c1_x = c6 * F6_c1_x - s6 * F6_c1_y;
   const double Fp6_c1_y = s6 * F6_c1_x + c6 * F6_c1_y;
-  const double t31 = N6_c1_y + 0.263 * F6_c1_x;
-  const double t32 = N6_c1_x - 0.263 * F6_c1_y;
+  const double t31 = N6_c1_y + d6 * F6_c1_x;
+  const double t32 = N6_c1_x - d6 * F6_c1_y;
   const double Np6_c1_x = c6 * t32 - s6 * t31;
   const double Np6_c1_y = s6 * t32 + c6 * t31;
   // link 5, backward pass (c1)
@@ -2731,9 +2739,9 @@ void stanford_coriolis_matrix(const double q[6], const double qd[6], const doubl
   const double N3_c1_x = Np4_c1_x + a3_c1_z * pi[10] - a3_c1_y * pi[11];
   const double N3_c1_y = Np4_c1_y + a3_c1_x * pi[11] - a3_c1_z * pi[9];
   const double N3_c1_z = a3_c1_y * pi[9] - a3_c1_x * pi[10] - N4_c1_y;
-  const double Np3_c1_x = N3_c1_y + q[2] * F3_c1_x - 0.0203 * F3_c1_z;
+  const double Np3_c1_x = N3_c1_y + q[2] * F3_c1_x - a3 * F3_c1_z;
   const double Np3_c1_y = q[2] * F3_c1_y - N3_c1_x;
-  const double Np3_c1_z = N3_c1_z + 0.0203 * F3_c1_y;
+  const double Np3_c1_z = N3_c1_z + a3 * F3_c1_y;
   // link 2, backward pass (c1)
   const double F2_c1_x = F3_c1_y - w2_z * (c2 * pi[1]) - t11 * pi[2];
   const double F2_c1_z = F3_c1_z - w2_x * (s2 * pi[2]) - t11 * pi[1];
@@ -2744,7 +2752,7 @@ void stanford_coriolis_matrix(const double q[6], const double qd[6], const doubl
   const double t73 = qd[1] * pi[4];
   const double N2_c1_y = s2 * (0.5 * t72 - 0.5 * (w2_z * pi[3]) - w2_x * pi[5]) + c2 * (0.5 * t73 - 0.5 * (w2_x * pi[3]) + w2_z * pi[5]) + Np3_c1_y + a2_c1_x * pi[2] - a2_c1_z * pi[1] - dw2_c1_x * pi[4] - dw2_c1_z * pi[7];
   const double N2_c1_z = s2 * (qd[1] * (0.5 * (pi[3] - pi[6])) + t70 - 0.5 * t71) + Np3_c1_z - (a2_c1_y * pi[1] + 0.5 * (w2_x * (c2 * pi[7]))) - t10 * pi[5];
-  const double Np2_c1_y = s2 * (N2_c1_x + 0.154 * F2_c1_z) + c2 * (0.154 * F2_c1_x - N2_c1_z);
+  const double Np2_c1_y = s2 * (N2_c1_x + d2 * F2_c1_z) + c2 * (d2 * F2_c1_x - N2_c1_z);
   // column 2: angular velocities for a unit rate of joint 2
   const double we2_5_x = c4 * c5;
   const double we2_5_z = c4 * s5;
@@ -2755,12 +2763,12 @@ void stanford_coriolis_matrix(const double q[6], const double qd[6], const doubl
   // column 2: forward pass
   const double dw2_c2_x = w2_z * 0.5;
   const double dw2_c2_z = w2_x * 0.5;
-  const double a2_c2_x = 0.154 * dw2_c2_z - w2_x * 0.077;
-  const double a2_c2_z = w2_z * 0.077 - 0.154 * dw2_c2_x;
+  const double a2_c2_x = d2 * dw2_c2_z - w2_x * 0.077;
+  const double a2_c2_z = w2_z * 0.077 - d2 * dw2_c2_x;
   const double t76 = dw2_c2_x + dw2_c2_x;
   const double a3_c2_x = q[2] * t76;
-  const double a3_c2_y = a2_c2_x + qd[2] + w2_x * 0.01015 - 0.0203 * dw2_c2_z;
-  const double a3_c2_z = a2_c2_z + 0.0203 * dw2_c2_x - (qd[1] * q[2] + w2_z * 0.01015);
+  const double a3_c2_y = a2_c2_x + qd[2] + w2_x * 0.01015 - a3 * dw2_c2_z;
+  const double a3_c2_z = a2_c2_z + a3 * dw2_c2_x - (qd[1] * q[2] + w2_z * 0.01015);
   const double t77 = qd[3] * 0.5 - dw2_c2_x;
   const double dw4_c2_x = s4 * t77;
   const double dw4_c2_z = c4 * t77;
@@ -2775,13 +2783,13 @@ void stanford_coriolis_matrix(const double q[6], const double qd[6], const doubl
   const double dw6_c2_y = qd[5] * (0.5 * (t75 - t74)) + c6 * dw4_c2_z - s6 * dw5_c2_x;
   const double t79 = w6_x * we2_5_z;
   const double t80 = w6_z * we2_6_x;
-  const double a6_c2_x = s6 * a4_c2_z + c6 * a5_c2_x - 0.1315 * t79 + 0.1315 * t80 + 0.263 * dw6_c2_y;
+  const double a6_c2_x = s6 * a4_c2_z + c6 * a5_c2_x - 0.1315 * t79 + 0.1315 * t80 + d6 * dw6_c2_y;
   const double t81 = w6_y * we2_5_z;
   const double t82 = w6_z * we2_6_y;
-  const double a6_c2_y = c6 * a4_c2_z - s6 * a5_c2_x - 0.1315 * t81 + 0.1315 * t82 - 0.263 * dw6_c2_x;
+  const double a6_c2_y = c6 * a4_c2_z - s6 * a5_c2_x - 0.1315 * t81 + 0.1315 * t82 - d6 * dw6_c2_x;
   const double t83 = w6_x * we2_6_x;
   const double t84 = w6_y * we2_6_y;
-  const double a6_c2_z = a5_c2_z - (0.263 * t83 + 0.263 * t84);
+  const double a6_c2_z = a5_c2_z - (d6 * t83 + d6 * t84);
   // link 6, backward pass (c2)
   const double t85 = w6_x * we2_6_y;
   const double t86 = w6_y * we2_6_x;
@@ -2802,8 +2810,8 @@ void stanford_coriolis_matrix(const double q[6], const double qd[6], const doubl
   const double N6_c2_z = pi[30] * (dw6_c2_x + t94 - t95) + pi[31] * (dw6_c2_y + t93) + pi[29] * (t83 - t84) + pi[26] * a6_c2_y - pi[27] * a6_c2_x + pi[32] * dw5_c2_z - pi[28] * (0.5 * (t85 + t86));
   const double Fp6_c2_x = c6 * F6_c2_x - s6 * F6_c2_y;
   const double Fp6_c2_y = s6 * F6_c2_x + c6 * F6_c2_y;
-  const double t96 = N6_c2_y + 0.263 * F6_c2_x;
-  const double t97 = N6_c2_x - 0.263 * F6_c2_y;
+  const double t96 = N6_c2_y + d6 * F6_c2_x;
+  const double t97 = N6_c2_x - d6 * F6_c2_y;
   const double Np6_c2_x = c6 * t97 - s6 * t96;
   const double Np6_c2_y = s6 * t97 + c6 * t96;
   // link 5, backward pass (c2)
@@ -2865,16 +2873,16 @@ void stanford_coriolis_matrix(const double q[6], const double qd[6], const doubl
   const double N3_c2_x = Np4_c2_x + pi[10] * a3_c2_z - pi[11] * a3_c2_y;
   const double N3_c2_y = Np4_c2_y - (pi[9] * a3_c2_z + pi[11] * a3_c2_x);
   const double N3_c2_z = pi[9] * a3_c2_y + pi[10] * a3_c2_x - N4_c2_y;
-  const double Np3_c2_x = N3_c2_y + q[2] * F3_c2_x - 0.0203 * F3_c2_z;
+  const double Np3_c2_x = N3_c2_y + q[2] * F3_c2_x - a3 * F3_c2_z;
   const double Np3_c2_y = q[2] * F3_c2_y - N3_c2_x;
-  const double Np3_c2_z = N3_c2_z + 0.0203 * F3_c2_y;
+  const double Np3_c2_z = N3_c2_z + a3 * F3_c2_y;
   // link 2, backward pass (c2)
   const double F2_c2_x = F3_c2_y - qd[1] * pi[1];
   const double F2_c2_z = F3_c2_z - qd[1] * pi[2];
   const double N2_c2_x = Np3_c2_x + t72 - pi[3] * dw2_c2_x - 0.5 * (w2_z * pi[6]) - pi[5] * t124;
   const double N2_c2_y = pi[4] * t126 + pi[7] * t125 + Np3_c2_y + pi[2] * a2_c2_x - pi[1] * a2_c2_z;
   const double N2_c2_z = Np3_c2_z - t73 - w2_x * (0.5 * (pi[6] - pi[3])) - pi[5] * t76;
-  const double Np2_c2_y = s2 * (N2_c2_x + 0.154 * F2_c2_z) + c2 * (0.154 * F2_c2_x - N2_c2_z);
+  const double Np2_c2_y = s2 * (N2_c2_x + d2 * F2_c2_z) + c2 * (d2 * F2_c2_x - N2_c2_z);
   // column 3: forward pass
   const double a5_c3_x = w4_z * c5;
   const double a5_c3_z = w4_z * s5;
@@ -2904,9 +2912,9 @@ void stanford_coriolis_matrix(const double q[6], const double qd[6], const doubl
   const double N3_c3_z = qd[1] * pi[9] + w2_x * pi[10] - N4_c3_y;
   const double Np3_c3_x = N3_c3_y - q[2] * F3_c3_x;
   const double Np3_c3_y = q[2] * F3_c3_y - N3_c3_x;
-  const double Np3_c3_z = N3_c3_z + 0.0203 * F3_c3_y;
+  const double Np3_c3_z = N3_c3_z + a3 * F3_c3_y;
   // link 2, backward pass (c3)
-  const double Np2_c3_y = c2 * (0.154 * F3_c3_y - Np3_c3_z) + s2 * Np3_c3_x;
+  const double Np2_c3_y = c2 * (d2 * F3_c3_y - Np3_c3_z) + s2 * Np3_c3_x;
   // column 4: angular velocities for a unit rate of joint 4
   const double we4_6_x = s5 * c6;
   const double we4_6_y = s5 * s6;
@@ -2921,13 +2929,13 @@ void stanford_coriolis_matrix(const double q[6], const double qd[6], const doubl
   const double dw6_c4_y = c6 * t129 - s6 * dw5_c4_x;
   const double t130 = c5 * w6_x;
   const double t131 = w6_z * we4_6_x;
-  const double a6_c4_x = 0.1315 * t130 - 0.1315 * t131 + 0.263 * dw6_c4_y;
+  const double a6_c4_x = 0.1315 * t130 - 0.1315 * t131 + d6 * dw6_c4_y;
   const double t132 = c5 * w6_y;
   const double t133 = w6_z * we4_6_y;
-  const double a6_c4_y = 0.1315 * t132 + 0.1315 * t133 - 0.263 * dw6_c4_x;
+  const double a6_c4_y = 0.1315 * t132 + 0.1315 * t133 - d6 * dw6_c4_x;
   const double t134 = w6_x * we4_6_x;
   const double t135 = w6_y * we4_6_y;
-  const double a6_c4_z = 0.263 * (t134 - t135);
+  const double a6_c4_z = d6 * (t134 - t135);
   // link 6, backward pass (c4)
   const double t136 = w6_x * we4_6_y;
   const double t137 = 0.5 * t136;
@@ -2953,8 +2961,8 @@ void stanford_coriolis_matrix(const double q[6], const double qd[6], const doubl
   const double N6_c4_z = pi[30] * (dw6_c4_x - t146) + pi[31] * (dw6_c4_y + t144) + pi[28] * (0.5 * (t138 - t136)) + pi[26] * a6_c4_y - pi[27] * a6_c4_x + pi[32] * dw5_c4_z - pi[29] * (t134 + t135);
   const double Fp6_c4_x = c6 * F6_c4_x - s6 * F6_c4_y;
   const double Fp6_c4_y = s6 * F6_c4_x + c6 * F6_c4_y;
-  const double t152 = N6_c4_y + 0.263 * F6_c4_x;
-  const double t153 = N6_c4_x - 0.263 * F6_c4_y;
+  const double t152 = N6_c4_y + d6 * F6_c4_x;
+  const double t153 = N6_c4_x - d6 * F6_c4_y;
   const double Np6_c4_x = c6 * t153 - s6 * t152;
   const double Np6_c4_y = s6 * t153 + c6 * t152;
   // link 5, backward pass (c4)
@@ -2988,11 +2996,11 @@ void stanford_coriolis_matrix(const double q[6], const double qd[6], const doubl
   const double Np4_c4_x = c4 * N4_c4_x - s4 * N4_c4_z;
   const double Np4_c4_y = s4 * N4_c4_x + c4 * N4_c4_z;
   // link 3, backward pass (c4)
-  const double Np3_c4_x = Np4_c4_y + q[2] * Fp4_c4_x + 0.0203 * F4_c4_y;
+  const double Np3_c4_x = Np4_c4_y + q[2] * Fp4_c4_x + a3 * F4_c4_y;
   const double Np3_c4_y = q[2] * Fp4_c4_y - Np4_c4_x;
-  const double Np3_c4_z = 0.0203 * Fp4_c4_y - N4_c4_y;
+  const double Np3_c4_z = a3 * Fp4_c4_y - N4_c4_y;
   // link 2, backward pass (c4)
-  const double Np2_c4_y = s2 * (Np3_c4_x - 0.154 * F4_c4_y) + c2 * (0.154 * Fp4_c4_y - Np3_c4_z);
+  const double Np2_c4_y = s2 * (Np3_c4_x - d2 * F4_c4_y) + c2 * (d2 * Fp4_c4_y - Np3_c4_z);
   // column 5: forward pass
   const double dw5_c5_x = 0.5 * (t0 - t1);
   const double dw5_c5_z = w5_x * 0.5;
@@ -3000,10 +3008,10 @@ void stanford_coriolis_matrix(const double q[6], const double qd[6], const doubl
   const double dw6_c5_x = c6 * t162;
   const double dw6_c5_y = s6 * t162;
   const double t163 = s6 * w6_z;
-  const double a6_c5_x = 0.1315 * t163 - 0.263 * dw6_c5_y;
+  const double a6_c5_x = 0.1315 * t163 - d6 * dw6_c5_y;
   const double t164 = c6 * w6_z;
-  const double a6_c5_y = 0.1315 * t164 - 0.263 * dw6_c5_x;
-  const double a6_c5_z = 0.263 * (s6 * w6_x + c6 * w6_y);
+  const double a6_c5_y = 0.1315 * t164 - d6 * dw6_c5_x;
+  const double a6_c5_z = d6 * (s6 * w6_x + c6 * w6_y);
   // link 6, backward pass (c5)
   const double t165 = 0.5 * (c6 * w6_x);
   const double t166 = 0.5 * (s6 * w6_y) + t165;
@@ -3019,8 +3027,8 @@ void stanford_coriolis_matrix(const double q[6], const double qd[6], const doubl
   const double N6_c5_z = s6 * (w6_x * pi[29] - 0.5 * (w6_y * pi[28]) + 0.5 * t170) + pi[26] * a6_c5_y - pi[27] * a6_c5_x + pi[30] * dw6_c5_x - pi[31] * dw6_c5_y - pi[32] * dw5_c5_z - c6 * (t148 + 0.5 * (w6_x * pi[28]) + 0.5 * t149);
   const double Fp6_c5_x = c6 * F6_c5_x - s6 * F6_c5_y;
   const double Fp6_c5_y = s6 * F6_c5_x + c6 * F6_c5_y;
-  const double t171 = N6_c5_y + 0.263 * F6_c5_x;
-  const double t172 = N6_c5_x - 0.263 * F6_c5_y;
+  const double t171 = N6_c5_y + d6 * F6_c5_x;
+  const double t172 = N6_c5_x - d6 * F6_c5_y;
   const double Np6_c5_x = c6 * t172 - s6 * t171;
   const double Np6_c5_y = s6 * t172 + c6 * t171;
   // link 5, backward pass (c5)
@@ -3042,16 +3050,16 @@ void stanford_coriolis_matrix(const double q[6], const double qd[6], const doubl
   const double Np4_c5_x = c4 * Np5_c5_x - s4 * N5_c5_y;
   const double Np4_c5_y = s4 * Np5_c5_x + c4 * N5_c5_y;
   // link 3, backward pass (c5)
-  const double Np3_c5_x = Np4_c5_y + q[2] * Fp4_c5_x + 0.0203 * Fp5_c5_y;
+  const double Np3_c5_x = Np4_c5_y + q[2] * Fp4_c5_x + a3 * Fp5_c5_y;
   const double Np3_c5_y = q[2] * Fp4_c5_y - Np4_c5_x;
-  const double Np3_c5_z = 0.0203 * Fp4_c5_y - Np5_c5_y;
+  const double Np3_c5_z = a3 * Fp4_c5_y - Np5_c5_y;
   // link 2, backward pass (c5)
-  const double Np2_c5_y = s2 * (Np3_c5_x - 0.154 * Fp5_c5_y) + c2 * (0.154 * Fp4_c5_y - Np3_c5_z);
+  const double Np2_c5_y = s2 * (Np3_c5_x - d2 * Fp5_c5_y) + c2 * (d2 * Fp4_c5_y - Np3_c5_z);
   // column 6: forward pass
   const double dw6_c6_x = w6_y * 0.5;
   const double dw6_c6_y = 0.5 * (t3 - t2);
-  const double a6_c6_x = w6_x * 0.1315 + 0.263 * dw6_c6_y;
-  const double a6_c6_y = w6_y * 0.1315 - 0.263 * dw6_c6_x;
+  const double a6_c6_x = w6_x * 0.1315 + d6 * dw6_c6_y;
+  const double a6_c6_y = w6_y * 0.1315 - d6 * dw6_c6_x;
   // link 6, backward pass (c6)
   const double F6_c6_x = w6_z * pi[26];
   const double F6_c6_y = w6_z * pi[27];
@@ -3063,8 +3071,8 @@ void stanford_coriolis_matrix(const double q[6], const double qd[6], const doubl
   const double N6_c6_z = pi[30] * (dw6_c6_x - dw6_c6_x) + pi[31] * (dw6_c6_y + t175) + pi[26] * a6_c6_y - pi[27] * a6_c6_x;
   const double Fp6_c6_x = s6 * F6_c6_y - c6 * F6_c6_x;
   const double Fp6_c6_y = s6 * F6_c6_x + c6 * F6_c6_y;
-  const double t177 = 0.263 * F6_c6_x;
-  const double t178 = N6_c6_x + 0.263 * F6_c6_y;
+  const double t177 = d6 * F6_c6_x;
+  const double t178 = N6_c6_x + d6 * F6_c6_y;
   const double Np6_c6_x = s6 * (t177 - N6_c6_y) + c6 * t178;
   const double Np6_c6_y = s6 * t178 + c6 * (N6_c6_y - t177);
   // link 5, backward pass (c6)
@@ -3078,11 +3086,11 @@ void stanford_coriolis_matrix(const double q[6], const double qd[6], const doubl
   const double Np4_c6_x = c4 * Np5_c6_x - s4 * Np6_c6_y;
   const double Np4_c6_y = s4 * Np5_c6_x + c4 * Np6_c6_y;
   // link 3, backward pass (c6)
-  const double Np3_c6_x = Np4_c6_y + q[2] * Fp4_c6_x + 0.0203 * Fp5_c6_y;
+  const double Np3_c6_x = Np4_c6_y + q[2] * Fp4_c6_x + a3 * Fp5_c6_y;
   const double Np3_c6_y = q[2] * Fp4_c6_y - Np4_c6_x;
-  const double Np3_c6_z = 0.0203 * Fp4_c6_y - Np5_c6_y;
+  const double Np3_c6_z = a3 * Fp4_c6_y - Np5_c6_y;
   // link 2, backward pass (c6)
-  const double Np2_c6_y = s2 * (Np3_c6_x - 0.154 * Fp5_c6_y) + c2 * (0.154 * Fp4_c6_y - Np3_c6_z);
+  const double Np2_c6_y = s2 * (Np3_c6_x - d2 * Fp5_c6_y) + c2 * (d2 * Fp4_c6_y - Np3_c6_z);
   const double t179 = -(Np2_c1_y);
   const double t180 = -(Np2_c2_y);
   const double t181 = -(Np2_c3_y);
@@ -3148,10 +3156,10 @@ void stanford_gravity(const double q[6], const double pi[33], double g[6]) {
   const double s6 = std::sin(q[5]);
   const double c6 = std::cos(q[5]);
   // forward pass: accelerations against gravity
-  const double a4_x = s2 * s4 * 9.81;
-  const double a4_z = 9.81 * (s2 * c4);
-  const double a5_x = 9.81 * (c2 * s5) + a4_x * c5;
-  const double a5_z = 9.81 * (c2 * c5) - a4_x * s5;
+  const double a4_x = s2 * s4 * g0;
+  const double a4_z = g0 * (s2 * c4);
+  const double a5_x = g0 * (c2 * s5) + a4_x * c5;
+  const double a5_z = g0 * (c2 * c5) - a4_x * s5;
   const double a6_x = a4_z * s6 + a5_x * c6;
   const double a6_y = a5_x * s6 - a4_z * c6;
   // link 6, backward pass
@@ -3167,23 +3175,23 @@ void stanford_gravity(const double q[6], const double pi[33], double g[6]) {
   const double Np5_x = s5 * N5_z + c5 * N5_x;
   const double Np5_y = s5 * N5_x - c5 * N5_z;
   // link 4, backward pass
-  const double N4_x = Np5_x + 9.81 * (c2 * pi[13]);
+  const double N4_x = Np5_x + g0 * (c2 * pi[13]);
   const double N4_y = Np5_y + a4_z * pi[12] - a4_x * pi[13];
-  const double N4_z = N5_y - 9.81 * (c2 * pi[12]);
+  const double N4_z = N5_y - g0 * (c2 * pi[12]);
   const double Np4_x = c4 * N4_x - s4 * N4_z;
   const double Np4_y = s4 * N4_x + c4 * N4_z;
   // link 3, backward pass
-  const double F3_y = 9.81 * (s2 * pi[8]);
-  const double F3_z = 9.81 * (c2 * pi[8]);
-  const double N3_x = Np4_x + 9.81 * (c2 * pi[10]) + 9.81 * (s2 * pi[11]);
-  const double N3_y = Np4_y - 9.81 * (c2 * pi[9]);
-  const double N3_z = N4_y + 9.81 * (s2 * pi[9]);
-  const double Np3_x = N3_y - F3_z * 0.0203;
+  const double F3_y = g0 * (s2 * pi[8]);
+  const double F3_z = g0 * (c2 * pi[8]);
+  const double N3_x = Np4_x + g0 * (c2 * pi[10]) + g0 * (s2 * pi[11]);
+  const double N3_y = Np4_y - g0 * (c2 * pi[9]);
+  const double N3_z = N4_y + g0 * (s2 * pi[9]);
+  const double Np3_x = N3_y - F3_z * a3;
   const double Np3_y = N3_x + F3_y * q[2];
-  const double Np3_z = N3_z + F3_y * 0.0203;
+  const double Np3_z = N3_z + F3_y * a3;
   // link 2, backward pass
-  const double N2_y = Np3_y + 9.81 * (c2 * pi[1]) + 9.81 * (s2 * pi[2]);
-  const double Np2_y = s2 * (Np3_x + F3_z * 0.154) + c2 * (Np3_z - F3_y * 0.154);
+  const double N2_y = Np3_y + g0 * (c2 * pi[1]) + g0 * (s2 * pi[2]);
+  const double Np2_y = s2 * (Np3_x + F3_z * d2) + c2 * (Np3_z - F3_y * d2);
   const double t0 = -(Np2_y);
   const double t1 = -(N2_y);
   const double t2 = -(N4_y);
@@ -3214,7 +3222,7 @@ void stanford_position(const double q[6], double x[3]) {
   // frame 3
   const double o3_x = R2_xz * q[2] - s1 * 0.1337;
   const double o3_y = R2_yz * q[2] + c1 * 0.1337;
-  const double o3_z = c2 * q[2] + 0.412;
+  const double o3_z = c2 * q[2] + d1;
   // frame 4
   const double R4_xx = s1 * c4 + R2_xx * s4;
   const double R4_yx = R2_yx * s4 - c1 * c4;
@@ -3224,9 +3232,9 @@ void stanford_position(const double q[6], double x[3]) {
   const double R5_yz = R4_yx * s5 + R2_yz * c5;
   const double R5_zz = c2 * c5 - R4_zx * s5;
   // frame 6
-  const double o6_x = o3_x + R5_xz * 0.263;
-  const double o6_y = o3_y + R5_yz * 0.263;
-  const double o6_z = o3_z + R5_zz * 0.263;
+  const double o6_x = o3_x + R5_xz * d6;
+  const double o6_y = o3_y + R5_yz * d6;
+  const double o6_z = o3_z + R5_zz * d6;
   // stores
   x[0] = o6_x;  // x
   x[1] = o6_y;  // y
@@ -3251,7 +3259,7 @@ void stanford_jacobian(const double q[6], double J[18]) {
   // frame 3
   const double o3_x = R2_xz * q[2] - s1 * 0.1337;
   const double o3_y = R2_yz * q[2] + c1 * 0.1337;
-  const double o3_z = c2 * q[2] + 0.412;
+  const double o3_z = c2 * q[2] + d1;
   // frame 4
   const double R4_xx = s1 * c4 + R2_xx * s4;
   const double R4_xz = R2_xx * c4 - s1 * s4;
@@ -3264,11 +3272,11 @@ void stanford_jacobian(const double q[6], double J[18]) {
   const double R5_yz = R4_yx * s5 + R2_yz * c5;
   const double R5_zz = c2 * c5 - R4_zx * s5;
   // frame 6
-  const double o6_x = o3_x + R5_xz * 0.263;
-  const double o6_y = o3_y + R5_yz * 0.263;
-  const double o6_z = o3_z + R5_zz * 0.263;
+  const double o6_x = o3_x + R5_xz * d6;
+  const double o6_y = o3_y + R5_yz * d6;
+  const double o6_z = o3_z + R5_zz * d6;
   const double t0 = -(o6_y);
-  const double t1 = o6_z - 0.412;
+  const double t1 = o6_z - d1;
   const double t2 = c1 * t1;
   const double t3 = o3_y - o6_y;
   const double t4 = o6_z - o3_z;
@@ -3326,7 +3334,7 @@ void stanford_jacobian_dot_times(const double q[6], const double qd[6], const do
   // frame 3
   const double o3_x = R2_xz * q[2] - s1 * 0.1337;
   const double o3_y = R2_yz * q[2] + c1 * 0.1337;
-  const double o3_z = c2 * q[2] + 0.412;
+  const double o3_z = c2 * q[2] + d1;
   // frame 4
   const double R4_xx = s1 * c4 + R2_xx * s4;
   const double R4_xz = R2_xx * c4 - s1 * s4;
@@ -3339,19 +3347,19 @@ void stanford_jacobian_dot_times(const double q[6], const double qd[6], const do
   const double R5_yz = R4_yx * s5 + R2_yz * c5;
   const double R5_zz = c2 * c5 - R4_zx * s5;
   // frame 6
-  const double o6_x = o3_x + R5_xz * 0.263;
-  const double o6_y = o3_y + R5_yz * 0.263;
-  const double o6_z = o3_z + R5_zz * 0.263;
+  const double o6_x = o3_x + R5_xz * d6;
+  const double o6_y = o3_y + R5_yz * d6;
+  const double o6_z = o3_z + R5_zz * d6;
   // angular velocities and origin velocities in frame 0
   const double w0_2_x = s1 * qd[1];
   const double w0_2_y = c1 * qd[1];
-  const double od0_2_x = c1 * qd[0] * 0.154;
-  const double od0_2_y = 0.154 * (s1 * qd[0]);
-  const double od0_2_z = 0.154 * (s1 * w0_2_y - c1 * w0_2_x);
-  const double t0 = c1 * 0.154;
-  const double od0_3_x = qd[0] * (t0 - o3_y) + w0_2_y * (o3_z - 0.412) + R2_xz * qd[2] - od0_2_x;
-  const double t1 = o3_x + s1 * 0.154;
-  const double od0_3_y = qd[0] * t1 + R2_yz * qd[2] - od0_2_y - w0_2_x * (0.412 - o3_z);
+  const double od0_2_x = c1 * qd[0] * d2;
+  const double od0_2_y = d2 * (s1 * qd[0]);
+  const double od0_2_z = d2 * (s1 * w0_2_y - c1 * w0_2_x);
+  const double t0 = c1 * d2;
+  const double od0_3_x = qd[0] * (t0 - o3_y) + w0_2_y * (o3_z - d1) + R2_xz * qd[2] - od0_2_x;
+  const double t1 = o3_x + s1 * d2;
+  const double od0_3_y = qd[0] * t1 + R2_yz * qd[2] - od0_2_y - w0_2_x * (d1 - o3_z);
   const double od0_3_z = od0_2_z + c2 * qd[2] - w0_2_y * t1 - w0_2_x * (o3_y - t0);
   const double w0_4_x = R2_xz * qd[3] - w0_2_x;
   const double w0_4_y = w0_2_y + R2_yz * qd[3];
@@ -3380,13 +3388,13 @@ void stanford_jacobian_dot_times(const double q[6], const double qd[6], const do
   const double t14 = w0_5_y * t6;
   const double t15 = w0_5_z * t2;
   const double t16 = c2 * v[2];
-  const double t17 = v[3] * (c2 * (t8 - w0_2_x * t4) + R2_xz * (t9 + t10) + R2_yz * (t11 - w0_2_x * t3)) + v[4] * (R4_xz * (t12 + t13) + R4_yz * (t11 + w0_4_x * t3) - R4_zz * (t8 + w0_4_x * t4)) + v[5] * (R5_xz * (t14 + t15) + R5_yz * (t11 + w0_5_x * t3) + R5_zz * (t8 + w0_5_x * t4)) + qd[0] * (v[1] * (s1 * (0.412 - o6_z)) - R2_yz * v[2]) + od0_6_z * (c1 * v[1]) - od0_6_y * v[0] + w0_2_y * t16;
+  const double t17 = v[3] * (c2 * (t8 - w0_2_x * t4) + R2_xz * (t9 + t10) + R2_yz * (t11 - w0_2_x * t3)) + v[4] * (R4_xz * (t12 + t13) + R4_yz * (t11 + w0_4_x * t3) - R4_zz * (t8 + w0_4_x * t4)) + v[5] * (R5_xz * (t14 + t15) + R5_yz * (t11 + w0_5_x * t3) + R5_zz * (t8 + w0_5_x * t4)) + qd[0] * (v[1] * (s1 * (d1 - o6_z)) - R2_yz * v[2]) + od0_6_z * (c1 * v[1]) - od0_6_y * v[0] + w0_2_y * t16;
   const double t18 = od0_6_x - od0_3_x;
   const double t19 = od0_3_z - od0_6_z;
   const double t20 = w0_2_x * t5;
   const double t21 = w0_4_x * t5;
   const double t22 = w0_5_x * t5;
-  const double t23 = v[3] * (c2 * (w0_2_y * t4 + t18) + R2_xz * (w0_2_y * t7 + t19) + R2_yz * (t9 - t20)) + v[4] * (R4_xz * (t19 + w0_4_y * t7) + R4_yz * (t13 + t21) - R4_zz * (t18 + w0_4_y * t4)) + v[5] * (R5_xz * (t19 + w0_5_y * t7) + R5_yz * (t15 + t22) + R5_zz * (t18 + w0_5_y * t4)) + qd[0] * (v[1] * (c1 * (o6_z - 0.412)) + R2_xz * v[2]) + od0_6_x * v[0] + od0_6_z * (s1 * v[1]) + w0_2_x * t16;
+  const double t23 = v[3] * (c2 * (w0_2_y * t4 + t18) + R2_xz * (w0_2_y * t7 + t19) + R2_yz * (t9 - t20)) + v[4] * (R4_xz * (t19 + w0_4_y * t7) + R4_yz * (t13 + t21) - R4_zz * (t18 + w0_4_y * t4)) + v[5] * (R5_xz * (t19 + w0_5_y * t7) + R5_yz * (t15 + t22) + R5_zz * (t18 + w0_5_y * t4)) + qd[0] * (v[1] * (c1 * (o6_z - d1)) + R2_xz * v[2]) + od0_6_x * v[0] + od0_6_z * (s1 * v[1]) + w0_2_x * t16;
   const double t24 = od0_6_y - od0_3_y;
   const double t25 = od0_3_x - od0_6_x;
   const double t26 = v[3] * (qd[0] * (R2_xz * t7 + R2_yz * t3) + c2 * (t10 - t20) + R2_xz * t24 + R2_yz * t25) + v[4] * (R4_xz * (t24 + w0_4_z * t7) + R4_yz * (t25 + w0_4_z * t3) - R4_zz * (t12 + t21)) + v[5] * (R5_xz * (t24 + w0_5_z * t7) + R5_yz * (t25 + w0_5_z * t3) + R5_zz * (t14 + t22)) + v[1] * (qd[0] * (s1 * o6_x - c1 * o6_y) - (s1 * od0_6_y + c1 * od0_6_x)) - v[2] * (R2_xz * w0_2_y + R2_yz * w0_2_x);
@@ -3414,7 +3422,7 @@ void stanford_geometric_jacobian(const double q[6], double J[36]) {
   // frame 3
   const double o3_x = R2_xz * q[2] - s1 * 0.1337;
   const double o3_y = R2_yz * q[2] + c1 * 0.1337;
-  const double o3_z = c2 * q[2] + 0.412;
+  const double o3_z = c2 * q[2] + d1;
   // frame 4
   const double R4_xx = s1 * c4 + R2_xx * s4;
   const double R4_xz = R2_xx * c4 - s1 * s4;
@@ -3427,11 +3435,11 @@ void stanford_geometric_jacobian(const double q[6], double J[36]) {
   const double R5_yz = R4_yx * s5 + R2_yz * c5;
   const double R5_zz = c2 * c5 - R4_zx * s5;
   // frame 6
-  const double o6_x = o3_x + R5_xz * 0.263;
-  const double o6_y = o3_y + R5_yz * 0.263;
-  const double o6_z = o3_z + R5_zz * 0.263;
+  const double o6_x = o3_x + R5_xz * d6;
+  const double o6_y = o3_y + R5_yz * d6;
+  const double o6_z = o3_z + R5_zz * d6;
   const double t0 = -(o6_y);
-  const double t1 = o6_z - 0.412;
+  const double t1 = o6_z - d1;
   const double t2 = c1 * t1;
   const double t3 = o3_y - o6_y;
   const double t4 = o6_z - o3_z;
