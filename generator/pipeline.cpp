@@ -4,20 +4,43 @@
 
 namespace dynreg::gen {
 
+namespace {
+
+// Short chains only: the flattened form of a program grows exponentially with the chain.
+constexpr int max_joints_flattened = 4;
+
+Program flattened(const Model& m, const Program& p) {
+  Program flat;
+  std::vector<GiNaC::ex> e = flatten(p, [&](const GiNaC::ex& x) { return m.canon(x); });
+  for (size_t k = 0; k < e.size(); ++k) flat.outputs.push_back(Output{p.outputs[k].lhs, e[k], p.outputs[k].comment});
+  return flat;
+}
+
+}  // namespace
+
 std::vector<OptimizedProgram> optimize_functions(const Model& m, const std::vector<AbiFunction>& fns, Print print) {
   std::vector<OptimizedProgram> out;
   for (const auto& f : fns) {
-    // --naive is a baseline for the regressors (what the optimizer gains over printing the
-    // expanded expressions); the expanded form of the other functions only grows the file.
-    const bool baseline = f.name == "regressor" || f.name == "regressor_id";
-    if (print == Print::optimized || !baseline) {
-      out.push_back(optimize_program(f.program, f.inputs, Factoring::horner));
+    if (print == Print::naive) {
+      // --naive is a baseline for the regressors (what the optimizer gains over printing the
+      // expanded expressions); the expanded form of the other functions only grows the file.
+      const bool baseline = f.name == "regressor" || f.name == "regressor_id";
+      out.push_back(baseline ? optimize_program(flattened(m, f.program), f.inputs, Factoring::none)
+                             : optimize_program(f.program, f.inputs, Factoring::horner));
       continue;
     }
-    Program flat;
-    std::vector<GiNaC::ex> e = flatten(f.program, [&](const GiNaC::ex& x) { return m.canon(x); });
-    for (size_t k = 0; k < e.size(); ++k) flat.outputs.push_back(Output{f.program.outputs[k].lhs, e[k], f.program.outputs[k].comment});
-    out.push_back(optimize_program(flat, f.inputs, Factoring::none));
+    OptimizedProgram best = optimize_program(f.program, f.inputs, Factoring::horner);
+    // On a short chain, Horner over the expanded outputs of the program can need fewer
+    // operations than the program itself (the recursion's intermediate quantities cost more than
+    // they share): keep whichever is cheaper. The "before" count stays the program's.
+    if (m.n <= max_joints_flattened && !f.program.steps.empty()) {
+      OptimizedProgram flat = optimize_program(flattened(m, f.program), f.inputs, Factoring::horner);
+      if (flat.after.total() < best.after.total()) {
+        flat.before = best.before;
+        best = std::move(flat);
+      }
+    }
+    out.push_back(std::move(best));
   }
   return out;
 }

@@ -48,7 +48,7 @@
 // ops scara_mass_matrix                  before mul=200 add=100 calls=132        after mul=16 add=18 calls=4
 // ops scara_coriolis_matrix              before mul=108 add=52 calls=56          after mul=44 add=28 calls=4
 // ops scara_gravity                      before mul=19 add=8 calls=10            after mul=1 add=0 calls=0
-// ops scara_position                     before mul=26 add=14 calls=34           after mul=7 add=5 calls=4
+// ops scara_position                     before mul=26 add=14 calls=34           after mul=7 add=4 calls=4
 // ops scara_jacobian                     before mul=28 add=16 calls=36           after mul=9 add=5 calls=4
 // ops scara_jacobian_dot_times           before mul=42 add=24 calls=38           after mul=19 add=12 calls=4
 // ops scara_geometric_jacobian           before mul=28 add=16 calls=36           after mul=9 add=5 calls=4
@@ -836,18 +836,13 @@ void scara_position(const double q[4], double x[3]) {
   const double c1 = std::cos(q[0]);
   const double s2 = std::sin(q[1]);
   const double c2 = std::cos(q[1]);
-  // frame 2
   const double t0 = c2 * 0.25 + a1;
-  const double o2_x = c1 * t0 - 0.25 * (s1 * s2);
-  const double o2_y = t0 * s1 + 0.25 * (c1 * s2);
-  // frame 3
-  const double o3_z = d1 - q[2];
-  // frame 4
-  const double o4_z = o3_z - d4;
-  // stores
-  x[0] = o2_x;  // x
-  x[1] = o2_y;  // y
-  x[2] = o4_z;  // z
+  const double t1 = c1 * t0 - 0.25 * (s1 * s2);
+  const double t2 = t0 * s1 + 0.25 * (c1 * s2);
+  const double t3 = 0.3 - q[2];
+  x[0] = t1;  // x
+  x[1] = t2;  // y
+  x[2] = t3;  // z
 }
 
 // jacobian

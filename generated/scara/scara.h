@@ -48,7 +48,7 @@
 // ops scara_mass_matrix                  before mul=200 add=100 calls=132        after mul=16 add=18 calls=4
 // ops scara_coriolis_matrix              before mul=108 add=52 calls=56          after mul=44 add=28 calls=4
 // ops scara_gravity                      before mul=19 add=8 calls=10            after mul=1 add=0 calls=0
-// ops scara_position                     before mul=26 add=14 calls=34           after mul=7 add=5 calls=4
+// ops scara_position                     before mul=26 add=14 calls=34           after mul=7 add=4 calls=4
 // ops scara_jacobian                     before mul=28 add=16 calls=36           after mul=9 add=5 calls=4
 // ops scara_jacobian_dot_times           before mul=42 add=24 calls=38           after mul=19 add=12 calls=4
 // ops scara_geometric_jacobian           before mul=28 add=16 calls=36           after mul=9 add=5 calls=4

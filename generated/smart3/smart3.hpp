@@ -52,20 +52,20 @@
 // Operation counts per call (mul, add = additions and subtractions, calls = sin/cos), as
 // derived (every step of the program expanded, nothing shared) and after optimization
 // (Horner, common subexpressions, each sin/cos once):
-// ops smart3_regressor                   before mul=313 add=121 calls=88         after mul=136 add=88 calls=4
+// ops smart3_regressor                   before mul=313 add=121 calls=88         after mul=134 add=69 calls=4
 // ops smart3_regressor_id                before mul=171 add=79 calls=66          after mul=95 add=64 calls=4
-// ops smart3_regressor_std               before mul=366 add=137 calls=95         after mul=156 add=99 calls=4
+// ops smart3_regressor_std               before mul=366 add=137 calls=95         after mul=152 add=80 calls=4
 // ops smart3_inverse_dynamics            before mul=263 add=135 calls=50         after mul=142 add=108 calls=4
-// ops smart3_regressor_times             before mul=437 add=184 calls=62         after mul=217 add=140 calls=4
-// ops smart3_regressor_transpose_times   before mul=330 add=129 calls=50         after mul=162 add=100 calls=4
+// ops smart3_regressor_times             before mul=437 add=184 calls=62         after mul=169 add=127 calls=4
+// ops smart3_regressor_transpose_times   before mul=330 add=129 calls=50         after mul=173 add=85 calls=4
 // ops smart3_base_parameters             before mul=7 add=11 calls=0             after mul=5 add=11 calls=0
-// ops smart3_mass_matrix                 before mul=141 add=73 calls=108         after mul=35 add=41 calls=4
-// ops smart3_coriolis_matrix             before mul=490 add=220 calls=146        after mul=242 add=167 calls=4
+// ops smart3_mass_matrix                 before mul=141 add=73 calls=108         after mul=41 add=30 calls=4
+// ops smart3_coriolis_matrix             before mul=490 add=220 calls=146        after mul=85 add=76 calls=4
 // ops smart3_gravity                     before mul=22 add=7 calls=18            after mul=12 add=5 calls=4
-// ops smart3_position                    before mul=33 add=12 calls=37           after mul=18 add=6 calls=6
-// ops smart3_jacobian                    before mul=47 add=18 calls=51           after mul=27 add=11 calls=6
-// ops smart3_jacobian_dot_times          before mul=147 add=60 calls=79          after mul=71 add=45 calls=6
-// ops smart3_geometric_jacobian          before mul=47 add=18 calls=55           after mul=27 add=11 calls=6
+// ops smart3_position                    before mul=33 add=12 calls=37           after mul=9 add=3 calls=6
+// ops smart3_jacobian                    before mul=47 add=18 calls=51           after mul=18 add=6 calls=6
+// ops smart3_jacobian_dot_times          before mul=147 add=60 calls=79          after mul=38 add=19 calls=6
+// ops smart3_geometric_jacobian          before mul=47 add=18 calls=55           after mul=18 add=6 calls=6
 // ops smart3_nominal_standard_parameters before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
 #pragma once
 
