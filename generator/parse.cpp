@@ -681,6 +681,32 @@ DocumentCount count_documents(const std::string& text, const std::string& file) 
 
 }  // namespace
 
+namespace {
+
+double to_double(const GiNaC::ex& v) { return GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(v)).to_double(); }
+
+// A joint's `limits`: {position: [min, max], velocity: v, acceleration: a, effort: e}, each
+// optional; the magnitudes are positive and the position range is not empty.
+JointLimits read_limits(Reader& r, const YAML::Node& lm, const std::string& where) {
+  r.check_keys(lm, where, {}, {"position", "velocity", "acceleration", "effort"});
+  if (lm.size() == 0) r.fail(lm, "'" + where + "' is empty (give position, velocity, acceleration and/or effort)");
+  JointLimits l;
+  if (lm["position"]) {
+    auto range = r.vector(lm["position"], where + ".position", 2);
+    l.position_min = to_double(range[0]);
+    l.position_max = to_double(range[1]);
+    if (!(*l.position_min < *l.position_max))
+      r.fail(lm["position"], "'" + where + ".position' must be [min, max] with min < max, got [" + r.got(lm["position"][0], range[0]) +
+                                 ", " + r.got(lm["position"][1], range[1]) + "]");
+  }
+  if (lm["velocity"]) l.velocity = to_double(r.positive(lm["velocity"], where + ".velocity"));
+  if (lm["acceleration"]) l.acceleration = to_double(r.positive(lm["acceleration"], where + ".acceleration"));
+  if (lm["effort"]) l.effort = to_double(r.positive(lm["effort"], where + ".effort"));
+  return l;
+}
+
+}  // namespace
+
 RobotDescription parse_robot_text(const std::string& text, const std::string& file) {
   RobotDescription rd;
   rd.file = file;
@@ -773,7 +799,7 @@ RobotDescription parse_robot_text(const std::string& text, const std::string& fi
   for (size_t i = 0; i < js.size(); ++i) {
     const YAML::Node j = js[i];
     std::string where = "joint " + std::to_string(i + 1);
-    r.check_keys(j, where, {"type", "a", "alpha", "d", "theta"}, {"name", "rotor", "inertial", "friction"});
+    r.check_keys(j, where, {"type", "a", "alpha", "d", "theta"}, {"name", "rotor", "inertial", "friction", "limits", "drive"});
     JointDesc jd;
     jd.pos = r.at(j);
     const bool named = static_cast<bool>(j["name"]);
@@ -831,6 +857,16 @@ RobotDescription parse_robot_text(const std::string& text, const std::string& fi
       if (fr.size() == 0) r.fail(fr, "'" + where + ".friction' is empty (give viscous and/or coulomb)");
       if (fr["viscous"]) jd.viscous = r.nonnegative(fr["viscous"], where + ".friction.viscous");
       if (fr["coulomb"]) jd.coulomb = r.nonnegative(fr["coulomb"], where + ".friction.coulomb");
+    }
+    if (j["limits"]) jd.limits = read_limits(r, j["limits"], where + ".limits");
+    if (j["drive"]) {
+      const YAML::Node dr = j["drive"];
+      r.check_keys(dr, where + ".drive", {"torque_constant"}, {"gear_ratio"});
+      DriveDesc dd;
+      dd.torque_constant = to_double(r.positive(dr["torque_constant"], where + ".drive.torque_constant"));
+      if (dr["gear_ratio"]) dd.gear_ratio = to_double(r.positive(dr["gear_ratio"], where + ".drive.gear_ratio"));
+      else if (!jd.rotor) r.fail(dr, "'" + where + ".drive' needs a gear_ratio (the joint has no rotor to take it from)");
+      jd.drive = dd;
     }
     rd.joints.push_back(std::move(jd));
   }

@@ -42,6 +42,19 @@ struct RotorDesc {
   SourcePos pos;
 };
 
+// Optional joint limits (SI: rad or m, /s, /s^2, N*m or N), used by `dynreg excite` to keep an
+// excitation trajectory inside what the arm can do. Unset entries are unlimited.
+struct JointLimits {
+  std::optional<double> position_min, position_max, velocity, acceleration, effort;
+};
+
+// Optional drive data for logs of motor currents: joint torque = gear_ratio * torque_constant *
+// current, the gear ratio being the rotor's unless given here.
+struct DriveDesc {
+  std::optional<double> gear_ratio;
+  double torque_constant = 0;
+};
+
 struct JointDesc {
   std::string name;
   JointType type = JointType::revolute;
@@ -51,6 +64,8 @@ struct JointDesc {
   // Friction (optional): viscous f_v*qd and Coulomb f_c*sign(qd) torques, each an extra standard
   // and base parameter; the value given is the nominal one.
   std::optional<GiNaC::ex> viscous, coulomb;
+  std::optional<JointLimits> limits;
+  std::optional<DriveDesc> drive;
   SourcePos pos;
 };
 
