@@ -31,6 +31,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 set(DYNREG_ROBOTS smart3 puma560 stanford scara iiwa puma560_mdh puma560_rotors)
 
 add_subdirectory(generator)
+add_subdirectory(loader)
+add_subdirectory(identify)
 add_subdirectory(generated)
 add_subdirectory(runtime)
 
