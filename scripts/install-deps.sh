@@ -10,7 +10,8 @@ packages=(
   catch2                           # tests (v2.13)
   libbenchmark-dev                 # bench/
   liborocos-kdl-dev                # external oracle in tests and bench
-  gnuplot-nox                      # figures of the case study
+  gnuplot-nox                      # figures of the case study and of dynreg identify
+  libnlopt-cxx-dev                 # excitation design (dynreg excite)
   valgrind                         # bench/callgrind.sh instruction counts
 )
 missing=()

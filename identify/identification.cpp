@@ -1,0 +1,123 @@
+#include "identification.hpp"
+
+#include "butterworth.hpp"
+#include "differentiate.hpp"
+
+#include <cmath>
+
+namespace dynreg::ident {
+
+namespace {
+
+Eigen::MatrixXd filtered_or_derived(const Butterworth& bw, const Eigen::MatrixXd& logged, const Eigen::MatrixXd& derived) {
+  return logged.size() ? bw.filtfilt_columns(logged) : derived;
+}
+
+}  // namespace
+
+RegressionData build_regression(const RobotModel& r, const ParameterRoles& roles, const JointLog& log,
+                                const ProcessingSettings& st) {
+  const int n = r.dof, p = r.num_base;
+  const Eigen::Index S = log.t.size();
+  RegressionData d;
+  d.sample_rate = 1 / log.dt();
+  if (!(st.cutoff_hz < 0.5 * d.sample_rate))
+    throw DataError(log.file + ": the filter cut-off " + std::to_string(st.cutoff_hz) + " Hz is not below half the sample rate (" +
+                    std::to_string(d.sample_rate) + " Hz)");
+  if (S < 8) throw DataError(log.file + ":" + std::to_string(log.last_line) + ": too few samples: " + std::to_string(S));
+  const Butterworth bw(st.filter_order, st.cutoff_hz, d.sample_rate);
+  const double h = log.dt();
+  const Eigen::MatrixXd q = bw.filtfilt_columns(log.q);
+  const Eigen::MatrixXd qd = filtered_or_derived(bw, log.qd, first_derivative(q, h));
+  const Eigen::MatrixXd qdd = filtered_or_derived(bw, log.qdd, second_derivative(q, h));
+
+  // Regressor time series per joint (S x p each), then parallel filtering.
+  std::vector<Eigen::MatrixXd> Yj(static_cast<size_t>(n), Eigen::MatrixXd(S, p));
+  RowMatrix Y(n, p);
+  for (Eigen::Index s = 0; s < S; ++s) {
+    const Eigen::VectorXd qs = q.row(s).transpose(), qds = qd.row(s).transpose(), qdds = qdd.row(s).transpose();
+    r.regressor_id(qs.data(), qds.data(), qdds.data(), Y.data());
+    for (int j = 0; j < n; ++j) Yj[static_cast<size_t>(j)].row(s) = Y.row(j);
+  }
+  const Eigen::MatrixXd tau_f = bw.filtfilt_columns(log.tau);
+  d.decimation = st.decimation > 0 ? st.decimation : std::max(1, static_cast<int>(std::floor(d.sample_rate / (2 * st.cutoff_hz))));
+  const int D = d.decimation;
+  const Eigen::Index kept = (S + D - 1) / D;
+  d.t = decimate_rows(log.t, D);
+  d.tau_measured = decimate_rows(log.tau, D);
+  d.tau_filtered = decimate_rows(tau_f, D);
+  std::vector<Eigen::MatrixXd> Wj(static_cast<size_t>(n));
+  for (int j = 0; j < n; ++j) Wj[static_cast<size_t>(j)] = decimate_rows(bw.filtfilt_columns(Yj[static_cast<size_t>(j)]), D);
+  for (Eigen::Index k = 0; k < kept; ++k) {
+    Eigen::MatrixXd Yk(n, p);
+    for (int j = 0; j < n; ++j) Yk.row(j) = Yj[static_cast<size_t>(j)].row(k * D);
+    d.Y.push_back(Yk);
+  }
+  // Joint j's rows whose filter window reaches a time with |qd_j| < reversal_velocity: the
+  // parallel filter spreads whatever happens at a reversal over that window.
+  const Eigen::Index half = static_cast<Eigen::Index>(std::ceil(st.reversal_window_periods * d.sample_rate / st.cutoff_hz));
+  std::vector<std::vector<bool>> slow(static_cast<size_t>(n), std::vector<bool>(static_cast<size_t>(S), false));
+  for (int j = 0; j < n; ++j) {
+    if (!roles.coulomb_modelled[static_cast<size_t>(j)]) continue;
+    for (Eigen::Index s = 0; s < S; ++s)
+      if (std::abs(qd(s, j)) < st.reversal_velocity)
+        for (Eigen::Index u = std::max<Eigen::Index>(0, s - half); u <= std::min(S - 1, s + half); ++u) slow[static_cast<size_t>(j)][static_cast<size_t>(u)] = true;
+  }
+  d.rows_dropped.assign(static_cast<size_t>(n), 0);
+  // The first and last cut-off period of the log: the filters' start and end transients.
+  const Eigen::Index edge = static_cast<Eigen::Index>(std::ceil(st.edge_periods * d.sample_rate / st.cutoff_hz));
+  std::vector<std::pair<Eigen::Index, int>> rows;  // (sample, joint)
+  for (Eigen::Index k = 0; k < kept; ++k)
+    for (int j = 0; j < n; ++j) {
+      if (k * D < edge || k * D > S - 1 - edge) continue;
+      if (slow[static_cast<size_t>(j)][static_cast<size_t>(k * D)]) {
+        ++d.rows_dropped[static_cast<size_t>(j)];
+        continue;
+      }
+      rows.emplace_back(k, j);
+    }
+  if (static_cast<int>(rows.size()) <= 2 * p)
+    throw DataError(log.file + ":" + std::to_string(log.last_line) + ": too few samples: " + std::to_string(S) + " samples give " +
+                    std::to_string(rows.size()) + " equations after decimation by " + std::to_string(D) +
+                    " and removal of velocity reversals; " + std::to_string(p) +
+                    " base parameters need more than " + std::to_string(2 * p) + " (log longer or a higher cut-off)");
+  d.W.resize(static_cast<Eigen::Index>(rows.size()), p);
+  d.y.resize(static_cast<Eigen::Index>(rows.size()));
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const auto [k, j] = rows[i];
+    d.W.row(static_cast<Eigen::Index>(i)) = Wj[static_cast<size_t>(j)].row(k);
+    d.y[static_cast<Eigen::Index>(i)] = d.tau_filtered(k, j);
+    d.joint_of_row.push_back(j);
+  }
+  return d;
+}
+
+IdentificationResult identify(const RobotModel& r, const ParameterRoles& roles, const std::vector<std::string>& names,
+                              const RegressionData& data, const RegressionData* validation, const Eigen::VectorXd& theta_prior,
+                              const ProcessingSettings& st, const ConsistencySettings& cs) {
+  IdentificationResult res;
+  res.ols = ordinary_least_squares(data.W, data.y, data.joint_of_row, r.dof, st.min_excitation);
+  res.wls = weighted_least_squares(data.W, data.y, data.joint_of_row, r.dof, st.min_excitation);
+  if (!res.wls.badly_excited.empty()) {
+    std::string list;
+    for (int i : res.wls.badly_excited) list += (list.empty() ? "" : ", ") + names[static_cast<size_t>(i)];
+    res.warnings.push_back("warning: the data do not excite " + std::to_string(res.wls.badly_excited.size()) +
+                           " base parameter(s) enough to identify them: " + list +
+                           " (their regressor columns lie within 1e-3 of the span of the others); their estimates are meaningless");
+  }
+  res.rms_identification = res.wls.rms_per_joint;
+  if (validation)
+    res.rms_validation = rms_per_joint(validation->W, validation->y, res.wls.pi_hat, validation->joint_of_row, r.dof);
+  // Information matrix of the WLS estimate: W^T S^-1 W / s_w^2 = Cov^-1, formed directly so
+  // that a badly excited direction gets zero weight instead of an infinite variance.
+  Eigen::VectorXd w(data.W.rows());
+  for (Eigen::Index i = 0; i < w.size(); ++i) w[i] = 1 / res.wls.joint_sigma[data.joint_of_row[static_cast<size_t>(i)]];
+  const Eigen::MatrixXd Ww = w.asDiagonal() * data.W;
+  const double s2 = (w.asDiagonal() * (data.y - data.W * res.wls.pi_hat)).squaredNorm() /
+                    static_cast<double>(data.W.rows() - data.W.cols());
+  const Eigen::MatrixXd information = Ww.transpose() * Ww / s2;
+  res.consistent = consistent_estimate(base_map(r), res.wls.pi_hat, information, theta_prior, roles, cs);
+  return res;
+}
+
+}  // namespace dynreg::ident

@@ -1,0 +1,195 @@
+#include "report.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+extern char** environ;
+
+namespace dynreg::ident {
+
+namespace {
+
+std::string num(double v) {
+  if (!std::isfinite(v)) return "null";  // JSON has no inf/nan
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+std::string str(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      o += buf;
+      continue;
+    }
+    o += c;
+  }
+  return o + "\"";
+}
+
+std::string array(const Eigen::VectorXd& v) {
+  std::string o = "[";
+  for (Eigen::Index i = 0; i < v.size(); ++i) o += (i ? ", " : "") + num(v[i]);
+  return o + "]";
+}
+
+std::string array(const std::vector<std::string>& v) {
+  std::string o = "[";
+  for (size_t i = 0; i < v.size(); ++i) o += (i ? ", " : "") + str(v[i]);
+  return o + "]";
+}
+
+std::string int_array(const std::vector<int>& v) {
+  std::string o = "[";
+  for (size_t i = 0; i < v.size(); ++i) o += (i ? ", " : "") + std::to_string(v[i]);
+  return o + "]";
+}
+
+void run(const std::vector<std::string>& args, const std::string& log) {
+  std::vector<std::string> a = args;
+  std::vector<char*> argv;
+  for (auto& s : a) argv.push_back(s.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  pid_t pid = 0;
+  const int rc = posix_spawnp(&pid, a[0].c_str(), &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc != 0) throw std::runtime_error("cannot run '" + a[0] + "' (is gnuplot installed?)");
+  int status = 0;
+  const bool ok = ::waitpid(pid, &status, 0) >= 0 && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  std::ifstream in(log);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::remove(log.c_str());
+  if (!ok) throw std::runtime_error("'" + a[0] + "' failed:\n" + ss.str());
+}
+
+}  // namespace
+
+std::string result_json(const ResultSummary& s) {
+  const IdentificationResult& r = *s.result;
+  std::vector<std::string> badly;
+  for (int i : r.wls.badly_excited) badly.push_back(s.base_names[static_cast<size_t>(i)]);
+  std::ostringstream o;
+  o << "{\n"
+    << "  \"robot_file\": " << str(s.robot_file) << ",\n"
+    << "  \"data_file\": " << str(s.data_file) << ",\n"
+    << "  \"validation_file\": " << (s.validation_file.empty() ? "null" : str(s.validation_file)) << ",\n"
+    << "  \"estimator\": \"weighted least squares (per-joint noise variances from the OLS residual)\",\n"
+    << "  \"base_parameter_names\": " << array(s.base_names) << ",\n"
+    << "  \"base_parameters\": " << array(r.wls.pi_hat) << ",\n"
+    << "  \"std_dev\": " << array(r.wls.std_dev) << ",\n"
+    << "  \"relative_std_dev_percent\": " << array(r.wls.relative_std_dev_percent) << ",\n"
+    << "  \"ols_base_parameters\": " << array(r.ols.pi_hat) << ",\n"
+    << "  \"ols_std_dev\": " << array(r.ols.std_dev) << ",\n"
+    << "  \"noise_std_dev_per_joint\": " << array(r.wls.joint_sigma) << ",\n"
+    << "  \"condition_number\": " << num(r.wls.condition_number) << ",\n"
+    << "  \"badly_excited_parameters\": " << array(badly) << ",\n"
+    << "  \"rms_identification\": " << array(r.rms_identification) << ",\n"
+    << "  \"rms_validation\": " << (r.rms_validation.size() ? array(r.rms_validation) : "null") << ",\n"
+    << "  \"standard_parameter_names\": " << array(s.standard_names) << ",\n"
+    << "  \"consistent_standard_parameters\": " << array(r.consistent.theta) << ",\n"
+    << "  \"consistent_base_parameters\": " << array(r.consistent.pi) << ",\n"
+    << "  \"pi_hat_physically_consistent\": " << (r.consistent.pi_hat_consistent ? "true" : "false") << ",\n"
+    << "  \"consistent_distance_sigma\": " << num(r.consistent.distance_sigma) << ",\n"
+    << "  \"processing\": {\"cutoff_hz\": " << num(s.processing.cutoff_hz) << ", \"filter_order\": " << s.processing.filter_order
+    << ", \"sample_rate_hz\": " << num(s.data->sample_rate) << ", \"decimation\": " << s.data->decimation
+    << ", \"equations\": " << s.data->W.rows() << ", \"reversal_velocity\": " << num(s.processing.reversal_velocity)
+    << ", \"rows_dropped_near_reversals\": " << int_array(s.data->rows_dropped) << "}\n"
+    << "}\n";
+  return o.str();
+}
+
+void write_torque_plot(const std::string& png, const RegressionData& d, const Eigen::VectorXd& pi,
+                       const std::string& title, const std::string& gnuplot) {
+  const int n = static_cast<int>(d.tau_measured.cols());
+  const std::string dat = png + ".dat", gp = png + ".gp";
+  {
+    std::ofstream o(dat);
+    for (Eigen::Index k = 0; k < d.t.size(); ++k) {
+      const Eigen::VectorXd pred = d.Y[static_cast<size_t>(k)] * pi;
+      o << num(d.t[k]);
+      for (int j = 0; j < n; ++j) o << " " << num(d.tau_measured(k, j)) << " " << num(pred[j]);
+      o << "\n";
+    }
+  }
+  {
+    std::ofstream o(gp);
+    o << "set terminal pngcairo size 1000," << 220 * n + 80 << " font 'sans,10'\n"
+      << "set output '" << png << "'\n"
+      << "set multiplot layout " << n << ",1 title '" << title << "'\n"
+      << "set key top right\nset ylabel 'N m'\n";
+    for (int j = 0; j < n; ++j) {
+      if (j == n - 1) o << "set xlabel 't (s)'\n";
+      o << "plot '" << dat << "' using 1:" << 2 + 2 * j << " with lines lc rgb '#999999' title 'joint " << j + 1
+        << " measured', '' using 1:" << 3 + 2 * j << " with lines lw 2 lc rgb '#cc0000' title 'predicted'\n";
+    }
+    o << "unset multiplot\n";
+  }
+  try {
+    run({gnuplot, gp}, png + ".log");
+  } catch (...) {
+    std::remove(dat.c_str()), std::remove(gp.c_str());
+    throw;
+  }
+  std::remove(dat.c_str()), std::remove(gp.c_str());
+}
+
+std::string StagedOutputs::stage_name(const std::string& path) {
+  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
+  staged_.emplace_back(tmp, path);
+  return tmp;
+}
+
+std::string StagedOutputs::stage_text(const std::string& path, const std::string& content) {
+  const std::string tmp = stage_name(path);
+  std::ofstream o(tmp, std::ios::binary);
+  o << content;
+  o.close();
+  if (!o) throw std::runtime_error("cannot write " + path);
+  return tmp;
+}
+
+void StagedOutputs::commit() {
+  for (const auto& [tmp, path] : staged_)
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot write " + path);
+  staged_.clear();
+}
+
+StagedOutputs::~StagedOutputs() {
+  for (const auto& st : staged_) std::remove(st.first.c_str());
+}
+
+LinkInertial link_inertial(const double* t, const Eigen::Vector3d& o) {
+  LinkInertial li{};
+  li.mass = t[0];
+  // A massless link (e.g. the Puma's first, whose mass the dynamics cannot see) has no centre of
+  // mass: put it at the reference point.
+  const Eigen::Vector3d r = li.mass > 0 ? Eigen::Vector3d(t[1] / li.mass, t[2] / li.mass, t[3] / li.mass) : Eigen::Vector3d::Zero();
+  li.com = r + o;
+  const double m = li.mass;
+  li.inertia[0] = t[4] - m * (r[1] * r[1] + r[2] * r[2]);
+  li.inertia[1] = t[7] - m * (r[0] * r[0] + r[2] * r[2]);
+  li.inertia[2] = t[9] - m * (r[0] * r[0] + r[1] * r[1]);
+  li.inertia[3] = t[5] + m * r[0] * r[1];
+  li.inertia[4] = t[6] + m * r[0] * r[2];
+  li.inertia[5] = t[8] + m * r[1] * r[2];
+  return li;
+}
+
+}  // namespace dynreg::ident
