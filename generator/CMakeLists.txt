@@ -4,5 +4,5 @@ target_include_directories(dynreg_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dynreg_generator PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt)
 target_compile_definitions(dynreg_generator PUBLIC DYNREG_VERSION="${PROJECT_VERSION}")
 
-add_executable(dynreg main.cpp)
-target_link_libraries(dynreg PRIVATE dynreg_generator)
+add_executable(dynreg main.cpp identify_cli.cpp)
+target_link_libraries(dynreg PRIVATE dynreg_generator dynreg_loader dynreg_identify)

@@ -1,4 +1,5 @@
-// dynreg: the command line. generate | info | --help.
+// dynreg: the command line. generate | info | excite | simulate | identify | --help.
+#include "identify_cli.hpp"
 #include "pipeline.hpp"
 
 #include <fmt/format.h>
@@ -26,9 +27,24 @@ const char* usage =
     "      measuring what the optimizer gains; --suffix S: append S to every symbol name.\n"
     "  dynreg info ROBOT.yaml\n"
     "      Print DOF, base parameters with their definitions, operation counts and timings.\n"
+    "  dynreg excite ROBOT.yaml -o TRAJ.csv [--duration T] [--harmonics K] [--base-frequency F]\n"
+    "                [--rate HZ] [--evaluations N] [--seed S]\n"
+    "      Design a Fourier excitation trajectory (start and end at rest, within the joints'\n"
+    "      limits) with a small condition number of the stacked base regressor W; write t, q, qd,\n"
+    "      qdd. Defaults: K = 5, F = 0.1 Hz, T = 1/F, 1000 Hz, 3000 evaluations.\n"
+    "  dynreg simulate ROBOT.yaml --trajectory TRAJ.csv -o LOG.csv [--torque-noise S[,S..]]\n"
+    "                  [--encoder-bits B] [--seed S]\n"
+    "      Track TRAJ.csv with the robot file's nominal parameters (computed torque, RK4) and log\n"
+    "      t, q (quantized to 2 pi / 2^B, default B = 18) and tau (+ Gaussian noise, N m).\n"
+    "  dynreg identify ROBOT.yaml --data LOG.csv [--validate LOG2.csv] -o RESULT.json\n"
+    "                  [--columns q1=pos_0,...] [--cutoff HZ] [--reversal-velocity V]\n"
+    "                  [--robot-out FILE] [--plot FILE.png]\n"
+    "      Least-squares estimate of the base parameters with standard deviations, and a\n"
+    "      physically consistent estimate; writes RESULT.json, an identified robot file\n"
+    "      (default RESULT.yaml) and measured vs predicted torque (default RESULT.png).\n"
     "  dynreg --help | --version\n"
     "\n"
-    "Exit codes: 0 success, 1 bad robot file, 2 bad usage, 3 cannot write output.\n";
+    "Exit codes: 0 success, 1 bad robot file or data file, 2 bad usage, 3 cannot write output.\n";
 
 // Prints "still running" lines on stderr for any step that takes more than a second.
 class Progress {
@@ -117,6 +133,9 @@ int main(int argc, char** argv) {
       }
       return info(args[1]);
     }
+    if (args[0] == "excite") return dynreg::cli::excite_command(args);
+    if (args[0] == "simulate") return dynreg::cli::simulate_command(args);
+    if (args[0] == "identify") return dynreg::cli::identify_command(args);
     if (args[0] == "generate") {
       std::string file, dir;
       EmitOptions opt;
