@@ -192,11 +192,9 @@ std::vector<double> current_gains(const gen::RobotDescription& d) {
 }
 
 // The reference point of each link's inertial parameters in frame-i coordinates (model.cpp's
-// reference_point; constant by construction, so evaluated at q = 0).
+// reference_point, as nominal_standard_parameters computes it: constant once canonicalized).
 std::vector<Eigen::Vector3d> reference_offsets(const gen::RobotDescription& d) {
   const gen::Model m = gen::build_model(d);
-  GiNaC::lst zero;
-  for (const auto& q : m.q) zero.append(q == 0);
   std::vector<Eigen::Vector3d> out;
   for (int i = 1; i <= m.n; ++i) {
     const GiNaC::matrix pref = gen::reference_point(m, i), p = m.frames[i].p, R = m.frames[i].R;
@@ -204,7 +202,9 @@ std::vector<Eigen::Vector3d> reference_offsets(const gen::RobotDescription& d) {
     for (int k = 0; k < 3; ++k) {
       GiNaC::ex e = 0;
       for (int l = 0; l < 3; ++l) e += R(l, k) * (pref(l, 0) - p(l, 0));
-      o[k] = to_double(e.subs(zero));
+      const GiNaC::ex c = GiNaC::evalf(m.canon(e));
+      if (!GiNaC::is_a<GiNaC::numeric>(c)) throw std::runtime_error("the inertial reference point of link " + std::to_string(i) + " moves in its frame");
+      o[k] = GiNaC::ex_to<GiNaC::numeric>(c).to_double();
     }
     out.push_back(o);
   }

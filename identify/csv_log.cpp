@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -37,6 +38,12 @@ std::vector<Field> split(const std::string& line) {
     start = end + 1;
   }
   return out;
+}
+
+std::string g(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
 }
 
 std::string quoted(const std::string& s) { return "'" + (s.size() > 40 ? s.substr(0, 40) + "..." : s) + "'"; }
@@ -154,11 +161,11 @@ void check_time(const CsvTable& t, int tc) {
     const double a = t.rows[r - 1][static_cast<size_t>(tc)], b = t.rows[r][static_cast<size_t>(tc)];
     const int col = t.columns[r][static_cast<size_t>(tc)];
     if (!(b > a))
-      fail(t.file, t.lines[r], col, "time does not increase: t = " + std::to_string(b) + " after " + std::to_string(a) + " (line " +
+      fail(t.file, t.lines[r], col, "time does not increase: t = " + g(b) + " after " + g(a) + " (line " +
                                         std::to_string(t.lines[r - 1]) + ")");
     if (std::abs((b - a) - step) > 0.01 * step)
-      fail(t.file, t.lines[r], col, "irregular sampling: step " + std::to_string(b - a) + " s, the log's mean step is " +
-                                        std::to_string(step) + " s (resample the log to a constant step)");
+      fail(t.file, t.lines[r], col, "irregular sampling: step " + g(b - a) + " s, the log's mean step is " + g(step) +
+                                        " s (resample the log to a constant step)");
   }
 }
 
@@ -173,7 +180,7 @@ JointLog read_joint_log(const std::string& path, int n, const ColumnMap& map, co
   log.q = block(t, map, "q", n, true, " (joint positions)");
   log.qd = block(t, map, "qd", n, false, "");
   log.qdd = block(t, map, "qdd", n, false, "");
-  log.tau = block(t, map, "tau", n, false, "");
+  log.tau = block(t, map, "tau", n, false, " (joint torques)");
   if (log.tau.size() == 0) {
     bool currents = current_gain.size() == static_cast<size_t>(n) &&
                     std::all_of(current_gain.begin(), current_gain.end(), [](double g) { return g > 0; });

@@ -23,7 +23,7 @@ RegressionData build_regression(const RobotModel& r, const ParameterRoles& roles
   d.sample_rate = 1 / log.dt();
   if (!(st.cutoff_hz < 0.5 * d.sample_rate))
     throw DataError(log.file + ": the filter cut-off " + std::to_string(st.cutoff_hz) + " Hz is not below half the sample rate (" +
-                    std::to_string(d.sample_rate) + " Hz)");
+                    std::to_string(d.sample_rate) + " Hz): use --cutoff");
   if (S < 8) throw DataError(log.file + ":" + std::to_string(log.last_line) + ": too few samples: " + std::to_string(S));
   const Butterworth bw(st.filter_order, st.cutoff_hz, d.sample_rate);
   const double h = log.dt();
@@ -79,7 +79,7 @@ RegressionData build_regression(const RobotModel& r, const ParameterRoles& roles
   if (static_cast<int>(rows.size()) <= 2 * p)
     throw DataError(log.file + ":" + std::to_string(log.last_line) + ": too few samples: " + std::to_string(S) + " samples give " +
                     std::to_string(rows.size()) + " equations after decimation by " + std::to_string(D) +
-                    " and removal of velocity reversals; " + std::to_string(p) +
+                    ", the filters' edges and velocity reversals; " + std::to_string(p) +
                     " base parameters need more than " + std::to_string(2 * p) + " (log longer or a higher cut-off)");
   d.W.resize(static_cast<Eigen::Index>(rows.size()), p);
   d.y.resize(static_cast<Eigen::Index>(rows.size()));

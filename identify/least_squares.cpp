@@ -14,7 +14,8 @@ Eigen::VectorXd rms_per_joint(const Eigen::MatrixXd& W, const Eigen::VectorXd& y
     sum[joint_of_row[static_cast<size_t>(i)]] += r[i] * r[i];
     count[joint_of_row[static_cast<size_t>(i)]] += 1;
   }
-  return (sum.array() / count.array().max(1)).sqrt();
+  // A joint without rows (all dropped) has no RMS: NaN, written as null.
+  return (sum.array() / count.array()).sqrt();
 }
 
 namespace {

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -166,6 +167,13 @@ std::string StagedOutputs::stage_text(const std::string& path, const std::string
 }
 
 void StagedOutputs::commit() {
+  // Every target must be replaceable before the first rename, so that the outputs change all
+  // together or not at all (a directory in the way is the failure that can be foreseen).
+  for (const auto& st : staged_) {
+    struct stat info {};
+    if (::stat(st.second.c_str(), &info) == 0 && !S_ISREG(info.st_mode))
+      throw std::runtime_error("cannot write " + st.second + ": it exists and is not a regular file");
+  }
   for (const auto& [tmp, path] : staged_)
     if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot write " + path);
   staged_.clear();
