@@ -1,0 +1,190 @@
+// The identification commands through the real `dynreg` binary: the chain excite -> simulate ->
+// identify -> generate on the SMART-3, and the bad-log corpus tests/bad-logs/ (README there).
+#include "robot_loader.hpp"
+#include "smart3/smart3.h"
+
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+struct Run {
+  int exit_code;
+  std::string out, err;
+};
+
+// Runs dynreg with `args` in `dir`; stdout and stderr captured through files in the scratch folder.
+Run run_dynreg(const std::string& args, const fs::path& dir) {
+  const fs::path scratch = fs::path(DYNREG_TEST_SCRATCH);
+  fs::create_directories(scratch);
+  const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
+  const std::string cmd = "cd '" + dir.string() + "' && XDG_CACHE_HOME='" + DYNREG_TEST_CACHE + "' '" DYNREG_EXE "' " + args + " > '" +
+                          out.string() + "' 2> '" + err.string() + "'";
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read(out), read(err)};
+}
+
+// A minimal JSON reader for the test: values are kept as text, arrays of numbers parsed.
+struct Json {
+  std::map<std::string, std::string> fields;  // top-level key -> raw value text
+  static Json parse(const std::string& s) {
+    Json j;
+    size_t i = s.find('{') + 1;
+    while (true) {
+      i = s.find('"', i);
+      if (i == std::string::npos) break;
+      const size_t k = s.find('"', i + 1);
+      const std::string key = s.substr(i + 1, k - i - 1);
+      size_t v = s.find(':', k) + 1, depth = 0, e = v;
+      bool in_str = false;
+      for (; e < s.size(); ++e) {
+        const char c = s[e];
+        if (c == '"' && s[e - 1] != '\\') in_str = !in_str;
+        if (in_str) continue;
+        if (c == '[' || c == '{') ++depth;
+        if (c == ']' || c == '}') {
+          if (depth == 0) break;
+          --depth;
+        }
+        if (c == ',' && depth == 0) break;
+      }
+      j.fields[key] = s.substr(v, e - v);
+      i = e + 1;
+    }
+    return j;
+  }
+  std::vector<double> numbers(const std::string& key) const {
+    std::vector<double> v;
+    std::string t = fields.at(key);
+    for (char& c : t)
+      if (c == '[' || c == ']' || c == ',') c = ' ';
+    std::stringstream ss(t);
+    for (std::string w; ss >> w;) v.push_back(w == "null" ? NAN : std::stod(w));
+    return v;
+  }
+  std::vector<std::string> strings(const std::string& key) const {
+    std::vector<std::string> v;
+    const std::string& t = fields.at(key);
+    for (size_t i = t.find('"'); i != std::string::npos; i = t.find('"', t.find('"', i + 1) + 1))
+      v.push_back(t.substr(i + 1, t.find('"', i + 1) - i - 1));
+    return v;
+  }
+};
+
+std::set<std::string> listing(const fs::path& dir) {
+  std::set<std::string> s;
+  for (const auto& e : fs::directory_iterator(dir)) s.insert(e.path().filename().string());
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("cli: excite -> simulate -> identify -> generate on the SMART-3", "[identify][cli]") {
+  const fs::path work = fs::path(DYNREG_TEST_SCRATCH) / "chain";
+  fs::remove_all(work);
+  fs::create_directories(work);
+  const std::string robot = DYNREG_SOURCE_DIR "/examples/identify/smart3.yaml";
+  const std::string small = " --harmonics 3 --base-frequency 0.25 --duration 8 --evaluations 300 --rate 500";
+  Run r = run_dynreg("excite " + robot + " -o traj.csv" + small, work);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.rfind("condition number of W: ", 0) == 0);
+  REQUIRE(run_dynreg("excite " + robot + " -o valid.csv --seed 9" + small, work).exit_code == 0);
+  CHECK(read(work / "traj.csv").rfind("t,q1,q2,q3,qd1,qd2,qd3,qdd1,qdd2,qdd3\n", 0) == 0);
+  REQUIRE(run_dynreg("simulate " + robot + " --trajectory traj.csv -o log.csv --torque-noise 0.2", work).exit_code == 0);
+  REQUIRE(run_dynreg("simulate " + robot + " --trajectory valid.csv -o log2.csv --torque-noise 0.2 --seed 3", work).exit_code == 0);
+  r = run_dynreg("identify " + robot + " --data log.csv --validate log2.csv -o result.json", work);
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+
+  const Json j = Json::parse(read(work / "result.json"));
+  const std::vector<std::string> names = j.strings("base_parameter_names");
+  REQUIRE(names.size() == static_cast<size_t>(smart3_NUM_BASE_PARAMS));
+  for (int i = 0; i < smart3_NUM_BASE_PARAMS; ++i) CHECK(names[static_cast<size_t>(i)] == smart3_base_parameter_names[i]);
+  for (const char* key : {"base_parameters", "std_dev", "relative_std_dev_percent"})
+    CHECK(j.numbers(key).size() == static_cast<size_t>(smart3_NUM_BASE_PARAMS));
+  CHECK(j.numbers("rms_identification").size() == 3);
+  CHECK(j.numbers("rms_validation").size() == 3);
+  CHECK(j.numbers("condition_number").size() == 1);
+  const std::vector<double> theta = j.numbers("consistent_standard_parameters");
+  REQUIRE(theta.size() == static_cast<size_t>(smart3_NUM_STD_PARAMS));
+  // The estimate is near the truth the simulation used (the robot file's nominal parameters).
+  std::vector<double> truth(smart3_NUM_STD_PARAMS), pi_true(smart3_NUM_BASE_PARAMS);
+  smart3_nominal_standard_parameters(truth.data());
+  smart3_base_parameters(truth.data(), pi_true.data());
+  const std::vector<double> pi_hat = j.numbers("base_parameters"), sd = j.numbers("std_dev");
+  for (int i = 0; i < smart3_NUM_BASE_PARAMS; ++i) CHECK(std::abs(pi_hat[static_cast<size_t>(i)] - pi_true[static_cast<size_t>(i)]) < 5 * sd[static_cast<size_t>(i)]);
+
+  // The identified robot file: accepted by the generator, and its nominal parameters (the
+  // inertial blocks written back) are the consistent estimate.
+  CHECK(run_dynreg("generate result.yaml -o generated", work).exit_code == 0);
+  CHECK(fs::exists(work / "generated" / "smart3.h"));
+  const auto lr = dynreg::loader::load_robot((work / "result.yaml").string(), {std::string(DYNREG_TEST_CACHE), ""});
+  std::vector<double> th2(static_cast<size_t>(lr.num_std()));
+  lr.model().nominal_standard_parameters(th2.data());
+  for (size_t k = 0; k < th2.size(); ++k) CHECK(th2[k] == Approx(theta[k]).margin(1e-9).epsilon(1e-9));
+  CHECK(read(work / "result.png").substr(0, 8) == std::string("\x89PNG\r\n\x1a\n"));
+}
+
+TEST_CASE("cli: an output that cannot be written leaves nothing behind", "[identify][cli]") {
+  const fs::path work = fs::path(DYNREG_TEST_SCRATCH) / "chain";
+  REQUIRE(fs::exists(work / "log.csv"));  // from the chain test
+  fs::remove_all(work / "blocked");
+  fs::create_directories(work / "blocked" / "result.png");  // a directory where the plot goes
+  const auto before = listing(work / "blocked");
+  const Run r = run_dynreg("identify " DYNREG_SOURCE_DIR "/examples/identify/smart3.yaml --data log.csv -o blocked/result.json", work);
+  CHECK(r.exit_code == 3);
+  CHECK(listing(work / "blocked") == before);
+}
+
+TEST_CASE("cli: bad-log corpus (tests/bad-logs): exact messages, nothing written", "[identify][cli]") {
+  const fs::path dir = DYNREG_SOURCE_DIR "/tests/bad-logs";
+  const auto corpus_before = listing(dir);
+  int cases = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().extension() != ".expected") continue;
+    ++cases;
+    const std::string name = e.path().stem().string();
+    std::string args = "identify arm.yaml --data " + name + ".csv -o @OUT@/result.json";
+    int exit_expected = 1;
+    std::stringstream spec(read(dir / (name + ".args")));
+    for (std::string line; std::getline(spec, line);) {
+      if (line.rfind("args: ", 0) == 0) args = line.substr(6);
+      if (line.rfind("exit: ", 0) == 0) exit_expected = std::stoi(line.substr(6));
+    }
+    const fs::path out = fs::path(DYNREG_TEST_SCRATCH) / "bad-logs" / name;
+    fs::remove_all(out);
+    fs::create_directories(out);
+    for (size_t at; (at = args.find("@OUT@")) != std::string::npos;) args.replace(at, 5, out.string());
+    const Run r = run_dynreg(args, dir);
+    std::string err;
+    std::stringstream lines(r.err);
+    for (std::string line; std::getline(lines, line);)
+      if (line.rfind("dynreg: compiled ", 0) != 0) err += line + "\n";
+    INFO("case " << name);
+    CHECK(err == read(e.path()));
+    CHECK(r.exit_code == exit_expected);
+    if (exit_expected == 0)
+      CHECK(listing(out) == std::set<std::string>{"result.json", "result.yaml", "result.png"});
+    else
+      CHECK(listing(out).empty());
+  }
+  CHECK(cases >= 12);
+  CHECK(listing(dir) == corpus_before);
+}
