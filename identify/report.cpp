@@ -132,6 +132,7 @@ void write_torque_plot(const std::string& png, const RegressionData& d, const Ei
   {
     std::ofstream o(gp);
     o << "set terminal pngcairo size 1000," << 220 * n + 80 << " font 'sans,10'\n"
+      << "set termoption noenhanced\n"  // robot names have underscores, not subscripts
       << "set output '" << png << "'\n"
       << "set multiplot layout " << n << ",1 title '" << title << "'\n"
       << "set key top right\nset ylabel 'N m'\n";

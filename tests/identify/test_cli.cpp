@@ -96,7 +96,7 @@ std::set<std::string> listing(const fs::path& dir) {
 
 }  // namespace
 
-TEST_CASE("cli: excite -> simulate -> identify -> generate on the SMART-3", "[identify][cli]") {
+TEST_CASE("excite -> simulate -> identify -> generate on the SMART-3", "[identify][cli]") {
   const fs::path work = fs::path(DYNREG_TEST_SCRATCH) / "chain";
   fs::remove_all(work);
   fs::create_directories(work);
@@ -142,18 +142,19 @@ TEST_CASE("cli: excite -> simulate -> identify -> generate on the SMART-3", "[id
   CHECK(read(work / "result.png").substr(0, 8) == std::string("\x89PNG\r\n\x1a\n"));
 }
 
-TEST_CASE("cli: an output that cannot be written leaves nothing behind", "[identify][cli]") {
-  const fs::path work = fs::path(DYNREG_TEST_SCRATCH) / "chain";
-  REQUIRE(fs::exists(work / "log.csv"));  // from the chain test
-  fs::remove_all(work / "blocked");
-  fs::create_directories(work / "blocked" / "result.png");  // a directory where the plot goes
-  const auto before = listing(work / "blocked");
-  const Run r = run_dynreg("identify " DYNREG_SOURCE_DIR "/examples/identify/smart3.yaml --data log.csv -o blocked/result.json", work);
+TEST_CASE("an output that cannot be written leaves nothing behind", "[identify][cli]") {
+  const fs::path work = fs::path(DYNREG_TEST_SCRATCH) / "blocked";
+  fs::remove_all(work);
+  fs::create_directories(work / "result.png");  // a directory where the plot goes
+  const auto before = listing(work);
+  // A log that identifies (with a warning): only the output can fail.
+  const Run r = run_dynreg("identify arm.yaml --data 10-poorly-excited.csv -o " + (work / "result.json").string(),
+                           DYNREG_SOURCE_DIR "/tests/bad-logs");
   CHECK(r.exit_code == 3);
-  CHECK(listing(work / "blocked") == before);
+  CHECK(listing(work) == before);
 }
 
-TEST_CASE("cli: bad-log corpus (tests/bad-logs): exact messages, nothing written", "[identify][cli]") {
+TEST_CASE("bad-log corpus (tests/bad-logs): exact messages, nothing written", "[identify][cli]") {
   const fs::path dir = DYNREG_SOURCE_DIR "/tests/bad-logs";
   const auto corpus_before = listing(dir);
   int cases = 0;

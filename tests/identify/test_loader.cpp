@@ -42,7 +42,7 @@ std::string read(const std::string& path) {
 
 }  // namespace
 
-TEST_CASE("loader: a loaded robot equals the checked-in code and the numeric oracle", "[loader]") {
+TEST_CASE("a loaded robot equals the checked-in code and the numeric oracle", "[loader]") {
   const fs::path cache = fresh_cache("equal");
   const loader::LoadedRobot lr = loader::load_robot(DYNREG_SOURCE_DIR "/robots/smart3.yaml", {cache.string(), ""});
   CHECK(lr.compiled_now());
@@ -73,7 +73,7 @@ TEST_CASE("loader: a loaded robot equals the checked-in code and the numeric ora
   }
 }
 
-TEST_CASE("loader: the second load comes from the cache; the entry holds the library and its source only", "[loader]") {
+TEST_CASE("the second load comes from the cache, whose entry holds the library and its source only", "[loader]") {
   const fs::path cache = fresh_cache("hit");
   const std::string file = DYNREG_SOURCE_DIR "/robots/smart3.yaml";
   const loader::LoadedRobot a = loader::load_robot(file, {cache.string(), ""});
@@ -89,7 +89,7 @@ TEST_CASE("loader: the second load comes from the cache; the entry holds the lib
                                                  key + "/src/smart3.hpp", key + "/src/dynreg_loader_shim.cpp"});
 }
 
-TEST_CASE("loader: two processes loading the same robot at once both succeed", "[loader]") {
+TEST_CASE("two processes loading the same robot at once both succeed", "[loader]") {
   const fs::path cache = fresh_cache("race");
   const std::string file = DYNREG_SOURCE_DIR "/robots/scara.yaml";
   std::vector<pid_t> kids;
@@ -119,7 +119,7 @@ TEST_CASE("loader: two processes loading the same robot at once both succeed", "
   CHECK_FALSE(loader::load_robot(file, {cache.string(), ""}).compiled_now());
 }
 
-TEST_CASE("loader: a bad robot file gives the generator's message and leaves the cache empty", "[loader]") {
+TEST_CASE("a bad robot file gives the generator's message and leaves the cache empty", "[loader]") {
   const fs::path cache = fresh_cache("bad");
   const fs::path dir = DYNREG_SOURCE_DIR "/tests/bad-robots";
   const fs::path old = fs::current_path();
@@ -137,13 +137,13 @@ TEST_CASE("loader: a bad robot file gives the generator's message and leaves the
   CHECK(entries(cache).empty());
 }
 
-TEST_CASE("loader: a missing compiler is a LoadError and leaves no cache entry", "[loader]") {
+TEST_CASE("a missing compiler is a LoadError and leaves no cache entry", "[loader]") {
   const fs::path cache = fresh_cache("nocc");
   CHECK_THROWS_AS(loader::load_robot(DYNREG_SOURCE_DIR "/robots/smart3.yaml", {cache.string(), "/nonexistent/c++"}), loader::LoadError);
   CHECK(entries(cache).empty());
 }
 
-TEST_CASE("loader: the cache folder follows XDG_CACHE_HOME, then HOME", "[loader]") {
+TEST_CASE("the cache folder follows XDG_CACHE_HOME, then HOME", "[loader]") {
   const char* xdg = std::getenv("XDG_CACHE_HOME");
   const std::string saved = xdg ? xdg : "";
   setenv("XDG_CACHE_HOME", "/tmp/xdg-test", 1);
