@@ -172,12 +172,13 @@ LoadedRobot load_robot(const std::string& robot_file, const LoadOptions& opt) {
   const fs::path tmp = dir / (".tmp-" + unique_suffix());
   // Whatever happens below, this process's temporary folder goes.
   struct Cleanup {
-    fs::path p;
+    fs::path p, entry;
     ~Cleanup() {
       std::error_code e;
       fs::remove_all(p, e);
+      fs::remove(entry, e);  // only if empty: a failed first build leaves no entry behind
     }
-  } cleanup{tmp};
+  } cleanup{tmp, dir};
   try {
     gen::write_files((tmp / "src").string(), p.code.files);
     std::ofstream(tmp / "src" / "dynreg_loader_shim.cpp") << shim_source(p.model.name);
