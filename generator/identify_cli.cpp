@@ -114,7 +114,7 @@ static int excite(const std::vector<std::string>& a) {
   if (std::abs(periods - std::round(periods)) > 1e-9 * periods)
     throw UsageError("--duration " + args.get("--duration") + " is not a whole number of periods of the base frequency (1/F = " +
                      std::to_string(period) + " s): the trajectory would not end at rest");
-  const double rate = args.number("--rate", 1000);
+  const double rate = args.number("--rate", st.sample_rate);
   const gen::RobotDescription desc = gen::parse_robot_file(args.robot);
   const auto limits = excitation_limits(desc);
   const loader::LoadedRobot lr = loader::load_robot(args.robot);

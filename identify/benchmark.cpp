@@ -14,7 +14,7 @@ BenchmarkRun run_benchmark(const RobotModel& r, const std::vector<std::string>& 
   ExcitationSettings vs = st.excitation;
   vs.seed = st.validation_seed;
   const FourierTrajectory validation = design_excitation(r, limits, pi, vs).trajectory;
-  const double dt = 1 / st.sample_rate, duration = st.periods * run.excitation.trajectory.period();
+  const double dt = 1 / st.excitation.sample_rate, duration = st.periods * run.excitation.trajectory.period();
   SimulationSettings sim = st.simulation;
   run.identification_log = simulate_tracking(r, roles, pi, sample_trajectory(run.excitation.trajectory, duration, dt), dt, sim);
   sim.seed += 1;  // independent noise

@@ -12,7 +12,6 @@ namespace dynreg::ident {
 struct BenchmarkSettings {
   ExcitationSettings excitation;
   int periods = 1;           // the log covers this many periods of the excitation
-  double sample_rate = 1000; // Hz, control and logging
   SimulationSettings simulation;
   ProcessingSettings processing;
   ConsistencySettings consistency;

@@ -34,6 +34,7 @@ struct ExcitationSettings {
   int max_evaluations = 3000;
   unsigned seed = 1;             // of the deterministic random starting point
   double start_fraction = 0.5;   // the start uses this fraction of the tightest limit
+  double sample_rate = 1000;     // Hz, of the written trajectory (and of the control loop running it)
 };
 
 struct ExcitationResult {

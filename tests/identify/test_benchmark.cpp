@@ -70,7 +70,7 @@ Claims check_benchmark(const RobotModel& r, const std::vector<std::string>& std_
   }
   c.validation_over_floor.resize(r.dof);
   for (int j = 0; j < r.dof; ++j) {
-    const double floor = filtered_noise_floor(st.simulation.torque_noise_sigma[j], st.processing, st.sample_rate);
+    const double floor = filtered_noise_floor(st.simulation.torque_noise_sigma[j], st.processing, st.excitation.sample_rate);
     c.validation_over_floor[j] = run.result.rms_validation[j] / floor;
     INFO("joint " << j + 1 << ": validation RMS " << run.result.rms_validation[j] << ", noise floor " << floor);
     CHECK(run.result.rms_validation[j] <= validation_factor * floor);  // "close to the noise floor"
