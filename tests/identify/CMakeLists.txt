@@ -3,7 +3,7 @@
 # (excite -> simulate -> identify -> generate, bad-log corpus tests/bad-logs/).
 # Loader caches go to the build tree, never to the user's home.
 set(identify_cache ${CMAKE_CURRENT_BINARY_DIR}/cache)
-add_executable(test_identify test_fourier.cpp test_filters.cpp test_least_squares.cpp test_consistency.cpp
+add_executable(test_identify test_fourier.cpp test_csv.cpp test_filters.cpp test_least_squares.cpp test_consistency.cpp
                test_excitation.cpp test_benchmark.cpp main.cpp)
 target_link_libraries(test_identify PRIVATE dynreg_identify dynreg_generator dynreg_puma560_rotors dynreg_smart3
                       dynreg_oracle Catch2::Catch2)
