@@ -9,29 +9,23 @@
 
 #include "case_study.hpp"
 #include "casestudy_bench.hpp"
-#include "control/smart3_model.hpp"
+#include "robot_registry.hpp"
 
 namespace dynreg::bench {
 
 namespace {
 
 struct ControlReplay {
-  control::Manipulator arm{control::smart3_model()};
+  control::Manipulator arm{casestudy::robot_model("smart3")};
   casestudy::CaseStudyConfig cfg;
   casestudy::CaseParameters P;
   control::ControllerSettings cs;
   std::vector<control::Sample> samples;
 
   ControlReplay() {
-    cfg = casestudy::default_config(arm);
+    cfg = casestudy::default_config();
     P = casestudy::case_parameters(arm, cfg);
-    cs.gains = cfg.gains;
-    cs.gains.adapt = true;
-    cs.gains.Gamma = cfg.gamma_diagonal.asDiagonal();
-    cs.Ts = cfg.Ts;
-    cs.f_commanded = cfg.f_commanded;
-    cs.contact_threshold = cfg.contact_threshold;
-    cs.max_condition = cfg.max_condition;
+    cs = casestudy::controller_settings(cfg, 'c', casestudy::initial_configuration(arm, cfg));
     samples = casestudy::run_case(arm, cfg, 'c').run.samples;
   }
   std::unique_ptr<control::ForcePositionController> controller() const {

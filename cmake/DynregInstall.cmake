@@ -64,7 +64,8 @@ if(TARGET dynreg_runtime)
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
           INCLUDES DESTINATION ${DYNREG_INSTALL_INCLUDEDIR}/runtime)
-  install(FILES ${PROJECT_SOURCE_DIR}/runtime/robot_model.hpp DESTINATION ${DYNREG_INSTALL_INCLUDEDIR}/runtime)
+  install(FILES ${PROJECT_SOURCE_DIR}/runtime/robot_model.hpp ${PROJECT_SOURCE_DIR}/runtime/regressor_products.hpp
+          DESTINATION ${DYNREG_INSTALL_INCLUDEDIR}/runtime)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/runtime/control/ DESTINATION ${DYNREG_INSTALL_INCLUDEDIR}/runtime/control
           FILES_MATCHING PATTERN "*.hpp")
 endif()

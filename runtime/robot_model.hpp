@@ -2,6 +2,8 @@
 // A generated robot, seen by the runtime through its C ABI (generated/<robot>/<robot>.h).
 // Every array is row-major; n = dof, p = number of base parameters pi, N = number of standard
 // parameters theta. The runtime never includes GiNaC: it only calls these functions.
+#include "regressor_products.hpp"
+
 namespace dynreg {
 
 struct RobotModel {
@@ -22,17 +24,29 @@ struct RobotModel {
   void (*position)(const double* q, double* x);                        // 3, origin of last frame
   void (*jacobian)(const double* q, double* J);                        // 3 x n, position Jacobian
   void (*jacobian_dot_times)(const double* q, const double* qd, const double* v, double* Jdv);  // 3
+  void (*geometric_jacobian)(const double* q, double* J);  // 6 x n: rows 0-2 linear, 3-5 angular
   void (*nominal_standard_parameters)(double* theta);                  // N, from the robot file
+  // The two products the control step needs (eqs. (33) and (36)):
+  //   tau = Y(q, qd, sigma, sigmad) pi   (n)      and   w = Y(q, qd, sigma, sigmad)^T v   (p).
+  // Filled by DYNREG_ROBOT_MODEL with the runtime fallbacks of regressor_products.hpp until the
+  // generator emits the fused <robot>_regressor_times / <robot>_regressor_transpose_times.
+  void (*regressor_times)(const double* q, const double* qd, const double* sigma, const double* sigmad,
+                          const double* pi, double* tau);
+  void (*regressor_transpose_times)(const double* q, const double* qd, const double* sigma, const double* sigmad,
+                                    const double* v, double* w);
 };
 
 }  // namespace dynreg
 
 // Builds the RobotModel of a generated robot from its C symbols, e.g. DYNREG_ROBOT_MODEL(smart3).
-// Include generated/<robot>/<robot>.h first.
-#define DYNREG_ROBOT_MODEL(r)                                                                  \
-  ::dynreg::RobotModel {                                                                       \
-    #r, r##_DOF, r##_NUM_BASE_PARAMS, r##_NUM_STD_PARAMS, &r##_regressor, &r##_regressor_id,  \
-        &r##_regressor_std, &r##_base_parameters, &r##_mass_matrix, &r##_coriolis_matrix,      \
-        &r##_gravity, &r##_position, &r##_jacobian, &r##_jacobian_dot_times,                   \
-        &r##_nominal_standard_parameters                                                       \
+// Include generated/<robot>/<robot>.h first. When the generator emits the fused products, replace
+// the two fallback lines by &r##_regressor_times and &r##_regressor_transpose_times.
+#define DYNREG_ROBOT_MODEL(r)                                                                    \
+  ::dynreg::RobotModel {                                                                         \
+    #r, r##_DOF, r##_NUM_BASE_PARAMS, r##_NUM_STD_PARAMS, &r##_regressor, &r##_regressor_id,    \
+        &r##_regressor_std, &r##_base_parameters, &r##_mass_matrix, &r##_coriolis_matrix,        \
+        &r##_gravity, &r##_position, &r##_jacobian, &r##_jacobian_dot_times,                     \
+        &r##_geometric_jacobian, &r##_nominal_standard_parameters,                               \
+        &::dynreg::fallback::regressor_times<&r##_regressor, r##_DOF, r##_NUM_BASE_PARAMS>,      \
+        &::dynreg::fallback::regressor_transpose_times<&r##_regressor, r##_DOF, r##_NUM_BASE_PARAMS> \
   }

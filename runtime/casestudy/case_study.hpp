@@ -1,83 +1,49 @@
 #pragma once
-// The case study of the paper (section 6): the first three joints of a COMAU SMART-3 6.12R in
-// contact with a compliant plane, cases (a), (b), (c). See docs/casestudy.md for the choices
-// made where the paper is silent or ambiguous.
+// The case study of the paper (section 6) on any generated arm: a compliant plane, an unknown
+// payload on the last link, cases (a), (b), (c). The paper's is the first three joints of a
+// COMAU SMART-3 6.12R (configs/smart3.yaml); configs/puma560.yaml and iiwa.yaml run the same
+// task with a tool of fixed orientation (m = 6), the iiwa with its redundancy resolved.
+// See docs/casestudy.md for the choices made where the paper is silent or ambiguous.
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "control/closed_loop.hpp"
+#include "case_config.hpp"
 #include "control/rigid_body.hpp"
+#include "control/task_point.hpp"
 
 namespace dynreg::casestudy {
-
-using control::CompliantPlane;
-using control::ControlGains;
-using Eigen::Vector3d;
-using Eigen::VectorXd;
-
-struct PayloadConfig {
-  double mass = 12.0;                                 // [kg]
-  int link = 3;                                       // augmented link it belongs to
-  // Its centre of mass relative to the origin of frame link−1, in frame-link axes: mounted at
-  // the origin of frame 3 (the task point), which is (a3, d3 sin α3, d3 cos α3) = (a3, 0, 0).
-  Vector3d com{0.80, 0.0, 0.0};
-  Vector3d central_moments{0.0475, 0.0475, 0.015};    // about the centre, cylinder axis along z3
-};
-
-struct TrajectoryConfig {
-  Vector3d start{0.90, 0.0, 0.0};
-  Vector3d approach_to{1.0, 0.0, 0.0};  // the plane is believed at x = 1.0 m
-  double approach_vmax = 0.12, approach_duration = 1.5;
-  Vector3d slide_to{1.0, 0.0, 0.03};
-  double slide_vmax = 0.10, slide_duration = 0.6;
-  double lapse = 0.4;
-  // "After a lapse of 0.4 s": counted from the end of the approach (AfterPrevious, default) or
-  // from the force switch (AfterForceSwitch). See docs/casestudy.md.
-  control::SegmentStart lapse_from = control::SegmentStart::AfterPrevious;
-};
-
-struct CaseStudyConfig {
-  double Ts = 0.002;        // sampling time [s]
-  double duration = 3.0;    // simulated time [s]
-  int substeps = 8;         // RK4 steps per sampling period
-  ControlGains gains;       // λ1, λ2, k_D, k̂ (adapt and Γ are set per case)
-  VectorXd gamma_diagonal;  // Γ = diag(...) for case (c); size p
-  CompliantPlane plane;     // the TRUE plane (n, x0 = 0.97 m, k)
-  Vector3d f_commanded{30.0, 0.0, 0.0};
-  double contact_threshold = 0.0;
-  double max_condition = 100.0;  // cond(J) bound (2.3–2.5 along the case-study path)
-  VectorXd q_branch;        // IK seed picking the elbow-up branch
-  PayloadConfig payload;
-  TrajectoryConfig trajectory;
-  control::MonitorSettings monitor;
-};
-
-// The paper's values (and ours where it gives none), for the robot model `arm`.
-CaseStudyConfig default_config(const control::Manipulator& arm);
-// default_config overridden by a YAML file (examples/casestudy.yaml documents the keys).
-// Throws std::runtime_error with the file name and the offending key on bad input; unknown
-// keys are errors.
-CaseStudyConfig load_config(const std::string& path, const control::Manipulator& arm);
 
 struct CaseParameters {
   VectorXd theta_nominal;  // θ without payload (robot file)
   VectorXd theta_true;     // θ with payload
   VectorXd pi_nominal, pi_true;
+  control::TaskPoint task_point;  // g0 and the task point in link-n coordinates
 };
-// θ → π via the generated base_parameters. Checks that the payload sits at the task point:
-// g(q, π_true) − g(q, π_nominal) = Jᵀ(q)·(0, 0, m·9.81) at q_branch (std::runtime_error if not).
+// θ → π via the generated base_parameters, the payload placed with control/task_point.hpp.
+// With the payload's centre at the task point, checks its gravity load: g(q, π_true) −
+// g(q, π_nominal) = −m·J_vᵀ(q)·g0 at q_branch (std::runtime_error if not).
 CaseParameters case_parameters(const control::Manipulator& arm, const CaseStudyConfig& cfg);
 
 control::SegmentChain make_trajectory(const TrajectoryConfig& t);
 
+// The initial configuration: x_d(0) by inverse kinematics from the seed q_branch.
+VectorXd initial_configuration(const control::Manipulator& arm, const CaseStudyConfig& cfg);
+
+// The controller settings of case 'a', 'b' or 'c' (adaptation and Γ on in (c)); the posture
+// target defaults to q0.
+control::ControllerSettings controller_settings(const CaseStudyConfig& cfg, char id, const VectorXd& q0);
+
 struct Summary {
   double contact_time_s = 0;
+  double force_desired_N = 0;  // nᵀf_d after contact
   double force_peak_N = 0;
   double force_final_N = 0;
   double force_rms_error_sliding_N = 0;
   double z_error_max_sliding_m = 0;
   double z_error_final_m = 0;
+  double orientation_error_max_sliding_rad = 0;  // m = 6 only (NaN otherwise)
   double param_error_norm_initial = 0;
   double param_error_norm_max = 0;
   double param_error_norm_final = 0;
@@ -88,11 +54,13 @@ struct Summary {
 
 struct CaseResult {
   char id = 'a';
+  std::string robot;
   std::string description;
   control::RunResult run;
   Summary summary;
   VectorXd pi_true;
   int substeps = 0;
+  control::TaskKind task = control::TaskKind::Position;
 };
 
 // Runs case 'a', 'b' or 'c'. `faults` injects sensor faults (tests of issue 7); `plane_x0`

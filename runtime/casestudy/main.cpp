@@ -10,8 +10,8 @@
 #include <string>
 
 #include "case_study.hpp"
-#include "control/smart3_model.hpp"
 #include "outputs.hpp"
+#include "robot_registry.hpp"
 
 namespace {
 
@@ -20,8 +20,9 @@ void usage(std::FILE* to) {
       "usage: dynreg-casestudy [--out DIR] [--case a|b|c|all] [--config FILE] [--substeps N] [--quiet]\n"
       "  --out DIR       output directory (default: out)\n"
       "  --case X        which case of section 6 to run (default: all)\n"
-      "  --config FILE   YAML configuration (default: the paper's values; see examples/casestudy.yaml)\n"
-      "  --substeps N    RK4 steps per 2 ms control period (default from the configuration)\n"
+      "  --config FILE   YAML configuration (default: runtime/casestudy/configs/smart3.yaml, compiled in;\n"
+      "                  also puma560.yaml, iiwa.yaml there)\n"
+      "  --substeps N    RK4 steps per control period (default from the configuration)\n"
       "  --quiet         no progress report\n",
       to);
 }
@@ -76,8 +77,8 @@ int main(int argc, char** argv) {
   }
 
   try {
-    const control::Manipulator arm(control::smart3_model());
-    const casestudy::CaseStudyConfig cfg = config.empty() ? casestudy::default_config(arm) : casestudy::load_config(config, arm);
+    const casestudy::CaseStudyConfig cfg = config.empty() ? casestudy::default_config() : casestudy::load_config(config);
+    const control::Manipulator arm(casestudy::robot_model(cfg.robot));
     std::vector<casestudy::CaseResult> results;
     for (char id : cases) {
       casestudy::RunOptions opt;

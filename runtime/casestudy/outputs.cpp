@@ -41,14 +41,17 @@ std::string gp_quote(const std::string& s) {
 void write_csv(std::ostream& os, const CaseResult& r) {
   if (r.run.samples.empty()) return;
   const int n = int(r.run.samples.front().step.q.size());
-  const int p = int(r.run.samples.front().step.theta_hat.size());
+  const int p = int(r.run.samples.front().step.pi_hat.size());
+  const bool oriented = r.task == control::TaskKind::PositionOrientation;
   os << "t";
   for (int i = 1; i <= n; ++i) os << ",q" << i;
   for (int i = 1; i <= n; ++i) os << ",qd" << i;
   os << ",x,y,z,x_d,y_d,z_d,f_x,f_y,f_z,f_d_x,f_d_y,f_d_z";
   for (int i = 1; i <= n; ++i) os << ",tau" << i;
-  for (int i = 1; i <= p; ++i) os << ",theta_hat" << i;
-  os << ",param_error_norm,V\n";
+  for (int i = 1; i <= p; ++i) os << ",pi_hat" << i;
+  os << ",param_error_norm,V";
+  if (oriented) os << ",e_o_x,e_o_y,e_o_z,orientation_error_rad";
+  os << "\n";
   for (const auto& s : r.run.samples) {
     const auto& st = s.step;
     fmt::memory_buffer b;
@@ -61,9 +64,13 @@ void write_csv(std::ostream& os, const CaseResult& r) {
     for (int i = 0; i < 3; ++i) put(st.f(i));
     for (int i = 0; i < 3; ++i) put(st.fd(i));
     for (int i = 0; i < n; ++i) put(st.tau(i));
-    for (int i = 0; i < p; ++i) put(st.theta_hat(i));
+    for (int i = 0; i < p; ++i) put(st.pi_hat(i));
     put(s.param_error_norm);
     put(s.lyapunov.V);
+    if (oriented) {
+      for (int i = 0; i < 3; ++i) put(st.orientation.e(i));
+      put(st.orientation.angle());
+    }
     b.push_back('\n');
     os.write(b.data(), std::streamsize(b.size()));
   }
@@ -79,11 +86,13 @@ std::string summary_json(const std::vector<CaseResult>& results, const CaseStudy
         "      \"description\": \"{}\",\n"
         "      \"status\": \"{}\",\n"
         "      \"contact_time_s\": {},\n"
+        "      \"force_desired_N\": {},\n"
         "      \"force_peak_N\": {},\n"
         "      \"force_final_N\": {},\n"
         "      \"force_rms_error_sliding_N\": {},\n"
         "      \"z_error_max_sliding_m\": {},\n"
         "      \"z_error_final_m\": {},\n"
+        "{}"
         "      \"param_error_norm_initial\": {},\n"
         "      \"param_error_norm_max\": {},\n"
         "      \"param_error_norm_final\": {},\n"
@@ -91,17 +100,22 @@ std::string summary_json(const std::vector<CaseResult>& results, const CaseStudy
         "      \"sliding_window_s\": [{}, {}]\n"
         "    }}",
         i ? "," : "", r.id, r.description, control::to_string(r.run.status), num(s.contact_time_s),
-        num(s.force_peak_N), num(s.force_final_N), num(s.force_rms_error_sliding_N), num(s.z_error_max_sliding_m),
-        num(s.z_error_final_m), num(s.param_error_norm_initial), num(s.param_error_norm_max),
+        num(s.force_desired_N), num(s.force_peak_N), num(s.force_final_N), num(s.force_rms_error_sliding_N),
+        num(s.z_error_max_sliding_m), num(s.z_error_final_m),
+        r.task == control::TaskKind::PositionOrientation
+            ? fmt::format("      \"orientation_error_max_sliding_rad\": {},\n", num(s.orientation_error_max_sliding_rad))
+            : std::string(),
+        num(s.param_error_norm_initial), num(s.param_error_norm_max),
         num(s.param_error_norm_final), num(s.wall_time_s), num(s.slide_start_s), num(s.slide_end_s));
   }
   const int substeps = results.empty() ? cfg.substeps : results.front().substeps;
   j += fmt::format(
       "\n  }},\n  \"settings\": {{\n"
+      "    \"robot\": \"{}\",\n    \"task\": \"{}\",\n    \"configuration\": \"{}\",\n"
       "    \"sampling_time_s\": {},\n    \"rk4_substeps\": {},\n    \"duration_s\": {},\n"
       "    \"lambda1\": {},\n    \"lambda2\": {},\n    \"kD\": {},\n    \"stiffness_estimate\": {},\n"
       "    \"plane_stiffness\": {},\n    \"plane_x0\": [{}, {}, {}],\n    \"gamma_diagonal\": [",
-      num(cfg.Ts), substeps, num(cfg.duration), num(cfg.gains.lambda1), num(cfg.gains.lambda2), num(cfg.gains.kD),
+      cfg.robot, control::to_string(cfg.task), cfg.source, num(cfg.Ts), substeps, num(cfg.duration), num(cfg.gains.lambda1), num(cfg.gains.lambda2), num(cfg.gains.kD),
       num(cfg.gains.k_hat), num(cfg.plane.k), num(cfg.plane.x0.x()), num(cfg.plane.x0.y()), num(cfg.plane.x0.z()));
   for (int i = 0; i < cfg.gamma_diagonal.size(); ++i) j += (i ? ", " : "") + num(cfg.gamma_diagonal(i));
   j += fmt::format("],\n    \"slide_lapse_from\": \"{}\"\n  }}\n}}\n",
@@ -117,25 +131,29 @@ std::string summary_table(const std::vector<CaseResult>& results) {
   };
   static const Row rows[] = {
       {"contact_time_s", &Summary::contact_time_s, "{:>14.6g}"},
+      {"force_desired_N", &Summary::force_desired_N, "{:>14.6g}"},
       {"force_peak_N", &Summary::force_peak_N, "{:>14.6g}"},
       {"force_final_N", &Summary::force_final_N, "{:>14.6g}"},
       {"force_rms_error_sliding_N", &Summary::force_rms_error_sliding_N, "{:>14.6g}"},
       {"z_error_max_sliding_m", &Summary::z_error_max_sliding_m, "{:>14.4e}"},
       {"z_error_final_m", &Summary::z_error_final_m, "{:>14.4e}"},
+      {"orientation_error_max_sliding_rad", &Summary::orientation_error_max_sliding_rad, "{:>14.4e}"},
       {"param_error_norm_initial", &Summary::param_error_norm_initial, "{:>14.6g}"},
       {"param_error_norm_max", &Summary::param_error_norm_max, "{:>14.6g}"},
       {"param_error_norm_final", &Summary::param_error_norm_final, "{:>14.6g}"},
       {"wall_time_s", &Summary::wall_time_s, "{:>14.6g}"},
   };
-  std::string t = fmt::format("{:<28}", "metric");
+  const bool oriented = !results.empty() && results.front().task == control::TaskKind::PositionOrientation;
+  std::string t = fmt::format("{:<34}", "metric");
   for (const auto& r : results) t += fmt::format("{:>14}", fmt::format("case ({})", r.id));
-  t += "\n" + std::string(28 + 14 * results.size(), '-') + "\n";
+  t += "\n" + std::string(34 + 14 * results.size(), '-') + "\n";
   for (const auto& row : rows) {
-    t += fmt::format("{:<28}", row.name);
+    if (!oriented && row.field == &Summary::orientation_error_max_sliding_rad) continue;
+    t += fmt::format("{:<34}", row.name);
     for (const auto& r : results) t += fmt::format(fmt::runtime(row.fmt), r.summary.*row.field);
     t += "\n";
   }
-  t += fmt::format("{:<28}", "status");
+  t += fmt::format("{:<34}", "status");
   for (const auto& r : results) t += fmt::format("{:>14}", control::to_string(r.run.status));
   return t + "\n";
 }
@@ -143,7 +161,8 @@ std::string summary_table(const std::vector<CaseResult>& results) {
 std::string gnuplot_script(const std::vector<CaseResult>& results, const std::string& dir) {
   // Column numbers in the CSV (1-based), from its layout.
   const int n = results.empty() || results.front().run.samples.empty() ? 3 : int(results.front().run.samples.front().step.q.size());
-  const int p = results.empty() || results.front().run.samples.empty() ? 16 : int(results.front().run.samples.front().step.theta_hat.size());
+  const int p = results.empty() || results.front().run.samples.empty() ? 16 : int(results.front().run.samples.front().step.pi_hat.size());
+  const std::string robot = results.empty() ? std::string() : " (" + results.front().robot + ")";
   const int c_x = 2 + 2 * n, c_z = c_x + 2, c_xd = c_x + 3, c_zd = c_x + 5, c_fx = c_x + 6;
   const int c_err = c_x + 12 + n + p;
   const char* colors[3] = {"#1f77b4", "#d62728", "#2ca02c"};
@@ -183,7 +202,7 @@ std::string gnuplot_script(const std::vector<CaseResult>& results, const std::st
       const bool png = std::string(term).rfind("png", 0) == 0;
       s << "\nset terminal " << term << "\nset output "
         << gp_quote((fs::path(dir) / (std::string(figs[f].name) + (png ? ".png" : ".svg"))).string()) << "\n"
-        << "set title " << gp_quote(figs[f].title) << "\nset xlabel " << gp_quote(figs[f].xlabel)
+        << "set title " << gp_quote(figs[f].title + robot) << "\nset xlabel " << gp_quote(figs[f].xlabel)
         << "\nset ylabel " << gp_quote(figs[f].ylabel) << "\n"
         << plot.str() << "\nunset output\n";
     }

@@ -11,7 +11,8 @@
 
 namespace dynreg::casestudy {
 
-// CSV header and rows: t, q, q̇, x, x_d, f, f_d, τ, θ̂, ‖θ̂ − θ‖, V of eq. (31).
+// CSV header and rows: t, q, q̇, x, x_d, f, f_d, τ, π̂, ‖π̂ − π‖, V of eq. (31); for the
+// 6-dimensional task also e_o (orientation_error.hpp) and its angle.
 void write_csv(std::ostream& os, const CaseResult& r);
 // {"cases": {"a": {...}, ...}, "settings": {...}}; NaN is written as null.
 std::string summary_json(const std::vector<CaseResult>& results, const CaseStudyConfig& cfg);

@@ -1,24 +1,28 @@
 # dynreg_runtime: the adaptive force/position controller of the paper (eqs. (10)-(12), (31)-(36)),
 # the contact simulator and the trajectory generator. Generic over a RobotModel (the generated
-# C ABI); smart3_model() binds the checked-in SMART-3 model. Never includes GiNaC.
+# C ABI); it links no robot: the case study and the tests link the robots they use. Never
+# includes GiNaC.
 add_library(dynreg_runtime STATIC
   manipulator.cpp
   rigid_body.cpp
   trapezoidal_segment.cpp
   segment_chain.cpp
   gains.cpp
+  task_frame.cpp
+  task_point.cpp
+  orientation_error.cpp
+  redundancy.cpp
   reference_velocity.cpp
   force_position_controller.cpp
   task_space.cpp
   lyapunov.cpp
   contact_simulator.cpp
   signal_monitor.cpp
-  closed_loop.cpp
-  smart3_model.cpp)
+  closed_loop.cpp)
 add_library(dynreg::runtime ALIAS dynreg_runtime)
 # Headers are included as "control/<name>.hpp" and "robot_model.hpp" (runtime/).
 target_include_directories(dynreg_runtime PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
-target_link_libraries(dynreg_runtime PUBLIC Eigen3::Eigen fmt::fmt dynreg_smart3)
+target_link_libraries(dynreg_runtime PUBLIC Eigen3::Eigen fmt::fmt)
 target_compile_options(dynreg_runtime PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 
 # The case study of section 6 (library + dynreg-casestudy executable) lives in runtime/casestudy.

@@ -48,8 +48,8 @@ RunResult run_closed_loop(ForcePositionController& ctrl, ContactSimulator& sim, 
     try {
       const ControlStep& st = ctrl.step(t, q, qd, f);
       monitor.observe(st);
-      Sample s{st, f_true, lyapunov(arm, st, ctrl.settings().gains, sim.plane_at(t), sim.pi_true()),
-               (st.theta_hat - sim.pi_true()).norm(), monitor.force_estimate()};
+      Sample s{st, f_true, lyapunov(ctrl.frame(), st, ctrl.settings().gains, sim.plane_at(t), sim.pi_true()),
+               (st.pi_hat - sim.pi_true()).norm(), monitor.force_estimate()};
       res.samples.push_back(std::move(s));
       res.t_end = t;
       if (k == steps) break;

@@ -30,7 +30,7 @@ struct Sample {
   ControlStep step;          // what the controller sampled and computed
   Vector3d f_true;           // the plane's force at the sample (equals step.f without faults)
   LyapunovTerms lyapunov;    // V of eq. (31)
-  double param_error_norm;   // ‖θ̂ − θ‖ (θ = π_true)
+  double param_error_norm;   // ‖π̂ − π‖ (π = π_true)
   Vector3d f_observer;       // the monitor's momentum-observer estimate f̂ of the contact force
 };
 

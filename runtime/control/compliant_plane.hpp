@@ -5,14 +5,16 @@
 // environment, so the arm feels −f (eq. (1): B ẍ + ... = u − f).
 #include <Eigen/Dense>
 
+#include <limits>
 #include <stdexcept>
 
 namespace dynreg::control {
 
+// No defaults here (runtime/casestudy/case_config.hpp holds the case study's); unset is NaN.
 struct CompliantPlane {
-  Eigen::Vector3d n{1.0, 0.0, 0.0};      // unit normal, pointing into the environment
-  Eigen::Vector3d x0{0.97, 0.0, 0.0};    // a point of the plane at rest [m]
-  double k = 1e5;                        // stiffness coefficient [N/m]
+  Eigen::Vector3d n = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());   // unit normal, into the environment
+  Eigen::Vector3d x0 = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());  // a point of the plane at rest [m]
+  double k = std::numeric_limits<double>::quiet_NaN();  // stiffness coefficient [N/m]
 
   // Throws std::invalid_argument unless n is a unit vector and k > 0.
   void validate() const {

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 namespace dynreg::control {
 
 namespace {
@@ -11,38 +13,74 @@ void require_finite(const VectorXd& v, const char* what, double t) {
                        fmt::format("non-finite measured signal {} at t = {:.4f} s (NaN or Inf): run stopped", what, t));
   }
 }
+
+void validate_settings(const ControllerSettings& s, const TaskFrame& frame) {
+  const Manipulator& arm = frame.arm();
+  if (!(s.Ts > 0.0) || !std::isfinite(s.Ts)) throw std::invalid_argument("controller: sampling time must be positive");
+  if (!(s.max_condition > 1.0)) throw std::invalid_argument("controller: max_condition must exceed 1");
+  if (!(s.contact_threshold >= 0.0)) throw std::invalid_argument("controller: contact threshold must be >= 0");
+  if (!s.f_commanded.allFinite()) throw std::invalid_argument("controller: commanded force must be finite");
+  if (frame.kind() == TaskKind::PositionOrientation && !(s.gains.kD_orientation > 0.0 && std::isfinite(s.gains.kD_orientation))) {
+    throw GainError(fmt::format("gain kD_orientation = {} must be positive and finite for the 6-dimensional task",
+                                s.gains.kD_orientation));
+  }
+  if (arm.dof() > frame.dim()) {
+    const PostureTask& P = s.posture;
+    if (P.q_posture.size() != arm.dof() || !P.q_posture.allFinite()) {
+      throw std::invalid_argument(fmt::format("controller: {} joints for a task of dimension {}: the posture q_P needs {} "
+                                              "finite entries (has {})",
+                                              arm.dof(), frame.dim(), arm.dof(), P.q_posture.size()));
+    }
+    if (!(P.gain >= 0.0) || !(P.damping >= 0.0)) {
+      throw GainError(fmt::format("posture gain k_P = {} and null-space damping k_N = {} must be >= 0", P.gain, P.damping));
+    }
+  }
+}
 }  // namespace
 
-ForcePositionController::ForcePositionController(const Manipulator& arm, SegmentChain trajectory,
-                                                 ControllerSettings settings, VectorXd theta_hat0)
-    : arm_(arm),
+Eigen::VectorXd damping_diagonal(const ControlGains& g, int m) {
+  VectorXd k(m);
+  k.head<3>().setConstant(g.kD);
+  if (m == 6) k.tail<3>().setConstant(g.kD_orientation);
+  return k;
+}
+
+ForcePositionController::ForcePositionController(TaskFrame frame, SegmentChain trajectory, ControllerSettings settings,
+                                                 VectorXd pi_hat0)
+    : frame_(std::move(frame)),
       trajectory_(std::move(trajectory)),
       settings_(std::move(settings)),
       setpoint_(settings_.f_commanded, settings_.contact_threshold),
-      theta_hat_(std::move(theta_hat0)) {
-  validate(settings_.gains, arm_.num_base());
-  if (theta_hat_.size() != arm_.num_base()) {
-    throw std::invalid_argument(fmt::format("controller: theta_hat has {} entries, the model {}", theta_hat_.size(), arm_.num_base()));
+      pi_hat_(std::move(pi_hat0)) {
+  const Manipulator& arm = frame_.arm();
+  validate(settings_.gains, arm.num_base());
+  if (pi_hat_.size() != arm.num_base()) {
+    throw std::invalid_argument(fmt::format("controller: pi_hat has {} entries, the model {}", pi_hat_.size(), arm.num_base()));
   }
-  if (!theta_hat_.allFinite()) throw std::invalid_argument("controller: non-finite initial theta_hat");
-  if (arm_.dof() != 3) throw std::invalid_argument("controller: the paper's scheme needs m = n = 3 (positioning arm)");
-  if (!(settings_.Ts > 0.0)) throw std::invalid_argument("controller: sampling time must be positive");
-  if (!(settings_.max_condition > 1.0)) throw std::invalid_argument("controller: max_condition must exceed 1");
+  if (!pi_hat_.allFinite()) throw std::invalid_argument("controller: non-finite initial pi_hat");
+  validate_settings(settings_, frame_);
 }
+
+ForcePositionController::ForcePositionController(const Manipulator& arm, SegmentChain trajectory,
+                                                 ControllerSettings settings, VectorXd pi_hat0)
+    : ForcePositionController(TaskFrame(arm, TaskKind::Position, VectorXd::Zero(arm.dof())), std::move(trajectory),
+                              std::move(settings), std::move(pi_hat0)) {}
 
 const ControlStep& ForcePositionController::step(double t, const VectorXd& q, const VectorXd& qd, const Vector3d& f) {
   require_finite(q, "q", t);
   require_finite(qd, "qd", t);
   require_finite(f, "f", t);
   const ControlGains& G = settings_.gains;
+  const Manipulator& arm = frame_.arm();
 
   ControlStep s;
   s.t = t;
   s.q = q;
   s.qd = qd;
-  const MatrixXd J = arm_.jacobian(q);
-  s.x = arm_.position(q);
-  s.xd = J * qd;
+  const MatrixXd J = frame_.jacobian(q);
+  const VectorXd task_velocity = J * qd;
+  s.x = frame_.position(q);
+  s.xd = task_velocity.head<3>();
   s.f = f;
   ForceSetpoint setpoint = setpoint_;
   s.fd = setpoint.update(t, f);
@@ -55,18 +93,27 @@ const ControlStep& ForcePositionController::step(double t, const VectorXd& q, co
   s.force_integral = integral;
 
   s.ref = task_reference(s.desired, s.x, s.xd, s.f, s.fd, integral, G.lambda1, G.lambda2);  // (11)-(12)
-  s.joint = joint_reference(arm_, q, qd, J, s.ref, settings_.max_condition, t);            // (34)-(35)
+  if (frame_.kind() == TaskKind::PositionOrientation) {
+    s.omega = task_velocity.tail<3>();
+    s.orientation = orientation_error(frame_.orientation(q), Eigen::Matrix3d::Identity());
+    s.ref = with_orientation(s.ref, s.orientation, s.omega, G.lambda1);
+  }
+  s.joint = joint_reference(frame_, q, qd, J, s.ref, settings_.posture, settings_.max_condition, t);  // (34)-(35)
 
-  const MatrixXd Y = arm_.regressor(q, qd, s.joint.sigma, s.joint.sigmad);
   const VectorXd slip = qd - s.joint.sigma;  // q̇ − σ
-  s.theta_hat = theta_hat_;
-  s.tau = Y * theta_hat_ - G.kD * J.transpose() * (J * slip) + J.transpose() * s.f;  // (33)
+  s.pi_hat = pi_hat_;
+  const VectorXd KD = damping_diagonal(G, frame_.dim());
+  s.tau = arm.regressor_times(q, qd, s.joint.sigma, s.joint.sigmad, pi_hat_) -
+          J.transpose() * (KD.asDiagonal() * (J * slip)) + J.topRows<3>().transpose() * s.f;  // (33)
+  if (s.joint.null_projector.size()) s.tau -= settings_.posture.damping * (s.joint.null_projector * slip);
   if (!s.tau.allFinite()) {
     throw ControlFault(FaultKind::NonFiniteSignal, t, fmt::format("non-finite torque at t = {:.4f} s: run stopped", t));
   }
 
   // Commit the state only once everything is finite.
-  if (G.adapt) theta_hat_ -= settings_.Ts * (G.Gamma * (Y.transpose() * slip));  // (36)
+  if (G.adapt()) {
+    pi_hat_ -= settings_.Ts * (G.Gamma * arm.regressor_transpose_times(q, qd, s.joint.sigma, s.joint.sigmad, slip));  // (36)
+  }
   setpoint_ = setpoint;
   force_integral_ = integral;
   last_df_ = df;

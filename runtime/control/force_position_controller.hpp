@@ -1,13 +1,16 @@
 #pragma once
 // The adaptive parallel force/position controller in its joint-space form (section 5):
-//   τ = Y(q, q̇, σ, σ̇)·θ̂ − k_D·Jᵀ(q)J(q)(q̇ − σ) + Jᵀ(q)·f            eq. (33)
-//   σ = J⁻¹ r,  σ̇ = J⁻¹(ṙ − J̇σ)                                       eqs. (34)–(35)
-//   r, ṙ from eqs. (11)–(12) with the integral of the force error
-//   θ̂̇ = −Γ·Yᵀ(q, q̇, σ, σ̇)(q̇ − σ)                                      eq. (36)
-// θ̂ is the base parameter vector π (p entries). Discrete implementation at sampling time T_s:
-// τ is computed from the samples at t_k and held over [t_k, t_k + T_s); ∫Δf dt by the
-// trapezoidal rule over the samples; eq. (36) by explicit Euler, θ̂_{k+1} = θ̂_k + T_s·θ̂̇_k
-// (τ_k uses θ̂_k). Known-parameter mode (gains.adapt = false) keeps θ̂ constant.
+//   τ = Y(q, q̇, σ, σ̇)·π̂ − Jᵀ(q)K_D J(q)(q̇ − σ) − k_N·N(q̇ − σ) + J_vᵀ(q)·f     eq. (33)
+//   σ, σ̇ of eqs. (34)–(35) (J⁻¹ for n = m, redundancy.hpp for n > m)
+//   r, ṙ from eqs. (11)–(12) with the integral of the force error (+ orientation rows, m = 6)
+//   π̂̇ = −Γ·Yᵀ(q, q̇, σ, σ̇)(q̇ − σ)                                                  eq. (36)
+// π̂ estimates the base parameters π (p entries). K_D = k_D·I₃ for the paper's m = 3,
+// diag(k_D·I₃, k_D,o·I₃) for m = 6; the k_N term exists only when n > m (N = I − J⁺J). The
+// contact force acts at x, so only the position rows J_v see f. Y·π̂ and Yᵀ(q̇ − σ) come from
+// the model's fused products (RobotModel::regressor_times, regressor_transpose_times).
+// Discrete implementation at sampling time T_s: τ is computed from the samples at t_k and held
+// over [t_k, t_k + T_s); ∫Δf dt by the trapezoidal rule over the samples; eq. (36) by explicit
+// Euler, π̂_{k+1} = π̂_k + T_s·π̂̇_k (τ_k uses π̂_k). Adaptation::Off keeps π̂ constant.
 #include "control/force_setpoint.hpp"
 #include "control/gains.hpp"
 #include "control/reference_velocity.hpp"
@@ -15,57 +18,69 @@
 
 namespace dynreg::control {
 
+// No defaults here (runtime/casestudy/case_config.hpp holds them); unset values fail the
+// controller's checks.
 struct ControllerSettings {
   ControlGains gains;
-  double Ts = 0.002;                                  // sampling time T_s [s]
-  Vector3d f_commanded{30.0, 0.0, 0.0};               // f_d after the first sensed contact [N]
-  double contact_threshold = 0.0;                     // ‖f‖ above this is a "non-null" force [N]
-  double max_condition = 1e3;                         // cond(J) above this stops the run
+  double Ts = kUnset;                          // sampling time T_s [s]
+  Vector3d f_commanded = Vector3d::Constant(kUnset);  // f_d after the first sensed contact [N]
+  double contact_threshold = kUnset;           // ‖f‖ above this is a "non-null" force [N]
+  double max_condition = kUnset;               // cond(J) above this stops the run
+  PostureTask posture{VectorXd(), kUnset, kUnset};  // n > m only: q_P, k_P, k_N
 };
 
 // Everything the controller computed at one sample (for logs, V of eq. (31) and tests).
 struct ControlStep {
   double t = 0;
   VectorXd q, qd;
-  Vector3d x, xd;          // x, ẋ = J q̇
+  Vector3d x, xd;          // x, ẋ = J_v q̇
+  Vector3d omega = Vector3d::Zero();  // ω = J_ω q̇ (m = 6)
+  OrientationError orientation;       // e_o of R̃ against the desired orientation (m = 6)
   DesiredMotion desired;   // x_d, ẋ_d, ẍ_d
   Vector3d f, fd;          // measured force, set point
   Vector3d force_integral;  // ∫₀ᵗ Δf dt used in r
-  TaskReference ref;        // r, ṙ
+  TaskReference ref;        // r, ṙ (m)
   JointReference joint;     // σ, σ̇, cond(J)
   VectorXd tau;             // τ of eq. (33), held over the period
-  VectorXd theta_hat;       // θ̂ used in τ (before this period's update)
+  VectorXd pi_hat;          // π̂ used in τ (before this period's update)
 };
 
 class ForcePositionController {
  public:
-  // Validates the gains (GainError) and sizes. theta_hat0: initial π̂ (p entries).
+  // Validates the gains (GainError) and sizes. pi_hat0: initial π̂ (p entries). The desired
+  // orientation (m = 6) is the one of frame.orientation at its reference configuration: R̃ = I.
+  ForcePositionController(TaskFrame frame, SegmentChain trajectory, ControllerSettings settings, VectorXd pi_hat0);
+  // The paper's case: position task (m = 3) of a 3-joint arm.
   ForcePositionController(const Manipulator& arm, SegmentChain trajectory, ControllerSettings settings,
-                          VectorXd theta_hat0);
+                          VectorXd pi_hat0);
 
   // One control period from the samples (q, q̇, f) at t. Throws ControlFault on a non-finite
   // measurement (NonFiniteSignal) or a near-singular J (SingularJacobian); the state is then
   // left as it was before the call.
   const ControlStep& step(double t, const VectorXd& q, const VectorXd& qd, const Vector3d& f);
 
-  const VectorXd& theta_hat() const { return theta_hat_; }
+  const VectorXd& pi_hat() const { return pi_hat_; }
   const ControlStep& last() const { return last_; }
   const ForceSetpoint& setpoint() const { return setpoint_; }
   const SegmentChain& trajectory() const { return trajectory_; }
   const ControllerSettings& settings() const { return settings_; }
-  const Manipulator& arm() const { return arm_; }
+  const Manipulator& arm() const { return frame_.arm(); }
+  const TaskFrame& frame() const { return frame_; }
   int steps() const { return steps_; }
 
  private:
-  const Manipulator& arm_;
+  TaskFrame frame_;
   SegmentChain trajectory_;
   ControllerSettings settings_;
   ForceSetpoint setpoint_;
-  VectorXd theta_hat_;
+  VectorXd pi_hat_;
   Vector3d force_integral_ = Vector3d::Zero();
   Vector3d last_df_ = Vector3d::Zero();
   int steps_ = 0;
   ControlStep last_;
 };
+
+// K_D of eq. (33) for a task of dimension m: k_D·I₃, or diag(k_D·I₃, k_D,o·I₃).
+Eigen::VectorXd damping_diagonal(const ControlGains& gains, int m);
 
 }  // namespace dynreg::control

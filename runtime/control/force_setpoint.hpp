@@ -10,7 +10,7 @@ namespace dynreg::control {
 class ForceSetpoint {
  public:
   // threshold: a reading with ‖f‖ > threshold counts as a sensed contact force ("non-null").
-  explicit ForceSetpoint(const Eigen::Vector3d& commanded, double threshold = 0.0)
+  ForceSetpoint(const Eigen::Vector3d& commanded, double threshold)
       : commanded_(commanded), threshold_(threshold) {}
 
   // Call once per control period with the measured force; returns f_d for this period.

@@ -21,7 +21,7 @@ void validate(const ControlGains& g, int p) {
         "Lyapunov function. Set allow_unstable_gains to run anyway.",
         g.lambda1 * g.lambda1, 2.0 * g.lambda2 * g.k_hat, g.lambda1, g.lambda2, g.k_hat));
   }
-  if (!g.adapt) return;
+  if (!g.adapt()) return;
   if (g.Gamma.rows() != p || g.Gamma.cols() != p) {
     throw GainError(fmt::format("Gamma is {}x{}, the adaptive law (36) needs {}x{}", g.Gamma.rows(), g.Gamma.cols(), p, p));
   }

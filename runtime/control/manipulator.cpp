@@ -19,8 +19,8 @@ void require_size(const VectorXd& v, int n, const char* what) {
 Manipulator::Manipulator(const RobotModel& model) : model_(model) {
   if (model_.dof <= 0 || model_.num_base <= 0 || model_.num_std <= 0 || !model_.regressor ||
       !model_.base_parameters || !model_.mass_matrix || !model_.coriolis_matrix || !model_.gravity ||
-      !model_.position || !model_.jacobian || !model_.jacobian_dot_times ||
-      !model_.nominal_standard_parameters) {
+      !model_.position || !model_.jacobian || !model_.jacobian_dot_times || !model_.geometric_jacobian ||
+      !model_.nominal_standard_parameters || !model_.regressor_times || !model_.regressor_transpose_times) {
     throw std::invalid_argument("Manipulator: incomplete RobotModel function table");
   }
 }
@@ -35,6 +35,32 @@ MatrixXd Manipulator::regressor(const VectorXd& q, const VectorXd& qd, const Vec
   RowMajor Y(n, num_base());
   model_.regressor(q.data(), qd.data(), sigma.data(), sigmad.data(), Y.data());
   return Y;
+}
+
+VectorXd Manipulator::regressor_times(const VectorXd& q, const VectorXd& qd, const VectorXd& sigma,
+                                      const VectorXd& sigmad, const VectorXd& pi) const {
+  const int n = dof();
+  require_size(q, n, "regressor_times q");
+  require_size(qd, n, "regressor_times qd");
+  require_size(sigma, n, "regressor_times sigma");
+  require_size(sigmad, n, "regressor_times sigmad");
+  require_size(pi, num_base(), "regressor_times pi");
+  VectorXd tau(n);
+  model_.regressor_times(q.data(), qd.data(), sigma.data(), sigmad.data(), pi.data(), tau.data());
+  return tau;
+}
+
+VectorXd Manipulator::regressor_transpose_times(const VectorXd& q, const VectorXd& qd, const VectorXd& sigma,
+                                                const VectorXd& sigmad, const VectorXd& v) const {
+  const int n = dof();
+  require_size(q, n, "regressor_transpose_times q");
+  require_size(qd, n, "regressor_transpose_times qd");
+  require_size(sigma, n, "regressor_transpose_times sigma");
+  require_size(sigmad, n, "regressor_transpose_times sigmad");
+  require_size(v, n, "regressor_transpose_times v");
+  VectorXd w(num_base());
+  model_.regressor_transpose_times(q.data(), qd.data(), sigma.data(), sigmad.data(), v.data(), w.data());
+  return w;
 }
 
 VectorXd Manipulator::base_parameters(const VectorXd& theta) const {
@@ -104,6 +130,13 @@ MatrixXd Manipulator::jacobian_dot(const VectorXd& q, const VectorXd& qd) const 
   return Jd;
 }
 
+MatrixXd Manipulator::geometric_jacobian(const VectorXd& q) const {
+  require_size(q, dof(), "geometric_jacobian q");
+  RowMajor J(6, dof());
+  model_.geometric_jacobian(q.data(), J.data());
+  return J;
+}
+
 double Manipulator::kinetic_energy(const VectorXd& q, const VectorXd& qd, const VectorXd& pi) const {
   return 0.5 * qd.dot(mass_matrix(q, pi) * qd);
 }
@@ -131,7 +164,7 @@ double Manipulator::potential_energy(const VectorXd& q, const VectorXd& pi, cons
 
 VectorXd Manipulator::inverse_kinematics(const Vector3d& x, const VectorXd& q_guess, double tol) const {
   require_size(q_guess, dof(), "inverse_kinematics q_guess");
-  if (dof() != 3) throw std::invalid_argument("inverse_kinematics: needs a 3-dof positioning arm");
+  if (dof() < 3) throw std::invalid_argument("inverse_kinematics: needs at least 3 joints to place x");
   VectorXd q = q_guess;
   for (int it = 0; it < 100; ++it) {
     const Vector3d err = x - position(q);

@@ -26,6 +26,11 @@ class Manipulator {
   // Y(q, q̇, σ, σ̇) (n x p): B(q)σ̇ + C(q, q̇)σ + g(q) = Y π (the regressor of eq. (33)).
   MatrixXd regressor(const VectorXd& q, const VectorXd& qd, const VectorXd& sigma,
                      const VectorXd& sigmad) const;
+  // Y π (n) and Yᵀ v (p) through the model's fused products (RobotModel::regressor_times, ...).
+  VectorXd regressor_times(const VectorXd& q, const VectorXd& qd, const VectorXd& sigma, const VectorXd& sigmad,
+                           const VectorXd& pi) const;
+  VectorXd regressor_transpose_times(const VectorXd& q, const VectorXd& qd, const VectorXd& sigma,
+                                     const VectorXd& sigmad, const VectorXd& v) const;
   VectorXd base_parameters(const VectorXd& theta) const;  // π = P θ
   VectorXd nominal_standard_parameters() const;           // θ of the robot file (no payload)
 
@@ -37,6 +42,8 @@ class Manipulator {
   MatrixXd jacobian(const VectorXd& q) const;   // J (3 x n), ẋ = J q̇
   Vector3d jacobian_dot_times(const VectorXd& q, const VectorXd& qd, const VectorXd& v) const;  // J̇ v
   MatrixXd jacobian_dot(const VectorXd& q, const VectorXd& qd) const;  // J̇ (3 x n), column by column
+  // [J; J_ω] (6 x n): linear velocity of x (rows 0-2), angular velocity of the last link (rows 3-5).
+  MatrixXd geometric_jacobian(const VectorXd& q) const;
 
   double kinetic_energy(const VectorXd& q, const VectorXd& qd, const VectorXd& pi) const;
   // Potential energy U(q) − U(q_ref), as the line integral of g(q) = ∂U/∂q along the straight
@@ -45,7 +52,8 @@ class Manipulator {
   double potential_energy(const VectorXd& q, const VectorXd& pi, const VectorXd& q_ref) const;
 
   // Joint position with position(q) = x, by damped Newton iterations from q_guess (which picks
-  // the branch, e.g. elbow up). Throws std::runtime_error if it does not converge to tol.
+  // the branch, e.g. elbow up; for n > 3 the minimum-norm steps stay near q_guess in the
+  // self-motion). Throws std::runtime_error if it does not converge to tol.
   VectorXd inverse_kinematics(const Vector3d& x, const VectorXd& q_guess, double tol = 1e-12) const;
 
  private:

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace dynreg::control {
 
@@ -17,6 +18,15 @@ TaskReference task_reference(const DesiredMotion& d, const Vector3d& x, const Ve
   return ref;
 }
 
+TaskReference with_orientation(const TaskReference& p, const OrientationError& e, const Vector3d& omega, double lambda1) {
+  TaskReference ref;
+  ref.r.resize(6);
+  ref.rd.resize(6);
+  ref.r << p.r, -lambda1 * e.e;
+  ref.rd << p.rd, -lambda1 * (e.rate * omega);
+  return ref;
+}
+
 double condition_number(const MatrixXd& J) {
   const Eigen::JacobiSVD<MatrixXd> svd(J);
   const auto& s = svd.singularValues();
@@ -24,11 +34,11 @@ double condition_number(const MatrixXd& J) {
   return s(0) / s(s.size() - 1);
 }
 
-JointReference joint_reference(const Manipulator& arm, const VectorXd& q, const VectorXd& qd, const MatrixXd& J,
-                               const TaskReference& ref, double max_condition, double t) {
-  if (J.rows() != J.cols()) {
-    throw ControlFault(FaultKind::SingularJacobian, t,
-                       fmt::format("J is {}x{}: eqs. (34)-(35) need a square (non-redundant) Jacobian", J.rows(), J.cols()));
+JointReference joint_reference(const TaskFrame& frame, const VectorXd& q, const VectorXd& qd, const MatrixXd& J,
+                               const TaskReference& ref, const PostureTask& posture, double max_condition, double t) {
+  if (J.rows() > J.cols()) {
+    throw std::invalid_argument(
+        fmt::format("J is {}x{}: a task of dimension {} needs at least as many joints", J.rows(), J.cols(), J.rows()));
   }
   JointReference out;
   out.condition = condition_number(J);
@@ -38,10 +48,23 @@ JointReference joint_reference(const Manipulator& arm, const VectorXd& q, const 
                                    "(q = [{:.5f}]); J^-1 of eqs. (34)-(35) not computed",
                                    t, out.condition, max_condition, fmt::join(q.data(), q.data() + q.size(), ", ")));
   }
+  if (J.rows() < J.cols()) {
+    RedundantReference red = redundant_reference(J, frame.jacobian_dot(q, qd), q, qd, ref.r, ref.rd, posture);
+    out.sigma = std::move(red.sigma);
+    out.sigmad = std::move(red.sigmad);
+    out.null_projector = std::move(red.null_projector);
+    return out;
+  }
   const Eigen::PartialPivLU<MatrixXd> lu(J);
-  out.sigma = lu.solve(ref.r);                                              // (34)
-  out.sigmad = lu.solve(ref.rd - arm.jacobian_dot_times(q, qd, out.sigma));  // (35)
+  out.sigma = lu.solve(ref.r);                                                 // (34)
+  out.sigmad = lu.solve(ref.rd - frame.jacobian_dot_times(q, qd, out.sigma));  // (35)
   return out;
+}
+
+JointReference joint_reference(const Manipulator& arm, const VectorXd& q, const VectorXd& qd, const MatrixXd& J,
+                               const TaskReference& ref, double max_condition, double t) {
+  return joint_reference(TaskFrame(arm, TaskKind::Position, q), q, qd, J, ref, PostureTask{VectorXd(), 0.0, 0.0},
+                         max_condition, t);
 }
 
 }  // namespace dynreg::control

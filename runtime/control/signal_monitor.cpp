@@ -9,7 +9,7 @@ SignalMonitor::SignalMonitor(const Manipulator& arm, MonitorSettings settings, d
 
 void SignalMonitor::observe(const ControlStep& st) {
   if (!settings_.enabled) return;
-  const VectorXd& pi_hat = st.theta_hat;
+  const VectorXd& pi_hat = st.pi_hat;
   // Momentum observer (update with the input of the previous period, then the residual now).
   const VectorXd p = arm_.mass_matrix(st.q, pi_hat) * st.qd;
   if (!started_) {
@@ -22,7 +22,7 @@ void SignalMonitor::observe(const ControlStep& st) {
     rho_ = settings_.observer_gain * (p - p0_ - integral_);
   }
   last_input_ = st.tau + arm_.coriolis_matrix(st.q, st.qd, pi_hat).transpose() * st.qd - arm_.gravity(st.q, pi_hat) + rho_;
-  f_hat_ = -arm_.jacobian(st.q).transpose().partialPivLu().solve(rho_);
+  f_hat_ = -arm_.jacobian(st.q).transpose().completeOrthogonalDecomposition().solve(rho_);
 
   const bool sensed = st.f.norm() > threshold_;
   if (sensed && !ever_contact_) {

@@ -5,9 +5,9 @@
 //   keeps acting and drives the end effector back onto the surface), which is what the
 //   controller of eqs. (33)–(36) does; the paper assumes contact is not lost (section 3).
 // - Force sensor stuck at zero: a zero reading is told apart from a real loss of contact by a
-//   generalized-momentum observer (joint torque residual) built on the controller's model θ̂:
+//   generalized-momentum observer (joint torque residual) built on the controller's model π̂:
 //     ρ_k = K_O·(B(q_k)q̇_k − B(q_0)q̇_0 − Σ T_s·(τ + Cᵀq̇ − g + ρ)_{j<k}) → −Jᵀ f,
-//   f̂ = −J⁻ᵀ ρ. After contact has once been sensed, a reading ‖f‖ ≤ threshold while
+//   f̂ = −J_v⁻ᵀ ρ (least squares for n > 3). After contact has once been sensed, a reading ‖f‖ ≤ threshold while
 //   n̂ᵀf̂ > stuck_force for stuck_time stops the run: ControlFault(ForceSensorStuck).
 //   With a stuck sensor the force-error integral winds up and the true force ramps up fast
 //   (order 10³ N/s with the paper's gains), so the threshold is crossed within tens of ms; a
@@ -20,12 +20,13 @@
 
 namespace dynreg::control {
 
+// No defaults here (runtime/casestudy/case_config.hpp holds them).
 struct MonitorSettings {
-  bool enabled = true;
-  Vector3d normal{1.0, 0.0, 0.0};  // n̂: orientation of the surface, known in the paper
-  double observer_gain = 100.0;    // K_O [1/s]
-  double stuck_force = 60.0;       // [N] along n̂ (default: twice the case-study set point)
-  double stuck_time = 0.02;        // [s]
+  bool enabled = false;
+  Vector3d normal = Vector3d::Constant(kUnset);  // n̂: orientation of the surface, known in the paper
+  double observer_gain = kUnset;                 // K_O [1/s]
+  double stuck_force = kUnset;                   // [N] along n̂
+  double stuck_time = kUnset;                    // [s]
 };
 
 enum class MonitorEventKind { ContactSensed, ContactLost, ContactRegained, Fault };
@@ -49,7 +50,7 @@ class SignalMonitor {
  public:
   SignalMonitor(const Manipulator& arm, MonitorSettings settings, double Ts, double contact_threshold);
 
-  // After each controller step (its samples, τ and θ̂). Throws ControlFault(ForceSensorStuck).
+  // After each controller step (its samples, τ and π̂). Throws ControlFault(ForceSensorStuck).
   void observe(const ControlStep& step);
 
   const std::vector<MonitorEvent>& events() const { return events_; }

@@ -1,7 +1,7 @@
 #pragma once
 // Task-space dynamics of a non-redundant arm (section 2, eq. (1), and section 5):
 //   B_x = J⁻ᵀ B J⁻¹,  C_x = J⁻ᵀ (C − B J⁻¹ J̇) J⁻¹,  g_x = J⁻ᵀ g,
-// and the task-space regressor of eq. (4)/(6): Y_x(x, ẋ, r, ṙ) θ = B_x ṙ + C_x r + g_x,
+// and the task-space regressor of eq. (4)/(6): Y_x(x, ẋ, r, ṙ) π = B_x ṙ + C_x r + g_x,
 // computed as Y_x = J⁻ᵀ · Y(q, q̇, σ, σ̇) with σ = J⁻¹r, σ̇ = J⁻¹(ṙ − J̇σ).
 // The task location x is represented by the joint configuration q (x = position(q)), which
 // picks the inverse-kinematics branch; ẋ by q̇ (ẋ = J q̇).

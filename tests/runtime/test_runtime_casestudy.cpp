@@ -11,7 +11,7 @@
 #include <unistd.h>
 
 #include "case_study.hpp"
-#include "control/smart3_model.hpp"
+#include "robot_registry.hpp"
 #include "outputs.hpp"
 
 using namespace dynreg;
@@ -20,11 +20,11 @@ using casestudy::CaseResult;
 
 namespace {
 const Manipulator& arm() {
-  static const Manipulator a(smart3_model());
+  static const Manipulator a(casestudy::robot_model("smart3"));
   return a;
 }
 const casestudy::CaseStudyConfig& config() {
-  static const casestudy::CaseStudyConfig c = casestudy::default_config(arm());
+  static const casestudy::CaseStudyConfig c = casestudy::default_config();
   return c;
 }
 const CaseResult& result(char id) {
@@ -71,7 +71,7 @@ TEST_CASE("all three cases complete without faults, one contact, no loss", "[run
     CHECK(r.run.t_end == Approx(3.0));
     REQUIRE(r.run.events.size() == 1);
     CHECK(r.run.events[0].kind == MonitorEventKind::ContactSensed);
-    for (const auto& s : r.run.samples) REQUIRE((s.step.tau.allFinite() && s.step.theta_hat.allFinite()));
+    for (const auto& s : r.run.samples) REQUIRE((s.step.tau.allFinite() && s.step.pi_hat.allFinite()));
   }
 }
 
@@ -230,7 +230,7 @@ TEST_CASE("outputs: CSV columns, summary.json and figures, and nothing left by a
   casestudy::write_csv(csv, all[0]);
   const std::string text = csv.str();
   const std::string header = text.substr(0, text.find('\n'));
-  for (const char* col : {"t,", ",q1,", ",qd3,", ",x,", ",z_d,", ",f_x,", ",f_d_x,", ",tau3,", ",theta_hat16,",
+  for (const char* col : {"t,", ",q1,", ",qd3,", ",x,", ",z_d,", ",f_x,", ",f_d_x,", ",tau3,", ",pi_hat16,",
                           ",param_error_norm,", ",V"})
     CHECK_THAT(header, Catch::Matchers::Contains(col));
   CHECK(std::count(text.begin(), text.end(), '\n') == long(all[0].run.samples.size()) + 1);

@@ -13,7 +13,7 @@
 #include "control/reference_velocity.hpp"
 #include "control/rigid_body.hpp"
 #include "control/segment_chain.hpp"
-#include "control/smart3_model.hpp"
+#include "robot_registry.hpp"
 #include "control/task_space.hpp"
 
 using namespace dynreg;
@@ -22,7 +22,7 @@ using Catch::Matchers::Contains;
 
 namespace {
 const Manipulator& arm() {
-  static const Manipulator a(smart3_model());
+  static const Manipulator a(casestudy::robot_model("smart3"));
   return a;
 }
 VectorXd random_q(std::mt19937& g, double scale = 1.0) {
@@ -84,7 +84,7 @@ TEST_CASE("rigid_body_parameters rejects non-physical bodies", "[runtime][payloa
 TEST_CASE("the case-study payload is a 12 kg body at the task point", "[runtime][payload]") {
   // Physics of a load at x(q): its gravity torque is Jᵀ(0, 0, m g) and its inertia m JᵀJ plus a
   // positive semidefinite rotational part bounded by its largest central moment.
-  const auto cfg = casestudy::default_config(arm());
+  const auto cfg = casestudy::default_config();
   const auto P = casestudy::case_parameters(arm(), cfg);
   std::mt19937 g(7);
   for (int trial = 0; trial < 20; ++trial) {
@@ -211,7 +211,7 @@ TEST_CASE("segment chain: both readings of the 0.4 s lapse", "[runtime][trajecto
 }
 
 TEST_CASE("gains violating lambda1^2 > 2 lambda2 k_hat are rejected", "[runtime][gains]") {
-  ControlGains g;  // the paper's: 200² = 40000 > 2·0.15·1e5 = 30000
+  ControlGains g = casestudy::CaseStudyConfig{}.gains;  // the paper's: 200² = 40000 > 2·0.15·1e5 = 30000
   CHECK_NOTHROW(validate(g, 16));
   CHECK(stability_margin(g) == Approx(10000.0));
   g.lambda2 = 0.25;  // 2·0.25·1e5 = 50000 > 40000
@@ -221,21 +221,21 @@ TEST_CASE("gains violating lambda1^2 > 2 lambda2 k_hat are rejected", "[runtime]
   CHECK_THROWS_AS(validate(g, 16), GainError);
   g.allow_unstable = true;
   CHECK_NOTHROW(validate(g, 16));
-  ControlGains a;
-  a.adapt = true;
+  ControlGains a = casestudy::CaseStudyConfig{}.gains;
+  a.adaptation = Adaptation::On;
   a.Gamma = MatrixXd::Identity(16, 16);
   CHECK_NOTHROW(validate(a, 16));
   a.Gamma(3, 3) = -1.0;
   CHECK_THROWS_WITH(validate(a, 16), Contains("positive definite"));
   a.Gamma = MatrixXd::Identity(15, 15);
   CHECK_THROWS_AS(validate(a, 16), GainError);
-  ControlGains z;
+  ControlGains z = casestudy::CaseStudyConfig{}.gains;
   z.kD = 0.0;
   CHECK_THROWS_AS(validate(z, 16), GainError);
 }
 
 TEST_CASE("a configuration with unstable gains is rejected by the case-study runner", "[runtime][gains]") {
-  auto cfg = casestudy::default_config(arm());
+  auto cfg = casestudy::default_config();
   cfg.gains.k_hat = 2e5;  // 2·0.15·2e5 = 60000 > 40000
   CHECK_THROWS_AS(casestudy::run_case(arm(), cfg, 'a'), GainError);
   cfg.gains.allow_unstable = true;
@@ -243,9 +243,9 @@ TEST_CASE("a configuration with unstable gains is rejected by the case-study run
   CHECK(casestudy::run_case(arm(), cfg, 'a').run.status == RunStatus::Completed);
 }
 
-TEST_CASE("examples/casestudy.yaml equals the built-in defaults; bad files are rejected", "[runtime][config]") {
-  const auto def = casestudy::default_config(arm());
-  const auto cfg = casestudy::load_config(DYNREG_SOURCE_DIR "/examples/casestudy.yaml", arm());
+TEST_CASE("configs/smart3.yaml is the built-in default; bad files are rejected with file, line and key", "[runtime][config]") {
+  const auto def = casestudy::default_config();
+  const auto cfg = casestudy::load_config(DYNREG_SOURCE_DIR "/runtime/casestudy/configs/smart3.yaml");
   CHECK(cfg.Ts == def.Ts);
   CHECK(cfg.duration == def.duration);
   CHECK(cfg.substeps == def.substeps);
@@ -267,16 +267,17 @@ TEST_CASE("examples/casestudy.yaml equals the built-in defaults; bad files are r
   {
     std::ofstream(bad) << "gains: {lambda1: 200, lamda2: 0.1}\n";
   }
-  CHECK_THROWS_WITH(casestudy::load_config(bad, arm()), Contains("gains.lamda2") && Contains("unknown key"));
+  CHECK_THROWS_WITH(casestudy::load_config(bad), Contains("gains.lamda2") && Contains("unknown key"));
+  CHECK_THROWS_WITH(casestudy::load_config(bad), Contains(bad + ":1:"));
   {
     std::ofstream(bad) << "gains: {lambda1: fast}\n";
   }
-  CHECK_THROWS_WITH(casestudy::load_config(bad, arm()), Contains("gains.lambda1"));
+  CHECK_THROWS_WITH(casestudy::load_config(bad), Contains("gains.lambda1"));
   std::remove(bad.c_str());
 }
 
 TEST_CASE("force set point: zero until a contact force is sensed, then kept", "[runtime][setpoint]") {
-  ForceSetpoint sp(Vector3d(30, 0, 0));
+  ForceSetpoint sp(Vector3d(30, 0, 0), 0.0);
   CHECK(sp.update(0.0, Vector3d::Zero()).norm() == 0.0);
   CHECK_FALSE(sp.switch_time());
   CHECK(sp.update(0.5, Vector3d(1e-9, 0, 0)).x() == 30.0);
@@ -331,7 +332,7 @@ TEST_CASE("a near-singular Jacobian is detected before J^-1 is formed", "[runtim
 
 TEST_CASE("task-space regressor Y_x = J^-T Y against B_x r-dot + C_x r + g_x", "[runtime][taskspace]") {
   std::mt19937 g(3);
-  const auto P = casestudy::case_parameters(arm(), casestudy::default_config(arm()));
+  const auto P = casestudy::case_parameters(arm(), casestudy::default_config());
   for (int trial = 0; trial < 10; ++trial) {
     const VectorXd q = q_elbow_up() + 0.3 * random_q(g), qd = random_q(g);
     const Vector3d r = random_q(g), rd = random_q(g);
@@ -365,15 +366,14 @@ TEST_CASE("task-space regressor Y_x = J^-T Y against B_x r-dot + C_x r + g_x", "
 }
 
 TEST_CASE("controller rejects a non-finite measurement without changing its state", "[runtime][controller][faults]") {
-  const auto cfg = casestudy::default_config(arm());
+  const auto cfg = casestudy::default_config();
   const auto P = casestudy::case_parameters(arm(), cfg);
-  ControllerSettings cs;
-  cs.gains.adapt = true;
-  cs.gains.Gamma = cfg.gamma_diagonal.asDiagonal();
+  ControllerSettings cs = casestudy::controller_settings(cfg, 'c', cfg.q_branch);
+  CHECK(cs.gains.adapt());
   ForcePositionController ctrl(arm(), casestudy::make_trajectory(cfg.trajectory), cs, P.pi_nominal);
   const VectorXd q = arm().inverse_kinematics(Vector3d(0.9, 0, 0), cfg.q_branch);
   ctrl.step(0.0, q, VectorXd::Zero(3), Vector3d::Zero());
-  const VectorXd theta = ctrl.theta_hat();
+  const VectorXd theta = ctrl.pi_hat();
   const Vector3d f_bad(std::numeric_limits<double>::infinity(), 0, 0);
   try {
     ctrl.step(0.002, q, VectorXd::Zero(3), f_bad);
@@ -383,6 +383,6 @@ TEST_CASE("controller rejects a non-finite measurement without changing its stat
     CHECK_THAT(e.what(), Contains("signal f"));
   }
   CHECK(ctrl.steps() == 1);
-  CHECK(ctrl.theta_hat() == theta);
+  CHECK(ctrl.pi_hat() == theta);
   CHECK_FALSE(ctrl.setpoint().switch_time());  // an Inf reading is not a sensed contact
 }

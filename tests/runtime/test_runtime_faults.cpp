@@ -5,7 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "case_study.hpp"
-#include "control/smart3_model.hpp"
+#include "robot_registry.hpp"
 
 using namespace dynreg;
 using namespace dynreg::control;
@@ -13,11 +13,11 @@ using Catch::Matchers::Contains;
 
 namespace {
 const Manipulator& arm() {
-  static const Manipulator a(smart3_model());
+  static const Manipulator a(casestudy::robot_model("smart3"));
   return a;
 }
 const casestudy::CaseStudyConfig& config() {
-  static const casestudy::CaseStudyConfig c = casestudy::default_config(arm());
+  static const casestudy::CaseStudyConfig c = casestudy::default_config();
   return c;
 }
 void require_finite_logs(const RunResult& r) {
@@ -26,7 +26,7 @@ void require_finite_logs(const RunResult& r) {
     REQUIRE(s.step.qd.allFinite());
     REQUIRE(s.step.f.allFinite());
     REQUIRE(s.step.tau.allFinite());
-    REQUIRE(s.step.theta_hat.allFinite());
+    REQUIRE(s.step.pi_hat.allFinite());
     REQUIRE(std::isfinite(s.lyapunov.V));
   }
 }

@@ -5,18 +5,18 @@
 
 #include "case_study.hpp"
 #include "control/contact_simulator.hpp"
-#include "control/smart3_model.hpp"
+#include "robot_registry.hpp"
 
 using namespace dynreg;
 using namespace dynreg::control;
 
 namespace {
 const Manipulator& arm() {
-  static const Manipulator a(smart3_model());
+  static const Manipulator a(casestudy::robot_model("smart3"));
   return a;
 }
 VectorXd pi_true() {
-  static const VectorXd pi = casestudy::case_parameters(arm(), casestudy::default_config(arm())).pi_true;
+  static const VectorXd pi = casestudy::case_parameters(arm(), casestudy::default_config()).pi_true;
   return pi;
 }
 CompliantPlane far_plane() {
