@@ -166,13 +166,32 @@ void read_rest(const Reader& R, const YAML::Node& root, CaseStudyConfig& c, int 
   }
 }
 
-// Γ's diagonal from the robot: gamma_scale / b_i², b_i = max(1, max_j |∂B_jj/∂π_i|) at q0
-// (B(q, π) is linear in π, so ∂B/∂π_i = B(q, e_i)).
+// Γ's diagonal from the robot's base parameters and how they enter B(q, π) (linear in π, so
+// S_i = ∂B/∂π_i = B(q, e_i)), at q0 and at q0 with each joint in turn moved by 0.5 rad (one
+// pose can hide a parameter by symmetry): Γ_ii = gamma_scale·ρ_i/b_i², with
+//   b_i = max(1, max |S_i|)   (π_i scaled into B, e.g. a rotor inertia by k_r²: the law is
+//                              uniform in the scaled inertia),
+//   ρ_i = sqrt(B_jj B_ll)/max_k B_kk at q0 with the nominal π, (j, l) the entry of S_i that is
+//         the largest share of the inertia it adds to, max |S_i,jl|/sqrt(B_jj B_ll) (ρ_i = 1 for
+//         a parameter of gravity only): the adaptation loop of π_i has a frequency of order
+//         sqrt(Γ_ii |Y_i|²/B), so a parameter of a light link (a wrist) gets a gain in
+//         proportion to the inertia it acts on, not one too fast for T_s.
 VectorXd derived_gamma(const Manipulator& arm, const VectorXd& q0, double scale) {
-  VectorXd d(arm.num_base());
-  for (int i = 0; i < arm.num_base(); ++i) {
-    const double b = std::max(1.0, arm.mass_matrix(q0, VectorXd::Unit(arm.num_base(), i)).diagonal().cwiseAbs().maxCoeff());
-    d(i) = scale / (b * b);
+  const int p = arm.num_base(), n = arm.dof();
+  const VectorXd B_nominal = arm.mass_matrix(q0, arm.base_parameters(arm.nominal_standard_parameters())).diagonal();
+  const VectorXd inv_sqrt = B_nominal.cwiseSqrt().cwiseInverse();
+  VectorXd d(p);
+  for (int i = 0; i < p; ++i) {
+    Eigen::MatrixXd S = Eigen::MatrixXd::Zero(n, n);
+    for (int pose = 0; pose <= n; ++pose) {
+      const VectorXd q = pose == 0 ? q0 : VectorXd(q0 + 0.5 * VectorXd::Unit(n, pose - 1));
+      S = S.cwiseMax(arm.mass_matrix(q, VectorXd::Unit(p, i)).cwiseAbs());
+    }
+    int j = 0, l = 0;
+    const double share = (inv_sqrt.asDiagonal() * S * inv_sqrt.asDiagonal()).maxCoeff(&j, &l);
+    const double b = std::max(1.0, S.maxCoeff());
+    const double rho = share > 0.0 ? std::sqrt(B_nominal(j) * B_nominal(l)) / B_nominal.maxCoeff() : 1.0;
+    d(i) = scale * rho / (b * b);
   }
   return d;
 }

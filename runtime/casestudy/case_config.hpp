@@ -55,9 +55,8 @@ struct CaseStudyConfig {
   VectorXd q_branch;         // IK seed of the initial configuration; default zeros
   // λ1, λ2, k_D, k_D,o, k̂ (adaptation and Γ are set per case).
   ControlGains gains{200.0, 0.15, 400.0, 1.0, 1e5, control::Adaptation::Off, {}, false};
-  // Γ = gamma_scale·diag(1/b_i²) with b_i = max(1, max_j |∂B_jj/∂π_i|) at the initial
-  // configuration (base parameters whose inertia enters B scaled, like rotor inertias by k_r²,
-  // get a gain uniform in that scaled inertia), unless `gamma_diagonal` is given.
+  // Γ = gamma_scale·diag(ρ_i/b_i²) derived from how each base parameter enters B at the initial
+  // configuration (case_config.cpp, derived_gamma), unless `gamma_diagonal` is given.
   double gamma_scale = 10.0;
   VectorXd gamma_diagonal;   // Γ's diagonal (size p); filled from gamma_scale when not given
   CompliantPlane plane{Vector3d(1, 0, 0), Vector3d(0.97, 0, 0), 1e5};  // the TRUE plane
