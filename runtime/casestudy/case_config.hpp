@@ -41,7 +41,7 @@ struct TrajectoryConfig {
 
 struct PostureConfig {  // n > m only (redundancy.hpp)
   double gain = 5.0;      // k_P [1/s]
-  double damping = 20.0;  // k_N [N·m·s/rad]
+  double damping = 20.0;  // k_N [1/s] (weighted by the inertia: redundancy.hpp)
   std::optional<VectorXd> target;  // q_P; default: the initial configuration
 };
 

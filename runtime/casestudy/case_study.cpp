@@ -58,7 +58,7 @@ control::ControllerSettings controller_settings(const CaseStudyConfig& cfg, char
   cs.f_commanded = cfg.f_commanded;
   cs.contact_threshold = cfg.contact_threshold;
   cs.max_condition = cfg.max_condition;
-  cs.posture = {cfg.posture.target.value_or(q0), cfg.posture.gain, cfg.posture.damping};
+  cs.posture = {cfg.posture.target.value_or(q0), cfg.posture.gain, cfg.posture.damping, VectorXd()};
   return cs;
 }
 

@@ -59,6 +59,7 @@ ForcePositionController::ForcePositionController(TaskFrame frame, SegmentChain t
   }
   if (!pi_hat_.allFinite()) throw std::invalid_argument("controller: non-finite initial pi_hat");
   validate_settings(settings_, frame_);
+  if (settings_.posture.pi_weight.size() == 0) settings_.posture.pi_weight = pi_hat_;
 }
 
 ForcePositionController::ForcePositionController(const Manipulator& arm, SegmentChain trajectory,
@@ -105,7 +106,7 @@ const ControlStep& ForcePositionController::step(double t, const VectorXd& q, co
   const VectorXd KD = damping_diagonal(G, frame_.dim());
   s.tau = arm.regressor_times(q, qd, s.joint.sigma, s.joint.sigmad, pi_hat_) -
           J.transpose() * (KD.asDiagonal() * (J * slip)) + J.topRows<3>().transpose() * s.f;  // (33)
-  if (s.joint.null_projector.size()) s.tau -= settings_.posture.damping * (s.joint.null_projector * slip);
+  if (s.joint.null_metric.size()) s.tau -= settings_.posture.damping * (s.joint.null_metric * slip);
   if (!s.tau.allFinite()) {
     throw ControlFault(FaultKind::NonFiniteSignal, t, fmt::format("non-finite torque at t = {:.4f} s: run stopped", t));
   }

@@ -1,11 +1,11 @@
 #pragma once
 // The adaptive parallel force/position controller in its joint-space form (section 5):
-//   τ = Y(q, q̇, σ, σ̇)·π̂ − Jᵀ(q)K_D J(q)(q̇ − σ) − k_N·N(q̇ − σ) + J_vᵀ(q)·f     eq. (33)
+//   τ = Y(q, q̇, σ, σ̇)·π̂ − Jᵀ(q)K_D J(q)(q̇ − σ) − k_N·NᵀWN(q̇ − σ) + J_vᵀ(q)·f   eq. (33)
 //   σ, σ̇ of eqs. (34)–(35) (J⁻¹ for n = m, redundancy.hpp for n > m)
 //   r, ṙ from eqs. (11)–(12) with the integral of the force error (+ orientation rows, m = 6)
 //   π̂̇ = −Γ·Yᵀ(q, q̇, σ, σ̇)(q̇ − σ)                                                  eq. (36)
 // π̂ estimates the base parameters π (p entries). K_D = k_D·I₃ for the paper's m = 3,
-// diag(k_D·I₃, k_D,o·I₃) for m = 6; the k_N term exists only when n > m (N = I − J⁺J). The
+// diag(k_D·I₃, k_D,o·I₃) for m = 6; the k_N term exists only when n > m (redundancy.hpp). The
 // contact force acts at x, so only the position rows J_v see f. Y·π̂ and Yᵀ(q̇ − σ) come from
 // the model's fused products (RobotModel::regressor_times, regressor_transpose_times).
 // Discrete implementation at sampling time T_s: τ is computed from the samples at t_k and held
@@ -26,7 +26,7 @@ struct ControllerSettings {
   Vector3d f_commanded = Vector3d::Constant(kUnset);  // f_d after the first sensed contact [N]
   double contact_threshold = kUnset;           // ‖f‖ above this is a "non-null" force [N]
   double max_condition = kUnset;               // cond(J) above this stops the run
-  PostureTask posture{VectorXd(), kUnset, kUnset};  // n > m only: q_P, k_P, k_N
+  PostureTask posture{VectorXd(), kUnset, kUnset, VectorXd()};  // n > m only: q_P, k_P, k_N, π_W
 };
 
 // Everything the controller computed at one sample (for logs, V of eq. (31) and tests).

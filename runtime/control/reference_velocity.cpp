@@ -49,10 +49,11 @@ JointReference joint_reference(const TaskFrame& frame, const VectorXd& q, const 
                                    t, out.condition, max_condition, fmt::join(q.data(), q.data() + q.size(), ", ")));
   }
   if (J.rows() < J.cols()) {
-    RedundantReference red = redundant_reference(J, frame.jacobian_dot(q, qd), q, qd, ref.r, ref.rd, posture);
+    RedundantReference red = redundant_reference(frame.arm(), J, frame.jacobian_dot(q, qd), q, qd, ref.r, ref.rd, posture);
     out.sigma = std::move(red.sigma);
     out.sigmad = std::move(red.sigmad);
     out.null_projector = std::move(red.null_projector);
+    out.null_metric = std::move(red.null_metric);
     return out;
   }
   const Eigen::PartialPivLU<MatrixXd> lu(J);
@@ -63,7 +64,7 @@ JointReference joint_reference(const TaskFrame& frame, const VectorXd& q, const 
 
 JointReference joint_reference(const Manipulator& arm, const VectorXd& q, const VectorXd& qd, const MatrixXd& J,
                                const TaskReference& ref, double max_condition, double t) {
-  return joint_reference(TaskFrame(arm, TaskKind::Position, q), q, qd, J, ref, PostureTask{VectorXd(), 0.0, 0.0},
+  return joint_reference(TaskFrame(arm, TaskKind::Position, q), q, qd, J, ref, PostureTask{VectorXd(), 0.0, 0.0, VectorXd()},
                          max_condition, t);
 }
 

@@ -34,7 +34,8 @@ struct JointReference {
   VectorXd sigma;           // σ, eq. (34)
   VectorXd sigmad;          // σ̇, eq. (35)
   double condition = 0;     // cond₂(J) at q
-  MatrixXd null_projector;  // N = I − J⁺J when n > m (empty when n = m)
+  MatrixXd null_projector;  // N = I − J#J when n > m (empty when n = m)
+  MatrixXd null_metric;     // NᵀWN when n > m (redundancy.hpp)
 };
 
 // 2-norm condition number of J (∞ if rank deficient).

@@ -1,16 +1,31 @@
 # Tests of the runtime (runtime/control, runtime/casestudy): components, simulator sanity,
-# the paper's claims on the simulated case study, and fault handling (issue 7).
+# the paper's claims on the simulated case study, and fault handling (issue 7), on the SMART-3;
+# the same claims and the new components on the Puma 560 and the iiwa (issue 11).
 # Each binary runs each simulated case at most a few times and shares the results.
-set(DYNREG_RUNTIME_TESTS test_runtime_components test_runtime_simulator test_runtime_casestudy test_runtime_faults)
+set(DYNREG_RUNTIME_TESTS test_runtime_components test_runtime_simulator test_runtime_casestudy test_runtime_faults
+    test_runtime_arms)
 foreach(t IN LISTS DYNREG_RUNTIME_TESTS)
   add_executable(${t} ${t}.cpp catch_main.cpp)
   target_link_libraries(${t} PRIVATE dynreg_casestudy Catch2::Catch2)
   target_compile_definitions(${t} PRIVATE DYNREG_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../..")
   catch_discover_tests(${t} TEST_PREFIX "runtime/")
 endforeach()
+# The oracle's DH kinematics and the robot files' data typed into tests/robots/robot_table.hpp.
+target_include_directories(test_runtime_arms PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../robots)
+target_link_libraries(test_runtime_arms PRIVATE dynreg_oracle dynreg_smart3 dynreg_puma560 dynreg_puma560_rotors
+                      dynreg_puma560_mdh dynreg_stanford dynreg_scara dynreg_iiwa)
 
-# The executable end to end: one case into a fresh directory, and a usage error.
+# The executable end to end: one case into a fresh directory, each shipped configuration, and
+# usage and configuration errors.
 add_test(NAME runtime/casestudy_cli_case_a
          COMMAND dynreg-casestudy --case a --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
+foreach(robot puma560 iiwa)
+  add_test(NAME runtime/casestudy_cli_${robot}_case_b
+           COMMAND dynreg-casestudy --config ${CMAKE_CURRENT_SOURCE_DIR}/../../runtime/casestudy/configs/${robot}.yaml
+                   --case b --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out_${robot})
+endforeach()
 add_test(NAME runtime/casestudy_cli_rejects_unknown_case COMMAND dynreg-casestudy --case d --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/cli_bad)
 set_tests_properties(runtime/casestudy_cli_rejects_unknown_case PROPERTIES WILL_FAIL TRUE)
+add_test(NAME runtime/casestudy_cli_rejects_missing_config
+         COMMAND dynreg-casestudy --config ${CMAKE_CURRENT_BINARY_DIR}/no_such.yaml --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/cli_bad)
+set_tests_properties(runtime/casestudy_cli_rejects_missing_config PROPERTIES WILL_FAIL TRUE)

@@ -12,9 +12,8 @@ initial_branch: [0.0, -0.6, 0.0, 1.4, 0.0, -0.9, 0.0]
 gains:
   kD_orientation: 0.2       # [N m s/rad]
 
-posture:                    # null-space term (n > m): k_P (q_P - q), damping k_N
-  gain: 5.0
-  damping: 5.0
+# posture (n > m): the defaults of case_config.hpp, k_P = 5 /s towards the initial configuration,
+# null-space damping k_N = 20 /s (inertia weighted).
 
 plane:
   normal: [1, 0, 0]
