@@ -5,7 +5,8 @@
 
 namespace dynreg::control {
 
-double OrientationError::angle() const { return 2.0 * std::acos(std::min(1.0, eta)); }
+// atan2 keeps small angles exact (acos(η) near η = 1 resolves only ~3e-8 rad).
+double OrientationError::angle() const { return 2.0 * std::atan2(0.5 * e.norm(), eta); }
 
 OrientationError orientation_error(const Eigen::Matrix3d& R, const Eigen::Matrix3d& R_desired) {
   Eigen::Quaterniond Q(R * R_desired.transpose());

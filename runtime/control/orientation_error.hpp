@@ -16,7 +16,7 @@ struct OrientationError {
   Eigen::Vector3d e = Eigen::Vector3d::Zero();        // e_o = 2ε
   Eigen::Matrix3d rate = Eigen::Matrix3d::Identity();  // ηI − [ε]×: ė_o = rate·ω
   double eta = 1.0;                                    // η ≥ 0
-  double angle() const;                                // θ = 2 acos η [rad]
+  double angle() const;                                // θ = 2 atan2(|ε|, η) [rad]
   double potential() const { return 4.0 * (1.0 - eta); }  // W_o
 };
 
