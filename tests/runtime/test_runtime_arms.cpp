@@ -210,6 +210,35 @@ const double kApproachEnd = 1.5;  // s: from here on n'x_d is constant (assumpti
 const char* const kArms[] = {"puma560", "iiwa"};
 }  // namespace
 
+TEST_CASE("6-DOF and 7-DOF: the payload is a rigid body on the last link, centred at the task point", "[runtime][arms][payload]") {
+  // Physics of a load centred at x(q): gravity torque −m J_vᵀ g0 (g0 from the robot file, typed
+  // in robot_table.hpp), inertia m J_vᵀJ_v plus a positive semidefinite rotational part bounded
+  // by 3x its largest central moment; only link n's block of θ changes.
+  std::mt19937 g(27);
+  for (const char* robot : kArms) {
+    const Manipulator& a = arm(robot);
+    const auto spec = robots_test::robot_named(robot);
+    const auto& cfg = config(robot);
+    const auto P = casestudy::case_parameters(a, cfg);
+    const VectorXd dtheta = P.theta_true - P.theta_nominal;
+    const int n = a.dof();
+    CHECK(dtheta.head(10 * (n - 1)).norm() == 0.0);
+    CHECK(dtheta(10 * (n - 1)) == Approx(cfg.payload.mass).epsilon(1e-14));
+    const Vector3d g0(spec.gravity[0], spec.gravity[1], spec.gravity[2]);
+    const double m = cfg.payload.mass, Imax = cfg.payload.central_moments.maxCoeff();
+    for (int trial = 0; trial < 10; ++trial) {
+      const VectorXd q = random_vector(g, n, 2.5);
+      const MatrixXd J = a.jacobian(q);
+      INFO(robot);
+      CHECK((a.gravity(q, P.pi_true) - a.gravity(q, P.pi_nominal) + m * J.transpose() * g0).norm() < 1e-9);
+      const MatrixXd dB = a.mass_matrix(q, P.pi_true) - a.mass_matrix(q, P.pi_nominal) - m * J.transpose() * J;
+      const VectorXd eig = Eigen::SelfAdjointEigenSolver<MatrixXd>(0.5 * (dB + dB.transpose())).eigenvalues();
+      CHECK(eig.minCoeff() > -1e-9);
+      CHECK(eig.maxCoeff() < n * Imax + 1e-9);  // ½q̇ᵀdBq̇ = ½ωᵀIω, |ω|² ≤ n|q̇|² (unit axes)
+    }
+  }
+}
+
 TEST_CASE("6-DOF and 7-DOF: all cases complete, force settles at f_d (Fig. 1)", "[runtime][arms][claim]") {
   // Tolerance as for the SMART-3: ±1.5 N from 1.6 s on, ±0.1 N at the end, RMS in sliding < 0.5 N.
   for (const char* robot : kArms) {
