@@ -142,7 +142,7 @@ TEST_CASE("the parameter-error norm stays bounded in (c) (Fig. 4)", "[runtime][c
   CHECK(std::isfinite(s.param_error_norm_max));
   CHECK(s.param_error_norm_initial == Approx((result('b').pi_true - casestudy::case_parameters(arm(), config()).pi_nominal).norm()));
   CHECK(s.param_error_norm_max <= 1.5 * s.param_error_norm_initial);
-  // The Lyapunov bound: for t ≥ t1, ½θ̃ᵀΓ⁻¹θ̃ ≤ V(t) ≤ V(t1), so ‖θ̃‖ ≤ sqrt(2 V(t1) λmax(Γ)).
+  // The Lyapunov bound: for t ≥ t1, ½π̃ᵀΓ⁻¹π̃ ≤ V(t) ≤ V(t1), so ‖π̃‖ ≤ sqrt(2 V(t1) λmax(Γ)).
   double V1 = 0;
   for (const auto& smp : r.run.samples)
     if (smp.step.t >= kApproachEnd - 1e-9) {
@@ -192,7 +192,7 @@ TEST_CASE("case (a): after contact, V of eq. (31) does not increase beyond discr
 }
 
 TEST_CASE("halving the integration step changes the results by less than the tolerance", "[runtime][casestudy][claim]") {
-  // Tolerance: 0.1 N on the whole force history (issue 4), 1 µm on z, 1e-4 on ‖θ̂ − θ‖.
+  // Tolerance: 0.1 N on the whole force history (issue 4), 1 µm on z, 1e-4 on ‖π̂ − π‖.
   for (char id : {'a', 'b', 'c'}) {
     const auto &r1 = result(id).run, &r2 = halved(id).run;
     REQUIRE(r1.samples.size() == r2.samples.size());
@@ -202,7 +202,7 @@ TEST_CASE("halving the integration step changes the results by less than the tol
       dz = std::max(dz, std::abs(r1.samples[k].step.x.z() - r2.samples[k].step.x.z()));
       dp = std::max(dp, std::abs(r1.samples[k].param_error_norm - r2.samples[k].param_error_norm));
     }
-    INFO("case " << id << ": max |Δf| " << df << " N, |Δz| " << dz << " m, |Δ‖θ̃‖| " << dp);
+    INFO("case " << id << ": max |Δf| " << df << " N, |Δz| " << dz << " m, |Δ‖π̃‖| " << dp);
     CHECK(df < 0.1);
     CHECK(dz < 1e-6);
     CHECK(dp < 1e-4);
