@@ -118,7 +118,9 @@ std::string summary_json(const std::vector<CaseResult>& results, const CaseStudy
       cfg.robot, control::to_string(cfg.task), cfg.source, num(cfg.Ts), substeps, num(cfg.duration), num(cfg.gains.lambda1), num(cfg.gains.lambda2), num(cfg.gains.kD),
       num(cfg.gains.k_hat), num(cfg.plane.k), num(cfg.plane.x0.x()), num(cfg.plane.x0.y()), num(cfg.plane.x0.z()));
   for (int i = 0; i < cfg.gamma_diagonal.size(); ++i) j += (i ? ", " : "") + num(cfg.gamma_diagonal(i));
-  j += fmt::format("],\n    \"slide_lapse_from\": \"{}\"\n  }}\n}}\n",
+  j += "],\n";
+  if (cfg.task == control::TaskKind::PositionOrientation) j += fmt::format("    \"kD_orientation\": {},\n", num(cfg.gains.kD_orientation));
+  j += fmt::format("    \"slide_lapse_from\": \"{}\"\n  }}\n}}\n",
                    cfg.trajectory.lapse_from == control::SegmentStart::AfterPrevious ? "approach_end" : "force_switch");
   return j;
 }
