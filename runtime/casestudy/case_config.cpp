@@ -196,22 +196,8 @@ VectorXd derived_gamma(const Manipulator& arm, const VectorXd& q0, double scale)
   return d;
 }
 
-}  // namespace
-
-CaseStudyConfig read_config(const Reader& R, const YAML::Node& root, const std::string& file);
-
-CaseStudyConfig load_config_text(const std::string& text, const std::string& file) {
-  const Reader R(file);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(fmt::format("{}:{}:{}: not valid YAML: {}", file, e.mark.line + 1, e.mark.column + 1, e.msg));
-  }
-  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-  return read_config(R, root, file);
-}
-
+// The configuration from a parsed document: defaults, then the document's keys, then the
+// defaults that depend on the robot (q_branch, Γ).
 CaseStudyConfig read_config(const Reader& R, const YAML::Node& root, const std::string& file) {
   CaseStudyConfig c;
   c.source = file;
@@ -251,6 +237,20 @@ CaseStudyConfig read_config(const Reader& R, const YAML::Node& root, const std::
   }
   if ((c.gamma_diagonal.array() <= 0.0).any()) R.fail(gamma_node, "gains.gamma", "every entry must be positive");
   return c;
+}
+
+}  // namespace
+
+CaseStudyConfig load_config_text(const std::string& text, const std::string& file) {
+  const Reader R(file);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(fmt::format("{}:{}:{}: not valid YAML: {}", file, e.mark.line + 1, e.mark.column + 1, e.msg));
+  }
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  return read_config(R, root, file);
 }
 
 CaseStudyConfig load_config(const std::string& path) {
