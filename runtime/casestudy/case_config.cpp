@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -16,6 +17,7 @@ namespace {
 
 using control::Manipulator;
 using control::SegmentStart;
+namespace fs = std::filesystem;
 
 // Reads one YAML document; every error names file:line:column and the dotted key.
 class Reader {
@@ -196,6 +198,22 @@ VectorXd derived_gamma(const Manipulator& arm, const VectorXd& q0, double scale)
   return d;
 }
 
+// `robot:` names a linked robot, or a robot file (robots/<arm>.yaml, relative to the
+// configuration's directory) whose `name` is that of a linked robot.
+std::string robot_name(const Reader& R, const YAML::Node& node, const std::string& file) {
+  const std::string v = R.text(node, "robot");
+  const fs::path p(v);
+  if (p.extension() != ".yaml" && p.extension() != ".yml") return v;
+  const fs::path path = p.is_absolute() ? p : fs::path(file).parent_path() / p;
+  try {
+    const YAML::Node robot = YAML::LoadFile(path.string());
+    if (robot["name"] && robot["name"].IsScalar()) return robot["name"].Scalar();
+  } catch (const YAML::Exception& e) {
+    R.fail(node, "robot", fmt::format("cannot read robot file {}: {}", path.string(), e.what()));
+  }
+  R.fail(node, "robot", fmt::format("robot file {} has no name", path.string()));
+}
+
 // The configuration from a parsed document: defaults, then the document's keys, then the
 // defaults that depend on the robot (q_branch, Γ).
 CaseStudyConfig read_config(const Reader& R, const YAML::Node& root, const std::string& file) {
@@ -204,7 +222,7 @@ CaseStudyConfig read_config(const Reader& R, const YAML::Node& root, const std::
   R.keys(root, {"robot", "task", "sampling_time", "duration", "substeps", "gains", "plane", "force_setpoint", "trajectory",
                 "payload", "posture", "initial_branch", "max_condition", "monitor"},
          "");
-  if (root["robot"]) c.robot = R.text(root["robot"], "robot");
+  if (root["robot"]) c.robot = robot_name(R, root["robot"], file);
   const RobotModel* model = nullptr;
   try {
     model = &robot_model(c.robot);

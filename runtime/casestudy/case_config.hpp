@@ -46,7 +46,9 @@ struct PostureConfig {  // n > m only (redundancy.hpp)
 };
 
 struct CaseStudyConfig {
-  std::string robot = "smart3";  // a robot linked into the case study (robot_registry.hpp)
+  // A robot linked into the case study (robot_registry.hpp), by name; in a file also a robot
+  // file (e.g. ../../../robots/puma560.yaml) whose name is that of a linked robot.
+  std::string robot = "smart3";
   control::TaskKind task = control::TaskKind::Position;
   double Ts = 0.002;         // sampling time [s]
   double duration = 3.0;     // simulated time [s]

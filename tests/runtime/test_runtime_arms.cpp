@@ -172,6 +172,10 @@ TEST_CASE("configurations: the shipped files load; bad robot, task and sizes nam
     CHECK(cfg.gamma_diagonal.size() == arm(f).num_base());
     CHECK((cfg.gamma_diagonal.array() > 0).all());
   }
+  // By robot file: its name picks the linked model (path relative to the configuration's directory).
+  CHECK(casestudy::load_config_text("robot: robots/smart3.yaml\ninitial_branch: [0, -1, 1.8]\n", DYNREG_SOURCE_DIR "/x.yaml").robot == "smart3");
+  CHECK_THROWS_WITH(casestudy::load_config_text("robot: robots/none.yaml\n", DYNREG_SOURCE_DIR "/x.yaml"),
+                    Contains("x.yaml:1:8: robot: cannot read robot file"));
   CHECK_THROWS_WITH(casestudy::load_config_text("robot: ur5\n", "x.yaml"), Contains("x.yaml:1:8: robot: unknown robot 'ur5'") && Contains("puma560"));
   CHECK_THROWS_WITH(casestudy::load_config_text("robot: smart3\ntask: position_orientation\n", "x.yaml"),
                     Contains("x.yaml:2:7: task:") && Contains("smart3 has 3"));
