@@ -143,8 +143,12 @@ LoadedRobot load_robot(const std::string& robot_file, const LoadOptions& opt) {
     m.position = symbol<decltype(m.position)>(h, n + "_position", L);
     m.jacobian = symbol<decltype(m.jacobian)>(h, n + "_jacobian", L);
     m.jacobian_dot_times = symbol<decltype(m.jacobian_dot_times)>(h, n + "_jacobian_dot_times", L);
+    m.geometric_jacobian = symbol<decltype(m.geometric_jacobian)>(h, n + "_geometric_jacobian", L);
     m.nominal_standard_parameters =
         symbol<decltype(m.nominal_standard_parameters)>(h, n + "_nominal_standard_parameters", L);
+    m.regressor_times = symbol<decltype(m.regressor_times)>(h, n + "_regressor_times", L);
+    m.regressor_transpose_times = symbol<decltype(m.regressor_transpose_times)>(h, n + "_regressor_transpose_times", L);
+    m.inverse_dynamics = symbol<decltype(m.inverse_dynamics)>(h, n + "_inverse_dynamics", L);
     auto base = symbol<const char* const*>(h, n + "_base_parameter_names", L);
     auto std_names = symbol<const char* const*>(h, n + "_standard_parameter_names", L);
     r.base_names_.assign(base, base + m.num_base);

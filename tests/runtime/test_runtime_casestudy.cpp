@@ -11,7 +11,7 @@
 #include <unistd.h>
 
 #include "case_study.hpp"
-#include "control/smart3_model.hpp"
+#include "robot_registry.hpp"
 #include "outputs.hpp"
 
 using namespace dynreg;
@@ -20,11 +20,11 @@ using casestudy::CaseResult;
 
 namespace {
 const Manipulator& arm() {
-  static const Manipulator a(smart3_model());
+  static const Manipulator a(casestudy::robot_model("smart3"));
   return a;
 }
 const casestudy::CaseStudyConfig& config() {
-  static const casestudy::CaseStudyConfig c = casestudy::default_config(arm());
+  static const casestudy::CaseStudyConfig c = casestudy::default_config();
   return c;
 }
 const CaseResult& result(char id) {
@@ -71,7 +71,7 @@ TEST_CASE("all three cases complete without faults, one contact, no loss", "[run
     CHECK(r.run.t_end == Approx(3.0));
     REQUIRE(r.run.events.size() == 1);
     CHECK(r.run.events[0].kind == MonitorEventKind::ContactSensed);
-    for (const auto& s : r.run.samples) REQUIRE((s.step.tau.allFinite() && s.step.theta_hat.allFinite()));
+    for (const auto& s : r.run.samples) REQUIRE((s.step.tau.allFinite() && s.step.pi_hat.allFinite()));
   }
 }
 
@@ -142,7 +142,7 @@ TEST_CASE("the parameter-error norm stays bounded in (c) (Fig. 4)", "[runtime][c
   CHECK(std::isfinite(s.param_error_norm_max));
   CHECK(s.param_error_norm_initial == Approx((result('b').pi_true - casestudy::case_parameters(arm(), config()).pi_nominal).norm()));
   CHECK(s.param_error_norm_max <= 1.5 * s.param_error_norm_initial);
-  // The Lyapunov bound: for t ≥ t1, ½θ̃ᵀΓ⁻¹θ̃ ≤ V(t) ≤ V(t1), so ‖θ̃‖ ≤ sqrt(2 V(t1) λmax(Γ)).
+  // The Lyapunov bound: for t ≥ t1, ½π̃ᵀΓ⁻¹π̃ ≤ V(t) ≤ V(t1), so ‖π̃‖ ≤ sqrt(2 V(t1) λmax(Γ)).
   double V1 = 0;
   for (const auto& smp : r.run.samples)
     if (smp.step.t >= kApproachEnd - 1e-9) {
@@ -192,7 +192,7 @@ TEST_CASE("case (a): after contact, V of eq. (31) does not increase beyond discr
 }
 
 TEST_CASE("halving the integration step changes the results by less than the tolerance", "[runtime][casestudy][claim]") {
-  // Tolerance: 0.1 N on the whole force history (issue 4), 1 µm on z, 1e-4 on ‖θ̂ − θ‖.
+  // Tolerance: 0.1 N on the whole force history (issue 4), 1 µm on z, 1e-4 on ‖π̂ − π‖.
   for (char id : {'a', 'b', 'c'}) {
     const auto &r1 = result(id).run, &r2 = halved(id).run;
     REQUIRE(r1.samples.size() == r2.samples.size());
@@ -202,7 +202,7 @@ TEST_CASE("halving the integration step changes the results by less than the tol
       dz = std::max(dz, std::abs(r1.samples[k].step.x.z() - r2.samples[k].step.x.z()));
       dp = std::max(dp, std::abs(r1.samples[k].param_error_norm - r2.samples[k].param_error_norm));
     }
-    INFO("case " << id << ": max |Δf| " << df << " N, |Δz| " << dz << " m, |Δ‖θ̃‖| " << dp);
+    INFO("case " << id << ": max |Δf| " << df << " N, |Δz| " << dz << " m, |Δ‖π̃‖| " << dp);
     CHECK(df < 0.1);
     CHECK(dz < 1e-6);
     CHECK(dp < 1e-4);
@@ -230,7 +230,7 @@ TEST_CASE("outputs: CSV columns, summary.json and figures, and nothing left by a
   casestudy::write_csv(csv, all[0]);
   const std::string text = csv.str();
   const std::string header = text.substr(0, text.find('\n'));
-  for (const char* col : {"t,", ",q1,", ",qd3,", ",x,", ",z_d,", ",f_x,", ",f_d_x,", ",tau3,", ",theta_hat16,",
+  for (const char* col : {"t,", ",q1,", ",qd3,", ",x,", ",z_d,", ",f_x,", ",f_d_x,", ",tau3,", ",pi_hat16,",
                           ",param_error_norm,", ",V"})
     CHECK_THAT(header, Catch::Matchers::Contains(col));
   CHECK(std::count(text.begin(), text.end(), '\n') == long(all[0].run.samples.size()) + 1);
