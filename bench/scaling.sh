@@ -67,6 +67,8 @@ set xlabel "joints n"
 set key left top
 set grid
 set xtics (2, 3, 4, 6, 8, 10, 12)
+set xrange [1.8:13]
+set title "the first n joints of robots/chain12.yaml (bench/scaling.sh)"
 plot "$dat" using 1:2 with linespoints title "generation CPU [s]", \
      "" using 1:4 with linespoints title ".cpp [KB]", \
      "" using 1:5 with linespoints title "g++ -O2 compile CPU [s]", \

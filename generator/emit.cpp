@@ -75,6 +75,47 @@ std::string constants_block(const ConstantNames& names, const std::string& file)
   return c + "}  // namespace\n";
 }
 
+// The sine and cosine every generated function uses, one call per joint angle. libm's sin and
+// cos cost about 120 instructions per angle here, more than the arithmetic of a 3-DOF regressor;
+// this routine is a fraction of that and agrees with libm within 1 ulp on |x| <= 100
+// (tests/generator/test_sincos.cpp checks 10^6 angles): x = k pi/2 + r with pi/2 split into
+// 33 + 33 + 53 bits (k times either 33-bit part is exact for |k| < 2^20, and the rest is below
+// 1e-37), r carried as a double-double (r, rl) so that angles next to a multiple of pi/2 keep
+// their relative accuracy, Taylor polynomials through r^17 (sin) and r^18 (cos) on |r| <= pi/4 (truncation
+// below 1e-19), the rounding of 1 - r^2/2 and the low part rl folded back in. Outside
+// [-100, 100] and for non-finite x it is libm.
+const char* const sincos_source = R"(namespace {
+inline void sincos_of(double x, double& s, double& c) {
+  if (!(x >= -100.0 && x <= 100.0)) {
+    s = std::sin(x);
+    c = std::cos(x);
+    return;
+  }
+  const double k = std::nearbyint(x * 0.63661977236758138);  // 2/pi
+  const double y = x - k * 1.5707963267341256;                 // pi/2: first 33 bits (exact product)
+  const double u = k * 6.077100506303966e-11;                  // the next 33 bits (exact product)
+  const double r0 = y - u, b = r0 - y;
+  const double e = (y - (r0 - b)) - (u + b);                   // y - u = r0 + e exactly
+  const double rl0 = e - k * 2.0222662487959506e-21;           // the next 53 bits
+  const double r = r0 + rl0, rl = rl0 - (r - r0);
+  const double z = r * r, v = z * r;
+  const double ps = 1.0 / 120 + z * (-1.0 / 5040 + z * (1.0 / 362880 + z * (-1.0 / 39916800 +
+                    z * (1.0 / 6227020800.0 + z * (-1.0 / 1307674368000.0 + z * (1.0 / 355687428096000.0))))));
+  const double sr = r - ((z * (0.5 * rl - v * ps) - rl) + v * (1.0 / 6));
+  const double pc = z * (1.0 / 24 + z * (-1.0 / 720 + z * (1.0 / 40320 + z * (-1.0 / 3628800 + z * (1.0 / 479001600 +
+                    z * (-1.0 / 87178291200.0 + z * (1.0 / 20922789888000.0 + z * (-1.0 / 6402373705728000.0))))))));
+  const double hz = 0.5 * z, w = 1.0 - hz;
+  const double cr = w + (((1.0 - w) - hz) + (z * pc - r * rl));
+  switch (static_cast<int>(k) & 3) {
+    case 0: s = sr, c = cr; break;
+    case 1: s = cr, c = -sr; break;
+    case 2: s = -sr, c = -cr; break;
+    default: s = -cr, c = sr; break;
+  }
+}
+}  // namespace
+)";
+
 // Prints one function body from its DAG: sin/cos first, then one line per named quantity of the
 // program (and per shared subexpression, t<k>), under the comment of its block, then the stores.
 class BodyPrinter {
@@ -139,10 +180,11 @@ class BodyPrinter {
       if (alive_[id] && o_.dag.nodes()[id].kind == Dag::Var) used[o_.dag.nodes()[id].a] = 1;
     std::string code;
     const auto& vars = o_.dag.vars();
-    for (size_t v = 0; v < vars.size(); ++v)
-      if (used[v] && (vars[v].kind == CodeVar::sine || vars[v].kind == CodeVar::cosine))
-        code += fmt::format("  const double {} = std::{}({});\n", vars[v].c_name, vars[v].kind == CodeVar::sine ? "sin" : "cos",
-                            vars[v].angle.front().second);
+    // Sines and cosines come in pairs (sine, cosine) of one joint angle, computed together.
+    for (size_t v = 0; v + 1 < vars.size(); ++v)
+      if (vars[v].kind == CodeVar::sine && (used[v] || used[v + 1]))
+        code += fmt::format("  double {}, {};\n  sincos_of({}, {}, {});\n", vars[v].c_name, vars[v + 1].c_name,
+                            vars[v].angle.front().second, vars[v].c_name, vars[v + 1].c_name);
     return code;
   }
 
@@ -257,6 +299,8 @@ std::string c_header(const std::string& head, const Model& m, const BaseParamete
     while (std::getline(is, line)) h += "/* " + line + " */\n";
     h += fmt::format("void {}_{}({});\n\n", r, f.name, f.signature());
   }
+  h += fmt::format("/* The sine and cosine the functions above use: within 1 ulp of libm's for |x| <= 100\n"
+                   "   (tested), libm's outside. */\nvoid {}_sincos(double x, double* s, double* c);\n\n", r);
   h += "#ifdef __cplusplus\n}  /* extern \"C\" */\n#endif\n\n#endif\n";
   return h;
 }
@@ -319,6 +363,7 @@ GeneratedCode emit_code(const Model& m, const BaseParameters& bp, const std::vec
   c += fmt::format("#include \"{}.h\"\n\n#include <cmath>\n\n", r);
   const ConstantNames constants = opt.print == Print::optimized ? robot_constants(m, fns) : ConstantNames{};
   c += constants_block(constants, m.desc.file.substr(m.desc.file.find_last_of('/') + 1));
+  c += sincos_source;
   c += fmt::format("const char* const {}_base_parameter_names[{}] = {{", r, bp.p());
   for (int i = 0; i < bp.p(); ++i) c += fmt::format("{}\"{}\"", i ? ", " : "", bp.names[i]);
   c += "};\n";
@@ -330,6 +375,7 @@ GeneratedCode emit_code(const Model& m, const BaseParameters& bp, const std::vec
     c += BodyPrinter(fns[f], code[f], opt.print, constants).print();
     c += "}\n";
   }
+  c += fmt::format("\nvoid {}_sincos(double x, double* s, double* c) {{ sincos_of(x, *s, *c); }}\n", r);
   gc.files = {{r + ".h", c_header(head, m, bp, fns, r)}, {r + ".cpp", c}, {r + ".hpp", eigen_layer(head, m, bp, fns, r)}};
   return gc;
 }

@@ -134,29 +134,59 @@ constexpr double a11 = 0.08;
 constexpr double d12 = 0.09;
 constexpr double g0 = 9.81;
 }  // namespace
+namespace {
+inline void sincos_of(double x, double& s, double& c) {
+  if (!(x >= -100.0 && x <= 100.0)) {
+    s = std::sin(x);
+    c = std::cos(x);
+    return;
+  }
+  const double k = std::nearbyint(x * 0.63661977236758138);  // 2/pi
+  const double y = x - k * 1.5707963267341256;                 // pi/2: first 33 bits (exact product)
+  const double u = k * 6.077100506303966e-11;                  // the next 33 bits (exact product)
+  const double r0 = y - u, b = r0 - y;
+  const double e = (y - (r0 - b)) - (u + b);                   // y - u = r0 + e exactly
+  const double rl0 = e - k * 2.0222662487959506e-21;           // the next 53 bits
+  const double r = r0 + rl0, rl = rl0 - (r - r0);
+  const double z = r * r, v = z * r;
+  const double ps = 1.0 / 120 + z * (-1.0 / 5040 + z * (1.0 / 362880 + z * (-1.0 / 39916800 +
+                    z * (1.0 / 6227020800.0 + z * (-1.0 / 1307674368000.0 + z * (1.0 / 355687428096000.0))))));
+  const double sr = r - ((z * (0.5 * rl - v * ps) - rl) + v * (1.0 / 6));
+  const double pc = z * (1.0 / 24 + z * (-1.0 / 720 + z * (1.0 / 40320 + z * (-1.0 / 3628800 + z * (1.0 / 479001600 +
+                    z * (-1.0 / 87178291200.0 + z * (1.0 / 20922789888000.0 + z * (-1.0 / 6402373705728000.0))))))));
+  const double hz = 0.5 * z, w = 1.0 - hz;
+  const double cr = w + (((1.0 - w) - hz) + (z * pc - r * rl));
+  switch (static_cast<int>(k) & 3) {
+    case 0: s = sr, c = cr; break;
+    case 1: s = cr, c = -sr; break;
+    case 2: s = -sr, c = -cr; break;
+    default: s = -cr, c = sr; break;
+  }
+}
+}  // namespace
 const char* const chain12_base_parameter_names[72] = {"pi1", "pi2", "pi3", "pi4", "pi5", "pi6", "pi7", "pi8", "pi9", "pi10", "pi11", "pi12", "pi13", "pi14", "pi15", "pi16", "pi17", "pi18", "pi19", "pi20", "pi21", "pi22", "pi23", "pi24", "pi25", "pi26", "pi27", "pi28", "pi29", "pi30", "pi31", "pi32", "pi33", "pi34", "pi35", "pi36", "pi37", "pi38", "pi39", "pi40", "pi41", "pi42", "pi43", "pi44", "pi45", "pi46", "pi47", "pi48", "pi49", "pi50", "pi51", "pi52", "pi53", "pi54", "pi55", "pi56", "pi57", "pi58", "pi59", "pi60", "pi61", "pi62", "pi63", "pi64", "pi65", "pi66", "pi67", "pi68", "pi69", "pi70", "pi71", "pi72"};
 const char* const chain12_standard_parameter_names[120] = {"m1", "mx1", "my1", "mz1", "Ixx1", "Ixy1", "Ixz1", "Iyy1", "Iyz1", "Izz1", "m2", "mx2", "my2", "mz2", "Ixx2", "Ixy2", "Ixz2", "Iyy2", "Iyz2", "Izz2", "m3", "mx3", "my3", "mz3", "Ixx3", "Ixy3", "Ixz3", "Iyy3", "Iyz3", "Izz3", "m4", "mx4", "my4", "mz4", "Ixx4", "Ixy4", "Ixz4", "Iyy4", "Iyz4", "Izz4", "m5", "mx5", "my5", "mz5", "Ixx5", "Ixy5", "Ixz5", "Iyy5", "Iyz5", "Izz5", "m6", "mx6", "my6", "mz6", "Ixx6", "Ixy6", "Ixz6", "Iyy6", "Iyz6", "Izz6", "m7", "mx7", "my7", "mz7", "Ixx7", "Ixy7", "Ixz7", "Iyy7", "Iyz7", "Izz7", "m8", "mx8", "my8", "mz8", "Ixx8", "Ixy8", "Ixz8", "Iyy8", "Iyz8", "Izz8", "m9", "mx9", "my9", "mz9", "Ixx9", "Ixy9", "Ixz9", "Iyy9", "Iyz9", "Izz9", "m10", "mx10", "my10", "mz10", "Ixx10", "Ixy10", "Ixz10", "Iyy10", "Iyz10", "Izz10", "m11", "mx11", "my11", "mz11", "Ixx11", "Ixy11", "Ixz11", "Iyy11", "Iyz11", "Izz11", "m12", "mx12", "my12", "mz12", "Ixx12", "Ixy12", "Ixz12", "Iyy12", "Iyz12", "Izz12"};
 
 // regressor
 void chain12_regressor(const double q[12], const double qd[12], const double sigma[12], const double sigmad[12], double Y[864]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
-  const double s7 = std::sin(q[6]);
-  const double c7 = std::cos(q[6]);
-  const double s8 = std::sin(q[7]);
-  const double c8 = std::cos(q[7]);
-  const double s10 = std::sin(q[9]);
-  const double c10 = std::cos(q[9]);
-  const double s11 = std::sin(q[10]);
-  const double c11 = std::cos(q[10]);
-  const double s12 = std::sin(q[11]);
-  const double c12 = std::cos(q[11]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
+  double s7, c7;
+  sincos_of(q[6], s7, c7);
+  double s8, c8;
+  sincos_of(q[7], s8, c8);
+  double s10, c10;
+  sincos_of(q[9], s10, c10);
+  double s11, c11;
+  sincos_of(q[10], s11, c11);
+  double s12, c12;
+  sincos_of(q[11], s12, c12);
   // angular velocities for qd
   const double wq2_x = qd[0] * s2;
   const double wq2_y = qd[0] * c2;
@@ -1976,24 +2006,24 @@ void chain12_regressor(const double q[12], const double qd[12], const double sig
 
 // regressor_id
 void chain12_regressor_id(const double q[12], const double qd[12], const double qdd[12], double Y[864]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
-  const double s7 = std::sin(q[6]);
-  const double c7 = std::cos(q[6]);
-  const double s8 = std::sin(q[7]);
-  const double c8 = std::cos(q[7]);
-  const double s10 = std::sin(q[9]);
-  const double c10 = std::cos(q[9]);
-  const double s11 = std::sin(q[10]);
-  const double c11 = std::cos(q[10]);
-  const double s12 = std::sin(q[11]);
-  const double c12 = std::cos(q[11]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
+  double s7, c7;
+  sincos_of(q[6], s7, c7);
+  double s8, c8;
+  sincos_of(q[7], s8, c8);
+  double s10, c10;
+  sincos_of(q[9], s10, c10);
+  double s11, c11;
+  sincos_of(q[10], s11, c11);
+  double s12, c12;
+  sincos_of(q[11], s12, c12);
   // angular velocities for qd
   const double w2_x = qd[0] * s2;
   const double w2_y = qd[0] * c2;
@@ -3756,24 +3786,24 @@ void chain12_regressor_id(const double q[12], const double qd[12], const double 
 
 // regressor_std
 void chain12_regressor_std(const double q[12], const double qd[12], const double sigma[12], const double sigmad[12], double Y[1440]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
-  const double s7 = std::sin(q[6]);
-  const double c7 = std::cos(q[6]);
-  const double s8 = std::sin(q[7]);
-  const double c8 = std::cos(q[7]);
-  const double s10 = std::sin(q[9]);
-  const double c10 = std::cos(q[9]);
-  const double s11 = std::sin(q[10]);
-  const double c11 = std::cos(q[10]);
-  const double s12 = std::sin(q[11]);
-  const double c12 = std::cos(q[11]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
+  double s7, c7;
+  sincos_of(q[6], s7, c7);
+  double s8, c8;
+  sincos_of(q[7], s8, c8);
+  double s10, c10;
+  sincos_of(q[9], s10, c10);
+  double s11, c11;
+  sincos_of(q[10], s11, c11);
+  double s12, c12;
+  sincos_of(q[11], s12, c12);
   // angular velocities for qd
   const double wq2_x = qd[0] * s2;
   const double wq2_y = qd[0] * c2;
@@ -6394,24 +6424,24 @@ void chain12_regressor_std(const double q[12], const double qd[12], const double
 
 // inverse_dynamics
 void chain12_inverse_dynamics(const double q[12], const double qd[12], const double qdd[12], const double pi[72], double tau[12]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
-  const double s7 = std::sin(q[6]);
-  const double c7 = std::cos(q[6]);
-  const double s8 = std::sin(q[7]);
-  const double c8 = std::cos(q[7]);
-  const double s10 = std::sin(q[9]);
-  const double c10 = std::cos(q[9]);
-  const double s11 = std::sin(q[10]);
-  const double c11 = std::cos(q[10]);
-  const double s12 = std::sin(q[11]);
-  const double c12 = std::cos(q[11]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
+  double s7, c7;
+  sincos_of(q[6], s7, c7);
+  double s8, c8;
+  sincos_of(q[7], s8, c8);
+  double s10, c10;
+  sincos_of(q[9], s10, c10);
+  double s11, c11;
+  sincos_of(q[10], s11, c11);
+  double s12, c12;
+  sincos_of(q[11], s12, c12);
   // angular velocities
   const double w2_x = qd[0] * s2;
   const double w2_y = qd[0] * c2;
@@ -6758,24 +6788,24 @@ void chain12_inverse_dynamics(const double q[12], const double qd[12], const dou
 
 // regressor_times
 void chain12_regressor_times(const double q[12], const double qd[12], const double sigma[12], const double sigmad[12], const double pi[72], double tau[12]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
-  const double s7 = std::sin(q[6]);
-  const double c7 = std::cos(q[6]);
-  const double s8 = std::sin(q[7]);
-  const double c8 = std::cos(q[7]);
-  const double s10 = std::sin(q[9]);
-  const double c10 = std::cos(q[9]);
-  const double s11 = std::sin(q[10]);
-  const double c11 = std::cos(q[10]);
-  const double s12 = std::sin(q[11]);
-  const double c12 = std::cos(q[11]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
+  double s7, c7;
+  sincos_of(q[6], s7, c7);
+  double s8, c8;
+  sincos_of(q[7], s8, c8);
+  double s10, c10;
+  sincos_of(q[9], s10, c10);
+  double s11, c11;
+  sincos_of(q[10], s11, c11);
+  double s12, c12;
+  sincos_of(q[11], s12, c12);
   // angular velocities
   const double wq2_x = qd[0] * s2;
   const double wq2_y = qd[0] * c2;
@@ -7217,24 +7247,24 @@ void chain12_regressor_times(const double q[12], const double qd[12], const doub
 
 // regressor_transpose_times
 void chain12_regressor_transpose_times(const double q[12], const double qd[12], const double sigma[12], const double sigmad[12], const double v[12], double w[72]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
-  const double s7 = std::sin(q[6]);
-  const double c7 = std::cos(q[6]);
-  const double s8 = std::sin(q[7]);
-  const double c8 = std::cos(q[7]);
-  const double s10 = std::sin(q[9]);
-  const double c10 = std::cos(q[9]);
-  const double s11 = std::sin(q[10]);
-  const double c11 = std::cos(q[10]);
-  const double s12 = std::sin(q[11]);
-  const double c12 = std::cos(q[11]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
+  double s7, c7;
+  sincos_of(q[6], s7, c7);
+  double s8, c8;
+  sincos_of(q[7], s8, c8);
+  double s10, c10;
+  sincos_of(q[9], s10, c10);
+  double s11, c11;
+  sincos_of(q[10], s11, c11);
+  double s12, c12;
+  sincos_of(q[11], s12, c12);
   // angular velocities for qd
   const double wq2_x = qd[0] * s2;
   const double wq2_y = qd[0] * c2;
@@ -7839,24 +7869,24 @@ void chain12_base_parameters(const double theta[120], double pi[72]) {
 
 // mass_matrix
 void chain12_mass_matrix(const double q[12], const double pi[72], double B[144]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
-  const double s7 = std::sin(q[6]);
-  const double c7 = std::cos(q[6]);
-  const double s8 = std::sin(q[7]);
-  const double c8 = std::cos(q[7]);
-  const double s10 = std::sin(q[9]);
-  const double c10 = std::cos(q[9]);
-  const double s11 = std::sin(q[10]);
-  const double c11 = std::cos(q[10]);
-  const double s12 = std::sin(q[11]);
-  const double c12 = std::cos(q[11]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
+  double s7, c7;
+  sincos_of(q[6], s7, c7);
+  double s8, c8;
+  sincos_of(q[7], s8, c8);
+  double s10, c10;
+  sincos_of(q[9], s10, c10);
+  double s11, c11;
+  sincos_of(q[10], s11, c11);
+  double s12, c12;
+  sincos_of(q[11], s12, c12);
   // link 11, backward pass: composite body of links 11..12
   const double t0 = pi[65] * c12;
   const double t1 = pi[66] * s12;
@@ -8521,24 +8551,24 @@ void chain12_mass_matrix(const double q[12], const double pi[72], double B[144])
 
 // coriolis_matrix
 void chain12_coriolis_matrix(const double q[12], const double qd[12], const double pi[72], double C[144]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
-  const double s7 = std::sin(q[6]);
-  const double c7 = std::cos(q[6]);
-  const double s8 = std::sin(q[7]);
-  const double c8 = std::cos(q[7]);
-  const double s10 = std::sin(q[9]);
-  const double c10 = std::cos(q[9]);
-  const double s11 = std::sin(q[10]);
-  const double c11 = std::cos(q[10]);
-  const double s12 = std::sin(q[11]);
-  const double c12 = std::cos(q[11]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
+  double s7, c7;
+  sincos_of(q[6], s7, c7);
+  double s8, c8;
+  sincos_of(q[7], s8, c8);
+  double s10, c10;
+  sincos_of(q[9], s10, c10);
+  double s11, c11;
+  sincos_of(q[10], s11, c11);
+  double s12, c12;
+  sincos_of(q[11], s12, c12);
   // angular velocities for qd
   const double w2_x = qd[0] * s2;
   const double w2_y = qd[0] * c2;
@@ -10994,24 +11024,24 @@ void chain12_coriolis_matrix(const double q[12], const double qd[12], const doub
 
 // gravity
 void chain12_gravity(const double q[12], const double pi[72], double g[12]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
-  const double s7 = std::sin(q[6]);
-  const double c7 = std::cos(q[6]);
-  const double s8 = std::sin(q[7]);
-  const double c8 = std::cos(q[7]);
-  const double s10 = std::sin(q[9]);
-  const double c10 = std::cos(q[9]);
-  const double s11 = std::sin(q[10]);
-  const double c11 = std::cos(q[10]);
-  const double s12 = std::sin(q[11]);
-  const double c12 = std::cos(q[11]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
+  double s7, c7;
+  sincos_of(q[6], s7, c7);
+  double s8, c8;
+  sincos_of(q[7], s8, c8);
+  double s10, c10;
+  sincos_of(q[9], s10, c10);
+  double s11, c11;
+  sincos_of(q[10], s11, c11);
+  double s12, c12;
+  sincos_of(q[11], s12, c12);
   // forward pass: accelerations against gravity
   const double a3_x = (s2 * c3 + c2 * s3) * g0;
   const double a3_z = g0 * (c3 * c2 - s2 * s3);
@@ -11138,24 +11168,24 @@ void chain12_gravity(const double q[12], const double pi[72], double g[12]) {
 
 // position
 void chain12_position(const double q[12], double x[3]) {
-  const double s1 = std::sin(q[0]);
-  const double c1 = std::cos(q[0]);
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
-  const double s7 = std::sin(q[6]);
-  const double c7 = std::cos(q[6]);
-  const double s8 = std::sin(q[7]);
-  const double c8 = std::cos(q[7]);
-  const double s10 = std::sin(q[9]);
-  const double c10 = std::cos(q[9]);
-  const double s11 = std::sin(q[10]);
-  const double c11 = std::cos(q[10]);
+  double s1, c1;
+  sincos_of(q[0], s1, c1);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
+  double s7, c7;
+  sincos_of(q[6], s7, c7);
+  double s8, c8;
+  sincos_of(q[7], s8, c8);
+  double s10, c10;
+  sincos_of(q[9], s10, c10);
+  double s11, c11;
+  sincos_of(q[10], s11, c11);
   // frame 2
   const double t0 = c1 * c2;
   const double o2_x = t0 * a2;
@@ -11266,24 +11296,24 @@ void chain12_position(const double q[12], double x[3]) {
 
 // jacobian
 void chain12_jacobian(const double q[12], double J[36]) {
-  const double s1 = std::sin(q[0]);
-  const double c1 = std::cos(q[0]);
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
-  const double s7 = std::sin(q[6]);
-  const double c7 = std::cos(q[6]);
-  const double s8 = std::sin(q[7]);
-  const double c8 = std::cos(q[7]);
-  const double s10 = std::sin(q[9]);
-  const double c10 = std::cos(q[9]);
-  const double s11 = std::sin(q[10]);
-  const double c11 = std::cos(q[10]);
+  double s1, c1;
+  sincos_of(q[0], s1, c1);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
+  double s7, c7;
+  sincos_of(q[6], s7, c7);
+  double s8, c8;
+  sincos_of(q[7], s8, c8);
+  double s10, c10;
+  sincos_of(q[9], s10, c10);
+  double s11, c11;
+  sincos_of(q[10], s11, c11);
   // frame 2
   const double t0 = c1 * c2;
   const double o2_x = t0 * a2;
@@ -11465,24 +11495,24 @@ void chain12_jacobian(const double q[12], double J[36]) {
 
 // jacobian_dot_times
 void chain12_jacobian_dot_times(const double q[12], const double qd[12], const double v[12], double Jdv[3]) {
-  const double s1 = std::sin(q[0]);
-  const double c1 = std::cos(q[0]);
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
-  const double s7 = std::sin(q[6]);
-  const double c7 = std::cos(q[6]);
-  const double s8 = std::sin(q[7]);
-  const double c8 = std::cos(q[7]);
-  const double s10 = std::sin(q[9]);
-  const double c10 = std::cos(q[9]);
-  const double s11 = std::sin(q[10]);
-  const double c11 = std::cos(q[10]);
+  double s1, c1;
+  sincos_of(q[0], s1, c1);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
+  double s7, c7;
+  sincos_of(q[6], s7, c7);
+  double s8, c8;
+  sincos_of(q[7], s8, c8);
+  double s10, c10;
+  sincos_of(q[9], s10, c10);
+  double s11, c11;
+  sincos_of(q[10], s11, c11);
   // frame 2
   const double t0 = c1 * c2;
   const double o2_x = t0 * a2;
@@ -11730,24 +11760,24 @@ void chain12_jacobian_dot_times(const double q[12], const double qd[12], const d
 
 // geometric_jacobian
 void chain12_geometric_jacobian(const double q[12], double J[72]) {
-  const double s1 = std::sin(q[0]);
-  const double c1 = std::cos(q[0]);
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
-  const double s7 = std::sin(q[6]);
-  const double c7 = std::cos(q[6]);
-  const double s8 = std::sin(q[7]);
-  const double c8 = std::cos(q[7]);
-  const double s10 = std::sin(q[9]);
-  const double c10 = std::cos(q[9]);
-  const double s11 = std::sin(q[10]);
-  const double c11 = std::cos(q[10]);
+  double s1, c1;
+  sincos_of(q[0], s1, c1);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
+  double s7, c7;
+  sincos_of(q[6], s7, c7);
+  double s8, c8;
+  sincos_of(q[7], s8, c8);
+  double s10, c10;
+  sincos_of(q[9], s10, c10);
+  double s11, c11;
+  sincos_of(q[10], s11, c11);
   // frame 2
   const double t0 = c1 * c2;
   const double o2_x = t0 * a2;
@@ -12104,3 +12134,5 @@ void chain12_nominal_standard_parameters(double theta[120]) {
   theta[118] = 0.00013;  // Iyz12
   theta[119] = 0.00064;  // Izz12
 }
+
+void chain12_sincos(double x, double* s, double* c) { sincos_of(x, *s, *c); }

@@ -180,6 +180,10 @@ void chain12_geometric_jacobian(const double q[12], double J[72]);
 /* theta (N): the nominal standard parameters of the robot file's inertial data. */
 void chain12_nominal_standard_parameters(double theta[120]);
 
+/* The sine and cosine the functions above use: within 1 ulp of libm's for |x| <= 100
+   (tested), libm's outside. */
+void chain12_sincos(double x, double* s, double* c);
+
 #ifdef __cplusplus
 }  /* extern "C" */
 #endif

@@ -93,23 +93,53 @@ constexpr double d5 = 0.4;
 constexpr double d7 = 0.126;
 constexpr double g0 = 9.81;
 }  // namespace
+namespace {
+inline void sincos_of(double x, double& s, double& c) {
+  if (!(x >= -100.0 && x <= 100.0)) {
+    s = std::sin(x);
+    c = std::cos(x);
+    return;
+  }
+  const double k = std::nearbyint(x * 0.63661977236758138);  // 2/pi
+  const double y = x - k * 1.5707963267341256;                 // pi/2: first 33 bits (exact product)
+  const double u = k * 6.077100506303966e-11;                  // the next 33 bits (exact product)
+  const double r0 = y - u, b = r0 - y;
+  const double e = (y - (r0 - b)) - (u + b);                   // y - u = r0 + e exactly
+  const double rl0 = e - k * 2.0222662487959506e-21;           // the next 53 bits
+  const double r = r0 + rl0, rl = rl0 - (r - r0);
+  const double z = r * r, v = z * r;
+  const double ps = 1.0 / 120 + z * (-1.0 / 5040 + z * (1.0 / 362880 + z * (-1.0 / 39916800 +
+                    z * (1.0 / 6227020800.0 + z * (-1.0 / 1307674368000.0 + z * (1.0 / 355687428096000.0))))));
+  const double sr = r - ((z * (0.5 * rl - v * ps) - rl) + v * (1.0 / 6));
+  const double pc = z * (1.0 / 24 + z * (-1.0 / 720 + z * (1.0 / 40320 + z * (-1.0 / 3628800 + z * (1.0 / 479001600 +
+                    z * (-1.0 / 87178291200.0 + z * (1.0 / 20922789888000.0 + z * (-1.0 / 6402373705728000.0))))))));
+  const double hz = 0.5 * z, w = 1.0 - hz;
+  const double cr = w + (((1.0 - w) - hz) + (z * pc - r * rl));
+  switch (static_cast<int>(k) & 3) {
+    case 0: s = sr, c = cr; break;
+    case 1: s = cr, c = -sr; break;
+    case 2: s = -sr, c = -cr; break;
+    default: s = -cr, c = sr; break;
+  }
+}
+}  // namespace
 const char* const iiwa_base_parameter_names[43] = {"pi1", "pi2", "pi3", "pi4", "pi5", "pi6", "pi7", "pi8", "pi9", "pi10", "pi11", "pi12", "pi13", "pi14", "pi15", "pi16", "pi17", "pi18", "pi19", "pi20", "pi21", "pi22", "pi23", "pi24", "pi25", "pi26", "pi27", "pi28", "pi29", "pi30", "pi31", "pi32", "pi33", "pi34", "pi35", "pi36", "pi37", "pi38", "pi39", "pi40", "pi41", "pi42", "pi43"};
 const char* const iiwa_standard_parameter_names[70] = {"m1", "mx1", "my1", "mz1", "Ixx1", "Ixy1", "Ixz1", "Iyy1", "Iyz1", "Izz1", "m2", "mx2", "my2", "mz2", "Ixx2", "Ixy2", "Ixz2", "Iyy2", "Iyz2", "Izz2", "m3", "mx3", "my3", "mz3", "Ixx3", "Ixy3", "Ixz3", "Iyy3", "Iyz3", "Izz3", "m4", "mx4", "my4", "mz4", "Ixx4", "Ixy4", "Ixz4", "Iyy4", "Iyz4", "Izz4", "m5", "mx5", "my5", "mz5", "Ixx5", "Ixy5", "Ixz5", "Iyy5", "Iyz5", "Izz5", "m6", "mx6", "my6", "mz6", "Ixx6", "Ixy6", "Ixz6", "Iyy6", "Iyz6", "Izz6", "m7", "mx7", "my7", "mz7", "Ixx7", "Ixy7", "Ixz7", "Iyy7", "Iyz7", "Izz7"};
 
 // regressor
 void iiwa_regressor(const double q[7], const double qd[7], const double sigma[7], const double sigmad[7], double Y[301]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
-  const double s7 = std::sin(q[6]);
-  const double c7 = std::cos(q[6]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
+  double s7, c7;
+  sincos_of(q[6], s7, c7);
   // angular velocities for qd
   const double wq2_x = qd[0] * s2;
   const double wq2_z = qd[0] * c2;
@@ -888,18 +918,18 @@ void iiwa_regressor(const double q[7], const double qd[7], const double sigma[7]
 
 // regressor_id
 void iiwa_regressor_id(const double q[7], const double qd[7], const double qdd[7], double Y[301]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
-  const double s7 = std::sin(q[6]);
-  const double c7 = std::cos(q[6]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
+  double s7, c7;
+  sincos_of(q[6], s7, c7);
   // angular velocities for qd
   const double w2_x = qd[0] * s2;
   const double w2_z = qd[0] * c2;
@@ -1607,18 +1637,18 @@ void iiwa_regressor_id(const double q[7], const double qd[7], const double qdd[7
 
 // regressor_std
 void iiwa_regressor_std(const double q[7], const double qd[7], const double sigma[7], const double sigmad[7], double Y[490]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
-  const double s7 = std::sin(q[6]);
-  const double c7 = std::cos(q[6]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
+  double s7, c7;
+  sincos_of(q[6], s7, c7);
   // angular velocities for qd
   const double wq2_x = qd[0] * s2;
   const double wq2_z = qd[0] * c2;
@@ -2698,18 +2728,18 @@ void iiwa_regressor_std(const double q[7], const double qd[7], const double sigm
 
 // inverse_dynamics
 void iiwa_inverse_dynamics(const double q[7], const double qd[7], const double qdd[7], const double pi[43], double tau[7]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
-  const double s7 = std::sin(q[6]);
-  const double c7 = std::cos(q[6]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
+  double s7, c7;
+  sincos_of(q[6], s7, c7);
   // angular velocities
   const double w2_x = qd[0] * s2;
   const double w2_z = qd[0] * c2;
@@ -2890,18 +2920,18 @@ void iiwa_inverse_dynamics(const double q[7], const double qd[7], const double q
 
 // regressor_times
 void iiwa_regressor_times(const double q[7], const double qd[7], const double sigma[7], const double sigmad[7], const double pi[43], double tau[7]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
-  const double s7 = std::sin(q[6]);
-  const double c7 = std::cos(q[6]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
+  double s7, c7;
+  sincos_of(q[6], s7, c7);
   // angular velocities
   const double wq2_x = qd[0] * s2;
   const double wq2_z = qd[0] * c2;
@@ -3138,18 +3168,18 @@ void iiwa_regressor_times(const double q[7], const double qd[7], const double si
 
 // regressor_transpose_times
 void iiwa_regressor_transpose_times(const double q[7], const double qd[7], const double sigma[7], const double sigmad[7], const double v[7], double w[43]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
-  const double s7 = std::sin(q[6]);
-  const double c7 = std::cos(q[6]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
+  double s7, c7;
+  sincos_of(q[6], s7, c7);
   // angular velocities for qd
   const double wq2_x = qd[0] * s2;
   const double wq2_z = qd[0] * c2;
@@ -3494,18 +3524,18 @@ void iiwa_base_parameters(const double theta[70], double pi[43]) {
 
 // mass_matrix
 void iiwa_mass_matrix(const double q[7], const double pi[43], double B[49]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
-  const double s7 = std::sin(q[6]);
-  const double c7 = std::cos(q[6]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
+  double s7, c7;
+  sincos_of(q[6], s7, c7);
   // link 6, backward pass: composite body of links 6..7
   const double t0 = pi[36] * c7;
   const double t1 = pi[37] * s7;
@@ -3727,18 +3757,18 @@ void iiwa_mass_matrix(const double q[7], const double pi[43], double B[49]) {
 
 // coriolis_matrix
 void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi[43], double C[49]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
-  const double s7 = std::sin(q[6]);
-  const double c7 = std::cos(q[6]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
+  double s7, c7;
+  sincos_of(q[6], s7, c7);
   // angular velocities for qd
   const double w2_x = qd[0] * s2;
   const double w2_z = qd[0] * c2;
@@ -4679,18 +4709,18 @@ void iiwa_coriolis_matrix(const double q[7], const double qd[7], const double pi
 
 // gravity
 void iiwa_gravity(const double q[7], const double pi[43], double g[7]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
-  const double s7 = std::sin(q[6]);
-  const double c7 = std::cos(q[6]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
+  double s7, c7;
+  sincos_of(q[6], s7, c7);
   // forward pass: accelerations against gravity
   const double a3_x = s2 * c3 * g0;
   const double a3_z = g0 * (s2 * s3);
@@ -4751,18 +4781,18 @@ void iiwa_gravity(const double q[7], const double pi[43], double g[7]) {
 
 // position
 void iiwa_position(const double q[7], double x[3]) {
-  const double s1 = std::sin(q[0]);
-  const double c1 = std::cos(q[0]);
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
+  double s1, c1;
+  sincos_of(q[0], s1, c1);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
   // frame 2
   const double R2_xx = c1 * c2;
   const double R2_xz = c1 * s2;
@@ -4806,18 +4836,18 @@ void iiwa_position(const double q[7], double x[3]) {
 
 // jacobian
 void iiwa_jacobian(const double q[7], double J[21]) {
-  const double s1 = std::sin(q[0]);
-  const double c1 = std::cos(q[0]);
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
+  double s1, c1;
+  sincos_of(q[0], s1, c1);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
   // frame 2
   const double R2_xx = c1 * c2;
   const double R2_xz = c1 * s2;
@@ -4914,18 +4944,18 @@ void iiwa_jacobian(const double q[7], double J[21]) {
 
 // jacobian_dot_times
 void iiwa_jacobian_dot_times(const double q[7], const double qd[7], const double v[7], double Jdv[3]) {
-  const double s1 = std::sin(q[0]);
-  const double c1 = std::cos(q[0]);
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
+  double s1, c1;
+  sincos_of(q[0], s1, c1);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
   // frame 2
   const double R2_xx = c1 * c2;
   const double R2_xz = c1 * s2;
@@ -5044,18 +5074,18 @@ void iiwa_jacobian_dot_times(const double q[7], const double qd[7], const double
 
 // geometric_jacobian
 void iiwa_geometric_jacobian(const double q[7], double J[42]) {
-  const double s1 = std::sin(q[0]);
-  const double c1 = std::cos(q[0]);
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
+  double s1, c1;
+  sincos_of(q[0], s1, c1);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
   // frame 2
   const double R2_xx = c1 * c2;
   const double R2_xz = c1 * s2;
@@ -5255,3 +5285,5 @@ void iiwa_nominal_standard_parameters(double theta[70]) {
   theta[68] = 0.0;  // Iyz7
   theta[69] = 0.0005;  // Izz7
 }
+
+void iiwa_sincos(double x, double* s, double* c) { sincos_of(x, *s, *c); }

@@ -146,6 +146,10 @@ void iiwa_geometric_jacobian(const double q[7], double J[42]);
 /* theta (N): the nominal standard parameters of the robot file's inertial data. */
 void iiwa_nominal_standard_parameters(double theta[70]);
 
+/* The sine and cosine the functions above use: within 1 ulp of libm's for |x| <= 100
+   (tested), libm's outside. */
+void iiwa_sincos(double x, double* s, double* c);
+
 #ifdef __cplusplus
 }  /* extern "C" */
 #endif

@@ -84,21 +84,51 @@ constexpr double a3 = 0.0203;
 constexpr double d3 = 0.15005;
 constexpr double g0 = 9.81;
 }  // namespace
+namespace {
+inline void sincos_of(double x, double& s, double& c) {
+  if (!(x >= -100.0 && x <= 100.0)) {
+    s = std::sin(x);
+    c = std::cos(x);
+    return;
+  }
+  const double k = std::nearbyint(x * 0.63661977236758138);  // 2/pi
+  const double y = x - k * 1.5707963267341256;                 // pi/2: first 33 bits (exact product)
+  const double u = k * 6.077100506303966e-11;                  // the next 33 bits (exact product)
+  const double r0 = y - u, b = r0 - y;
+  const double e = (y - (r0 - b)) - (u + b);                   // y - u = r0 + e exactly
+  const double rl0 = e - k * 2.0222662487959506e-21;           // the next 53 bits
+  const double r = r0 + rl0, rl = rl0 - (r - r0);
+  const double z = r * r, v = z * r;
+  const double ps = 1.0 / 120 + z * (-1.0 / 5040 + z * (1.0 / 362880 + z * (-1.0 / 39916800 +
+                    z * (1.0 / 6227020800.0 + z * (-1.0 / 1307674368000.0 + z * (1.0 / 355687428096000.0))))));
+  const double sr = r - ((z * (0.5 * rl - v * ps) - rl) + v * (1.0 / 6));
+  const double pc = z * (1.0 / 24 + z * (-1.0 / 720 + z * (1.0 / 40320 + z * (-1.0 / 3628800 + z * (1.0 / 479001600 +
+                    z * (-1.0 / 87178291200.0 + z * (1.0 / 20922789888000.0 + z * (-1.0 / 6402373705728000.0))))))));
+  const double hz = 0.5 * z, w = 1.0 - hz;
+  const double cr = w + (((1.0 - w) - hz) + (z * pc - r * rl));
+  switch (static_cast<int>(k) & 3) {
+    case 0: s = sr, c = cr; break;
+    case 1: s = cr, c = -sr; break;
+    case 2: s = -sr, c = -cr; break;
+    default: s = -cr, c = sr; break;
+  }
+}
+}  // namespace
 const char* const puma560_base_parameter_names[36] = {"pi1", "pi2", "pi3", "pi4", "pi5", "pi6", "pi7", "pi8", "pi9", "pi10", "pi11", "pi12", "pi13", "pi14", "pi15", "pi16", "pi17", "pi18", "pi19", "pi20", "pi21", "pi22", "pi23", "pi24", "pi25", "pi26", "pi27", "pi28", "pi29", "pi30", "pi31", "pi32", "pi33", "pi34", "pi35", "pi36"};
 const char* const puma560_standard_parameter_names[60] = {"m1", "mx1", "my1", "mz1", "Ixx1", "Ixy1", "Ixz1", "Iyy1", "Iyz1", "Izz1", "m2", "mx2", "my2", "mz2", "Ixx2", "Ixy2", "Ixz2", "Iyy2", "Iyz2", "Izz2", "m3", "mx3", "my3", "mz3", "Ixx3", "Ixy3", "Ixz3", "Iyy3", "Iyz3", "Izz3", "m4", "mx4", "my4", "mz4", "Ixx4", "Ixy4", "Ixz4", "Iyy4", "Iyz4", "Izz4", "m5", "mx5", "my5", "mz5", "Ixx5", "Ixy5", "Ixz5", "Iyy5", "Iyz5", "Izz5", "m6", "mx6", "my6", "mz6", "Ixx6", "Ixy6", "Ixz6", "Iyy6", "Iyz6", "Izz6"};
 
 // regressor
 void puma560_regressor(const double q[6], const double qd[6], const double sigma[6], const double sigmad[6], double Y[216]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
   // angular velocities for qd
   const double wq2_x = qd[0] * s2;
   const double wq2_y = qd[0] * c2;
@@ -655,16 +685,16 @@ void puma560_regressor(const double q[6], const double qd[6], const double sigma
 
 // regressor_id
 void puma560_regressor_id(const double q[6], const double qd[6], const double qdd[6], double Y[216]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
   // angular velocities for qd
   const double w2_x = qd[0] * s2;
   const double w2_y = qd[0] * c2;
@@ -1157,16 +1187,16 @@ void puma560_regressor_id(const double q[6], const double qd[6], const double qd
 
 // regressor_std
 void puma560_regressor_std(const double q[6], const double qd[6], const double sigma[6], const double sigmad[6], double Y[360]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
   // angular velocities for qd
   const double wq2_x = qd[0] * s2;
   const double wq2_y = qd[0] * c2;
@@ -1949,16 +1979,16 @@ void puma560_regressor_std(const double q[6], const double qd[6], const double s
 
 // inverse_dynamics
 void puma560_inverse_dynamics(const double q[6], const double qd[6], const double qdd[6], const double pi[36], double tau[6]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
   // angular velocities
   const double w2_x = qd[0] * s2;
   const double w2_y = qd[0] * c2;
@@ -2117,16 +2147,16 @@ void puma560_inverse_dynamics(const double q[6], const double qd[6], const doubl
 
 // regressor_times
 void puma560_regressor_times(const double q[6], const double qd[6], const double sigma[6], const double sigmad[6], const double pi[36], double tau[6]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
   // angular velocities
   const double wq2_x = qd[0] * s2;
   const double wq2_y = qd[0] * c2;
@@ -2338,16 +2368,16 @@ void puma560_regressor_times(const double q[6], const double qd[6], const double
 
 // regressor_transpose_times
 void puma560_regressor_transpose_times(const double q[6], const double qd[6], const double sigma[6], const double sigmad[6], const double v[6], double w[36]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
   // angular velocities for qd
   const double wq2_x = qd[0] * s2;
   const double wq2_y = qd[0] * c2;
@@ -2644,16 +2674,16 @@ void puma560_base_parameters(const double theta[60], double pi[36]) {
 
 // mass_matrix
 void puma560_mass_matrix(const double q[6], const double pi[36], double B[36]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
   // link 5, backward pass: composite body of links 5..6
   const double t0 = pi[29] * c6;
   const double t1 = pi[30] * s6;
@@ -2842,16 +2872,16 @@ void puma560_mass_matrix(const double q[6], const double pi[36], double B[36]) {
 
 // coriolis_matrix
 void puma560_coriolis_matrix(const double q[6], const double qd[6], const double pi[36], double C[36]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
   // angular velocities for qd
   const double w2_x = qd[0] * s2;
   const double w2_y = qd[0] * c2;
@@ -3509,16 +3539,16 @@ void puma560_coriolis_matrix(const double q[6], const double qd[6], const double
 
 // gravity
 void puma560_gravity(const double q[6], const double pi[36], double g[6]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
   // forward pass: accelerations against gravity
   const double a3_x = (s2 * c3 + c2 * s3) * g0;
   const double a3_z = g0 * (c3 * c2 - s2 * s3);
@@ -3567,12 +3597,12 @@ void puma560_gravity(const double q[6], const double pi[36], double g[6]) {
 
 // position
 void puma560_position(const double q[6], double x[3]) {
-  const double s1 = std::sin(q[0]);
-  const double c1 = std::cos(q[0]);
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
+  double s1, c1;
+  sincos_of(q[0], s1, c1);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
   // frame 2
   const double t0 = c1 * c2;
   const double o2_x = t0 * a2;
@@ -3599,12 +3629,12 @@ void puma560_position(const double q[6], double x[3]) {
 
 // jacobian
 void puma560_jacobian(const double q[6], double J[18]) {
-  const double s1 = std::sin(q[0]);
-  const double c1 = std::cos(q[0]);
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
+  double s1, c1;
+  sincos_of(q[0], s1, c1);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
   // frame 2
   const double t0 = c1 * c2;
   const double o2_x = t0 * a2;
@@ -3657,12 +3687,12 @@ void puma560_jacobian(const double q[6], double J[18]) {
 
 // jacobian_dot_times
 void puma560_jacobian_dot_times(const double q[6], const double qd[6], const double v[6], double Jdv[3]) {
-  const double s1 = std::sin(q[0]);
-  const double c1 = std::cos(q[0]);
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
+  double s1, c1;
+  sincos_of(q[0], s1, c1);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
   // frame 2
   const double t0 = c1 * c2;
   const double o2_x = t0 * a2;
@@ -3722,16 +3752,16 @@ void puma560_jacobian_dot_times(const double q[6], const double qd[6], const dou
 
 // geometric_jacobian
 void puma560_geometric_jacobian(const double q[6], double J[36]) {
-  const double s1 = std::sin(q[0]);
-  const double c1 = std::cos(q[0]);
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
+  double s1, c1;
+  sincos_of(q[0], s1, c1);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
   // frame 2
   const double t0 = c1 * c2;
   const double o2_x = t0 * a2;
@@ -3891,3 +3921,5 @@ void puma560_nominal_standard_parameters(double theta[60]) {
   theta[58] = 0.0;  // Iyz6
   theta[59] = 4e-05;  // Izz6
 }
+
+void puma560_sincos(double x, double* s, double* c) { sincos_of(x, *s, *c); }

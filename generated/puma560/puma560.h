@@ -138,6 +138,10 @@ void puma560_geometric_jacobian(const double q[6], double J[36]);
 /* theta (N): the nominal standard parameters of the robot file's inertial data. */
 void puma560_nominal_standard_parameters(double theta[60]);
 
+/* The sine and cosine the functions above use: within 1 ulp of libm's for |x| <= 100
+   (tested), libm's outside. */
+void puma560_sincos(double x, double* s, double* c);
+
 #ifdef __cplusplus
 }  /* extern "C" */
 #endif

@@ -64,15 +64,45 @@ constexpr double d1 = 0.35;
 constexpr double d4 = 0.05;
 constexpr double g0 = 9.81;
 }  // namespace
+namespace {
+inline void sincos_of(double x, double& s, double& c) {
+  if (!(x >= -100.0 && x <= 100.0)) {
+    s = std::sin(x);
+    c = std::cos(x);
+    return;
+  }
+  const double k = std::nearbyint(x * 0.63661977236758138);  // 2/pi
+  const double y = x - k * 1.5707963267341256;                 // pi/2: first 33 bits (exact product)
+  const double u = k * 6.077100506303966e-11;                  // the next 33 bits (exact product)
+  const double r0 = y - u, b = r0 - y;
+  const double e = (y - (r0 - b)) - (u + b);                   // y - u = r0 + e exactly
+  const double rl0 = e - k * 2.0222662487959506e-21;           // the next 53 bits
+  const double r = r0 + rl0, rl = rl0 - (r - r0);
+  const double z = r * r, v = z * r;
+  const double ps = 1.0 / 120 + z * (-1.0 / 5040 + z * (1.0 / 362880 + z * (-1.0 / 39916800 +
+                    z * (1.0 / 6227020800.0 + z * (-1.0 / 1307674368000.0 + z * (1.0 / 355687428096000.0))))));
+  const double sr = r - ((z * (0.5 * rl - v * ps) - rl) + v * (1.0 / 6));
+  const double pc = z * (1.0 / 24 + z * (-1.0 / 720 + z * (1.0 / 40320 + z * (-1.0 / 3628800 + z * (1.0 / 479001600 +
+                    z * (-1.0 / 87178291200.0 + z * (1.0 / 20922789888000.0 + z * (-1.0 / 6402373705728000.0))))))));
+  const double hz = 0.5 * z, w = 1.0 - hz;
+  const double cr = w + (((1.0 - w) - hz) + (z * pc - r * rl));
+  switch (static_cast<int>(k) & 3) {
+    case 0: s = sr, c = cr; break;
+    case 1: s = cr, c = -sr; break;
+    case 2: s = -sr, c = -cr; break;
+    default: s = -cr, c = sr; break;
+  }
+}
+}  // namespace
 const char* const scara_base_parameter_names[15] = {"pi1", "pi2", "pi3", "pi4", "pi5", "pi6", "pi7", "pi8", "pi9", "pi10", "pi11", "pi12", "pi13", "pi14", "pi15"};
 const char* const scara_standard_parameter_names[47] = {"m1", "mx1", "my1", "mz1", "Ixx1", "Ixy1", "Ixz1", "Iyy1", "Iyz1", "Izz1", "m2", "mx2", "my2", "mz2", "Ixx2", "Ixy2", "Ixz2", "Iyy2", "Iyz2", "Izz2", "m3", "mx3", "my3", "mz3", "Ixx3", "Ixy3", "Ixz3", "Iyy3", "Iyz3", "Izz3", "m4", "mx4", "my4", "mz4", "Ixx4", "Ixy4", "Ixz4", "Iyy4", "Iyz4", "Izz4", "fv1", "fc1", "fv2", "fc2", "fv3", "fc3", "fv4"};
 
 // regressor
 void scara_regressor(const double q[4], const double qd[4], const double sigma[4], const double sigmad[4], double Y[60]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
   // angular velocities for qd
   const double wq2_z = qd[0] + qd[1];
   const double wq4_z = qd[3] - wq2_z;
@@ -175,10 +205,10 @@ void scara_regressor(const double q[4], const double qd[4], const double sigma[4
 
 // regressor_id
 void scara_regressor_id(const double q[4], const double qd[4], const double qdd[4], double Y[60]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
   // angular velocities for qd
   const double w2_z = qd[0] + qd[1];
   const double w4_z = qd[3] - w2_z;
@@ -278,10 +308,10 @@ void scara_regressor_id(const double q[4], const double qd[4], const double qdd[
 
 // regressor_std
 void scara_regressor_std(const double q[4], const double qd[4], const double sigma[4], const double sigmad[4], double Y[188]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
   // angular velocities for qd
   const double wq2_z = qd[0] + qd[1];
   const double wq4_z = qd[3] - wq2_z;
@@ -517,10 +547,10 @@ void scara_regressor_std(const double q[4], const double qd[4], const double sig
 
 // inverse_dynamics
 void scara_inverse_dynamics(const double q[4], const double qd[4], const double qdd[4], const double pi[15], double tau[4]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
   // angular velocities
   const double w2_z = qd[0] + qd[1];
   const double w4_z = qd[3] - w2_z;
@@ -564,10 +594,10 @@ void scara_inverse_dynamics(const double q[4], const double qd[4], const double 
 
 // regressor_times
 void scara_regressor_times(const double q[4], const double qd[4], const double sigma[4], const double sigmad[4], const double pi[15], double tau[4]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
   // angular velocities
   const double wq2_z = qd[0] + qd[1];
   const double wq4_z = qd[3] - wq2_z;
@@ -613,10 +643,10 @@ void scara_regressor_times(const double q[4], const double qd[4], const double s
 
 // regressor_transpose_times
 void scara_regressor_transpose_times(const double q[4], const double qd[4], const double sigma[4], const double sigmad[4], const double v[4], double w[15]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
   // angular velocities for qd
   const double wq2_z = qd[0] + qd[1];
   const double wq4_z = qd[3] - wq2_z;
@@ -700,10 +730,10 @@ void scara_base_parameters(const double theta[47], double pi[15]) {
 
 // mass_matrix
 void scara_mass_matrix(const double q[4], const double pi[15], double B[16]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
   // link 3, backward pass: composite body of links 3..4
   const double Hc3_x = pi[5] * c4 - pi[6] * s4;
   const double Hc3_y = pi[5] * s4 + c4 * pi[6];
@@ -748,10 +778,10 @@ void scara_mass_matrix(const double q[4], const double pi[15], double B[16]) {
 
 // coriolis_matrix
 void scara_coriolis_matrix(const double q[4], const double qd[4], const double pi[15], double C[16]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
   // angular velocities for qd
   const double w2_z = qd[0] + qd[1];
   const double w4_z = qd[3] - w2_z;
@@ -832,10 +862,10 @@ void scara_gravity(const double q[4], const double pi[15], double g[4]) {
 
 // position
 void scara_position(const double q[4], double x[3]) {
-  const double s1 = std::sin(q[0]);
-  const double c1 = std::cos(q[0]);
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
+  double s1, c1;
+  sincos_of(q[0], s1, c1);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
   const double t0 = c2 * 0.25 + a1;
   const double t1 = c1 * t0 - 0.25 * (s1 * s2);
   const double t2 = t0 * s1 + 0.25 * (c1 * s2);
@@ -847,10 +877,10 @@ void scara_position(const double q[4], double x[3]) {
 
 // jacobian
 void scara_jacobian(const double q[4], double J[12]) {
-  const double s1 = std::sin(q[0]);
-  const double c1 = std::cos(q[0]);
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
+  double s1, c1;
+  sincos_of(q[0], s1, c1);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
   // frame 2
   const double t0 = c2 * 0.25 + a1;
   const double o2_x = c1 * t0 - 0.25 * (s1 * s2);
@@ -876,10 +906,10 @@ void scara_jacobian(const double q[4], double J[12]) {
 
 // jacobian_dot_times
 void scara_jacobian_dot_times(const double q[4], const double qd[4], const double v[4], double Jdv[3]) {
-  const double s1 = std::sin(q[0]);
-  const double c1 = std::cos(q[0]);
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
+  double s1, c1;
+  sincos_of(q[0], s1, c1);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
   // frame 2
   const double t0 = c2 * 0.25 + a1;
   const double o2_x = c1 * t0 - 0.25 * (s1 * s2);
@@ -900,10 +930,10 @@ void scara_jacobian_dot_times(const double q[4], const double qd[4], const doubl
 
 // geometric_jacobian
 void scara_geometric_jacobian(const double q[4], double J[24]) {
-  const double s1 = std::sin(q[0]);
-  const double c1 = std::cos(q[0]);
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
+  double s1, c1;
+  sincos_of(q[0], s1, c1);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
   // frame 2
   const double t0 = c2 * 0.25 + a1;
   const double o2_x = c1 * t0 - 0.25 * (s1 * s2);
@@ -996,3 +1026,5 @@ void scara_nominal_standard_parameters(double theta[47]) {
   theta[45] = 6.0;  // fc3
   theta[46] = d4;  // fv4
 }
+
+void scara_sincos(double x, double* s, double* c) { sincos_of(x, *s, *c); }

@@ -118,6 +118,10 @@ void scara_geometric_jacobian(const double q[4], double J[24]);
 /* theta (N): the nominal standard parameters of the robot file's inertial data. */
 void scara_nominal_standard_parameters(double theta[47]);
 
+/* The sine and cosine the functions above use: within 1 ulp of libm's for |x| <= 100
+   (tested), libm's outside. */
+void scara_sincos(double x, double* s, double* c);
+
 #ifdef __cplusplus
 }  /* extern "C" */
 #endif

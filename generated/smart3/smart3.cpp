@@ -79,15 +79,45 @@ constexpr double kr1 = 100.0;
 constexpr double kr3 = 60.0;
 constexpr double g0 = 9.81;
 }  // namespace
+namespace {
+inline void sincos_of(double x, double& s, double& c) {
+  if (!(x >= -100.0 && x <= 100.0)) {
+    s = std::sin(x);
+    c = std::cos(x);
+    return;
+  }
+  const double k = std::nearbyint(x * 0.63661977236758138);  // 2/pi
+  const double y = x - k * 1.5707963267341256;                 // pi/2: first 33 bits (exact product)
+  const double u = k * 6.077100506303966e-11;                  // the next 33 bits (exact product)
+  const double r0 = y - u, b = r0 - y;
+  const double e = (y - (r0 - b)) - (u + b);                   // y - u = r0 + e exactly
+  const double rl0 = e - k * 2.0222662487959506e-21;           // the next 53 bits
+  const double r = r0 + rl0, rl = rl0 - (r - r0);
+  const double z = r * r, v = z * r;
+  const double ps = 1.0 / 120 + z * (-1.0 / 5040 + z * (1.0 / 362880 + z * (-1.0 / 39916800 +
+                    z * (1.0 / 6227020800.0 + z * (-1.0 / 1307674368000.0 + z * (1.0 / 355687428096000.0))))));
+  const double sr = r - ((z * (0.5 * rl - v * ps) - rl) + v * (1.0 / 6));
+  const double pc = z * (1.0 / 24 + z * (-1.0 / 720 + z * (1.0 / 40320 + z * (-1.0 / 3628800 + z * (1.0 / 479001600 +
+                    z * (-1.0 / 87178291200.0 + z * (1.0 / 20922789888000.0 + z * (-1.0 / 6402373705728000.0))))))));
+  const double hz = 0.5 * z, w = 1.0 - hz;
+  const double cr = w + (((1.0 - w) - hz) + (z * pc - r * rl));
+  switch (static_cast<int>(k) & 3) {
+    case 0: s = sr, c = cr; break;
+    case 1: s = cr, c = -sr; break;
+    case 2: s = -sr, c = -cr; break;
+    default: s = -cr, c = sr; break;
+  }
+}
+}  // namespace
 const char* const smart3_base_parameter_names[16] = {"pi1", "pi2", "pi3", "pi4", "pi5", "pi6", "pi7", "pi8", "pi9", "pi10", "pi11", "pi12", "pi13", "pi14", "pi15", "pi16"};
 const char* const smart3_standard_parameter_names[33] = {"m1", "mx1", "my1", "mz1", "Ixx1", "Ixy1", "Ixz1", "Iyy1", "Iyz1", "Izz1", "m2", "mx2", "my2", "mz2", "Ixx2", "Ixy2", "Ixz2", "Iyy2", "Iyz2", "Izz2", "m3", "mx3", "my3", "mz3", "Ixx3", "Ixy3", "Ixz3", "Iyy3", "Iyz3", "Izz3", "Im1", "Im2", "Im3"};
 
 // regressor
 void smart3_regressor(const double q[3], const double qd[3], const double sigma[3], const double sigmad[3], double Y[48]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
   const double t0 = qd[0] * sigma[1] + qd[1] * sigma[0];
   const double t1 = sigmad[0] * c2;
   const double t2 = sigmad[0] + c2 * (s2 * t0 - t1);
@@ -198,10 +228,10 @@ void smart3_regressor(const double q[3], const double qd[3], const double sigma[
 
 // regressor_id
 void smart3_regressor_id(const double q[3], const double qd[3], const double qdd[3], double Y[48]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
   // angular velocities for qd
   const double w2_x = qd[0] * s2;
   const double w2_y = qd[0] * c2;
@@ -324,10 +354,10 @@ void smart3_regressor_id(const double q[3], const double qd[3], const double qdd
 
 // regressor_std
 void smart3_regressor_std(const double q[3], const double qd[3], const double sigma[3], const double sigmad[3], double Y[99]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
   const double t0 = qd[0] * sigma[1] + qd[1] * sigma[0];
   const double t1 = s2 * t0;
   const double t2 = sigmad[0] * c2;
@@ -507,10 +537,10 @@ void smart3_regressor_std(const double q[3], const double qd[3], const double si
 
 // inverse_dynamics
 void smart3_inverse_dynamics(const double q[3], const double qd[3], const double qdd[3], const double pi[16], double tau[3]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
   // angular velocities
   const double w2_x = qd[0] * s2;
   const double w2_y = qd[0] * c2;
@@ -579,10 +609,10 @@ void smart3_inverse_dynamics(const double q[3], const double qd[3], const double
 
 // regressor_times
 void smart3_regressor_times(const double q[3], const double qd[3], const double sigma[3], const double sigmad[3], const double pi[16], double tau[3]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
   const double t0 = c3 * pi[5];
   const double t1 = t0 * 2.0;
   const double t2 = pi[9] * 1.4;
@@ -637,10 +667,10 @@ void smart3_regressor_times(const double q[3], const double qd[3], const double 
 
 // regressor_transpose_times
 void smart3_regressor_transpose_times(const double q[3], const double qd[3], const double sigma[3], const double sigmad[3], const double v[3], double w[16]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
   const double t0 = sigmad[0] * v[0];
   const double t1 = -(v[1] * c2 * g0);
   const double t2 = qd[0] * sigma[1];
@@ -744,10 +774,10 @@ void smart3_base_parameters(const double theta[33], double pi[16]) {
 
 // mass_matrix
 void smart3_mass_matrix(const double q[3], const double pi[16], double B[9]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
   const double t0 = c3 * pi[5];
   const double t1 = s3 * pi[12];
   const double t2 = s3 * pi[10];
@@ -772,10 +802,10 @@ void smart3_mass_matrix(const double q[3], const double pi[16], double B[9]) {
 
 // coriolis_matrix
 void smart3_coriolis_matrix(const double q[3], const double qd[3], const double pi[16], double C[9]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
   const double t0 = c3 * pi[5] * 2.0;
   const double t1 = pi[9] * 1.4;
   const double t2 = pi[12] * s3 * 4.0;
@@ -833,10 +863,10 @@ void smart3_coriolis_matrix(const double q[3], const double qd[3], const double 
 
 // gravity
 void smart3_gravity(const double q[3], const double pi[16], double g[3]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
   // forward pass: accelerations against gravity
   const double a3_x = (s2 * c3 + c2 * s3) * g0;
   const double a3_z = g0 * (c3 * c2 - s2 * s3);
@@ -853,12 +883,12 @@ void smart3_gravity(const double q[3], const double pi[16], double g[3]) {
 
 // position
 void smart3_position(const double q[3], double x[3]) {
-  const double s1 = std::sin(q[0]);
-  const double c1 = std::cos(q[0]);
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
+  double s1, c1;
+  sincos_of(q[0], s1, c1);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
   const double t0 = c3 * a3 + a2;
   const double t1 = c2 * t0 - a3 * (s2 * s3);
   const double t2 = c1 * t1;
@@ -871,12 +901,12 @@ void smart3_position(const double q[3], double x[3]) {
 
 // jacobian
 void smart3_jacobian(const double q[3], double J[9]) {
-  const double s1 = std::sin(q[0]);
-  const double c1 = std::cos(q[0]);
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
+  double s1, c1;
+  sincos_of(q[0], s1, c1);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
   const double t0 = c3 * a3 + a2;
   const double t1 = c2 * t0;
   const double t2 = s2 * s3;
@@ -905,12 +935,12 @@ void smart3_jacobian(const double q[3], double J[9]) {
 
 // jacobian_dot_times
 void smart3_jacobian_dot_times(const double q[3], const double qd[3], const double v[3], double Jdv[3]) {
-  const double s1 = std::sin(q[0]);
-  const double c1 = std::cos(q[0]);
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
+  double s1, c1;
+  sincos_of(q[0], s1, c1);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
   const double t0 = v[1] + v[2];
   const double t1 = qd[0] * v[0];
   const double t2 = qd[1] * t0 + t0 * qd[2] + t1;
@@ -930,12 +960,12 @@ void smart3_jacobian_dot_times(const double q[3], const double qd[3], const doub
 
 // geometric_jacobian
 void smart3_geometric_jacobian(const double q[3], double J[18]) {
-  const double s1 = std::sin(q[0]);
-  const double c1 = std::cos(q[0]);
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s3 = std::sin(q[2]);
-  const double c3 = std::cos(q[2]);
+  double s1, c1;
+  sincos_of(q[0], s1, c1);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s3, c3;
+  sincos_of(q[2], s3, c3);
   const double t0 = c3 * a3 + a2;
   const double t1 = c2 * t0;
   const double t2 = s2 * s3;
@@ -1010,3 +1040,5 @@ void smart3_nominal_standard_parameters(double theta[33]) {
   theta[31] = 0.0005;  // Im2
   theta[32] = 0.0003;  // Im3
 }
+
+void smart3_sincos(double x, double* s, double* c) { sincos_of(x, *s, *c); }

@@ -132,6 +132,10 @@ void smart3_geometric_jacobian(const double q[3], double J[18]);
 /* theta (N): the nominal standard parameters of the robot file's inertial data. */
 void smart3_nominal_standard_parameters(double theta[33]);
 
+/* The sine and cosine the functions above use: within 1 ulp of libm's for |x| <= 100
+   (tested), libm's outside. */
+void smart3_sincos(double x, double* s, double* c);
+
 #ifdef __cplusplus
 }  /* extern "C" */
 #endif

@@ -82,19 +82,49 @@ constexpr double a3 = 0.0203;
 constexpr double d6 = 0.263;
 constexpr double g0 = 9.81;
 }  // namespace
+namespace {
+inline void sincos_of(double x, double& s, double& c) {
+  if (!(x >= -100.0 && x <= 100.0)) {
+    s = std::sin(x);
+    c = std::cos(x);
+    return;
+  }
+  const double k = std::nearbyint(x * 0.63661977236758138);  // 2/pi
+  const double y = x - k * 1.5707963267341256;                 // pi/2: first 33 bits (exact product)
+  const double u = k * 6.077100506303966e-11;                  // the next 33 bits (exact product)
+  const double r0 = y - u, b = r0 - y;
+  const double e = (y - (r0 - b)) - (u + b);                   // y - u = r0 + e exactly
+  const double rl0 = e - k * 2.0222662487959506e-21;           // the next 53 bits
+  const double r = r0 + rl0, rl = rl0 - (r - r0);
+  const double z = r * r, v = z * r;
+  const double ps = 1.0 / 120 + z * (-1.0 / 5040 + z * (1.0 / 362880 + z * (-1.0 / 39916800 +
+                    z * (1.0 / 6227020800.0 + z * (-1.0 / 1307674368000.0 + z * (1.0 / 355687428096000.0))))));
+  const double sr = r - ((z * (0.5 * rl - v * ps) - rl) + v * (1.0 / 6));
+  const double pc = z * (1.0 / 24 + z * (-1.0 / 720 + z * (1.0 / 40320 + z * (-1.0 / 3628800 + z * (1.0 / 479001600 +
+                    z * (-1.0 / 87178291200.0 + z * (1.0 / 20922789888000.0 + z * (-1.0 / 6402373705728000.0))))))));
+  const double hz = 0.5 * z, w = 1.0 - hz;
+  const double cr = w + (((1.0 - w) - hz) + (z * pc - r * rl));
+  switch (static_cast<int>(k) & 3) {
+    case 0: s = sr, c = cr; break;
+    case 1: s = cr, c = -sr; break;
+    case 2: s = -sr, c = -cr; break;
+    default: s = -cr, c = sr; break;
+  }
+}
+}  // namespace
 const char* const stanford_base_parameter_names[33] = {"pi1", "pi2", "pi3", "pi4", "pi5", "pi6", "pi7", "pi8", "pi9", "pi10", "pi11", "pi12", "pi13", "pi14", "pi15", "pi16", "pi17", "pi18", "pi19", "pi20", "pi21", "pi22", "pi23", "pi24", "pi25", "pi26", "pi27", "pi28", "pi29", "pi30", "pi31", "pi32", "pi33"};
 const char* const stanford_standard_parameter_names[60] = {"m1", "mx1", "my1", "mz1", "Ixx1", "Ixy1", "Ixz1", "Iyy1", "Iyz1", "Izz1", "m2", "mx2", "my2", "mz2", "Ixx2", "Ixy2", "Ixz2", "Iyy2", "Iyz2", "Izz2", "m3", "mx3", "my3", "mz3", "Ixx3", "Ixy3", "Ixz3", "Iyy3", "Iyz3", "Izz3", "m4", "mx4", "my4", "mz4", "Ixx4", "Ixy4", "Ixz4", "Iyy4", "Iyz4", "Izz4", "m5", "mx5", "my5", "mz5", "Ixx5", "Ixy5", "Ixz5", "Iyy5", "Iyz5", "Izz5", "m6", "mx6", "my6", "mz6", "Ixx6", "Ixy6", "Ixz6", "Iyy6", "Iyz6", "Izz6"};
 
 // regressor
 void stanford_regressor(const double q[6], const double qd[6], const double sigma[6], const double sigmad[6], double Y[198]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
   // angular velocities for qd
   const double wq2_x = qd[0] * s2;
   const double wq2_z = qd[0] * c2;
@@ -599,14 +629,14 @@ void stanford_regressor(const double q[6], const double qd[6], const double sigm
 
 // regressor_id
 void stanford_regressor_id(const double q[6], const double qd[6], const double qdd[6], double Y[198]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
   // angular velocities for qd
   const double w2_x = qd[0] * s2;
   const double w2_z = qd[0] * c2;
@@ -1061,14 +1091,14 @@ void stanford_regressor_id(const double q[6], const double qd[6], const double q
 
 // regressor_std
 void stanford_regressor_std(const double q[6], const double qd[6], const double sigma[6], const double sigmad[6], double Y[360]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
   // angular velocities for qd
   const double wq2_x = qd[0] * s2;
   const double wq2_z = qd[0] * c2;
@@ -1801,14 +1831,14 @@ void stanford_regressor_std(const double q[6], const double qd[6], const double 
 
 // inverse_dynamics
 void stanford_inverse_dynamics(const double q[6], const double qd[6], const double qdd[6], const double pi[33], double tau[6]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
   // angular velocities
   const double w2_x = qd[0] * s2;
   const double w2_z = qd[0] * c2;
@@ -1954,14 +1984,14 @@ void stanford_inverse_dynamics(const double q[6], const double qd[6], const doub
 
 // regressor_times
 void stanford_regressor_times(const double q[6], const double qd[6], const double sigma[6], const double sigmad[6], const double pi[33], double tau[6]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
   // angular velocities
   const double wq2_x = qd[0] * s2;
   const double wq2_z = qd[0] * c2;
@@ -2151,14 +2181,14 @@ void stanford_regressor_times(const double q[6], const double qd[6], const doubl
 
 // regressor_transpose_times
 void stanford_regressor_transpose_times(const double q[6], const double qd[6], const double sigma[6], const double sigmad[6], const double v[6], double w[33]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
   // angular velocities for qd
   const double wq2_x = qd[0] * s2;
   const double wq2_z = qd[0] * c2;
@@ -2414,14 +2444,14 @@ void stanford_base_parameters(const double theta[60], double pi[33]) {
 
 // mass_matrix
 void stanford_mass_matrix(const double q[6], const double pi[33], double B[36]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
   // link 5, backward pass: composite body of links 5..6
   const double t0 = pi[26] * c6;
   const double t1 = pi[27] * s6;
@@ -2580,14 +2610,14 @@ void stanford_mass_matrix(const double q[6], const double pi[33], double B[36]) 
 
 // coriolis_matrix
 void stanford_coriolis_matrix(const double q[6], const double qd[6], const double pi[33], double C[36]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
   // angular velocities for qd
   const double w2_x = qd[0] * s2;
   const double w2_z = qd[0] * c2;
@@ -3147,14 +3177,14 @@ void stanford_coriolis_matrix(const double q[6], const double qd[6], const doubl
 
 // gravity
 void stanford_gravity(const double q[6], const double pi[33], double g[6]) {
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
-  const double s6 = std::sin(q[5]);
-  const double c6 = std::cos(q[5]);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
+  double s6, c6;
+  sincos_of(q[5], s6, c6);
   // forward pass: accelerations against gravity
   const double a4_x = s2 * s4 * g0;
   const double a4_z = g0 * (s2 * c4);
@@ -3206,14 +3236,14 @@ void stanford_gravity(const double q[6], const double pi[33], double g[6]) {
 
 // position
 void stanford_position(const double q[6], double x[3]) {
-  const double s1 = std::sin(q[0]);
-  const double c1 = std::cos(q[0]);
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
+  double s1, c1;
+  sincos_of(q[0], s1, c1);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
   // frame 2
   const double R2_xx = c1 * c2;
   const double R2_xz = c1 * s2;
@@ -3243,14 +3273,14 @@ void stanford_position(const double q[6], double x[3]) {
 
 // jacobian
 void stanford_jacobian(const double q[6], double J[18]) {
-  const double s1 = std::sin(q[0]);
-  const double c1 = std::cos(q[0]);
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
+  double s1, c1;
+  sincos_of(q[0], s1, c1);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
   // frame 2
   const double R2_xx = c1 * c2;
   const double R2_xz = c1 * s2;
@@ -3318,14 +3348,14 @@ void stanford_jacobian(const double q[6], double J[18]) {
 
 // jacobian_dot_times
 void stanford_jacobian_dot_times(const double q[6], const double qd[6], const double v[6], double Jdv[3]) {
-  const double s1 = std::sin(q[0]);
-  const double c1 = std::cos(q[0]);
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
+  double s1, c1;
+  sincos_of(q[0], s1, c1);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
   // frame 2
   const double R2_xx = c1 * c2;
   const double R2_xz = c1 * s2;
@@ -3406,14 +3436,14 @@ void stanford_jacobian_dot_times(const double q[6], const double qd[6], const do
 
 // geometric_jacobian
 void stanford_geometric_jacobian(const double q[6], double J[36]) {
-  const double s1 = std::sin(q[0]);
-  const double c1 = std::cos(q[0]);
-  const double s2 = std::sin(q[1]);
-  const double c2 = std::cos(q[1]);
-  const double s4 = std::sin(q[3]);
-  const double c4 = std::cos(q[3]);
-  const double s5 = std::sin(q[4]);
-  const double c5 = std::cos(q[4]);
+  double s1, c1;
+  sincos_of(q[0], s1, c1);
+  double s2, c2;
+  sincos_of(q[1], s2, c2);
+  double s4, c4;
+  sincos_of(q[3], s4, c4);
+  double s5, c5;
+  sincos_of(q[4], s5, c5);
   // frame 2
   const double R2_xx = c1 * c2;
   const double R2_xz = c1 * s2;
@@ -3567,3 +3597,5 @@ void stanford_nominal_standard_parameters(double theta[60]) {
   theta[58] = 0.0;  // Iyz6
   theta[59] = 0.0003;  // Izz6
 }
+
+void stanford_sincos(double x, double* s, double* c) { sincos_of(x, *s, *c); }
