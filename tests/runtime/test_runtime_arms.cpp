@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include <map>
+#include <limits>
 #include <random>
 
 #include "case_study.hpp"
@@ -118,7 +119,11 @@ TEST_CASE("redundancy: J sigma = r, N in the null space and dynamically consiste
     const RedundantReference ref = sigma_at(0.0);
     const MatrixXd J = frame.jacobian(q0);
     CHECK((J * ref.sigma - r0).norm() < 1e-10);
-    CHECK((J * ref.null_projector).norm() < 1e-12);
+    // N = 1 - J^+ J up to rounding, which grows with the conditioning of J.
+    const Eigen::JacobiSVD<MatrixXd> svd(J);
+    const double cond = svd.singularValues()(0) / svd.singularValues()(svd.singularValues().size() - 1);
+    INFO("|J N| = " << (J * ref.null_projector).norm() << ", cond(J) = " << cond);
+    CHECK((J * ref.null_projector).norm() < 100 * std::numeric_limits<double>::epsilon() * cond * J.norm());
     // Null-space torques Nᵀτ do not accelerate the task: J W⁻¹ Nᵀ = 0 (W = B(q, π_W)).
     const MatrixXd W = a.mass_matrix(q0, pi_w);
     CHECK((J * W.inverse() * ref.null_projector.transpose()).norm() < 1e-9);
