@@ -125,6 +125,24 @@ void read_trajectory(const Reader& R, const YAML::Node& t, TrajectoryConfig& T) 
   }
 }
 
+void read_identification(const Reader& R, const YAML::Node& d, IdentificationConfig& I) {
+  R.keys(d, {"position_half_range", "velocity", "acceleration", "harmonics", "base_frequency", "samples_per_period",
+             "max_evaluations", "periods", "torque_noise_sigma", "excitation_seed", "noise_seed"},
+         "identification");
+  const std::string k = "identification.";
+  if (d["position_half_range"]) I.position_half_range = R.positive(d["position_half_range"], k + "position_half_range");
+  if (d["velocity"]) I.velocity = R.positive(d["velocity"], k + "velocity");
+  if (d["acceleration"]) I.acceleration = R.positive(d["acceleration"], k + "acceleration");
+  if (d["harmonics"]) I.harmonics = R.count(d["harmonics"], k + "harmonics");
+  if (d["base_frequency"]) I.base_frequency = R.positive(d["base_frequency"], k + "base_frequency");
+  if (d["samples_per_period"]) I.samples_per_period = R.count(d["samples_per_period"], k + "samples_per_period");
+  if (d["max_evaluations"]) I.max_evaluations = R.count(d["max_evaluations"], k + "max_evaluations");
+  if (d["periods"]) I.periods = R.count(d["periods"], k + "periods");
+  if (d["torque_noise_sigma"]) I.torque_noise_sigma = R.non_negative(d["torque_noise_sigma"], k + "torque_noise_sigma");
+  if (d["excitation_seed"]) I.excitation_seed = unsigned(R.count(d["excitation_seed"], k + "excitation_seed"));
+  if (d["noise_seed"]) I.noise_seed = unsigned(R.count(d["noise_seed"], k + "noise_seed"));
+}
+
 void read_rest(const Reader& R, const YAML::Node& root, CaseStudyConfig& c, int n) {
   if (root["sampling_time"]) c.Ts = R.positive(root["sampling_time"], "sampling_time");
   if (root["duration"]) c.duration = R.positive(root["duration"], "duration");
@@ -158,6 +176,9 @@ void read_rest(const Reader& R, const YAML::Node& root, CaseStudyConfig& c, int 
     if (p["gain"]) c.posture.gain = R.non_negative(p["gain"], "posture.gain");
     if (p["damping"]) c.posture.damping = R.non_negative(p["damping"], "posture.damping");
     if (p["target"]) c.posture.target = R.vector(p["target"], n, "posture.target");
+  }
+  if (const auto d = root["identification"]) {
+    read_identification(R, d, c.identification);
   }
   if (const auto m = root["monitor"]) {
     R.keys(m, {"enabled", "observer_gain", "stuck_force", "stuck_time"}, "monitor");
@@ -220,7 +241,7 @@ CaseStudyConfig read_config(const Reader& R, const YAML::Node& root, const std::
   CaseStudyConfig c;
   c.source = file;
   R.keys(root, {"robot", "task", "sampling_time", "duration", "substeps", "gains", "plane", "force_setpoint", "trajectory",
-                "payload", "posture", "initial_branch", "max_condition", "monitor"},
+                "payload", "posture", "initial_branch", "max_condition", "monitor", "identification"},
          "");
   if (root["robot"]) c.robot = robot_name(R, root["robot"], file);
   const RobotModel* model = nullptr;

@@ -45,6 +45,25 @@ struct PostureConfig {  // n > m only (redundancy.hpp)
   std::optional<VectorXd> target;  // q_P; default: the initial configuration
 };
 
+// Case (d): pi_hat(0) identified (identify/) from a simulated excitation run of the arm WITHOUT
+// payload, with the noise of the identification benchmark (tests/identify/noise_floor.hpp: 0.2
+// N m per joint on arms other than 6-DOF ones). Sized to run in about a second.
+struct IdentificationConfig {
+  // Joint limits of the excitation: q0 ± position_half_range (q0 the case's initial
+  // configuration), and the same velocity and acceleration bound on every joint (SMART-3's in
+  // examples/identify/smart3.yaml).
+  double position_half_range = 0.8;  // rad (m)
+  double velocity = 1.5;             // rad/s (m/s)
+  double acceleration = 4.0;         // rad/s² (m/s²)
+  int harmonics = 4;
+  double base_frequency = 0.2;       // Hz: period 5 s
+  int samples_per_period = 100;      // of the design grid
+  int max_evaluations = 1000;        // COBYLA
+  int periods = 2;                   // the log covers this many periods (1 kHz)
+  double torque_noise_sigma = 0.2;   // N m (N), every joint
+  unsigned excitation_seed = 1, noise_seed = 7;
+};
+
 struct CaseStudyConfig {
   // A robot linked into the case study (robot_registry.hpp), by name; in a file also a robot
   // file (e.g. ../../../robots/puma560.yaml) whose name is that of a linked robot.
@@ -67,6 +86,7 @@ struct CaseStudyConfig {
   PayloadConfig payload;
   TrajectoryConfig trajectory;
   PostureConfig posture;
+  IdentificationConfig identification;
   // Supervision (issue 7); the normal is the plane's (its orientation is known, section 6).
   control::MonitorSettings monitor{true, Vector3d(1, 0, 0), 100.0, 60.0, 0.02};
   std::string source = "(built-in)";  // the file it was read from

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "control/task_point.hpp"
+#include "identified_start.hpp"
 
 namespace dynreg::casestudy {
 
@@ -52,7 +53,7 @@ VectorXd initial_configuration(const Manipulator& arm, const CaseStudyConfig& cf
 control::ControllerSettings controller_settings(const CaseStudyConfig& cfg, char id, const VectorXd& q0) {
   control::ControllerSettings cs;
   cs.gains = cfg.gains;
-  cs.gains.adaptation = (id == 'c') ? control::Adaptation::On : control::Adaptation::Off;
+  cs.gains.adaptation = (id == 'c' || id == 'd') ? control::Adaptation::On : control::Adaptation::Off;
   if (cs.gains.adapt()) cs.gains.Gamma = cfg.gamma_diagonal.asDiagonal();
   cs.Ts = cfg.Ts;
   cs.f_commanded = cfg.f_commanded;
@@ -67,21 +68,24 @@ std::string case_description(char id) {
     case 'a': return "(a) no adaptation, payload compensated";
     case 'b': return "(b) no adaptation, payload not compensated";
     case 'c': return "(c) payload not compensated, adaptive law (36)";
+    case 'd': return "(d) as (c), pi_hat(0) identified without payload";
   }
-  throw std::invalid_argument(fmt::format("unknown case '{}': expected a, b or c", id));
+  throw std::invalid_argument(fmt::format("unknown case '{}': expected a, b, c or d", id));
 }
 
 CaseResult run_case(const Manipulator& arm, const CaseStudyConfig& cfg, char id, const RunOptions& opt) {
   CaseResult out;
   out.id = id;
   out.robot = arm.name();
-  out.description = case_description(id);
+  out.description = case_description(id);  // rejects an unknown id before any work
   out.task = cfg.task;
   const CaseParameters P = case_parameters(arm, cfg);
   out.pi_true = P.pi_true;
 
   const VectorXd q0 = initial_configuration(arm, cfg);
-  const VectorXd pi_hat0 = (id == 'a') ? P.pi_true : P.pi_nominal;
+  // π̂(0): the truth with payload in (a), the robot file's π in (b) and (c), identified in (d).
+  out.pi_hat0 = (id == 'a') ? P.pi_true : (id == 'd') ? identify_unloaded(arm, cfg, q0).pi_hat : P.pi_nominal;
+  const VectorXd& pi_hat0 = out.pi_hat0;
   control::ForcePositionController ctrl(control::TaskFrame(arm, cfg.task, q0), make_trajectory(cfg.trajectory),
                                         controller_settings(cfg, id, q0), pi_hat0);
 

@@ -1,6 +1,6 @@
 #pragma once
 // The case study of the paper (section 6) on any generated arm: a compliant plane, an unknown
-// payload on the last link, cases (a), (b), (c). The paper's is the first three joints of a
+// payload on the last link, cases (a), (b), (c), and (d) = (c) started from identified parameters. The paper's is the first three joints of a
 // COMAU SMART-3 6.12R (configs/smart3.yaml); configs/puma560.yaml and iiwa.yaml run the same
 // task with a tool of fixed orientation (m = 6), the iiwa with its redundancy resolved.
 // See docs/casestudy.md for the choices made where the paper is silent or ambiguous.
@@ -31,7 +31,7 @@ control::SegmentChain make_trajectory(const TrajectoryConfig& t);
 // The initial configuration: x_d(0) by inverse kinematics from the seed q_branch.
 VectorXd initial_configuration(const control::Manipulator& arm, const CaseStudyConfig& cfg);
 
-// The controller settings of case 'a', 'b' or 'c' (adaptation and Γ on in (c)); the posture
+// The controller settings of case 'a', 'b', 'c' or 'd' (adaptation and Γ on in (c), (d)); the posture
 // target defaults to q0.
 control::ControllerSettings controller_settings(const CaseStudyConfig& cfg, char id, const VectorXd& q0);
 
@@ -59,11 +59,13 @@ struct CaseResult {
   control::RunResult run;
   Summary summary;
   VectorXd pi_true;
+  VectorXd pi_hat0;  // the controller's starting estimate π̂(0)
   int substeps = 0;
   control::TaskKind task = control::TaskKind::Position;
 };
 
-// Runs case 'a', 'b' or 'c'. `faults` injects sensor faults (tests of issue 7); `plane_x0`
+// Runs case 'a', 'b', 'c' or 'd' ((d): (c) from π̂(0) identified without payload,
+// identified_start.hpp). `faults` injects sensor faults (tests of issue 7); `plane_x0`
 // optionally moves the true plane over time. progress(t, t_final) may be empty.
 struct RunOptions {
   control::SensorFaults faults;

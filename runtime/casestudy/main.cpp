@@ -1,4 +1,4 @@
-// dynreg-casestudy: runs the case study of section 6 of the paper (cases (a), (b), (c)) and
+// dynreg-casestudy: runs the case study of section 6 of the paper (cases (a), (b), (c); (d) = (c) from identified parameters) and
 // writes per-case CSV time histories, Figures 1-4 (PNG and SVG, via gnuplot) and summary.json
 // into the output directory, then prints the summary as a table.
 #include <fmt/format.h>
@@ -17,9 +17,10 @@ namespace {
 
 void usage(std::FILE* to) {
   std::fputs(
-      "usage: dynreg-casestudy [--out DIR] [--case a|b|c|all] [--config FILE] [--substeps N] [--quiet]\n"
+      "usage: dynreg-casestudy [--out DIR] [--case a|b|c|d|all] [--config FILE] [--substeps N] [--quiet]\n"
       "  --out DIR       output directory (default: out)\n"
-      "  --case X        which case of section 6 to run (default: all)\n"
+      "  --case X        which case to run: a, b, c of section 6, d = c started from parameters identified\n"
+      "                  without payload; all = a, b, c, d (default: all)\n"
       "  --config FILE   YAML configuration (default: runtime/casestudy/configs/smart3.yaml, compiled in;\n"
       "                  also puma560.yaml, iiwa.yaml there)\n"
       "  --substeps N    RK4 steps per control period (default from the configuration)\n"
@@ -69,10 +70,10 @@ int main(int argc, char** argv) {
     }
   }
   std::string cases;
-  if (which == "all") cases = "abc";
-  else if (which == "a" || which == "b" || which == "c") cases = which;
+  if (which == "all") cases = "abcd";
+  else if (which == "a" || which == "b" || which == "c" || which == "d") cases = which;
   else {
-    fmt::print(stderr, "dynreg-casestudy: --case must be a, b, c or all, not '{}'\n", which);
+    fmt::print(stderr, "dynreg-casestudy: --case must be a, b, c, d or all, not '{}'\n", which);
     return 2;
   }
 

@@ -7,6 +7,7 @@
 #include <unistd.h>
 #include <fcntl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cerrno>
 #include <cstdlib>
@@ -167,7 +168,10 @@ std::string gnuplot_script(const std::vector<CaseResult>& results, const std::st
   const std::string robot = results.empty() ? std::string() : " (" + results.front().robot + ")";
   const int c_x = 2 + 2 * n, c_z = c_x + 2, c_xd = c_x + 3, c_zd = c_x + 5, c_fx = c_x + 6;
   const int c_err = c_x + 12 + n + p;
-  const char* colors[3] = {"#1f77b4", "#d62728", "#2ca02c"};
+  const char* colors[4] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd"};
+  // Case (d) is drawn in Figs 3 and 4 (z error, parameter error) next to (b) and (c); Figs 1 and
+  // 2 are the paper's (a)-(c), unless (d) is all there is.
+  const bool only_d = std::all_of(results.begin(), results.end(), [](const CaseResult& r) { return r.id == 'd'; });
   std::ostringstream s;
   s << "# Figures 1-4 of the case study (dynreg-casestudy). Run: gnuplot figures.gp\n"
     << "set datafile separator ','\nset grid\nset key top right\n";
@@ -185,10 +189,13 @@ std::string gnuplot_script(const std::vector<CaseResult>& results, const std::st
   for (int f = 0; f < 4; ++f) {
     std::ostringstream plot;
     plot << "plot ";
+    bool first = true;
     for (size_t i = 0; i < results.size(); ++i) {
       const char id = results[i].id;
-      const char* col = colors[(id - 'a') % 3];
-      if (i) plot << ", \\\n     ";
+      if (id == 'd' && f < 2 && !only_d) continue;
+      const char* col = colors[(id - 'a') % 4];
+      if (!first) plot << ", \\\n     ";
+      first = false;
       switch (f) {
         case 0: plot << file(id) << fmt::format(" skip 1 using 1:{} with lines lw 2 lc rgb '{}' title 'case ({})'", c_fx, col, id); break;
         case 1: plot << file(id) << fmt::format(" skip 1 using {}:{} with lines lw 2 lc rgb '{}' title 'case ({})'", c_x, c_z, col, id); break;

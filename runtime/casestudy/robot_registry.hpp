@@ -11,5 +11,8 @@ namespace dynreg::casestudy {
 // Throws std::invalid_argument naming the robots that are available.
 const RobotModel& robot_model(const std::string& name);
 std::vector<std::string> robot_names();
+// θ's names in order (generated <robot>_standard_parameter_names): what identify/ reads the
+// rotor and friction parameters from.
+std::vector<std::string> standard_parameter_names(const std::string& robot);
 
 }  // namespace dynreg::casestudy

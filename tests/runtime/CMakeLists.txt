@@ -19,12 +19,14 @@ target_link_libraries(test_runtime_arms PRIVATE dynreg_oracle dynreg_smart3 dynr
 # usage and configuration errors.
 add_test(NAME runtime/casestudy_cli_case_a
          COMMAND dynreg-casestudy --case a --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
+add_test(NAME runtime/casestudy_cli_case_d
+         COMMAND dynreg-casestudy --case d --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out_d)
 foreach(robot puma560 iiwa)
   add_test(NAME runtime/casestudy_cli_${robot}_case_b
            COMMAND dynreg-casestudy --config ${CMAKE_CURRENT_SOURCE_DIR}/../../runtime/casestudy/configs/${robot}.yaml
                    --case b --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out_${robot})
 endforeach()
-add_test(NAME runtime/casestudy_cli_rejects_unknown_case COMMAND dynreg-casestudy --case d --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/cli_bad)
+add_test(NAME runtime/casestudy_cli_rejects_unknown_case COMMAND dynreg-casestudy --case e --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/cli_bad)
 set_tests_properties(runtime/casestudy_cli_rejects_unknown_case PROPERTIES WILL_FAIL TRUE)
 add_test(NAME runtime/casestudy_cli_rejects_missing_config
          COMMAND dynreg-casestudy --config ${CMAKE_CURRENT_BINARY_DIR}/no_such.yaml --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/cli_bad)

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "case_study.hpp"
+#include "identified_start.hpp"
 #include "robot_registry.hpp"
 #include "outputs.hpp"
 
@@ -223,9 +224,94 @@ TEST_CASE("the other reading of the lapse (from the force switch) keeps the clai
   CHECK(b.summary.z_error_max_sliding_m > 10.0 * c.summary.z_error_max_sliding_m);
 }
 
+// Case (d): (c) started from π̂(0) identified on the arm without payload (identified_start.hpp).
+// The truth is the robot file's θ through the generated base_parameters, independent of the
+// identification; π_true adds the payload.
+namespace {
+Eigen::VectorXd pi_unloaded() { return arm().base_parameters(arm().nominal_standard_parameters()); }
+const casestudy::IdentifiedStart& identified() {
+  static const casestudy::IdentifiedStart s = casestudy::identify_unloaded(
+      arm(), config(), casestudy::initial_configuration(arm(), config()));
+  return s;
+}
+}  // namespace
+
+TEST_CASE("case (d): pi^(0) identified without payload is close to the true unloaded pi", "[runtime][casestudy][identified]") {
+  const Eigen::VectorXd pi = pi_unloaded();
+  const auto& id = identified();
+  const Eigen::VectorXd& pi_hat = result('d').pi_hat0;
+  REQUIRE(pi_hat.size() == pi.size());
+  CHECK(id.excitation_feasible);
+  CHECK((pi_hat - id.pi_hat).norm() == 0.0);  // deterministic: the same seeds give the same estimate
+  const double err = (pi_hat - pi).norm();
+  const double payload = (result('b').pi_true - pi).norm();  // what the payload adds to π
+  INFO("|pi^(0) - pi| = " << err << ", |pi| = " << pi.norm() << ", payload's |pi_true - pi| = " << payload);
+  // Tolerance: every entry within 4 of its own WLS σ (the identification benchmark's claim), and
+  // the whole error below 0.2 % of |π| and below 0.5 % of what the payload adds (measured 0.035 %
+  // and 0.056 %).
+  for (Eigen::Index i = 0; i < pi.size(); ++i) {
+    INFO("pi" << i + 1 << ": " << pi_hat(i) << " vs " << pi(i) << ", sigma " << id.std_dev(i));
+    CHECK(std::abs(pi_hat(i) - pi(i)) <= 4.0 * id.std_dev(i));
+  }
+  CHECK(err < 0.002 * pi.norm());
+  CHECK(err < 0.005 * payload);
+  CHECK(err > 0.0);  // it was identified from noisy data, not copied from the robot file
+}
+
+TEST_CASE("case (d): parameter error starts near (c)'s payload-only error and stays bounded (Fig. 4)",
+          "[runtime][casestudy][identified][claim]") {
+  const auto &c = result('c').summary, &d = result('d').summary;
+  const auto& r = result('d');
+  INFO("param error: c " << c.param_error_norm_initial << " -> " << c.param_error_norm_final << ", d "
+                         << d.param_error_norm_initial << " -> " << d.param_error_norm_final << " (max " << d.param_error_norm_max << ")");
+  CHECK(r.run.status == RunStatus::Completed);
+  // Triangle inequality: |‖π̂(0) − π_true‖ − ‖π − π_true‖| ≤ ‖π̂(0) − π‖.
+  CHECK(std::abs(d.param_error_norm_initial - c.param_error_norm_initial) <= (r.pi_hat0 - pi_unloaded()).norm() * (1 + 1e-9));
+  CHECK(d.param_error_norm_initial == Approx(c.param_error_norm_initial).epsilon(0.005));  // within 0.5 %
+  CHECK(d.param_error_norm_max <= 1.5 * d.param_error_norm_initial);
+  CHECK(d.param_error_norm_final < d.param_error_norm_initial);
+  double V1 = 0;  // the Lyapunov bound of (c) holds for (d) too
+  for (const auto& smp : r.run.samples)
+    if (smp.step.t >= kApproachEnd - 1e-9) {
+      V1 = smp.lyapunov.V;
+      break;
+    }
+  const double bound = std::sqrt(2.0 * V1 * (1.0 + 1e-6) * config().gamma_diagonal.maxCoeff());
+  for (const auto& smp : r.run.samples)
+    if (smp.step.t >= kApproachEnd) REQUIRE(smp.param_error_norm <= bound);
+}
+
+TEST_CASE("case (d): z error in sliding well below (b)'s, and it recovers like (c) (Fig. 3)", "[runtime][casestudy][identified][claim]") {
+  const auto &a = result('a').summary, &b = result('b').summary, &c = result('c').summary, &d = result('d').summary;
+  INFO("max |z error| in sliding: b " << b.z_error_max_sliding_m << ", c " << c.z_error_max_sliding_m << ", d "
+                                      << d.z_error_max_sliding_m << " m; final: a " << a.z_error_final_m << ", c "
+                                      << c.z_error_final_m << ", d " << d.z_error_final_m);
+  CHECK(b.z_error_max_sliding_m > 10.0 * d.z_error_max_sliding_m);
+  CHECK(std::abs(d.z_error_final_m - a.z_error_final_m) < 1e-5);
+  CHECK(std::abs(d.z_error_final_m) < 0.02 * std::abs(b.z_error_final_m));
+  CHECK(d.force_final_N == Approx(30.0).margin(0.05));
+  REQUIRE(result('d').run.events.size() == 1);
+  CHECK(result('d').run.events[0].kind == MonitorEventKind::ContactSensed);
+}
+
+TEST_CASE("case (d): the identification keys of a configuration are read and checked", "[runtime][casestudy][identified]") {
+  using Catch::Matchers::Contains;
+  const std::string seed = "initial_branch: [0.0, -1.0, 1.8]\n";
+  const auto c = casestudy::load_config_text(seed + "identification: {periods: 3, torque_noise_sigma: 0.1, excitation_seed: 5}\n", "x.yaml");
+  CHECK(c.identification.periods == 3);
+  CHECK(c.identification.torque_noise_sigma == 0.1);
+  CHECK(c.identification.excitation_seed == 5u);
+  CHECK(c.identification.harmonics == casestudy::IdentificationConfig().harmonics);  // the rest: defaults
+  CHECK_THROWS_WITH(casestudy::load_config_text(seed + "identification: {periods: 0}\n", "x.yaml"),
+                    Contains("x.yaml:2:27: identification.periods: expected a positive integer"));
+  CHECK_THROWS_WITH(casestudy::load_config_text(seed + "identification: {noise: 1}\n", "x.yaml"),
+                    Contains("identification.noise: unknown key"));
+  CHECK_THROWS_WITH(casestudy::run_case(arm(), config(), 'e'), Contains("expected a, b, c or d"));
+}
+
 TEST_CASE("outputs: CSV columns, summary.json and figures, and nothing left by a failed write", "[runtime][casestudy][outputs]") {
   namespace fs = std::filesystem;
-  const std::vector<CaseResult> all = {result('a'), result('b'), result('c')};
+  const std::vector<CaseResult> all = {result('a'), result('b'), result('c'), result('d')};
   std::ostringstream csv;
   casestudy::write_csv(csv, all[0]);
   const std::string text = csv.str();
@@ -236,11 +322,18 @@ TEST_CASE("outputs: CSV columns, summary.json and figures, and nothing left by a
   CHECK(std::count(text.begin(), text.end(), '\n') == long(all[0].run.samples.size()) + 1);
 
   const std::string json = casestudy::summary_json(all, config());
-  for (const char* key : {"\"cases\"", "\"a\"", "\"b\"", "\"c\"", "\"contact_time_s\"", "\"force_peak_N\"", "\"force_final_N\"",
+  for (const char* key : {"\"cases\"", "\"a\"", "\"b\"", "\"c\"", "\"d\"", "\"contact_time_s\"", "\"force_peak_N\"", "\"force_final_N\"",
                           "\"force_rms_error_sliding_N\"", "\"z_error_max_sliding_m\"", "\"z_error_final_m\"",
                           "\"param_error_norm_initial\"", "\"param_error_norm_max\"", "\"param_error_norm_final\"",
                           "\"wall_time_s\""})
     CHECK_THAT(json, Catch::Matchers::Contains(key));
+
+  // Case (d) is drawn in Figs 3 and 4 only: two figures, PNG and SVG each.
+  const std::string gp = casestudy::gnuplot_script(all, ".");
+  size_t d_curves = 0;
+  for (size_t at = gp.find("title 'case (d)'"); at != std::string::npos; at = gp.find("title 'case (d)'", at + 1)) ++d_curves;
+  CHECK(d_curves == 4);
+  CHECK(gp.find("title 'case (d)'") > gp.find("fig3_z_error"));
 
   const fs::path base = fs::temp_directory_path() / fs::path("dynreg_runtime_outputs_" + std::to_string(::getpid()));
   fs::remove_all(base);
