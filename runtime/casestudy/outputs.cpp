@@ -194,13 +194,14 @@ std::string gnuplot_script(const std::vector<CaseResult>& results, const std::st
       const char id = results[i].id;
       if (id == 'd' && f < 2 && !only_d) continue;
       const char* col = colors[(id - 'a') % 4];
+      const char* dash = id == 'd' ? " dt 2" : "";  // (d) lies close to (c): dashed over it
       if (!first) plot << ", \\\n     ";
       first = false;
       switch (f) {
-        case 0: plot << file(id) << fmt::format(" skip 1 using 1:{} with lines lw 2 lc rgb '{}' title 'case ({})'", c_fx, col, id); break;
-        case 1: plot << file(id) << fmt::format(" skip 1 using {}:{} with lines lw 2 lc rgb '{}' title 'case ({})'", c_x, c_z, col, id); break;
-        case 2: plot << file(id) << fmt::format(" skip 1 using 1:(${}-${}) with lines lw 2 lc rgb '{}' title 'case ({})'", c_z, c_zd, col, id); break;
-        case 3: plot << file(id) << fmt::format(" skip 1 using 1:{} with lines lw 2 lc rgb '{}' title 'case ({})'", c_err, col, id); break;
+        case 0: plot << file(id) << fmt::format(" skip 1 using 1:{} with lines lw 2{} lc rgb '{}' title 'case ({})'", c_fx, dash, col, id); break;
+        case 1: plot << file(id) << fmt::format(" skip 1 using {}:{} with lines lw 2{} lc rgb '{}' title 'case ({})'", c_x, c_z, dash, col, id); break;
+        case 2: plot << file(id) << fmt::format(" skip 1 using 1:(${}-${}) with lines lw 2{} lc rgb '{}' title 'case ({})'", c_z, c_zd, dash, col, id); break;
+        case 3: plot << file(id) << fmt::format(" skip 1 using 1:{} with lines lw 2{} lc rgb '{}' title 'case ({})'", c_err, dash, col, id); break;
       }
     }
     if (f == 1 && !results.empty()) {
