@@ -51,7 +51,7 @@ struct PostureConfig {  // n > m only (redundancy.hpp)
 struct IdentificationConfig {
   // Joint limits of the excitation: q0 ± position_half_range (q0 the case's initial
   // configuration), and the same velocity and acceleration bound on every joint (SMART-3's in
-  // examples/identify/smart3.yaml).
+  // examples/identify/smart3.yaml for joints 1 and 2).
   double position_half_range = 0.8;  // rad (m)
   double velocity = 1.5;             // rad/s (m/s)
   double acceleration = 4.0;         // rad/s² (m/s²)
