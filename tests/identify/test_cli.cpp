@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <unistd.h>
 #include <map>
 #include <set>
 #include <sstream>
@@ -34,7 +35,9 @@ struct Run {
 Run run_dynreg(const std::string& args, const fs::path& dir) {
   const fs::path scratch = fs::path(DYNREG_TEST_SCRATCH);
   fs::create_directories(scratch);
-  const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
+  // One pair of files per process: ctest runs this binary's test cases in parallel.
+  const std::string tag = std::to_string(::getpid());
+  const fs::path out = scratch / ("stdout." + tag + ".txt"), err = scratch / ("stderr." + tag + ".txt");
   const std::string cmd = "cd '" + dir.string() + "' && XDG_CACHE_HOME='" + DYNREG_TEST_CACHE + "' '" DYNREG_EXE "' " + args + " > '" +
                           out.string() + "' 2> '" + err.string() + "'";
   const int status = std::system(cmd.c_str());
