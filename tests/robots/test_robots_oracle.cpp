@@ -254,3 +254,41 @@ TEST_CASE("nominal standard parameters are physically plausible and drive sane t
     }
   }
 }
+
+TEST_CASE("every shipped robot: B symmetric positive definite, Bdot - 2C skew-symmetric", "[robots][properties]") {
+  for (const auto& r : shipped_robots()) {
+    INFO(r.name);
+    const int n = r.n();
+    std::mt19937_64 rng(4711);
+    double worst_sym = 0, worst_skew = 0;
+    for (int k = 0; k < kStates; ++k) {
+      const Vec pi = base_of(r, random_theta(r, rng, true, false));
+      const State s = random_state(r, rng);
+      const Vec B = mass(r, s.q, pi), C = coriolis(r, s.q, s.qd, pi);
+      const double scale = max_abs(B);
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) worst_sym = std::max(worst_sym, std::abs(B[i * n + j] - B[j * n + i]) / scale);
+      Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> Bm(B.data(), n, n);
+      CHECK(Eigen::LLT<Eigen::MatrixXd>(Bm).info() == Eigen::Success);
+      // Bdot along qd by a 4th-order central difference of the generated B (an independent path:
+      // C comes from the symmetrized Newton-Euler pass, B from composite rigid bodies).
+      const double h = 1e-4;
+      auto B_at = [&](double t) {
+        Vec q(n);
+        for (int i = 0; i < n; ++i) q[i] = s.q[i] + t * s.qd[i];
+        return mass(r, q, pi);
+      };
+      const Vec b1 = B_at(h), b_1 = B_at(-h), b2 = B_at(2 * h), b_2 = B_at(-2 * h);
+      const double cs = max_abs(C) + scale;
+      auto N = [&](int a, int b) {
+        const int e = a * n + b;
+        return (8 * (b1[e] - b_1[e]) - (b2[e] - b_2[e])) / (12 * h) - 2 * C[e];
+      };
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) worst_skew = std::max(worst_skew, std::abs(N(i, j) + N(j, i)) / cs);
+    }
+    UNSCOPED_INFO(r.name << ": asymmetry of B " << worst_sym << ", |(Bdot - 2C) + (Bdot - 2C)^T| " << worst_skew);
+    CHECK(worst_sym <= 1e-14);
+    CHECK(worst_skew <= 1e-8);
+  }
+}
