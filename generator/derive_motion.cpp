@@ -101,6 +101,18 @@ std::vector<LinkMotion> forward_motion(const Model& m, ProgramBuilder& P, const 
   return out;
 }
 
+std::vector<LinkMotion> forward_pass(const Model& m, ProgramBuilder& P, const Rates& r) {
+  P.block("angular velocities for qd");
+  std::vector<V3> wu = angular_velocities(m, P, r.u, r.same() ? "w" : "wq");
+  std::vector<V3> ww = wu;
+  if (!r.same()) {
+    P.block("angular velocities for sigma");
+    ww = angular_velocities(m, P, r.w, "ws");
+  }
+  P.block("forward pass: angular and linear accelerations of every link");
+  return forward_motion(m, P, r, wu, ww);
+}
+
 void wrench_regressor(const Rates& r, const LinkMotion& lm, int p, V3& f, V3& n) {
   f = zero3();
   n = zero3();

@@ -62,6 +62,10 @@ struct LinkMotion {
 std::vector<LinkMotion> forward_motion(const Model& m, ProgramBuilder& P, const Rates& r, const std::vector<V3>& wu,
                                        const std::vector<V3>& ww);
 
+// The whole forward pass of `r`: angular velocities for u (and for w when it differs), then
+// forward_motion, each under its block comment.
+std::vector<LinkMotion> forward_pass(const Model& m, ProgramBuilder& P, const Rates& r);
+
 // (Q(u, w) + Q(w, u)) / 2 for a term Q given as a function of (u-side, w-side) angular
 // velocities; Q(u, u) when the pass has w = u.
 template <class F>

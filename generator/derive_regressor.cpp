@@ -13,19 +13,6 @@ namespace {
 
 std::vector<ex> as_ex(const std::vector<GiNaC::realsymbol>& s) { return std::vector<ex>(s.begin(), s.end()); }
 
-// Forward pass of a regressor: the angular velocities for u (and w) and every link's motion.
-std::vector<LinkMotion> regressor_forward(const Model& m, ProgramBuilder& P, const Rates& r) {
-  P.block("angular velocities for qd");
-  std::vector<V3> wu = angular_velocities(m, P, r.u, r.same() ? "w" : "wq");
-  std::vector<V3> ww = wu;
-  if (!r.same()) {
-    P.block("angular velocities for sigma");
-    ww = angular_velocities(m, P, r.w, "ws");
-  }
-  P.block("forward pass: angular and linear accelerations of every link");
-  return forward_motion(m, P, r, wu, ww);
-}
-
 // The unit motion of every joint i <= k seen from link k: the angular velocity and the velocity of
 // link k's reference point, frame-k axes, when joint i moves at unit rate (the columns of link
 // k's body Jacobian). By virtual power the generalized force of joint i from a wrench (f, n)
@@ -94,7 +81,7 @@ std::vector<ex> column(const Model& m, const Rates& r, const std::vector<LinkMot
 
 Program regressor_program(const Model& m, const Rates& r) {
   ProgramBuilder P([&](const ex& e) { return m.canon(e); });
-  std::vector<LinkMotion> lm = regressor_forward(m, P, r);
+  std::vector<LinkMotion> lm = forward_pass(m, P, r);
   const std::vector<std::vector<Twist>> S = joint_twists(m, P);
   const int n = m.n, N = m.N();
   std::vector<std::vector<ex>> Y(N);
@@ -111,7 +98,7 @@ Program regressor_program(const Model& m, const Rates& r) {
 // column is a dot product with the velocities of one forward pass; there is no backward pass.
 Program transpose_program(const Model& m, const Rates& r, const std::vector<GiNaC::realsymbol>& v) {
   ProgramBuilder P([&](const ex& e) { return m.canon(e); });
-  std::vector<LinkMotion> lm = regressor_forward(m, P, r);
+  std::vector<LinkMotion> lm = forward_pass(m, P, r);
   const int n = m.n, N = m.N();
   P.block("velocities of every link for joint rates v");
   std::vector<V3> Om(n), Vref(n);

@@ -81,18 +81,9 @@ std::vector<ex> friction_torques(const Model& m, const Rates& r) {
   return t;
 }
 
-std::vector<ex> pass(const Model& m, ProgramBuilder& P, const Rates& r) {
-  P.block("angular velocities");
-  std::vector<V3> wu = angular_velocities(m, P, r.u, r.same() ? "w" : "wq");
-  std::vector<V3> ww = r.same() ? wu : angular_velocities(m, P, r.w, "ws");
-  P.block("forward pass");
-  std::vector<LinkMotion> lm = forward_motion(m, P, r, wu, ww);
-  return backward(m, P, r, lm);
-}
-
 Program torque_program(const Model& m, const Rates& r, const std::string& out) {
   ProgramBuilder P([&](const ex& e) { return m.canon(e); });
-  std::vector<ex> tau = pass(m, P, r), fr = friction_torques(m, r);
+  std::vector<ex> tau = backward(m, P, r, forward_pass(m, P, r)), fr = friction_torques(m, r);
   for (int i = 0; i < m.n; ++i) P.output(fmt::format("{}[{}]", out, i), tau[i] + fr[i], fmt::format("joint {}", i + 1));
   return P.take();
 }

@@ -6442,7 +6442,7 @@ void chain12_inverse_dynamics(const double q[12], const double qd[12], const dou
   sincos_of(q[10], s11, c11);
   double s12, c12;
   sincos_of(q[11], s12, c12);
-  // angular velocities
+  // angular velocities for qd
   const double w2_x = qd[0] * s2;
   const double w2_y = qd[0] * c2;
   const double w3_x = w2_y * s3 + w2_x * c3;
@@ -6477,7 +6477,7 @@ void chain12_inverse_dynamics(const double q[12], const double qd[12], const dou
   const double w12_x = t7 - t6;
   const double w12_y = w11_x * s12 + w11_y * c12;
   const double w12_z = w11_z + qd[11];
-  // forward pass
+  // forward pass: angular and linear accelerations of every link
   const double t8 = qd[0] * qd[1];
   const double dw2_x = c2 * t8 + s2 * qdd[0];
   const double dw2_y = c2 * qdd[0] - s2 * t8;
@@ -6806,7 +6806,7 @@ void chain12_regressor_times(const double q[12], const double qd[12], const doub
   sincos_of(q[10], s11, c11);
   double s12, c12;
   sincos_of(q[11], s12, c12);
-  // angular velocities
+  // angular velocities for qd
   const double wq2_x = qd[0] * s2;
   const double wq2_y = qd[0] * c2;
   const double wq3_x = wq2_y * s3 + wq2_x * c3;
@@ -6833,6 +6833,7 @@ void chain12_regressor_times(const double q[12], const double qd[12], const doub
   const double wq12_x = wq11_x * c12 - wq11_y * s12;
   const double wq12_y = wq11_x * s12 + wq11_y * c12;
   const double wq12_z = wq11_z + qd[11];
+  // angular velocities for sigma
   const double ws2_x = s2 * sigma[0];
   const double ws2_y = c2 * sigma[0];
   const double ws3_x = s3 * ws2_y + c3 * ws2_x;
@@ -6859,7 +6860,7 @@ void chain12_regressor_times(const double q[12], const double qd[12], const doub
   const double ws12_x = c12 * ws11_x - s12 * ws11_y;
   const double ws12_y = s12 * ws11_x + c12 * ws11_y;
   const double ws12_z = ws11_z + sigma[11];
-  // forward pass
+  // forward pass: angular and linear accelerations of every link
   const double t0 = (qd[0] * sigma[1] + qd[1] * sigma[0]) * 0.5;
   const double dw2_x = c2 * t0 + s2 * sigmad[0];
   const double dw2_y = c2 * sigmad[0] - s2 * t0;

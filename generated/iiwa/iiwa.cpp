@@ -2740,7 +2740,7 @@ void iiwa_inverse_dynamics(const double q[7], const double qd[7], const double q
   sincos_of(q[5], s6, c6);
   double s7, c7;
   sincos_of(q[6], s7, c7);
-  // angular velocities
+  // angular velocities for qd
   const double w2_x = qd[0] * s2;
   const double w2_z = qd[0] * c2;
   const double t0 = qd[1] * s3;
@@ -2764,7 +2764,7 @@ void iiwa_inverse_dynamics(const double q[7], const double qd[7], const double q
   const double w7_x = t5 - t4;
   const double w7_y = w6_x * s7 + w6_y * c7;
   const double w7_z = w6_z + qd[6];
-  // forward pass
+  // forward pass: angular and linear accelerations of every link
   const double t6 = qd[0] * qd[1];
   const double dw2_x = c2 * t6 + s2 * qdd[0];
   const double dw2_z = c2 * qdd[0] - s2 * t6;
@@ -2932,7 +2932,7 @@ void iiwa_regressor_times(const double q[7], const double qd[7], const double si
   sincos_of(q[5], s6, c6);
   double s7, c7;
   sincos_of(q[6], s7, c7);
-  // angular velocities
+  // angular velocities for qd
   const double wq2_x = qd[0] * s2;
   const double wq2_z = qd[0] * c2;
   const double wq3_x = wq2_x * c3 - qd[1] * s3;
@@ -2950,6 +2950,7 @@ void iiwa_regressor_times(const double q[7], const double qd[7], const double si
   const double wq7_x = wq6_x * c7 - wq6_y * s7;
   const double wq7_y = wq6_x * s7 + wq6_y * c7;
   const double wq7_z = wq6_z + qd[6];
+  // angular velocities for sigma
   const double ws2_x = s2 * sigma[0];
   const double ws2_z = c2 * sigma[0];
   const double ws3_x = c3 * ws2_x - s3 * sigma[1];
@@ -2967,7 +2968,7 @@ void iiwa_regressor_times(const double q[7], const double qd[7], const double si
   const double ws7_x = c7 * ws6_x - s7 * ws6_y;
   const double ws7_y = s7 * ws6_x + c7 * ws6_y;
   const double ws7_z = ws6_z + sigma[6];
-  // forward pass
+  // forward pass: angular and linear accelerations of every link
   const double t0 = (qd[0] * sigma[1] + qd[1] * sigma[0]) * 0.5;
   const double dw2_x = c2 * t0 + s2 * sigmad[0];
   const double dw2_z = c2 * sigmad[0] - s2 * t0;

@@ -1947,7 +1947,7 @@ void puma560_mdh_inverse_dynamics(const double q[6], const double qd[6], const d
   sincos_of(q[4], s5, c5);
   double s6, c6;
   sincos_of(q[5], s6, c6);
-  // angular velocities
+  // angular velocities for qd
   const double w2_x = qd[0] * s2;
   const double w2_y = qd[0] * c2;
   const double w3_x = w2_y * s3 + w2_x * c3;
@@ -1966,7 +1966,7 @@ void puma560_mdh_inverse_dynamics(const double q[6], const double qd[6], const d
   const double w6_x = t3 - t2;
   const double w6_y = w5_x * s6 + w5_z * c6;
   const double w6_z = w5_y + qd[5];
-  // forward pass
+  // forward pass: angular and linear accelerations of every link
   const double t4 = qd[0] * qd[1];
   const double dw2_x = c2 * t4 + s2 * qdd[0];
   const double dw2_y = c2 * qdd[0] - s2 * t4;
@@ -2117,7 +2117,7 @@ void puma560_mdh_regressor_times(const double q[6], const double qd[6], const do
   sincos_of(q[4], s5, c5);
   double s6, c6;
   sincos_of(q[5], s6, c6);
-  // angular velocities
+  // angular velocities for qd
   const double wq2_x = qd[0] * s2;
   const double wq2_y = qd[0] * c2;
   const double wq3_x = wq2_y * s3 + wq2_x * c3;
@@ -2132,6 +2132,7 @@ void puma560_mdh_regressor_times(const double q[6], const double qd[6], const do
   const double wq6_x = wq5_x * c6 - wq5_z * s6;
   const double wq6_y = wq5_x * s6 + wq5_z * c6;
   const double wq6_z = wq5_y + qd[5];
+  // angular velocities for sigma
   const double ws2_x = s2 * sigma[0];
   const double ws2_y = c2 * sigma[0];
   const double ws3_x = s3 * ws2_y + c3 * ws2_x;
@@ -2146,7 +2147,7 @@ void puma560_mdh_regressor_times(const double q[6], const double qd[6], const do
   const double ws6_x = c6 * ws5_x - s6 * ws5_z;
   const double ws6_y = s6 * ws5_x + c6 * ws5_z;
   const double ws6_z = ws5_y + sigma[5];
-  // forward pass
+  // forward pass: angular and linear accelerations of every link
   const double t0 = (qd[0] * sigma[1] + qd[1] * sigma[0]) * 0.5;
   const double dw2_x = c2 * t0 + s2 * sigmad[0];
   const double dw2_y = c2 * sigmad[0] - s2 * t0;

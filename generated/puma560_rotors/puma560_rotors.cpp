@@ -2397,7 +2397,7 @@ void puma560_rotors_inverse_dynamics(const double q[6], const double qd[6], cons
   sincos_of(q[4], s5, c5);
   double s6, c6;
   sincos_of(q[5], s6, c6);
-  // angular velocities
+  // angular velocities for qd
   const double w2_x = qd[0] * s2;
   const double w2_y = qd[0] * c2;
   const double w3_x = w2_y * s3 + w2_x * c3;
@@ -2414,7 +2414,7 @@ void puma560_rotors_inverse_dynamics(const double q[6], const double qd[6], cons
   const double w6_x = t1 - t0;
   const double w6_y = w5_x * s6 + w5_y * c6;
   const double w6_z = w5_z + qd[5];
-  // forward pass
+  // forward pass: angular and linear accelerations of every link
   const double t2 = qd[0] * qd[1];
   const double dw2_x = c2 * t2 + s2 * qdd[0];
   const double dw2_y = c2 * qdd[0] - s2 * t2;
@@ -2575,7 +2575,7 @@ void puma560_rotors_regressor_times(const double q[6], const double qd[6], const
   sincos_of(q[4], s5, c5);
   double s6, c6;
   sincos_of(q[5], s6, c6);
-  // angular velocities
+  // angular velocities for qd
   const double wq2_x = qd[0] * s2;
   const double wq2_y = qd[0] * c2;
   const double wq3_x = wq2_y * s3 + wq2_x * c3;
@@ -2590,6 +2590,7 @@ void puma560_rotors_regressor_times(const double q[6], const double qd[6], const
   const double wq6_x = wq5_x * c6 - wq5_y * s6;
   const double wq6_y = wq5_x * s6 + wq5_y * c6;
   const double wq6_z = wq5_z + qd[5];
+  // angular velocities for sigma
   const double ws2_x = s2 * sigma[0];
   const double ws2_y = c2 * sigma[0];
   const double ws3_x = s3 * ws2_y + c3 * ws2_x;
@@ -2604,7 +2605,7 @@ void puma560_rotors_regressor_times(const double q[6], const double qd[6], const
   const double ws6_x = c6 * ws5_x - s6 * ws5_y;
   const double ws6_y = s6 * ws5_x + c6 * ws5_y;
   const double ws6_z = ws5_z + sigma[5];
-  // forward pass
+  // forward pass: angular and linear accelerations of every link
   const double t0 = (qd[0] * sigma[1] + qd[1] * sigma[0]) * 0.5;
   const double dw2_x = c2 * t0 + s2 * sigmad[0];
   const double dw2_y = c2 * sigmad[0] - s2 * t0;

@@ -551,10 +551,10 @@ void scara_inverse_dynamics(const double q[4], const double qd[4], const double 
   sincos_of(q[1], s2, c2);
   double s4, c4;
   sincos_of(q[3], s4, c4);
-  // angular velocities
+  // angular velocities for qd
   const double w2_z = qd[0] + qd[1];
   const double w4_z = qd[3] - w2_z;
-  // forward pass
+  // forward pass: angular and linear accelerations of every link
   const double a1_x = qd[0] * qd[0] * a1;
   const double dw2_z = qdd[0] + qdd[1];
   const double a2_x = a1 * (qdd[0] * s2) - a1_x * c2 - w2_z * w2_z * 0.25;
@@ -598,12 +598,13 @@ void scara_regressor_times(const double q[4], const double qd[4], const double s
   sincos_of(q[1], s2, c2);
   double s4, c4;
   sincos_of(q[3], s4, c4);
-  // angular velocities
+  // angular velocities for qd
   const double wq2_z = qd[0] + qd[1];
   const double wq4_z = qd[3] - wq2_z;
+  // angular velocities for sigma
   const double ws2_z = sigma[0] + sigma[1];
   const double ws4_z = sigma[3] - ws2_z;
-  // forward pass
+  // forward pass: angular and linear accelerations of every link
   const double a1_x = qd[0] * sigma[0] * a1;
   const double dw2_z = sigmad[0] + sigmad[1];
   const double a2_x = a1 * (sigmad[0] * s2) - a1_x * c2 - wq2_z * ws2_z * 0.25;

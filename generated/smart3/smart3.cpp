@@ -541,7 +541,7 @@ void smart3_inverse_dynamics(const double q[3], const double qd[3], const double
   sincos_of(q[1], s2, c2);
   double s3, c3;
   sincos_of(q[2], s3, c3);
-  // angular velocities
+  // angular velocities for qd
   const double w2_x = qd[0] * s2;
   const double w2_y = qd[0] * c2;
   const double w3_x = w2_y * s3 + w2_x * c3;
@@ -549,7 +549,7 @@ void smart3_inverse_dynamics(const double q[3], const double qd[3], const double
   const double t0 = w2_x * s3;
   const double t1 = w2_y * c3;
   const double w3_z = t1 - t0;
-  // forward pass
+  // forward pass: angular and linear accelerations of every link
   const double t2 = qd[0] * qd[1];
   const double dw2_x = c2 * t2 + s2 * qdd[0];
   const double dw2_y = s2 * t2 - c2 * qdd[0];

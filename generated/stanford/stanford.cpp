@@ -1839,7 +1839,7 @@ void stanford_inverse_dynamics(const double q[6], const double qd[6], const doub
   sincos_of(q[4], s5, c5);
   double s6, c6;
   sincos_of(q[5], s6, c6);
-  // angular velocities
+  // angular velocities for qd
   const double w2_x = qd[0] * s2;
   const double w2_z = qd[0] * c2;
   const double w4_x = qd[1] * c4 + w2_x * s4;
@@ -1855,7 +1855,7 @@ void stanford_inverse_dynamics(const double q[6], const double qd[6], const doub
   const double w6_x = t2 - t3;
   const double w6_y = w5_x * s6 + w5_y * c6;
   const double w6_z = w5_z + qd[5];
-  // forward pass
+  // forward pass: angular and linear accelerations of every link
   const double t4 = qd[0] * qd[1];
   const double dw2_x = c2 * t4 + s2 * qdd[0];
   const double dw2_z = c2 * qdd[0] - s2 * t4;
@@ -1992,7 +1992,7 @@ void stanford_regressor_times(const double q[6], const double qd[6], const doubl
   sincos_of(q[4], s5, c5);
   double s6, c6;
   sincos_of(q[5], s6, c6);
-  // angular velocities
+  // angular velocities for qd
   const double wq2_x = qd[0] * s2;
   const double wq2_z = qd[0] * c2;
   const double wq4_x = qd[1] * c4 + wq2_x * s4;
@@ -2004,6 +2004,7 @@ void stanford_regressor_times(const double q[6], const double qd[6], const doubl
   const double wq6_x = wq5_y * s6 - wq5_x * c6;
   const double wq6_y = wq5_x * s6 + wq5_y * c6;
   const double wq6_z = wq5_z + qd[5];
+  // angular velocities for sigma
   const double ws2_x = s2 * sigma[0];
   const double ws2_z = c2 * sigma[0];
   const double ws4_x = c4 * sigma[1] + s4 * ws2_x;
@@ -2015,7 +2016,7 @@ void stanford_regressor_times(const double q[6], const double qd[6], const doubl
   const double ws6_x = s6 * ws5_y - c6 * ws5_x;
   const double ws6_y = s6 * ws5_x + c6 * ws5_y;
   const double ws6_z = ws5_z + sigma[5];
-  // forward pass
+  // forward pass: angular and linear accelerations of every link
   const double t0 = (qd[0] * sigma[1] + qd[1] * sigma[0]) * 0.5;
   const double dw2_x = c2 * t0 + s2 * sigmad[0];
   const double dw2_z = c2 * sigmad[0] - s2 * t0;
