@@ -14,12 +14,6 @@ using GiNaC::ex;
 
 namespace {
 
-struct Body {
-  ex M;
-  V3 H;
-  Sym3 I;
-};
-
 Sym3 outer_sym(const V3& a, const V3& b) {  // a b^T + b a^T
   return {2 * a[0] * b[0], a[0] * b[1] + a[1] * b[0], a[0] * b[2] + a[2] * b[0],
           2 * a[1] * b[1], a[1] * b[2] + a[2] * b[1], 2 * a[2] * b[2]};
@@ -63,9 +57,7 @@ Body let_body(ProgramBuilder& P, const Body& b, const std::string& id) {
 }
 
 Body own_body(const Model& m, int k) {
-  const auto& th = m.theta;
-  const int b = 10 * k;
-  Body body{th[b], {th[b + 1], th[b + 2], th[b + 3]}, {th[b + 4], th[b + 5], th[b + 6], th[b + 7], th[b + 8], th[b + 9]}};
+  const Body body = link_parameters(m, k);
   const JointTransform& J = m.joints[k];
   if (J.ref_is_origin) return body;
   return shifted(body, zero3() - J.ref);  // from the reference point to o_k

@@ -30,6 +30,12 @@ V3 let3(ProgramBuilder& P, const V3& v, const std::string& name) {
   return {P.let(v[0], name + "_x"), P.let(v[1], name + "_y"), P.let(v[2], name + "_z")};
 }
 
+Body link_parameters(const Model& m, int k) {
+  const auto& th = m.theta;
+  const int b = 10 * k;
+  return Body{th[b], {th[b + 1], th[b + 2], th[b + 3]}, {th[b + 4], th[b + 5], th[b + 6], th[b + 7], th[b + 8], th[b + 9]}};
+}
+
 bool Rates::same() const {
   for (size_t j = 0; j < u.size(); ++j)
     if (!u[j].is_equal(w[j])) return false;

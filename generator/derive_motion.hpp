@@ -34,6 +34,16 @@ V3 let3(ProgramBuilder& P, const V3& v, const std::string& name);  // name_x, na
 using Sym3 = std::array<GiNaC::ex, 6>;
 V3 mul(const Sym3& I, const V3& v);
 
+// A rigid body's inertial parameters: mass M, first moment H and inertia I about some point, in
+// some axes.
+struct Body {
+  GiNaC::ex M;
+  V3 H;
+  Sym3 I;
+};
+// Link k's standard parameters theta[10k .. 10k+9] as symbols (about its reference point).
+Body link_parameters(const Model& m, int k);
+
 // Rates of one forward pass. `w` may be the same as `u` (inverse dynamics).
 struct Rates {
   std::vector<GiNaC::ex> u, w, ud;

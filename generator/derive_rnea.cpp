@@ -16,11 +16,10 @@ namespace {
 // Link k's wrench for its own parameters: f = m a + dw x h + w x (w x h), n = I dw + w x (I w) +
 // h x a, about the reference point (the parameters' point), frame-k axes.
 void link_wrench(const Model& m, const Rates& r, const LinkMotion& lm, int k, V3& f, V3& n) {
-  const auto& th = m.theta;
-  const int b = 10 * k;
-  const ex mass = th[b];
-  const V3 h{th[b + 1], th[b + 2], th[b + 3]};
-  const Sym3 I{th[b + 4], th[b + 5], th[b + 6], th[b + 7], th[b + 8], th[b + 9]};
+  const Body link = link_parameters(m, k);
+  const ex& mass = link.M;
+  const V3& h = link.H;
+  const Sym3& I = link.I;
   f = mass * lm.aref + cross(lm.dw, h) +
       symmetrized(r, lm.wu, lm.ww, [&](const V3& x, const V3& y) { return cross(x, cross(y, h)); });
   n = mul(I, lm.dw) + symmetrized(r, lm.wu, lm.ww, [&](const V3& x, const V3& y) { return cross(x, mul(I, y)); }) +
