@@ -18,5 +18,10 @@ pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
 target_link_libraries(dynreg_generator PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt PRIVATE tinyxml2::tinyxml2 PkgConfig::NETTLE)
 target_compile_definitions(dynreg_generator PUBLIC DYNREG_VERSION="${PROJECT_VERSION}")
 
+# The robot-file side of identification, shared by the CLI and the Python package.
+add_library(dynreg_identify_files STATIC identify_files.cpp)
+target_include_directories(dynreg_identify_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dynreg_identify_files PUBLIC dynreg_generator dynreg_loader dynreg_identify)
+
 add_executable(dynreg main.cpp identify_cli.cpp)
-target_link_libraries(dynreg PRIVATE dynreg_generator dynreg_loader dynreg_identify)
+target_link_libraries(dynreg PRIVATE dynreg_generator dynreg_loader dynreg_identify dynreg_identify_files)

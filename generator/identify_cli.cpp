@@ -1,5 +1,7 @@
 #include "identify_cli.hpp"
 
+#include "identify_files.hpp"
+
 #include "excitation.hpp"
 #include "identification.hpp"
 #include "model.hpp"
@@ -71,28 +73,6 @@ struct Args {
   }
 };
 
-double to_double(const GiNaC::ex& e) { return GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e)).to_double(); }
-
-std::vector<ident::JointLimits> excitation_limits(const gen::RobotDescription& d) {
-  std::vector<ident::JointLimits> out;
-  for (size_t i = 0; i < d.joints.size(); ++i) {
-    const auto& j = d.joints[i];
-    const bool complete = j.limits && j.limits->position_min && j.limits->velocity && j.limits->acceleration;
-    if (!complete)
-      throw gen::InputError(j.pos, "joint " + std::to_string(i + 1) +
-                                       " needs limits for dynreg excite: limits: {position: [min, max], velocity: v, acceleration: a}");
-    out.push_back({*j.limits->position_min, *j.limits->position_max, *j.limits->velocity, *j.limits->acceleration, j.limits->effort});
-  }
-  return out;
-}
-
-Eigen::VectorXd nominal_pi(const RobotModel& r) {
-  Eigen::VectorXd th(r.num_std), pi(r.num_base);
-  r.nominal_standard_parameters(th.data());
-  r.base_parameters(th.data(), pi.data());
-  return pi;
-}
-
 void print_loading(const loader::LoadedRobot& lr) {
   if (lr.compiled_now()) std::fprintf(stderr, "dynreg: compiled %s's generated code into %s\n", lr.model().name, lr.library_path().c_str());
 }
@@ -107,24 +87,21 @@ static int excite(const std::vector<std::string>& a) {
   st.harmonics = args.integer("--harmonics", st.harmonics);
   st.max_evaluations = args.integer("--evaluations", st.max_evaluations);
   st.seed = static_cast<unsigned>(args.integer("--seed", static_cast<int>(st.seed)));
-  if (st.harmonics < 2) throw UsageError("--harmonics must be at least 2 (one harmonic cannot start and end at rest)");
-  const double period = 1 / st.base_frequency;
-  const double duration = args.number("--duration", period);
-  const double periods = duration / period;
-  if (std::abs(periods - std::round(periods)) > 1e-9 * periods)
-    throw UsageError("--duration " + args.get("--duration") + " is not a whole number of periods of the base frequency (1/F = " +
-                     std::to_string(period) + " s): the trajectory would not end at rest");
+  const double duration = args.number("--duration", 1 / st.base_frequency);
+  if (const std::string fault = identify_files::excitation_request_fault(st, duration); !fault.empty()) throw UsageError("--" + fault);
   const double rate = args.number("--rate", st.sample_rate);
   const gen::RobotDescription desc = gen::parse_robot_file(args.robot);
-  const auto limits = excitation_limits(desc);
   const loader::LoadedRobot lr = loader::load_robot(args.robot);
   print_loading(lr);
-  const ident::ExcitationResult res = ident::design_excitation(lr.model(), limits, nominal_pi(lr.model()), st);
-  if (!res.feasible) {
-    std::fprintf(stderr, "dynreg: excite found no trajectory within the limits in %d evaluations; nothing written\n", res.evaluations);
+  std::optional<identify_files::Excitation> ex;
+  try {
+    ex = identify_files::excite(lr, desc, st, duration, rate);
+  } catch (const identify_files::NoExcitation& e) {
+    std::fprintf(stderr, "dynreg: %s; nothing written\n", e.what());
     return 1;
   }
-  const auto samples = ident::sample_trajectory(res.trajectory, duration, 1 / rate);
+  const ident::ExcitationResult& res = ex->design;
+  const auto& samples = ex->samples;
   try {
     ident::write_trajectory(out, samples, 1 / rate);
   } catch (const std::exception& e) {
@@ -168,7 +145,7 @@ static int simulate(const std::vector<std::string>& a) {
   double dt = 0;
   const auto desired = ident::read_trajectory(traj, r.dof, &dt);
   const auto roles = ident::parameter_roles(r, lr.standard_parameter_names());
-  const ident::JointLog log = ident::simulate_tracking(r, roles, nominal_pi(r), desired, dt, st);
+  const ident::JointLog log = ident::simulate_tracking(r, roles, identify_files::nominal_base_parameters(r), desired, dt, st);
   try {
     ident::write_joint_log(out, log);
   } catch (const std::exception& e) {
@@ -178,88 +155,14 @@ static int simulate(const std::vector<std::string>& a) {
   return 0;
 }
 
-namespace {
-
-// Joint torque per unit motor current (gear ratio x torque constant), or empty without drive data.
-std::vector<double> current_gains(const gen::RobotDescription& d) {
-  std::vector<double> g;
-  for (const auto& j : d.joints) {
-    if (!j.drive) return {};
-    const double ratio = j.drive->gear_ratio ? *j.drive->gear_ratio : to_double(j.rotor->gear_ratio);
-    g.push_back(ratio * j.drive->torque_constant);
-  }
-  return g;
-}
-
-// The reference point of each link's inertial parameters in frame-i coordinates (the model's
-// JointTransform::ref, constant by construction).
-std::vector<Eigen::Vector3d> reference_offsets(const gen::RobotDescription& d) {
-  const gen::Model m = gen::build_model(d);
-  std::vector<Eigen::Vector3d> out;
-  for (int i = 0; i < m.n; ++i) {
-    Eigen::Vector3d o;
-    for (int k = 0; k < 3; ++k) {
-      const GiNaC::ex c = GiNaC::evalf(m.joints[i].ref[k]);
-      if (!GiNaC::is_a<GiNaC::numeric>(c)) throw std::runtime_error("the inertial reference point of link " + std::to_string(i + 1) + " is not a number");
-      o[k] = GiNaC::ex_to<GiNaC::numeric>(c).to_double();
-    }
-    out.push_back(o);
-  }
-  return out;
-}
-
-std::string number_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
-YAML::Node flow_list(std::initializer_list<double> v) {
-  YAML::Node n(YAML::NodeType::Sequence);
-  for (double x : v) n.push_back(number_text(x));
-  n.SetStyle(YAML::EmitterStyle::Flow);
-  return n;
-}
-
-// The input robot file with every joint's inertial block, rotor inertia and friction replaced by
-// the consistent estimate.
-std::string identified_robot_file(const std::string& robot_file, const gen::RobotDescription& d, const ident::ParameterRoles& roles,
-                                  const Eigen::VectorXd& theta, const std::string& data_file) {
-  YAML::Node root = YAML::LoadFile(robot_file);
-  const auto offsets = reference_offsets(d);
-  for (size_t i = 0; i < d.joints.size(); ++i) {
-    YAML::Node j = root["joints"][i];
-    const ident::LinkInertial li = ident::link_inertial(theta.data() + 10 * i, offsets[i]);
-    YAML::Node in(YAML::NodeType::Map);
-    in["mass"] = number_text(li.mass);
-    in["com"] = flow_list({li.com[0], li.com[1], li.com[2]});
-    in["inertia"] = flow_list({li.inertia[0], li.inertia[1], li.inertia[2], li.inertia[3], li.inertia[4], li.inertia[5]});
-    in.SetStyle(YAML::EmitterStyle::Flow);
-    j["inertial"] = in;
-  }
-  for (Eigen::Index k = 10 * roles.links; k < theta.size(); ++k) {
-    const size_t kk = static_cast<size_t>(k);
-    if (roles.rotor_joint[kk] >= 0) root["joints"][roles.rotor_joint[kk]]["rotor"]["inertia"] = number_text(theta[k]);
-    if (roles.viscous_joint[kk] >= 0) root["joints"][roles.viscous_joint[kk]]["friction"]["viscous"] = number_text(theta[k]);
-    if (roles.coulomb_joint[kk] >= 0) root["joints"][roles.coulomb_joint[kk]]["friction"]["coulomb"] = number_text(theta[k]);
-  }
-  YAML::Emitter e;
-  e << root;
-  return "# Identified by dynreg " DYNREG_VERSION " from " + robot_file + " and " + data_file +
-         ": inertial blocks, rotor inertias and friction are the\n# physically consistent estimate (result.json: "
-         "consistent_standard_parameters).\n" + std::string(e.c_str()) + "\n";
-}
-
-std::string sibling(const std::string& path, const std::string& ext) { return fs::path(path).replace_extension(ext).string(); }
-
-}  // namespace
-
 static int identify(const std::vector<std::string>& a) {
   const Args args("identify", a, {"-o", "--data", "--validate", "--columns", "--cutoff", "--reversal-velocity", "--robot-out", "--plot"});
-  const std::string out = args.required("-o", "identify"), data_file = args.required("--data", "identify");
-  const std::string robot_out = args.has("--robot-out") ? args.get("--robot-out") : sibling(out, ".yaml");
-  const std::string plot = args.has("--plot") ? args.get("--plot") : sibling(out, ".png");
-  if (fs::path(robot_out) == fs::path(args.robot)) throw UsageError("the identified robot file would overwrite " + args.robot + " (use --robot-out)");
+  const std::string data_file = args.required("--data", "identify");
+  const auto optional = [&](const std::string& k) { return args.has(k) ? std::optional<std::string>(args.get(k)) : std::nullopt; };
+  const identify_files::OutputPaths paths =
+      identify_files::output_paths(args.required("-o", "identify"), optional("--robot-out"), optional("--plot"));
+  if (identify_files::overwrites_robot_file(paths, args.robot))
+    throw UsageError("the identified robot file would overwrite " + args.robot + " (use --robot-out)");
   ident::ProcessingSettings ps;
   ps.cutoff_hz = args.number("--cutoff", ps.cutoff_hz);
   ps.reversal_velocity = args.number("--reversal-velocity", ps.reversal_velocity);
@@ -268,32 +171,17 @@ static int identify(const std::vector<std::string>& a) {
   const loader::LoadedRobot lr = loader::load_robot(args.robot);
   print_loading(lr);
   const RobotModel& r = lr.model();
-  const auto roles = ident::parameter_roles(r, lr.standard_parameter_names());
-  const auto gains = current_gains(desc);
+  const auto gains = identify_files::current_gains(desc);
   const ident::JointLog log = ident::read_joint_log(data_file, r.dof, columns, gains);
-  const ident::RegressionData data = ident::build_regression(r, roles, log, ps);
-  std::optional<ident::RegressionData> val;
-  if (args.has("--validate"))
-    val = ident::build_regression(r, roles, ident::read_joint_log(args.get("--validate"), r.dof, columns, gains), ps);
-  Eigen::VectorXd prior(r.num_std);
-  r.nominal_standard_parameters(prior.data());
-  const ident::IdentificationResult res =
-      ident::identify(r, roles, lr.base_parameter_names(), data, val ? &*val : nullptr, prior, ps, ident::ConsistencySettings{});
+  std::optional<ident::JointLog> val_log;
+  if (args.has("--validate")) val_log = ident::read_joint_log(args.get("--validate"), r.dof, columns, gains);
+  const identify_files::Identification id = identify_files::identify(lr, log, val_log ? &*val_log : nullptr, ps);
+  const ident::IdentificationResult& res = id.result;
+  const ident::RegressionData& data = id.data;
+  const bool val = id.validation.has_value();
   for (const auto& w : res.warnings) std::fprintf(stderr, "%s: %s\n", data_file.c_str(), w.c_str());
-
-  ident::ResultSummary sum{args.robot, data_file, args.has("--validate") ? args.get("--validate") : "", lr.base_parameter_names(),
-                           lr.standard_parameter_names(), &res, &data, ps};
   try {
-    ident::StagedOutputs staged;
-    staged.stage_text(out, ident::result_json(sum));
-    staged.stage_text(robot_out, identified_robot_file(args.robot, desc, roles, res.consistent.theta, data_file));
-    const ident::RegressionData& shown = val ? *val : data;
-    const std::string png = staged.stage_name(plot);
-    ident::write_torque_plot(png, shown, res.wls.pi_hat,
-                             std::string("dynreg identify: ") + r.name + ", " + (val ? "validation log " : "identification log ") +
-                                 (val ? args.get("--validate") : data_file),
-                             "gnuplot");
-    staged.commit();
+    identify_files::write_outputs(paths, args.robot, desc, lr, id, ps);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dynreg: %s\n", e.what());
     return 3;
@@ -311,7 +199,7 @@ static int identify(const std::vector<std::string>& a) {
   };
   print_rms("identification", res.rms_identification);
   if (val) print_rms("validation", res.rms_validation);
-  std::printf("physically consistent estimate: %s (pi^ %s consistent: nearest consistent pi at %.3g sigma)\n", robot_out.c_str(),
+  std::printf("physically consistent estimate: %s (pi^ %s consistent: nearest consistent pi at %.3g sigma)\n", paths.robot.c_str(),
               res.consistent.pi_hat_consistent ? "is" : "is not", res.consistent.distance_sigma);
   return 0;
 }

@@ -155,21 +155,30 @@ Eigen::MatrixXd block(const CsvTable& t, const ColumnMap& map, const std::string
 
 void check_time(const CsvTable& t, int tc) {
   if (t.rows.size() < 2) fail(t.file, t.rows.empty() ? t.header_line : t.lines[0], 0, "too few samples: " + std::to_string(t.rows.size()));
-  const size_t S = t.rows.size();
-  const double step = (t.rows[S - 1][static_cast<size_t>(tc)] - t.rows[0][static_cast<size_t>(tc)]) / static_cast<double>(S - 1);
-  for (size_t r = 1; r < S; ++r) {
-    const double a = t.rows[r - 1][static_cast<size_t>(tc)], b = t.rows[r][static_cast<size_t>(tc)];
-    const int col = t.columns[r][static_cast<size_t>(tc)];
-    if (!(b > a))
-      fail(t.file, t.lines[r], col, "time does not increase: t = " + g(b) + " after " + g(a) + " (line " +
-                                        std::to_string(t.lines[r - 1]) + ")");
-    if (std::abs((b - a) - step) > 0.01 * step)
-      fail(t.file, t.lines[r], col, "irregular sampling: step " + g(b - a) + " s, the log's mean step is " + g(step) +
-                                        " s (resample the log to a constant step)");
+  Eigen::VectorXd time(static_cast<Eigen::Index>(t.rows.size()));
+  for (size_t r = 0; r < t.rows.size(); ++r) time[static_cast<Eigen::Index>(r)] = t.rows[r][static_cast<size_t>(tc)];
+  if (const auto f = sampling_fault(time)) {
+    const size_t r = static_cast<size_t>(f->sample);
+    fail(t.file, t.lines[r], t.columns[r][static_cast<size_t>(tc)],
+         f->what + (f->irregular ? "" : " (line " + std::to_string(t.lines[r - 1]) + ")"));
   }
 }
 
 }  // namespace
+
+std::optional<SamplingFault> sampling_fault(const Eigen::VectorXd& t) {
+  const Eigen::Index S = t.size();
+  if (S < 2) return std::nullopt;
+  const double step = (t[S - 1] - t[0]) / static_cast<double>(S - 1);
+  for (Eigen::Index r = 1; r < S; ++r) {
+    const double a = t[r - 1], b = t[r];
+    if (!(b > a)) return SamplingFault{r, false, "time does not increase: t = " + g(b) + " after " + g(a)};
+    if (std::abs((b - a) - step) > 0.01 * step)
+      return SamplingFault{r, true, "irregular sampling: step " + g(b - a) + " s, the log's mean step is " + g(step) +
+                                        " s (resample the log to a constant step)"};
+  }
+  return std::nullopt;
+}
 
 JointLog read_joint_log(const std::string& path, int n, const ColumnMap& map, const std::vector<double>& current_gain) {
   CsvTable t = read_csv(path);

@@ -10,6 +10,7 @@
 #include <Eigen/Dense>
 
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -40,9 +41,18 @@ struct JointLog {
   std::string file;
   Eigen::VectorXd t;
   Eigen::MatrixXd q, qd, qdd, tau;  // samples x n; qd, qdd empty when not logged
-  int last_line = 0;
+  int last_line = 0;  // of the last sample in the file (0: a log not read from a file)
   double dt() const { return (t[t.size() - 1] - t[0]) / static_cast<double>(t.size() - 1); }
 };
+
+// The rule for the time column: increasing, with a constant step within 1 % of the mean. The
+// first sample that breaks it, and what is wrong, or nothing.
+struct SamplingFault {
+  Eigen::Index sample;  // 1..S-1
+  bool irregular;       // true: an irregular step; false: t[sample] <= t[sample - 1]
+  std::string what;
+};
+std::optional<SamplingFault> sampling_fault(const Eigen::VectorXd& t);
 
 // current_gain[j] > 0: joint j's torque is current_gain[j] * i<j+1> when no tau<j+1> column is
 // logged (gear ratio times torque constant, from the robot file's drive data).

@@ -13,6 +13,11 @@ Eigen::MatrixXd filtered_or_derived(const Butterworth& bw, const Eigen::MatrixXd
   return logged.size() ? bw.filtfilt_columns(logged) : derived;
 }
 
+// "file:line" of the log's last sample, or the log's name for one not read from a file.
+std::string end_of(const JointLog& log) {
+  return log.last_line > 0 ? log.file + ":" + std::to_string(log.last_line) : log.file;
+}
+
 }  // namespace
 
 RegressionData build_regression(const RobotModel& r, const ParameterRoles& roles, const JointLog& log,
@@ -24,7 +29,7 @@ RegressionData build_regression(const RobotModel& r, const ParameterRoles& roles
   if (!(st.cutoff_hz < 0.5 * d.sample_rate))
     throw DataError(log.file + ": the filter cut-off " + std::to_string(st.cutoff_hz) + " Hz is not below half the sample rate (" +
                     std::to_string(d.sample_rate) + " Hz): use --cutoff");
-  if (S < 8) throw DataError(log.file + ":" + std::to_string(log.last_line) + ": too few samples: " + std::to_string(S));
+  if (S < 8) throw DataError(end_of(log) + ": too few samples: " + std::to_string(S));
   const Butterworth bw(st.filter_order, st.cutoff_hz, d.sample_rate);
   const double h = log.dt();
   const Eigen::MatrixXd q = bw.filtfilt_columns(log.q);
@@ -77,7 +82,7 @@ RegressionData build_regression(const RobotModel& r, const ParameterRoles& roles
       rows.emplace_back(k, j);
     }
   if (static_cast<int>(rows.size()) <= 2 * p)
-    throw DataError(log.file + ":" + std::to_string(log.last_line) + ": too few samples: " + std::to_string(S) + " samples give " +
+    throw DataError(end_of(log) + ": too few samples: " + std::to_string(S) + " samples give " +
                     std::to_string(rows.size()) + " equations after decimation by " + std::to_string(D) +
                     ", the filters' edges and velocity reversals; " + std::to_string(p) +
                     " base parameters need more than " + std::to_string(2 * p) + " (log longer or a higher cut-off)");

@@ -1,0 +1,185 @@
+#include "identify_files.hpp"
+
+#include "model.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+namespace fs = std::filesystem;
+
+namespace dynreg::identify_files {
+
+namespace {
+
+double to_double(const GiNaC::ex& e) { return GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e)).to_double(); }
+
+// The reference point of each link's inertial parameters in frame-i coordinates (the model's
+// JointTransform::ref, constant by construction).
+std::vector<Eigen::Vector3d> reference_offsets(const gen::RobotDescription& d) {
+  const gen::Model m = gen::build_model(d);
+  std::vector<Eigen::Vector3d> out;
+  for (int i = 0; i < m.n; ++i) {
+    Eigen::Vector3d o;
+    for (int k = 0; k < 3; ++k) {
+      const GiNaC::ex c = GiNaC::evalf(m.joints[i].ref[k]);
+      if (!GiNaC::is_a<GiNaC::numeric>(c)) throw std::runtime_error("the inertial reference point of link " + std::to_string(i + 1) + " is not a number");
+      o[k] = GiNaC::ex_to<GiNaC::numeric>(c).to_double();
+    }
+    out.push_back(o);
+  }
+  return out;
+}
+
+std::string number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+YAML::Node flow_list(std::initializer_list<double> v) {
+  YAML::Node n(YAML::NodeType::Sequence);
+  for (double x : v) n.push_back(number_text(x));
+  n.SetStyle(YAML::EmitterStyle::Flow);
+  return n;
+}
+
+std::string sibling(const std::string& path, const std::string& ext) { return fs::path(path).replace_extension(ext).string(); }
+
+}  // namespace
+
+std::vector<ident::JointLimits> excitation_limits(const gen::RobotDescription& d) {
+  std::vector<ident::JointLimits> out;
+  for (size_t i = 0; i < d.joints.size(); ++i) {
+    const auto& j = d.joints[i];
+    const bool complete = j.limits && j.limits->position_min && j.limits->velocity && j.limits->acceleration;
+    if (!complete)
+      throw gen::InputError(j.pos, "joint " + std::to_string(i + 1) +
+                                       " needs limits for dynreg excite: limits: {position: [min, max], velocity: v, acceleration: a}");
+    out.push_back({*j.limits->position_min, *j.limits->position_max, *j.limits->velocity, *j.limits->acceleration, j.limits->effort});
+  }
+  return out;
+}
+
+std::string excitation_request_fault(const ident::ExcitationSettings& settings, double duration) {
+  if (settings.harmonics < 2) return "harmonics must be at least 2 (one harmonic cannot start and end at rest)";
+  const double period = 1 / settings.base_frequency, periods = duration / period;
+  if (std::abs(periods - std::round(periods)) > 1e-9 * periods || std::round(periods) < 1)
+    return "duration " + number_text(duration) + " is not a whole number of periods of the base frequency (1/F = " +
+           number_text(period) + " s): the trajectory would not end at rest";
+  return "";
+}
+
+Excitation excite(const loader::LoadedRobot& robot, const gen::RobotDescription& d, const ident::ExcitationSettings& settings,
+                  double duration, double rate) {
+  const auto limits = excitation_limits(d);
+  ident::ExcitationResult design = ident::design_excitation(robot.model(), limits, nominal_base_parameters(robot.model()), settings);
+  if (!design.feasible)
+    throw NoExcitation("excite found no trajectory within the limits in " + std::to_string(design.evaluations) + " evaluations");
+  auto samples = ident::sample_trajectory(design.trajectory, duration, 1 / rate);
+  return {std::move(design), std::move(samples)};
+}
+
+Eigen::VectorXd nominal_base_parameters(const RobotModel& r) {
+  Eigen::VectorXd th(r.num_std), pi(r.num_base);
+  r.nominal_standard_parameters(th.data());
+  r.base_parameters(th.data(), pi.data());
+  return pi;
+}
+
+std::vector<double> current_gains(const gen::RobotDescription& d) {
+  std::vector<double> g;
+  for (const auto& j : d.joints) {
+    if (!j.drive) return {};
+    const double ratio = j.drive->gear_ratio ? *j.drive->gear_ratio : to_double(j.rotor->gear_ratio);
+    g.push_back(ratio * j.drive->torque_constant);
+  }
+  return g;
+}
+
+Identification identify(const loader::LoadedRobot& robot, const ident::JointLog& data, const ident::JointLog* validation,
+                        const ident::ProcessingSettings& settings) {
+  const RobotModel& r = robot.model();
+  const auto roles = ident::parameter_roles(r, robot.standard_parameter_names());
+  Identification id{data.file, validation ? validation->file : "", ident::build_regression(r, roles, data, settings),
+                    std::nullopt, {}};
+  if (validation) id.validation = ident::build_regression(r, roles, *validation, settings);
+  Eigen::VectorXd prior(r.num_std);
+  r.nominal_standard_parameters(prior.data());
+  id.result = ident::identify(r, roles, robot.base_parameter_names(), id.data, id.validation ? &*id.validation : nullptr, prior,
+                              settings, ident::ConsistencySettings{});
+  return id;
+}
+
+std::string result_json(const std::string& robot_file, const loader::LoadedRobot& robot, const Identification& id,
+                        const ident::ProcessingSettings& settings) {
+  const ident::ResultSummary sum{robot_file,
+                                 id.data_file,
+                                 id.validation_file,
+                                 robot.base_parameter_names(),
+                                 robot.standard_parameter_names(),
+                                 &id.result,
+                                 &id.data,
+                                 settings};
+  return ident::result_json(sum);
+}
+
+std::string identified_robot_file(const std::string& robot_file, const gen::RobotDescription& d,
+                                  const ident::ParameterRoles& roles, const Eigen::VectorXd& theta,
+                                  const std::string& data_file) {
+  YAML::Node root = YAML::LoadFile(robot_file);
+  const auto offsets = reference_offsets(d);
+  for (size_t i = 0; i < d.joints.size(); ++i) {
+    YAML::Node j = root["joints"][i];
+    const ident::LinkInertial li = ident::link_inertial(theta.data() + 10 * i, offsets[i]);
+    YAML::Node in(YAML::NodeType::Map);
+    in["mass"] = number_text(li.mass);
+    in["com"] = flow_list({li.com[0], li.com[1], li.com[2]});
+    in["inertia"] = flow_list({li.inertia[0], li.inertia[1], li.inertia[2], li.inertia[3], li.inertia[4], li.inertia[5]});
+    in.SetStyle(YAML::EmitterStyle::Flow);
+    j["inertial"] = in;
+  }
+  for (Eigen::Index k = 10 * roles.links; k < theta.size(); ++k) {
+    const size_t kk = static_cast<size_t>(k);
+    if (roles.rotor_joint[kk] >= 0) root["joints"][roles.rotor_joint[kk]]["rotor"]["inertia"] = number_text(theta[k]);
+    if (roles.viscous_joint[kk] >= 0) root["joints"][roles.viscous_joint[kk]]["friction"]["viscous"] = number_text(theta[k]);
+    if (roles.coulomb_joint[kk] >= 0) root["joints"][roles.coulomb_joint[kk]]["friction"]["coulomb"] = number_text(theta[k]);
+  }
+  YAML::Emitter e;
+  e << root;
+  return "# Identified by dynreg " DYNREG_VERSION " from " + robot_file + " and " + data_file +
+         ": inertial blocks, rotor inertias and friction are the\n# physically consistent estimate (result.json: "
+         "consistent_standard_parameters).\n" + std::string(e.c_str()) + "\n";
+}
+
+OutputPaths output_paths(const std::string& result, const std::optional<std::string>& robot,
+                         const std::optional<std::string>& plot) {
+  return {result, robot ? *robot : sibling(result, ".yaml"), plot ? *plot : sibling(result, ".png")};
+}
+
+bool overwrites_robot_file(const OutputPaths& paths, const std::string& robot_file) {
+  std::error_code ec;
+  return fs::path(paths.robot) == fs::path(robot_file) || fs::equivalent(paths.robot, robot_file, ec);
+}
+
+void write_outputs(const OutputPaths& paths, const std::string& robot_file, const gen::RobotDescription& d,
+                   const loader::LoadedRobot& robot, const Identification& id, const ident::ProcessingSettings& settings) {
+  if (overwrites_robot_file(paths, robot_file))
+    throw std::invalid_argument("the identified robot file would overwrite " + robot_file + "");
+  const RobotModel& r = robot.model();
+  const auto roles = ident::parameter_roles(r, robot.standard_parameter_names());
+  ident::StagedOutputs staged;
+  staged.stage_text(paths.result, result_json(robot_file, robot, id, settings));
+  staged.stage_text(paths.robot, identified_robot_file(robot_file, d, roles, id.result.consistent.theta, id.data_file));
+  const ident::RegressionData& shown = id.validation ? *id.validation : id.data;
+  const std::string png = staged.stage_name(paths.plot);
+  ident::write_torque_plot(png, shown, id.result.wls.pi_hat,
+                           std::string("dynreg identify: ") + r.name + ", " +
+                               (id.validation ? "validation log " + id.validation_file : "identification log " + id.data_file),
+                           "gnuplot");
+  staged.commit();
+}
+
+}  // namespace dynreg::identify_files

@@ -1,0 +1,84 @@
+#pragma once
+// The robot-file side of identification, shared by the CLI (`dynreg excite|simulate|identify`,
+// identify_cli.cpp) and the Python package (dynreg.excite/simulate/identify): what the robot
+// file says about limits and drives, the run from logs to estimates, and the three outputs of an
+// identification (result.json, the identified robot file, the torque plot), written together.
+#include "excitation.hpp"
+#include "identification.hpp"
+#include "report.hpp"
+#include "robot_description.hpp"
+#include "robot_loader.hpp"
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace dynreg::identify_files {
+
+// Every joint's limits for the excitation design; InputError at the joint if one is incomplete.
+std::vector<ident::JointLimits> excitation_limits(const gen::RobotDescription& d);
+
+// Why these excitation settings and duration cannot start and end at rest, or "" if they can
+// (at least 2 harmonics; a duration of whole periods). The text starts with the setting's name.
+std::string excitation_request_fault(const ident::ExcitationSettings& settings, double duration);
+
+// The excitation trajectory designed for the robot file's limits (excitation_limits) and nominal
+// parameters, sampled every 1/rate s from 0 to duration; NoExcitation if none meets the limits.
+struct Excitation {
+  ident::ExcitationResult design;
+  std::vector<ident::JointSample> samples;
+};
+struct NoExcitation : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+Excitation excite(const loader::LoadedRobot& robot, const gen::RobotDescription& d, const ident::ExcitationSettings& settings,
+                  double duration, double rate);
+
+// pi of the robot file's nominal standard parameters.
+Eigen::VectorXd nominal_base_parameters(const RobotModel& r);
+
+// Joint torque per unit motor current (gear ratio x torque constant), or empty without drive data.
+std::vector<double> current_gains(const gen::RobotDescription& d);
+
+// The estimates from one identification log (and an optional validation log), with the robot
+// file's nominal parameters as the consistency prior.
+struct Identification {
+  std::string data_file, validation_file;  // the logs' JointLog::file ("" without validation)
+  ident::RegressionData data;
+  std::optional<ident::RegressionData> validation;
+  ident::IdentificationResult result;
+};
+Identification identify(const loader::LoadedRobot& robot, const ident::JointLog& data, const ident::JointLog* validation,
+                        const ident::ProcessingSettings& settings);
+
+// result.json's text.
+std::string result_json(const std::string& robot_file, const loader::LoadedRobot& robot, const Identification& id,
+                        const ident::ProcessingSettings& settings);
+
+// The input robot file with every joint's inertial block, rotor inertia and friction replaced by
+// the consistent estimate theta.
+std::string identified_robot_file(const std::string& robot_file, const gen::RobotDescription& d,
+                                  const ident::ParameterRoles& roles, const Eigen::VectorXd& theta,
+                                  const std::string& data_file);
+
+// Where an identification writes: result.json, the robot file, the plot (default: result's
+// siblings .yaml and .png).
+struct OutputPaths {
+  std::string result, robot, plot;
+};
+OutputPaths output_paths(const std::string& result, const std::optional<std::string>& robot,
+                         const std::optional<std::string>& plot);
+
+// Whether the identified robot file would overwrite the input one (refused: callers say how to
+// choose another path).
+bool overwrites_robot_file(const OutputPaths& paths, const std::string& robot_file);
+
+// Writes the three outputs together (staged, renamed into place at the end: on failure nothing is
+// written; std::runtime_error says what failed, std::invalid_argument if the robot file would
+// be overwritten). The plot shows the validation log if there is
+// one, else the identification log; gnuplot draws it.
+void write_outputs(const OutputPaths& paths, const std::string& robot_file, const gen::RobotDescription& d,
+                   const loader::LoadedRobot& robot, const Identification& id, const ident::ProcessingSettings& settings);
+
+}  // namespace dynreg::identify_files
