@@ -32,10 +32,15 @@ std::string trim(const std::string& s) {
   return a == std::string::npos ? "" : s.substr(a, b - a + 1);
 }
 
-// "Y[n,p]" or "q[n]".
+// "Y[n,p]", "q[n]" or "min_abs_det".
 ArraySpec parse_array(const std::string& item, const std::string& text) {
   const std::string s = trim(item);
   const size_t open = s.find('['), close = s.find(']');
+  if (open == std::string::npos && close == std::string::npos && !s.empty()) {
+    ArraySpec a;
+    a.name = s, a.scalar = true;
+    return a;
+  }
   if (open == std::string::npos || close != s.size() - 1)
     throw std::logic_error("binding table: bad argument '" + s + "' in '" + text + "'");
   ArraySpec a;
@@ -77,6 +82,7 @@ Signature parse_signature(const std::string& text) {
     start = end + 1;
   }
   sig.output = parse_array(text.substr(arrow + 2), text);
+  if (sig.output.scalar) throw std::logic_error("binding table: the output of '" + text + "' must be an array");
   return sig;
 }
 
@@ -100,6 +106,21 @@ Input check_input(const py::handle& value, const std::string& name, py::ssize_t 
   in.length = length;
   in.batch = a.ndim() == 2 ? a.shape(0) : -1;
   return in;
+}
+
+double check_scalar(const py::handle& value, const std::string& name) {
+  // NumPy's float64 is a float; its integer scalars and Python ints are exact; bool is a mistake.
+  const bool number = !PyBool_Check(value.ptr()) &&
+                      (PyFloat_Check(value.ptr()) || PyLong_Check(value.ptr()) ||
+                       (py::isinstance<py::array>(value) || PyObject_HasAttrString(value.ptr(), "dtype")));
+  if (number) {
+    const py::array a = py::array::ensure(value);
+    if (a && a.ndim() == 0 && (a.dtype().kind() == 'f' || a.dtype().kind() == 'i' || a.dtype().kind() == 'u'))
+      return py::reinterpret_borrow<py::object>(value).cast<double>();
+    PyErr_Clear();
+  }
+  throw py::value_error("argument '" + name + "' must be a real number, got " +
+                        std::string(py::str(py::type::of(value).attr("__name__"))));
 }
 
 py::ssize_t common_batch(const std::vector<Input>& inputs, const Signature& sig) {

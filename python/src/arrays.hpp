@@ -25,12 +25,14 @@ struct Sizes {
   py::ssize_t operator()(Size s) const;
 };
 
-// "q[n]", or "Y[n,p]" for a row-major matrix (cols is then set).
+// "q[n]", "Y[n,p]" for a row-major matrix (cols is then set), or "min_abs_det" for a scalar
+// (a double passed by value: one number for every row of a batch).
 struct ArraySpec {
   std::string name;
-  Size rows;
+  Size rows = Size::n;
   bool matrix = false;
   Size cols = Size::n;
+  bool scalar = false;
 };
 
 // One C function's arguments, parsed from "q[n], qd[n], qdd[n] -> Y[n,p]".
@@ -51,6 +53,9 @@ struct __attribute__((visibility("hidden"))) Input {
 };
 // ValueError unless `value` is a real array (or sequence) of shape (length,) or (B, length).
 Input check_input(const py::handle& value, const std::string& name, py::ssize_t length);
+
+// ValueError unless `value` is a real number (a Python int or float, or a NumPy scalar).
+double check_scalar(const py::handle& value, const std::string& name);
 
 // The common batch size of the inputs (-1: none is a batch); ValueError if two batches differ.
 py::ssize_t common_batch(const std::vector<Input>& inputs, const Signature& sig);

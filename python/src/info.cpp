@@ -38,6 +38,23 @@ py::dict op_count(const gen::OpCount& c) {
   return d;
 }
 
+// Per joint, the limits the robot file gives (SI): {"name", "position": (min, max), "velocity",
+// "acceleration", "effort"}, each None where not given.
+py::list joint_limits(const gen::RobotDescription& d) {
+  const auto value = [](const std::optional<double>& v) { return v ? py::object(py::float_(*v)) : py::object(py::none()); };
+  py::list out;
+  for (const auto& j : d.joints) {
+    py::dict l;
+    l["name"] = j.name;
+    const gen::JointLimits none;
+    const gen::JointLimits& g = j.limits ? *j.limits : none;
+    l["position"] = g.position_min ? py::object(py::make_tuple(*g.position_min, *g.position_max)) : py::object(py::none());
+    l["velocity"] = value(g.velocity), l["acceleration"] = value(g.acceleration), l["effort"] = value(g.effort);
+    out.append(l);
+  }
+  return out;
+}
+
 }  // namespace
 
 py::dict robot_info(const std::string& robot_file) {
@@ -86,6 +103,13 @@ py::dict robot_info(const std::string& robot_file) {
   seconds["parse"] = r.seconds_parse, seconds["derive"] = r.seconds_derive, seconds["reduce"] = r.seconds_reduce;
   seconds["optimize"] = r.seconds_optimize, seconds["emit"] = r.seconds_emit, seconds["total"] = r.seconds_total();
   info["seconds"] = seconds;
+  py::dict not_emitted;  // function name -> why (the header's "not emitted" comment)
+  for (const auto& f : r.functions)
+    if (!f.absent.empty()) not_emitted[py::str(f.name)] = f.absent;
+  info["not_emitted"] = not_emitted;
+  info["joint_limits"] = joint_limits(r.desc);
+  info["snaps"] = r.desc.snaps;
+  info["chain"] = r.desc.chain_base.empty() ? py::object(py::none()) : py::object(py::make_tuple(r.desc.chain_base, r.desc.chain_tip));
   info["warnings"] = r.desc.warnings;
   return info;
 }

@@ -3,7 +3,10 @@
 #include <pybind11/stl.h>
 
 #include <array>
+#include <algorithm>
 #include <deque>
+#include <limits>
+#include <tuple>
 #include <stdexcept>
 #include <type_traits>
 #include <utility>
@@ -11,47 +14,72 @@
 namespace dynreg::python {
 namespace {
 
-// The shape of a generated function: K input arrays, then the output array; returns void (or a
-// status code, handed back to Python next to the output).
+// The shape of a generated function: K inputs (arrays `const double*`, or scalars `double`), then
+// the output array; returns void, or an int status handed back to Python next to the output.
 template <class F>
 struct AbiFunction;
 template <class R, class... A>
 struct AbiFunction<R (*)(A...)> {
   static constexpr size_t inputs = sizeof...(A) - 1;
   using Result = R;
+  // Whether input i is a scalar.
+  static constexpr std::array<bool, sizeof...(A)> scalar{std::is_same_v<A, double>...};
+};
+
+// Input i of a call: the row's pointer into array i, or scalar i.
+template <class T>
+struct Argument;
+template <>
+struct Argument<const double*> {
+  static const double* get(const double* const* arrays, const double*, size_t i) { return arrays[i]; }
+};
+template <>
+struct Argument<double> {
+  static double get(const double* const*, const double* scalars, size_t i) { return scalars[i]; }
 };
 
 template <class R, class... A, size_t... I>
-R call(R (*f)(A...), const double* const* in, double* out, std::index_sequence<I...>) {
-  return f(in[I]..., out);
+R call(R (*f)(A...), const double* const* arrays, const double* scalars, double* out, std::index_sequence<I...>) {
+  (void)arrays, (void)scalars;  // unused when the function has no inputs
+  return f(Argument<std::tuple_element_t<I, std::tuple<A...>>>::get(arrays, scalars, I)..., out);
 }
 
 // Checks the K arguments against `sig`, evaluates f once or once per batch row (in C++, without
 // the GIL: nothing here touches Python objects), and returns the output array (with the status
-// codes for a function that returns int: (out, status) with status an int or a (B,) array).
+// codes for a function that returns int: (out, status) with status an int or a (B,) array; a new
+// output is then filled with NaN first, so the rows whose status is 1 read NaN).
 template <class F, size_t K>
-py::object evaluate(F f, const Robot& r, const Signature& sig, const std::array<py::handle, K>& args,
+py::object evaluate(F f, const Robot& r, const char* name, const Signature& sig, const std::array<py::handle, K>& args,
                     const py::object& out_arg) {
   using Result = typename AbiFunction<F>::Result;
+  if (!f)
+    throw NotEmitted(r.loaded.model().name + std::string("_") + name +
+                     " was not generated for this robot (dynreg.info(path)['not_emitted'] gives the reason)");
   const Sizes sizes = r.sizes();
-  std::vector<Input> in;
-  in.reserve(K);
-  for (size_t i = 0; i < K; ++i) in.push_back(check_input(args[i], sig.inputs[i].name, sizes(sig.inputs[i].rows)));
+  std::vector<Input> in(K);
+  std::array<double, K + 1> scalars{};  // (+1: no zero-length array when K = 0)
+  for (size_t i = 0; i < K; ++i) {
+    if (sig.inputs[i].scalar) scalars[i] = check_scalar(args[i], sig.inputs[i].name);
+    else in[i] = check_input(args[i], sig.inputs[i].name, sizes(sig.inputs[i].rows));
+  }
   const py::ssize_t batch = common_batch(in, sig);
   py::array_t<double> out = output(sig.output, sizes, batch, out_arg);
+  if constexpr (!std::is_void_v<Result>)
+    if (out_arg.is_none()) std::fill_n(out.mutable_data(), out.size(), std::numeric_limits<double>::quiet_NaN());
   const py::ssize_t rows = batch < 0 ? 1 : batch;
   const py::ssize_t out_size = sizes(sig.output.rows) * (sig.output.matrix ? sizes(sig.output.cols) : 1);
-  std::array<const double*, K> base{};
-  std::array<py::ssize_t, K> step{};  // 0: one vector shared by every row
-  for (size_t i = 0; i < K; ++i) base[i] = in[i].array.data(), step[i] = in[i].batch < 0 ? 0 : in[i].length;
+  std::array<const double*, K + 1> base{};
+  std::array<py::ssize_t, K + 1> step{};  // 0: one vector shared by every row (or a scalar)
+  for (size_t i = 0; i < K; ++i)
+    if (!sig.inputs[i].scalar) base[i] = in[i].array.data(), step[i] = in[i].batch < 0 ? 0 : in[i].length;
   double* o = out.mutable_data();
   std::vector<int> status(std::is_void_v<Result> ? 0 : static_cast<size_t>(rows));
   {
     py::gil_scoped_release nogil;
-    std::array<const double*, K> at = base;
+    std::array<const double*, K + 1> at = base;
     for (py::ssize_t b = 0; b < rows; ++b) {
-      if constexpr (std::is_void_v<Result>) call(f, at.data(), o + b * out_size, std::make_index_sequence<K>{});
-      else status[static_cast<size_t>(b)] = call(f, at.data(), o + b * out_size, std::make_index_sequence<K>{});
+      if constexpr (std::is_void_v<Result>) call(f, at.data(), scalars.data(), o + b * out_size, std::make_index_sequence<K>{});
+      else status[static_cast<size_t>(b)] = call(f, at.data(), scalars.data(), o + b * out_size, std::make_index_sequence<K>{});
       for (size_t i = 0; i < K; ++i) at[i] += step[i];
     }
   }
@@ -59,12 +87,6 @@ py::object evaluate(F f, const Robot& r, const Signature& sig, const std::array<
   else if (batch < 0) return py::make_tuple(out, status[0]);
   else return py::make_tuple(out, py::array_t<int>(static_cast<py::ssize_t>(status.size()), status.data()));
 }
-
-// The path of a function that returns a status code, compiled now although no C ABI function
-// returns one yet (a task-space regressor will): its one line in bind_abi then just works.
-[[maybe_unused]] py::object (*const compile_status_path)(int (*)(const double*, double*), const Robot&, const Signature&,
-                                                         const std::array<py::handle, 1>&, const py::object&) =
-    &evaluate<int (*)(const double*, double*), 1>;
 
 // The signatures stay alive as long as the module (the methods point to them).
 std::deque<Signature>& signatures() {
@@ -91,7 +113,8 @@ std::string docstring(const char* name, const Signature& sig, const char* doc, c
   std::string s = std::string(name) + "(self";
   for (const auto& a : sig.inputs) s += ", " + a.name;
   s += ", *, out=None) -> " + result + "\n\n" + doc + "\n\n";
-  for (const auto& a : sig.inputs) s += "  " + a.name + ": " + shape_doc(a) + " or (B, " + size_text(a.rows) + ")\n";
+  for (const auto& a : sig.inputs)
+    s += "  " + a.name + ": " + (a.scalar ? "float (one for every row)" : shape_doc(a) + " or (B, " + size_text(a.rows) + ")") + "\n";
   s += "  returns " + sig.output.name + ": " + shape_doc(sig.output) + ", or (B, " + shape_doc(sig.output).substr(1) +
        " if any argument is a batch of B rows\n";
   s += "(n = dof, p = number of base parameters, N = number of standard parameters; arrays of float64,\n"
@@ -109,9 +132,9 @@ void define(py::class_<Robot>& c, const char* name, const Signature* sig, const 
             std::index_sequence<I...>) {
   c.def(
       name,
-      [sig](const Robot& r, Arg<I>... a, const py::object& out) {
+      [name, sig](const Robot& r, Arg<I>... a, const py::object& out) {
         const std::array<py::handle, sizeof...(I)> args{a...};
-        return evaluate(r.loaded.model().*Member, r, *sig, args, out);
+        return evaluate(r.loaded.model().*Member, r, name, *sig, args, out);
       },
       py::arg(sig->inputs[I].name.c_str())..., py::kw_only(), py::arg("out") = py::none(), doc.c_str());
 }
@@ -124,6 +147,10 @@ void def_abi(py::class_<Robot>& c, const char* name, const char* signature, cons
   constexpr size_t K = AbiFunction<F>::inputs;
   const Signature* sig = &signatures().emplace_back(parse_signature(signature));
   if (sig->inputs.size() != K) throw std::logic_error(std::string("binding table: ") + name + " takes " + std::to_string(K) + " inputs");
+  for (size_t i = 0; i < K; ++i)
+    if (sig->inputs[i].scalar != AbiFunction<F>::scalar[i])
+      throw std::logic_error(std::string("binding table: argument ") + sig->inputs[i].name + " of " + name + " is " +
+                             (AbiFunction<F>::scalar[i] ? "a scalar" : "an array"));
   const std::string result = std::is_void_v<typename AbiFunction<F>::Result> ? "numpy.ndarray" : "tuple[numpy.ndarray, int | numpy.ndarray]";
   define<Member>(c, name, sig, docstring(name, *sig, doc, result), std::make_index_sequence<K>{});
 }
@@ -159,6 +186,17 @@ void bind_abi(py::class_<Robot>& c) {
       "Geometric Jacobian: rows 0-2 linear velocity of the last frame's origin, rows 3-5 angular velocity.");
   def_abi<&RobotModel::nominal_standard_parameters>(c, "nominal_standard_parameters", " -> theta[N]",
       "The standard parameters theta given in the robot file (0 where it gives none).");
+  // Only for arms with a square task Jacobian (n = 3: position, n = 6: position and orientation);
+  // elsewhere they raise dynreg.Error (Robot.has_task_functions).
+  def_abi<&RobotModel::task_regressor>(c, "task_regressor", "q[n], qd[n], r[n], rd[n], min_abs_det -> Yx[n,p]",
+      "Task-space regressor Y_x = J^-T Y(q, qd, sigma, sigmad) with sigma = J^-1 r and\n"
+      "sigmad = J^-1 (rd - Jdot sigma), so that B_x rd + C_x r + g_x = Y_x pi (paper eqs. (4)-(6)).\n"
+      "m = n task coordinates: the last frame's origin (n = 3), or that origin and the last link's\n"
+      "orientation with the geometric Jacobian (n = 6, r and rd linear then angular).\n"
+      "status 0, or 1 where |det J(q)| < min_abs_det: that row of Yx is then NaN (or, with out=, untouched).");
+  def_abi<&RobotModel::task_velocity>(c, "task_velocity", "q[n], r[n], min_abs_det -> sigma[n]",
+      "Joint velocity sigma = J(q)^-1 r of a task velocity r (the Jacobian of task_regressor).\n"
+      "status 0, or 1 where |det J(q)| < min_abs_det: that row of sigma is then NaN (or, with out=, untouched).");
 }
 
 // W = [Y(row 0); Y(row 1); ...] (B*n, p): the batch of method `of`'s matrices stacked for least squares.
@@ -200,6 +238,10 @@ void bind_robot(py::module_& m) {
                           "The compiled robot.so in the cache.");
   c.def_property_readonly("compiled_now", [](const Robot& r) { return r.loaded.compiled_now(); },
                           "True if this load generated and compiled the code, False if it came from the cache.");
+  c.def_property_readonly(
+      "has_task_functions", [](const Robot& r) { return r.loaded.model().task_regressor != nullptr; },
+      "True if the robot has task_regressor and task_velocity (n = 3 or 6; dynreg.info(path)['not_emitted']\n"
+      "says why not otherwise).");
   c.def("__repr__", [](const Robot& r) {
     return "<dynreg.Robot '" + std::string(r.loaded.model().name) + "': n=" + std::to_string(r.loaded.dof()) +
            ", p=" + std::to_string(r.loaded.num_base()) + ", N=" + std::to_string(r.loaded.num_std()) + ">";

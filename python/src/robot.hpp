@@ -6,6 +6,7 @@
 
 #include <pybind11/pybind11.h>
 
+#include <stdexcept>
 #include <string>
 
 namespace dynreg::python {
@@ -14,6 +15,11 @@ struct Robot {
   loader::LoadedRobot loaded;
   std::string file;  // the robot file it was loaded from
   Sizes sizes() const { return {loaded.dof(), loaded.num_base(), loaded.num_std()}; }
+};
+
+// A C ABI function this robot does not have (RobotModel member null): dynreg.Error in Python.
+struct NotEmitted : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 // Registers dynreg.Robot (its properties and one method per C ABI function) in `m`.

@@ -8,6 +8,8 @@
 //                Newton-Euler; no generator code) at theta without friction, for the robots in
 //                standard DH: tau, B, C, g, Y pi, the standard regressors, x, J, Jdot v and the
 //                geometric Jacobian -- an independent path for the values themselves.
+//   "task":      the task-space functions (r = sigma, rd = sigmad) and their status codes, or null
+//                where the robot has none.
 // Usage: dynreg-python-reference [STATES]   (default 3)
 #include "robot_model.hpp"
 #include "robot_table.hpp"
@@ -138,6 +140,26 @@ void print_robot(const RobotSpec& spec, int states, bool last) {
   m.nominal_standard_parameters(th0.data());
   print_vec(th0);
   std::printf("},");
+
+  // The task-space functions where the robot has them (r = sigma, rd = sigmad, min_abs_det =
+  // 1e-12), with their status codes; null where it has none.
+  std::printf("\"task\":");
+  if (!m.task_regressor) {
+    std::printf("null,");
+  } else {
+    std::vector<Vec> Yx, sigma, status;
+    for (const auto& x : in) {
+      Vec y(nn * pp), v(nn);
+      const int a = m.task_regressor(x.s.q.data(), x.s.qd.data(), x.s.sigma.data(), x.s.sigmad.data(), 1e-12, y.data());
+      const int b = m.task_velocity(x.s.q.data(), x.s.sigma.data(), 1e-12, v.data());
+      Yx.push_back(y), sigma.push_back(v), status.push_back({static_cast<double>(a), static_cast<double>(b)});
+    }
+    std::printf("{\"min_abs_det\":1e-12,");
+    print_field("task_regressor", Yx);
+    print_field("task_velocity", sigma);
+    print_field("status", status, true);
+    std::printf("},");
+  }
 
   std::printf("\"oracle\":");
   if (spec.modified_dh) {

@@ -193,6 +193,34 @@ def test_info_is_what_dynreg_info_prints():
         assert [t for t in re.findall(r"[A-Za-z]+\d+", text)] == terms
 
 
+@pytest.mark.parametrize("robot", ["robots/ur5.urdf", "robots/scara.yaml", "examples/identify/smart3.yaml"])
+def test_info_limits_snaps_and_functions_not_emitted_are_what_dynreg_info_prints(robot):
+    info = dynreg.info(SOURCE_DIR / robot)
+    exe = os.environ.get("DYNREG_EXE")
+    if not exe:
+        pytest.skip("DYNREG_EXE not set (run through ctest)")
+    out = subprocess.run([exe, "info", str(SOURCE_DIR / robot)], check=True, capture_output=True, text=True).stdout
+    printed = dict(re.findall(r"^not emitted: \w+?_(task_\w+) \((.*)\)$", out, re.M))
+    assert printed == info["not_emitted"]
+    lines = out.splitlines()
+    assert len(info["joint_limits"]) == info["dof"]
+    for j, lim in enumerate(info["joint_limits"]):
+        if all(lim[k] is None for k in ["position", "velocity", "acceleration", "effort"]):
+            assert not any(re.match(rf"^\s+{j + 1} {re.escape(lim['name'])}:", x) for x in lines)
+            continue
+        shortest = lambda x: repr(x)[:-2] if repr(x).endswith(".0") else repr(x)  # noqa: E731  (as fmt's {})
+        text = ""
+        if lim["position"] is not None:
+            text += "  position [{}, {}]".format(*map(shortest, lim["position"]))
+        for k in ["velocity", "acceleration", "effort"]:
+            if lim[k] is not None:
+                text += f"  {k} {shortest(lim[k])}"
+        assert f"  {j + 1:>2} {lim['name']}:{text}" in lines, j
+    for snap in info["snaps"]:
+        assert f"  {snap}" in lines
+    assert (info["chain"] is None) == ("chain: " not in out)
+
+
 def test_info_of_a_declared_set_and_of_an_irrational_robot(scratch):
     smart3 = dynreg.info(ROBOTS / "smart3.yaml")
     assert smart3["declared"] is True and smart3["base_parameter_names"][0] == "pi1"
@@ -275,7 +303,7 @@ def test_every_function_has_a_docstring_starting_with_its_signature():
         obj = getattr(dynreg, name)
         if callable(obj):
             assert obj.__doc__ and len(obj.__doc__) > 20, name
-    for name in ["load", "info", "generate", "default_cache_dir"]:
+    for name in ["load", "info", "generate", "default_cache_dir", "excite", "simulate", "identify"]:
         assert getattr(dynreg, name).__doc__.startswith(name + "("), name
     for m in dir(dynreg.Robot):
         if m.startswith("_"):

@@ -30,6 +30,12 @@ ABI = {
     "nominal_standard_parameters": [],
 }
 NOT_ABI = {"stacked_regressor_id"}
+# The task-space functions, only for arms with a square task Jacobian: r = sigma, rd = sigmad of
+# the reference; they return (output, status).
+TASK_ABI = {
+    "task_regressor": ["q", "qd", "sigma", "sigmad", "min_abs_det"],
+    "task_velocity": ["q", "sigma", "min_abs_det"],
+}
 
 
 def rel_err(a, b):
@@ -41,7 +47,7 @@ def rel_err(a, b):
 
 def test_every_abi_function_is_tested():
     methods = {m for m in dir(dynreg_robot()) if not m.startswith("_") and callable(getattr(dynreg_robot(), m))}
-    assert methods - NOT_ABI == set(ABI)
+    assert methods - NOT_ABI == set(ABI) | set(TASK_ABI)
 
 
 def dynreg_robot():
@@ -141,3 +147,95 @@ def test_info_P_is_the_generated_base_parameters():
         exact = np.array([[float(e) for e in row] for row in info["P"]])
         np.testing.assert_array_equal(exact, info["P_float"])
         np.testing.assert_allclose(theta @ exact.T, arm.base_parameters(theta), rtol=1e-13, atol=1e-13)
+
+
+def task_args(arm, ref, fn, state=None):
+    x = inputs(arm, ref, state)
+    x["min_abs_det"] = ref["task"]["min_abs_det"]
+    return [x[a] for a in TASK_ABI[fn]]
+
+
+@pytest.mark.parametrize("robot", SHIPPED)
+def test_task_functions_equal_the_generated_code_called_from_cpp(robot, reference):
+    import dynreg
+    from conftest import SOURCE_DIR
+
+    ref = reference[robot]
+    arm = load_shipped(robot)
+    if ref["task"] is None:
+        assert not arm.has_task_functions
+        assert set(dynreg.info(SOURCE_DIR / "robots" / f"{robot}.yaml")["not_emitted"]) == set(TASK_ABI)
+        for fn, args in TASK_ABI.items():
+            with pytest.raises(dynreg.Error, match=f"^{arm.name}_{fn} was not generated for this robot"):
+                getattr(arm, fn)(*[np.zeros(arm.dof) if a != "min_abs_det" else 1e-9 for a in args])
+        return
+    assert arm.has_task_functions
+    states = len(ref["q"])
+    status = np.array(ref["task"]["status"], dtype=int)
+    for column, (fn, args) in enumerate(TASK_ABI.items()):
+        out, st = getattr(arm, fn)(*task_args(arm, ref, fn))
+        assert st.shape == (states,) and st.dtype.kind == "i"
+        assert (st == status[:, column]).all(), fn
+        expected = np.array(ref["task"][fn])
+        assert rel_err(out.reshape(states, -1), expected) <= 1e-13, fn
+        for k in range(states):
+            y, s = getattr(arm, fn)(*task_args(arm, ref, fn, k))
+            assert isinstance(s, int) and s == status[k, column]
+            assert y.shape == out.shape[1:] and rel_err(y.reshape(-1), expected[k]) <= 1e-13, fn
+
+
+TASK_ROBOTS = ["smart3", "puma560", "puma560_rotors", "puma560_mdh", "stanford"]
+
+
+@pytest.mark.parametrize("robot", TASK_ROBOTS)
+def test_task_functions_against_the_jacobian_and_the_joint_regressor(robot, reference):
+    """Y_x = J^-T Y(q, qd, sigma, sigmad), sigma = J^-1 r, sigmad = J^-1 (rd - Jdot sigma), by NumPy
+    from the Jacobian and the joint-space regressor (Jdot sigma: jacobian_dot_times for the
+    position task, a central difference of the geometric Jacobian along qd for n = 6)."""
+    ref = reference[robot]
+    arm = load_shipped(robot)
+    n = arm.dof
+    x = inputs(arm, ref)
+    Yx, st = arm.task_regressor(x["q"], x["qd"], x["sigma"], x["sigmad"], 1e-12)
+    sig, st2 = arm.task_velocity(x["q"], x["sigma"], 1e-12)
+    assert (st == 0).all() and (st2 == 0).all()
+    jac = arm.jacobian if n == 3 else arm.geometric_jacobian
+    h = 1e-6
+    for k in range(len(x["q"])):
+        q, qd, r, rd = (x[a][k] for a in ["q", "qd", "sigma", "sigmad"])
+        J = jac(q)
+        cond = np.linalg.cond(J)
+        sigma = np.linalg.solve(J, r)
+        assert rel_err(sig[k], sigma) < 1e-13 * cond
+        assert rel_err(J @ sig[k], r) < 1e-14 * cond
+        if n == 3:
+            Jdot_sigma, tol = arm.jacobian_dot_times(q, qd, sigma), 1e-12 * cond
+        else:
+            Jdot_sigma, tol = (jac(q + h * qd) - jac(q - h * qd)) @ sigma / (2 * h), 1e-7 * cond
+        sigmad = np.linalg.solve(J, rd - Jdot_sigma)
+        expected = np.linalg.solve(J.T, arm.regressor(q, qd, sigma, sigmad))
+        assert rel_err(Yx[k], expected) < tol, (k, rel_err(Yx[k], expected), cond)
+
+
+def test_task_functions_below_the_determinant_threshold():
+    """Status 1 where |det J| < min_abs_det: a new output reads NaN there, out= stays untouched."""
+    arm = load_shipped("smart3")
+    q = np.array([[0.3, 0.4, -0.5], [0.1, 0.2, 0.3]])
+    det = np.abs(np.linalg.det(arm.jacobian(q)))
+    threshold = det.mean()  # between the two
+    assert det.min() < threshold < det.max()
+    r, rd = np.ones(3), np.zeros(3)
+    Yx, st = arm.task_regressor(q, np.zeros(3), r, rd, threshold)
+    low = det < threshold
+    assert (st == low.astype(int)).all()
+    assert np.isnan(Yx[low]).all() and np.isfinite(Yx[~low]).all()
+    out = np.full((2, 3), 7.0)
+    sigma, st = arm.task_velocity(q, r, threshold, out=out)
+    assert sigma is out and (out[low] == 7.0).all() and np.allclose(arm.jacobian(q[~low][0]) @ out[~low][0], r)
+    _, st = arm.task_velocity(q[0], r, float("nan"))
+    assert st == 1  # a NaN threshold is never met
+    with pytest.raises(ValueError, match="argument 'min_abs_det' must be a real number, got str"):
+        arm.task_velocity(q[0], r, "1e-9")
+    with pytest.raises(ValueError, match="argument 'min_abs_det' must be a real number, got ndarray"):
+        arm.task_velocity(q[0], r, np.array([1e-9, 1e-9]))
+    assert arm.task_velocity(q[0], r, np.float64(1e-9))[1] == arm.task_velocity(q[0], r, 0)[1] == 0
