@@ -1,5 +1,6 @@
 # The Python package `dynreg` (issue 14): a pybind11 module over the loader (robot file ->
-# compiled, cached robot.so -> RobotModel) and the generator pipeline (info, generate).
+# compiled, cached robot.so -> RobotModel), the generator pipeline (info, generate) and
+# identification (excite, simulate, identify).
 #
 # Build tree:   <build>/python/dynreg/{__init__.py,_dynreg*.so,_dynreg.pyi,py.typed}
 #               (PYTHONPATH=<build>/python python3 -c 'import dynreg')
@@ -23,13 +24,13 @@ find_package(Python3 3.8 REQUIRED COMPONENTS Interpreter Development.Module NumP
 find_package(pybind11 2.6 CONFIG REQUIRED)
 
 # The static libraries the module links must be position independent.
-set_target_properties(dynreg_generator dynreg_loader PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(dynreg_generator dynreg_loader dynreg_identify dynreg_identify_files PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 set(DYNREG_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/dynreg)
 # NO_EXTRAS: no link-time optimization (minutes of link for nothing: the hot loops are in the
 # generated code, compiled by the loader).
-pybind11_add_module(_dynreg MODULE NO_EXTRAS src/module.cpp src/robot.cpp src/arrays.cpp src/info.cpp)
-target_link_libraries(_dynreg PRIVATE dynreg_loader dynreg_generator)
+pybind11_add_module(_dynreg MODULE NO_EXTRAS src/module.cpp src/robot.cpp src/arrays.cpp src/info.cpp src/identify.cpp)
+target_link_libraries(_dynreg PRIVATE dynreg_loader dynreg_generator dynreg_identify_files)
 target_compile_options(_dynreg PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 # Default visibility, not pybind11's hidden: GiNaC hashes an object with the address of its
 # class's type_info name, so the template instances of GiNaC classes (container<std::list>, ...)

@@ -7,28 +7,42 @@
     tau = arm.inverse_dynamics(q, qd, qdd, pi)
     pi = arm.base_parameters(theta)
 
+    traj = dynreg.excite(arm)                  # identification, as `dynreg excite|simulate|identify`
+    log = dynreg.simulate(arm, traj, torque_noise=0.1)
+    result = dynreg.identify(arm, log)         # result.json's content, vectors as arrays
+
 Every function of the generated C ABI is a method of Robot; see help(dynreg.Robot).
 """
 from ._dynreg import (
+    DataError,
     Error,
+    IdentificationWarning,
     LoadError,
     Robot,
     RobotFileError,
     __version__,
     default_cache_dir,
+    excite,
     generate,
+    identify,
     info,
     load,
+    simulate,
 )
 
 __all__ = [
+    "DataError",
     "Error",
+    "IdentificationWarning",
     "LoadError",
     "Robot",
     "RobotFileError",
     "__version__",
     "default_cache_dir",
+    "excite",
     "generate",
+    "identify",
     "info",
     "load",
+    "simulate",
 ]

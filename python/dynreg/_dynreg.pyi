@@ -2,7 +2,7 @@
 # by tests/python/test_api.py: every public name and method there must be here, and back.
 from fractions import Fraction
 from os import PathLike
-from typing import Optional, TypedDict, Union
+from typing import Any, Mapping, Optional, TypedDict, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -22,6 +22,12 @@ class RobotFileError(Error):
 class LoadError(Error):
     """The robot could not be compiled or loaded (no cache folder, compiler failure, dlopen)."""
 
+class DataError(Error, ValueError):
+    """A joint log for identification is bad; for a CSV the message is the CLI's 'file:line:column: ...'."""
+
+class IdentificationWarning(UserWarning):
+    """identify(): a base parameter is badly excited by the data (its estimate is unreliable)."""
+
 class _OpCount(TypedDict):
     mul: int
     add: int
@@ -30,6 +36,13 @@ class _OpCount(TypedDict):
 class _FunctionOps(TypedDict):
     before: _OpCount
     after: _OpCount
+
+class _JointLimits(TypedDict):
+    name: str
+    position: Optional[tuple[float, float]]
+    velocity: Optional[float]
+    acceleration: Optional[float]
+    effort: Optional[float]
 
 class RobotInfo(TypedDict):
     name: str
@@ -48,6 +61,10 @@ class RobotInfo(TypedDict):
     samples: int
     operation_counts: dict[str, _FunctionOps]
     seconds: dict[str, float]
+    not_emitted: dict[str, str]  # C ABI function -> why the robot has none (e.g. task_regressor)
+    joint_limits: list[_JointLimits]
+    snaps: list[str]  # decimals taken as exact values
+    chain: Optional[tuple[str, str]]  # URDF: the base and tip links
     warnings: list[str]
 
 class Robot:
@@ -74,6 +91,8 @@ class Robot:
     def library_path(self) -> str: ...
     @property
     def compiled_now(self) -> bool: ...
+    @property
+    def has_task_functions(self) -> bool: ...
     def regressor(self, q: _Array, qd: _Array, sigma: _Array, sigmad: _Array, *, out: Optional[_Out] = None) -> _Out:
         """Slotine-Li regressor Y(q, qd, sigma, sigmad): (n, p), or (B, n, p)."""
     def regressor_id(self, q: _Array, qd: _Array, qdd: _Array, *, out: Optional[_Out] = None) -> _Out:
@@ -104,6 +123,14 @@ class Robot:
         """Rows 0-2 linear, 3-5 angular velocity: (6, n), or (B, 6, n)."""
     def nominal_standard_parameters(self, *, out: Optional[_Out] = None) -> _Out:
         """The robot file's standard parameters theta: (N,)."""
+    def task_regressor(self, q: _Array, qd: _Array, r: _Array, rd: _Array, min_abs_det: float, *,
+                       out: Optional[_Out] = None) -> tuple[_Out, Union[int, npt.NDArray[np.int_]]]:
+        """Y_x = J^-T Y(q, qd, J^-1 r, J^-1 (rd - Jdot J^-1 r)): ((n, p), status) or ((B, n, p), (B,)).
+        Status 1 where |det J| < min_abs_det (output NaN there, or untouched with out=). Only if
+        has_task_functions (n = 3 or 6); dynreg.Error otherwise."""
+    def task_velocity(self, q: _Array, r: _Array, min_abs_det: float, *,
+                      out: Optional[_Out] = None) -> tuple[_Out, Union[int, npt.NDArray[np.int_]]]:
+        """sigma = J^-1 r: ((n,), status) or ((B, n), (B,)); status as task_regressor."""
     def stacked_regressor_id(self, q: _Array, qd: _Array, qdd: _Array) -> _Out:
         """Inverse-dynamics regressors of B samples stacked: (B*n, p)."""
 
@@ -118,3 +145,41 @@ def info(path: _Path) -> RobotInfo:
 
 def generate(path: _Path, out_dir: _Path) -> list[str]:
     """Write <robot>.h, .cpp, .hpp into out_dir as `dynreg generate` does; returns their paths."""
+
+class Excitation(TypedDict):
+    t: _Out  # (S,)
+    q: _Out  # (S, n), and qd, qdd
+    qd: _Out
+    qdd: _Out
+    condition_number: float
+    evaluations: int
+    harmonics: int
+    base_frequency: float
+    duration: float
+    rate: float
+    offsets: _Out  # (n,)
+    a: _Out  # (n, harmonics): the Fourier coefficients (identify/fourier.hpp)
+    b: _Out
+
+class JointLog(TypedDict):
+    t: _Out  # (S,)
+    q: _Out  # (S, n)
+    tau: _Out  # (S, n)
+
+_Log = Union[_Path, Mapping[str, Any]]  # a CSV path, or {"t", "q", "tau"[, "qd", "qdd"]} of arrays
+
+def excite(robot: Robot, *, duration: Optional[float] = None, harmonics: int = 5, base_frequency: float = 0.1,
+           rate: float = 1000.0, evaluations: int = 3000, seed: int = 1, output: Optional[_Path] = None) -> Excitation:
+    """`dynreg excite`: a Fourier excitation trajectory minimizing cond(W) within the robot file's limits."""
+
+def simulate(robot: Robot, trajectory: Union[_Path, Mapping[str, Any]], *, pi: Optional[_Array] = None,
+             torque_noise: Union[float, _Array, None] = None, encoder_bits: Optional[int] = None, seed: int = 7,
+             output: Optional[_Path] = None) -> JointLog:
+    """`dynreg simulate`: the arm tracking the trajectory, logged with encoder quantization and torque noise."""
+
+def identify(robot: Robot, data: _Log, validate: Optional[_Log] = None, *,
+             columns: Union[str, Mapping[str, str], None] = None, cutoff_hz: float = 5.0, reversal_velocity: float = 0.1,
+             output: Optional[_Path] = None, robot_out: Optional[_Path] = None,
+             plot: Optional[_Path] = None) -> dict[str, Any]:
+    """`dynreg identify`: result.json's content (vectors as arrays) plus 'covariance', 'excitation',
+    'warnings' and 'regression'; output= also writes result.json, the robot file and the plot."""

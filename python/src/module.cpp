@@ -1,5 +1,7 @@
 // The extension module dynreg._dynreg (re-exported by dynreg/__init__.py): load, Robot, info,
-// generate, the exceptions. Docstrings start with the signature; dynreg/_dynreg.pyi has the types.
+// generate, excite, simulate, identify, the exceptions. Docstrings start with the signature; dynreg/_dynreg.pyi has the types.
+#include "identify.hpp"
+#include "identify_files.hpp"
 #include "info.hpp"
 #include "pipeline.hpp"
 #include "robot.hpp"
@@ -31,10 +33,18 @@ PYBIND11_MODULE(_dynreg, m) {
   static PyObject* const load_error = PyErr_NewExceptionWithDoc(
       "dynreg.LoadError", "The robot could not be compiled or loaded (no cache folder, compiler failure, dlopen).",
       error, nullptr);
-  if (!error || !robot_file_error || !load_error) throw py::error_already_set();
+  static PyObject* const data_error = PyErr_NewExceptionWithDoc(
+      "dynreg.DataError", "A joint log for identification is bad; for a CSV the message is the CLI's 'file:line:column: ...'.",
+      py::make_tuple(py::handle(error), py::handle(PyExc_ValueError)).release().ptr(), nullptr);
+  static PyObject* const identification_warning = PyErr_NewExceptionWithDoc(
+      "dynreg.IdentificationWarning", "identify(): a base parameter is badly excited by the data (its estimate is unreliable).",
+      PyExc_UserWarning, nullptr);
+  if (!error || !robot_file_error || !load_error || !data_error || !identification_warning) throw py::error_already_set();
   m.attr("Error") = py::handle(error);
   m.attr("RobotFileError") = py::handle(robot_file_error);
   m.attr("LoadError") = py::handle(load_error);
+  m.attr("DataError") = py::handle(data_error);
+  m.attr("IdentificationWarning") = py::handle(identification_warning);
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
@@ -44,10 +54,17 @@ PYBIND11_MODULE(_dynreg, m) {
       PyErr_SetString(robot_file_error, e.what());
     } catch (const loader::LoadError& e) {
       PyErr_SetString(load_error, e.what());
+    } catch (const python::NotEmitted& e) {
+      PyErr_SetString(error, e.what());
+    } catch (const ident::DataError& e) {
+      PyErr_SetString(data_error, e.what());
+    } catch (const identify_files::NoExcitation& e) {
+      PyErr_SetString(error, e.what());
     }
   });
 
   python::bind_robot(m);
+  python::bind_identify(m);
 
   // The generator and the loader keep the GIL: GiNaC is not thread-safe, so two Python threads
   // must not derive at once. Evaluations release it (robot.cpp).

@@ -28,7 +28,7 @@ set(_python_env
     DYNREG_BUILD_DIR=${CMAKE_BINARY_DIR}
     DYNREG_CMAKE=${CMAKE_COMMAND}
     DYNREG_TEST_SCRATCH=${CMAKE_CURRENT_BINARY_DIR}/scratch)
-foreach(suite api robots cache readme install)
+foreach(suite api robots identify cache readme install)
   add_test(NAME "python: ${suite}"
            COMMAND ${DYNREG_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.py
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -27,3 +27,15 @@ def test_the_readme_example_runs_and_prints_what_the_readme_says():
     assert out[2].startswith("pi2 = 2159/5000*m2 + mx2 + ")
     # ... and the README quotes those lines.
     assert f"`{out[0]}`" in section and f"`{out[1]}`" in section
+
+
+def test_the_readme_identification_example_runs_and_prints_what_the_readme_says():
+    text = (SOURCE_DIR / "README.md").read_text()
+    section = text[text.index("\n### From Python\n"):]
+    section = section[: section.index("\n## ", 1)]
+    (code,) = re.findall(r"```python\n(.*?)```", section, re.S)
+    assert "dynreg.identify(arm, log, log2)" in code
+    out = subprocess.run([sys.executable, "-c", code], cwd=SOURCE_DIR, env=dict(os.environ), check=True,
+                         capture_output=True, text=True).stdout.splitlines()
+    assert out == ["True [0.03 0.03 0.03]"]
+    assert f"`{out[0]}`" in section

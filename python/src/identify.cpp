@@ -1,0 +1,401 @@
+#include "identify.hpp"
+
+#include "identify_files.hpp"
+#include "parse.hpp"
+#include "robot.hpp"
+#include "simulate.hpp"
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace dynreg::python {
+namespace {
+
+using Eigen::Index;
+
+// ---- arrays in and out -------------------------------------------------------------------
+
+std::string shape_text(const py::array& a) {
+  std::string s = "(";
+  for (py::ssize_t i = 0; i < a.ndim(); ++i) s += (i ? ", " : "") + std::to_string(a.shape(i));
+  return s + (a.ndim() == 1 ? ",)" : ")");
+}
+
+// A real, finite array of shape (rows,) when cols < 0, else (rows, cols); rows < 0: any number.
+// ValueError naming `name` otherwise.
+py::array_t<double, py::array::c_style | py::array::forcecast> finite_array(const py::handle& value, const std::string& name,
+                                                                           py::ssize_t rows, py::ssize_t cols) {
+  const std::string want = "(" + (rows < 0 ? std::string("S") : std::to_string(rows)) + (cols < 0 ? ",)" : ", " + std::to_string(cols) + ")");
+  py::array a = py::array::ensure(value);
+  if (!a) {
+    PyErr_Clear();
+    throw py::value_error(name + " must be an array of shape " + want + ", got " + std::string(py::str(py::type::of(value).attr("__name__"))));
+  }
+  const char kind = a.dtype().kind();
+  if (kind != 'f' && kind != 'i' && kind != 'u')
+    throw py::value_error(name + " must be a real (float64) array of shape " + want + ", got dtype " + std::string(py::str(a.dtype())));
+  const py::ssize_t ndim = cols < 0 ? 1 : 2;
+  if (a.ndim() != ndim || (rows >= 0 && a.shape(0) != rows) || (cols >= 0 && a.shape(1) != cols))
+    throw py::value_error(name + " must have shape " + want + ", got " + shape_text(a));
+  auto c = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a);
+  if (!c) throw py::error_already_set();
+  const double* d = c.data();
+  for (py::ssize_t k = 0; k < c.size(); ++k)
+    if (!std::isfinite(d[k])) {
+      const std::string at = cols < 0 ? std::to_string(k) : std::to_string(k / cols) + ", " + std::to_string(k % cols);
+      throw py::value_error(name + "[" + at + "] is " + std::to_string(d[k]) + ": every value must be finite");
+    }
+  return c;
+}
+
+Eigen::VectorXd vector_arg(const py::handle& value, const std::string& name, py::ssize_t rows) {
+  const auto a = finite_array(value, name, rows, -1);
+  return Eigen::Map<const Eigen::VectorXd>(a.data(), a.shape(0));
+}
+
+// (S, cols) row-major NumPy -> S x cols Eigen.
+Eigen::MatrixXd samples_arg(const py::handle& value, const std::string& name, py::ssize_t rows, py::ssize_t cols) {
+  const auto a = finite_array(value, name, rows, cols);
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  return Eigen::Map<const RowMajor>(a.data(), a.shape(0), a.shape(1));
+}
+
+py::array_t<double> to_numpy(const Eigen::VectorXd& v) { return py::array_t<double>(v.size(), v.data()); }
+
+py::array_t<double> to_numpy(const Eigen::MatrixXd& m) {
+  py::array_t<double> a({m.rows(), m.cols()});
+  auto o = a.mutable_unchecked<2>();
+  for (Index r = 0; r < m.rows(); ++r)
+    for (Index c = 0; c < m.cols(); ++c) o(r, c) = m(r, c);
+  return a;
+}
+
+// Per-sample vectors (one of q, qd, qdd) as an (S, n) array.
+template <class Get>
+py::array_t<double> stacked(const std::vector<ident::JointSample>& s, int n, Get get) {
+  py::array_t<double> a({static_cast<py::ssize_t>(s.size()), static_cast<py::ssize_t>(n)});
+  auto o = a.mutable_unchecked<2>();
+  for (size_t k = 0; k < s.size(); ++k)
+    for (int j = 0; j < n; ++j) o(static_cast<py::ssize_t>(k), j) = get(s[k])[j];
+  return a;
+}
+
+// ---- what an argument is -----------------------------------------------------------------
+
+// A path (str or os.PathLike) -> its text; a mapping -> nothing; anything else: TypeError.
+std::optional<std::string> path_or_mapping(const py::handle& value, const std::string& name) {
+  if (py::isinstance<py::str>(value) || py::hasattr(value, "__fspath__"))
+    return py::str(py::module_::import("os").attr("fspath")(value)).cast<std::string>();
+  if (py::hasattr(value, "keys") && py::hasattr(value, "__getitem__")) return std::nullopt;
+  throw py::type_error(name + " must be a CSV file's path or a mapping of arrays (e.g. a dict), got " +
+                       std::string(py::str(py::type::of(value).attr("__name__"))));
+}
+
+py::object required_key(const py::handle& mapping, const std::string& name, const char* key, const char* what) {
+  if (!mapping.attr("__contains__")(key).cast<bool>()) throw py::value_error(name + " has no '" + key + "' (" + what + ")");
+  return mapping[key];
+}
+
+// The time of a sampled mapping: (S,) with S >= 2, increasing at a constant step (the filters'
+// and the simulator's assumption, identify/csv_log.hpp).
+Eigen::VectorXd time_arg(const py::handle& mapping, const std::string& name) {
+  const Eigen::VectorXd t = vector_arg(required_key(mapping, name, "t", "time, s"), name + "['t']", -1);
+  if (t.size() < 2) throw py::value_error(name + "['t'] has " + std::to_string(t.size()) + " samples: too few");
+  if (const auto f = ident::sampling_fault(t)) throw py::value_error(name + "['t'][" + std::to_string(f->sample) + "]: " + f->what);
+  return t;
+}
+
+// A JointLog from {"t", "q", "tau"[, "qd", "qdd"]} (e.g. dynreg.simulate's result).
+ident::JointLog log_from_mapping(const py::handle& m, const std::string& name, int n) {
+  ident::JointLog log;
+  log.file = name;
+  log.t = time_arg(m, name);
+  const py::ssize_t S = log.t.size();
+  log.q = samples_arg(required_key(m, name, "q", "joint positions"), name + "['q']", S, n);
+  log.tau = samples_arg(required_key(m, name, "tau", "joint torques"), name + "['tau']", S, n);
+  for (const char* k : {"qd", "qdd"})
+    if (m.attr("__contains__")(k).cast<bool>())
+      (std::string(k) == "qd" ? log.qd : log.qdd) = samples_arg(m[k], name + "['" + k + "']", S, n);
+  return log;
+}
+
+ident::ColumnMap column_map(const py::object& columns) {
+  if (columns.is_none()) return {};
+  if (py::isinstance<py::str>(columns)) return ident::parse_column_map(columns.cast<std::string>());
+  ident::ColumnMap map;
+  for (const auto& kv : columns.cast<py::dict>()) map[py::str(kv.first)] = py::str(kv.second);
+  return map;
+}
+
+ident::JointLog joint_log(const Robot& robot, const py::handle& value, const std::string& name, const ident::ColumnMap& columns,
+                          const gen::RobotDescription& d) {
+  const int n = robot.loaded.dof();
+  if (const auto path = path_or_mapping(value, name))
+    return ident::read_joint_log(*path, n, columns, identify_files::current_gains(d));
+  if (!columns.empty()) throw py::value_error("columns= applies to CSV logs; " + name + " is a mapping of arrays");
+  return log_from_mapping(value, name, n);
+}
+
+void positive(double x, const char* name) {
+  if (!(x > 0) || !std::isfinite(x)) throw py::value_error(std::string(name) + " must be a positive number, got " + std::to_string(x));
+}
+
+std::string text_of(const py::object& path) { return py::str(py::module_::import("os").attr("fspath")(path)); }
+
+// An output file the C++ side writes: OSError (as the CLI's exit code 3) when it cannot.
+template <class Write>
+void write_or_oserror(Write write) {
+  try {
+    write();
+  } catch (const std::runtime_error& e) {
+    PyErr_SetString(PyExc_OSError, e.what());
+    throw py::error_already_set();
+  }
+}
+
+// ---- the three functions -----------------------------------------------------------------
+
+py::dict excite(const Robot& robot, const py::object& duration_arg, const ident::ExcitationSettings& st, double rate,
+                const py::object& output) {
+  positive(st.base_frequency, "base_frequency");
+  positive(rate, "rate");
+  if (st.max_evaluations < 1) throw py::value_error("evaluations must be at least 1");
+  const double duration = duration_arg.is_none() ? 1 / st.base_frequency : duration_arg.cast<double>();
+  positive(duration, "duration");
+  if (const std::string fault = identify_files::excitation_request_fault(st, duration); !fault.empty()) throw py::value_error(fault);
+  const gen::RobotDescription d = gen::parse_robot_file(robot.file);
+  std::optional<identify_files::Excitation> ex;
+  {
+    py::gil_scoped_release nogil;  // minutes for a 6-DOF arm; the robot's code never touches Python
+    ex = identify_files::excite(robot.loaded, d, st, duration, rate);
+  }
+  if (!output.is_none()) write_or_oserror([&] { ident::write_trajectory(text_of(output), ex->samples, 1 / rate); });
+  const int n = robot.loaded.dof();
+  const ident::FourierTrajectory& f = ex->design.trajectory;
+  py::dict r;
+  Eigen::VectorXd t(static_cast<Index>(ex->samples.size()));
+  for (Index k = 0; k < t.size(); ++k) t[k] = static_cast<double>(k) / rate;
+  r["t"] = to_numpy(t);
+  r["q"] = stacked(ex->samples, n, [](const ident::JointSample& s) { return s.q; });
+  r["qd"] = stacked(ex->samples, n, [](const ident::JointSample& s) { return s.qd; });
+  r["qdd"] = stacked(ex->samples, n, [](const ident::JointSample& s) { return s.qdd; });
+  r["condition_number"] = ex->design.condition_number;
+  r["evaluations"] = ex->design.evaluations;
+  r["harmonics"] = f.harmonics();
+  r["base_frequency"] = f.base_frequency();
+  r["duration"] = duration;
+  r["rate"] = rate;
+  r["offsets"] = to_numpy(f.offsets());
+  r["a"] = to_numpy(f.a());
+  r["b"] = to_numpy(f.b());
+  return r;
+}
+
+// The desired trajectory of simulate: a CSV (dynreg excite's) or {"t", "q", "qd", "qdd"}.
+std::vector<ident::JointSample> desired_trajectory(const py::handle& value, int n, double* dt) {
+  if (const auto path = path_or_mapping(value, "trajectory")) return ident::read_trajectory(*path, n, dt);
+  const Eigen::VectorXd t = time_arg(value, "trajectory");
+  *dt = (t[t.size() - 1] - t[0]) / static_cast<double>(t.size() - 1);
+  const auto S = t.size();
+  const Eigen::MatrixXd q = samples_arg(required_key(value, "trajectory", "q", "joint positions"), "trajectory['q']", S, n);
+  const Eigen::MatrixXd qd = samples_arg(required_key(value, "trajectory", "qd", "joint velocities"), "trajectory['qd']", S, n);
+  const Eigen::MatrixXd qdd = samples_arg(required_key(value, "trajectory", "qdd", "joint accelerations"), "trajectory['qdd']", S, n);
+  std::vector<ident::JointSample> out(static_cast<size_t>(S));
+  for (Index k = 0; k < S; ++k) out[static_cast<size_t>(k)] = {q.row(k).transpose(), qd.row(k).transpose(), qdd.row(k).transpose()};
+  return out;
+}
+
+py::dict simulate(const Robot& robot, const py::object& trajectory, const py::object& pi_arg, const py::object& noise,
+                  const py::object& encoder_bits, unsigned seed, const py::object& output) {
+  const RobotModel& r = robot.loaded.model();
+  const int n = r.dof;
+  double dt = 0;
+  const auto desired = desired_trajectory(trajectory, n, &dt);
+  const Eigen::VectorXd pi = pi_arg.is_none() ? identify_files::nominal_base_parameters(r) : vector_arg(pi_arg, "pi", r.num_base);
+  ident::SimulationSettings st;
+  st.seed = seed;
+  if (!noise.is_none()) {
+    const bool one = py::isinstance<py::float_>(noise) || py::isinstance<py::int_>(noise);
+    st.torque_noise_sigma = one ? Eigen::VectorXd::Constant(n, noise.cast<double>()) : vector_arg(noise, "torque_noise", n);
+    if ((st.torque_noise_sigma.array() < 0).any()) throw py::value_error("torque_noise must be nonnegative");
+  }
+  if (!encoder_bits.is_none()) {
+    const int bits = encoder_bits.cast<int>();
+    if (bits < 1 || bits > 62) throw py::value_error("encoder_bits must be in 1..62, got " + std::to_string(bits));
+    st.encoder_step = 2 * M_PI / std::ldexp(1.0, bits);
+  }
+  const auto roles = ident::parameter_roles(r, robot.loaded.standard_parameter_names());
+  std::optional<ident::JointLog> log;
+  {
+    py::gil_scoped_release nogil;
+    log = ident::simulate_tracking(r, roles, pi, desired, dt, st);
+  }
+  if (!output.is_none()) write_or_oserror([&] { ident::write_joint_log(text_of(output), *log); });
+  py::dict d;
+  d["t"] = to_numpy(log->t);
+  d["q"] = to_numpy(log->q);
+  d["tau"] = to_numpy(log->tau);
+  return d;
+}
+
+// result.json's content as a dict (json.loads of the very text `dynreg identify` writes, so the
+// keys are the same), its vectors then replaced by float64 arrays straight from the estimate, plus
+// what only the data can give: the WLS covariance, each parameter's excitation, the warnings and
+// the regression itself.
+py::dict result_dict(const Robot& robot, const identify_files::Identification& id, const ident::ProcessingSettings& ps) {
+  py::dict r = py::module_::import("json").attr("loads")(identify_files::result_json(robot.file, robot.loaded, id, ps));
+  const ident::IdentificationResult& res = id.result;
+  const auto replace = [&](const char* key, const py::object& value) {
+    if (!r.contains(key)) throw std::logic_error(std::string("result.json has no key '") + key + "'");
+    r[key] = value;
+  };
+  replace("base_parameters", to_numpy(res.wls.pi_hat));
+  replace("std_dev", to_numpy(res.wls.std_dev));
+  replace("relative_std_dev_percent", to_numpy(res.wls.relative_std_dev_percent));
+  replace("ols_base_parameters", to_numpy(res.ols.pi_hat));
+  replace("ols_std_dev", to_numpy(res.ols.std_dev));
+  replace("noise_std_dev_per_joint", to_numpy(res.wls.joint_sigma));
+  replace("condition_number", py::float_(res.wls.condition_number));
+  replace("rms_identification", to_numpy(res.rms_identification));
+  replace("rms_validation", res.rms_validation.size() ? py::object(to_numpy(res.rms_validation)) : py::object(py::none()));
+  replace("consistent_standard_parameters", to_numpy(res.consistent.theta));
+  replace("consistent_base_parameters", to_numpy(res.consistent.pi));
+  r["covariance"] = to_numpy(res.wls.covariance);
+  r["excitation"] = to_numpy(res.wls.excitation);
+  r["warnings"] = res.warnings;
+  py::dict reg;
+  reg["W"] = to_numpy(id.data.W);
+  reg["y"] = to_numpy(id.data.y);
+  reg["joint_of_row"] = id.data.joint_of_row;
+  reg["t"] = to_numpy(id.data.t);
+  r["regression"] = reg;
+  return r;
+}
+
+struct IdentifyOutputs {
+  py::object output, robot_out, plot;
+};
+
+py::dict identify(const Robot& robot, const py::object& data, const py::object& validate, const py::object& columns,
+                  const ident::ProcessingSettings& ps, const IdentifyOutputs& files) {
+  positive(ps.cutoff_hz, "cutoff_hz");
+  positive(ps.reversal_velocity, "reversal_velocity");
+  if (files.output.is_none() && !(files.robot_out.is_none() && files.plot.is_none()))
+    throw py::value_error("robot_out= and plot= are written next to output= (result.json): give output= too");
+  std::optional<identify_files::OutputPaths> paths;
+  if (!files.output.is_none()) {
+    const auto opt = [](const py::object& o) { return o.is_none() ? std::nullopt : std::optional<std::string>(text_of(o)); };
+    paths = identify_files::output_paths(text_of(files.output), opt(files.robot_out), opt(files.plot));
+    if (identify_files::overwrites_robot_file(*paths, robot.file))
+      throw py::value_error("the identified robot file would overwrite " + robot.file + " (use robot_out=)");
+  }
+  const ident::ColumnMap map = column_map(columns);
+  const gen::RobotDescription d = gen::parse_robot_file(robot.file);
+  const ident::JointLog log = joint_log(robot, data, "data", map, d);
+  std::optional<ident::JointLog> val;
+  if (!validate.is_none()) val = joint_log(robot, validate, "validate", map, d);
+  std::optional<identify_files::Identification> id;
+  {
+    py::gil_scoped_release nogil;
+    id = identify_files::identify(robot.loaded, log, val ? &*val : nullptr, ps);
+  }
+  if (paths) write_or_oserror([&] { identify_files::write_outputs(*paths, robot.file, d, robot.loaded, *id, ps); });
+  const py::object warn = py::module_::import("warnings").attr("warn");
+  const py::object category = py::module_::import("dynreg._dynreg").attr("IdentificationWarning");
+  for (const auto& w : id->result.warnings) warn(log.file + ": " + w, category, 3);
+  return result_dict(robot, *id, ps);
+}
+
+}  // namespace
+
+void bind_identify(py::module_& m) {
+  const ident::ExcitationSettings ex;     // every default is the CLI's, from where it is defined
+  const ident::SimulationSettings sim;
+  const ident::ProcessingSettings proc;
+  m.def(
+      "excite",
+      [](const Robot& robot, const py::object& duration, int harmonics, double base_frequency, double rate, int evaluations,
+         unsigned seed, const py::object& output) {
+        ident::ExcitationSettings st;
+        st.harmonics = harmonics, st.base_frequency = base_frequency, st.max_evaluations = evaluations, st.seed = seed;
+        return excite(robot, duration, st, rate, output);
+      },
+      py::arg("robot"), py::kw_only(), py::arg("duration") = py::none(), py::arg("harmonics") = ex.harmonics,
+      py::arg("base_frequency") = ex.base_frequency, py::arg("rate") = ex.sample_rate, py::arg("evaluations") = ex.max_evaluations,
+      py::arg("seed") = ex.seed, py::arg("output") = py::none(),
+      ("excite(robot, *, duration=None, harmonics=" + std::to_string(ex.harmonics) + ", base_frequency=" + py::repr(py::float_(ex.base_frequency)).cast<std::string>() +
+       ", rate=" + py::repr(py::float_(ex.sample_rate)).cast<std::string>() + ", evaluations=" + std::to_string(ex.max_evaluations) +
+       ", seed=" + std::to_string(ex.seed) +
+       ", output=None) -> dict\n\n"
+       "`dynreg excite`: an exciting trajectory for identification, a finite Fourier series per joint\n"
+       "(Swevers et al. 1997) starting and ending at rest, whose coefficients minimize the condition\n"
+       "number of the stacked base regressor W over one period, within the robot file's joint limits\n"
+       "(position, velocity, acceleration, and effort with the nominal parameters) (NLopt COBYLA).\n"
+       "  duration: seconds, a whole number of periods 1/base_frequency (default one period)\n"
+       "  rate: samples per second of the returned trajectory\n"
+       "  output: a path to also write the trajectory to as `dynreg excite -o` does (CSV t, q, qd, qdd)\n"
+       "Returns {'t': (S,), 'q', 'qd', 'qdd': (S, n), 'condition_number', 'evaluations', 'harmonics',\n"
+       "'base_frequency', 'duration', 'rate', 'offsets': (n,), 'a', 'b': (n, harmonics)} (the series'\n"
+       "coefficients, identify/fourier.hpp). Raises RobotFileError if a joint has no limits, Error if no\n"
+       "trajectory meets them within `evaluations`, ValueError for bad settings.")
+          .c_str());
+  m.def(
+      "simulate",
+      [](const Robot& robot, const py::object& trajectory, const py::object& pi, const py::object& torque_noise,
+         const py::object& encoder_bits, unsigned seed, const py::object& output) {
+        return simulate(robot, trajectory, pi, torque_noise, encoder_bits, seed, output);
+      },
+      py::arg("robot"), py::arg("trajectory"), py::kw_only(), py::arg("pi") = py::none(), py::arg("torque_noise") = py::none(),
+      py::arg("encoder_bits") = py::none(), py::arg("seed") = sim.seed, py::arg("output") = py::none(),
+      ("simulate(robot, trajectory, *, pi=None, torque_noise=None, encoder_bits=None, seed=" + std::to_string(sim.seed) +
+       ", output=None) -> dict\n\n"
+       "`dynreg simulate`: the arm tracking `trajectory` in free motion under computed torque on the\n"
+       "true model, and what an encoder and a torque sensor log (identify/simulate.hpp).\n"
+       "  trajectory: excite()'s result, any mapping with 't': (S,) at a constant step and 'q', 'qd',\n"
+       "    'qdd': (S, n), or a CSV path (dynreg excite's format)\n"
+       "  pi: the true base parameters (p,) (default: the robot file's nominal ones)\n"
+       "  torque_noise: sigma of the Gaussian torque noise, one float or (n,) (default none)\n"
+       "  encoder_bits: positions rounded to 2 pi / 2**bits (default: an 18-bit encoder)\n"
+       "  output: a path to also write the log to, as `dynreg simulate -o` does\n"
+       "Returns the log {'t': (S,), 'q': (S, n), 'tau': (S, n)}, ready for identify().")
+          .c_str());
+  m.def(
+      "identify",
+      [](const Robot& robot, const py::object& data, const py::object& validate, const py::object& columns, double cutoff_hz,
+         double reversal_velocity, const py::object& output, const py::object& robot_out, const py::object& plot) {
+        ident::ProcessingSettings ps;
+        ps.cutoff_hz = cutoff_hz, ps.reversal_velocity = reversal_velocity;
+        return identify(robot, data, validate, columns, ps, {output, robot_out, plot});
+      },
+      py::arg("robot"), py::arg("data"), py::arg("validate") = py::none(), py::kw_only(), py::arg("columns") = py::none(),
+      py::arg("cutoff_hz") = proc.cutoff_hz, py::arg("reversal_velocity") = proc.reversal_velocity, py::arg("output") = py::none(),
+      py::arg("robot_out") = py::none(), py::arg("plot") = py::none(),
+      ("identify(robot, data, validate=None, *, columns=None, cutoff_hz=" + py::repr(py::float_(proc.cutoff_hz)).cast<std::string>() +
+       ", reversal_velocity=" + py::repr(py::float_(proc.reversal_velocity)).cast<std::string>() +
+       ", output=None, robot_out=None, plot=None) -> dict\n\n"
+       "`dynreg identify`: the base parameters from a joint log by weighted least squares after\n"
+       "zero-phase filtering (cut-off cutoff_hz), parallel filtering of the regressor, decimation and\n"
+       "removal of samples near velocity reversals, and a physically consistent estimate\n"
+       "(log-Cholesky pseudo-inertias, Levenberg-Marquardt; identify/identification.hpp).\n"
+       "  data, validate: a CSV path (t, q1..qn, [qd.., qdd..], tau1..taun or motor currents i1..in\n"
+       "    with drive data in the robot file; columns: {'q1': 'pos_0', ...} or 'q1=pos_0,...' for other\n"
+       "    names), or a mapping {'t': (S,), 'q': (S, n), 'tau': (S, n)[, 'qd', 'qdd']} such as\n"
+       "    simulate()'s result\n"
+       "  output: a path to also write result.json, the identified robot file (robot_out, default\n"
+       "    output's sibling .yaml) and the torque plot (plot, default sibling .png, gnuplot) to, all\n"
+       "    or none, as `dynreg identify -o` does\n"
+       "Returns result.json's content with its vectors as float64 arrays ('base_parameters',\n"
+       "'std_dev', 'relative_std_dev_percent', 'condition_number', 'rms_identification',\n"
+       "'rms_validation', 'consistent_standard_parameters', ...), plus 'covariance' (p, p),\n"
+       "'excitation' (p,), 'warnings' and 'regression' {'W', 'y', 'joint_of_row', 't'}. A badly\n"
+       "excited parameter gives an IdentificationWarning naming it. Raises DataError\n"
+       "('file:line:column: ...') for a bad log, ValueError for bad arrays or settings.")
+          .c_str());
+}
+
+}  // namespace dynreg::python
