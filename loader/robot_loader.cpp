@@ -93,7 +93,12 @@ std::string default_cache_dir() {
   throw LoadError("no cache folder: neither XDG_CACHE_HOME nor HOME is set");
 }
 
-std::string cache_key(const std::string& bytes) { return gen::sha256_hex(bytes) + "-" DYNREG_VERSION; }
+std::string cache_key(const std::string& bytes, const std::string& base, const std::string& tip) {
+  // A file's own key stays what it was; a chain selection is hashed with the bytes (NUL cannot
+  // occur in a link name, so no two selections give the same text).
+  const std::string chain = base.empty() && tip.empty() ? "" : std::string("\0base=", 6) + base + std::string("\0tip=", 5) + tip;
+  return gen::sha256_hex(bytes + chain) + "-" DYNREG_VERSION;
+}
 
 // The friend of LoadedRobot fills it (the members are private on purpose: a LoadedRobot is only
 // ever a consistent view of one open library).
@@ -106,13 +111,13 @@ LoadedRobot load_robot(const std::string& robot_file, const LoadOptions& opt) {
     bytes = ss.str();
   } else {
     try {
-      gen::parse_robot_file(robot_file);  // throws the generator's own message
+      gen::parse_robot_file(robot_file, {opt.base, opt.tip});  // throws the generator's own message
     } catch (const gen::InputError& e) {
       throw RobotFileError(e.what());
     }
     throw RobotFileError(robot_file + ": cannot read robot file");
   }
-  const fs::path dir = fs::path(opt.cache_dir.empty() ? default_cache_dir() : opt.cache_dir) / cache_key(bytes);
+  const fs::path dir = fs::path(opt.cache_dir.empty() ? default_cache_dir() : opt.cache_dir) / cache_key(bytes, opt.base, opt.tip);
   const fs::path lib = dir / "robot.so";
 
   // dlopens the finished robot.so and fills the function table; LoadError if it is not one.
@@ -169,7 +174,7 @@ LoadedRobot load_robot(const std::string& robot_file, const LoadOptions& opt) {
 
   gen::PipelineResult p;
   try {
-    p = gen::run_pipeline(robot_file, gen::EmitOptions{});
+    p = gen::run_pipeline(robot_file, gen::ChainSelection{opt.base, opt.tip}, gen::EmitOptions{});
   } catch (const gen::InputError& e) {
     throw RobotFileError(e.what());
   }

@@ -5,8 +5,9 @@
 //   robot file --run_pipeline/write_files--> <cache>/<key>/src/<robot>.{h,cpp}
 //              --c++ -O2 -shared -fPIC-----> <cache>/<key>/robot.so --dlopen/dlsym--> RobotModel
 //
-// key = SHA-256 of the robot file's bytes + "-" + the dynreg version, so an edited file or another
-// generator version never reuses a stale library. Safe for concurrent processes: each one builds
+// key = SHA-256 of the robot file's bytes (and of the chain picked out of a URDF, if one is) + "-" +
+// the dynreg version, so an edited file, another chain or another generator version never reuses
+// a stale library. Safe for concurrent processes: each one builds
 // in its own temporary folder and renames the finished library into place (rename is atomic), so
 // a reader only ever sees a complete robot.so. This header does not include GiNaC.
 #include "robot_model.hpp"
@@ -21,6 +22,7 @@ namespace dynreg::loader {
 struct LoadOptions {
   std::string cache_dir;  // empty: default_cache_dir()
   std::string compiler;   // empty: the C++ compiler CMake found when dynreg was configured
+  std::string base, tip;  // URDF: the chain's first and last links (`--base`, `--tip`; empty: default)
 };
 
 // The robot file is bad: the message is the generator's "file:line:column: what is wrong".
@@ -55,8 +57,8 @@ class LoadedRobot {
 
 // $XDG_CACHE_HOME/dynreg, else $HOME/.cache/dynreg; LoadError if neither is set.
 std::string default_cache_dir();
-// The cache entry's name for a robot file's bytes.
-std::string cache_key(const std::string& robot_file_bytes);
+// The cache entry's name for a robot file's bytes (and the chain picked out of it: base, tip).
+std::string cache_key(const std::string& robot_file_bytes, const std::string& base = "", const std::string& tip = "");
 LoadedRobot load_robot(const std::string& robot_file, const LoadOptions& options = {});
 
 }  // namespace dynreg::loader

@@ -88,6 +88,8 @@ class Robot:
     @property
     def file(self) -> str: ...
     @property
+    def chain(self) -> Optional[tuple[str, str]]: ...
+    @property
     def library_path(self) -> str: ...
     @property
     def compiled_now(self) -> bool: ...
@@ -134,16 +136,17 @@ class Robot:
     def stacked_regressor_id(self, q: _Array, qd: _Array, qdd: _Array) -> _Out:
         """Inverse-dynamics regressors of B samples stacked: (B*n, p)."""
 
-def load(path: _Path, *, cache_dir: Union[_Path, None] = None, compiler: Union[str, None] = None) -> Robot:
+def load(path: _Path, *, base: Optional[str] = None, tip: Optional[str] = None, cache_dir: Union[_Path, None] = None,
+         compiler: Union[str, None] = None) -> Robot:
     """Generate (cached by the file's SHA-256 and the dynreg version), compile and load a robot file."""
 
 def default_cache_dir() -> str:
     """$XDG_CACHE_HOME/dynreg, else $HOME/.cache/dynreg."""
 
-def info(path: _Path) -> RobotInfo:
+def info(path: _Path, *, base: Optional[str] = None, tip: Optional[str] = None) -> RobotInfo:
     """What `dynreg info` prints, as data (base-parameter definitions, the exact P, op counts)."""
 
-def generate(path: _Path, out_dir: _Path) -> list[str]:
+def generate(path: _Path, out_dir: _Path, *, base: Optional[str] = None, tip: Optional[str] = None) -> list[str]:
     """Write <robot>.h, .cpp, .hpp into out_dir as `dynreg generate` does; returns their paths."""
 
 class Excitation(TypedDict):

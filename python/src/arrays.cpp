@@ -58,13 +58,15 @@ std::string expected_shapes(py::ssize_t length) {
   return "(" + l + ",) or (B, " + l + ")";
 }
 
+}  // namespace
+
 std::string shape_text(const py::array& a) {
   std::string s = "(";
   for (py::ssize_t i = 0; i < a.ndim(); ++i) s += (i ? ", " : "") + std::to_string(a.shape(i));
   return s + (a.ndim() == 1 ? ",)" : ")");
 }
 
-}  // namespace
+std::string path_text(const py::handle& path) { return py::str(py::module_::import("os").attr("fspath")(path)); }
 
 Signature parse_signature(const std::string& text) {
   Signature sig;

@@ -54,6 +54,12 @@ struct __attribute__((visibility("hidden"))) Input {
 // ValueError unless `value` is a real array (or sequence) of shape (length,) or (B, length).
 Input check_input(const py::handle& value, const std::string& name, py::ssize_t length);
 
+// "(6,)" or "(B, 6, 36)": an array's shape as NumPy prints it, for messages.
+std::string shape_text(const py::array& a);
+
+// str(os.fspath(path)): a path given as str or os.PathLike (pathlib.Path) alike.
+std::string path_text(const py::handle& path);
+
 // ValueError unless `value` is a real number (a Python int or float, or a NumPy scalar).
 double check_scalar(const py::handle& value, const std::string& name);
 

@@ -1,5 +1,6 @@
 #include "identify.hpp"
 
+#include "arrays.hpp"
 #include "identify_files.hpp"
 #include "parse.hpp"
 #include "robot.hpp"
@@ -19,12 +20,6 @@ namespace {
 using Eigen::Index;
 
 // ---- arrays in and out -------------------------------------------------------------------
-
-std::string shape_text(const py::array& a) {
-  std::string s = "(";
-  for (py::ssize_t i = 0; i < a.ndim(); ++i) s += (i ? ", " : "") + std::to_string(a.shape(i));
-  return s + (a.ndim() == 1 ? ",)" : ")");
-}
 
 // A real, finite array of shape (rows,) when cols < 0, else (rows, cols); rows < 0: any number.
 // ValueError naming `name` otherwise.
@@ -90,7 +85,7 @@ py::array_t<double> stacked(const std::vector<ident::JointSample>& s, int n, Get
 // A path (str or os.PathLike) -> its text; a mapping -> nothing; anything else: TypeError.
 std::optional<std::string> path_or_mapping(const py::handle& value, const std::string& name) {
   if (py::isinstance<py::str>(value) || py::hasattr(value, "__fspath__"))
-    return py::str(py::module_::import("os").attr("fspath")(value)).cast<std::string>();
+    return path_text(value);
   if (py::hasattr(value, "keys") && py::hasattr(value, "__getitem__")) return std::nullopt;
   throw py::type_error(name + " must be a CSV file's path or a mapping of arrays (e.g. a dict), got " +
                        std::string(py::str(py::type::of(value).attr("__name__"))));
@@ -145,8 +140,6 @@ void positive(double x, const char* name) {
   if (!(x > 0) || !std::isfinite(x)) throw py::value_error(std::string(name) + " must be a positive number, got " + std::to_string(x));
 }
 
-std::string text_of(const py::object& path) { return py::str(py::module_::import("os").attr("fspath")(path)); }
-
 // An output file the C++ side writes: OSError (as the CLI's exit code 3) when it cannot.
 template <class Write>
 void write_or_oserror(Write write) {
@@ -168,13 +161,13 @@ py::dict excite(const Robot& robot, const py::object& duration_arg, const ident:
   const double duration = duration_arg.is_none() ? 1 / st.base_frequency : duration_arg.cast<double>();
   positive(duration, "duration");
   if (const std::string fault = identify_files::excitation_request_fault(st, duration); !fault.empty()) throw py::value_error(fault);
-  const gen::RobotDescription d = gen::parse_robot_file(robot.file);
+  const gen::RobotDescription d = gen::parse_robot_file(robot.file, robot.chain);
   std::optional<identify_files::Excitation> ex;
   {
     py::gil_scoped_release nogil;  // minutes for a 6-DOF arm; the robot's code never touches Python
     ex = identify_files::excite(robot.loaded, d, st, duration, rate);
   }
-  if (!output.is_none()) write_or_oserror([&] { ident::write_trajectory(text_of(output), ex->samples, 1 / rate); });
+  if (!output.is_none()) write_or_oserror([&] { ident::write_trajectory(path_text(output), ex->samples, 1 / rate); });
   const int n = robot.loaded.dof();
   const ident::FourierTrajectory& f = ex->design.trajectory;
   py::dict r;
@@ -235,7 +228,7 @@ py::dict simulate(const Robot& robot, const py::object& trajectory, const py::ob
     py::gil_scoped_release nogil;
     log = ident::simulate_tracking(r, roles, pi, desired, dt, st);
   }
-  if (!output.is_none()) write_or_oserror([&] { ident::write_joint_log(text_of(output), *log); });
+  if (!output.is_none()) write_or_oserror([&] { ident::write_joint_log(path_text(output), *log); });
   py::dict d;
   d["t"] = to_numpy(log->t);
   d["q"] = to_numpy(log->q);
@@ -289,13 +282,13 @@ py::dict identify(const Robot& robot, const py::object& data, const py::object& 
     throw py::value_error("robot_out= and plot= are written next to output= (result.json): give output= too");
   std::optional<identify_files::OutputPaths> paths;
   if (!files.output.is_none()) {
-    const auto opt = [](const py::object& o) { return o.is_none() ? std::nullopt : std::optional<std::string>(text_of(o)); };
-    paths = identify_files::output_paths(text_of(files.output), opt(files.robot_out), opt(files.plot));
+    const auto opt = [](const py::object& o) { return o.is_none() ? std::nullopt : std::optional<std::string>(path_text(o)); };
+    paths = identify_files::output_paths(path_text(files.output), opt(files.robot_out), opt(files.plot));
     if (identify_files::overwrites_robot_file(*paths, robot.file))
       throw py::value_error("the identified robot file would overwrite " + robot.file + " (use robot_out=)");
   }
   const ident::ColumnMap map = column_map(columns);
-  const gen::RobotDescription d = gen::parse_robot_file(robot.file);
+  const gen::RobotDescription d = gen::parse_robot_file(robot.file, robot.chain);
   const ident::JointLog log = joint_log(robot, data, "data", map, d);
   std::optional<ident::JointLog> val;
   if (!validate.is_none()) val = joint_log(robot, validate, "validate", map, d);

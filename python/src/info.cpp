@@ -57,8 +57,8 @@ py::list joint_limits(const gen::RobotDescription& d) {
 
 }  // namespace
 
-py::dict robot_info(const std::string& robot_file) {
-  const gen::PipelineResult r = gen::run_pipeline(robot_file, gen::EmitOptions{});
+py::dict robot_info(const std::string& robot_file, const gen::ChainSelection& chain) {
+  const gen::PipelineResult r = gen::run_pipeline(robot_file, chain, gen::EmitOptions{});
   const gen::Model& m = r.model;
   const gen::BaseParameters& b = r.base;
   const py::object fraction = py::module_::import("fractions").attr("Fraction");
@@ -114,8 +114,8 @@ py::dict robot_info(const std::string& robot_file) {
   return info;
 }
 
-py::list generate(const std::string& robot_file, const std::string& out_dir) {
-  const gen::PipelineResult r = gen::run_pipeline(robot_file, gen::EmitOptions{});
+py::list generate(const std::string& robot_file, const gen::ChainSelection& chain, const std::string& out_dir) {
+  const gen::PipelineResult r = gen::run_pipeline(robot_file, chain, gen::EmitOptions{});
   try {
     gen::write_files(out_dir, r.code.files);
   } catch (const std::exception& e) {  // as the CLI's exit code 3: the output cannot be written

@@ -10,11 +10,15 @@
 
 namespace py = pybind11;
 using namespace dynreg;
+using python::path_text;
 
 namespace {
 
-// str(os.fspath(path)): str and pathlib.Path alike.
-std::string path_text(const py::object& path) { return py::str(py::module_::import("os").attr("fspath")(path)); }
+// A URDF chain selection from load(base=, tip=) and the like (None: the default).
+gen::ChainSelection chain_of(const py::object& base, const py::object& tip) {
+  const auto text = [](const py::object& o) { return o.is_none() ? std::string() : o.cast<std::string>(); };
+  return {text(base), text(tip)};
+}
 
 }  // namespace
 
@@ -70,38 +74,53 @@ PYBIND11_MODULE(_dynreg, m) {
   // must not derive at once. Evaluations release it (robot.cpp).
   m.def(
       "load",
-      [](const py::object& path, const py::object& cache_dir, const py::object& compiler) {
+      [](const py::object& path, const py::object& base, const py::object& tip, const py::object& cache_dir,
+         const py::object& compiler) {
         loader::LoadOptions opt;
         if (!cache_dir.is_none()) opt.cache_dir = path_text(cache_dir);
         if (!compiler.is_none()) opt.compiler = py::str(compiler);
+        const gen::ChainSelection chain = chain_of(base, tip);
+        opt.base = chain.base, opt.tip = chain.tip;
         const std::string file = path_text(path);
-        return python::Robot{loader::load_robot(file, opt), file};
+        return python::Robot{loader::load_robot(file, opt), file, chain};
       },
-      py::arg("path"), py::kw_only(), py::arg("cache_dir") = py::none(), py::arg("compiler") = py::none(),
-      "load(path, *, cache_dir=None, compiler=None) -> Robot\n\n"
+      py::arg("path"), py::kw_only(), py::arg("base") = py::none(), py::arg("tip") = py::none(),
+      py::arg("cache_dir") = py::none(), py::arg("compiler") = py::none(),
+      "load(path, *, base=None, tip=None, cache_dir=None, compiler=None) -> Robot\n\n"
       "Loads a robot file: generates its code, compiles it into a shared library and opens it. The\n"
       "library is cached in cache_dir (default: default_cache_dir()) under the SHA-256 of the file's\n"
-      "bytes and the dynreg version, so a second load of the same file opens it without generating\n"
-      "or compiling, and an edited file is rebuilt. Safe when several processes load the same robot\n"
-      "at once. compiler: the C++ compiler (default: the one dynreg was built with).\n"
+      "bytes (and of the chain picked) and the dynreg version, so a second load of the same file opens\n"
+      "it without generating or compiling, and an edited file is rebuilt. Safe when several processes\n"
+      "load the same robot at once. base, tip: the chain's first and last links in a URDF tree (the\n"
+      "CLI's --base, --tip; default: the root, and the end of the only chain). compiler: the C++\n"
+      "compiler (default: the one dynreg was built with).\n"
       "Raises RobotFileError ('file:line:column: ...') for a bad robot file, LoadError otherwise.");
   m.def("default_cache_dir", &loader::default_cache_dir,
         "default_cache_dir() -> str\n\n$XDG_CACHE_HOME/dynreg, else $HOME/.cache/dynreg.");
   m.def(
-      "info", [](const py::object& path) { return python::robot_info(path_text(path)); }, py::arg("path"),
-      "info(path) -> dict\n\n"
+      "info",
+      [](const py::object& path, const py::object& base, const py::object& tip) {
+        return python::robot_info(path_text(path), chain_of(base, tip));
+      },
+      py::arg("path"), py::kw_only(), py::arg("base") = py::none(), py::arg("tip") = py::none(),
+      "info(path, *, base=None, tip=None) -> dict\n\n"
       "What `dynreg info` prints, as data: name, dof, the standard and base parameter names, the\n"
       "base-parameter definitions as text ('base_parameter_definitions') and as the exact matrix P\n"
       "with pi = P theta ('P': rows of fractions.Fraction, or the exact expression as a str where an\n"
       "entry is irrational; 'P_float': the same as a (p, N) float64 array), the unidentifiable\n"
-      "standard parameters, how the base set was decided, operation counts and stage timings.\n"
+      "standard parameters, how the base set was decided, the joint limits, the decimals taken as\n"
+      "exact ('snaps'), the functions not emitted and why ('not_emitted'), operation counts and\n"
+      "stage timings. base, tip: as for load().\n"
       "Raises RobotFileError for a bad robot file.");
   m.def(
       "generate",
-      [](const py::object& path, const py::object& out_dir) { return python::generate(path_text(path), path_text(out_dir)); },
-      py::arg("path"), py::arg("out_dir"),
-      "generate(path, out_dir) -> list[str]\n\n"
+      [](const py::object& path, const py::object& out_dir, const py::object& base, const py::object& tip) {
+        return python::generate(path_text(path), chain_of(base, tip), path_text(out_dir));
+      },
+      py::arg("path"), py::arg("out_dir"), py::kw_only(), py::arg("base") = py::none(), py::arg("tip") = py::none(),
+      "generate(path, out_dir, *, base=None, tip=None) -> list[str]\n\n"
       "Writes out_dir/<robot>.h (the C ABI), <robot>.cpp and <robot>.hpp, as `dynreg generate\n"
       "path -o out_dir` does (atomically: on failure nothing is written), and returns their paths.\n"
+      "base, tip: as for load().\n"
       "Raises RobotFileError for a bad robot file, OSError if the files cannot be written.");
 }

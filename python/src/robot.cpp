@@ -234,6 +234,12 @@ void bind_robot(py::module_& m) {
   c.def_property_readonly("standard_parameter_names", [](const Robot& r) { return r.loaded.standard_parameter_names(); },
                           "Names of the standard parameters theta (m1, mx1, ..., Izz1, m2, ..., Im<j>, fv<j>, fc<j>).");
   c.def_property_readonly("file", [](const Robot& r) { return r.file; }, "The robot file it was loaded from.");
+  c.def_property_readonly(
+      "chain",
+      [](const Robot& r) {
+        return r.chain.base.empty() && r.chain.tip.empty() ? py::object(py::none()) : py::object(py::make_tuple(r.chain.base, r.chain.tip));
+      },
+      "(base, tip) as given to load() for a chain of a URDF tree ('' where not given), or None.");
   c.def_property_readonly("library_path", [](const Robot& r) { return r.loaded.library_path(); },
                           "The compiled robot.so in the cache.");
   c.def_property_readonly("compiled_now", [](const Robot& r) { return r.loaded.compiled_now(); },

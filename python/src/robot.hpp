@@ -2,6 +2,7 @@
 // dynreg.Robot: a robot loaded at run time (loader/robot_loader.hpp), with every function of its
 // C ABI as a method taking NumPy arrays, single or batched (arrays.hpp).
 #include "arrays.hpp"
+#include "parse.hpp"
 #include "robot_loader.hpp"
 
 #include <pybind11/pybind11.h>
@@ -14,6 +15,7 @@ namespace dynreg::python {
 struct Robot {
   loader::LoadedRobot loaded;
   std::string file;  // the robot file it was loaded from
+  gen::ChainSelection chain;  // the chain picked out of a URDF (empty: the default)
   Sizes sizes() const { return {loaded.dof(), loaded.num_base(), loaded.num_std()}; }
 };
 

@@ -344,3 +344,51 @@ def test_a_urdf_robot_loads_and_equals_its_dh_file():
     tau_urdf = urdf.inverse_dynamics(Q, QD, QDD, urdf.base_parameters(urdf.nominal_standard_parameters()))
     tau_dh = dh.inverse_dynamics(Q, QD, QDD, dh.base_parameters(dh.nominal_standard_parameters()))
     np.testing.assert_allclose(tau_urdf, tau_dh, rtol=1e-9, atol=1e-9 * np.abs(tau_dh).max())
+
+
+TREE = """<robot name="tree">
+  <link name="base"/>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="link1"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" velocity="2" effort="10"/></joint>
+  <link name="link1"><inertial><origin xyz="0.1 0 0"/><mass value="2"/>
+    <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="0.03"/></inertial></link>
+  <joint name="j2" type="revolute"><parent link="link1"/><child link="link2"/><origin xyz="0.5 0 0" rpy="1.5707963267948966 0 0"/>
+    <axis xyz="0 0 1"/><limit lower="-2" upper="2" velocity="2" effort="10"/></joint>
+  <link name="link2"><inertial><origin xyz="0.2 0 0"/><mass value="1"/>
+    <inertia ixx="0.005" ixy="0" ixz="0" iyy="0.004" iyz="0" izz="0.006"/></inertial></link>
+  <joint name="jf" type="revolute"><parent link="link1"/><child link="finger"/><origin xyz="0 0.2 0"/>
+    <axis xyz="1 0 0"/><limit lower="-1" upper="1" velocity="2" effort="10"/></joint>
+  <link name="finger"><inertial><origin xyz="0 0.05 0"/><mass value="0.5"/>
+    <inertia ixx="0.001" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.001"/></inertial></link>
+</robot>
+"""
+
+
+def test_a_chain_of_a_urdf_tree_is_picked_with_base_and_tip(scratch, monkeypatch):
+    """load/info/generate(base=, tip=) are the CLI's --base/--tip: the same messages, the same code,
+    one cache entry per chain."""
+    monkeypatch.chdir(scratch)
+    Path("tree.urdf").write_text(TREE)
+    with pytest.raises(dynreg.RobotFileError) as e:
+        dynreg.load("tree.urdf", cache_dir=scratch / "cache")
+    assert str(e.value) == "tree.urdf:2: several chains start at link 'base' (their last links: 'link2', 'finger'); pick one with --tip LINK"
+    arm = dynreg.load("tree.urdf", tip="link2", cache_dir=scratch / "cache")
+    finger = dynreg.load("tree.urdf", tip="finger", cache_dir=scratch / "cache")
+    assert arm.chain == ("", "link2") and dynreg.load(ROBOTS / "puma560.yaml").chain is None
+    assert arm.library_path != finger.library_path and len(os.listdir(scratch / "cache")) == 2
+    assert dynreg.load("tree.urdf", tip="link2", cache_dir=scratch / "cache").compiled_now is False
+    info = dynreg.info("tree.urdf", tip="link2")
+    assert info["chain"] == ("base", "link2") and [j["name"] for j in info["joint_limits"]] == ["j1", "j2"]
+    assert info["base_parameter_names"] == arm.base_parameter_names
+    # Each chain merges the other branch into link1: the finger (0.5 kg) or link2 (1 kg).
+    assert arm.nominal_standard_parameters()[0] == pytest.approx(2.5)
+    assert finger.nominal_standard_parameters()[0] == pytest.approx(3.0)
+    # The same code as `dynreg generate --tip link2`.
+    written = dynreg.generate("tree.urdf", scratch / "py", tip="link2")
+    exe = os.environ.get("DYNREG_EXE")
+    if exe:
+        subprocess.run([exe, "generate", "tree.urdf", "-o", str(scratch / "cli"), "--tip", "link2"], check=True, capture_output=True)
+        for f in written:
+            assert Path(f).read_bytes() == (scratch / "cli" / Path(f).name).read_bytes()
+    with pytest.raises(dynreg.RobotFileError, match="a robot file is one chain already"):
+        dynreg.load(ROBOTS / "puma560.yaml", tip="link6")
