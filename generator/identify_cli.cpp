@@ -88,14 +88,16 @@ static int excite(const std::vector<std::string>& a) {
   st.max_evaluations = args.integer("--evaluations", st.max_evaluations);
   st.seed = static_cast<unsigned>(args.integer("--seed", static_cast<int>(st.seed)));
   const double duration = args.number("--duration", 1 / st.base_frequency);
-  if (const std::string fault = identify_files::excitation_request_fault(st, duration); !fault.empty()) throw UsageError("--" + fault);
   const double rate = args.number("--rate", st.sample_rate);
+  if (const std::string fault = identify_files::excitation_request_fault(st, duration, rate); !fault.empty())
+    throw UsageError("--" + fault);
   const gen::RobotDescription desc = gen::parse_robot_file(args.robot);
+  const auto limits = identify_files::excitation_limits(desc);  // before the robot is compiled
   const loader::LoadedRobot lr = loader::load_robot(args.robot);
   print_loading(lr);
   std::optional<identify_files::Excitation> ex;
   try {
-    ex = identify_files::excite(lr, desc, st, duration, rate);
+    ex = identify_files::excite(lr, limits, st, duration, rate);
   } catch (const identify_files::NoExcitation& e) {
     std::fprintf(stderr, "dynreg: %s; nothing written\n", e.what());
     return 1;
@@ -167,7 +169,8 @@ static int identify(const std::vector<std::string>& a) {
   ps.cutoff_hz = args.number("--cutoff", ps.cutoff_hz);
   ps.reversal_velocity = args.number("--reversal-velocity", ps.reversal_velocity);
   const ident::ColumnMap columns = args.has("--columns") ? ident::parse_column_map(args.get("--columns")) : ident::ColumnMap{};
-  const gen::RobotDescription desc = gen::parse_robot_file(args.robot);
+  const std::string robot_text = gen::read_robot_file_text(args.robot);
+  const gen::RobotDescription desc = gen::parse_robot_source(robot_text, args.robot);
   const loader::LoadedRobot lr = loader::load_robot(args.robot);
   print_loading(lr);
   const RobotModel& r = lr.model();
@@ -181,7 +184,7 @@ static int identify(const std::vector<std::string>& a) {
   const bool val = id.validation.has_value();
   for (const auto& w : res.warnings) std::fprintf(stderr, "%s: %s\n", data_file.c_str(), w.c_str());
   try {
-    identify_files::write_outputs(paths, args.robot, desc, lr, id, ps);
+    identify_files::write_outputs(paths, args.robot, robot_text, desc, lr, id, ps);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dynreg: %s\n", e.what());
     return 3;

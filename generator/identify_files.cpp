@@ -1,6 +1,8 @@
 #include "identify_files.hpp"
 
 #include "model.hpp"
+#include "parse.hpp"
+#include "robot_file_writer.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -55,6 +57,11 @@ std::vector<ident::JointLimits> excitation_limits(const gen::RobotDescription& d
   for (size_t i = 0; i < d.joints.size(); ++i) {
     const auto& j = d.joints[i];
     const bool complete = j.limits && j.limits->position_min && j.limits->velocity && j.limits->acceleration;
+    if (!complete && gen::is_urdf_file(j.pos.file))
+      throw gen::InputError(j.pos, "joint " + std::to_string(i + 1) +
+                                       " needs position, velocity and acceleration limits for dynreg excite, and URDF has no "
+                                       "acceleration limit: convert it to a robot file (dynreg convert) and add limits: "
+                                       "{position: [min, max], velocity: v, acceleration: a}");
     if (!complete)
       throw gen::InputError(j.pos, "joint " + std::to_string(i + 1) +
                                        " needs limits for dynreg excite: limits: {position: [min, max], velocity: v, acceleration: a}");
@@ -63,18 +70,23 @@ std::vector<ident::JointLimits> excitation_limits(const gen::RobotDescription& d
   return out;
 }
 
-std::string excitation_request_fault(const ident::ExcitationSettings& settings, double duration) {
+std::string excitation_request_fault(const ident::ExcitationSettings& settings, double duration, double rate) {
   if (settings.harmonics < 2) return "harmonics must be at least 2 (one harmonic cannot start and end at rest)";
+  if (2 * settings.harmonics >= settings.samples_per_period)
+    return "harmonics must be below " + std::to_string((settings.samples_per_period + 1) / 2) + " (half the " +
+           std::to_string(settings.samples_per_period) + " samples a period of the design grid: Nyquist)";
   const double period = 1 / settings.base_frequency, periods = duration / period;
   if (std::abs(periods - std::round(periods)) > 1e-9 * periods || std::round(periods) < 1)
     return "duration " + number_text(duration) + " is not a whole number of periods of the base frequency (1/F = " +
            number_text(period) + " s): the trajectory would not end at rest";
+  if (!(duration * rate < max_trajectory_samples))
+    return "duration " + number_text(duration) + " s at rate " + number_text(rate) + " Hz gives more than " +
+           number_text(max_trajectory_samples) + " samples";
   return "";
 }
 
-Excitation excite(const loader::LoadedRobot& robot, const gen::RobotDescription& d, const ident::ExcitationSettings& settings,
-                  double duration, double rate) {
-  const auto limits = excitation_limits(d);
+Excitation excite(const loader::LoadedRobot& robot, const std::vector<ident::JointLimits>& limits,
+                  const ident::ExcitationSettings& settings, double duration, double rate) {
   ident::ExcitationResult design = ident::design_excitation(robot.model(), limits, nominal_base_parameters(robot.model()), settings);
   if (!design.feasible)
     throw NoExcitation("excite found no trajectory within the limits in " + std::to_string(design.evaluations) + " evaluations");
@@ -126,17 +138,28 @@ std::string result_json(const std::string& robot_file, const loader::LoadedRobot
   return ident::result_json(sum);
 }
 
-std::string identified_robot_file(const std::string& robot_file, const gen::RobotDescription& d,
+std::string identified_robot_file(const std::string& robot_file, const std::string& robot_text, const gen::RobotDescription& d,
                                   const ident::ParameterRoles& roles, const Eigen::VectorXd& theta,
                                   const std::string& data_file) {
-  YAML::Node root = YAML::LoadFile(robot_file);
+  if (theta.size() < 10 * static_cast<Eigen::Index>(d.joints.size()))
+    throw std::logic_error("identified_robot_file: theta of " + std::to_string(theta.size()) + " for " +
+                           std::to_string(d.joints.size()) + " joints");
+  YAML::Node root = YAML::Load(gen::is_urdf_file(robot_file) ? gen::robot_file_text(d, "dynreg identify") : robot_text);
   const auto offsets = reference_offsets(d);
   for (size_t i = 0; i < d.joints.size(); ++i) {
     YAML::Node j = root["joints"][i];
     const ident::LinkInertial li = ident::link_inertial(theta.data() + 10 * i, offsets[i]);
     YAML::Node in(YAML::NodeType::Map);
     in["mass"] = number_text(li.mass);
-    in["com"] = flow_list({li.com[0], li.com[1], li.com[2]});
+    // The centre of mass as the convention spells it: `com` for DH, `origin: {xyz}` (axes those of
+    // the link frame, as link_inertial's inertia) for general joint frames.
+    if (d.convention == gen::Convention::general) {
+      YAML::Node origin(YAML::NodeType::Map);
+      origin["xyz"] = flow_list({li.com[0], li.com[1], li.com[2]});
+      in["origin"] = origin;
+    } else {
+      in["com"] = flow_list({li.com[0], li.com[1], li.com[2]});
+    }
     in["inertia"] = flow_list({li.inertia[0], li.inertia[1], li.inertia[2], li.inertia[3], li.inertia[4], li.inertia[5]});
     in.SetStyle(YAML::EmitterStyle::Flow);
     j["inertial"] = in;
@@ -164,7 +187,8 @@ bool overwrites_robot_file(const OutputPaths& paths, const std::string& robot_fi
   return fs::path(paths.robot) == fs::path(robot_file) || fs::equivalent(paths.robot, robot_file, ec);
 }
 
-void write_outputs(const OutputPaths& paths, const std::string& robot_file, const gen::RobotDescription& d,
+void write_outputs(const OutputPaths& paths, const std::string& robot_file, const std::string& robot_text,
+                   const gen::RobotDescription& d,
                    const loader::LoadedRobot& robot, const Identification& id, const ident::ProcessingSettings& settings) {
   if (overwrites_robot_file(paths, robot_file))
     throw std::invalid_argument("the identified robot file would overwrite " + robot_file + "");
@@ -172,7 +196,7 @@ void write_outputs(const OutputPaths& paths, const std::string& robot_file, cons
   const auto roles = ident::parameter_roles(r, robot.standard_parameter_names());
   ident::StagedOutputs staged;
   staged.stage_text(paths.result, result_json(robot_file, robot, id, settings));
-  staged.stage_text(paths.robot, identified_robot_file(robot_file, d, roles, id.result.consistent.theta, id.data_file));
+  staged.stage_text(paths.robot, identified_robot_file(robot_file, robot_text, d, roles, id.result.consistent.theta, id.data_file));
   const ident::RegressionData& shown = id.validation ? *id.validation : id.data;
   const std::string png = staged.stage_name(paths.plot);
   ident::write_torque_plot(png, shown, id.result.wls.pi_hat,

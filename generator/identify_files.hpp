@@ -16,14 +16,18 @@
 
 namespace dynreg::identify_files {
 
-// Every joint's limits for the excitation design; InputError at the joint if one is incomplete.
+// Every joint's limits for the excitation design; InputError at the joint if one is incomplete
+// (for a URDF, which has no acceleration limits, with the way to add them).
 std::vector<ident::JointLimits> excitation_limits(const gen::RobotDescription& d);
 
-// Why these excitation settings and duration cannot start and end at rest, or "" if they can
-// (at least 2 harmonics; a duration of whole periods). The text starts with the setting's name.
-std::string excitation_request_fault(const ident::ExcitationSettings& settings, double duration);
+// Why these excitation settings cannot give a trajectory, or "" if they can: at least 2 harmonics
+// (one cannot start and end at rest) and fewer than half the design grid's samples per period
+// (Nyquist), a duration of whole periods, at most max_trajectory_samples samples at `rate`. The
+// text starts with the setting's name.
+std::string excitation_request_fault(const ident::ExcitationSettings& settings, double duration, double rate);
+constexpr double max_trajectory_samples = 1e8;
 
-// The excitation trajectory designed for the robot file's limits (excitation_limits) and nominal
+// The excitation trajectory designed for `limits` (excitation_limits) and the robot file's nominal
 // parameters, sampled every 1/rate s from 0 to duration; NoExcitation if none meets the limits.
 struct Excitation {
   ident::ExcitationResult design;
@@ -32,8 +36,8 @@ struct Excitation {
 struct NoExcitation : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
-Excitation excite(const loader::LoadedRobot& robot, const gen::RobotDescription& d, const ident::ExcitationSettings& settings,
-                  double duration, double rate);
+Excitation excite(const loader::LoadedRobot& robot, const std::vector<ident::JointLimits>& limits,
+                  const ident::ExcitationSettings& settings, double duration, double rate);
 
 // pi of the robot file's nominal standard parameters.
 Eigen::VectorXd nominal_base_parameters(const RobotModel& r);
@@ -56,9 +60,10 @@ Identification identify(const loader::LoadedRobot& robot, const ident::JointLog&
 std::string result_json(const std::string& robot_file, const loader::LoadedRobot& robot, const Identification& id,
                         const ident::ProcessingSettings& settings);
 
-// The input robot file with every joint's inertial block, rotor inertia and friction replaced by
-// the consistent estimate theta.
-std::string identified_robot_file(const std::string& robot_file, const gen::RobotDescription& d,
+// The input robot file (`robot_text`, its bytes; a URDF is first converted to the robot-file
+// format) with every joint's inertial block, rotor inertia and friction replaced by the
+// consistent estimate theta.
+std::string identified_robot_file(const std::string& robot_file, const std::string& robot_text, const gen::RobotDescription& d,
                                   const ident::ParameterRoles& roles, const Eigen::VectorXd& theta,
                                   const std::string& data_file);
 
@@ -78,7 +83,8 @@ bool overwrites_robot_file(const OutputPaths& paths, const std::string& robot_fi
 // written; std::runtime_error says what failed, std::invalid_argument if the robot file would
 // be overwritten). The plot shows the validation log if there is
 // one, else the identification log; gnuplot draws it.
-void write_outputs(const OutputPaths& paths, const std::string& robot_file, const gen::RobotDescription& d,
+void write_outputs(const OutputPaths& paths, const std::string& robot_file, const std::string& robot_text,
+                   const gen::RobotDescription& d,
                    const loader::LoadedRobot& robot, const Identification& id, const ident::ProcessingSettings& settings);
 
 }  // namespace dynreg::identify_files

@@ -35,7 +35,10 @@ bool is_urdf_file(const std::string& path) {
 }
 
 RobotDescription parse_robot_file(const std::string& path, const ChainSelection& chain) {
-  const std::string text = read_robot_file_text(path);
+  return parse_robot_source(read_robot_file_text(path), path, chain);
+}
+
+RobotDescription parse_robot_source(const std::string& text, const std::string& path, const ChainSelection& chain) {
   if (is_urdf_file(path)) return parse_urdf_text(text, path, chain);
   if (!chain.base.empty() || !chain.tip.empty())
     throw InputError({path, 0, 0}, "--base and --tip pick a chain out of a URDF tree; a robot file is one chain already");

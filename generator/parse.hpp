@@ -16,6 +16,8 @@ struct ChainSelection {
 
 // A YAML robot file, or a URDF when the name ends in .urdf.
 RobotDescription parse_robot_file(const std::string& path, const ChainSelection& chain = {});
+// The same from the file's bytes already read (read_robot_file_text), `path` naming it.
+RobotDescription parse_robot_source(const std::string& text, const std::string& path, const ChainSelection& chain = {});
 bool is_urdf_file(const std::string& path);
 // The YAML robot file format (parse.cpp) and URDF (parse_urdf.cpp), from the file's text.
 RobotDescription parse_robot_text(const std::string& text, const std::string& file_label);

@@ -70,7 +70,10 @@ void run(const std::vector<std::string>& args, const std::string& log) {
   pid_t pid = 0;
   const int rc = posix_spawnp(&pid, a[0].c_str(), &fa, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) throw std::runtime_error("cannot run '" + a[0] + "' (is gnuplot installed?)");
+  if (rc != 0) {
+    std::remove(log.c_str());  // the spawn may have opened it before failing to exec
+    throw std::runtime_error("cannot run '" + a[0] + "' (is gnuplot installed?)");
+  }
   int status = 0;
   const bool ok = ::waitpid(pid, &status, 0) >= 0 && WIFEXITED(status) && WEXITSTATUS(status) == 0;
   std::ifstream in(log);

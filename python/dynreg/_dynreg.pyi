@@ -9,7 +9,7 @@ import numpy.typing as npt
 
 __version__: str
 
-_Path = Union[str, PathLike[str]]
+_Path = Union[str, bytes, PathLike[str]]
 _Array = npt.ArrayLike  # float64 (integers are converted), shape (len,) or (B, len)
 _Out = npt.NDArray[np.float64]
 
@@ -126,12 +126,12 @@ class Robot:
     def nominal_standard_parameters(self, *, out: Optional[_Out] = None) -> _Out:
         """The robot file's standard parameters theta: (N,)."""
     def task_regressor(self, q: _Array, qd: _Array, r: _Array, rd: _Array, min_abs_det: float, *,
-                       out: Optional[_Out] = None) -> tuple[_Out, Union[int, npt.NDArray[np.int_]]]:
+                       out: Optional[_Out] = None) -> tuple[_Out, Union[int, npt.NDArray[np.int32]]]:
         """Y_x = J^-T Y(q, qd, J^-1 r, J^-1 (rd - Jdot J^-1 r)): ((n, p), status) or ((B, n, p), (B,)).
-        Status 1 where |det J| < min_abs_det (output NaN there, or untouched with out=). Only if
+        Status 1 where |det J| < min_abs_det > 0 (output NaN there, or untouched with out=). Only if
         has_task_functions (n = 3 or 6); dynreg.Error otherwise."""
     def task_velocity(self, q: _Array, r: _Array, min_abs_det: float, *,
-                      out: Optional[_Out] = None) -> tuple[_Out, Union[int, npt.NDArray[np.int_]]]:
+                      out: Optional[_Out] = None) -> tuple[_Out, Union[int, npt.NDArray[np.int32]]]:
         """sigma = J^-1 r: ((n,), status) or ((B, n), (B,)); status as task_regressor."""
     def stacked_regressor_id(self, q: _Array, qd: _Array, qdd: _Array) -> _Out:
         """Inverse-dynamics regressors of B samples stacked: (B*n, p)."""

@@ -38,7 +38,9 @@ ArraySpec parse_array(const std::string& item, const std::string& text) {
   const size_t open = s.find('['), close = s.find(']');
   if (open == std::string::npos && close == std::string::npos && !s.empty()) {
     ArraySpec a;
-    a.name = s, a.scalar = true;
+    a.scalar = true;
+    a.positive = s.size() > 2 && s.compare(s.size() - 2, 2, ">0") == 0;
+    a.name = a.positive ? s.substr(0, s.size() - 2) : s;
     return a;
   }
   if (open == std::string::npos || close != s.size() - 1)
@@ -66,7 +68,7 @@ std::string shape_text(const py::array& a) {
   return s + (a.ndim() == 1 ? ",)" : ")");
 }
 
-std::string path_text(const py::handle& path) { return py::str(py::module_::import("os").attr("fspath")(path)); }
+std::string path_text(const py::handle& path) { return py::str(py::module_::import("os").attr("fsdecode")(path)); }
 
 Signature parse_signature(const std::string& text) {
   Signature sig;
@@ -121,8 +123,14 @@ double check_scalar(const py::handle& value, const std::string& name) {
       return py::reinterpret_borrow<py::object>(value).cast<double>();
     PyErr_Clear();
   }
-  throw py::value_error("argument '" + name + "' must be a real number, got " +
-                        std::string(py::str(py::type::of(value).attr("__name__"))));
+  throw py::type_error("argument '" + name + "' must be a real number, got " +
+                       std::string(py::str(py::type::of(value).attr("__name__"))));
+}
+
+double check_scalar(const py::handle& value, const ArraySpec& spec) {
+  const double x = check_scalar(value, spec.name);
+  if (spec.positive && !(x > 0)) throw py::value_error("argument '" + spec.name + "' must be positive, got " + std::to_string(x));
+  return x;
 }
 
 py::ssize_t common_batch(const std::vector<Input>& inputs, const Signature& sig) {

@@ -25,14 +25,15 @@ struct Sizes {
   py::ssize_t operator()(Size s) const;
 };
 
-// "q[n]", "Y[n,p]" for a row-major matrix (cols is then set), or "min_abs_det" for a scalar
-// (a double passed by value: one number for every row of a batch).
+// "q[n]", "Y[n,p]" for a row-major matrix (cols is then set), or "min_abs_det>0" for a scalar
+// (a double passed by value: one number for every row of a batch; ">0": it must be positive).
 struct ArraySpec {
   std::string name;
   Size rows = Size::n;
   bool matrix = false;
   Size cols = Size::n;
   bool scalar = false;
+  bool positive = false;
 };
 
 // One C function's arguments, parsed from "q[n], qd[n], qdd[n] -> Y[n,p]".
@@ -57,11 +58,13 @@ Input check_input(const py::handle& value, const std::string& name, py::ssize_t 
 // "(6,)" or "(B, 6, 36)": an array's shape as NumPy prints it, for messages.
 std::string shape_text(const py::array& a);
 
-// str(os.fspath(path)): a path given as str or os.PathLike (pathlib.Path) alike.
+// os.fsdecode(path): a path given as str, bytes or os.PathLike (pathlib.Path) alike.
 std::string path_text(const py::handle& path);
 
-// ValueError unless `value` is a real number (a Python int or float, or a NumPy scalar).
+// TypeError unless `value` is a real number (a Python int or float, a NumPy scalar or 0-d array).
 double check_scalar(const py::handle& value, const std::string& name);
+// The same for a scalar argument of a C function, ValueError if it must be positive and is not.
+double check_scalar(const py::handle& value, const ArraySpec& spec);
 
 // The common batch size of the inputs (-1: none is a batch); ValueError if two batches differ.
 py::ssize_t common_batch(const std::vector<Input>& inputs, const Signature& sig);

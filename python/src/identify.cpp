@@ -84,7 +84,7 @@ py::array_t<double> stacked(const std::vector<ident::JointSample>& s, int n, Get
 
 // A path (str or os.PathLike) -> its text; a mapping -> nothing; anything else: TypeError.
 std::optional<std::string> path_or_mapping(const py::handle& value, const std::string& name) {
-  if (py::isinstance<py::str>(value) || py::hasattr(value, "__fspath__"))
+  if (py::isinstance<py::str>(value) || py::isinstance<py::bytes>(value) || py::hasattr(value, "__fspath__"))
     return path_text(value);
   if (py::hasattr(value, "keys") && py::hasattr(value, "__getitem__")) return std::nullopt;
   throw py::type_error(name + " must be a CSV file's path or a mapping of arrays (e.g. a dict), got " +
@@ -105,16 +105,25 @@ Eigen::VectorXd time_arg(const py::handle& mapping, const std::string& name) {
   return t;
 }
 
-// A JointLog from {"t", "q", "tau"[, "qd", "qdd"]} (e.g. dynreg.simulate's result).
-ident::JointLog log_from_mapping(const py::handle& m, const std::string& name, int n) {
+bool has_key(const py::handle& mapping, const char* key) { return mapping.attr("__contains__")(key).cast<bool>(); }
+
+// A JointLog from {"t", "q", "tau"[, "qd", "qdd"]} (e.g. dynreg.simulate's result), or with motor
+// currents "i" instead of "tau" when the robot file has drive data (as a CSV's i1..in).
+ident::JointLog log_from_mapping(const py::handle& m, const std::string& name, int n, const std::vector<double>& current_gain) {
   ident::JointLog log;
   log.file = name;
   log.t = time_arg(m, name);
   const py::ssize_t S = log.t.size();
   log.q = samples_arg(required_key(m, name, "q", "joint positions"), name + "['q']", S, n);
-  log.tau = samples_arg(required_key(m, name, "tau", "joint torques"), name + "['tau']", S, n);
+  if (!has_key(m, "tau") && has_key(m, "i") && !current_gain.empty()) {
+    log.tau = samples_arg(m["i"], name + "['i']", S, n);
+    for (int j = 0; j < n; ++j) log.tau.col(j) *= current_gain[static_cast<size_t>(j)];
+  } else {
+    log.tau = samples_arg(required_key(m, name, "tau", current_gain.empty() ? "joint torques" : "joint torques, or motor currents 'i'"),
+                          name + "['tau']", S, n);
+  }
   for (const char* k : {"qd", "qdd"})
-    if (m.attr("__contains__")(k).cast<bool>())
+    if (has_key(m, k))
       (std::string(k) == "qd" ? log.qd : log.qdd) = samples_arg(m[k], name + "['" + k + "']", S, n);
   return log;
 }
@@ -122,18 +131,27 @@ ident::JointLog log_from_mapping(const py::handle& m, const std::string& name, i
 ident::ColumnMap column_map(const py::object& columns) {
   if (columns.is_none()) return {};
   if (py::isinstance<py::str>(columns)) return ident::parse_column_map(columns.cast<std::string>());
+  const auto bad = [&] {
+    return py::type_error("columns must be a mapping of str to str ({'q1': 'pos_0', ...}) or 'q1=pos_0,...', got " +
+                          std::string(py::str(py::type::of(columns).attr("__name__"))));
+  };
+  if (!py::hasattr(columns, "items")) throw bad();
   ident::ColumnMap map;
-  for (const auto& kv : columns.cast<py::dict>()) map[py::str(kv.first)] = py::str(kv.second);
+  for (const auto& kv : columns.attr("items")()) {
+    const auto pair = py::reinterpret_borrow<py::tuple>(kv);
+    if (!py::isinstance<py::str>(pair[0]) || !py::isinstance<py::str>(pair[1])) throw bad();
+    map[pair[0].cast<std::string>()] = pair[1].cast<std::string>();
+  }
   return map;
 }
 
 ident::JointLog joint_log(const Robot& robot, const py::handle& value, const std::string& name, const ident::ColumnMap& columns,
                           const gen::RobotDescription& d) {
   const int n = robot.loaded.dof();
-  if (const auto path = path_or_mapping(value, name))
-    return ident::read_joint_log(*path, n, columns, identify_files::current_gains(d));
+  const std::vector<double> gains = identify_files::current_gains(d);
+  if (const auto path = path_or_mapping(value, name)) return ident::read_joint_log(*path, n, columns, gains);
   if (!columns.empty()) throw py::value_error("columns= applies to CSV logs; " + name + " is a mapping of arrays");
-  return log_from_mapping(value, name, n);
+  return log_from_mapping(value, name, n, gains);
 }
 
 void positive(double x, const char* name) {
@@ -158,14 +176,15 @@ py::dict excite(const Robot& robot, const py::object& duration_arg, const ident:
   positive(st.base_frequency, "base_frequency");
   positive(rate, "rate");
   if (st.max_evaluations < 1) throw py::value_error("evaluations must be at least 1");
-  const double duration = duration_arg.is_none() ? 1 / st.base_frequency : duration_arg.cast<double>();
+  const double duration = duration_arg.is_none() ? 1 / st.base_frequency : check_scalar(duration_arg, "duration");
   positive(duration, "duration");
-  if (const std::string fault = identify_files::excitation_request_fault(st, duration); !fault.empty()) throw py::value_error(fault);
-  const gen::RobotDescription d = gen::parse_robot_file(robot.file, robot.chain);
+  if (const std::string fault = identify_files::excitation_request_fault(st, duration, rate); !fault.empty())
+    throw py::value_error(fault);
+  const auto limits = identify_files::excitation_limits(*robot.description);
   std::optional<identify_files::Excitation> ex;
   {
     py::gil_scoped_release nogil;  // minutes for a 6-DOF arm; the robot's code never touches Python
-    ex = identify_files::excite(robot.loaded, d, st, duration, rate);
+    ex = identify_files::excite(robot.loaded, limits, st, duration, rate);
   }
   if (!output.is_none()) write_or_oserror([&] { ident::write_trajectory(path_text(output), ex->samples, 1 / rate); });
   const int n = robot.loaded.dof();
@@ -213,14 +232,20 @@ py::dict simulate(const Robot& robot, const py::object& trajectory, const py::ob
   ident::SimulationSettings st;
   st.seed = seed;
   if (!noise.is_none()) {
-    const bool one = py::isinstance<py::float_>(noise) || py::isinstance<py::int_>(noise);
-    st.torque_noise_sigma = one ? Eigen::VectorXd::Constant(n, noise.cast<double>()) : vector_arg(noise, "torque_noise", n);
-    if ((st.torque_noise_sigma.array() < 0).any()) throw py::value_error("torque_noise must be nonnegative");
+    const py::array a = py::array::ensure(noise);
+    if (!a) PyErr_Clear();
+    const bool one = !a || a.ndim() == 0;  // one sigma for every joint (a non-number: check_scalar's TypeError)
+    st.torque_noise_sigma = one ? Eigen::VectorXd::Constant(n, check_scalar(noise, "torque_noise")) : vector_arg(noise, "torque_noise", n);
+    if (!st.torque_noise_sigma.allFinite() || (st.torque_noise_sigma.array() < 0).any())
+      throw py::value_error("torque_noise must be finite and nonnegative");
   }
   if (!encoder_bits.is_none()) {
-    const int bits = encoder_bits.cast<int>();
+    if (PyBool_Check(encoder_bits.ptr()) || !PyIndex_Check(encoder_bits.ptr()))
+      throw py::type_error("encoder_bits must be an integer, got " + std::string(py::str(py::type::of(encoder_bits).attr("__name__"))));
+    const long long bits = PyNumber_AsSsize_t(encoder_bits.ptr(), nullptr);  // saturates on overflow
+    if (PyErr_Occurred()) throw py::error_already_set();
     if (bits < 1 || bits > 62) throw py::value_error("encoder_bits must be in 1..62, got " + std::to_string(bits));
-    st.encoder_step = 2 * M_PI / std::ldexp(1.0, bits);
+    st.encoder_step = 2 * M_PI / std::ldexp(1.0, static_cast<int>(bits));
   }
   const auto roles = ident::parameter_roles(r, robot.loaded.standard_parameter_names());
   std::optional<ident::JointLog> log;
@@ -284,11 +309,11 @@ py::dict identify(const Robot& robot, const py::object& data, const py::object& 
   if (!files.output.is_none()) {
     const auto opt = [](const py::object& o) { return o.is_none() ? std::nullopt : std::optional<std::string>(path_text(o)); };
     paths = identify_files::output_paths(path_text(files.output), opt(files.robot_out), opt(files.plot));
-    if (identify_files::overwrites_robot_file(*paths, robot.file))
+    if (identify_files::overwrites_robot_file(*paths, robot.absolute))
       throw py::value_error("the identified robot file would overwrite " + robot.file + " (use robot_out=)");
   }
   const ident::ColumnMap map = column_map(columns);
-  const gen::RobotDescription d = gen::parse_robot_file(robot.file, robot.chain);
+  const gen::RobotDescription& d = *robot.description;
   const ident::JointLog log = joint_log(robot, data, "data", map, d);
   std::optional<ident::JointLog> val;
   if (!validate.is_none()) val = joint_log(robot, validate, "validate", map, d);
@@ -297,10 +322,11 @@ py::dict identify(const Robot& robot, const py::object& data, const py::object& 
     py::gil_scoped_release nogil;
     id = identify_files::identify(robot.loaded, log, val ? &*val : nullptr, ps);
   }
-  if (paths) write_or_oserror([&] { identify_files::write_outputs(*paths, robot.file, d, robot.loaded, *id, ps); });
+  if (paths) write_or_oserror([&] { identify_files::write_outputs(*paths, robot.file, robot.text, d, robot.loaded, *id, ps); });
   const py::object warn = py::module_::import("warnings").attr("warn");
   const py::object category = py::module_::import("dynreg._dynreg").attr("IdentificationWarning");
-  for (const auto& w : id->result.warnings) warn(log.file + ": " + w, category, 3);
+  // stacklevel 1: from C++, the first Python frame is already the caller's.
+  for (const auto& w : id->result.warnings) warn(log.file + ": " + w, category, 1);
   return result_dict(robot, *id, ps);
 }
 

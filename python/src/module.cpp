@@ -16,8 +16,13 @@ namespace {
 
 // A URDF chain selection from load(base=, tip=) and the like (None: the default).
 gen::ChainSelection chain_of(const py::object& base, const py::object& tip) {
-  const auto text = [](const py::object& o) { return o.is_none() ? std::string() : o.cast<std::string>(); };
-  return {text(base), text(tip)};
+  const auto text = [](const py::object& o, const char* name) {
+    if (o.is_none()) return std::string();
+    if (!py::isinstance<py::str>(o))
+      throw py::type_error(std::string(name) + " must be a link name (str), got " + std::string(py::str(py::type::of(o).attr("__name__"))));
+    return o.cast<std::string>();
+  };
+  return {text(base, "base"), text(tip, "tip")};
 }
 
 }  // namespace
@@ -81,8 +86,7 @@ PYBIND11_MODULE(_dynreg, m) {
         if (!compiler.is_none()) opt.compiler = py::str(compiler);
         const gen::ChainSelection chain = chain_of(base, tip);
         opt.base = chain.base, opt.tip = chain.tip;
-        const std::string file = path_text(path);
-        return python::Robot{loader::load_robot(file, opt), file, chain};
+        return python::load(path_text(path), opt);
       },
       py::arg("path"), py::kw_only(), py::arg("base") = py::none(), py::arg("tip") = py::none(),
       py::arg("cache_dir") = py::none(), py::arg("compiler") = py::none(),

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <algorithm>
+#include <filesystem>
 #include <deque>
 #include <limits>
 #include <tuple>
@@ -59,7 +60,7 @@ py::object evaluate(F f, const Robot& r, const char* name, const Signature& sig,
   std::vector<Input> in(K);
   std::array<double, K + 1> scalars{};  // (+1: no zero-length array when K = 0)
   for (size_t i = 0; i < K; ++i) {
-    if (sig.inputs[i].scalar) scalars[i] = check_scalar(args[i], sig.inputs[i].name);
+    if (sig.inputs[i].scalar) scalars[i] = check_scalar(args[i], sig.inputs[i]);
     else in[i] = check_input(args[i], sig.inputs[i].name, sizes(sig.inputs[i].rows));
   }
   const py::ssize_t batch = common_batch(in, sig);
@@ -114,7 +115,7 @@ std::string docstring(const char* name, const Signature& sig, const char* doc, c
   for (const auto& a : sig.inputs) s += ", " + a.name;
   s += ", *, out=None) -> " + result + "\n\n" + doc + "\n\n";
   for (const auto& a : sig.inputs)
-    s += "  " + a.name + ": " + (a.scalar ? "float (one for every row)" : shape_doc(a) + " or (B, " + size_text(a.rows) + ")") + "\n";
+    s += "  " + a.name + ": " + (a.scalar ? std::string(a.positive ? "float > 0" : "float") + " (one for every row)" : shape_doc(a) + " or (B, " + size_text(a.rows) + ")") + "\n";
   s += "  returns " + sig.output.name + ": " + shape_doc(sig.output) + ", or (B, " + shape_doc(sig.output).substr(1) +
        " if any argument is a batch of B rows\n";
   s += "(n = dof, p = number of base parameters, N = number of standard parameters; arrays of float64,\n"
@@ -188,15 +189,17 @@ void bind_abi(py::class_<Robot>& c) {
       "The standard parameters theta given in the robot file (0 where it gives none).");
   // Only for arms with a square task Jacobian (n = 3: position, n = 6: position and orientation);
   // elsewhere they raise dynreg.Error (Robot.has_task_functions).
-  def_abi<&RobotModel::task_regressor>(c, "task_regressor", "q[n], qd[n], r[n], rd[n], min_abs_det -> Yx[n,p]",
+  def_abi<&RobotModel::task_regressor>(c, "task_regressor", "q[n], qd[n], r[n], rd[n], min_abs_det>0 -> Yx[n,p]",
       "Task-space regressor Y_x = J^-T Y(q, qd, sigma, sigmad) with sigma = J^-1 r and\n"
       "sigmad = J^-1 (rd - Jdot sigma), so that B_x rd + C_x r + g_x = Y_x pi (paper eqs. (4)-(6)).\n"
       "m = n task coordinates: the last frame's origin (n = 3), or that origin and the last link's\n"
       "orientation with the geometric Jacobian (n = 6, r and rd linear then angular).\n"
-      "status 0, or 1 where |det J(q)| < min_abs_det: that row of Yx is then NaN (or, with out=, untouched).");
-  def_abi<&RobotModel::task_velocity>(c, "task_velocity", "q[n], r[n], min_abs_det -> sigma[n]",
+      "status 0, or 1 where |det J(q)| < min_abs_det (> 0): that row of Yx is then NaN (or, with out=,\n"
+      "untouched).");
+  def_abi<&RobotModel::task_velocity>(c, "task_velocity", "q[n], r[n], min_abs_det>0 -> sigma[n]",
       "Joint velocity sigma = J(q)^-1 r of a task velocity r (the Jacobian of task_regressor).\n"
-      "status 0, or 1 where |det J(q)| < min_abs_det: that row of sigma is then NaN (or, with out=, untouched).");
+      "status 0, or 1 where |det J(q)| < min_abs_det (> 0): that row of sigma is then NaN (or, with out=,\n"
+      "untouched).");
 }
 
 // W = [Y(row 0); Y(row 1); ...] (B*n, p): the batch of method `of`'s matrices stacked for least squares.
@@ -218,6 +221,15 @@ void def_stacked(py::class_<Robot>& c, const char* name, const char* of) {
 
 }  // namespace
 
+Robot load(const std::string& file, const loader::LoadOptions& opt) {
+  std::string text = gen::read_robot_file_text(file);  // gen::InputError: RobotFileError in Python
+  auto description = std::make_shared<const gen::RobotDescription>(gen::parse_robot_source(text, file, {opt.base, opt.tip}));
+  loader::LoadedRobot loaded = loader::load_robot(file, opt);
+  if (std::filesystem::path(loaded.library_path()).parent_path().filename() != loader::cache_key(text, opt.base, opt.tip))
+    throw loader::LoadError(file + " changed while it was being loaded; load it again");
+  return {std::move(loaded), file, std::filesystem::absolute(file).string(), std::move(text), std::move(description)};
+}
+
 void bind_robot(py::module_& m) {
   py::class_<Robot> c(m, "Robot",
                       "A robot loaded with dynreg.load(): its generated code, compiled and cached, with every\n"
@@ -237,9 +249,10 @@ void bind_robot(py::module_& m) {
   c.def_property_readonly(
       "chain",
       [](const Robot& r) {
-        return r.chain.base.empty() && r.chain.tip.empty() ? py::object(py::none()) : py::object(py::make_tuple(r.chain.base, r.chain.tip));
+        const gen::RobotDescription& d = *r.description;
+        return d.chain_base.empty() ? py::object(py::none()) : py::object(py::make_tuple(d.chain_base, d.chain_tip));
       },
-      "(base, tip) as given to load() for a chain of a URDF tree ('' where not given), or None.");
+      "(base, tip): the links of the URDF tree the robot's chain runs between, or None for a robot file.");
   c.def_property_readonly("library_path", [](const Robot& r) { return r.loaded.library_path(); },
                           "The compiled robot.so in the cache.");
   c.def_property_readonly("compiled_now", [](const Robot& r) { return r.loaded.compiled_now(); },

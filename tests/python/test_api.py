@@ -374,7 +374,7 @@ def test_a_chain_of_a_urdf_tree_is_picked_with_base_and_tip(scratch, monkeypatch
     assert str(e.value) == "tree.urdf:2: several chains start at link 'base' (their last links: 'link2', 'finger'); pick one with --tip LINK"
     arm = dynreg.load("tree.urdf", tip="link2", cache_dir=scratch / "cache")
     finger = dynreg.load("tree.urdf", tip="finger", cache_dir=scratch / "cache")
-    assert arm.chain == ("", "link2") and dynreg.load(ROBOTS / "puma560.yaml").chain is None
+    assert arm.chain == ("base", "link2") and dynreg.load(ROBOTS / "puma560.yaml").chain is None
     assert arm.library_path != finger.library_path and len(os.listdir(scratch / "cache")) == 2
     assert dynreg.load("tree.urdf", tip="link2", cache_dir=scratch / "cache").compiled_now is False
     info = dynreg.info("tree.urdf", tip="link2")

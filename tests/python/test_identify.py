@@ -205,6 +205,7 @@ def test_bad_arrays_raise_value_error_naming_the_key(arm, chain):
     t_jump[40:] += 0.5 * (t[1] - t[0])
     cases = [
         ({"t": t, "q": q}, r"^data has no 'tau' \(joint torques\)$"),
+        ({"t": t, "q": q, "i": tau}, r"^data has no 'tau' \(joint torques\)$"),  # currents need drive data
         ({"t": t, "q": q[:, :2], "tau": tau}, rf"^data\['q'\] must have shape \({len(t)}, 3\), got \({len(t)}, 2\)$"),
         ({"t": t, "q": q_nan, "tau": tau}, r"^data\['q'\]\[12, 1\] is nan: every value must be finite$"),
         ({"t": t, "q": q.astype(complex), "tau": tau}, r"^data\['q'\] must be a real \(float64\) array"),
@@ -223,6 +224,9 @@ def test_bad_arrays_raise_value_error_naming_the_key(arm, chain):
         dynreg.identify(arm, log, columns={"q1": "pos_0"})
     with pytest.raises(TypeError, match="data must be a CSV file's path or a mapping of arrays"):
         dynreg.identify(arm, 42)
+    for columns in [["q1"], {1: 2}]:
+        with pytest.raises(TypeError, match="columns must be a mapping of str to str"):
+            dynreg.identify(arm, "log.csv", columns=columns)
     with pytest.raises(ValueError, match="give output= too"):
         dynreg.identify(arm, log, plot="x.png")
     with pytest.raises(ValueError, match="cutoff_hz must be a positive number"):
@@ -233,6 +237,22 @@ def test_bad_arrays_raise_value_error_naming_the_key(arm, chain):
         dynreg.simulate(arm, chain[0], torque_noise=[0.1, 0.2])
     with pytest.raises(ValueError, match=r"^pi must have shape \(16,\)"):
         dynreg.simulate(arm, chain[0], pi=np.zeros(3))
+    for noise in [float("nan"), float("inf"), -0.1, [0.1, np.inf, 0.1]]:
+        with pytest.raises(ValueError, match="torque_noise must be finite and nonnegative|torque_noise\\[1\\] is inf"):
+            dynreg.simulate(arm, chain[0], torque_noise=noise)
+    with pytest.raises(TypeError, match="argument 'torque_noise' must be a real number, got bool"):
+        dynreg.simulate(arm, chain[0], torque_noise=True)
+    for bits in [18.0, "18", True]:
+        with pytest.raises(TypeError, match="encoder_bits must be an integer"):
+            dynreg.simulate(arm, chain[0], encoder_bits=bits)
+    with pytest.raises(ValueError, match="encoder_bits must be in 1..62"):
+        dynreg.simulate(arm, chain[0], encoder_bits=2**70)
+    # One sigma as a NumPy scalar or a 0-d array is one sigma for every joint, as a float is.
+    a = dynreg.simulate(arm, chain[0], torque_noise=np.float32(0.25))
+    b = dynreg.simulate(arm, chain[0], torque_noise=np.array(0.25))
+    c = dynreg.simulate(arm, chain[0], torque_noise=[0.25] * 3)
+    np.testing.assert_array_equal(a["tau"], c["tau"])
+    np.testing.assert_array_equal(b["tau"], c["tau"])
 
 
 def test_excite_settings_and_limits(arm, scratch):
@@ -242,6 +262,14 @@ def test_excite_settings_and_limits(arm, scratch):
         dynreg.excite(arm, duration=7)
     with pytest.raises(ValueError, match="base_frequency must be a positive number"):
         dynreg.excite(arm, base_frequency=0)
+    with pytest.raises(ValueError, match=r"^harmonics must be below 100 \(half the 200 samples a period of the design grid"):
+        dynreg.excite(arm, harmonics=100000)
+    with pytest.raises(ValueError, match=r"^duration 10 s at rate 1000000000000 Hz gives more than 100000000 samples"):
+        dynreg.excite(arm, rate=1e12)
+    with pytest.raises(ValueError, match=r"gives more than 100000000 samples"):
+        dynreg.excite(arm, base_frequency=1e-300)
+    with pytest.raises(TypeError, match="argument 'duration' must be a real number, got str"):
+        dynreg.excite(arm, duration="8")
     # A robot file without limits: the CLI's message, at the joint.
     with pytest.raises(dynreg.RobotFileError, match=r"smart3\.yaml:\d+:\d+: joint 1 needs limits for dynreg excite"):
         dynreg.excite(dynreg.load(SOURCE_DIR / "robots" / "smart3.yaml"))
@@ -273,3 +301,64 @@ def test_the_stub_defaults_are_the_bindings():
         call = ast.parse(sig.split(" -> ")[0].replace("*, ", ""), mode="eval").body
         doc_defaults = {kw.arg: ast.literal_eval(kw.value) for kw in call.keywords}
         assert stub_defaults == doc_defaults, name
+
+
+def test_the_robot_file_is_read_once_at_load(arm, chain, scratch, monkeypatch):
+    """excite/identify use the description the library was generated from: editing the file or
+    changing directory after load() changes nothing (a relative path given as bytes)."""
+    (scratch / "arm.yaml").write_bytes(ROBOT.read_bytes())
+    (scratch / "out").mkdir()
+    monkeypatch.chdir(scratch)
+    mine = dynreg.load(b"arm.yaml")
+    assert mine.file == "arm.yaml" and mine.chain is None
+    (scratch / "arm.yaml").write_text((SOURCE_DIR / "robots" / "scara.yaml").read_text())  # another robot now
+    monkeypatch.chdir(SOURCE_DIR)
+    r = dynreg.identify(mine, chain[1], output=scratch / "out" / "result.json")
+    np.testing.assert_array_equal(r["base_parameters"], dynreg.identify(arm, chain[1])["base_parameters"])
+    identified = (scratch / "out" / "result.yaml").read_text()
+    assert "name: smart3" in identified and identified.count("inertial:") == 3
+    traj = dynreg.excite(mine, output=os.fsencode(scratch / "traj.csv"), **SMALL)
+    assert (scratch / "traj.csv").exists() and traj["q"].shape == (4001, 3)
+
+
+def test_a_urdf_robot_identifies_into_a_robot_file(arm, chain, scratch, monkeypatch):
+    """identify(output=) on a URDF writes the robot file `dynreg convert` would, with the estimate."""
+    from test_api import TREE
+
+    monkeypatch.chdir(scratch)
+    Path("tree.urdf").write_text(TREE)
+    two = dynreg.load("tree.urdf", tip="link2")
+    assert two.chain == ("base", "link2") == tuple(dynreg.info("tree.urdf", tip="link2")["chain"])
+    with pytest.raises(dynreg.RobotFileError, match="URDF has no acceleration limit: convert it to a robot file"):
+        dynreg.excite(two)
+    rng = np.random.default_rng(1)
+    t = np.arange(3000) / 500
+    q = np.stack([0.8 * np.sin(1.3 * t + 0.1 * j) * np.cos(0.4 * (j + 1) * t) for j in range(2)], axis=1)
+    qd = np.gradient(q, t, axis=0)
+    qdd = np.gradient(qd, t, axis=0)
+    pi = two.base_parameters(two.nominal_standard_parameters())
+    tau = two.inverse_dynamics(q, qd, qdd, pi) + rng.normal(0, 1e-3, q.shape)
+    r = dynreg.identify(two, {"t": t, "q": q, "qd": qd, "qdd": qdd, "tau": tau}, output="result.json")
+    again = dynreg.load("result.yaml")
+    assert again.dof == 2 and again.base_parameter_names == two.base_parameter_names
+    np.testing.assert_allclose(again.nominal_standard_parameters(), r["consistent_standard_parameters"], rtol=1e-9, atol=1e-12)
+
+
+def test_the_warning_points_at_the_callers_line(monkeypatch):
+    monkeypatch.chdir(BAD_LOGS)
+    arm = dynreg.load("arm.yaml")
+    with pytest.warns(dynreg.IdentificationWarning) as caught:
+        dynreg.identify(arm, "10-poorly-excited.csv"); line = __import__("inspect").currentframe().f_lineno  # noqa: E702
+    assert caught[0].filename == __file__ and caught[0].lineno == line
+
+
+def test_motor_currents_in_arrays_are_torques_through_the_drive_data(monkeypatch):
+    """With drive data in the robot file, 'i' (motor currents) stands for 'tau', as i1..in in a CSV:
+    tests/bad-logs/arm.yaml has gear ratio 50 and torque constant 0.1 N m/A on both joints."""
+    monkeypatch.chdir(BAD_LOGS)
+    arm = dynreg.load("arm.yaml")
+    traj = dynreg.excite(arm, **SMALL)
+    log = dynreg.simulate(arm, traj, torque_noise=0.01)
+    by_torque = dynreg.identify(arm, log)
+    by_current = dynreg.identify(arm, {"t": log["t"], "q": log["q"], "i": log["tau"] / (50 * 0.1)})
+    np.testing.assert_allclose(by_current["base_parameters"], by_torque["base_parameters"], rtol=1e-9, atol=1e-12)

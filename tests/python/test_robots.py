@@ -232,10 +232,14 @@ def test_task_functions_below_the_determinant_threshold():
     out = np.full((2, 3), 7.0)
     sigma, st = arm.task_velocity(q, r, threshold, out=out)
     assert sigma is out and (out[low] == 7.0).all() and np.allclose(arm.jacobian(q[~low][0]) @ out[~low][0], r)
-    _, st = arm.task_velocity(q[0], r, float("nan"))
-    assert st == 1  # a NaN threshold is never met
-    with pytest.raises(ValueError, match="argument 'min_abs_det' must be a real number, got str"):
+    # The threshold must be positive: 0 would let a singular J through with status 0.
+    for bad in [0, -1e-9, float("nan")]:
+        with pytest.raises(ValueError, match="argument 'min_abs_det' must be positive"):
+            arm.task_velocity(q[0], r, bad)
+    with pytest.raises(TypeError, match="argument 'min_abs_det' must be a real number, got str"):
         arm.task_velocity(q[0], r, "1e-9")
-    with pytest.raises(ValueError, match="argument 'min_abs_det' must be a real number, got ndarray"):
+    with pytest.raises(TypeError, match="argument 'min_abs_det' must be a real number, got ndarray"):
         arm.task_velocity(q[0], r, np.array([1e-9, 1e-9]))
-    assert arm.task_velocity(q[0], r, np.float64(1e-9))[1] == arm.task_velocity(q[0], r, 0)[1] == 0
+    with pytest.raises(TypeError, match="argument 'min_abs_det' must be a real number, got bool"):
+        arm.task_velocity(q[0], r, True)
+    assert arm.task_velocity(q[0], r, np.float64(1e-9))[1] == arm.task_velocity(q[0], r, np.array(1e-9))[1] == 0
