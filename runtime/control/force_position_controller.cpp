@@ -7,7 +7,9 @@
 namespace dynreg::control {
 
 namespace {
-void require_finite(const VectorXd& v, const char* what, double t) {
+// (A template, not const VectorXd&: the fixed-size f would be copied into a heap temporary.)
+template <class Vector>
+void require_finite(const Vector& v, const char* what, double t) {
   if (!v.allFinite()) {
     throw ControlFault(FaultKind::NonFiniteSignal, t,
                        fmt::format("non-finite measured signal {} at t = {:.4f} s (NaN or Inf): run stopped", what, t));
@@ -60,6 +62,7 @@ ForcePositionController::ForcePositionController(TaskFrame frame, SegmentChain t
   if (!pi_hat_.allFinite()) throw std::invalid_argument("controller: non-finite initial pi_hat");
   validate_settings(settings_, frame_);
   if (settings_.posture.pi_weight.size() == 0) settings_.posture.pi_weight = pi_hat_;
+  KD_ = damping_diagonal(settings_.gains, frame_.dim());
 }
 
 ForcePositionController::ForcePositionController(const Manipulator& arm, SegmentChain trajectory,
@@ -74,14 +77,15 @@ const ControlStep& ForcePositionController::step(double t, const VectorXd& q, co
   const ControlGains& G = settings_.gains;
   const Manipulator& arm = frame_.arm();
 
-  ControlStep s;
+  ControlStep& s = work_;  // its arrays keep their storage from the step before last
   s.t = t;
   s.q = q;
   s.qd = qd;
-  const MatrixXd J = frame_.jacobian(q);
-  const VectorXd task_velocity = J * qd;
+  frame_.jacobian(q, J_);
+  const MatrixXd& J = J_;
+  task_velocity_.noalias() = J * qd;
   s.x = frame_.position(q);
-  s.xd = task_velocity.head<3>();
+  s.xd = task_velocity_.head<3>();
   s.f = f;
   ForceSetpoint setpoint = setpoint_;
   s.fd = setpoint.update(t, f);
@@ -93,33 +97,38 @@ const ControlStep& ForcePositionController::step(double t, const VectorXd& q, co
   if (steps_ > 0) integral += 0.5 * settings_.Ts * (last_df_ + df);
   s.force_integral = integral;
 
-  s.ref = task_reference(s.desired, s.x, s.xd, s.f, s.fd, integral, G.lambda1, G.lambda2);  // (11)-(12)
+  task_reference(s.desired, s.x, s.xd, s.f, s.fd, integral, G.lambda1, G.lambda2, s.ref);  // (11)-(12)
   if (frame_.kind() == TaskKind::PositionOrientation) {
-    s.omega = task_velocity.tail<3>();
+    s.omega = task_velocity_.tail<3>();
     s.orientation = orientation_error(frame_.orientation(q), Eigen::Matrix3d::Identity());
-    s.ref = with_orientation(s.ref, s.orientation, s.omega, G.lambda1);
+    add_orientation(s.ref, s.orientation, s.omega, G.lambda1);
   }
-  s.joint = joint_reference(frame_, q, qd, J, s.ref, settings_.posture, settings_.max_condition, t);  // (34)-(35)
+  joint_reference(frame_, q, qd, J, s.ref, settings_.posture, settings_.max_condition, t, s.joint);  // (34)-(35)
 
-  const VectorXd slip = qd - s.joint.sigma;  // q̇ − σ
+  slip_ = qd - s.joint.sigma;  // q̇ − σ
   s.pi_hat = pi_hat_;
-  const VectorXd KD = damping_diagonal(G, frame_.dim());
-  s.tau = arm.regressor_times(q, qd, s.joint.sigma, s.joint.sigmad, pi_hat_) -
-          J.transpose() * (KD.asDiagonal() * (J * slip)) + J.topRows<3>().transpose() * s.f;  // (33)
-  if (s.joint.null_metric.size()) s.tau -= settings_.posture.damping * (s.joint.null_metric * slip);
+  // (33): τ = Y π̂ − Jᵀ K_D J (q̇ − σ) + J_vᵀ f, each product into its kept array.
+  arm.regressor_times(q, qd, s.joint.sigma, s.joint.sigmad, pi_hat_, s.tau);
+  damped_.noalias() = J * slip_;
+  damped_.array() *= KD_.array();
+  s.tau.noalias() -= J.transpose() * damped_;
+  s.tau.noalias() += J.topRows<3>().transpose() * s.f;
+  if (s.joint.null_metric.size()) s.tau -= settings_.posture.damping * (s.joint.null_metric * slip_);
   if (!s.tau.allFinite()) {
     throw ControlFault(FaultKind::NonFiniteSignal, t, fmt::format("non-finite torque at t = {:.4f} s: run stopped", t));
   }
 
   // Commit the state only once everything is finite.
   if (G.adapt()) {
-    pi_hat_ -= settings_.Ts * (G.Gamma * arm.regressor_transpose_times(q, qd, s.joint.sigma, s.joint.sigmad, slip));  // (36)
+    arm.regressor_transpose_times(q, qd, s.joint.sigma, s.joint.sigmad, slip_, Yt_slip_);
+    adaptation_.noalias() = G.Gamma * Yt_slip_;
+    pi_hat_ -= settings_.Ts * adaptation_;  // (36)
   }
   setpoint_ = setpoint;
   force_integral_ = integral;
   last_df_ = df;
   ++steps_;
-  last_ = std::move(s);
+  std::swap(last_, work_);  // pointer swaps: the old record's arrays become the next work arrays
   return last_;
 }
 

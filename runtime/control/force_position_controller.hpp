@@ -11,6 +11,8 @@
 // Discrete implementation at sampling time T_s: τ is computed from the samples at t_k and held
 // over [t_k, t_k + T_s); ∫Δf dt by the trapezoidal rule over the samples; eq. (36) by explicit
 // Euler, π̂_{k+1} = π̂_k + T_s·π̂̇_k (τ_k uses π̂_k). Adaptation::Off keeps π̂ constant.
+// Real time: for n = m a step allocates no memory once the first has sized its work arrays
+// (the record of the step is built in a second ControlStep and swapped in; tested).
 #include "control/force_setpoint.hpp"
 #include "control/gains.hpp"
 #include "control/reference_velocity.hpp"
@@ -78,6 +80,12 @@ class ForcePositionController {
   Vector3d last_df_ = Vector3d::Zero();
   int steps_ = 0;
   ControlStep last_;
+  // Work arrays of step(), kept so that a step allocates nothing: the record being built (swapped
+  // with last_ once everything is finite), J, J q̇, q̇ − σ, K_D J(q̇ − σ), Yᵀ(q̇ − σ), ΓYᵀ(q̇ − σ), K_D.
+  ControlStep work_;
+  MatrixXd J_;
+  VectorXd task_velocity_, slip_, damped_, Yt_slip_, adaptation_;
+  VectorXd KD_;
 };
 
 // K_D of eq. (33) for a task of dimension m: k_D·I₃, or diag(k_D·I₃, k_D,o·I₃).

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <stdexcept>
+#include <vector>
 
 namespace dynreg::control {
 
@@ -39,28 +40,40 @@ MatrixXd Manipulator::regressor(const VectorXd& q, const VectorXd& qd, const Vec
 
 VectorXd Manipulator::regressor_times(const VectorXd& q, const VectorXd& qd, const VectorXd& sigma,
                                       const VectorXd& sigmad, const VectorXd& pi) const {
+  VectorXd tau;
+  regressor_times(q, qd, sigma, sigmad, pi, tau);
+  return tau;
+}
+
+void Manipulator::regressor_times(const VectorXd& q, const VectorXd& qd, const VectorXd& sigma, const VectorXd& sigmad,
+                                  const VectorXd& pi, VectorXd& tau) const {
   const int n = dof();
   require_size(q, n, "regressor_times q");
   require_size(qd, n, "regressor_times qd");
   require_size(sigma, n, "regressor_times sigma");
   require_size(sigmad, n, "regressor_times sigmad");
   require_size(pi, num_base(), "regressor_times pi");
-  VectorXd tau(n);
+  tau.resize(n);
   model_.regressor_times(q.data(), qd.data(), sigma.data(), sigmad.data(), pi.data(), tau.data());
-  return tau;
 }
 
 VectorXd Manipulator::regressor_transpose_times(const VectorXd& q, const VectorXd& qd, const VectorXd& sigma,
                                                 const VectorXd& sigmad, const VectorXd& v) const {
+  VectorXd w;
+  regressor_transpose_times(q, qd, sigma, sigmad, v, w);
+  return w;
+}
+
+void Manipulator::regressor_transpose_times(const VectorXd& q, const VectorXd& qd, const VectorXd& sigma,
+                                            const VectorXd& sigmad, const VectorXd& v, VectorXd& w) const {
   const int n = dof();
   require_size(q, n, "regressor_transpose_times q");
   require_size(qd, n, "regressor_transpose_times qd");
   require_size(sigma, n, "regressor_transpose_times sigma");
   require_size(sigmad, n, "regressor_transpose_times sigmad");
   require_size(v, n, "regressor_transpose_times v");
-  VectorXd w(num_base());
+  w.resize(num_base());
   model_.regressor_transpose_times(q.data(), qd.data(), sigma.data(), sigmad.data(), v.data(), w.data());
-  return w;
 }
 
 VectorXd Manipulator::base_parameters(const VectorXd& theta) const {
@@ -109,10 +122,32 @@ Vector3d Manipulator::position(const VectorXd& q) const {
 }
 
 MatrixXd Manipulator::jacobian(const VectorXd& q) const {
-  require_size(q, dof(), "jacobian q");
-  RowMajor J(3, dof());
-  model_.jacobian(q.data(), J.data());
+  MatrixXd J;
+  jacobian(q, J);
   return J;
+}
+
+namespace {
+// A generated row-major rows x n matrix into the column-major J, through a per-thread buffer that
+// keeps its size (no allocation after the first call).
+template <class Generated>
+void row_major_into(MatrixXd& J, int rows, int n, Generated generated) {
+  thread_local std::vector<double> buffer;
+  buffer.resize(static_cast<size_t>(rows * n));
+  generated(buffer.data());
+  J.resize(rows, n);
+  J = Eigen::Map<const RowMajor>(buffer.data(), rows, n);
+}
+}  // namespace
+
+void Manipulator::jacobian(const VectorXd& q, MatrixXd& J) const {
+  require_size(q, dof(), "jacobian q");
+  row_major_into(J, 3, dof(), [&](double* out) { model_.jacobian(q.data(), out); });
+}
+
+void Manipulator::geometric_jacobian(const VectorXd& q, MatrixXd& J) const {
+  require_size(q, dof(), "geometric_jacobian q");
+  row_major_into(J, 6, dof(), [&](double* out) { model_.geometric_jacobian(q.data(), out); });
 }
 
 Vector3d Manipulator::jacobian_dot_times(const VectorXd& q, const VectorXd& qd, const VectorXd& v) const {
@@ -131,9 +166,8 @@ MatrixXd Manipulator::jacobian_dot(const VectorXd& q, const VectorXd& qd) const 
 }
 
 MatrixXd Manipulator::geometric_jacobian(const VectorXd& q) const {
-  require_size(q, dof(), "geometric_jacobian q");
-  RowMajor J(6, dof());
-  model_.geometric_jacobian(q.data(), J.data());
+  MatrixXd J;
+  geometric_jacobian(q, J);
   return J;
 }
 

@@ -31,6 +31,12 @@ class Manipulator {
                            const VectorXd& pi) const;
   VectorXd regressor_transpose_times(const VectorXd& q, const VectorXd& qd, const VectorXd& sigma,
                                      const VectorXd& sigmad, const VectorXd& v) const;
+  // The same into outputs the caller keeps: no allocation once they have their size (the control
+  // step, force_position_controller.hpp).
+  void regressor_times(const VectorXd& q, const VectorXd& qd, const VectorXd& sigma, const VectorXd& sigmad,
+                       const VectorXd& pi, VectorXd& tau) const;
+  void regressor_transpose_times(const VectorXd& q, const VectorXd& qd, const VectorXd& sigma, const VectorXd& sigmad,
+                                 const VectorXd& v, VectorXd& w) const;
   VectorXd base_parameters(const VectorXd& theta) const;  // π = P θ
   VectorXd nominal_standard_parameters() const;           // θ of the robot file (no payload)
 
@@ -44,6 +50,9 @@ class Manipulator {
   MatrixXd jacobian_dot(const VectorXd& q, const VectorXd& qd) const;  // J̇ (3 x n), column by column
   // [J; J_ω] (6 x n): linear velocity of x (rows 0-2), angular velocity of the last link (rows 3-5).
   MatrixXd geometric_jacobian(const VectorXd& q) const;
+  // J and [J; J_ω] into a matrix the caller keeps (as regressor_times above).
+  void jacobian(const VectorXd& q, MatrixXd& J) const;
+  void geometric_jacobian(const VectorXd& q, MatrixXd& J) const;
 
   double kinetic_energy(const VectorXd& q, const VectorXd& qd, const VectorXd& pi) const;
   // Potential energy U(q) − U(q_ref), as the line integral of g(q) = ∂U/∂q along the straight

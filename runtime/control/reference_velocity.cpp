@@ -12,35 +12,84 @@ namespace dynreg::control {
 TaskReference task_reference(const DesiredMotion& d, const Vector3d& x, const Vector3d& xd, const Vector3d& f,
                              const Vector3d& fd, const Vector3d& force_integral, double lambda1, double lambda2) {
   TaskReference ref;
-  const Vector3d dx = x - d.x, dxd = xd - d.v, df = f - fd;
-  ref.r = d.v - lambda1 * dx - lambda2 * force_integral;  // (11)
-  ref.rd = d.a - lambda1 * dxd - lambda2 * df;            // (12)
+  task_reference(d, x, xd, f, fd, force_integral, lambda1, lambda2, ref);
   return ref;
+}
+
+void task_reference(const DesiredMotion& d, const Vector3d& x, const Vector3d& xd, const Vector3d& f, const Vector3d& fd,
+                    const Vector3d& force_integral, double lambda1, double lambda2, TaskReference& ref) {
+  const Vector3d dx = x - d.x, dxd = xd - d.v, df = f - fd;
+  if (ref.r.size() < 3) ref.r.resize(3);
+  if (ref.rd.size() < 3) ref.rd.resize(3);
+  ref.r.head<3>() = d.v - lambda1 * dx - lambda2 * force_integral;  // (11)
+  ref.rd.head<3>() = d.a - lambda1 * dxd - lambda2 * df;            // (12)
 }
 
 TaskReference with_orientation(const TaskReference& p, const OrientationError& e, const Vector3d& omega, double lambda1) {
-  TaskReference ref;
-  ref.r.resize(6);
-  ref.rd.resize(6);
-  ref.r << p.r, -lambda1 * e.e;
-  ref.rd << p.rd, -lambda1 * (e.rate * omega);
+  TaskReference ref = p;
+  add_orientation(ref, e, omega, lambda1);
   return ref;
 }
 
+void add_orientation(TaskReference& ref, const OrientationError& e, const Vector3d& omega, double lambda1) {
+  if (ref.r.size() != 6) ref.r.conservativeResize(6);  // not again in the next step: it keeps 6
+  if (ref.rd.size() != 6) ref.rd.conservativeResize(6);
+  ref.r.tail<3>() = -lambda1 * e.e;
+  ref.rd.tail<3>() = -lambda1 * (e.rate * omega);
+}
+
+namespace {
+
+// (GCC 12 warns that the fixed-size SVD's singular values "may be used uninitialized": a false
+// positive inside Eigen; compute() sets every one.)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+template <class Matrix>
+double condition_of(const Matrix& J) {
+  const Eigen::JacobiSVD<Matrix> svd(J);
+  const auto& s = svd.singularValues();  // descending
+  if (s.size() == 0 || !(s.minCoeff() > 0.0)) return std::numeric_limits<double>::infinity();
+  return s.maxCoeff() / s.minCoeff();
+}
+#pragma GCC diagnostic pop
+
+// σ, σ̇ of eqs. (34)–(35) for a square J, through the M x M fixed-size types when M is 3 or 6 (the
+// tasks of TaskKind: on the stack, unrolled; the same algorithms as the dynamic ones).
+template <int M>
+void square_reference(const TaskFrame& frame, const VectorXd& q, const VectorXd& qd, const MatrixXd& J, const TaskReference& ref,
+                      JointReference& out) {
+  using Square = Eigen::Matrix<double, M, M>;
+  using Vector = Eigen::Matrix<double, M, 1>;
+  const Eigen::PartialPivLU<Square> lu{Square(J)};
+  out.sigma.resize(M), out.sigmad.resize(M);
+  out.sigma = lu.solve(Vector(ref.r));  // (34)
+  Vector Jdot_sigma;
+  frame.jacobian_dot_times(q, qd, out.sigma, Jdot_sigma);
+  out.sigmad = lu.solve(Vector(ref.rd - Jdot_sigma));  // (35)
+}
+
+}  // namespace
+
 double condition_number(const MatrixXd& J) {
-  const Eigen::JacobiSVD<MatrixXd> svd(J);
-  const auto& s = svd.singularValues();
-  if (s.size() == 0 || !(s(s.size() - 1) > 0.0)) return std::numeric_limits<double>::infinity();
-  return s(0) / s(s.size() - 1);
+  if (J.rows() == 3 && J.cols() == 3) return condition_of(Eigen::Matrix3d(J));
+  if (J.rows() == 6 && J.cols() == 6) return condition_of(Eigen::Matrix<double, 6, 6>(J));
+  return condition_of(J);
 }
 
 JointReference joint_reference(const TaskFrame& frame, const VectorXd& q, const VectorXd& qd, const MatrixXd& J,
                                const TaskReference& ref, const PostureTask& posture, double max_condition, double t) {
+  JointReference out;
+  joint_reference(frame, q, qd, J, ref, posture, max_condition, t, out);
+  return out;
+}
+
+void joint_reference(const TaskFrame& frame, const VectorXd& q, const VectorXd& qd, const MatrixXd& J,
+                     const TaskReference& ref, const PostureTask& posture, double max_condition, double t,
+                     JointReference& out) {
   if (J.rows() > J.cols()) {
     throw std::invalid_argument(
         fmt::format("J is {}x{}: a task of dimension {} needs at least as many joints", J.rows(), J.cols(), J.rows()));
   }
-  JointReference out;
   out.condition = condition_number(J);
   if (!(out.condition <= max_condition)) {
     throw ControlFault(FaultKind::SingularJacobian, t,
@@ -54,12 +103,18 @@ JointReference joint_reference(const TaskFrame& frame, const VectorXd& q, const 
     out.sigmad = std::move(red.sigmad);
     out.null_projector = std::move(red.null_projector);
     out.null_metric = std::move(red.null_metric);
-    return out;
+    return;
   }
-  const Eigen::PartialPivLU<MatrixXd> lu(J);
-  out.sigma = lu.solve(ref.r);                                                 // (34)
-  out.sigmad = lu.solve(ref.rd - frame.jacobian_dot_times(q, qd, out.sigma));  // (35)
-  return out;
+  out.null_projector.resize(0, 0), out.null_metric.resize(0, 0);
+  if (J.rows() == 3) {
+    square_reference<3>(frame, q, qd, J, ref, out);
+  } else if (J.rows() == 6) {
+    square_reference<6>(frame, q, qd, J, ref, out);
+  } else {
+    const Eigen::PartialPivLU<MatrixXd> lu(J);
+    out.sigma = lu.solve(ref.r);                                                 // (34)
+    out.sigmad = lu.solve(ref.rd - frame.jacobian_dot_times(q, qd, out.sigma));  // (35)
+  }
 }
 
 JointReference joint_reference(const Manipulator& arm, const VectorXd& q, const VectorXd& qd, const MatrixXd& J,

@@ -24,11 +24,18 @@ struct TaskReference {
 TaskReference task_reference(const DesiredMotion& desired, const Vector3d& x, const Vector3d& xd,
                              const Vector3d& f, const Vector3d& fd, const Vector3d& force_integral, double lambda1,
                              double lambda2);
+// The same into the first 3 rows of `out` (sized 3 if it has fewer; rows 3-5, if any, are left
+// for add_orientation): no allocation once it has its size (the control step).
+void task_reference(const DesiredMotion& desired, const Vector3d& x, const Vector3d& xd, const Vector3d& f,
+                    const Vector3d& fd, const Vector3d& force_integral, double lambda1, double lambda2,
+                    TaskReference& out);
 
 // The 6-dimensional reference: the position rows of eqs. (11)–(12) and the orientation rows
 // r_o = −λ1·e_o, ṙ_o = −λ1·(ηI − [ε]×)ω.
 TaskReference with_orientation(const TaskReference& position_rows, const OrientationError& e, const Vector3d& omega,
                                double lambda1);
+// The same in place: `ref` holds the position rows (3) and gets the orientation rows (6).
+void add_orientation(TaskReference& ref, const OrientationError& e, const Vector3d& omega, double lambda1);
 
 struct JointReference {
   VectorXd sigma;           // σ, eq. (34)
@@ -47,6 +54,10 @@ double condition_number(const MatrixXd& J);
 // more rows than columns.
 JointReference joint_reference(const TaskFrame& frame, const VectorXd& q, const VectorXd& qd, const MatrixXd& J,
                                const TaskReference& ref, const PostureTask& posture, double max_condition, double t);
+// The same into `out`: for n = m no allocation once it has its size (the control step).
+void joint_reference(const TaskFrame& frame, const VectorXd& q, const VectorXd& qd, const MatrixXd& J,
+                     const TaskReference& ref, const PostureTask& posture, double max_condition, double t,
+                     JointReference& out);
 // The paper's case: the position task (m = 3) of a 3-joint arm.
 JointReference joint_reference(const Manipulator& arm, const VectorXd& q, const VectorXd& qd, const MatrixXd& J,
                                const TaskReference& ref, double max_condition, double t);

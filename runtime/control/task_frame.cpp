@@ -26,13 +26,20 @@ Eigen::Matrix3d TaskFrame::orientation(const VectorXd& q) const {
 }
 
 MatrixXd TaskFrame::jacobian(const VectorXd& q) const {
-  if (kind_ == TaskKind::Position) return arm_.jacobian(q);
-  return arm_.geometric_jacobian(q);
+  MatrixXd J;
+  jacobian(q, J);
+  return J;
+}
+
+void TaskFrame::jacobian(const VectorXd& q, MatrixXd& J) const {
+  if (kind_ == TaskKind::Position) arm_.jacobian(q, J);
+  else arm_.geometric_jacobian(q, J);
 }
 
 namespace {
 // J̇_ω v from the axes ω_j(q) (columns of Jw) alone.
-Vector3d angular_jacobian_dot_times(const MatrixXd& Jw, const VectorXd& qd, const VectorXd& v) {
+template <class AngularRows>
+Vector3d angular_jacobian_dot_times(const AngularRows& Jw, const VectorXd& qd, const VectorXd& v) {
   Vector3d out = Vector3d::Zero(), w_prev = Vector3d::Zero();  // w_prev = Σ_{j<i} q̇_j ω_j
   for (int i = 0; i < Jw.cols(); ++i) {
     const Vector3d wi = Jw.col(i);
@@ -44,11 +51,18 @@ Vector3d angular_jacobian_dot_times(const MatrixXd& Jw, const VectorXd& qd, cons
 }  // namespace
 
 VectorXd TaskFrame::jacobian_dot_times(const VectorXd& q, const VectorXd& qd, const VectorXd& v) const {
-  if (kind_ == TaskKind::Position) return arm_.jacobian_dot_times(q, qd, v);
-  VectorXd out(6);
-  out.head<3>() = arm_.jacobian_dot_times(q, qd, v);
-  out.tail<3>() = angular_jacobian_dot_times(arm_.geometric_jacobian(q).bottomRows(3), qd, v);
+  VectorXd out(dim());
+  jacobian_dot_times(q, qd, v, out);
   return out;
+}
+
+void TaskFrame::jacobian_dot_times(const VectorXd& q, const VectorXd& qd, const VectorXd& v, Eigen::Ref<VectorXd> Jdv) const {
+  Jdv.head<3>() = arm_.jacobian_dot_times(q, qd, v);
+  if (kind_ == TaskKind::PositionOrientation) {
+    thread_local MatrixXd Jg;  // keeps its 6 x n storage: no allocation in the control step
+    arm_.geometric_jacobian(q, Jg);
+    Jdv.tail<3>() = angular_jacobian_dot_times(Jg.bottomRows(3), qd, v);
+  }
 }
 
 MatrixXd TaskFrame::jacobian_dot(const VectorXd& q, const VectorXd& qd) const {

@@ -32,6 +32,9 @@ class TaskFrame {
   Eigen::Matrix3d orientation(const VectorXd& q) const;                        // R̃(q)
   MatrixXd jacobian(const VectorXd& q) const;                                  // J (m x n)
   VectorXd jacobian_dot_times(const VectorXd& q, const VectorXd& qd, const VectorXd& v) const;  // J̇ v (m)
+  // The same into outputs the caller keeps (J resized to m x n; Jdv of size m): no allocation.
+  void jacobian(const VectorXd& q, MatrixXd& J) const;
+  void jacobian_dot_times(const VectorXd& q, const VectorXd& qd, const VectorXd& v, Eigen::Ref<VectorXd> Jdv) const;
   MatrixXd jacobian_dot(const VectorXd& q, const VectorXd& qd) const;          // J̇ (m x n)
 
  private:

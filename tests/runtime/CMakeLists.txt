@@ -10,6 +10,15 @@ foreach(t IN LISTS DYNREG_RUNTIME_TESTS)
   target_compile_definitions(${t} PRIVATE DYNREG_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../..")
   catch_discover_tests(${t} TEST_PREFIX "runtime/")
 endforeach()
+# The control step allocates nothing (its own malloc in front of glibc's; not with the sanitizers,
+# which interpose the allocator themselves).
+if(NOT DYNREG_SANITIZE)
+  add_executable(test_runtime_allocation test_runtime_allocation.cpp catch_main.cpp)
+  target_link_libraries(test_runtime_allocation PRIVATE dynreg_casestudy Catch2::Catch2)
+  target_compile_definitions(test_runtime_allocation PRIVATE DYNREG_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../..")
+  catch_discover_tests(test_runtime_allocation TEST_PREFIX "runtime/")
+endif()
+
 # The oracle's DH kinematics and the robot files' data typed into tests/robots/robot_table.hpp.
 target_include_directories(test_runtime_arms PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../robots)
 target_link_libraries(test_runtime_arms PRIVATE dynreg_oracle dynreg_smart3 dynreg_puma560 dynreg_puma560_rotors
