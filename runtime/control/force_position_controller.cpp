@@ -63,6 +63,22 @@ ForcePositionController::ForcePositionController(TaskFrame frame, SegmentChain t
   validate_settings(settings_, frame_);
   if (settings_.posture.pi_weight.size() == 0) settings_.posture.pi_weight = pi_hat_;
   KD_ = damping_diagonal(settings_.gains, frame_.dim());
+  size_work_arrays();
+}
+
+// Every array a step writes gets its size now, in both records (they are swapped each step), so
+// that no step allocates, the first included, in whatever thread it runs.
+void ForcePositionController::size_work_arrays() {
+  const int n = frame_.arm().dof(), m = frame_.dim(), p = frame_.arm().num_base();
+  for (ControlStep* s : {&work_, &last_}) {
+    s->q.setZero(n), s->qd.setZero(n), s->tau.setZero(n), s->pi_hat = pi_hat_;
+    s->ref.r.setZero(m), s->ref.rd.setZero(m);
+    s->joint.sigma.setZero(n), s->joint.sigmad.setZero(n);
+  }
+  J_.setZero(m, n);
+  task_velocity_.setZero(m), damped_.setZero(m);
+  slip_.setZero(n);
+  Yt_slip_.setZero(p), adaptation_.setZero(p);
 }
 
 ForcePositionController::ForcePositionController(const Manipulator& arm, SegmentChain trajectory,

@@ -11,8 +11,9 @@
 // Discrete implementation at sampling time T_s: τ is computed from the samples at t_k and held
 // over [t_k, t_k + T_s); ∫Δf dt by the trapezoidal rule over the samples; eq. (36) by explicit
 // Euler, π̂_{k+1} = π̂_k + T_s·π̂̇_k (τ_k uses π̂_k). Adaptation::Off keeps π̂ constant.
-// Real time: for n = m a step allocates no memory once the first has sized its work arrays
-// (the record of the step is built in a second ControlStep and swapped in; tested).
+// Real time: for n = m (and up to 32 joints) no step allocates memory, the first included, in any
+// thread: the work arrays are sized by the constructor and the record of a step is built in a
+// second ControlStep and swapped in (tested). For n > m the generalized inverse allocates.
 #include "control/force_setpoint.hpp"
 #include "control/gains.hpp"
 #include "control/reference_velocity.hpp"
@@ -83,6 +84,7 @@ class ForcePositionController {
   // Work arrays of step(), kept so that a step allocates nothing: the record being built (swapped
   // with last_ once everything is finite), J, J q̇, q̇ − σ, K_D J(q̇ − σ), Yᵀ(q̇ − σ), ΓYᵀ(q̇ − σ), K_D.
   ControlStep work_;
+  void size_work_arrays();
   MatrixXd J_;
   VectorXd task_velocity_, slip_, damped_, Yt_slip_, adaptation_;
   VectorXd KD_;

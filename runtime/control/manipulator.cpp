@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <stdexcept>
 #include <vector>
 
@@ -128,15 +129,18 @@ MatrixXd Manipulator::jacobian(const VectorXd& q) const {
 }
 
 namespace {
-// A generated row-major rows x n matrix into the column-major J, through a per-thread buffer that
-// keeps its size (no allocation after the first call).
+// A generated row-major rows x n matrix into the column-major J, through a buffer on the stack
+// for up to kStackJoints joints (no allocation, no shared state: any thread, any arm), on the heap
+// beyond.
+constexpr int kStackJoints = 32;
 template <class Generated>
 void row_major_into(MatrixXd& J, int rows, int n, Generated generated) {
-  thread_local std::vector<double> buffer;
-  buffer.resize(static_cast<size_t>(rows * n));
-  generated(buffer.data());
+  std::array<double, 6 * kStackJoints> stack;
+  std::vector<double> heap(n > kStackJoints ? static_cast<size_t>(rows * n) : 0);
+  double* buffer = n > kStackJoints ? heap.data() : stack.data();
+  generated(buffer);
   J.resize(rows, n);
-  J = Eigen::Map<const RowMajor>(buffer.data(), rows, n);
+  J = Eigen::Map<const RowMajor>(buffer, rows, n);
 }
 }  // namespace
 

@@ -32,7 +32,8 @@ class Manipulator {
   VectorXd regressor_transpose_times(const VectorXd& q, const VectorXd& qd, const VectorXd& sigma,
                                      const VectorXd& sigmad, const VectorXd& v) const;
   // The same into outputs the caller keeps: no allocation once they have their size (the control
-  // step, force_position_controller.hpp).
+  // step, force_position_controller.hpp). An output must not be one of the inputs (the generated
+  // code reads its inputs while it writes).
   void regressor_times(const VectorXd& q, const VectorXd& qd, const VectorXd& sigma, const VectorXd& sigmad,
                        const VectorXd& pi, VectorXd& tau) const;
   void regressor_transpose_times(const VectorXd& q, const VectorXd& qd, const VectorXd& sigma, const VectorXd& sigmad,
@@ -50,7 +51,8 @@ class Manipulator {
   MatrixXd jacobian_dot(const VectorXd& q, const VectorXd& qd) const;  // J̇ (3 x n), column by column
   // [J; J_ω] (6 x n): linear velocity of x (rows 0-2), angular velocity of the last link (rows 3-5).
   MatrixXd geometric_jacobian(const VectorXd& q) const;
-  // J and [J; J_ω] into a matrix the caller keeps (as regressor_times above).
+  // J and [J; J_ω] into a matrix the caller keeps (as regressor_times above; no allocation for up
+  // to 32 joints).
   void jacobian(const VectorXd& q, MatrixXd& J) const;
   void geometric_jacobian(const VectorXd& q, MatrixXd& J) const;
 

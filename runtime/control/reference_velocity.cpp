@@ -32,6 +32,9 @@ TaskReference with_orientation(const TaskReference& p, const OrientationError& e
 }
 
 void add_orientation(TaskReference& ref, const OrientationError& e, const Vector3d& omega, double lambda1) {
+  if (ref.r.size() < 3 || ref.rd.size() < 3)
+    throw std::invalid_argument(fmt::format("add_orientation: r and rd have {} and {} entries, not the 3 position rows",
+                                            ref.r.size(), ref.rd.size()));
   if (ref.r.size() != 6) ref.r.conservativeResize(6);  // not again in the next step: it keeps 6
   if (ref.rd.size() != 6) ref.rd.conservativeResize(6);
   ref.r.tail<3>() = -lambda1 * e.e;
@@ -48,7 +51,7 @@ template <class Matrix>
 double condition_of(const Matrix& J) {
   const Eigen::JacobiSVD<Matrix> svd(J);
   const auto& s = svd.singularValues();  // descending
-  if (s.size() == 0 || !(s.minCoeff() > 0.0)) return std::numeric_limits<double>::infinity();
+  if (s.size() == 0 || !s.allFinite() || !(s.minCoeff() > 0.0)) return std::numeric_limits<double>::infinity();
   return s.maxCoeff() / s.minCoeff();
 }
 #pragma GCC diagnostic pop
@@ -64,7 +67,7 @@ void square_reference(const TaskFrame& frame, const VectorXd& q, const VectorXd&
   out.sigma.resize(M), out.sigmad.resize(M);
   out.sigma = lu.solve(Vector(ref.r));  // (34)
   Vector Jdot_sigma;
-  frame.jacobian_dot_times(q, qd, out.sigma, Jdot_sigma);
+  frame.jacobian_dot_times(q, qd, out.sigma, J, Jdot_sigma);
   out.sigmad = lu.solve(Vector(ref.rd - Jdot_sigma));  // (35)
 }
 
@@ -90,6 +93,10 @@ void joint_reference(const TaskFrame& frame, const VectorXd& q, const VectorXd& 
     throw std::invalid_argument(
         fmt::format("J is {}x{}: a task of dimension {} needs at least as many joints", J.rows(), J.cols(), J.rows()));
   }
+  if (J.rows() != frame.dim() || J.cols() != q.size() || ref.r.size() != frame.dim() || ref.rd.size() != frame.dim())
+    throw std::invalid_argument(fmt::format("joint_reference: J is {}x{}, r and rd have {} and {} entries, for a task of "
+                                            "dimension {} of {} joints",
+                                            J.rows(), J.cols(), ref.r.size(), ref.rd.size(), frame.dim(), q.size()));
   out.condition = condition_number(J);
   if (!(out.condition <= max_condition)) {
     throw ControlFault(FaultKind::SingularJacobian, t,

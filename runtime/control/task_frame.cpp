@@ -52,17 +52,18 @@ Vector3d angular_jacobian_dot_times(const AngularRows& Jw, const VectorXd& qd, c
 
 VectorXd TaskFrame::jacobian_dot_times(const VectorXd& q, const VectorXd& qd, const VectorXd& v) const {
   VectorXd out(dim());
-  jacobian_dot_times(q, qd, v, out);
+  jacobian_dot_times(q, qd, v, jacobian(q), out);
   return out;
 }
 
-void TaskFrame::jacobian_dot_times(const VectorXd& q, const VectorXd& qd, const VectorXd& v, Eigen::Ref<VectorXd> Jdv) const {
+void TaskFrame::jacobian_dot_times(const VectorXd& q, const VectorXd& qd, const VectorXd& v, const MatrixXd& J,
+                                   Eigen::Ref<VectorXd> Jdv) const {
+  if (Jdv.size() != dim() || J.rows() != dim() || J.cols() != arm_.dof())
+    throw std::invalid_argument(fmt::format("jacobian_dot_times: J is {}x{} and Jdv has {} entries for a task of dimension {} "
+                                            "of {} joints",
+                                            J.rows(), J.cols(), Jdv.size(), dim(), arm_.dof()));
   Jdv.head<3>() = arm_.jacobian_dot_times(q, qd, v);
-  if (kind_ == TaskKind::PositionOrientation) {
-    thread_local MatrixXd Jg;  // keeps its 6 x n storage: no allocation in the control step
-    arm_.geometric_jacobian(q, Jg);
-    Jdv.tail<3>() = angular_jacobian_dot_times(Jg.bottomRows(3), qd, v);
-  }
+  if (kind_ == TaskKind::PositionOrientation) Jdv.tail<3>() = angular_jacobian_dot_times(J.bottomRows(3), qd, v);
 }
 
 MatrixXd TaskFrame::jacobian_dot(const VectorXd& q, const VectorXd& qd) const {

@@ -32,9 +32,12 @@ class TaskFrame {
   Eigen::Matrix3d orientation(const VectorXd& q) const;                        // R̃(q)
   MatrixXd jacobian(const VectorXd& q) const;                                  // J (m x n)
   VectorXd jacobian_dot_times(const VectorXd& q, const VectorXd& qd, const VectorXd& v) const;  // J̇ v (m)
-  // The same into outputs the caller keeps (J resized to m x n; Jdv of size m): no allocation.
+  // The same into outputs the caller keeps (J resized to m x n; Jdv of size m, else
+  // std::invalid_argument). `J` = jacobian(q), which the m = 6 rows need: given, nothing is
+  // allocated (the control step has it already).
   void jacobian(const VectorXd& q, MatrixXd& J) const;
-  void jacobian_dot_times(const VectorXd& q, const VectorXd& qd, const VectorXd& v, Eigen::Ref<VectorXd> Jdv) const;
+  void jacobian_dot_times(const VectorXd& q, const VectorXd& qd, const VectorXd& v, const MatrixXd& J,
+                          Eigen::Ref<VectorXd> Jdv) const;
   MatrixXd jacobian_dot(const VectorXd& q, const VectorXd& qd) const;          // J̇ (m x n)
 
  private:
