@@ -64,7 +64,6 @@ void square_reference(const TaskFrame& frame, const VectorXd& q, const VectorXd&
   using Square = Eigen::Matrix<double, M, M>;
   using Vector = Eigen::Matrix<double, M, 1>;
   const Eigen::PartialPivLU<Square> lu{Square(J)};
-  out.sigma.resize(M), out.sigmad.resize(M);
   out.sigma = lu.solve(Vector(ref.r));  // (34)
   Vector Jdot_sigma;
   frame.jacobian_dot_times(q, qd, out.sigma, J, Jdot_sigma);
@@ -113,15 +112,9 @@ void joint_reference(const TaskFrame& frame, const VectorXd& q, const VectorXd& 
     return;
   }
   out.null_projector.resize(0, 0), out.null_metric.resize(0, 0);
-  if (J.rows() == 3) {
-    square_reference<3>(frame, q, qd, J, ref, out);
-  } else if (J.rows() == 6) {
-    square_reference<6>(frame, q, qd, J, ref, out);
-  } else {
-    const Eigen::PartialPivLU<MatrixXd> lu(J);
-    out.sigma = lu.solve(ref.r);                                                 // (34)
-    out.sigmad = lu.solve(ref.rd - frame.jacobian_dot_times(q, qd, out.sigma));  // (35)
-  }
+  // J is m x m with m = frame.dim(), 3 or 6 (checked above).
+  if (J.rows() == 3) square_reference<3>(frame, q, qd, J, ref, out);
+  else square_reference<6>(frame, q, qd, J, ref, out);
 }
 
 JointReference joint_reference(const Manipulator& arm, const VectorXd& q, const VectorXd& qd, const MatrixXd& J,
