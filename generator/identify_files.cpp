@@ -190,8 +190,6 @@ bool overwrites_robot_file(const OutputPaths& paths, const std::string& robot_fi
 void write_outputs(const OutputPaths& paths, const std::string& robot_file, const std::string& robot_text,
                    const gen::RobotDescription& d,
                    const loader::LoadedRobot& robot, const Identification& id, const ident::ProcessingSettings& settings) {
-  if (overwrites_robot_file(paths, robot_file))
-    throw std::invalid_argument("the identified robot file would overwrite " + robot_file + "");
   const RobotModel& r = robot.model();
   const auto roles = ident::parameter_roles(r, robot.standard_parameter_names());
   ident::StagedOutputs staged;

@@ -75,14 +75,14 @@ struct OutputPaths {
 OutputPaths output_paths(const std::string& result, const std::optional<std::string>& robot,
                          const std::optional<std::string>& plot);
 
-// Whether the identified robot file would overwrite the input one (refused: callers say how to
-// choose another path).
+// Whether the identified robot file would overwrite the input one: callers refuse it, before any
+// computation, saying how to choose another path.
 bool overwrites_robot_file(const OutputPaths& paths, const std::string& robot_file);
 
 // Writes the three outputs together (staged, renamed into place at the end: on failure nothing is
-// written; std::runtime_error says what failed, std::invalid_argument if the robot file would
-// be overwritten). The plot shows the validation log if there is
-// one, else the identification log; gnuplot draws it.
+// written; std::runtime_error says what failed). The caller has refused paths that overwrite the
+// robot file (overwrites_robot_file). The plot shows the validation log if there is one, else the
+// identification log; gnuplot draws it.
 void write_outputs(const OutputPaths& paths, const std::string& robot_file, const std::string& robot_text,
                    const gen::RobotDescription& d,
                    const loader::LoadedRobot& robot, const Identification& id, const ident::ProcessingSettings& settings);

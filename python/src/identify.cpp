@@ -91,8 +91,10 @@ std::optional<std::string> path_or_mapping(const py::handle& value, const std::s
                        std::string(py::str(py::type::of(value).attr("__name__"))));
 }
 
+bool has_key(const py::handle& mapping, const char* key) { return mapping.attr("__contains__")(key).cast<bool>(); }
+
 py::object required_key(const py::handle& mapping, const std::string& name, const char* key, const char* what) {
-  if (!mapping.attr("__contains__")(key).cast<bool>()) throw py::value_error(name + " has no '" + key + "' (" + what + ")");
+  if (!has_key(mapping, key)) throw py::value_error(name + " has no '" + key + "' (" + what + ")");
   return mapping[key];
 }
 
@@ -104,8 +106,6 @@ Eigen::VectorXd time_arg(const py::handle& mapping, const std::string& name) {
   if (const auto f = ident::sampling_fault(t)) throw py::value_error(name + "['t'][" + std::to_string(f->sample) + "]: " + f->what);
   return t;
 }
-
-bool has_key(const py::handle& mapping, const char* key) { return mapping.attr("__contains__")(key).cast<bool>(); }
 
 // A JointLog from {"t", "q", "tau"[, "qd", "qdd"]} (e.g. dynreg.simulate's result), or with motor
 // currents "i" instead of "tau" when the robot file has drive data (as a CSV's i1..in).
@@ -186,12 +186,13 @@ py::dict excite(const Robot& robot, const py::object& duration_arg, const ident:
     py::gil_scoped_release nogil;  // minutes for a 6-DOF arm; the robot's code never touches Python
     ex = identify_files::excite(robot.loaded, limits, st, duration, rate);
   }
-  if (!output.is_none()) write_or_oserror([&] { ident::write_trajectory(path_text(output), ex->samples, 1 / rate); });
+  const double dt = 1 / rate;  // the step excite sampled at and the CSV's times are multiples of
+  if (!output.is_none()) write_or_oserror([&] { ident::write_trajectory(path_text(output), ex->samples, dt); });
   const int n = robot.loaded.dof();
   const ident::FourierTrajectory& f = ex->design.trajectory;
   py::dict r;
   Eigen::VectorXd t(static_cast<Index>(ex->samples.size()));
-  for (Index k = 0; k < t.size(); ++k) t[k] = static_cast<double>(k) / rate;
+  for (Index k = 0; k < t.size(); ++k) t[k] = static_cast<double>(k) * dt;
   r["t"] = to_numpy(t);
   r["q"] = stacked(ex->samples, n, [](const ident::JointSample& s) { return s.q; });
   r["qd"] = stacked(ex->samples, n, [](const ident::JointSample& s) { return s.qd; });
