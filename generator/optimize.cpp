@@ -135,7 +135,10 @@ Dag::Signed Dag::horner(std::vector<Term> terms) {
     for (size_t k = 1; common && k < terms.size(); ++k) common = ex(GiNaC::abs(terms[k].coeff)).eval().is_equal(mag);
     if (common) {
       for (auto& t : terms) t.coeff = t.coeff / mag;
-      return mul(constant(mag), horner(std::move(terms)));
+      // Two statements: the order in which nodes are made numbers them, and the order of a
+      // call's arguments is the compiler's choice (a clang-built dynreg printed other bytes).
+      const Signed rest = horner(std::move(terms));
+      return mul(constant(mag), rest);
     }
   }
   // The variable present in most terms is factored out: P = x*Q + R. Ties: lowest index.
