@@ -39,8 +39,10 @@ TaskPoint identify_task_point(const Manipulator& arm) {
   int rank = 0;
   while (rank < s.size() && s(rank) > tol) ++rank;
   // c and g0 (rows 0-2, 9-11 of the unknowns) must have no component in the null space.
+  // Full rank leaves no null space: a 12 x 0 block, whose rows are not taken (Eigen would offset
+  // its null data pointer, undefined behaviour that clang's UBSan reports).
   const MatrixXd null = svd.matrixV().rightCols(12 - rank);
-  const double free_part = std::max(null.topRows(3).norm(), null.bottomRows(3).norm());
+  const double free_part = rank == 12 ? 0.0 : std::max(null.topRows(3).norm(), null.bottomRows(3).norm());
   if (free_part > 1e-8) {
     throw std::runtime_error(fmt::format("{}: the gravity vector and the task point cannot be identified from the "
                                          "generated regressor (rank {} of 12)",
