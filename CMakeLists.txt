@@ -17,7 +17,18 @@ option(DYNREG_BUILD_BENCH "Build bench/ (Google Benchmark)" ON)
 option(DYNREG_BUILD_PYTHON "Build the Python package (pybind11, NumPy)" ON)
 option(DYNREG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
+option(DYNREG_FUZZ "Build the libFuzzer targets of tests/fuzz (clang, with DYNREG_SANITIZE)" OFF)
+
+if(DYNREG_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT DYNREG_SANITIZE)
+    message(FATAL_ERROR "DYNREG_FUZZ needs clang and DYNREG_SANITIZE=ON (CMakePresets.json: preset fuzz)")
+  endif()
+  # Coverage for libFuzzer in every library the targets link; only the targets link libFuzzer.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 if(DYNREG_SANITIZE)
+  # Every executable and module also gets cmake/sanitizer_defaults.cpp (the options and the one
+  # LeakSanitizer suppression, for CLN), at the end of this file once every target exists.
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
@@ -55,6 +66,11 @@ if(DYNREG_BUILD_BENCH)
   else()
     message(STATUS "Google Benchmark not found: bench/ is not built")
   endif()
+endif()
+
+if(DYNREG_SANITIZE)
+  include(cmake/DynregSanitize.cmake)
+  dynreg_sanitizer_defaults()
 endif()
 
 # Installation, the CMake package (find_package(dynreg)), dynreg_generate() and pkg-config files.

@@ -53,6 +53,15 @@ std::string quoted(const std::string& s) { return "'" + (s.size() > 40 ? s.subst
 CsvTable read_csv(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path, 0, 0, std::string("cannot open: ") + std::strerror(errno));
+  return read_csv(in, path);
+}
+
+CsvTable read_csv_text(const std::string& text, const std::string& file_label) {
+  std::istringstream in(text);
+  return read_csv(in, file_label);
+}
+
+CsvTable read_csv(std::istream& in, const std::string& path) {
   CsvTable t;
   t.file = path;
   std::string line;
@@ -181,9 +190,12 @@ std::optional<SamplingFault> sampling_fault(const Eigen::VectorXd& t) {
 }
 
 JointLog read_joint_log(const std::string& path, int n, const ColumnMap& map, const std::vector<double>& current_gain) {
-  CsvTable t = read_csv(path);
+  return joint_log(read_csv(path), n, map, current_gain);
+}
+
+JointLog joint_log(const CsvTable& t, int n, const ColumnMap& map, const std::vector<double>& current_gain) {
   JointLog log;
-  log.file = path;
+  log.file = t.file;
   const int tc = find_column(t, map, "t");
   if (tc < 0) missing(t, map, "t", " (time, s)");
   log.q = block(t, map, "q", n, true, " (joint positions)");

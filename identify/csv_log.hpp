@@ -9,6 +9,7 @@
 // Errors: DataError "file:line:column: what is wrong" (column = character, 1-based).
 #include <Eigen/Dense>
 
+#include <iosfwd>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -31,6 +32,9 @@ struct CsvTable {
   int header_line = 0;
 };
 CsvTable read_csv(const std::string& path);
+// The same from a stream or from text already read, `file_label` naming it in messages.
+CsvTable read_csv(std::istream& in, const std::string& file_label);
+CsvTable read_csv_text(const std::string& text, const std::string& file_label);
 
 // Where each logical column (t, q1, tau3, ...) is read from: `--columns q1=pos_0,...`.
 using ColumnMap = std::map<std::string, std::string>;
@@ -58,5 +62,7 @@ std::optional<SamplingFault> sampling_fault(const Eigen::VectorXd& t);
 // logged (gear ratio times torque constant, from the robot file's drive data).
 JointLog read_joint_log(const std::string& path, int dof, const ColumnMap& map,
                         const std::vector<double>& current_gain);
+// The same from a table already read (read_csv, read_csv_text).
+JointLog joint_log(const CsvTable& table, int dof, const ColumnMap& map, const std::vector<double>& current_gain);
 
 }  // namespace dynreg::ident

@@ -1,60 +1,42 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer target tests/fuzz/fuzz_robot_loader.cpp (clang, ASan + UBSan) and fuzzes
-# the robot-file loader for the given number of seconds (default 600) with one worker.
+# Fuzzes one of dynreg's readers with libFuzzer for the given time, from the CMake targets of
+# tests/fuzz (preset "fuzz": clang, ASan + UBSan, the product's own library targets).
 #
-#   scripts/fuzz.sh [seconds]        fuzz; new crashes go to build-fuzz/artifacts/
-#   scripts/fuzz.sh --regress        only run the kept regression inputs (tests/fuzz/regressions)
+#   scripts/fuzz.sh yaml [seconds]    the YAML robot reader   (fuzz_robot_yaml)
+#   scripts/fuzz.sh urdf [seconds]    the URDF reader         (fuzz_robot_urdf)
+#   scripts/fuzz.sh csv  [seconds]    the CSV log reader      (fuzz_csv_log)
+#   scripts/fuzz.sh --regress         the three on their seeds and kept findings (as ctest does)
 #
-# Seeds: robots/*.yaml, tests/bad-robots/*.yaml and tests/fuzz/regressions/*. The growing corpus
-# is kept in build-fuzz/corpus/ (not committed). Not part of ctest; see docs/robustness.md.
+# Default 600 s, one worker. The growing corpus is build-fuzz/corpus/<kind>/ (not committed), new
+# findings go to build-fuzz/artifacts/<kind>/; keep a finding in tests/fuzz/regressions/<kind>/.
+# The sanitizers' options and the CLN leak suppression are compiled into the binaries
+# (cmake/sanitizer_defaults.cpp): no environment is needed. See docs/robustness.md.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-out=${DYNREG_FUZZ_DIR:-$root/build-fuzz}
-cxx=${CXX_FUZZ:-clang++-14}
-command -v "$cxx" >/dev/null || cxx=clang++
-mode=fuzz
-seconds=600
-case "${1:-}" in
-  --regress) mode=regress ;;
-  "") ;;
-  *[!0-9]*) echo "usage: $0 [seconds] | --regress" >&2; exit 2 ;;
-  *) seconds=$1 ;;
+build=$root/build-fuzz
+usage() { echo "usage: $0 {yaml|urdf|csv} [seconds] | --regress" >&2; exit 2; }
+
+kind=${1:-}
+[[ -n $kind ]] || usage
+seconds=${2:-600}
+[[ $seconds =~ ^[0-9]+$ ]] || usage
+case "$kind" in
+  yaml) target=fuzz_robot_yaml; dict=robot_yaml.dict ;;
+  urdf) target=fuzz_robot_urdf; dict=robot_urdf.dict ;;
+  csv) target=fuzz_csv_log; dict=csv_log.dict ;;
+  --regress) target="" ;;
+  *) usage ;;
 esac
 
-mkdir -p "$out/obj" "$out/corpus" "$out/artifacts"
-flags=(-std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined
-       -DDYNREG_VERSION='"fuzz"' -I"$root/generator")
-read -r -a deps <<<"$(pkg-config --cflags ginac cln yaml-cpp fmt)"
-read -r -a libs <<<"$(pkg-config --libs ginac cln yaml-cpp fmt)"
-
-objs=()
-for src in parse model derive reduce; do
-  o="$out/obj/$src.o"
-  if [[ ! -f $o || $root/generator/$src.cpp -nt $o || -n $(find "$root/generator" -name '*.hpp' -newer "$o") ]]; then
-    echo "fuzz.sh: compiling generator/$src.cpp" >&2
-    "$cxx" "${flags[@]}" -fsanitize=fuzzer-no-link "${deps[@]}" -c "$root/generator/$src.cpp" -o "$o"
-  fi
-  objs+=("$o")
-done
-exe="$out/fuzz_robot_loader"
-echo "fuzz.sh: linking $exe" >&2
-"$cxx" "${flags[@]}" -fsanitize=fuzzer "${deps[@]}" "$root/tests/fuzz/fuzz_robot_loader.cpp" "${objs[@]}" \
-  "${libs[@]}" -lpthread -o "$exe"
-
-export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
-export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/tests/fuzz/lsan.supp:print_suppressions=0}
-export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-regress=("$root"/tests/fuzz/regressions/*)
-if [[ $mode == regress ]]; then
-  [[ -e ${regress[0]} ]] || { echo "fuzz.sh: no regression inputs" >&2; exit 0; }
-  exec "$exe" -timeout=20 "${regress[@]}"
+cd "$root"
+[[ -f $build/CMakeCache.txt ]] || cmake --preset fuzz >/dev/null
+if [[ -z $target ]]; then
+  cmake --build "$build" -j2 --target fuzz_robot_yaml_regress fuzz_robot_urdf_regress fuzz_csv_log_regress
+  exec ctest --test-dir "$build" --output-on-failure -R 'on seeds and findings'
 fi
-
-seeds="$out/seeds"
-rm -rf "$seeds" && mkdir -p "$seeds"
-cp "$root"/robots/*.yaml "$seeds"/
-cp "$root"/tests/bad-robots/*.yaml "$seeds"/ 2>/dev/null || true
-[[ -e ${regress[0]} ]] && cp "${regress[@]}" "$seeds"/
-echo "fuzz.sh: fuzzing for $seconds s (one worker)" >&2
-exec "$exe" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1 \
-  -dict="$root/tests/fuzz/robot.dict" -artifact_prefix="$out/artifacts/" "$out/corpus" "$seeds"
+cmake --build "$build" -j2 --target "$target"
+mkdir -p "$build/corpus/$kind" "$build/artifacts/$kind"
+echo "fuzz.sh: fuzzing $target for $seconds s (one worker)" >&2
+exec "$build/tests/fuzz/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
+  -print_final_stats=1 -dict="$root/tests/fuzz/$dict" -artifact_prefix="$build/artifacts/$kind/" \
+  "$build/corpus/$kind" "$build/tests/fuzz/seeds/$kind"

@@ -2,15 +2,11 @@
 #  - the bad-robot corpus tests/bad-robots/ (format: tests/bad-robots/README.md), each case run
 #    through the real `dynreg` binary: exact stderr, exit code, and an output directory left
 #    exactly as it was; one ctest per case, "robustness: bad-robots/NN-name";
-#  - the fuzz target tests/fuzz/fuzz_robot_loader.cpp without libFuzzer, on the inputs the fuzzer
-#    found bugs with (tests/fuzz/regressions/), the shipped robots and the corpus, in-process (under
-#    -DDYNREG_SANITIZE=ON, with ASan and UBSan).
-# The fuzzer itself (clang, libFuzzer) is scripts/fuzz.sh, not part of ctest.
+#  - the generator end to end through the real binary on two robots, byte for byte generated/;
+#    in a sanitized build also that LeakSanitizer suppresses exactly CLN's one allocation.
+# The fuzz targets (the readers on arbitrary bytes) are tests/fuzz. Labelled "smoke": what the
+# sanitized smoke of .ci/run runs.
 set(bad_robots ${PROJECT_SOURCE_DIR}/tests/bad-robots)
-set(fuzz_dir ${PROJECT_SOURCE_DIR}/tests/fuzz)
-# CLN keeps a few allocations until exit on purpose; without this, LeakSanitizer (sanitizer build)
-# turns every run of a GiNaC program into a failure. Harmless without sanitizers.
-set(robustness_env "LSAN_OPTIONS=suppressions=${fuzz_dir}/lsan.supp:print_suppressions=0")
 
 add_executable(test_bad_robots test_bad_robots.cpp)
 target_link_libraries(test_bad_robots PRIVATE Catch2::Catch2)
@@ -34,15 +30,14 @@ add_test(NAME "robustness: bad-robots corpus is complete"
          COMMAND test_bad_robots "bad-robot corpus: every case file has its expected message")
 list(APPEND robustness_tests "robustness: bad-robots corpus is complete")
 
-add_executable(fuzz_robot_loader_regress ${fuzz_dir}/fuzz_robot_loader.cpp ${fuzz_dir}/standalone_main.cpp)
-target_link_libraries(fuzz_robot_loader_regress PRIVATE dynreg_generator)
-file(GLOB fuzz_regressions CONFIGURE_DEPENDS ${fuzz_dir}/regressions/*)
-if(fuzz_regressions)
-  add_test(NAME "robustness: fuzz regressions" COMMAND fuzz_robot_loader_regress ${fuzz_regressions})
-  list(APPEND robustness_tests "robustness: fuzz regressions")
-endif()
-file(GLOB loader_inputs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/*.yaml ${bad_robots}/*.yaml)
-add_test(NAME "robustness: loader on robots and corpus" COMMAND fuzz_robot_loader_regress ${loader_inputs})
-list(APPEND robustness_tests "robustness: loader on robots and corpus")
+foreach(robot smart3 puma560)
+  set(name "robustness: dynreg generate ${robot} gives generated/${robot}")
+  add_test(NAME "${name}"
+           COMMAND ${CMAKE_COMMAND} -DDYNREG=$<TARGET_FILE:dynreg> -DROBOT=${PROJECT_SOURCE_DIR}/robots/${robot}.yaml
+                   -DEXPECTED=${PROJECT_SOURCE_DIR}/generated/${robot} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generate_${robot}
+                   -DCHECK_SUPPRESSIONS=${DYNREG_SANITIZE} -P ${CMAKE_CURRENT_SOURCE_DIR}/generate_compare.cmake)
+  list(APPEND robustness_tests "${name}")
+endforeach()
 
-set_tests_properties(${robustness_tests} PROPERTIES ENVIRONMENT "${robustness_env}" TIMEOUT 600)
+set_tests_properties(${robustness_tests} PROPERTIES TIMEOUT 600 LABELS smoke)
+add_dependencies(dynreg-smoke test_bad_robots dynreg)

@@ -35,6 +35,9 @@ foreach(robot puma560 iiwa)
            COMMAND dynreg-casestudy --config ${CMAKE_CURRENT_SOURCE_DIR}/../../runtime/casestudy/configs/${robot}.yaml
                    --case b --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out_${robot})
 endforeach()
+# The control step, the simulator and the outputs end to end: the sanitized smoke of .ci/run.
+set_tests_properties(runtime/casestudy_cli_case_a PROPERTIES LABELS smoke)
+add_dependencies(dynreg-smoke dynreg-casestudy)
 add_test(NAME runtime/casestudy_cli_rejects_unknown_case COMMAND dynreg-casestudy --case e --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/cli_bad)
 set_tests_properties(runtime/casestudy_cli_rejects_unknown_case PROPERTIES WILL_FAIL TRUE)
 add_test(NAME runtime/casestudy_cli_rejects_missing_config

@@ -1,0 +1,23 @@
+// libFuzzer target for the CSV log reader of `dynreg identify`: read_csv_text, then the joint log
+// of a 2-joint arm from it, with torques and, where no torque is logged, with motor currents and
+// drive gains. A refusal must be a DataError naming the file ("fuzz.csv:..."): fuzz_target.hpp.
+// Built by tests/fuzz/CMakeLists.txt (DYNREG_FUZZ, clang), run by scripts/fuzz.sh.
+#include "csv_log.hpp"
+#include "fuzz_target.hpp"
+
+#include <cstdint>
+#include <string>
+
+using namespace dynreg::ident;
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  dynreg::fuzz::expect_only_positioned_refusals<DataError>("fuzz_csv_log", "fuzz.csv", [&] {
+    const CsvTable table = read_csv_text(text, "fuzz.csv");
+    const JointLog log = joint_log(table, 2, {}, {2.0, 3.0});
+    // What the reader promises its users: one time stamp per row of q and tau, all finite.
+    if (log.t.size() != log.q.rows() || log.t.size() != log.tau.rows() || !log.q.allFinite() || !log.tau.allFinite())
+      dynreg::fuzz::bug("fuzz_csv_log", "inconsistent log", "sizes differ or a value is not finite");
+  });
+  return 0;
+}
