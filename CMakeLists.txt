@@ -43,6 +43,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # Robots whose generated code is checked in under generated/<name>/.
 set(DYNREG_ROBOTS smart3 puma560 stanford scara iiwa puma560_mdh puma560_rotors chain12)
 
+add_subdirectory(common)
 add_subdirectory(generator)
 add_subdirectory(loader)
 add_subdirectory(identify)

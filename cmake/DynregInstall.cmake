@@ -66,6 +66,12 @@ if(TARGET dynreg_runtime)
           INCLUDES DESTINATION ${DYNREG_INSTALL_INCLUDEDIR}/runtime)
   install(FILES ${PROJECT_SOURCE_DIR}/runtime/robot_model.hpp
           DESTINATION ${DYNREG_INSTALL_INCLUDEDIR}/runtime)
+  # Its dynamic-size Eigen decompositions, compiled once (common/eigen_decompositions.hpp).
+  set_target_properties(dynreg_eigen_decompositions PROPERTIES EXPORT_NAME eigen_decompositions)
+  install(TARGETS dynreg_eigen_decompositions EXPORT dynregTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(FILES ${PROJECT_SOURCE_DIR}/common/eigen_decompositions.hpp DESTINATION ${DYNREG_INSTALL_INCLUDEDIR}/common)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/runtime/control/ DESTINATION ${DYNREG_INSTALL_INCLUDEDIR}/runtime/control
           FILES_MATCHING PATTERN "*.hpp")
 endif()

@@ -1,4 +1,5 @@
 #include "excitation.hpp"
+#include "eigen_decompositions.hpp"  // the decompositions, compiled once
 
 #include "regressor_stack.hpp"
 

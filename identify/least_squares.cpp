@@ -1,4 +1,5 @@
 #include "least_squares.hpp"
+#include "eigen_decompositions.hpp"  // the decompositions, compiled once
 
 #include <cmath>
 #include <limits>

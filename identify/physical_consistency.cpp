@@ -1,4 +1,5 @@
 #include "physical_consistency.hpp"
+#include "eigen_decompositions.hpp"  // the decompositions, compiled once
 
 #include <cmath>
 

@@ -2,6 +2,8 @@
 # dynreg-smoke: what the tests labelled "smoke" need, and nothing else (the sanitized smoke of
 # .ci/run builds only this target: CMakePresets.json "fuzz", test preset "smoke").
 add_custom_target(dynreg-smoke)
+# Every test may use the dynamic-size decompositions compiled once (common/eigen_decompositions.hpp).
+link_libraries(dynreg_eigen_decompositions)
 foreach(area oracle generator paper runtime robustness fuzz consumer robots urdf identify python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})

@@ -1,4 +1,5 @@
 #include "control/gains.hpp"
+#include "eigen_decompositions.hpp"  // the decompositions, compiled once
 
 #include <fmt/format.h>
 

@@ -1,4 +1,5 @@
 #include "control/reference_velocity.hpp"
+#include "eigen_decompositions.hpp"  // the decompositions, compiled once
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>

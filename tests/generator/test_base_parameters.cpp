@@ -7,7 +7,7 @@
 #include "robot_model.hpp"
 #include "smart3/smart3.h"
 
-#include <Eigen/Dense>
+#include "eigen_decompositions.hpp"  // <Eigen/Dense>, the decompositions compiled once
 
 #include <random>
 

@@ -5,7 +5,7 @@
 #include "numeric_dynamics.hpp"
 #include "pipeline.hpp"
 
-#include <Eigen/Dense>
+#include "eigen_decompositions.hpp"  // <Eigen/Dense>, the decompositions compiled once
 #include <fmt/format.h>
 
 #include <random>

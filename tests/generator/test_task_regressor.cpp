@@ -14,7 +14,7 @@
 #include "puma560/puma560.h"
 #include "smart3/smart3.h"
 
-#include <Eigen/Dense>
+#include "eigen_decompositions.hpp"  // <Eigen/Dense>, the decompositions compiled once
 
 #include <algorithm>
 #include <cmath>

@@ -2,6 +2,7 @@
 // from its start, and the result meets the joint limits on a grid 10x finer than the design
 // grid and starts at rest. The limits are re-checked here from the trajectory's samples.
 #include "excitation.hpp"
+#include "eigen_decompositions.hpp"  // the decompositions, compiled once
 #include "regressor_stack.hpp"
 #include "robot_model.hpp"
 #include "smart3/smart3.h"

@@ -14,7 +14,7 @@
 
 #include "numeric_dynamics.hpp"
 
-#include <Eigen/Dense>
+#include "eigen_decompositions.hpp"  // <Eigen/Dense>, the decompositions compiled once
 
 #include <cmath>
 #include <random>

@@ -4,6 +4,7 @@
 // data as typed into tests/robots/robot_table.hpp, finite differences); then the paper's claims
 // on the 6-DOF Puma 560 case study, and the 7-DOF iiwa with its redundancy resolved.
 #include <catch2/catch.hpp>
+#include "eigen_decompositions.hpp"  // the decompositions, compiled once
 
 #include <map>
 #include <limits>

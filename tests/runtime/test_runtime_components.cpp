@@ -1,6 +1,7 @@
 // Components of the runtime, each against independent evidence (closed forms, numerical
 // integration or differentiation, physics of a point mass).
 #include <catch2/catch.hpp>
+#include "eigen_decompositions.hpp"  // the decompositions, compiled once
 
 #include <cstdio>
 #include <cstdlib>

@@ -14,7 +14,7 @@
 #include "panda/panda.h"
 #include "iiwa14/iiwa14.h"
 
-#include <Eigen/Dense>
+#include "eigen_decompositions.hpp"  // <Eigen/Dense>, the decompositions compiled once
 #include <kdl/chain.hpp>
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
