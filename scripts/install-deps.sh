@@ -16,6 +16,7 @@ packages=(
   gnuplot-nox                      # figures of the case study and of dynreg identify
   libnlopt-cxx-dev                 # excitation design (dynreg excite)
   valgrind                         # bench/callgrind.sh instruction counts
+  clang libclang-rt-14-dev         # the fuzz targets (libFuzzer) and the sanitized smoke of .ci/run
   pybind11-dev python3-dev         # the Python package (python/)
   python3-numpy python3-pytest     # its arrays and its tests (tests/python/)
 )
