@@ -207,7 +207,18 @@ JointLog joint_log(const CsvTable& t, int n, const ColumnMap& map, const std::ve
                     std::all_of(current_gain.begin(), current_gain.end(), [](double g) { return g > 0; });
     if (!currents) missing(t, map, "tau1", " (joint torques; or motor currents i1.. with drive data in the robot file)");
     Eigen::MatrixXd cur = block(t, map, "i", n, true, " (motor currents)");
-    for (int j = 0; j < n; ++j) cur.col(j) *= current_gain[static_cast<size_t>(j)];
+    for (int j = 0; j < n; ++j) {
+      const double gain = current_gain[static_cast<size_t>(j)];
+      cur.col(j) *= gain;
+      // A finite current can overflow once scaled (1e308 A times a gain of 2): report the cell.
+      for (Eigen::Index r = 0; r < cur.rows(); ++r)
+        if (!std::isfinite(cur(r, j))) {
+          const std::string name = "i" + std::to_string(j + 1);
+          const size_t row = static_cast<size_t>(r), c = static_cast<size_t>(find_column(t, map, name));
+          fail(t.file, t.lines[row], t.columns[row][c],
+               "column '" + t.names[c] + "': the current times the drive gain " + g(gain) + " is not a finite torque");
+        }
+    }
     log.tau = cur;
   }
   check_time(t, tc);
