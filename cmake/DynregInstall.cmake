@@ -5,7 +5,8 @@
 #   lib/libdynreg_<robot>.a                      one library per robot in DYNREG_ROBOTS (C ABI)
 #   include/dynreg/generated/<robot>/<robot>.h   its C header, <robot>.hpp the Eigen layer
 #   share/dynreg/robots/<robot>.yaml             the robot file it was generated from
-#   lib/libdynreg_runtime.a, include/dynreg/runtime/...   the runtime (controller), if built
+#   lib/libdynreg_runtime.a, include/dynreg/runtime/...   the runtime (controller), if built,
+#   lib/libdynreg_eigen_decompositions.a                   with the Eigen decompositions it links
 #   lib/libdynreg_paper.a, include/dynreg/paper/...       the paper's SMART-3 regressor, if built
 #   lib/cmake/dynreg/                            dynregConfig.cmake: find_package(dynreg CONFIG)
 #   lib/pkgconfig/dynreg-<robot>.pc              pkg-config file of each robot library (C ABI)
@@ -66,12 +67,13 @@ if(TARGET dynreg_runtime)
           INCLUDES DESTINATION ${DYNREG_INSTALL_INCLUDEDIR}/runtime)
   install(FILES ${PROJECT_SOURCE_DIR}/runtime/robot_model.hpp
           DESTINATION ${DYNREG_INSTALL_INCLUDEDIR}/runtime)
-  # Its dynamic-size Eigen decompositions, compiled once (common/eigen_decompositions.hpp).
+  # Its dynamic-size Eigen decompositions, compiled once (common/eigen_decompositions.hpp): the
+  # library only, which the runtime links; the header is not installed (a user's file compiled
+  # with other instruction-set flags would share instantiations built with different alignment).
   set_target_properties(dynreg_eigen_decompositions PROPERTIES EXPORT_NAME eigen_decompositions)
   install(TARGETS dynreg_eigen_decompositions EXPORT dynregTargets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-  install(FILES ${PROJECT_SOURCE_DIR}/common/eigen_decompositions.hpp DESTINATION ${DYNREG_INSTALL_INCLUDEDIR}/common)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/runtime/control/ DESTINATION ${DYNREG_INSTALL_INCLUDEDIR}/runtime/control
           FILES_MATCHING PATTERN "*.hpp")
 endif()

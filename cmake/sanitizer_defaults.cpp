@@ -6,9 +6,10 @@
 // The one suppression: CLN (GiNaC's number library, not instrumented) allocates 26 bytes in a
 // static initializer and never frees them, so every GiNaC program "leaks" them at exit. The
 // allocation's stack has CLN's frames only (no symbols, no caller of ours), so the suppression
-// names CLN's module and nothing of dynreg's; the test "sanitize: only CLN's allocation is
-// suppressed" (tests/robustness) checks that a whole generator run suppresses exactly one
-// allocation of 26 bytes, so a leak of ours that passes through CLN would fail it.
+// names CLN's module. Matching by module would also hide a leak of ours whose stack passes
+// through CLN, so the sanitized tests "robustness: dynreg generate <robot> gives generated/..."
+// (tests/robustness/generate_compare.cmake) require that a whole generator run suppresses exactly
+// one allocation of 26 bytes.
 
 extern "C" {
 

@@ -19,7 +19,7 @@ usage() { echo "usage: $0 {yaml|urdf|csv} [seconds] | --regress" >&2; exit 2; }
 kind=${1:-}
 [[ -n $kind ]] || usage
 seconds=${2:-600}
-[[ $seconds =~ ^[0-9]+$ ]] || usage
+[[ $seconds =~ ^[1-9][0-9]*$ ]] || usage  # libFuzzer reads 0 as "no limit"
 case "$kind" in
   yaml) target=fuzz_robot_yaml; dict=robot_yaml.dict ;;
   urdf) target=fuzz_robot_urdf; dict=robot_urdf.dict ;;
@@ -30,6 +30,8 @@ esac
 
 cd "$root"
 [[ -f $build/CMakeCache.txt ]] || cmake --preset fuzz >/dev/null
+grep -q '^DYNREG_FUZZ:BOOL=ON' "$build/CMakeCache.txt" ||
+  { echo "fuzz.sh: $build is not configured with DYNREG_FUZZ=ON: remove it or run cmake --preset fuzz" >&2; exit 2; }
 if [[ -z $target ]]; then
   cmake --build "$build" -j2 --target fuzz_robot_yaml_regress fuzz_robot_urdf_regress fuzz_csv_log_regress
   exec ctest --test-dir "$build" --output-on-failure -R 'on seeds and findings'

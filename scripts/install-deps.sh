@@ -16,7 +16,8 @@ packages=(
   gnuplot-nox                      # figures of the case study and of dynreg identify
   libnlopt-cxx-dev                 # excitation design (dynreg excite)
   valgrind                         # bench/callgrind.sh instruction counts
-  clang libclang-rt-14-dev         # the fuzz targets (libFuzzer) and the sanitized smoke of .ci/run
+  clang libclang-rt-14-dev llvm-14 # the fuzz targets (libFuzzer) and the sanitized smoke of .ci/run
+                                   # (llvm-14: llvm-symbolizer, for the reports' stack traces)
   pybind11-dev python3-dev         # the Python package (python/)
   python3-numpy python3-pytest     # its arrays and its tests (tests/python/)
 )

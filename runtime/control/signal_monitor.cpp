@@ -1,5 +1,4 @@
 #include "control/signal_monitor.hpp"
-#include "eigen_decompositions.hpp"  // the decompositions, compiled once
 
 #include <fmt/format.h>
 

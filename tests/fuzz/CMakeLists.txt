@@ -7,8 +7,9 @@
 #                     kept findings ("fuzz: <target> on seeds and findings"), sanitized in the
 #                     sanitize and fuzz presets;
 #   <target>          with DYNREG_FUZZ (clang, libFuzzer, with the sanitizers): a short fuzzing
-#                     run from the seeds in ctest ("fuzz: <target> smoke"); scripts/fuzz.sh runs
-#                     any of them for as long as asked.
+#                     run from the seeds in ctest ("fuzz: <target> smoke", -seed=1; findings in
+#                     build-fuzz/tests/fuzz/artifacts/); scripts/fuzz.sh runs any of them for as
+#                     long as asked.
 # Seeds: robots/ and the bad-robot corpus for the robot readers, the bad-log corpus and
 # tests/fuzz/seeds/csv for the log reader; findings: tests/fuzz/regressions/<kind>/.
 set(fuzz_dir ${CMAKE_CURRENT_SOURCE_DIR})
@@ -28,13 +29,20 @@ function(dynreg_fuzz_target name kind library)
     add_executable(${name} ${name}.cpp)
     target_link_libraries(${name} PRIVATE ${library})
     target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+    # libFuzzer reads seeds from directories: one of copies, each refreshed (configure_file) when
+    # its source changes, prefixed with its folder so that no two share a name.
     set(seed_dir ${CMAKE_CURRENT_BINARY_DIR}/seeds/${kind})
     file(REMOVE_RECURSE ${seed_dir})
-    file(COPY ${seeds_${kind}} DESTINATION ${seed_dir})
+    foreach(seed IN LISTS seeds_${kind})
+      get_filename_component(name ${seed} NAME)
+      get_filename_component(folder ${seed} DIRECTORY)
+      get_filename_component(folder ${folder} NAME)
+      configure_file(${seed} ${seed_dir}/${folder}-${name} COPYONLY)
+    endforeach()
     set(corpus ${CMAKE_CURRENT_BINARY_DIR}/smoke-corpus/${kind})
     file(MAKE_DIRECTORY ${corpus} ${CMAKE_CURRENT_BINARY_DIR}/artifacts)
     add_test(NAME "fuzz: ${name} smoke"
-             COMMAND ${name} -max_total_time=${DYNREG_FUZZ_SMOKE_SECONDS} -timeout=10 -rss_limit_mb=2048
+             COMMAND ${name} -seed=1 -max_total_time=${DYNREG_FUZZ_SMOKE_SECONDS} -timeout=10 -rss_limit_mb=2048
                      -max_len=8192 -dict=${fuzz_dir}/${kind_dict_${kind}}
                      -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/artifacts/ ${corpus} ${seed_dir})
     set_tests_properties("fuzz: ${name} smoke" PROPERTIES TIMEOUT 300 LABELS "fuzz;smoke")

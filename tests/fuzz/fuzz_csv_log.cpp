@@ -12,7 +12,7 @@ using namespace dynreg::ident;
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  dynreg::fuzz::expect_only_positioned_refusals<DataError>("fuzz_csv_log", "fuzz.csv", [&] {
+  dynreg::fuzz::expect_only_labelled_refusals<DataError>("fuzz_csv_log", "fuzz.csv", [&] {
     const CsvTable table = read_csv_text(text, "fuzz.csv");
     const JointLog log = joint_log(table, 2, {}, {2.0, 3.0});
     // What the reader promises its users: one time stamp per row of q and tau, all finite.

@@ -1,8 +1,9 @@
 #pragma once
 // What every fuzz target of dynreg asserts: a reader may refuse its input only with its own error
-// type whose message starts with the file label (so that a user is told which file), and nothing
-// else: any other exception, crash, sanitizer report, leak or timeout is a bug (abort, which
-// libFuzzer and the standalone runner both report with the input).
+// type whose message starts with the file label and a colon ("fuzz.csv:12:3: ..." or, without a
+// position, "fuzz.csv: ..."), so that a user is told which file; any other exception, crash,
+// sanitizer report, leak (but one whose allocation passes through CLN: docs/robustness.md) or
+// timeout is a bug (abort, which libFuzzer and the standalone runner both report with the input).
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -15,13 +16,14 @@ namespace dynreg::fuzz {
   std::abort();
 }
 
-// Runs read(); a refusal must be an Error whose message starts with `label`.
+// Runs read(); a refusal must be an Error whose message starts with `label` and a colon.
 template <class Error, class Read>
-void expect_only_positioned_refusals(const char* target, const char* label, Read&& read) {
+void expect_only_labelled_refusals(const char* target, const char* label, Read&& read) {
   try {
     read();
   } catch (const Error& e) {
-    if (std::strncmp(e.what(), label, std::strlen(label)) != 0) bug(target, "a refusal without the file name", e.what());
+    const size_t n = std::strlen(label);
+    if (std::strncmp(e.what(), label, n) != 0 || e.what()[n] != ':') bug(target, "a refusal without the file name", e.what());
   } catch (const std::exception& e) {
     bug(target, "unexpected exception (not the reader's error type)", e.what());
   } catch (...) {

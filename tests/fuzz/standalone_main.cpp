@@ -1,5 +1,5 @@
-// Runs the fuzz target on files given on the command line, without libFuzzer: the kept
-// regression inputs run this way under ctest (tests/robustness) with any compiler. Each input
+// Runs a fuzz target on files given on the command line, without libFuzzer: its seeds and kept
+// findings run this way under ctest (tests/fuzz/CMakeLists.txt) with any compiler. Each input
 // gets 60 s (SIGALRM ends the process): a hang fails fast instead of at the ctest timeout.
 #include <unistd.h>
 

@@ -2,8 +2,8 @@
 #  - the bad-robot corpus tests/bad-robots/ (format: tests/bad-robots/README.md), each case run
 #    through the real `dynreg` binary: exact stderr, exit code, and an output directory left
 #    exactly as it was; one ctest per case, "robustness: bad-robots/NN-name";
-#  - the generator end to end through the real binary on two robots, byte for byte generated/;
-#    in a sanitized build also that LeakSanitizer suppresses exactly CLN's one allocation.
+#  - in sanitized builds, the generator end to end through the real binary on five robots, byte
+#    for byte generated/, and that LeakSanitizer suppresses exactly CLN's one allocation.
 # The fuzz targets (the readers on arbitrary bytes) are tests/fuzz. Labelled "smoke": what the
 # sanitized smoke of .ci/run runs.
 set(bad_robots ${PROJECT_SOURCE_DIR}/tests/bad-robots)
@@ -30,12 +30,19 @@ add_test(NAME "robustness: bad-robots corpus is complete"
          COMMAND test_bad_robots "bad-robot corpus: every case file has its expected message")
 list(APPEND robustness_tests "robustness: bad-robots corpus is complete")
 
-foreach(robot smart3 puma560)
+# In sanitized builds only (the release build's staleness test covers every robot already): the
+# sanitized generator, built by GCC (preset sanitize) or clang (preset fuzz, the smoke of CI),
+# on revolute, prismatic (stanford, scara) and rotor (puma560_rotors) robots.
+set(generate_robots)
+if(DYNREG_SANITIZE)
+  set(generate_robots smart3 puma560 puma560_rotors stanford scara)
+endif()
+foreach(robot IN LISTS generate_robots)
   set(name "robustness: dynreg generate ${robot} gives generated/${robot}")
   add_test(NAME "${name}"
            COMMAND ${CMAKE_COMMAND} -DDYNREG=$<TARGET_FILE:dynreg> -DROBOT=${PROJECT_SOURCE_DIR}/robots/${robot}.yaml
                    -DEXPECTED=${PROJECT_SOURCE_DIR}/generated/${robot} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generate_${robot}
-                   -DCHECK_SUPPRESSIONS=${DYNREG_SANITIZE} -P ${CMAKE_CURRENT_SOURCE_DIR}/generate_compare.cmake)
+                   -DCHECK_SUPPRESSIONS=ON -P ${CMAKE_CURRENT_SOURCE_DIR}/generate_compare.cmake)
   list(APPEND robustness_tests "${name}")
 endforeach()
 
