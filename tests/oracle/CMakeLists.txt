@@ -6,7 +6,7 @@ target_include_directories(dynreg_oracle INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(dynreg_oracle INTERFACE cxx_std_17)
 
 add_executable(test_oracle_selfcheck test_oracle_selfcheck.cpp)
-target_link_libraries(test_oracle_selfcheck PRIVATE dynreg_oracle Catch2::Catch2)
+target_link_libraries(test_oracle_selfcheck PRIVATE dynreg_oracle dynreg_catch_main)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(test_oracle_selfcheck PRIVATE -Wall -Wextra)
 endif()

@@ -8,7 +8,6 @@
 //     Bdot - 2C skew-symmetric, power balance dE/dt = qd^T tau, own_frame/previous_frame
 //     descriptions of one body giving the same dynamics, complex step vs. finite differences.
 // All random numbers come from fixed seeds through oracle::uniform, so runs are reproducible.
-#define CATCH_CONFIG_MAIN
 #include <catch2/catch.hpp>
 
 #include <algorithm>

@@ -9,12 +9,10 @@ foreach(r IN LISTS robots_test_robots)
 endforeach()
 list(TRANSFORM robots_test_robots PREPEND dynreg_ OUTPUT_VARIABLE robots_test_libs)
 
-add_library(dynreg_robots_catch_main OBJECT main.cpp)
-target_link_libraries(dynreg_robots_catch_main PRIVATE Catch2::Catch2)
 
 foreach(t test_robots_oracle test_puma560_mdh)
-  add_executable(${t} ${t}.cpp $<TARGET_OBJECTS:dynreg_robots_catch_main>)
-  target_link_libraries(${t} PRIVATE ${robots_test_libs} dynreg_oracle Eigen3::Eigen Catch2::Catch2)
+  add_executable(${t} ${t}.cpp)
+  target_link_libraries(${t} PRIVATE ${robots_test_libs} dynreg_oracle Eigen3::Eigen dynreg_catch_main)
   catch_discover_tests(${t} TEST_PREFIX "robots: ")
 endforeach()
 
@@ -22,10 +20,10 @@ endforeach()
 # orocos_kdl_INCLUDE_DIRS (no imported target).
 find_package(orocos_kdl QUIET)
 if(orocos_kdl_FOUND)
-  add_executable(test_robots_kdl test_robots_kdl.cpp $<TARGET_OBJECTS:dynreg_robots_catch_main>)
+  add_executable(test_robots_kdl test_robots_kdl.cpp)
   target_include_directories(test_robots_kdl PRIVATE ${orocos_kdl_INCLUDE_DIRS})
   target_link_libraries(test_robots_kdl PRIVATE ${robots_test_libs} ${orocos_kdl_LIBRARIES} dynreg_oracle
-                                                Eigen3::Eigen Catch2::Catch2)
+                                                Eigen3::Eigen dynreg_catch_main)
   catch_discover_tests(test_robots_kdl TEST_PREFIX "robots: ")
 else()
   message(STATUS "Orocos KDL not found (apt install liborocos-kdl-dev): test_robots_kdl is not built")

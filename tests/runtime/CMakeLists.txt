@@ -5,16 +5,16 @@
 set(DYNREG_RUNTIME_TESTS test_runtime_components test_runtime_simulator test_runtime_casestudy test_runtime_faults
     test_runtime_arms)
 foreach(t IN LISTS DYNREG_RUNTIME_TESTS)
-  add_executable(${t} ${t}.cpp catch_main.cpp)
-  target_link_libraries(${t} PRIVATE dynreg_casestudy Catch2::Catch2)
+  add_executable(${t} ${t}.cpp)
+  target_link_libraries(${t} PRIVATE dynreg_casestudy dynreg_catch_main)
   target_compile_definitions(${t} PRIVATE DYNREG_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../..")
   catch_discover_tests(${t} TEST_PREFIX "runtime/")
 endforeach()
 # The control step allocates nothing (its own malloc in front of glibc's; not with the sanitizers,
 # which interpose the allocator themselves).
 if(NOT DYNREG_SANITIZE)
-  add_executable(test_runtime_allocation test_runtime_allocation.cpp catch_main.cpp)
-  target_link_libraries(test_runtime_allocation PRIVATE dynreg_casestudy Catch2::Catch2)
+  add_executable(test_runtime_allocation test_runtime_allocation.cpp)
+  target_link_libraries(test_runtime_allocation PRIVATE dynreg_casestudy dynreg_catch_main)
   target_compile_definitions(test_runtime_allocation PRIVATE DYNREG_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../..")
   catch_discover_tests(test_runtime_allocation TEST_PREFIX "runtime/")
 endif()

@@ -19,6 +19,6 @@ endforeach()
 add_executable(test_urdf test_urdf_kdl.cpp)
 target_include_directories(test_urdf PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${PROJECT_SOURCE_DIR}/generated)
 target_link_libraries(test_urdf PRIVATE ${urdf_libs} dynreg_smart3 dynreg_puma560 ${KDL_PARSER_LIBRARY}
-                                        ${URDFDOM_MODEL_LIBRARY} ${orocos_kdl_LIBRARIES} Eigen3::Eigen Catch2::Catch2)
+                                        ${URDFDOM_MODEL_LIBRARY} ${orocos_kdl_LIBRARIES} Eigen3::Eigen dynreg_catch_main)
 target_compile_definitions(test_urdf PRIVATE DYNREG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(test_urdf TEST_PREFIX "urdf: ")

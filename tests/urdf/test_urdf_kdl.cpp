@@ -3,7 +3,6 @@
 // inertial data of the file. Also: the base-parameter count against the numeric rank of the
 // stacked standard regressor, the joint-limit constants of the generated header against
 // urdfdom's reading of the file, and the URDF SMART-3 and Puma 560 against their DH robot files.
-#define CATCH_CONFIG_MAIN
 #include <catch2/catch.hpp>
 
 #include "puma560/puma560.h"
