@@ -20,7 +20,7 @@ file(GLOB seeds_csv CONFIGURE_DEPENDS ${src}/tests/bad-logs/*.csv ${fuzz_dir}/se
 
 set(DYNREG_FUZZ_SMOKE_SECONDS 20 CACHE STRING "Seconds of fuzzing per target in the ctest smoke (DYNREG_FUZZ)")
 
-function(dynreg_fuzz_target name kind library)
+function(dynreg_fuzz_target name kind library dict)
   add_executable(${name}_regress ${name}.cpp standalone_main.cpp)
   target_link_libraries(${name}_regress PRIVATE ${library})
   add_test(NAME "fuzz: ${name} on seeds and findings" COMMAND ${name}_regress ${seeds_${kind}})
@@ -43,7 +43,7 @@ function(dynreg_fuzz_target name kind library)
     file(MAKE_DIRECTORY ${corpus} ${CMAKE_CURRENT_BINARY_DIR}/artifacts)
     add_test(NAME "fuzz: ${name} smoke"
              COMMAND ${name} -seed=1 -max_total_time=${DYNREG_FUZZ_SMOKE_SECONDS} -timeout=10 -rss_limit_mb=2048
-                     -max_len=8192 -dict=${fuzz_dir}/${kind_dict_${kind}}
+                     -max_len=8192 -dict=${fuzz_dir}/${dict}
                      -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/artifacts/ ${corpus} ${seed_dir})
     set_tests_properties("fuzz: ${name} smoke" PROPERTIES TIMEOUT 300 LABELS "fuzz;smoke")
     add_dependencies(dynreg-smoke ${name})
@@ -51,9 +51,6 @@ function(dynreg_fuzz_target name kind library)
   add_dependencies(dynreg-smoke ${name}_regress)
 endfunction()
 
-set(kind_dict_yaml robot_yaml.dict)
-set(kind_dict_urdf robot_urdf.dict)
-set(kind_dict_csv csv_log.dict)
-dynreg_fuzz_target(fuzz_robot_yaml yaml dynreg_generator)
-dynreg_fuzz_target(fuzz_robot_urdf urdf dynreg_generator)
-dynreg_fuzz_target(fuzz_csv_log csv dynreg_identify)
+dynreg_fuzz_target(fuzz_robot_yaml yaml dynreg_generator robot_yaml.dict)
+dynreg_fuzz_target(fuzz_robot_urdf urdf dynreg_generator robot_urdf.dict)
+dynreg_fuzz_target(fuzz_csv_log csv dynreg_identify csv_log.dict)
