@@ -7,7 +7,7 @@ add_library(dynreg_generator STATIC
   program.cpp
   derive_motion.cpp derive_kinematics.cpp derive_regressor.cpp derive_rnea.cpp derive_crba.cpp derive_task.cpp derive.cpp
   reduce_modular.cpp reduce.cpp reduce_programs.cpp
-  abi.cpp
+  abi_table.cpp abi.cpp
   optimize.cpp
   emit.cpp
   write.cpp

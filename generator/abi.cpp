@@ -46,40 +46,92 @@ std::vector<CodeVar> joint_trig(const Model& m) {
   return trig;
 }
 
-// <robot>_task_regressor and <robot>_task_velocity (derive_task.cpp), or their absence.
-void task_functions(const Model& m, const BasePrograms& b, const ExtraInputs& in, const std::vector<CodeVar>& trig,
-                    const std::vector<CodeVar>& sgn, std::vector<AbiFunction>& f) {
-  const int n = m.n, k = b.task.m, p = static_cast<int>(b.pi.size());
-  if (k == 0) {
-    for (const char* nm : {"task_regressor", "task_velocity"}) {
-      AbiFunction a{nm, {}, "", {}, {}, {}, nm == std::string("task_regressor") ? "TASK_REGRESSOR" : "TASK_VELOCITY", b.task.absent};
-      f.push_back(std::move(a));
+// The robot's value of a size of the table.
+struct Sizes {
+  int n, p, N, m;
+  int operator()(abi::Dim d) const {
+    switch (d) {
+      case abi::Dim::one: return 1;
+      case abi::Dim::n: return n;
+      case abi::Dim::p: return p;
+      case abi::Dim::N: return N;
+      case abi::Dim::m: return m;
+      case abi::Dim::three: return 3;
+      case abi::Dim::six: return 6;
     }
-    return;
+    return 0;
   }
-  const std::vector<GiNaC::realsymbol> r(in.r.begin(), in.r.begin() + k), rd(in.rd.begin(), in.rd.begin() + k);
-  const std::vector<CodeVar> q = array_vars("q", m.q), qd = array_vars("qd", m.qd), rv = array_vars("r", r),
-                             rdv = array_vars("rd", rd), inv{CodeVar{in.inv_det, CodeVar::input, "inv_det", {}}};
-  const std::string task = fmt::format("Eigen::Matrix<double, {}, 1>", k);
-  const AbiParam Q{"q", n, "Joints"}, QD{"qd", n, "Joints"}, R{"r", k, task}, RD{"rd", k, task}, MIN{"min_abs_det", 0, "double"};
-  const AbiGuard guard{"det", "min_abs_det", "inv_det"};
-  const std::string rows = k == 3 ? "the position x of the last frame's origin (m = 3)"
-                                  : "the linear velocity of x, then the angular velocity of the last link (m = 6,\n"
-                                    "geometric Jacobian)";
-  const std::string status = "Returns 0, or 1 when |det J| < min_abs_det (or det J is not a number): the outputs are\n"
-                             "then untouched. J^-1 = adj(J) / det J, the adjugate by Laplace expansion with shared\n"
-                             "minors, general (no spherical wrist assumed): task_velocity's op count is essentially\n"
-                             "what x, J and adj(J) cost. The counts leave out the one division 1 / det J.";
-  f.push_back({"task_regressor",
-               {Q, QD, R, RD, MIN, AbiParam{"Yx", k * p, fmt::format("Mat<{}, num_base>", k), AbiParam::out}},
-               fmt::format("Y_x ({} x {}, row-major): the task-space regressor of eqs. (4)-(6), B_x rd + C_x r + g_x = Y_x pi,\n"
-                           "Y_x = J^-T Y(q, qd, sigma, sigmad) with sigma = J^-1 r, sigmad = J^-1 (rd - Jdot sigma).\n"
-                           "Task rows: {}.\n{}",
-                           k, p, rows, status),
-               cat({q, qd, rv, rdv, inv, sgn, trig}), b.task.regressor, guard, "TASK_REGRESSOR", ""});
-  f.push_back({"task_velocity", {Q, R, MIN, AbiParam{"sigma", n, "Joints", AbiParam::out}},
-               fmt::format("sigma ({}) = J^-1 r, the reference velocity of eq. (34), with the J of task_regressor.\n{}", n, status),
-               cat({q, rv, inv, trig}), b.task.velocity, guard, "TASK_VELOCITY", ""});
+};
+
+// The argument's type in the Eigen layer (<robot>.hpp): the named vectors, else Mat<rows, cols>
+// with the robot's constants.
+std::string eigen_type(const abi::Arg& a, const Sizes& z) {
+  using abi::Dim;
+  if (a.kind == abi::Arg::scalar) return "double";
+  auto c = [&](Dim d) {
+    return d == Dim::n ? std::string("dof") : d == Dim::p ? "num_base" : d == Dim::N ? "num_std" : std::to_string(z(d));
+  };
+  if (a.cols == Dim::one) {
+    switch (a.rows) {
+      case Dim::n: return "Joints";
+      case Dim::p: return "Base";
+      case Dim::N: return "Standard";
+      case Dim::three: return "Point";
+      default: return fmt::format("Eigen::Matrix<double, {}, 1>", z(a.rows));
+    }
+  }
+  return fmt::format("Mat<{}, {}>", c(a.rows), c(a.cols));
+}
+
+// "the position x of the last frame's origin" or "... the angular velocity": the rows of Y_x.
+std::string task_rows(int k) {
+  return k == 3 ? "the position x of the last frame's origin (m = 3)"
+                : "the linear velocity of x, then the angular velocity of the last link (m = 6,\n"
+                  "geometric Jacobian)";
+}
+
+bool reads_any(const Program& p, const std::vector<GiNaC::realsymbol>& symbols) {
+  for (const auto& s : symbols) {
+    for (const Step& st : p.steps)
+      if (st.value.has(s)) return true;
+    for (const Output& o : p.outputs)
+      if (o.value.has(s)) return true;
+  }
+  return false;
+}
+
+// One function of the table at the robot's sizes, with its program: the inputs are the array
+// arguments' symbols in order, then a status check's reciprocal, sign(qd) where the program
+// reads it (Coulomb friction), and the joints' sines and cosines where it takes q.
+AbiFunction robot_function(const abi::Function& e, const Model& m, const BasePrograms& b, const Sizes& z,
+                           const std::vector<CodeVar>& trig, const std::vector<CodeVar>& sgn) {
+  AbiFunction f;
+  f.entry = &e;
+  f.name = e.name;
+  if (e.availability == abi::Availability::square_task_jacobian && b.task.m == 0) {
+    f.absent = b.task.absent;
+    return f;
+  }
+  f.program = b.program(e.name);
+  bool takes_q = false;
+  for (const abi::Arg& a : e.args) {
+    const int size = a.kind == abi::Arg::scalar ? 0 : z(a.rows) * z(a.cols);
+    f.params.push_back(AbiParam{a.name, size, eigen_type(a, z), a.kind == abi::Arg::out ? AbiParam::out : AbiParam::in});
+    if (a.kind != abi::Arg::in) continue;
+    const auto& symbols = b.arguments.at(a.name);
+    f.inputs = cat({f.inputs, array_vars(a.name, std::vector<GiNaC::realsymbol>(symbols.begin(), symbols.begin() + size))});
+    takes_q = takes_q || a.name == std::string("q");
+  }
+  if (e.status) {
+    f.guard = AbiGuard{e.status->step, e.status->threshold, e.status->reciprocal};
+    f.inputs.push_back(CodeVar{b.arguments.at(e.status->reciprocal).at(0), CodeVar::input, e.status->reciprocal, {}});
+  }
+  if (reads_any(f.program, m.sgn)) f.inputs = cat({f.inputs, sgn});
+  if (takes_q) f.inputs = cat({f.inputs, trig});
+  f.doc = fmt::format(fmt::runtime(e.header_doc), fmt::arg("n", z.n), fmt::arg("p", z.p), fmt::arg("N", z.N), fmt::arg("m", z.m),
+                      fmt::arg("task_rows", z.m ? task_rows(z.m) : ""),
+                      fmt::arg("incomplete", b.nominal_complete ? "" : "\n(INCOMPLETE: links or rotors without data give 0)"));
+  return f;
 }
 
 }  // namespace
@@ -109,68 +161,15 @@ std::vector<AbiHelper> abi_helpers(const Model& m, const BasePrograms& b) {
   return h;
 }
 
-std::vector<AbiFunction> abi_functions(const Model& m, const BasePrograms& b, const ExtraInputs& in) {
-  const int n = m.n, N = m.N(), p = static_cast<int>(b.pi.size());
+std::vector<AbiFunction> abi_functions(const Model& m, const BasePrograms& b) {
+  const int n = m.n;
+  const Sizes z{n, static_cast<int>(b.arguments.at("pi").size()), m.N(), b.task.m};
   const std::vector<CodeVar> trig = joint_trig(m);
   std::vector<CodeVar> sgn;  // sign(qd_j), with sign(0) = 0, for Coulomb friction columns
   for (int j = 0; j < n; ++j)
     sgn.push_back(CodeVar{m.sgn[j], CodeVar::input, fmt::format("(qd[{0}] > 0.0 ? 1.0 : (qd[{0}] < 0.0 ? -1.0 : 0.0))", j), {}});
-  const auto q = array_vars("q", m.q), qd = array_vars("qd", m.qd), qdd = array_vars("qdd", m.qdd);
-  const auto sg = array_vars("sigma", m.sigma), sgd = array_vars("sigmad", m.sigmad);
-  const auto pi = array_vars("pi", b.pi), v = array_vars("v", in.v), th = array_vars("theta", b.theta);
-  const AbiParam Q{"q", n, "Joints"}, QD{"qd", n, "Joints"}, QDD{"qdd", n, "Joints"}, S{"sigma", n, "Joints"},
-      SD{"sigmad", n, "Joints"}, PI{"pi", p, "Base"}, V{"v", n, "Joints"};
-  auto out = [](const std::string& nm, int size, const std::string& eigen) { return AbiParam{nm, size, eigen, AbiParam::out}; };
   std::vector<AbiFunction> f;
-  f.push_back({"regressor", {Q, QD, S, SD, out("Y", n * p, "Mat<dof, num_base>")},
-               fmt::format("Y ({} x {}, row-major): B(q) sigmad + C(q, qd) sigma + g(q) = Y pi, the Slotine-Li\n"
-                           "regressor with C from the Christoffel symbols. Columns: the base parameters pi below.\n"
-                           "Units: SI (rad, m, s); Y pi in N m (revolute) or N (prismatic).", n, p),
-               cat({q, qd, sg, sgd, sgn, trig}), b.regressor});
-  f.push_back({"regressor_id", {Q, QD, QDD, out("Y", n * p, "Mat<dof, num_base>")},
-               fmt::format("Y ({} x {}): the regressor at sigma = qd, sigmad = qdd: inverse dynamics\n"
-                           "tau = B(q) qdd + C(q, qd) qd + g(q) = Y pi.", n, p),
-               cat({q, qd, qdd, sgn, trig}), b.regressor_id});
-  f.push_back({"regressor_std", {Q, QD, S, SD, out("Y", n * N, "Mat<dof, num_std>")},
-               fmt::format("Y_std ({} x {}): as regressor, against the standard parameters theta below.", n, N),
-               cat({q, qd, sg, sgd, sgn, trig}), b.regressor_std});
-  f.push_back({"inverse_dynamics", {Q, QD, QDD, PI, out("tau", n, "Joints")},
-               fmt::format("tau ({}) = Y(q, qd, qd, qdd) pi, by recursive Newton-Euler (Y is not formed).", n),
-               cat({q, qd, qdd, pi, sgn, trig}), b.inverse_dynamics});
-  f.push_back({"regressor_times", {Q, QD, S, SD, PI, out("tau", n, "Joints")},
-               fmt::format("tau ({}) = Y(q, qd, sigma, sigmad) pi = B sigmad + C(q, qd) sigma + g (+ friction),\n"
-                           "without forming Y.", n),
-               cat({q, qd, sg, sgd, pi, sgn, trig}), b.regressor_times});
-  f.push_back({"regressor_transpose_times", {Q, QD, S, SD, V, out("w", p, "Base")},
-               fmt::format("w ({}) = Y(q, qd, sigma, sigmad)^T v, without forming Y: the product of the adaptation\n"
-                           "law, pi_hat_dot = -Gamma Y^T (qd - sigma).", p),
-               cat({q, qd, sg, sgd, v, sgn, trig}), b.regressor_transpose_times});
-  f.push_back({"base_parameters", {AbiParam{"theta", N, "Standard"}, out("pi", p, "Base")},
-               fmt::format("pi = P theta ({} base parameters from {} standard parameters).", p, N), th, b.base_parameters});
-  f.push_back({"mass_matrix", {Q, PI, out("B", n * n, "Mat<dof, dof>")},
-               fmt::format("B(q) ({} x {}, symmetric positive definite), from the base parameters.", n, n), cat({q, pi, trig}),
-               b.mass_matrix});
-  f.push_back({"coriolis_matrix", {Q, QD, PI, out("C", n * n, "Mat<dof, dof>")},
-               fmt::format("C(q, qd) ({} x {}) from the Christoffel symbols: Bdot - 2C is skew-symmetric.", n, n),
-               cat({q, qd, pi, trig}), b.coriolis_matrix});
-  f.push_back({"gravity", {Q, PI, out("g", n, "Joints")}, fmt::format("g(q) ({}): gravity torques, dU/dq.", n), cat({q, pi, trig}),
-               b.gravity});
-  f.push_back({"position", {Q, out("x", 3, "Point")}, "x(q) (3): origin of the last frame in frame 0 [m].", cat({q, trig}),
-               b.position});
-  f.push_back({"jacobian", {Q, out("J", 3 * n, "Mat<3, dof>")},
-               fmt::format("J(q) (3 x {}): position Jacobian of x, dx/dt = J qd.", n), cat({q, trig}), b.jacobian});
-  f.push_back({"jacobian_dot_times", {Q, QD, V, out("Jdv", 3, "Point")},
-               "Jdot(q, qd) v (3): time derivative of the position Jacobian times v.", cat({q, qd, v, trig}),
-               b.jacobian_dot_times});
-  f.push_back({"geometric_jacobian", {Q, out("J", 6 * n, "Mat<6, dof>")},
-               fmt::format("J_g(q) (6 x {}): linear velocity of x (rows 0-2), angular velocity of the last link (rows 3-5).", n),
-               cat({q, trig}), b.geometric_jacobian});
-  f.push_back({"nominal_standard_parameters", {out("theta", N, "Standard")},
-               b.nominal_complete ? "theta (N): the nominal standard parameters of the robot file's inertial data."
-                                  : "theta (N): the nominal standard parameters of the robot file's inertial data\n"
-                                    "(INCOMPLETE: links or rotors without data give 0).",
-               {}, b.nominal_standard_parameters});
-  task_functions(m, b, in, trig, sgn, f);
+  for (const abi::Function& e : abi::abi_table()) f.push_back(robot_function(e, m, b, z, trig, sgn));
   return f;
 }
 

@@ -1,7 +1,9 @@
 #pragma once
-// The C ABI, in one table: every generated function with its parameters, its documentation, its
-// inputs as code variables and the program that computes it. The optimizer reads the inputs, the
-// emitter prints the signatures, the C header, the Eigen layer and the bodies from it.
+// The C ABI table (abi_table.hpp) for one robot: every generated function with its parameters at
+// the robot's sizes, its documentation, its inputs as code variables and the program that
+// computes it. The optimizer reads the inputs, the emitter prints the signatures, the C header,
+// the Eigen layer, the function table and the bodies from it.
+#include "abi_table.hpp"
 #include "optimize.hpp"
 #include "reduce.hpp"
 
@@ -31,16 +33,16 @@ struct AbiGuard {
 };
 
 struct AbiFunction {
+  const abi::Function* entry = nullptr;  // its entry in the ABI table
   std::string name;  // without the robot prefix
   std::vector<AbiParam> params;
   std::string doc;   // comment lines (without //)
   std::vector<CodeVar> inputs;  // the program's input symbols with their C names, then sin/cos
   Program program;
   std::optional<AbiGuard> guard;  // int-returning with a status check; void without
-  // A function not every robot has: the C header defines <robot>_<model_macro> as its address,
-  // or as 0 when `absent` (the reason) is set, for the runtime's RobotModel to bind. An absent
-  // function has no program and is neither declared nor defined.
-  std::string model_macro;
+  // A function not every robot has (entry->availability): the C header defines <robot>_<NAME> as
+  // its address, or as 0 when `absent` (the reason) is set. An absent function has no program
+  // and is neither declared nor defined.
   std::string absent;
   std::string signature() const;
 };
@@ -55,7 +57,7 @@ struct AbiHelper {
   std::vector<CodeVar> inputs;   // the arrays' symbols, then the sines and cosines (in tr)
 };
 
-std::vector<AbiFunction> abi_functions(const Model& m, const BasePrograms& b, const ExtraInputs& in);
+std::vector<AbiFunction> abi_functions(const Model& m, const BasePrograms& b);
 std::vector<AbiHelper> abi_helpers(const Model& m, const BasePrograms& b);
 
 }  // namespace dynreg::gen

@@ -2,6 +2,8 @@
 #include "derive.hpp"
 #include "derive_motion.hpp"
 
+#include <stdexcept>
+
 namespace dynreg::gen {
 
 ExtraInputs extra_inputs(const Model& m) {
@@ -26,7 +28,15 @@ DerivedPrograms derive_programs(const Model& m, const ExtraInputs& in) {
   derive_rnea(m, sl, id, out);
   derive_crba(m, out);
   derive_task(m, in, out);
+  out.arguments = {{"q", m.q},         {"qd", m.qd}, {"qdd", m.qdd}, {"sigma", m.sigma}, {"sigmad", m.sigmad},
+                   {"v", in.v},        {"r", in.r},  {"rd", in.rd},  {"inv_det", {in.inv_det}}};
   return out;
+}
+
+const Program& DerivedPrograms::program(const std::string& name) const {
+  const auto it = programs.find(name);
+  if (it == programs.end()) throw std::logic_error("the derivation has no program for the ABI function '" + name + "'");
+  return it->second;
 }
 
 }  // namespace dynreg::gen

@@ -13,39 +13,35 @@
 #include "model.hpp"
 #include "program.hpp"
 
+#include <map>
 #include <string>
 #include <vector>
 
 namespace dynreg::gen {
 
-// The task-space programs of a non-redundant arm, J square (m = n): m = 3, the position of the
+// The task-space functions of a non-redundant arm, J square (m = n): m = 3, the position of the
 // last frame's origin (n = 3), or m = 6, that position and the last link's orientation with the
-// geometric Jacobian (n = 6). Both check |det J| first (the step named `det`) and use its
-// reciprocal, the input symbol inv_det, after the check.
-struct TaskPrograms {
-  int m = 0;               // 0: not derived, `absent` says why
+// geometric Jacobian (n = 6). Their programs (task_regressor: Y_x = J^-T Y(q, qd, sigma, sigmad),
+// m x N, "Yx[i*N + j]", over pi after reduce; task_velocity: sigma = J^-1 r) both check |det J|
+// first (the step named `det`) and use its reciprocal, the input symbol inv_det, after the check.
+struct TaskShape {
+  int m = 0;  // 0: not derived, `absent` says why
   std::string absent;
-  Program regressor;       // Y_x = J^-T Y(q, qd, sigma, sigmad), m x N ("Yx[i*N + j]"); over pi after reduce
-  Program velocity;        // sigma = J^-1 r, n
 };
 
-// Programs over theta: outputs are listed row-major, a regressor's with one column per standard
-// parameter (lhs "Y[i*N + j]").
+// Every function of the C ABI table (abi_table.hpp) as a program over theta, keyed by the
+// function's name; outputs are listed row-major, a regressor's with one column per standard
+// parameter (lhs "Y[i*N + j]"): "regressor" and "regressor_std" are both Y_std(q, qd, sigma,
+// sigmad), "regressor_id" is Y_std(q, qd, qd, qdd), "regressor_transpose_times" Y_std^T v (N);
+// reduce expresses them in pi. base_parameters and nominal_standard_parameters are reduce's own.
 struct DerivedPrograms {
-  std::vector<SharedPart> parts;   // included by the programs below; printed once each
-  Program regressor_std;           // Y_std(q, qd, sigma, sigmad), n x N (Slotine-Li)
-  Program regressor_std_id;        // Y_std(q, qd, qd, qdd), n x N
-  Program regressor_std_transpose;  // Y_std(q, qd, sigma, sigmad)^T v, N
-  Program inverse_dynamics;        // tau(q, qd, qdd; theta), n
-  Program regressor_times;         // Y_std(q, qd, sigma, sigmad) theta, n
-  Program mass_matrix;             // B(q; theta), n x n
-  Program coriolis_matrix;         // C(q, qd; theta), n x n, Christoffel
-  Program gravity;                 // g(q; theta), n
-  Program position;                // x(q), 3: origin of the last frame
-  Program jacobian;                // J(q), 3 x n
-  Program jacobian_dot_times;      // Jdot(q, qd) v, 3
-  Program geometric_jacobian;      // J_g(q), 6 x n
-  TaskPrograms task;
+  std::vector<SharedPart> parts;  // included by the programs below; printed once each
+  std::map<std::string, Program> programs;
+  // The symbols of every array argument of the table, by argument name ("q" -> q1..qn; "r" has
+  // six, of which m are used), and of a status check's reciprocal ("inv_det").
+  std::map<std::string, std::vector<GiNaC::realsymbol>> arguments;
+  TaskShape task;
+  const Program& program(const std::string& name) const;  // std::logic_error if not derived
 };
 
 // The symbols of the inputs that are not the model's own: v of Y^T v and of Jdot v.

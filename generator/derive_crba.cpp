@@ -111,7 +111,7 @@ void derive_crba(const Model& m, DerivedPrograms& out) {
   }
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) P.output(fmt::format("B[{}]", i * n + j), B[i][j], fmt::format("row {}, column {}", i + 1, j + 1));
-  out.mass_matrix = P.take();
+  out.programs["mass_matrix"] = P.take();
 }
 
 }  // namespace dynreg::gen

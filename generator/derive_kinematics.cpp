@@ -114,10 +114,10 @@ Program jacobian_dot_program(const Model& m, const std::vector<GiNaC::realsymbol
 }  // namespace
 
 void derive_kinematics(const Model& m, const ExtraInputs& in, DerivedPrograms& out) {
-  out.position = position_program(m);
-  out.jacobian = jacobian_program(m, 3);
-  out.geometric_jacobian = jacobian_program(m, 6);
-  out.jacobian_dot_times = jacobian_dot_program(m, in.v);
+  out.programs["position"] = position_program(m);
+  out.programs["jacobian"] = jacobian_program(m, 3);
+  out.programs["geometric_jacobian"] = jacobian_program(m, 6);
+  out.programs["jacobian_dot_times"] = jacobian_dot_program(m, in.v);
 }
 
 }  // namespace dynreg::gen

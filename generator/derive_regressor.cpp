@@ -183,9 +183,12 @@ Rates inverse_dynamics_rates(const Model& m) {
 void derive_regressors(const Model& m, const ExtraInputs& in, const SharedPass& sl, const SharedPass& id, DerivedPrograms& out) {
   const SharedTwists twists = shared_joint_twists(m);
   out.parts.push_back(twists.part);
-  out.regressor_std = regressor_program(m, slotine_li_rates(m), sl, twists);
-  out.regressor_std_id = regressor_program(m, inverse_dynamics_rates(m), id, twists);
-  out.regressor_std_transpose = transpose_program(m, slotine_li_rates(m), sl, in.v);
+  // regressor and regressor_std are the same program over theta: reduce recombines the columns
+  // of the first into pi and keeps the second.
+  out.programs["regressor_std"] = regressor_program(m, slotine_li_rates(m), sl, twists);
+  out.programs["regressor"] = out.programs["regressor_std"];
+  out.programs["regressor_id"] = regressor_program(m, inverse_dynamics_rates(m), id, twists);
+  out.programs["regressor_transpose_times"] = transpose_program(m, slotine_li_rates(m), sl, in.v);
 }
 
 }  // namespace dynreg::gen

@@ -132,10 +132,10 @@ Program coriolis_program(const Model& m) {
 }  // namespace
 
 void derive_rnea(const Model& m, const SharedPass& sl, const SharedPass& id, DerivedPrograms& out) {
-  out.inverse_dynamics = torque_program(m, id, inverse_dynamics_rates(m), "tau");
-  out.regressor_times = torque_program(m, sl, slotine_li_rates(m), "tau");
-  out.gravity = gravity_program(m);
-  out.coriolis_matrix = coriolis_program(m);
+  out.programs["inverse_dynamics"] = torque_program(m, id, inverse_dynamics_rates(m), "tau");
+  out.programs["regressor_times"] = torque_program(m, sl, slotine_li_rates(m), "tau");
+  out.programs["gravity"] = gravity_program(m);
+  out.programs["coriolis_matrix"] = coriolis_program(m);
 }
 
 }  // namespace dynreg::gen

@@ -215,7 +215,7 @@ Program regressor_program(const Model& m, const ExtraInputs& in, int rows) {
 }  // namespace
 
 void derive_task(const Model& m, const ExtraInputs& in, DerivedPrograms& out) {
-  TaskPrograms& t = out.task;
+  TaskShape& t = out.task;
   if (m.n != 3 && m.n != 6) {
     t.absent = fmt::format("n = {}: the task Jacobian is square only for n = 3 (position task, m = 3) or n = 6 "
                            "(position and orientation, m = 6)", m.n);
@@ -227,8 +227,8 @@ void derive_task(const Model& m, const ExtraInputs& in, DerivedPrograms& out) {
     return;
   }
   t.m = m.n;
-  t.regressor = regressor_program(m, in, t.m);
-  t.velocity = velocity_program(m, in, t.m);
+  out.programs["task_regressor"] = regressor_program(m, in, t.m);
+  out.programs["task_velocity"] = velocity_program(m, in, t.m);
 }
 
 }  // namespace dynreg::gen

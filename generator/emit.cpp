@@ -561,9 +561,10 @@ std::string return_type(const AbiFunction& f) { return f.guard ? "int" : "void";
 std::string model_macros(const std::vector<AbiFunction>& fns, const std::string& r) {
   std::string h;
   for (const auto& f : fns) {
-    if (f.model_macro.empty()) continue;
-    if (f.absent.empty()) h += fmt::format("#define {}_{} (&{}_{})\n", r, f.model_macro, r, f.name);
-    else h += fmt::format("/* {}_{}: not emitted ({}). */\n#define {}_{} 0\n", r, f.name, f.absent, r, f.model_macro);
+    if (f.entry->availability == abi::Availability::every_robot) continue;
+    const std::string macro = abi::absent_macro(*f.entry);
+    if (f.absent.empty()) h += fmt::format("#define {}_{} (&{}_{})\n", r, macro, r, f.name);
+    else h += fmt::format("/* {}_{}: not emitted ({}). */\n#define {}_{} 0\n", r, f.name, f.absent, r, macro);
   }
   return h.empty() ? h : "/* For the runtime's RobotModel (robot_model.hpp): functions not every robot has. */\n" + h + "\n";
 }

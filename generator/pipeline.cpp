@@ -73,9 +73,9 @@ PipelineResult run_pipeline(const std::string& file, const ChainSelection& chain
   });
   step("deriving the recursive programs", p.seconds_derive, [&] { derived = derive_programs(p.model, p.extra); });
   step("finding base parameters", p.seconds_reduce, [&] {
-    p.base = reduce_base_parameters(p.model, derived.regressor_std_id);
+    p.base = reduce_base_parameters(p.model, derived.program("regressor_id"));
     const BasePrograms b = express_in_base_parameters(p.model, derived, p.base);
-    p.functions = abi_functions(p.model, b, p.extra);
+    p.functions = abi_functions(p.model, b);
     p.helpers = abi_helpers(p.model, b);
   });
   step("optimizing", p.seconds_optimize, [&] {

@@ -14,6 +14,7 @@
 // standard-parameter vector with P theta* = pi (the lead parameters of the groups).
 #include "derive.hpp"
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -38,19 +39,17 @@ struct BaseParameters {
 
 BaseParameters reduce_base_parameters(const Model& m, const Program& regressor_std_id);
 
-// The programs of the C ABI over the base parameters pi (symbols `pi`).
+// The programs of the C ABI over the base parameters pi (symbols `pi`), keyed by the ABI
+// table's function names, with every argument's symbols.
 struct BasePrograms {
   std::vector<SharedPart> parts;  // as derived: they do not depend on theta
-  Program regressor, regressor_id, regressor_std, regressor_transpose_times;
-  Program inverse_dynamics, regressor_times, mass_matrix, coriolis_matrix, gravity;
-  Program base_parameters, nominal_standard_parameters;
-  Program position, jacobian, jacobian_dot_times, geometric_jacobian;
-  // The task-space functions (task.m = 0: not derived, task.absent says why); task.regressor
-  // holds Y_x over pi here, "Yx[i*p + d]".
-  TaskPrograms task;
-  std::vector<GiNaC::realsymbol> pi;     // inputs of the programs that take pi
-  std::vector<GiNaC::realsymbol> theta;  // inputs of base_parameters
-  bool nominal_complete = false;         // the robot file gave every inertial value
+  // task_regressor holds Y_x over pi here, "Yx[i*p + d]"; a function the robot does not have
+  // (task.m = 0, task.absent says why) has no program.
+  std::map<std::string, Program> programs;
+  std::map<std::string, std::vector<GiNaC::realsymbol>> arguments;  // the derivation's, "pi" and "theta"
+  TaskShape task;
+  bool nominal_complete = false;  // the robot file gave every inertial value
+  const Program& program(const std::string& name) const;  // std::logic_error if there is none
 };
 
 BasePrograms express_in_base_parameters(const Model& m, const DerivedPrograms& d, const BaseParameters& bp);

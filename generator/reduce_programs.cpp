@@ -1,7 +1,11 @@
 // Stage 4, second half: every program of the derivation expressed in the base parameters pi.
 #include "reduce.hpp"
 
+#include "abi_table.hpp"
+
 #include <fmt/format.h>
+
+#include <stdexcept>
 
 namespace dynreg::gen {
 
@@ -54,37 +58,53 @@ Program constants(const std::string& lhs, const std::vector<ex>& values, const s
 
 }  // namespace
 
+// Every table function the derivation gave, in pi, by what its output is: a regressor (an output
+// with a column or an entry per base parameter) has its columns recombined; a function of the
+// parameters (an input pi) gets theta = theta*(pi); the kinematics and Y_std are kept.
 BasePrograms express_in_base_parameters(const Model& m, const DerivedPrograms& d, const BaseParameters& bp) {
   BasePrograms b;
-  const int n = m.n, N = m.N(), p = bp.p();
-  for (int k = 0; k < p; ++k) b.pi.emplace_back(fmt::format("pi_{}", k + 1));
-  for (int j = 0; j < N; ++j) b.theta.emplace_back(fmt::format("theta_{}", j));
+  const int N = m.N(), p = bp.p();
+  std::vector<GiNaC::realsymbol> pi, theta;
+  for (int k = 0; k < p; ++k) pi.emplace_back(fmt::format("pi_{}", k + 1));
+  for (int j = 0; j < N; ++j) theta.emplace_back(fmt::format("theta_{}", j));
   b.parts = d.parts;
-  b.regressor = recombined(d.regressor_std, n, N, bp, "Y");
-  b.regressor_id = recombined(d.regressor_std_id, n, N, bp, "Y");
-  b.regressor_std = d.regressor_std;
-  b.regressor_transpose_times = recombined(d.regressor_std_transpose, 1, N, bp, "w");
-  const GiNaC::exmap sub = theta_star(m, bp, b.pi);
-  b.inverse_dynamics = substituted(m, d.inverse_dynamics, sub);
-  b.regressor_times = substituted(m, d.regressor_times, sub);
-  b.mass_matrix = substituted(m, d.mass_matrix, sub);
-  b.coriolis_matrix = substituted(m, d.coriolis_matrix, sub);
-  b.gravity = substituted(m, d.gravity, sub);
+  b.task = d.task;
+  b.arguments = d.arguments;
+  b.arguments["pi"] = pi;
+  b.arguments["theta"] = theta;
   {
     GiNaC::exmap th;
-    for (int j = 0; j < N; ++j) th[m.theta[j]] = b.theta[j];
-    std::vector<ex> pi(p);
-    for (int k = 0; k < p; ++k) pi[k] = bp.values[k].subs(th);
-    b.base_parameters = constants("pi", pi, bp.names);
+    for (int j = 0; j < N; ++j) th[m.theta[j]] = theta[j];
+    std::vector<ex> values(p);
+    for (int k = 0; k < p; ++k) values[k] = bp.values[k].subs(th);
+    b.programs["base_parameters"] = constants("pi", values, bp.names);
   }
-  b.nominal_standard_parameters = constants("theta", nominal_standard_parameters(m, &b.nominal_complete), m.theta_names);
-  b.position = d.position;
-  b.jacobian = d.jacobian;
-  b.jacobian_dot_times = d.jacobian_dot_times;
-  b.geometric_jacobian = d.geometric_jacobian;
-  b.task = d.task;
-  if (d.task.m > 0) b.task.regressor = recombined(d.task.regressor, d.task.m, N, bp, "Yx");
+  b.programs["nominal_standard_parameters"] =
+      constants("theta", nominal_standard_parameters(m, &b.nominal_complete), m.theta_names);
+  const GiNaC::exmap sub = theta_star(m, bp, pi);
+  for (const abi::Function& f : abi::abi_table()) {
+    const auto derived = d.programs.find(f.name);
+    if (b.programs.count(f.name) || derived == d.programs.end()) continue;
+    const abi::Arg& out = abi::output(f);
+    bool reads_pi = false;
+    for (const abi::Arg& a : f.args) reads_pi = reads_pi || (a.kind == abi::Arg::in && a.name == std::string("pi"));
+    Program& r = b.programs[f.name];
+    if (out.cols == abi::Dim::p || out.rows == abi::Dim::p) {
+      const int rows = out.rows == abi::Dim::p ? 1 : out.rows == abi::Dim::m ? d.task.m : m.n;
+      r = recombined(derived->second, rows, N, bp, out.name);
+    } else if (reads_pi) {
+      r = substituted(m, derived->second, sub);
+    } else {
+      r = derived->second;
+    }
+  }
   return b;
+}
+
+const Program& BasePrograms::program(const std::string& name) const {
+  const auto it = programs.find(name);
+  if (it == programs.end()) throw std::logic_error("no program in pi for the ABI function '" + name + "'");
+  return it->second;
 }
 
 }  // namespace dynreg::gen

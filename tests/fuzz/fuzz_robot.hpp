@@ -15,7 +15,7 @@ inline void model_and_derive(const gen::RobotDescription& rd, size_t input_size,
   const gen::Model m = gen::build_model(rd);
   if (input_size <= max_derive_input && rd.joints.size() <= max_derive_joints) {
     const gen::DerivedPrograms d = gen::derive_programs(m, gen::extra_inputs(m));
-    (void)gen::reduce_base_parameters(m, d.regressor_std_id);
+    (void)gen::reduce_base_parameters(m, d.program("regressor_id"));
   }
 }
 

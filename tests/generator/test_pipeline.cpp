@@ -28,7 +28,7 @@ const std::string src = DYNREG_SOURCE_DIR;
 BaseParameters base_from_text(const std::string& text, const std::string& label) {
   RobotDescription d = parse_robot_text(text, label);
   Model m = build_model(d);
-  return reduce_base_parameters(m, derive_programs(m, extra_inputs(m)).regressor_std_id);
+  return reduce_base_parameters(m, derive_programs(m, extra_inputs(m)).program("regressor_id"));
 }
 
 // The SMART-3 file with its declared base set replaced by `decl` (YAML list lines), or removed.
@@ -183,7 +183,7 @@ TEST_CASE("base parameters of every shipped robot are the ones the Lagrangian de
     std::ifstream probe(golden);
     if (!probe) continue;  // robots added after the Lagrangian generator was retired
     Model m = build_model(parse_robot_file(src + "/robots/" + robot + ".yaml"));
-    BaseParameters b = reduce_base_parameters(m, derive_programs(m, extra_inputs(m)).regressor_std_id);
+    BaseParameters b = reduce_base_parameters(m, derive_programs(m, extra_inputs(m)).program("regressor_id"));
     std::string text;
     for (int i = 0; i < b.p(); ++i) text += fmt::format("  {:>6} = {}\n", b.names[i], linear_combination_text(m, b.P, i));
     if (!b.unidentifiable.empty()) {

@@ -224,7 +224,7 @@ TEST_CASE("no task functions where J is not square or singular by structure; dyn
     const Model m = build_model(parse_robot_text(text, "test.yaml"));
     const ExtraInputs in = extra_inputs(m);
     const DerivedPrograms d = derive_programs(m, in);
-    return abi_functions(m, express_in_base_parameters(m, d, reduce_base_parameters(m, d.regressor_std_id)), in);
+    return abi_functions(m, express_in_base_parameters(m, d, reduce_base_parameters(m, d.program("regressor_id"))));
   };
   auto absent = [](const std::vector<AbiFunction>& fns, const std::string& name) {
     for (const auto& f : fns)

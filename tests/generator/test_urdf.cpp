@@ -159,7 +159,7 @@ TEST_CASE("URDF SMART-3: as many base parameters as the DH SMART-3 without its r
   auto count = [](const RobotDescription& d) {
     const Model m = build_model(d);
     const ExtraInputs in = extra_inputs(m);
-    return reduce_base_parameters(m, derive_programs(m, in).regressor_std_id).p();
+    return reduce_base_parameters(m, derive_programs(m, in).program("regressor_id")).p();
   };
   const int dh = count(parse_robot_text(os.str(), "smart3-without-rotors.yaml"));
   const int urdf = count(parse_robot_file(dir + "smart3.urdf"));
