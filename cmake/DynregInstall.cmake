@@ -65,7 +65,9 @@ if(TARGET dynreg_runtime)
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
           INCLUDES DESTINATION ${DYNREG_INSTALL_INCLUDEDIR}/runtime)
-  install(FILES ${PROJECT_SOURCE_DIR}/runtime/robot_model.hpp
+  set_target_properties(dynreg_abi PROPERTIES EXPORT_NAME abi)
+  install(TARGETS dynreg_abi EXPORT dynregTargets)
+  install(FILES ${PROJECT_SOURCE_DIR}/common/abi/robot_model.hpp ${PROJECT_SOURCE_DIR}/common/abi/dynreg_robot_model.h
           DESTINATION ${DYNREG_INSTALL_INCLUDEDIR}/runtime)
   # Its dynamic-size Eigen decompositions, compiled once (common/eigen_decompositions.hpp): the
   # library only, which the runtime links; the header is not installed (a user's file compiled

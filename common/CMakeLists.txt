@@ -6,3 +6,12 @@ add_library(dynreg::eigen_decompositions ALIAS dynreg_eigen_decompositions)
 target_include_directories(dynreg_eigen_decompositions PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(dynreg_eigen_decompositions PUBLIC Eigen3::Eigen)
 set_target_properties(dynreg_eigen_decompositions PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# dynreg_abi (header only): a generated robot as the runtime, identification, the loader and the
+# Python package see it, RobotModel (abi/robot_model.hpp) = the struct dynreg_robot_model that
+# every generated robot fills, printed from the generator's ABI table into
+# abi/dynreg_robot_model.h (checked in; the generator's staleness test compares it).
+add_library(dynreg_abi INTERFACE)
+add_library(dynreg::abi ALIAS dynreg_abi)
+target_include_directories(dynreg_abi INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/abi>
+                                                $<INSTALL_INTERFACE:include/dynreg/runtime>)

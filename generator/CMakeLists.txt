@@ -9,7 +9,7 @@ add_library(dynreg_generator STATIC
   reduce_modular.cpp reduce.cpp reduce_programs.cpp
   abi_table.cpp abi.cpp
   optimize.cpp
-  emit.cpp
+  emit_abi.cpp emit.cpp
   write.cpp
   robot_file_writer.cpp
   pipeline.cpp)

@@ -116,7 +116,9 @@ AbiFunction robot_function(const abi::Function& e, const Model& m, const BasePro
   bool takes_q = false;
   for (const abi::Arg& a : e.args) {
     const int size = a.kind == abi::Arg::scalar ? 0 : z(a.rows) * z(a.cols);
-    f.params.push_back(AbiParam{a.name, size, eigen_type(a, z), a.kind == abi::Arg::out ? AbiParam::out : AbiParam::in});
+    const bool scalar = a.kind == abi::Arg::scalar;
+    f.params.push_back(AbiParam{a.name, size, eigen_type(a, z), a.kind == abi::Arg::out ? AbiParam::out : AbiParam::in,
+                                scalar ? 0 : z(a.rows), scalar ? 0 : z(a.cols)});
     if (a.kind != abi::Arg::in) continue;
     const auto& symbols = b.arguments.at(a.name);
     f.inputs = cat({f.inputs, array_vars(a.name, std::vector<GiNaC::realsymbol>(symbols.begin(), symbols.begin() + size))});

@@ -21,6 +21,7 @@ struct AbiParam {
   int size;  // 0: a scalar
   std::string eigen;
   enum Direction { in, out } direction = in;
+  int rows = 0, cols = 0;  // size = rows * cols (a vector: cols = 1; a scalar: 0, 0)
 };
 
 // The status check of a function that returns int: before anything is stored it returns 1,

@@ -1,6 +1,8 @@
 // Stage 6: emit. Prints the optimized programs as straight-line C++ (printing only).
 #include "emit.hpp"
 
+#include "emit_abi.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -589,10 +591,40 @@ std::string c_header(const std::string& head, const Model& m, const BaseParamete
     h += fmt::format("{} {}_{}({});\n\n", return_type(f), r, f.name, f.signature());
   }
   h += model_macros(fns, r);
+  h += robot_model_struct();
+  h += fmt::format("\n/* Every function above, with the robot's name, sizes and parameter names, as one table. */\n"
+                   "const struct dynreg_robot_model* {}_robot_model(void);\n\n", r);
   h += fmt::format("/* The sine and cosine the functions above use: within 1 ulp of libm's for |x| <= 100\n"
                    "   (tested), libm's outside. */\nvoid {}_sincos(double x, double* s, double* c);\n\n", r);
   h += "#ifdef __cplusplus\n}  /* extern \"C\" */\n#endif\n\n#endif\n";
   return h;
+}
+
+// <robot>_robot_model(): the table of every function of the ABI table, with names and shapes
+// at the robot's sizes (an absent function: null, with the reason).
+std::string function_table(const Model& m, const BaseParameters& bp, const std::vector<AbiFunction>& fns, const std::string& r) {
+  std::string c = "\n// The function table (dynreg_robot_model, the runtime's RobotModel): every function above\n"
+                  "// with its arguments' shapes at this robot's sizes.\nnamespace {\n";
+  std::string list, pointers;
+  for (const AbiFunction& f : fns) {
+    if (f.absent.empty()) {
+      std::string args;
+      for (const AbiParam& p : f.params)
+        args += fmt::format("{}{{\"{}\", {}, {}, {}}}", args.empty() ? "" : ", ", p.name, p.rows, p.cols, p.direction == AbiParam::out ? 1 : 0);
+      c += fmt::format("const dynreg_abi_argument abi_{}_arguments[] = {{{}}};\n", f.name, args);
+      list += fmt::format("    {{\"{}\", nullptr, {}, {}, abi_{}_arguments}},\n", f.name, f.guard ? 1 : 0, f.params.size(), f.name);
+      pointers += fmt::format("    &{}_{},\n", r, f.name);
+    } else {
+      list += fmt::format("    {{\"{}\", \"{}\", {}, 0, nullptr}},\n", f.name, f.absent, f.entry->status ? 1 : 0);
+      pointers += "    nullptr,\n";
+    }
+  }
+  c += fmt::format("const dynreg_abi_function abi_functions[] = {{\n{}}};\n", list);
+  c += fmt::format("const dynreg_robot_model abi_model = {{\n    DYNREG_ABI_FINGERPRINT, \"{}\", {}, {}, {}, {}_base_parameter_names, {}_standard_parameter_names,\n"
+                   "    {}, abi_functions,\n{}}};\n}}  // namespace\n\n"
+                   "const struct dynreg_robot_model* {}_robot_model(void) {{ return &abi_model; }}\n",
+                   r, m.n, bp.p(), m.N(), r, r, fns.size(), pointers.substr(0, pointers.size() - 2) + "\n", r);
+  return c;
 }
 
 std::string eigen_layer(const std::string& head, const Model& m, const BaseParameters& bp, const std::vector<AbiFunction>& fns,
@@ -696,6 +728,7 @@ GeneratedCode emit_code(const Model& m, const BaseParameters& bp, const std::vec
   c += fmt::format("\nvoid {}_sincos(double x, double* s, double* c) {{\n"
                    "  const double xs[4] = {{x, 0.0, 0.0, 0.0}};  // the path of joint_trig\n"
                    "  double ss[4], cs[4];\n  sincos_angles(xs, ss, cs, 1);\n  *s = ss[0];\n  *c = cs[0];\n}}\n", r);
+  c += function_table(m, bp, fns, r);
   gc.files = {{r + ".h", c_header(head, m, bp, fns, r)}, {r + ".cpp", c}, {r + ".hpp", eigen_layer(head, m, bp, fns, r)}};
   return gc;
 }

@@ -1,4 +1,5 @@
-// dynreg: the command line. generate | info | excite | simulate | identify | --help.
+// dynreg: the command line. generate | info | convert | abi | excite | simulate | identify | --help.
+#include "emit_abi.hpp"
 #include "identify_cli.hpp"
 #include "pipeline.hpp"
 #include "robot_file_writer.hpp"
@@ -9,6 +10,8 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <iostream>
 #include <memory>
 #include <mutex>
@@ -34,6 +37,9 @@ const char* usage =
     "  dynreg convert ARM.urdf -o ROBOT.yaml [--base LINK] [--tip LINK]\n"
     "      Write the robot file (general joint frames) of the URDF's chain from LINK --base (default:\n"
     "      the root) to --tip (default: the end of the only chain), fixed joints merged exactly.\n"
+    "  dynreg abi --c-header | --python-bindings | --python-stubs TEMPLATE | --readme [-o FILE]\n"
+    "      Print what comes from the C ABI table: the struct of every generated robot, the Python\n"
+    "      method table or stubs, README's ABI block.\n"
     "  dynreg excite ROBOT.yaml -o TRAJ.csv [--duration T] [--harmonics K] [--base-frequency F]\n"
     "                [--rate HZ] [--evaluations N] [--seed S]\n"
     "      Design a Fourier excitation trajectory (start and end at rest, within the joints'\n"
@@ -174,6 +180,57 @@ int convert(const std::string& file, const ChainSelection& chain, const std::str
   return 0;
 }
 
+// dynreg abi: a text printed from the ABI table, to stdout or (-o) a file written whole.
+int abi_command(const std::vector<std::string>& args) {
+  std::string what, stub_template, out;
+  for (size_t i = 1; i < args.size(); ++i) {
+    if (args[i] == "-o" && i + 1 < args.size()) out = args[++i];
+    else if (args[i] == "--python-stubs" && i + 1 < args.size()) what = args[i], stub_template = args[++i];
+    else if (what.empty() && (args[i] == "--c-header" || args[i] == "--python-bindings" || args[i] == "--readme")) what = args[i];
+    else {
+      std::fprintf(stderr, "dynreg: abi: unexpected argument '%s'\n", args[i].c_str());
+      what.clear();
+      break;
+    }
+  }
+  if (what.empty()) {
+    std::fputs("dynreg: usage: dynreg abi --c-header | --python-bindings | --python-stubs TEMPLATE | --readme [-o FILE]\n", stderr);
+    return 2;
+  }
+  std::string text;
+  if (what == "--c-header") text = robot_model_header();
+  else if (what == "--python-bindings") text = python_bindings();
+  else if (what == "--readme") text = readme_abi_block();
+  else {
+    std::ifstream in(stub_template, std::ios::binary);
+    if (!in) {
+      std::fprintf(stderr, "dynreg: abi: cannot read %s\n", stub_template.c_str());
+      return 1;
+    }
+    std::stringstream ss;
+    ss << in.rdbuf();
+    try {
+      text = python_stubs(ss.str());
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "dynreg: abi: %s: %s\n", stub_template.c_str(), e.what());
+      return 1;
+    }
+  }
+  if (out.empty()) {
+    std::fputs(text.c_str(), stdout);
+    return 0;
+  }
+  const size_t slash = out.find_last_of('/');
+  try {
+    write_files(slash == std::string::npos ? "." : out.substr(0, slash),
+                {GeneratedFile{out.substr(slash == std::string::npos ? 0 : slash + 1), text}});
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "dynreg: %s\n", e.what());
+    return 3;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -187,6 +244,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   try {
+    if (args[0] == "abi") return abi_command(args);
     if (args[0] == "excite") return dynreg::cli::excite_command(args);
     if (args[0] == "simulate") return dynreg::cli::simulate_command(args);
     if (args[0] == "identify") return dynreg::cli::identify_command(args);

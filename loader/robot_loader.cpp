@@ -24,14 +24,13 @@ namespace fs = std::filesystem;
 namespace dynreg::loader {
 namespace {
 
-// A tiny file compiled into every robot.so next to the generated code: it tells a process that
-// finds the library in the cache (and so never ran the generator) the robot's name and shapes,
-// straight from the macros of the generated header.
+// A tiny file compiled into every robot.so next to the generated code: one symbol of a fixed name,
+// so that a process that finds the library in the cache (and so never ran the generator, and
+// does not know the robot's name) takes the whole function table with one lookup.
 std::string shim_source(const std::string& robot) {
-  return "// dynreg loader shim: name and shapes of the robot in this library.\n#include \"" + robot +
-         ".h\"\nextern \"C\" const char* dynreg_loader_robot_name(void) { return \"" + robot +
-         "\"; }\nextern \"C\" void dynreg_loader_shape(int s[3]) { s[0] = " + robot + "_DOF; s[1] = " + robot +
-         "_NUM_BASE_PARAMS; s[2] = " + robot + "_NUM_STD_PARAMS; }\n";
+  return "// dynreg loader shim: the function table of the robot in this library.\n#include \"" + robot +
+         ".h\"\nextern \"C\" const struct dynreg_robot_model* dynreg_loader_robot_model(void) { return " + robot +
+         "_robot_model(); }\n";
 }
 
 std::string read_text(const fs::path& p) {
@@ -128,39 +127,15 @@ LoadedRobot load_robot(const std::string& robot_file, const LoadOptions& opt) {
     void* h = ::dlopen(lib.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!h) throw LoadError(std::string("cannot load ") + lib.string() + ": " + ::dlerror());
     r.handle_ = std::shared_ptr<void>(h, [](void* p) { ::dlclose(p); });
-    auto name = symbol<const char* (*)()>(h, "dynreg_loader_robot_name", lib.string());
-    auto shape = symbol<void (*)(int*)>(h, "dynreg_loader_shape", lib.string());
-    r.name_ = name();
-    int s[3];
-    shape(s);
-    RobotModel& m = r.model_;
-    const std::string& n = r.name_;
-    const std::string& L = r.library_path_;
-    m.name = name();  // static storage of the library, which lives as long as any copy of r (handle_)
-    m.dof = s[0], m.num_base = s[1], m.num_std = s[2];
-    m.regressor = symbol<decltype(m.regressor)>(h, n + "_regressor", L);
-    m.regressor_id = symbol<decltype(m.regressor_id)>(h, n + "_regressor_id", L);
-    m.regressor_std = symbol<decltype(m.regressor_std)>(h, n + "_regressor_std", L);
-    m.base_parameters = symbol<decltype(m.base_parameters)>(h, n + "_base_parameters", L);
-    m.mass_matrix = symbol<decltype(m.mass_matrix)>(h, n + "_mass_matrix", L);
-    m.coriolis_matrix = symbol<decltype(m.coriolis_matrix)>(h, n + "_coriolis_matrix", L);
-    m.gravity = symbol<decltype(m.gravity)>(h, n + "_gravity", L);
-    m.position = symbol<decltype(m.position)>(h, n + "_position", L);
-    m.jacobian = symbol<decltype(m.jacobian)>(h, n + "_jacobian", L);
-    m.jacobian_dot_times = symbol<decltype(m.jacobian_dot_times)>(h, n + "_jacobian_dot_times", L);
-    m.geometric_jacobian = symbol<decltype(m.geometric_jacobian)>(h, n + "_geometric_jacobian", L);
-    m.nominal_standard_parameters =
-        symbol<decltype(m.nominal_standard_parameters)>(h, n + "_nominal_standard_parameters", L);
-    m.regressor_times = symbol<decltype(m.regressor_times)>(h, n + "_regressor_times", L);
-    m.regressor_transpose_times = symbol<decltype(m.regressor_transpose_times)>(h, n + "_regressor_transpose_times", L);
-    m.inverse_dynamics = symbol<decltype(m.inverse_dynamics)>(h, n + "_inverse_dynamics", L);
-    // Not every robot has the task-space functions (RobotModel: null then).
-    m.task_regressor = reinterpret_cast<decltype(m.task_regressor)>(::dlsym(h, (n + "_task_regressor").c_str()));
-    m.task_velocity = reinterpret_cast<decltype(m.task_velocity)>(::dlsym(h, (n + "_task_velocity").c_str()));
-    auto base = symbol<const char* const*>(h, n + "_base_parameter_names", L);
-    auto std_names = symbol<const char* const*>(h, n + "_standard_parameter_names", L);
-    r.base_names_.assign(base, base + m.num_base);
-    r.std_names_.assign(std_names, std_names + m.num_std);
+    const RobotModel* table = symbol<const RobotModel* (*)()>(h, "dynreg_loader_robot_model", lib.string())();
+    // A library of another ABI table (a generator built from other sources, same version) is
+    // not read: it is rebuilt like a damaged entry.
+    if (!table || !table->abi || std::strcmp(table->abi, DYNREG_ABI_FINGERPRINT) != 0)
+      throw LoadError(lib.string() + ": built for another C ABI table than " DYNREG_ABI_FINGERPRINT);
+    r.model_ = *table;  // its strings and arrays are the library's, which lives as long as any copy of r
+    r.name_ = table->name;
+    r.base_names_.assign(table->base_parameter_names, table->base_parameter_names + table->num_base);
+    r.std_names_.assign(table->standard_parameter_names, table->standard_parameter_names + table->num_std);
     return r;
   };
 

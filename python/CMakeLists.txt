@@ -31,6 +31,17 @@ set(DYNREG_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/dynreg)
 # generated code, compiled by the loader).
 pybind11_add_module(_dynreg MODULE NO_EXTRAS src/module.cpp src/robot.cpp src/arrays.cpp src/info.cpp src/identify.cpp)
 target_link_libraries(_dynreg PRIVATE dynreg_loader dynreg_generator dynreg_identify_files)
+
+# The C ABI's methods and their stubs, printed from the generator's ABI table at build time.
+set(_abi_dir ${CMAKE_CURRENT_BINARY_DIR}/abi)
+add_custom_command(OUTPUT ${_abi_dir}/abi_bindings.inc
+                   COMMAND dynreg abi --python-bindings -o ${_abi_dir}/abi_bindings.inc
+                   DEPENDS dynreg COMMENT "Printing the Python methods of the C ABI" VERBATIM)
+add_custom_command(OUTPUT ${DYNREG_PYTHON_DIR}/_dynreg.pyi
+                   COMMAND dynreg abi --python-stubs ${CMAKE_CURRENT_SOURCE_DIR}/dynreg/_dynreg.pyi.in -o ${DYNREG_PYTHON_DIR}/_dynreg.pyi
+                   DEPENDS dynreg ${CMAKE_CURRENT_SOURCE_DIR}/dynreg/_dynreg.pyi.in COMMENT "Printing _dynreg.pyi" VERBATIM)
+target_sources(_dynreg PRIVATE ${_abi_dir}/abi_bindings.inc ${DYNREG_PYTHON_DIR}/_dynreg.pyi)
+target_include_directories(_dynreg PRIVATE ${_abi_dir})
 target_compile_options(_dynreg PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 # Default visibility, not pybind11's hidden: GiNaC hashes an object with the address of its
 # class's type_info name, so the template instances of GiNaC classes (container<std::list>, ...)
@@ -40,9 +51,9 @@ target_compile_options(_dynreg PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wex
 set_target_properties(_dynreg PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${DYNREG_PYTHON_DIR}
                       CXX_VISIBILITY_PRESET default VISIBILITY_INLINES_HIDDEN OFF)
 
-# The pure-Python part and the type stubs, copied next to the module (configure_file re-copies
-# them whenever they change).
-set(DYNREG_PYTHON_FILES __init__.py _dynreg.pyi py.typed)
+# The pure-Python part, copied next to the module (configure_file re-copies it whenever it
+# changes); the stubs are printed there (above).
+set(DYNREG_PYTHON_FILES __init__.py py.typed)
 foreach(f IN LISTS DYNREG_PYTHON_FILES)
   configure_file(dynreg/${f} ${DYNREG_PYTHON_DIR}/${f} COPYONLY)
 endforeach()
@@ -52,7 +63,7 @@ set(DYNREG_INSTALL_PYTHONDIR "lib/python3/dist-packages/dynreg" CACHE STRING
 # (Component "python": also `cmake --install build --component python` alone.)
 install(TARGETS _dynreg LIBRARY DESTINATION ${DYNREG_INSTALL_PYTHONDIR} COMPONENT python)
 list(TRANSFORM DYNREG_PYTHON_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/dynreg/)
-install(FILES ${DYNREG_PYTHON_FILES} DESTINATION ${DYNREG_INSTALL_PYTHONDIR} COMPONENT python)
+install(FILES ${DYNREG_PYTHON_FILES} ${DYNREG_PYTHON_DIR}/_dynreg.pyi DESTINATION ${DYNREG_INSTALL_PYTHONDIR} COMPONENT python)
 
 # For tests/python/ (another directory scope): the interpreter the module was built for.
 set(DYNREG_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL "Python interpreter of the dynreg module")

@@ -10851,3 +10851,65 @@ void chain12_sincos(double x, double* s, double* c) {
   *s = ss[0];
   *c = cs[0];
 }
+
+// The function table (dynreg_robot_model, the runtime's RobotModel): every function above
+// with its arguments' shapes at this robot's sizes.
+namespace {
+const dynreg_abi_argument abi_regressor_arguments[] = {{"q", 12, 1, 0}, {"qd", 12, 1, 0}, {"sigma", 12, 1, 0}, {"sigmad", 12, 1, 0}, {"Y", 12, 72, 1}};
+const dynreg_abi_argument abi_regressor_id_arguments[] = {{"q", 12, 1, 0}, {"qd", 12, 1, 0}, {"qdd", 12, 1, 0}, {"Y", 12, 72, 1}};
+const dynreg_abi_argument abi_regressor_std_arguments[] = {{"q", 12, 1, 0}, {"qd", 12, 1, 0}, {"sigma", 12, 1, 0}, {"sigmad", 12, 1, 0}, {"Y", 12, 120, 1}};
+const dynreg_abi_argument abi_inverse_dynamics_arguments[] = {{"q", 12, 1, 0}, {"qd", 12, 1, 0}, {"qdd", 12, 1, 0}, {"pi", 72, 1, 0}, {"tau", 12, 1, 1}};
+const dynreg_abi_argument abi_regressor_times_arguments[] = {{"q", 12, 1, 0}, {"qd", 12, 1, 0}, {"sigma", 12, 1, 0}, {"sigmad", 12, 1, 0}, {"pi", 72, 1, 0}, {"tau", 12, 1, 1}};
+const dynreg_abi_argument abi_regressor_transpose_times_arguments[] = {{"q", 12, 1, 0}, {"qd", 12, 1, 0}, {"sigma", 12, 1, 0}, {"sigmad", 12, 1, 0}, {"v", 12, 1, 0}, {"w", 72, 1, 1}};
+const dynreg_abi_argument abi_base_parameters_arguments[] = {{"theta", 120, 1, 0}, {"pi", 72, 1, 1}};
+const dynreg_abi_argument abi_mass_matrix_arguments[] = {{"q", 12, 1, 0}, {"pi", 72, 1, 0}, {"B", 12, 12, 1}};
+const dynreg_abi_argument abi_coriolis_matrix_arguments[] = {{"q", 12, 1, 0}, {"qd", 12, 1, 0}, {"pi", 72, 1, 0}, {"C", 12, 12, 1}};
+const dynreg_abi_argument abi_gravity_arguments[] = {{"q", 12, 1, 0}, {"pi", 72, 1, 0}, {"g", 12, 1, 1}};
+const dynreg_abi_argument abi_position_arguments[] = {{"q", 12, 1, 0}, {"x", 3, 1, 1}};
+const dynreg_abi_argument abi_jacobian_arguments[] = {{"q", 12, 1, 0}, {"J", 3, 12, 1}};
+const dynreg_abi_argument abi_jacobian_dot_times_arguments[] = {{"q", 12, 1, 0}, {"qd", 12, 1, 0}, {"v", 12, 1, 0}, {"Jdv", 3, 1, 1}};
+const dynreg_abi_argument abi_geometric_jacobian_arguments[] = {{"q", 12, 1, 0}, {"J", 6, 12, 1}};
+const dynreg_abi_argument abi_nominal_standard_parameters_arguments[] = {{"theta", 120, 1, 1}};
+const dynreg_abi_function abi_functions[] = {
+    {"regressor", nullptr, 0, 5, abi_regressor_arguments},
+    {"regressor_id", nullptr, 0, 4, abi_regressor_id_arguments},
+    {"regressor_std", nullptr, 0, 5, abi_regressor_std_arguments},
+    {"inverse_dynamics", nullptr, 0, 5, abi_inverse_dynamics_arguments},
+    {"regressor_times", nullptr, 0, 6, abi_regressor_times_arguments},
+    {"regressor_transpose_times", nullptr, 0, 6, abi_regressor_transpose_times_arguments},
+    {"base_parameters", nullptr, 0, 2, abi_base_parameters_arguments},
+    {"mass_matrix", nullptr, 0, 3, abi_mass_matrix_arguments},
+    {"coriolis_matrix", nullptr, 0, 4, abi_coriolis_matrix_arguments},
+    {"gravity", nullptr, 0, 3, abi_gravity_arguments},
+    {"position", nullptr, 0, 2, abi_position_arguments},
+    {"jacobian", nullptr, 0, 2, abi_jacobian_arguments},
+    {"jacobian_dot_times", nullptr, 0, 4, abi_jacobian_dot_times_arguments},
+    {"geometric_jacobian", nullptr, 0, 2, abi_geometric_jacobian_arguments},
+    {"nominal_standard_parameters", nullptr, 0, 1, abi_nominal_standard_parameters_arguments},
+    {"task_regressor", "n = 12: the task Jacobian is square only for n = 3 (position task, m = 3) or n = 6 (position and orientation, m = 6)", 1, 0, nullptr},
+    {"task_velocity", "n = 12: the task Jacobian is square only for n = 3 (position task, m = 3) or n = 6 (position and orientation, m = 6)", 1, 0, nullptr},
+};
+const dynreg_robot_model abi_model = {
+    DYNREG_ABI_FINGERPRINT, "chain12", 12, 72, 120, chain12_base_parameter_names, chain12_standard_parameter_names,
+    17, abi_functions,
+    &chain12_regressor,
+    &chain12_regressor_id,
+    &chain12_regressor_std,
+    &chain12_inverse_dynamics,
+    &chain12_regressor_times,
+    &chain12_regressor_transpose_times,
+    &chain12_base_parameters,
+    &chain12_mass_matrix,
+    &chain12_coriolis_matrix,
+    &chain12_gravity,
+    &chain12_position,
+    &chain12_jacobian,
+    &chain12_jacobian_dot_times,
+    &chain12_geometric_jacobian,
+    &chain12_nominal_standard_parameters,
+    nullptr,
+    nullptr
+};
+}  // namespace
+
+const struct dynreg_robot_model* chain12_robot_model(void) { return &abi_model; }

@@ -4766,3 +4766,65 @@ void iiwa_sincos(double x, double* s, double* c) {
   *s = ss[0];
   *c = cs[0];
 }
+
+// The function table (dynreg_robot_model, the runtime's RobotModel): every function above
+// with its arguments' shapes at this robot's sizes.
+namespace {
+const dynreg_abi_argument abi_regressor_arguments[] = {{"q", 7, 1, 0}, {"qd", 7, 1, 0}, {"sigma", 7, 1, 0}, {"sigmad", 7, 1, 0}, {"Y", 7, 43, 1}};
+const dynreg_abi_argument abi_regressor_id_arguments[] = {{"q", 7, 1, 0}, {"qd", 7, 1, 0}, {"qdd", 7, 1, 0}, {"Y", 7, 43, 1}};
+const dynreg_abi_argument abi_regressor_std_arguments[] = {{"q", 7, 1, 0}, {"qd", 7, 1, 0}, {"sigma", 7, 1, 0}, {"sigmad", 7, 1, 0}, {"Y", 7, 70, 1}};
+const dynreg_abi_argument abi_inverse_dynamics_arguments[] = {{"q", 7, 1, 0}, {"qd", 7, 1, 0}, {"qdd", 7, 1, 0}, {"pi", 43, 1, 0}, {"tau", 7, 1, 1}};
+const dynreg_abi_argument abi_regressor_times_arguments[] = {{"q", 7, 1, 0}, {"qd", 7, 1, 0}, {"sigma", 7, 1, 0}, {"sigmad", 7, 1, 0}, {"pi", 43, 1, 0}, {"tau", 7, 1, 1}};
+const dynreg_abi_argument abi_regressor_transpose_times_arguments[] = {{"q", 7, 1, 0}, {"qd", 7, 1, 0}, {"sigma", 7, 1, 0}, {"sigmad", 7, 1, 0}, {"v", 7, 1, 0}, {"w", 43, 1, 1}};
+const dynreg_abi_argument abi_base_parameters_arguments[] = {{"theta", 70, 1, 0}, {"pi", 43, 1, 1}};
+const dynreg_abi_argument abi_mass_matrix_arguments[] = {{"q", 7, 1, 0}, {"pi", 43, 1, 0}, {"B", 7, 7, 1}};
+const dynreg_abi_argument abi_coriolis_matrix_arguments[] = {{"q", 7, 1, 0}, {"qd", 7, 1, 0}, {"pi", 43, 1, 0}, {"C", 7, 7, 1}};
+const dynreg_abi_argument abi_gravity_arguments[] = {{"q", 7, 1, 0}, {"pi", 43, 1, 0}, {"g", 7, 1, 1}};
+const dynreg_abi_argument abi_position_arguments[] = {{"q", 7, 1, 0}, {"x", 3, 1, 1}};
+const dynreg_abi_argument abi_jacobian_arguments[] = {{"q", 7, 1, 0}, {"J", 3, 7, 1}};
+const dynreg_abi_argument abi_jacobian_dot_times_arguments[] = {{"q", 7, 1, 0}, {"qd", 7, 1, 0}, {"v", 7, 1, 0}, {"Jdv", 3, 1, 1}};
+const dynreg_abi_argument abi_geometric_jacobian_arguments[] = {{"q", 7, 1, 0}, {"J", 6, 7, 1}};
+const dynreg_abi_argument abi_nominal_standard_parameters_arguments[] = {{"theta", 70, 1, 1}};
+const dynreg_abi_function abi_functions[] = {
+    {"regressor", nullptr, 0, 5, abi_regressor_arguments},
+    {"regressor_id", nullptr, 0, 4, abi_regressor_id_arguments},
+    {"regressor_std", nullptr, 0, 5, abi_regressor_std_arguments},
+    {"inverse_dynamics", nullptr, 0, 5, abi_inverse_dynamics_arguments},
+    {"regressor_times", nullptr, 0, 6, abi_regressor_times_arguments},
+    {"regressor_transpose_times", nullptr, 0, 6, abi_regressor_transpose_times_arguments},
+    {"base_parameters", nullptr, 0, 2, abi_base_parameters_arguments},
+    {"mass_matrix", nullptr, 0, 3, abi_mass_matrix_arguments},
+    {"coriolis_matrix", nullptr, 0, 4, abi_coriolis_matrix_arguments},
+    {"gravity", nullptr, 0, 3, abi_gravity_arguments},
+    {"position", nullptr, 0, 2, abi_position_arguments},
+    {"jacobian", nullptr, 0, 2, abi_jacobian_arguments},
+    {"jacobian_dot_times", nullptr, 0, 4, abi_jacobian_dot_times_arguments},
+    {"geometric_jacobian", nullptr, 0, 2, abi_geometric_jacobian_arguments},
+    {"nominal_standard_parameters", nullptr, 0, 1, abi_nominal_standard_parameters_arguments},
+    {"task_regressor", "n = 7: the task Jacobian is square only for n = 3 (position task, m = 3) or n = 6 (position and orientation, m = 6)", 1, 0, nullptr},
+    {"task_velocity", "n = 7: the task Jacobian is square only for n = 3 (position task, m = 3) or n = 6 (position and orientation, m = 6)", 1, 0, nullptr},
+};
+const dynreg_robot_model abi_model = {
+    DYNREG_ABI_FINGERPRINT, "iiwa", 7, 43, 70, iiwa_base_parameter_names, iiwa_standard_parameter_names,
+    17, abi_functions,
+    &iiwa_regressor,
+    &iiwa_regressor_id,
+    &iiwa_regressor_std,
+    &iiwa_inverse_dynamics,
+    &iiwa_regressor_times,
+    &iiwa_regressor_transpose_times,
+    &iiwa_base_parameters,
+    &iiwa_mass_matrix,
+    &iiwa_coriolis_matrix,
+    &iiwa_gravity,
+    &iiwa_position,
+    &iiwa_jacobian,
+    &iiwa_jacobian_dot_times,
+    &iiwa_geometric_jacobian,
+    &iiwa_nominal_standard_parameters,
+    nullptr,
+    nullptr
+};
+}  // namespace
+
+const struct dynreg_robot_model* iiwa_robot_model(void) { return &abi_model; }

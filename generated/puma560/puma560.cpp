@@ -4718,3 +4718,67 @@ void puma560_sincos(double x, double* s, double* c) {
   *s = ss[0];
   *c = cs[0];
 }
+
+// The function table (dynreg_robot_model, the runtime's RobotModel): every function above
+// with its arguments' shapes at this robot's sizes.
+namespace {
+const dynreg_abi_argument abi_regressor_arguments[] = {{"q", 6, 1, 0}, {"qd", 6, 1, 0}, {"sigma", 6, 1, 0}, {"sigmad", 6, 1, 0}, {"Y", 6, 36, 1}};
+const dynreg_abi_argument abi_regressor_id_arguments[] = {{"q", 6, 1, 0}, {"qd", 6, 1, 0}, {"qdd", 6, 1, 0}, {"Y", 6, 36, 1}};
+const dynreg_abi_argument abi_regressor_std_arguments[] = {{"q", 6, 1, 0}, {"qd", 6, 1, 0}, {"sigma", 6, 1, 0}, {"sigmad", 6, 1, 0}, {"Y", 6, 60, 1}};
+const dynreg_abi_argument abi_inverse_dynamics_arguments[] = {{"q", 6, 1, 0}, {"qd", 6, 1, 0}, {"qdd", 6, 1, 0}, {"pi", 36, 1, 0}, {"tau", 6, 1, 1}};
+const dynreg_abi_argument abi_regressor_times_arguments[] = {{"q", 6, 1, 0}, {"qd", 6, 1, 0}, {"sigma", 6, 1, 0}, {"sigmad", 6, 1, 0}, {"pi", 36, 1, 0}, {"tau", 6, 1, 1}};
+const dynreg_abi_argument abi_regressor_transpose_times_arguments[] = {{"q", 6, 1, 0}, {"qd", 6, 1, 0}, {"sigma", 6, 1, 0}, {"sigmad", 6, 1, 0}, {"v", 6, 1, 0}, {"w", 36, 1, 1}};
+const dynreg_abi_argument abi_base_parameters_arguments[] = {{"theta", 60, 1, 0}, {"pi", 36, 1, 1}};
+const dynreg_abi_argument abi_mass_matrix_arguments[] = {{"q", 6, 1, 0}, {"pi", 36, 1, 0}, {"B", 6, 6, 1}};
+const dynreg_abi_argument abi_coriolis_matrix_arguments[] = {{"q", 6, 1, 0}, {"qd", 6, 1, 0}, {"pi", 36, 1, 0}, {"C", 6, 6, 1}};
+const dynreg_abi_argument abi_gravity_arguments[] = {{"q", 6, 1, 0}, {"pi", 36, 1, 0}, {"g", 6, 1, 1}};
+const dynreg_abi_argument abi_position_arguments[] = {{"q", 6, 1, 0}, {"x", 3, 1, 1}};
+const dynreg_abi_argument abi_jacobian_arguments[] = {{"q", 6, 1, 0}, {"J", 3, 6, 1}};
+const dynreg_abi_argument abi_jacobian_dot_times_arguments[] = {{"q", 6, 1, 0}, {"qd", 6, 1, 0}, {"v", 6, 1, 0}, {"Jdv", 3, 1, 1}};
+const dynreg_abi_argument abi_geometric_jacobian_arguments[] = {{"q", 6, 1, 0}, {"J", 6, 6, 1}};
+const dynreg_abi_argument abi_nominal_standard_parameters_arguments[] = {{"theta", 60, 1, 1}};
+const dynreg_abi_argument abi_task_regressor_arguments[] = {{"q", 6, 1, 0}, {"qd", 6, 1, 0}, {"r", 6, 1, 0}, {"rd", 6, 1, 0}, {"min_abs_det", 0, 0, 0}, {"Yx", 6, 36, 1}};
+const dynreg_abi_argument abi_task_velocity_arguments[] = {{"q", 6, 1, 0}, {"r", 6, 1, 0}, {"min_abs_det", 0, 0, 0}, {"sigma", 6, 1, 1}};
+const dynreg_abi_function abi_functions[] = {
+    {"regressor", nullptr, 0, 5, abi_regressor_arguments},
+    {"regressor_id", nullptr, 0, 4, abi_regressor_id_arguments},
+    {"regressor_std", nullptr, 0, 5, abi_regressor_std_arguments},
+    {"inverse_dynamics", nullptr, 0, 5, abi_inverse_dynamics_arguments},
+    {"regressor_times", nullptr, 0, 6, abi_regressor_times_arguments},
+    {"regressor_transpose_times", nullptr, 0, 6, abi_regressor_transpose_times_arguments},
+    {"base_parameters", nullptr, 0, 2, abi_base_parameters_arguments},
+    {"mass_matrix", nullptr, 0, 3, abi_mass_matrix_arguments},
+    {"coriolis_matrix", nullptr, 0, 4, abi_coriolis_matrix_arguments},
+    {"gravity", nullptr, 0, 3, abi_gravity_arguments},
+    {"position", nullptr, 0, 2, abi_position_arguments},
+    {"jacobian", nullptr, 0, 2, abi_jacobian_arguments},
+    {"jacobian_dot_times", nullptr, 0, 4, abi_jacobian_dot_times_arguments},
+    {"geometric_jacobian", nullptr, 0, 2, abi_geometric_jacobian_arguments},
+    {"nominal_standard_parameters", nullptr, 0, 1, abi_nominal_standard_parameters_arguments},
+    {"task_regressor", nullptr, 1, 6, abi_task_regressor_arguments},
+    {"task_velocity", nullptr, 1, 4, abi_task_velocity_arguments},
+};
+const dynreg_robot_model abi_model = {
+    DYNREG_ABI_FINGERPRINT, "puma560", 6, 36, 60, puma560_base_parameter_names, puma560_standard_parameter_names,
+    17, abi_functions,
+    &puma560_regressor,
+    &puma560_regressor_id,
+    &puma560_regressor_std,
+    &puma560_inverse_dynamics,
+    &puma560_regressor_times,
+    &puma560_regressor_transpose_times,
+    &puma560_base_parameters,
+    &puma560_mass_matrix,
+    &puma560_coriolis_matrix,
+    &puma560_gravity,
+    &puma560_position,
+    &puma560_jacobian,
+    &puma560_jacobian_dot_times,
+    &puma560_geometric_jacobian,
+    &puma560_nominal_standard_parameters,
+    &puma560_task_regressor,
+    &puma560_task_velocity
+};
+}  // namespace
+
+const struct dynreg_robot_model* puma560_robot_model(void) { return &abi_model; }

@@ -1038,3 +1038,65 @@ void scara_sincos(double x, double* s, double* c) {
   *s = ss[0];
   *c = cs[0];
 }
+
+// The function table (dynreg_robot_model, the runtime's RobotModel): every function above
+// with its arguments' shapes at this robot's sizes.
+namespace {
+const dynreg_abi_argument abi_regressor_arguments[] = {{"q", 4, 1, 0}, {"qd", 4, 1, 0}, {"sigma", 4, 1, 0}, {"sigmad", 4, 1, 0}, {"Y", 4, 15, 1}};
+const dynreg_abi_argument abi_regressor_id_arguments[] = {{"q", 4, 1, 0}, {"qd", 4, 1, 0}, {"qdd", 4, 1, 0}, {"Y", 4, 15, 1}};
+const dynreg_abi_argument abi_regressor_std_arguments[] = {{"q", 4, 1, 0}, {"qd", 4, 1, 0}, {"sigma", 4, 1, 0}, {"sigmad", 4, 1, 0}, {"Y", 4, 47, 1}};
+const dynreg_abi_argument abi_inverse_dynamics_arguments[] = {{"q", 4, 1, 0}, {"qd", 4, 1, 0}, {"qdd", 4, 1, 0}, {"pi", 15, 1, 0}, {"tau", 4, 1, 1}};
+const dynreg_abi_argument abi_regressor_times_arguments[] = {{"q", 4, 1, 0}, {"qd", 4, 1, 0}, {"sigma", 4, 1, 0}, {"sigmad", 4, 1, 0}, {"pi", 15, 1, 0}, {"tau", 4, 1, 1}};
+const dynreg_abi_argument abi_regressor_transpose_times_arguments[] = {{"q", 4, 1, 0}, {"qd", 4, 1, 0}, {"sigma", 4, 1, 0}, {"sigmad", 4, 1, 0}, {"v", 4, 1, 0}, {"w", 15, 1, 1}};
+const dynreg_abi_argument abi_base_parameters_arguments[] = {{"theta", 47, 1, 0}, {"pi", 15, 1, 1}};
+const dynreg_abi_argument abi_mass_matrix_arguments[] = {{"q", 4, 1, 0}, {"pi", 15, 1, 0}, {"B", 4, 4, 1}};
+const dynreg_abi_argument abi_coriolis_matrix_arguments[] = {{"q", 4, 1, 0}, {"qd", 4, 1, 0}, {"pi", 15, 1, 0}, {"C", 4, 4, 1}};
+const dynreg_abi_argument abi_gravity_arguments[] = {{"q", 4, 1, 0}, {"pi", 15, 1, 0}, {"g", 4, 1, 1}};
+const dynreg_abi_argument abi_position_arguments[] = {{"q", 4, 1, 0}, {"x", 3, 1, 1}};
+const dynreg_abi_argument abi_jacobian_arguments[] = {{"q", 4, 1, 0}, {"J", 3, 4, 1}};
+const dynreg_abi_argument abi_jacobian_dot_times_arguments[] = {{"q", 4, 1, 0}, {"qd", 4, 1, 0}, {"v", 4, 1, 0}, {"Jdv", 3, 1, 1}};
+const dynreg_abi_argument abi_geometric_jacobian_arguments[] = {{"q", 4, 1, 0}, {"J", 6, 4, 1}};
+const dynreg_abi_argument abi_nominal_standard_parameters_arguments[] = {{"theta", 47, 1, 1}};
+const dynreg_abi_function abi_functions[] = {
+    {"regressor", nullptr, 0, 5, abi_regressor_arguments},
+    {"regressor_id", nullptr, 0, 4, abi_regressor_id_arguments},
+    {"regressor_std", nullptr, 0, 5, abi_regressor_std_arguments},
+    {"inverse_dynamics", nullptr, 0, 5, abi_inverse_dynamics_arguments},
+    {"regressor_times", nullptr, 0, 6, abi_regressor_times_arguments},
+    {"regressor_transpose_times", nullptr, 0, 6, abi_regressor_transpose_times_arguments},
+    {"base_parameters", nullptr, 0, 2, abi_base_parameters_arguments},
+    {"mass_matrix", nullptr, 0, 3, abi_mass_matrix_arguments},
+    {"coriolis_matrix", nullptr, 0, 4, abi_coriolis_matrix_arguments},
+    {"gravity", nullptr, 0, 3, abi_gravity_arguments},
+    {"position", nullptr, 0, 2, abi_position_arguments},
+    {"jacobian", nullptr, 0, 2, abi_jacobian_arguments},
+    {"jacobian_dot_times", nullptr, 0, 4, abi_jacobian_dot_times_arguments},
+    {"geometric_jacobian", nullptr, 0, 2, abi_geometric_jacobian_arguments},
+    {"nominal_standard_parameters", nullptr, 0, 1, abi_nominal_standard_parameters_arguments},
+    {"task_regressor", "n = 4: the task Jacobian is square only for n = 3 (position task, m = 3) or n = 6 (position and orientation, m = 6)", 1, 0, nullptr},
+    {"task_velocity", "n = 4: the task Jacobian is square only for n = 3 (position task, m = 3) or n = 6 (position and orientation, m = 6)", 1, 0, nullptr},
+};
+const dynreg_robot_model abi_model = {
+    DYNREG_ABI_FINGERPRINT, "scara", 4, 15, 47, scara_base_parameter_names, scara_standard_parameter_names,
+    17, abi_functions,
+    &scara_regressor,
+    &scara_regressor_id,
+    &scara_regressor_std,
+    &scara_inverse_dynamics,
+    &scara_regressor_times,
+    &scara_regressor_transpose_times,
+    &scara_base_parameters,
+    &scara_mass_matrix,
+    &scara_coriolis_matrix,
+    &scara_gravity,
+    &scara_position,
+    &scara_jacobian,
+    &scara_jacobian_dot_times,
+    &scara_geometric_jacobian,
+    &scara_nominal_standard_parameters,
+    nullptr,
+    nullptr
+};
+}  // namespace
+
+const struct dynreg_robot_model* scara_robot_model(void) { return &abi_model; }

@@ -1396,3 +1396,67 @@ void smart3_sincos(double x, double* s, double* c) {
   *s = ss[0];
   *c = cs[0];
 }
+
+// The function table (dynreg_robot_model, the runtime's RobotModel): every function above
+// with its arguments' shapes at this robot's sizes.
+namespace {
+const dynreg_abi_argument abi_regressor_arguments[] = {{"q", 3, 1, 0}, {"qd", 3, 1, 0}, {"sigma", 3, 1, 0}, {"sigmad", 3, 1, 0}, {"Y", 3, 16, 1}};
+const dynreg_abi_argument abi_regressor_id_arguments[] = {{"q", 3, 1, 0}, {"qd", 3, 1, 0}, {"qdd", 3, 1, 0}, {"Y", 3, 16, 1}};
+const dynreg_abi_argument abi_regressor_std_arguments[] = {{"q", 3, 1, 0}, {"qd", 3, 1, 0}, {"sigma", 3, 1, 0}, {"sigmad", 3, 1, 0}, {"Y", 3, 33, 1}};
+const dynreg_abi_argument abi_inverse_dynamics_arguments[] = {{"q", 3, 1, 0}, {"qd", 3, 1, 0}, {"qdd", 3, 1, 0}, {"pi", 16, 1, 0}, {"tau", 3, 1, 1}};
+const dynreg_abi_argument abi_regressor_times_arguments[] = {{"q", 3, 1, 0}, {"qd", 3, 1, 0}, {"sigma", 3, 1, 0}, {"sigmad", 3, 1, 0}, {"pi", 16, 1, 0}, {"tau", 3, 1, 1}};
+const dynreg_abi_argument abi_regressor_transpose_times_arguments[] = {{"q", 3, 1, 0}, {"qd", 3, 1, 0}, {"sigma", 3, 1, 0}, {"sigmad", 3, 1, 0}, {"v", 3, 1, 0}, {"w", 16, 1, 1}};
+const dynreg_abi_argument abi_base_parameters_arguments[] = {{"theta", 33, 1, 0}, {"pi", 16, 1, 1}};
+const dynreg_abi_argument abi_mass_matrix_arguments[] = {{"q", 3, 1, 0}, {"pi", 16, 1, 0}, {"B", 3, 3, 1}};
+const dynreg_abi_argument abi_coriolis_matrix_arguments[] = {{"q", 3, 1, 0}, {"qd", 3, 1, 0}, {"pi", 16, 1, 0}, {"C", 3, 3, 1}};
+const dynreg_abi_argument abi_gravity_arguments[] = {{"q", 3, 1, 0}, {"pi", 16, 1, 0}, {"g", 3, 1, 1}};
+const dynreg_abi_argument abi_position_arguments[] = {{"q", 3, 1, 0}, {"x", 3, 1, 1}};
+const dynreg_abi_argument abi_jacobian_arguments[] = {{"q", 3, 1, 0}, {"J", 3, 3, 1}};
+const dynreg_abi_argument abi_jacobian_dot_times_arguments[] = {{"q", 3, 1, 0}, {"qd", 3, 1, 0}, {"v", 3, 1, 0}, {"Jdv", 3, 1, 1}};
+const dynreg_abi_argument abi_geometric_jacobian_arguments[] = {{"q", 3, 1, 0}, {"J", 6, 3, 1}};
+const dynreg_abi_argument abi_nominal_standard_parameters_arguments[] = {{"theta", 33, 1, 1}};
+const dynreg_abi_argument abi_task_regressor_arguments[] = {{"q", 3, 1, 0}, {"qd", 3, 1, 0}, {"r", 3, 1, 0}, {"rd", 3, 1, 0}, {"min_abs_det", 0, 0, 0}, {"Yx", 3, 16, 1}};
+const dynreg_abi_argument abi_task_velocity_arguments[] = {{"q", 3, 1, 0}, {"r", 3, 1, 0}, {"min_abs_det", 0, 0, 0}, {"sigma", 3, 1, 1}};
+const dynreg_abi_function abi_functions[] = {
+    {"regressor", nullptr, 0, 5, abi_regressor_arguments},
+    {"regressor_id", nullptr, 0, 4, abi_regressor_id_arguments},
+    {"regressor_std", nullptr, 0, 5, abi_regressor_std_arguments},
+    {"inverse_dynamics", nullptr, 0, 5, abi_inverse_dynamics_arguments},
+    {"regressor_times", nullptr, 0, 6, abi_regressor_times_arguments},
+    {"regressor_transpose_times", nullptr, 0, 6, abi_regressor_transpose_times_arguments},
+    {"base_parameters", nullptr, 0, 2, abi_base_parameters_arguments},
+    {"mass_matrix", nullptr, 0, 3, abi_mass_matrix_arguments},
+    {"coriolis_matrix", nullptr, 0, 4, abi_coriolis_matrix_arguments},
+    {"gravity", nullptr, 0, 3, abi_gravity_arguments},
+    {"position", nullptr, 0, 2, abi_position_arguments},
+    {"jacobian", nullptr, 0, 2, abi_jacobian_arguments},
+    {"jacobian_dot_times", nullptr, 0, 4, abi_jacobian_dot_times_arguments},
+    {"geometric_jacobian", nullptr, 0, 2, abi_geometric_jacobian_arguments},
+    {"nominal_standard_parameters", nullptr, 0, 1, abi_nominal_standard_parameters_arguments},
+    {"task_regressor", nullptr, 1, 6, abi_task_regressor_arguments},
+    {"task_velocity", nullptr, 1, 4, abi_task_velocity_arguments},
+};
+const dynreg_robot_model abi_model = {
+    DYNREG_ABI_FINGERPRINT, "smart3", 3, 16, 33, smart3_base_parameter_names, smart3_standard_parameter_names,
+    17, abi_functions,
+    &smart3_regressor,
+    &smart3_regressor_id,
+    &smart3_regressor_std,
+    &smart3_inverse_dynamics,
+    &smart3_regressor_times,
+    &smart3_regressor_transpose_times,
+    &smart3_base_parameters,
+    &smart3_mass_matrix,
+    &smart3_coriolis_matrix,
+    &smart3_gravity,
+    &smart3_position,
+    &smart3_jacobian,
+    &smart3_jacobian_dot_times,
+    &smart3_geometric_jacobian,
+    &smart3_nominal_standard_parameters,
+    &smart3_task_regressor,
+    &smart3_task_velocity
+};
+}  // namespace
+
+const struct dynreg_robot_model* smart3_robot_model(void) { return &abi_model; }

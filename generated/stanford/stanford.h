@@ -158,6 +158,90 @@ int stanford_task_velocity(const double q[6], const double r[6], double min_abs_
 #define stanford_TASK_REGRESSOR (&stanford_task_regressor)
 #define stanford_TASK_VELOCITY (&stanford_task_velocity)
 
+#ifndef DYNREG_ROBOT_MODEL_DEFINED
+#define DYNREG_ROBOT_MODEL_DEFINED
+/* The struct of every generated robot, printed from dynreg's ABI table (generator/abi_table.cpp). */
+#define DYNREG_ABI_FINGERPRINT "8ed4f5e9141fea0f"
+
+/* An argument of a generated function: rows x cols doubles, row-major (cols = 1: a vector);
+   rows = 0: a scalar. `output`: 1 for the array the function writes (the last one). */
+struct dynreg_abi_argument {
+  const char* name;
+  int rows, cols;
+  int output;
+};
+
+/* A generated function: its name without the robot prefix, and its arguments at the robot's
+   sizes. `absent`: null, or why this robot has none (its pointer is then null and it has no
+   arguments). `returns_status`: 1 if it returns int (0, or 1 with the outputs untouched). */
+struct dynreg_abi_function {
+  const char* name;
+  const char* absent;
+  int returns_status;
+  int num_arguments;
+  const struct dynreg_abi_argument* arguments;
+};
+
+/* A generated robot as one table, <robot>_robot_model(): every array is row-major; n = dof,
+   p = number of base parameters pi, N = number of standard parameters theta, m = n task
+   coordinates. */
+struct dynreg_robot_model {
+  const char* abi; /* DYNREG_ABI_FINGERPRINT of the table it was generated from */
+  const char* name;
+  int dof;      /* n */
+  int num_base; /* p */
+  int num_std;  /* N */
+  const char* const* base_parameter_names;     /* p */
+  const char* const* standard_parameter_names; /* N */
+  int num_functions;
+  const struct dynreg_abi_function* functions; /* in the order of the pointers below */
+  /* Y(q, qd, sigma, sigmad) (n x p), Slotine-Li form with C from Christoffel symbols: q[n],
+     qd[n], sigma[n], sigmad[n] -> Y[n*p] */
+  void (*regressor)(const double* q, const double* qd, const double* sigma, const double* sigmad, double* Y);
+  /* Y(q, qd, qd, qdd) (n x p): inverse dynamics, tau = Y pi: q[n], qd[n], qdd[n] -> Y[n*p] */
+  void (*regressor_id)(const double* q, const double* qd, const double* qdd, double* Y);
+  /* Y_std (n x N): the Slotine-Li regressor against the standard parameters theta: q[n], qd[n],
+     sigma[n], sigmad[n] -> Y[n*N] */
+  void (*regressor_std)(const double* q, const double* qd, const double* sigma, const double* sigmad, double* Y);
+  /* tau = Y(q, qd, qd, qdd) pi (n): inverse dynamics by recursive Newton-Euler: q[n], qd[n],
+     qdd[n], pi[p] -> tau[n] */
+  void (*inverse_dynamics)(const double* q, const double* qd, const double* qdd, const double* pi, double* tau);
+  /* tau = Y(q, qd, sigma, sigmad) pi (n) without forming Y: the control law, eq. (33): q[n],
+     qd[n], sigma[n], sigmad[n], pi[p] -> tau[n] */
+  void (*regressor_times)(const double* q, const double* qd, const double* sigma, const double* sigmad, const double* pi, double* tau);
+  /* w = Y(q, qd, sigma, sigmad)^T v (p) without forming Y: the adaptation law, eq. (36): q[n],
+     qd[n], sigma[n], sigmad[n], v[n] -> w[p] */
+  void (*regressor_transpose_times)(const double* q, const double* qd, const double* sigma, const double* sigmad, const double* v, double* w);
+  /* pi = P theta (p): theta[N] -> pi[p] */
+  void (*base_parameters)(const double* theta, double* pi);
+  /* B(q) (n x n): q[n], pi[p] -> B[n*n] */
+  void (*mass_matrix)(const double* q, const double* pi, double* B);
+  /* C(q, qd) (n x n) from the Christoffel symbols: q[n], qd[n], pi[p] -> C[n*n] */
+  void (*coriolis_matrix)(const double* q, const double* qd, const double* pi, double* C);
+  /* g(q) (n): q[n], pi[p] -> g[n] */
+  void (*gravity)(const double* q, const double* pi, double* g);
+  /* x(q) (3): origin of the last frame: q[n] -> x[3] */
+  void (*position)(const double* q, double* x);
+  /* J(q) (3 x n): position Jacobian: q[n] -> J[3*n] */
+  void (*jacobian)(const double* q, double* J);
+  /* Jdot(q, qd) v (3): q[n], qd[n], v[n] -> Jdv[3] */
+  void (*jacobian_dot_times)(const double* q, const double* qd, const double* v, double* Jdv);
+  /* J_g(q) (6 x n): rows 0-2 linear, 3-5 angular velocity: q[n] -> J[6*n] */
+  void (*geometric_jacobian)(const double* q, double* J);
+  /* theta (N): the robot file's standard parameters: -> theta[N] */
+  void (*nominal_standard_parameters)(double* theta);
+  /* Y_x = J^-T Y(q, qd, sigma, sigmad) (m x p), sigma = J^-1 r, sigmad = J^-1 (rd - Jdot sigma):
+     eqs. (4)-(6) (null unless n = 3 or 6): q[n], qd[n], r[m], rd[m], min_abs_det -> Yx[m*p] */
+  int (*task_regressor)(const double* q, const double* qd, const double* r, const double* rd, double min_abs_det, double* Yx);
+  /* sigma = J^-1 r (n), the reference velocity of eq. (34) (null unless n = 3 or 6): q[n], r[m],
+     min_abs_det -> sigma[n] */
+  int (*task_velocity)(const double* q, const double* r, double min_abs_det, double* sigma);
+};
+#endif /* DYNREG_ROBOT_MODEL_DEFINED */
+
+/* Every function above, with the robot's name, sizes and parameter names, as one table. */
+const struct dynreg_robot_model* stanford_robot_model(void);
+
 /* The sine and cosine the functions above use: within 1 ulp of libm's for |x| <= 100
    (tested), libm's outside. */
 void stanford_sincos(double x, double* s, double* c);

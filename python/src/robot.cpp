@@ -156,50 +156,10 @@ void def_abi(py::class_<Robot>& c, const char* name, const char* signature, cons
   define<Member>(c, name, sig, docstring(name, *sig, doc, result), std::make_index_sequence<K>{});
 }
 
-// The C ABI (README, runtime/robot_model.hpp): one line per function. A function added to
-// RobotModel and the loader is one more line here (and its stub in dynreg/_dynreg.pyi).
+// The C ABI: one method per function of the ABI table (generator/abi_table.cpp), printed at build
+// time by `dynreg abi --python-bindings` (def_abi checks each line against RobotModel's pointer).
 void bind_abi(py::class_<Robot>& c) {
-  def_abi<&RobotModel::regressor>(c, "regressor", "q[n], qd[n], sigma[n], sigmad[n] -> Y[n,p]",
-      "Slotine-Li regressor Y(q, qd, sigma, sigmad) in the base parameters pi:\n"
-      "Y pi = B(q) sigmad + C(q, qd) sigma + g(q) (+ friction), C from the Christoffel symbols.");
-  def_abi<&RobotModel::regressor_id>(c, "regressor_id", "q[n], qd[n], qdd[n] -> Y[n,p]",
-      "Inverse-dynamics regressor Y(q, qd, qd, qdd): tau = Y pi.");
-  def_abi<&RobotModel::regressor_std>(c, "regressor_std", "q[n], qd[n], sigma[n], sigmad[n] -> Y[n,N]",
-      "Slotine-Li regressor in the standard parameters theta: Y_std theta = Y pi.");
-  def_abi<&RobotModel::inverse_dynamics>(c, "inverse_dynamics", "q[n], qd[n], qdd[n], pi[p] -> tau[n]",
-      "Inverse dynamics tau = Y(q, qd, qd, qdd) pi by recursive Newton-Euler.");
-  def_abi<&RobotModel::regressor_times>(c, "regressor_times", "q[n], qd[n], sigma[n], sigmad[n], pi[p] -> tau[n]",
-      "tau = Y(q, qd, sigma, sigmad) pi without forming Y (the control law, eq. (33)).");
-  def_abi<&RobotModel::regressor_transpose_times>(c, "regressor_transpose_times",
-      "q[n], qd[n], sigma[n], sigmad[n], v[n] -> w[p]",
-      "w = Y(q, qd, sigma, sigmad)^T v without forming Y (the adaptation law, eq. (36)).");
-  def_abi<&RobotModel::base_parameters>(c, "base_parameters", "theta[N] -> pi[p]",
-      "Base parameters pi = P theta of standard parameters theta.");
-  def_abi<&RobotModel::mass_matrix>(c, "mass_matrix", "q[n], pi[p] -> B[n,n]", "Mass matrix B(q).");
-  def_abi<&RobotModel::coriolis_matrix>(c, "coriolis_matrix", "q[n], qd[n], pi[p] -> C[n,n]",
-      "Coriolis matrix C(q, qd) from the Christoffel symbols (Bdot - 2C is skew-symmetric).");
-  def_abi<&RobotModel::gravity>(c, "gravity", "q[n], pi[p] -> g[n]", "Gravity torques g(q).");
-  def_abi<&RobotModel::position>(c, "position", "q[n] -> x[3]", "Position of the origin of the last frame in frame 0.");
-  def_abi<&RobotModel::jacobian>(c, "jacobian", "q[n] -> J[3,n]", "Position Jacobian J(q) = dx/dq.");
-  def_abi<&RobotModel::jacobian_dot_times>(c, "jacobian_dot_times", "q[n], qd[n], v[n] -> Jdv[3]",
-      "Jdot(q, qd) v.");
-  def_abi<&RobotModel::geometric_jacobian>(c, "geometric_jacobian", "q[n] -> J[6,n]",
-      "Geometric Jacobian: rows 0-2 linear velocity of the last frame's origin, rows 3-5 angular velocity.");
-  def_abi<&RobotModel::nominal_standard_parameters>(c, "nominal_standard_parameters", " -> theta[N]",
-      "The standard parameters theta given in the robot file (0 where it gives none).");
-  // Only for arms with a square task Jacobian (n = 3: position, n = 6: position and orientation);
-  // elsewhere they raise dynreg.Error (Robot.has_task_functions).
-  def_abi<&RobotModel::task_regressor>(c, "task_regressor", "q[n], qd[n], r[n], rd[n], min_abs_det>0 -> Yx[n,p]",
-      "Task-space regressor Y_x = J^-T Y(q, qd, sigma, sigmad) with sigma = J^-1 r and\n"
-      "sigmad = J^-1 (rd - Jdot sigma), so that B_x rd + C_x r + g_x = Y_x pi (paper eqs. (4)-(6)).\n"
-      "m = n task coordinates: the last frame's origin (n = 3), or that origin and the last link's\n"
-      "orientation with the geometric Jacobian (n = 6, r and rd linear then angular).\n"
-      "status 0, or 1 where |det J(q)| < min_abs_det (> 0): that row of Yx is then NaN (or, with out=,\n"
-      "untouched).");
-  def_abi<&RobotModel::task_velocity>(c, "task_velocity", "q[n], r[n], min_abs_det>0 -> sigma[n]",
-      "Joint velocity sigma = J(q)^-1 r of a task velocity r (the Jacobian of task_regressor).\n"
-      "status 0, or 1 where |det J(q)| < min_abs_det (> 0): that row of sigma is then NaN (or, with out=,\n"
-      "untouched).");
+#include "abi_bindings.inc"
 }
 
 // W = [Y(row 0); Y(row 1); ...] (B*n, p): the batch of method `of`'s matrices stacked for least squares.

@@ -4,12 +4,10 @@
 # The robot table: every robot of DYNREG_ROBOTS, picked by name in the configuration.
 set(DYNREG_REGISTRY_INCLUDES "")
 set(DYNREG_REGISTRY_ENTRIES "")
-set(DYNREG_REGISTRY_NAMES "")
 set(_registry_libs "")
 foreach(robot IN LISTS DYNREG_ROBOTS)
   string(APPEND DYNREG_REGISTRY_INCLUDES "#include \"${robot}/${robot}.h\"\n")
   string(APPEND DYNREG_REGISTRY_ENTRIES "DYNREG_ROBOT_MODEL(${robot}), ")
-  string(APPEND DYNREG_REGISTRY_NAMES "{\"${robot}\", ${robot}_standard_parameter_names, ${robot}_NUM_STD_PARAMS}, ")
   list(APPEND _registry_libs dynreg_${robot})
 endforeach()
 configure_file(robot_registry.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/robot_registry.cpp @ONLY)

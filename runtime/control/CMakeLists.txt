@@ -20,9 +20,9 @@ add_library(dynreg_runtime STATIC
   signal_monitor.cpp
   closed_loop.cpp)
 add_library(dynreg::runtime ALIAS dynreg_runtime)
-# Headers are included as "control/<name>.hpp" and "robot_model.hpp" (runtime/).
+# Headers are included as "control/<name>.hpp" (runtime/) and "robot_model.hpp" (common/abi/).
 target_include_directories(dynreg_runtime PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
-target_link_libraries(dynreg_runtime PUBLIC Eigen3::Eigen fmt::fmt PRIVATE dynreg_eigen_decompositions)
+target_link_libraries(dynreg_runtime PUBLIC dynreg_abi Eigen3::Eigen fmt::fmt PRIVATE dynreg_eigen_decompositions)
 target_compile_options(dynreg_runtime PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 
 # The case study of section 6 (library + dynreg-casestudy executable) lives in runtime/casestudy.

@@ -12,7 +12,8 @@ foreach(robot IN LISTS DYNREG_ROBOTS)
 endforeach()
 target_link_libraries(dynreg-python-reference PRIVATE ${_python_robot_libs} dynreg_oracle Eigen3::Eigen)
 target_include_directories(dynreg-python-reference PRIVATE ${PROJECT_SOURCE_DIR}/generated
-                           ${PROJECT_SOURCE_DIR}/tests/robots ${PROJECT_SOURCE_DIR}/runtime)
+                           ${PROJECT_SOURCE_DIR}/tests/robots)
+target_link_libraries(dynreg-python-reference PRIVATE dynreg_abi)
 
 # XDG_CACHE_HOME of the tests: the loader's default cache is then <xdg>/dynreg.
 set(_python_xdg ${CMAKE_CURRENT_BINARY_DIR}/xdg)

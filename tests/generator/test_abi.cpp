@@ -1,0 +1,86 @@
+// The C ABI is declared once (generator/abi_table.cpp): everything else that names a generated
+// function is printed from that table, and these tests hold each printed copy to it.
+#include <catch2/catch.hpp>
+
+#include "abi_table.hpp"
+#include "emit_abi.hpp"
+#include "robot_model.hpp"
+
+#include "puma560/puma560.h"
+#include "smart3/smart3.h"
+
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+using namespace dynreg::gen;
+
+namespace {
+
+std::string read(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+int size_of(abi::Dim d, const dynreg::RobotModel& m) {
+  switch (d) {
+    case abi::Dim::one: return 1;
+    case abi::Dim::n: case abi::Dim::m: return m.dof;
+    case abi::Dim::p: return m.num_base;
+    case abi::Dim::N: return m.num_std;
+    case abi::Dim::three: return 3;
+    case abi::Dim::six: return 6;
+  }
+  return -1;
+}
+
+}  // namespace
+
+TEST_CASE("common/abi/dynreg_robot_model.h is what the ABI table prints", "[generator][abi][staleness]") {
+  INFO("stale: regenerate with `dynreg abi --c-header -o common/abi/dynreg_robot_model.h`");
+  CHECK(read(DYNREG_SOURCE_DIR "/common/abi/dynreg_robot_model.h") == robot_model_header());
+}
+
+TEST_CASE("README's C ABI block is what the ABI table prints", "[generator][abi]") {
+  const std::string readme = read(DYNREG_SOURCE_DIR "/README.md");
+  INFO("README.md is stale: put the output of `dynreg abi --readme` in place of its C ABI block");
+  CHECK(readme.find(readme_abi_block()) != std::string::npos);
+}
+
+TEST_CASE("the robot's function table has every ABI function, in table order, with its shapes", "[generator][abi]") {
+  for (const dynreg::RobotModel& M : {DYNREG_ROBOT_MODEL(smart3), DYNREG_ROBOT_MODEL(puma560)}) {
+    INFO(M.name);
+    CHECK(std::strcmp(M.abi, DYNREG_ABI_FINGERPRINT) == 0);
+    const auto& table = abi::abi_table();
+    REQUIRE(M.num_functions == static_cast<int>(table.size()));
+    for (int k = 0; k < M.num_functions; ++k) {
+      const dynreg_abi_function& f = M.functions[k];
+      const abi::Function& e = table[static_cast<size_t>(k)];
+      INFO(e.name);
+      CHECK(std::string(f.name) == e.name);
+      CHECK(f.absent == nullptr);  // n = 3 and n = 6: every function, the task ones too
+      CHECK(f.returns_status == (e.status ? 1 : 0));
+      REQUIRE(f.num_arguments == static_cast<int>(e.args.size()));
+      for (int a = 0; a < f.num_arguments; ++a) {
+        const abi::Arg& x = e.args[static_cast<size_t>(a)];
+        CHECK(std::string(f.arguments[a].name) == x.name);
+        CHECK(f.arguments[a].output == (x.kind == abi::Arg::out ? 1 : 0));
+        CHECK(f.arguments[a].rows == (x.kind == abi::Arg::scalar ? 0 : size_of(x.rows, M)));
+        CHECK(f.arguments[a].cols == (x.kind == abi::Arg::scalar ? 0 : size_of(x.cols, M)));
+      }
+    }
+  }
+  // The pointers are the robot's own symbols, and its sizes and names its header's.
+  const dynreg::RobotModel s = DYNREG_ROBOT_MODEL(smart3);
+  CHECK(s.regressor == &smart3_regressor);
+  CHECK(s.inverse_dynamics == &smart3_inverse_dynamics);
+  CHECK(s.task_velocity == &smart3_task_velocity);
+  CHECK(s.dof == smart3_DOF);
+  CHECK(s.num_base == smart3_NUM_BASE_PARAMS);
+  CHECK(s.num_std == smart3_NUM_STD_PARAMS);
+  CHECK(s.base_parameter_names == smart3_base_parameter_names);
+  CHECK(s.standard_parameter_names == smart3_standard_parameter_names);
+}
