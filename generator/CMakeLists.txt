@@ -1,27 +1,23 @@
-# The generator, in pipeline order: parse -> model -> derive -> reduce -> optimize -> emit ->
-# write, then the `dynreg` CLI.
+# The generator, one folder per pipeline stage, in pipeline order:
+#   parse -> model -> derive -> reduce -> abi -> optimize -> emit (and write);
+# pipeline.cpp runs them all. The `dynreg` command line lives in cli/. A stage includes only the
+# stages before it and the two declarations every stage may read: abi_table/ (the C ABI, declared
+# once) and program/ (the straight-line program type).
+set(_stages abi_table program parse model derive reduce abi optimize emit)
 add_library(dynreg_generator STATIC
-  input_error.cpp expression.cpp exact_frames.cpp physical_checks.cpp
-  parse.cpp parse_yaml.cpp parse_urdf.cpp
-  model.cpp
-  program.cpp
-  derive_motion.cpp derive_kinematics.cpp derive_regressor.cpp derive_rnea.cpp derive_crba.cpp derive_task.cpp derive.cpp
-  reduce_modular.cpp reduce.cpp reduce_programs.cpp
-  abi_table.cpp abi.cpp
-  optimize.cpp
-  emit_abi.cpp emit.cpp
-  write.cpp
-  robot_file_writer.cpp
+  abi_table/abi_table.cpp program/program.cpp
+  parse/input_error.cpp parse/expression.cpp parse/exact_frames.cpp parse/physical_checks.cpp
+  parse/parse.cpp parse/parse_yaml.cpp parse/parse_urdf.cpp parse/robot_file_writer.cpp
+  model/model.cpp
+  derive/derive_motion.cpp derive/derive_kinematics.cpp derive/derive_regressor.cpp derive/derive_rnea.cpp
+  derive/derive_crba.cpp derive/derive_task.cpp derive/derive.cpp
+  reduce/reduce_modular.cpp reduce/reduce.cpp reduce/reduce_programs.cpp
+  abi/abi.cpp
+  optimize/optimize.cpp
+  emit/emit_abi.cpp emit/emit.cpp emit/write.cpp
   pipeline.cpp)
-target_include_directories(dynreg_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+list(TRANSFORM _stages PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+target_include_directories(dynreg_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${_stages})
 pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
 target_link_libraries(dynreg_generator PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt PRIVATE tinyxml2::tinyxml2 PkgConfig::NETTLE)
 target_compile_definitions(dynreg_generator PUBLIC DYNREG_VERSION="${PROJECT_VERSION}")
-
-# The robot-file side of identification, shared by the CLI and the Python package.
-add_library(dynreg_identify_files STATIC identify_files.cpp)
-target_include_directories(dynreg_identify_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dynreg_identify_files PUBLIC dynreg_generator dynreg_loader dynreg_identify)
-
-add_executable(dynreg main.cpp identify_cli.cpp)
-target_link_libraries(dynreg PRIVATE dynreg_generator dynreg_loader dynreg_identify dynreg_identify_files)

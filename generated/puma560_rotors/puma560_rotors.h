@@ -183,7 +183,7 @@ int puma560_rotors_task_velocity(const double q[6], const double r[6], double mi
 
 #ifndef DYNREG_ROBOT_MODEL_DEFINED
 #define DYNREG_ROBOT_MODEL_DEFINED
-/* The struct of every generated robot, printed from dynreg's ABI table (generator/abi_table.cpp). */
+/* The struct of every generated robot, printed from dynreg's ABI table (generator/abi_table/abi_table.cpp). */
 #define DYNREG_ABI_FINGERPRINT "8ed4f5e9141fea0f"
 
 /* An argument of a generated function: rows x cols doubles, row-major (cols = 1: a vector);

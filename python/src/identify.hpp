@@ -1,6 +1,6 @@
 #pragma once
 // dynreg.excite, dynreg.simulate, dynreg.identify: the `dynreg excite|simulate|identify` commands
-// (generator/identify_files.hpp, identify/) on NumPy arrays, with the same defaults, the same
+// (cli/identify_files.hpp, identify/) on NumPy arrays, with the same defaults, the same
 // computations and, when asked for, the same files.
 #include <pybind11/pybind11.h>
 

@@ -156,7 +156,7 @@ void def_abi(py::class_<Robot>& c, const char* name, const char* signature, cons
   define<Member>(c, name, sig, docstring(name, *sig, doc, result), std::make_index_sequence<K>{});
 }
 
-// The C ABI: one method per function of the ABI table (generator/abi_table.cpp), printed at build
+// The C ABI: one method per function of the ABI table (generator/abi_table/abi_table.cpp), printed at build
 // time by `dynreg abi --python-bindings` (def_abi checks each line against RobotModel's pointer).
 void bind_abi(py::class_<Robot>& c) {
 #include "abi_bindings.inc"

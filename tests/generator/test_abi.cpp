@@ -1,4 +1,4 @@
-// The C ABI is declared once (generator/abi_table.cpp): everything else that names a generated
+// The C ABI is declared once (generator/abi_table/abi_table.cpp): everything else that names a generated
 // function is printed from that table, and these tests hold each printed copy to it.
 #include <catch2/catch.hpp>
 

@@ -1,0 +1,12 @@
+# The front ends over the generator, the loader and identification:
+#   dynreg_identify_files  the robot-file side of identification (excite / simulate / identify),
+#                          shared by the CLI and the Python package;
+#   dynreg                 the command line: generate | info | convert | abi | excite | simulate | identify.
+add_library(dynreg_identify_files STATIC identify_files.cpp)
+target_include_directories(dynreg_identify_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dynreg_identify_files PUBLIC dynreg_generator dynreg_loader dynreg_identify)
+
+add_executable(dynreg main.cpp identify_cli.cpp)
+target_link_libraries(dynreg PRIVATE dynreg_generator dynreg_loader dynreg_identify dynreg_identify_files)
+# Built as <build>/generator/dynreg, where README, bench/ and users' scripts have always run it.
+set_target_properties(dynreg PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/generator)
