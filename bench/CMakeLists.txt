@@ -24,7 +24,16 @@ endif()
 # then cannot merge the repeated sin/cos calls of the naive print (which it does for the plain
 # naive variant, see docs/performance.md), so this variant shows what not sharing the
 # trigonometric functions costs when the compiler does not step in.
-set(DYNREG_BENCH_NAIVE_ROBOTS smart3 puma560)
+#
+# The Puma 560's two naive files take GCC minutes each at -O3 (one expanded regressor of 216
+# entries; at -j2 they were the last 4 minutes and more of a fresh build), so they are built only
+# with -DDYNREG_BENCH_PUMA560_NAIVE=ON, which bench/run.sh sets; the default build and its ctest
+# smoke run build and check the SMART-3's naive variants, through the same targets.
+option(DYNREG_BENCH_PUMA560_NAIVE "bench/: also build the Puma 560's naive variants (minutes of compile)" OFF)
+set(DYNREG_BENCH_NAIVE_ROBOTS smart3)
+if(DYNREG_BENCH_PUMA560_NAIVE)
+  list(APPEND DYNREG_BENCH_NAIVE_ROBOTS puma560)
+endif()
 foreach(suffix _naive _naive_calls)
   set(naive_sources "")
   foreach(robot IN LISTS DYNREG_BENCH_NAIVE_ROBOTS)
@@ -61,7 +70,8 @@ string(TOUPPER "${CMAKE_BUILD_TYPE}" bench_build_type)
 target_compile_definitions(dynreg_bench PRIVATE
   DYNREG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   DYNREG_BENCH_ROBOTS="${bench_robot_list}"
-  DYNREG_BENCH_FLAGS="${CMAKE_BUILD_TYPE}: ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${bench_build_type}}")
+  DYNREG_BENCH_FLAGS="${CMAKE_BUILD_TYPE}: ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${bench_build_type}}"
+  $<$<BOOL:${DYNREG_BENCH_PUMA560_NAIVE}>:DYNREG_BENCH_PUMA560_NAIVE>)
 
 # Smoke test: every variant agrees with the generated code (the start-up checks) and one
 # benchmark runs. The measurements themselves are bench/run.sh's job, not CI's.

@@ -53,8 +53,10 @@
 #include "paper/smart3_paper.hpp"
 #include "pipeline.hpp"
 #include "puma560/puma560.h"
+#ifdef DYNREG_BENCH_PUMA560_NAIVE  // bench/CMakeLists.txt: only where asked for (minutes to compile)
 #include "puma560_naive/puma560_naive.h"
 #include "puma560_naive_calls/puma560_naive_calls.h"
+#endif
 #include "smart3/smart3.h"
 #include "smart3_naive/smart3_naive.h"
 #include "smart3_naive_calls/smart3_naive_calls.h"
@@ -325,10 +327,12 @@ void setup_and_check(Robots& R, bool with_ginac) {
   }, [](const State& s, double* Y) { smart3_regressor_std(s.q, s.qd, s.qd, s.qdd, Y); }, s3_std, R.s3, kStates);
   // Puma 560 inverse dynamics.
   const Fn gen_pu_id = [](const State& s, double* Y) { puma560_regressor_id(s.q, s.qd, s.qdd, Y); };
+#ifdef DYNREG_BENCH_PUMA560_NAIVE
   check_same("puma560 id naive", [](const State& s, double* Y) { puma560_naive_regressor_id(s.q, s.qd, s.qdd, Y); },
              gen_pu_id, 216, R.pu, kStates);
   check_same("puma560 id naive_calls", [](const State& s, double* Y) { puma560_naive_calls_regressor_id(s.q, s.qd, s.qdd, Y); },
              gen_pu_id, 216, R.pu, 16);
+#endif
   check_same("puma560 id numeric_rnea (standard params)", [pug](const State& s, double* Y) {
     rnea_regressor_std(*pug, s.q, s.qd, s.qdd, Y);
   }, [](const State& s, double* Y) { puma560_regressor_std(s.q, s.qd, s.qd, s.qdd, Y); }, pu_std, R.pu, kStates);
@@ -406,9 +410,11 @@ void register_regressor_benchmarks(Robots& R, bool with_ginac) {
 
   // Puma 560, inverse-dynamics form, 6 x 36 (standard: 6 x 60).
   reg_direct("puma560_id/generated", pu, 216, [](const State& s, double* Y) { puma560_regressor_id(s.q, s.qd, s.qdd, Y); });
+#ifdef DYNREG_BENCH_PUMA560_NAIVE
   reg_direct("puma560_id/naive", pu, 216, [](const State& s, double* Y) { puma560_naive_regressor_id(s.q, s.qd, s.qdd, Y); });
   reg_direct("puma560_id/naive_calls", pu, 216,
              [](const State& s, double* Y) { puma560_naive_calls_regressor_id(s.q, s.qd, s.qdd, Y); });
+#endif
   if (with_ginac) reg_fn("puma560_id/ginac", pu, 216, GinacRegressor(R.pu_sym, "regressor_id"), benchmark::kMillisecond);
   reg_direct("puma560_id/generated_std", pu, puma560_DOF * puma560_NUM_STD_PARAMS,
              [](const State& s, double* Y) { puma560_regressor_std(s.q, s.qd, s.qd, s.qdd, Y); });
@@ -423,11 +429,13 @@ void register_regressor_benchmarks(Robots& R, bool with_ginac) {
     puma560_regressor_id(s.q, s.qd, s.qdd, Y);
     matvec(Y, pp, 6, 36, tau);
   });
+#ifdef DYNREG_BENCH_PUMA560_NAIVE
   reg_direct("puma560_tau/naive", pu, 6, [pp](const State& s, double* tau) {
     double Y[216];
     puma560_naive_regressor_id(s.q, s.qd, s.qdd, Y);
     matvec(Y, pp, 6, 36, tau);
   });
+#endif
   reg_direct("puma560_tau/numeric_rnea", pu, 6,
              [pug, pt](const State& s, double* tau) { rnea_tau(*pug, s.q, s.qd, s.qdd, pt, tau); });
   {

@@ -46,7 +46,7 @@ read -r -a FLAGS <<< "$user_flags"
 FLAGS+=(-std=c++17 -DNDEBUG)
 work="$out/work"
 mkdir -p "$work/obj" "$work/bin" "$work/naive"
-INC=(-I"$repo/generated" -I"$repo/runtime" -I"$repo/bench" -I"$work/naive" -I/usr/include/eigen3)
+INC=(-I"$repo/generated" -I"$repo/runtime" -I"$repo/common/abi" -I"$repo/bench" -I"$work/naive" -I/usr/include/eigen3)
 
 # Inputs from the robot files: naive code and the numeric geometry.
 for r in smart3 puma560; do

@@ -39,7 +39,7 @@ if [ "$callgrind" = 1 ] && ! command -v valgrind >/dev/null; then
   callgrind=0
 fi
 
-cmake -S "$repo" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake -S "$repo" -B "$build" -DCMAKE_BUILD_TYPE=Release -DDYNREG_BENCH_PUMA560_NAIVE=ON >/dev/null
 cmake --build "$build" -j2 --target dynreg dynreg_bench
 [ -x "$build/bench/dynreg_bench" ] || { echo "run.sh: bench/ was not built (Google Benchmark or KDL missing?)" >&2; exit 1; }
 
