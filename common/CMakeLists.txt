@@ -1,4 +1,6 @@
 # common/: what several rooms of dynreg use and none of them owns.
+#   dynreg_process               running another program without a shell, its output in a log
+#                                (the loader's compiler, identify's gnuplot).
 #   dynreg_eigen_decompositions  the dynamic-size Eigen decompositions, compiled once
 #                                (eigen_decompositions.hpp says why); no GiNaC, no robot.
 add_library(dynreg_eigen_decompositions STATIC eigen_decompositions.cpp)
@@ -15,3 +17,7 @@ add_library(dynreg_abi INTERFACE)
 add_library(dynreg::abi ALIAS dynreg_abi)
 target_include_directories(dynreg_abi INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/abi>
                                                 $<INSTALL_INTERFACE:include/dynreg/runtime>)
+
+add_library(dynreg_process STATIC process.cpp)
+target_include_directories(dynreg_process PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+set_target_properties(dynreg_process PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,9 +1,8 @@
 #include "report.hpp"
 
-#include <fcntl.h>
-#include <spawn.h>
+#include "process.hpp"
+
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -11,8 +10,6 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
-
-extern char** environ;
 
 namespace dynreg::ident {
 
@@ -59,28 +56,10 @@ std::string int_array(const std::vector<int>& v) {
 }
 
 void run(const std::vector<std::string>& args, const std::string& log) {
-  std::vector<std::string> a = args;
-  std::vector<char*> argv;
-  for (auto& s : a) argv.push_back(s.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, a[0].c_str(), &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) {
-    std::remove(log.c_str());  // the spawn may have opened it before failing to exec
-    throw std::runtime_error("cannot run '" + a[0] + "' (is gnuplot installed?)");
-  }
-  int status = 0;
-  const bool ok = ::waitpid(pid, &status, 0) >= 0 && WIFEXITED(status) && WEXITSTATUS(status) == 0;
-  std::ifstream in(log);
-  std::stringstream ss;
-  ss << in.rdbuf();
+  const process::Outcome r = process::run(args, log);
+  if (r.start_error != 0) throw std::runtime_error("cannot run '" + args[0] + "' (is gnuplot installed?)");
   std::remove(log.c_str());
-  if (!ok) throw std::runtime_error("'" + a[0] + "' failed:\n" + ss.str());
+  if (!r.succeeded) throw std::runtime_error("'" + args[0] + "' failed:\n" + r.output);
 }
 
 }  // namespace

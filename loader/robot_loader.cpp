@@ -1,11 +1,9 @@
 #include "robot_loader.hpp"
 
 #include "pipeline.hpp"
+#include "process.hpp"
 
 #include <dlfcn.h>
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -16,8 +14,6 @@
 #include <fstream>
 #include <random>
 #include <sstream>
-
-extern char** environ;
 
 namespace fs = std::filesystem;
 
@@ -31,13 +27,6 @@ std::string shim_source(const std::string& robot) {
   return "// dynreg loader shim: the function table of the robot in this library.\n#include \"" + robot +
          ".h\"\nextern \"C\" const struct dynreg_robot_model* dynreg_loader_robot_model(void) { return " + robot +
          "_robot_model(); }\n";
-}
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 // A name no other process or thread uses, for the temporary build folder.
@@ -54,22 +43,10 @@ void compile(const std::string& compiler, const fs::path& src, const fs::path& o
   for (const auto& e : fs::directory_iterator(src))
     if (e.path().extension() == ".cpp") args.push_back(e.path().string());
   args.insert(args.end(), {"-o", out.string()});
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  pid_t pid = 0;
-  int rc = posix_spawnp(&pid, compiler.c_str(), &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) throw LoadError("cannot run the C++ compiler '" + compiler + "': " + std::strerror(rc));
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) throw LoadError("waiting for the C++ compiler failed: " + std::string(std::strerror(errno)));
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::string msg = read_text(log);
+  const process::Outcome r = process::run(args, log.string());
+  if (r.start_error != 0) throw LoadError("cannot run the C++ compiler '" + compiler + "': " + std::strerror(r.start_error));
+  if (!r.succeeded) {
+    std::string msg = r.output;
     if (msg.size() > 2000) msg = msg.substr(0, 2000) + "...";
     throw LoadError("the C++ compiler '" + compiler + "' failed on the generated code of " + src.string() + ":\n" + msg);
   }
