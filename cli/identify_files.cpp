@@ -3,6 +3,7 @@
 #include "model.hpp"
 #include "parse.hpp"
 #include "robot_file_writer.hpp"
+#include "standard_parameters.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -141,14 +142,14 @@ std::string result_json(const std::string& robot_file, const loader::LoadedRobot
 std::string identified_robot_file(const std::string& robot_file, const std::string& robot_text, const gen::RobotDescription& d,
                                   const ident::ParameterRoles& roles, const Eigen::VectorXd& theta,
                                   const std::string& data_file) {
-  if (theta.size() < 10 * static_cast<Eigen::Index>(d.joints.size()))
+  if (theta.size() < theta_layout::inertial_count(static_cast<int>(d.joints.size())))
     throw std::logic_error("identified_robot_file: theta of " + std::to_string(theta.size()) + " for " +
                            std::to_string(d.joints.size()) + " joints");
   YAML::Node root = YAML::Load(gen::is_urdf_file(robot_file) ? gen::robot_file_text(d, "dynreg identify") : robot_text);
   const auto offsets = reference_offsets(d);
   for (size_t i = 0; i < d.joints.size(); ++i) {
     YAML::Node j = root["joints"][i];
-    const ident::LinkInertial li = ident::link_inertial(theta.data() + 10 * i, offsets[i]);
+    const ident::LinkInertial li = ident::link_inertial(theta.data() + theta_layout::link_offset(static_cast<int>(i)), offsets[i]);
     YAML::Node in(YAML::NodeType::Map);
     in["mass"] = number_text(li.mass);
     // The centre of mass as the convention spells it: `com` for DH, `origin: {xyz}` (axes those of
@@ -164,7 +165,7 @@ std::string identified_robot_file(const std::string& robot_file, const std::stri
     in.SetStyle(YAML::EmitterStyle::Flow);
     j["inertial"] = in;
   }
-  for (Eigen::Index k = 10 * roles.links; k < theta.size(); ++k) {
+  for (Eigen::Index k = theta_layout::inertial_count(roles.links); k < theta.size(); ++k) {
     const size_t kk = static_cast<size_t>(k);
     if (roles.rotor_joint[kk] >= 0) root["joints"][roles.rotor_joint[kk]]["rotor"]["inertia"] = number_text(theta[k]);
     if (roles.viscous_joint[kk] >= 0) root["joints"][roles.viscous_joint[kk]]["friction"]["viscous"] = number_text(theta[k]);

@@ -19,5 +19,5 @@ add_library(dynreg_generator STATIC
 list(TRANSFORM _stages PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 target_include_directories(dynreg_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${_stages})
 pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
-target_link_libraries(dynreg_generator PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt PRIVATE tinyxml2::tinyxml2 PkgConfig::NETTLE)
+target_link_libraries(dynreg_generator PUBLIC dynreg_abi PkgConfig::GINAC yaml-cpp fmt::fmt PRIVATE tinyxml2::tinyxml2 PkgConfig::NETTLE)
 target_compile_definitions(dynreg_generator PUBLIC DYNREG_VERSION="${PROJECT_VERSION}")

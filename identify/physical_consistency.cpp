@@ -1,4 +1,5 @@
 #include "physical_consistency.hpp"
+#include "standard_parameters.hpp"
 #include "eigen_decompositions.hpp"  // the decompositions, compiled once
 
 #include <cmath>
@@ -27,7 +28,7 @@ void link_from_pseudo_inertia(const Eigen::Matrix4d& J, double* t) {
 Eigen::VectorXd pseudo_inertia_min_eigenvalues(const Eigen::VectorXd& theta, int links) {
   Eigen::VectorXd e(links);
   for (int i = 0; i < links; ++i)
-    e[i] = Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d>(pseudo_inertia(theta.data() + 10 * i)).eigenvalues()[0];
+    e[i] = Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d>(pseudo_inertia(theta.data() + theta_layout::link_offset(i))).eigenvalues()[0];
   return e;
 }
 

@@ -22,26 +22,10 @@ Eigen::VectorXd inverse_dynamics(const RobotModel& r, const JointSample& s, cons
 }
 
 Eigen::MatrixXd base_map(const RobotModel& r) {
-  Eigen::MatrixXd P(r.num_base, r.num_std);
-  Eigen::VectorXd e = Eigen::VectorXd::Zero(r.num_std), col(r.num_base);
-  for (int k = 0; k < r.num_std; ++k) {
-    e[k] = 1;
-    r.base_parameters(e.data(), col.data());
-    P.col(k) = col;
-    e[k] = 0;
-  }
+  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(r.num_base, r.num_std);
+  for (int e = 0; e < r.num_base_map_entries; ++e) P(r.base_map[e].row, r.base_map[e].col) = r.base_map[e].value;
   return P;
 }
-
-namespace {
-// "fc12" with prefix "fc" -> 11 (0-based joint), else -1.
-int joint_of(const std::string& name, const std::string& prefix) {
-  if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) return -1;
-  for (size_t i = prefix.size(); i < name.size(); ++i)
-    if (name[i] < '0' || name[i] > '9') return -1;
-  return std::stoi(name.substr(prefix.size())) - 1;
-}
-}  // namespace
 
 ParameterRoles parameter_roles(const RobotModel& r, const std::vector<std::string>& names) {
   if (static_cast<int>(names.size()) != r.num_std) throw std::invalid_argument("standard parameter names do not match the robot");
@@ -50,11 +34,11 @@ ParameterRoles parameter_roles(const RobotModel& r, const std::vector<std::strin
   const size_t N = names.size();
   roles.rotor_joint.assign(N, -1), roles.viscous_joint.assign(N, -1), roles.coulomb_joint.assign(N, -1);
   roles.coulomb_modelled.assign(r.dof, false);
-  for (size_t k = 10 * static_cast<size_t>(r.dof); k < N; ++k) {
-    roles.rotor_joint[k] = joint_of(names[k], "Im");
-    roles.viscous_joint[k] = joint_of(names[k], "fv");
-    roles.coulomb_joint[k] = joint_of(names[k], "fc");
-    if (roles.coulomb_joint[k] >= 0) roles.coulomb_modelled[roles.coulomb_joint[k]] = true;
+  for (size_t k = 0; k < N; ++k) {
+    const dynreg_standard_parameter& t = r.standard_parameter_layout[k];
+    if (t.kind == DYNREG_THETA_ROTOR) roles.rotor_joint[k] = t.index;
+    if (t.kind == DYNREG_THETA_VISCOUS) roles.viscous_joint[k] = t.index;
+    if (t.kind == DYNREG_THETA_COULOMB) roles.coulomb_joint[k] = t.index, roles.coulomb_modelled[t.index] = true;
   }
   const Eigen::MatrixXd P = base_map(r);
   roles.base_coulomb_joint.assign(r.num_base, -1);

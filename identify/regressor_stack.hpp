@@ -1,12 +1,12 @@
 #pragma once
 // The robot's regressors over a whole trajectory, and what each parameter is, read from the
-// generated C ABI only (runtime/robot_model.hpp):
+// generated C ABI only (common/abi/robot_model.hpp):
 //
 //   W = [Y(q(t_1), qd(t_1), qdd(t_1)); ...; Y(q(t_S), ...)]   (S n x p, row s n + j = joint j at t_s)
-//   P (p x N): pi = P theta, column k = base_parameters(e_k) (the map is linear)
+//   P (p x N): pi = P theta, the robot's generated base_map
 //
-// Standard-parameter roles come from the names (m1..Izz1 per link, Im<j>, fv<j>, fc<j>: the
-// order contract of README "Standard parameter order").
+// What each standard parameter is (link inertial, rotor, friction) is the robot's generated
+// standard_parameter_layout, not read back from the names.
 #include "fourier.hpp"
 #include "robot_model.hpp"
 
@@ -25,7 +25,7 @@ Eigen::VectorXd inverse_dynamics(const RobotModel& robot, const JointSample& s, 
 Eigen::MatrixXd base_map(const RobotModel& robot);
 
 struct ParameterRoles {
-  int links = 0;                     // 10 standard parameters each, first in theta
+  int links = 0;                     // theta_layout::per_link standard parameters each, first in theta
   std::vector<int> rotor_joint;      // theta index -> joint (0-based) of Im<j>, -1 otherwise
   std::vector<int> viscous_joint;    // theta index -> joint of fv<j>, -1 otherwise
   std::vector<int> coulomb_joint;    // theta index -> joint of fc<j>, -1 otherwise
@@ -33,6 +33,8 @@ struct ParameterRoles {
   std::vector<bool> base_is_friction;   // base index: pi_b is a friction coefficient only
   std::vector<bool> coulomb_modelled;   // per joint
 };
+// `standard_names`: the robot's names, checked against its sizes (a caller's list of another
+// robot is a mistake).
 ParameterRoles parameter_roles(const RobotModel& robot, const std::vector<std::string>& standard_names);
 
 }  // namespace dynreg::ident

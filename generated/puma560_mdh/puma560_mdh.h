@@ -164,7 +164,7 @@ int puma560_mdh_task_velocity(const double q[6], const double r[6], double min_a
 #ifndef DYNREG_ROBOT_MODEL_DEFINED
 #define DYNREG_ROBOT_MODEL_DEFINED
 /* The struct of every generated robot, printed from dynreg's ABI table (generator/abi_table/abi_table.cpp). */
-#define DYNREG_ABI_FINGERPRINT "8ed4f5e9141fea0f"
+#define DYNREG_ABI_FINGERPRINT "2850e4ba268aa24b"
 
 /* An argument of a generated function: rows x cols doubles, row-major (cols = 1: a vector);
    rows = 0: a scalar. `output`: 1 for the array the function writes (the last one). */
@@ -185,6 +185,29 @@ struct dynreg_abi_function {
   const struct dynreg_abi_argument* arguments;
 };
 
+/* What a standard parameter theta_k is (0-based indices): of link `index` the inertial
+   parameter `component` (0..9: m, mx, my, mz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz; theta_k with
+   k = 10 index + component), the rotor inertia I_m of joint `index`, or its viscous or
+   Coulomb friction coefficient (component 0). */
+enum dynreg_standard_parameter_kind {
+  DYNREG_THETA_LINK = 0,
+  DYNREG_THETA_ROTOR = 1,
+  DYNREG_THETA_VISCOUS = 2,
+  DYNREG_THETA_COULOMB = 3
+};
+struct dynreg_standard_parameter {
+  int kind;
+  int index;
+  int component;
+};
+
+/* A nonzero entry of P (pi = P theta): pi[row] has `value` times theta[col]. */
+struct dynreg_base_map_entry {
+  int row;
+  int col;
+  double value;
+};
+
 /* A generated robot as one table, <robot>_robot_model(): every array is row-major; n = dof,
    p = number of base parameters pi, N = number of standard parameters theta, m = n task
    coordinates. */
@@ -196,6 +219,9 @@ struct dynreg_robot_model {
   int num_std;  /* N */
   const char* const* base_parameter_names;     /* p */
   const char* const* standard_parameter_names; /* N */
+  const struct dynreg_standard_parameter* standard_parameter_layout; /* N */
+  int num_base_map_entries;
+  const struct dynreg_base_map_entry* base_map; /* the nonzeros of P, row by row: pi = P theta */
   int num_functions;
   const struct dynreg_abi_function* functions; /* in the order of the pointers below */
   /* Y(q, qd, sigma, sigmad) (n x p), Slotine-Li form with C from Christoffel symbols: q[n],

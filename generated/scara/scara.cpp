@@ -1076,8 +1076,25 @@ const dynreg_abi_function abi_functions[] = {
     {"task_regressor", "n = 4: the task Jacobian is square only for n = 3 (position task, m = 3) or n = 6 (position and orientation, m = 6)", 1, 0, nullptr},
     {"task_velocity", "n = 4: the task Jacobian is square only for n = 3 (position task, m = 3) or n = 6 (position and orientation, m = 6)", 1, 0, nullptr},
 };
+const dynreg_standard_parameter abi_layout[] = {
+    {0, 0, 0}, {0, 0, 1}, {0, 0, 2}, {0, 0, 3}, {0, 0, 4}, {0, 0, 5}, {0, 0, 6}, {0, 0, 7},
+    {0, 0, 8}, {0, 0, 9}, {0, 1, 0}, {0, 1, 1}, {0, 1, 2}, {0, 1, 3}, {0, 1, 4}, {0, 1, 5},
+    {0, 1, 6}, {0, 1, 7}, {0, 1, 8}, {0, 1, 9}, {0, 2, 0}, {0, 2, 1}, {0, 2, 2}, {0, 2, 3},
+    {0, 2, 4}, {0, 2, 5}, {0, 2, 6}, {0, 2, 7}, {0, 2, 8}, {0, 2, 9}, {0, 3, 0}, {0, 3, 1},
+    {0, 3, 2}, {0, 3, 3}, {0, 3, 4}, {0, 3, 5}, {0, 3, 6}, {0, 3, 7}, {0, 3, 8}, {0, 3, 9},
+    {2, 0, 0}, {3, 0, 0}, {2, 1, 0}, {3, 1, 0}, {2, 2, 0}, {3, 2, 0}, {2, 3, 0},
+};
+const dynreg_base_map_entry abi_base_map[] = {
+    {0, 0, 0.16}, {0, 1, 0.8}, {0, 9, 1}, {0, 10, 0.16},
+    {1, 10, 0.25}, {1, 11, 1}, {1, 21, 1}, {2, 12, 1},
+    {2, 22, 1}, {3, 10, -0.0625}, {3, 19, 1}, {3, 29, 1},
+    {4, 20, 1}, {4, 30, 1}, {5, 31, 1}, {6, 32, 1},
+    {7, 39, 1}, {8, 40, 1}, {9, 41, 1}, {10, 42, 1},
+    {11, 43, 1}, {12, 44, 1}, {13, 45, 1}, {14, 46, 1},
+};
 const dynreg_robot_model abi_model = {
     DYNREG_ABI_FINGERPRINT, "scara", 4, 15, 47, scara_base_parameter_names, scara_standard_parameter_names,
+    abi_layout, 24, abi_base_map,
     17, abi_functions,
     &scara_regressor,
     &scara_regressor_id,

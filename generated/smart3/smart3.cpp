@@ -1436,8 +1436,25 @@ const dynreg_abi_function abi_functions[] = {
     {"task_regressor", nullptr, 1, 6, abi_task_regressor_arguments},
     {"task_velocity", nullptr, 1, 4, abi_task_velocity_arguments},
 };
+const dynreg_standard_parameter abi_layout[] = {
+    {0, 0, 0}, {0, 0, 1}, {0, 0, 2}, {0, 0, 3}, {0, 0, 4}, {0, 0, 5}, {0, 0, 6}, {0, 0, 7},
+    {0, 0, 8}, {0, 0, 9}, {0, 1, 0}, {0, 1, 1}, {0, 1, 2}, {0, 1, 3}, {0, 1, 4}, {0, 1, 5},
+    {0, 1, 6}, {0, 1, 7}, {0, 1, 8}, {0, 1, 9}, {0, 2, 0}, {0, 2, 1}, {0, 2, 2}, {0, 2, 3},
+    {0, 2, 4}, {0, 2, 5}, {0, 2, 6}, {0, 2, 7}, {0, 2, 8}, {0, 2, 9}, {1, 0, 0}, {1, 1, 0},
+    {1, 2, 0},
+};
+const dynreg_base_map_entry abi_base_map[] = {
+    {0, 7, 1}, {0, 17, 1}, {0, 20, 0.49}, {0, 29, 1},
+    {0, 30, 10000}, {1, 11, 1}, {1, 20, 0.7}, {2, 14, 1},
+    {2, 17, -1}, {2, 20, -0.49}, {3, 16, 1}, {3, 22, -0.7},
+    {4, 19, 1}, {4, 20, 0.49}, {4, 31, 10000}, {5, 24, 1},
+    {5, 29, -1}, {6, 12, 1}, {7, 15, 1}, {8, 18, 1},
+    {9, 21, 1}, {10, 23, 1}, {11, 25, 1}, {12, 26, 1},
+    {13, 27, 1}, {14, 28, 1}, {15, 32, 1},
+};
 const dynreg_robot_model abi_model = {
     DYNREG_ABI_FINGERPRINT, "smart3", 3, 16, 33, smart3_base_parameter_names, smart3_standard_parameter_names,
+    abi_layout, 27, abi_base_map,
     17, abi_functions,
     &smart3_regressor,
     &smart3_regressor_id,

@@ -2,6 +2,8 @@
 // backward transport of a wrench to the joints.
 #include "derive_motion.hpp"
 
+#include "standard_parameters.hpp"
+
 namespace dynreg::gen {
 
 using GiNaC::ex;
@@ -32,7 +34,7 @@ V3 let3(ProgramBuilder& P, const V3& v, const std::string& name) {
 
 Body link_parameters(const Model& m, int k) {
   const auto& th = m.theta;
-  const int b = 10 * k;
+  const int b = theta_layout::link_offset(k);
   return Body{th[b], {th[b + 1], th[b + 2], th[b + 3]}, {th[b + 4], th[b + 5], th[b + 6], th[b + 7], th[b + 8], th[b + 9]}};
 }
 

@@ -2,6 +2,7 @@
 // parameter, and the transposed product Y_std^T v by virtual power.
 #include "derive.hpp"
 #include "derive_motion.hpp"
+#include "standard_parameters.hpp"
 
 #include <fmt/format.h>
 
@@ -69,10 +70,10 @@ std::vector<ex> column(const Model& m, const Rates& r, const std::vector<LinkMot
                        const std::vector<std::vector<Twist>>& S, int col) {
   const int n = m.n;
   std::vector<ex> tau(n, ex(0));
-  if (col < 10 * n) {
-    const int k = col / 10;
+  if (col < theta_layout::inertial_count(n)) {
+    const int k = col / theta_layout::per_link;
     V3 f, nref;
-    wrench_regressor(r, lm[k], col % 10, f, nref);
+    wrench_regressor(r, lm[k], col % theta_layout::per_link, f, nref);
     for (int i = 0; i <= k; ++i) tau[i] = dot(f, S[k][i].v) + dot(nref, S[k][i].w);
     return tau;
   }
@@ -149,10 +150,10 @@ Program transpose_program(const Model& m, const Rates& r, const SharedPass& pass
   P.block("columns: dot products with the wrench regressors");
   for (int col = 0; col < N; ++col) {
     ex w = 0;
-    if (col < 10 * n) {
-      const int k = col / 10;
+    if (col < theta_layout::inertial_count(n)) {
+      const int k = col / theta_layout::per_link;
       V3 f, nref;
-      wrench_regressor(r, lm[k], col % 10, f, nref);
+      wrench_regressor(r, lm[k], col % theta_layout::per_link, f, nref);
       w = dot(f, Vref[k]) + dot(nref, Om[k]);
     }
     for (int j = 0; j < n; ++j) {

@@ -2,6 +2,7 @@
 #include "emit.hpp"
 
 #include "emit_abi.hpp"
+#include "standard_parameters.hpp"
 
 #include <fmt/format.h>
 
@@ -620,10 +621,33 @@ std::string function_table(const Model& m, const BaseParameters& bp, const std::
     }
   }
   c += fmt::format("const dynreg_abi_function abi_functions[] = {{\n{}}};\n", list);
+  // What each theta_k is, from the model's layout (standard_parameters.hpp).
+  std::vector<std::string> layout(static_cast<size_t>(m.N()));
+  for (int i = 0; i < m.n; ++i)
+    for (int k = 0; k < theta_layout::per_link; ++k) layout[theta_layout::index(i, theta_layout::Component(k))] = fmt::format("{{0, {}, {}}}", i, k);
+  for (int j = 0; j < m.n; ++j) {
+    if (m.rotor_index[j] >= 0) layout[m.rotor_index[j]] = fmt::format("{{1, {}, 0}}", j);
+    if (m.viscous_index[j] >= 0) layout[m.viscous_index[j]] = fmt::format("{{2, {}, 0}}", j);
+    if (m.coulomb_index[j] >= 0) layout[m.coulomb_index[j]] = fmt::format("{{3, {}, 0}}", j);
+  }
+  std::string lay;
+  for (size_t k = 0; k < layout.size(); ++k) lay += (k % 8 ? " " : "\n    ") + layout[k] + ",";
+  c += fmt::format("const dynreg_standard_parameter abi_layout[] = {{{}\n}};\n", lay);
+  std::string P;
+  int entries = 0;
+  for (int b = 0; b < bp.p(); ++b)
+    for (int j = 0; j < m.N(); ++j) {
+      if (bp.P(b, j).is_zero()) continue;
+      const double v = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(bp.P(b, j))).to_double();
+      P += fmt::format("{}{{{}, {}, {}}},", entries % 4 ? " " : "\n    ", b, j, v);
+      ++entries;
+    }
+  c += fmt::format("const dynreg_base_map_entry abi_base_map[] = {{{}\n}};\n", P);
   c += fmt::format("const dynreg_robot_model abi_model = {{\n    DYNREG_ABI_FINGERPRINT, \"{}\", {}, {}, {}, {}_base_parameter_names, {}_standard_parameter_names,\n"
+                   "    abi_layout, {}, abi_base_map,\n"
                    "    {}, abi_functions,\n{}}};\n}}  // namespace\n\n"
                    "const struct dynreg_robot_model* {}_robot_model(void) {{ return &abi_model; }}\n",
-                   r, m.n, bp.p(), m.N(), r, r, fns.size(), pointers.substr(0, pointers.size() - 2) + "\n", r);
+                   r, m.n, bp.p(), m.N(), r, r, entries, fns.size(), pointers.substr(0, pointers.size() - 2) + "\n", r);
   return c;
 }
 

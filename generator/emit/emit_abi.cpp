@@ -66,6 +66,15 @@ std::string struct_body() {
        "   arguments). `returns_status`: 1 if it returns int (0, or 1 with the outputs untouched). */\n"
        "struct dynreg_abi_function {\n  const char* name;\n  const char* absent;\n  int returns_status;\n"
        "  int num_arguments;\n  const struct dynreg_abi_argument* arguments;\n};\n\n";
+  s += "/* What a standard parameter theta_k is (0-based indices): of link `index` the inertial\n"
+       "   parameter `component` (0..9: m, mx, my, mz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz; theta_k with\n"
+       "   k = 10 index + component), the rotor inertia I_m of joint `index`, or its viscous or\n"
+       "   Coulomb friction coefficient (component 0). */\n"
+       "enum dynreg_standard_parameter_kind {\n  DYNREG_THETA_LINK = 0,\n  DYNREG_THETA_ROTOR = 1,\n"
+       "  DYNREG_THETA_VISCOUS = 2,\n  DYNREG_THETA_COULOMB = 3\n};\n"
+       "struct dynreg_standard_parameter {\n  int kind;\n  int index;\n  int component;\n};\n\n"
+       "/* A nonzero entry of P (pi = P theta): pi[row] has `value` times theta[col]. */\n"
+       "struct dynreg_base_map_entry {\n  int row;\n  int col;\n  double value;\n};\n\n";
   s += "/* A generated robot as one table, <robot>_robot_model(): every array is row-major; n = dof,\n"
        "   p = number of base parameters pi, N = number of standard parameters theta, m = n task\n"
        "   coordinates. */\n"
@@ -74,6 +83,9 @@ std::string struct_body() {
        "  const char* name;\n  int dof;      /* n */\n  int num_base; /* p */\n  int num_std;  /* N */\n"
        "  const char* const* base_parameter_names;     /* p */\n"
        "  const char* const* standard_parameter_names; /* N */\n"
+       "  const struct dynreg_standard_parameter* standard_parameter_layout; /* N */\n"
+       "  int num_base_map_entries;\n"
+       "  const struct dynreg_base_map_entry* base_map; /* the nonzeros of P, row by row: pi = P theta */\n"
        "  int num_functions;\n"
        "  const struct dynreg_abi_function* functions; /* in the order of the pointers below */\n";
   for (const Function& f : abi::abi_table()) {

@@ -1,6 +1,8 @@
 // Stage 2: model. Symbols, the standard-parameter ordering and one exact transform per joint.
 #include "model.hpp"
 
+#include "standard_parameters.hpp"
+
 #include <cmath>
 
 namespace dynreg::gen {
@@ -147,9 +149,8 @@ Model build_model(const RobotDescription& desc) {
     m.c.emplace_back("c" + k);
     m.sgn.emplace_back("sgn" + k);
   }
-  static const char* pnames[10] = {"m", "mx", "my", "mz", "Ixx", "Ixy", "Ixz", "Iyy", "Iyz", "Izz"};
   for (int i = 1; i <= n; ++i)
-    for (auto pn : pnames) m.theta_names.push_back(std::string(pn) + std::to_string(i));
+    for (auto pn : theta_layout::component_names) m.theta_names.push_back(std::string(pn) + std::to_string(i));
   m.rotor_index.assign(n, -1);
   for (int j = 0; j < n; ++j)
     if (desc.joints[j].rotor) {
@@ -192,7 +193,7 @@ std::vector<GiNaC::ex> nominal_standard_parameters(const Model& m, bool* complet
     ex r[3];
     for (int k = 0; k < 3; ++k) r[k] = (d.com[k] - m.joints[i].ref[k]).expand();
     const ex& mass = d.mass;
-    ex* t = &th[10 * i];
+    ex* t = &th[theta_layout::link_offset(i)];
     t[0] = mass;
     t[1] = mass * r[0], t[2] = mass * r[1], t[3] = mass * r[2];
     // Parallel-axis theorem for tensor elements (I_xy = -int xy dm).

@@ -1,6 +1,8 @@
 // Stage 4: reduce. Exact base parameters; verification of a declared set.
 #include "reduce.hpp"
 
+#include "standard_parameters.hpp"
+
 #include "reduce_modular.hpp"
 
 #include <algorithm>
@@ -165,8 +167,8 @@ BaseParameters reduce_base_parameters(const Model& m, const Program& regressor_s
   std::vector<int> order;
   static const int within[10] = {4, 5, 6, 8, 9, 1, 2, 7, 3, 0};  // Ixx Ixy Ixz Iyz Izz mx my Iyy mz m
   for (int i = 0; i < n; ++i)
-    for (int k : within) order.push_back(10 * i + k);
-  for (int j = 10 * n; j < N; ++j) order.push_back(j);
+    for (int k : within) order.push_back(theta_layout::link_offset(i) + k);
+  for (int j = theta_layout::inertial_count(n); j < N; ++j) order.push_back(j);
   Elimination el;
   if (std::optional<ColumnDependencies> d = modular_dependencies(m, regressor_std_id, order)) {
     el = Elimination{d->independent, d->beta, d->zero_columns};

@@ -1,4 +1,5 @@
 #include "control/rigid_body.hpp"
+#include "standard_parameters.hpp"
 
 #include <fmt/format.h>
 
@@ -36,11 +37,11 @@ Eigen::Matrix3d diagonal_inertia(double Ixx, double Iyy, double Izz) {
 }
 
 Eigen::VectorXd add_to_link(const Eigen::VectorXd& theta, int link, const StandardParameters& body) {
-  if (link < 1 || 10 * link > theta.size()) {
+  if (link < 1 || theta_layout::link_offset(link) > theta.size()) {
     throw std::invalid_argument(fmt::format("add_to_link: link {} outside a θ of size {}", link, theta.size()));
   }
   Eigen::VectorXd out = theta;
-  out.segment<10>(10 * (link - 1)) += body;
+  out.segment<theta_layout::per_link>(theta_layout::link_offset(link - 1)) += body;
   return out;
 }
 

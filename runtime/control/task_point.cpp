@@ -1,4 +1,5 @@
 #include "control/task_point.hpp"
+#include "standard_parameters.hpp"
 #include "eigen_decompositions.hpp"  // the decompositions, compiled once
 
 #include <fmt/format.h>
@@ -14,7 +15,7 @@ using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::Ro
 
 TaskPoint identify_task_point(const Manipulator& arm) {
   const int n = arm.dof(), N = arm.num_std();
-  const int first = 10 * (n - 1);  // m_n, mx_n, ..., Izz_n (README: standard parameter order)
+  const int first = theta_layout::link_offset(n - 1);  // m_n, mx_n, ..., Izz_n
   const int samples = 6, rows_per = n * (n + 1);
   MatrixXd A(samples * rows_per, 12);  // unknowns: c (3), I (6), g0 (3)
   VectorXd b(samples * rows_per);

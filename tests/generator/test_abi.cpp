@@ -5,6 +5,7 @@
 #include "abi_table.hpp"
 #include "emit_abi.hpp"
 #include "robot_model.hpp"
+#include "standard_parameters.hpp"
 
 #include "puma560/puma560.h"
 #include "smart3/smart3.h"
@@ -83,4 +84,48 @@ TEST_CASE("the robot's function table has every ABI function, in table order, wi
   CHECK(s.num_std == smart3_NUM_STD_PARAMS);
   CHECK(s.base_parameter_names == smart3_base_parameter_names);
   CHECK(s.standard_parameter_names == smart3_standard_parameter_names);
+}
+
+TEST_CASE("the standard-parameter layout says what each theta_k is; base_map is base_parameters' matrix", "[generator][abi]") {
+  namespace L = dynreg::theta_layout;
+  for (const dynreg::RobotModel& M : {DYNREG_ROBOT_MODEL(smart3), DYNREG_ROBOT_MODEL(puma560)}) {
+    INFO(M.name);
+    int links = 0, rotors = 0;
+    for (int k = 0; k < M.num_std; ++k) {
+      const dynreg_standard_parameter& t = M.standard_parameter_layout[k];
+      const std::string name = M.standard_parameter_names[k], joint = std::to_string(t.index + 1);
+      INFO("theta_" << k << " = " << name);
+      switch (t.kind) {
+        case DYNREG_THETA_LINK:
+          ++links;
+          CHECK(k == L::index(t.index, L::Component(t.component)));
+          CHECK(name == L::component_names[t.component] + joint);
+          break;
+        case DYNREG_THETA_ROTOR:
+          ++rotors;
+          CHECK(name == "Im" + joint);
+          break;
+        case DYNREG_THETA_VISCOUS: CHECK(name == "fv" + joint); break;
+        case DYNREG_THETA_COULOMB: CHECK(name == "fc" + joint); break;
+        default: FAIL("kind " << t.kind);
+      }
+    }
+    CHECK(links == L::inertial_count(M.dof));
+    CHECK(rotors == (std::string(M.name) == "smart3" ? 3 : 0));
+    // P from its nonzeros against the generated base_parameters of each unit vector e_k.
+    std::vector<double> P(static_cast<size_t>(M.num_base * M.num_std), 0.0);
+    for (int e = 0; e < M.num_base_map_entries; ++e) {
+      const dynreg_base_map_entry& x = M.base_map[e];
+      REQUIRE((x.row >= 0 && x.row < M.num_base && x.col >= 0 && x.col < M.num_std));
+      CHECK(x.value != 0.0);
+      P[static_cast<size_t>(x.row * M.num_std + x.col)] = x.value;
+    }
+    std::vector<double> e(static_cast<size_t>(M.num_std), 0.0), col(static_cast<size_t>(M.num_base));
+    for (int k = 0; k < M.num_std; ++k) {
+      e[static_cast<size_t>(k)] = 1;
+      M.base_parameters(e.data(), col.data());
+      e[static_cast<size_t>(k)] = 0;
+      for (int b = 0; b < M.num_base; ++b) CHECK(P[static_cast<size_t>(b * M.num_std + k)] == Approx(col[static_cast<size_t>(b)]).epsilon(1e-15));
+    }
+  }
 }
