@@ -330,11 +330,11 @@ void set_inertia_in_frame_axes(InertialData& d, const std::vector<GiNaC::ex>& I,
 
 }  // namespace
 
-RobotDescription parse_robot_text(const std::string& text, const std::string& file) {
-  RobotDescription rd;
-  rd.file = file;
-  rd.file_sha256 = sha256_hex(text);
-  Reader r(file, text);
+namespace {
+
+// The document: one YAML mapping (syntax errors, several documents, empty or not a mapping are
+// refused with the position), with the required and allowed top-level keys.
+YAML::Node load_root(Reader& r, const std::string& text, const std::string& file) {
   YAML::Node root;
   DocumentCount documents;
   try {
@@ -356,6 +356,11 @@ RobotDescription parse_robot_text(const std::string& text, const std::string& fi
   r.check_keys(root, "the robot file", {"name", "joints"},
                {"convention", "inertial_reference", "gravity", "constants", "base_parameters", "description"});
 
+  return root;
+}
+
+// name, convention, inertial_reference.
+void read_header(Reader& r, const YAML::Node& root, RobotDescription& rd) {
   rd.name = r.scalar(root["name"], "name");
   if (!valid_identifier(rd.name))
     r.fail(root["name"], "'name' must be a C identifier (letters, digits, _), got " + quote_text(rd.name));
@@ -381,7 +386,10 @@ RobotDescription parse_robot_text(const std::string& text, const std::string& fi
       r.fail(root["inertial_reference"], "unknown inertial_reference " + quote_text(c) + (near.empty() ? " (own_frame or previous_frame)" : " (did you mean '" + near + "'?)"));
     }
   }
+}
 
+// constants: exact named values the expressions below may use.
+void read_constants(Reader& r, const YAML::Node& root, RobotDescription& rd) {
   if (root["constants"]) {
     const YAML::Node cs = root["constants"];
     if (!cs.IsMap()) r.fail(cs, "'constants' must be a mapping of name: value, not " + Reader::kind(cs));
@@ -406,14 +414,134 @@ RobotDescription parse_robot_text(const std::string& text, const std::string& fi
       r.names[nm] = v;
     }
   }
+}
 
+// gravity in frame 0 (default: 9.81 m/s^2 along -z).
+void read_gravity(Reader& r, const YAML::Node& root, RobotDescription& rd) {
   if (root["gravity"]) {
     auto g = r.vector(root["gravity"], "gravity", 3);
     for (int i = 0; i < 3; ++i) rd.gravity[i] = g[i];
   } else {
     rd.gravity[0] = 0, rd.gravity[1] = 0, rd.gravity[2] = GiNaC::numeric(-981, 100);
   }
+}
 
+// rotor: gear ratio and (optional) inertia of the motor driving the joint.
+void read_rotor(Reader& r, const YAML::Node& j, const std::string& where, JointDesc& jd) {
+  if (j["rotor"]) {
+    const YAML::Node rt = j["rotor"];
+    r.check_keys(rt, where + ".rotor", {"gear_ratio"}, {"inertia"});
+    RotorDesc rdsc;
+    rdsc.pos = r.at(rt);
+    rdsc.gear_ratio = r.positive(rt["gear_ratio"], where + ".rotor.gear_ratio");
+    if (rt["inertia"]) rdsc.inertia = r.positive(rt["inertia"], where + ".rotor.inertia");
+    jd.rotor = rdsc;
+  }
+}
+
+// inertial: mass, centre of mass and inertia tensor, checked for physical consistency.
+void read_inertial(Reader& r, const YAML::Node& j, const std::string& where, const bool general, RobotDescription& rd, JointDesc& jd) {
+  if (j["inertial"]) {
+    const YAML::Node in = j["inertial"];
+    // General joint frames: the centre of mass and the axes of the inertia tensor may be given
+    // as a frame of their own (URDF's <inertial><origin>); DH: com, inertia in frame-i axes.
+    if (general && in.IsMap() && in["com"])
+      r.fail(in["com"], "'" + where + ".inertial.com': with convention general the centre of mass is inertial.origin.xyz "
+                        "(and inertial.origin.rpy the axes of the inertia tensor)");
+    if (general) r.check_keys(in, where + ".inertial", {"mass", "inertia"}, {"origin"});
+    else r.check_keys(in, where + ".inertial", {"mass", "com", "inertia"}, {});
+    InertialData d;
+    d.mass = r.nonnegative(in["mass"], where + ".inertial.mass");
+    const Frame at = general && in["origin"] ? read_origin(r, in["origin"], where + ".inertial.origin", rd, nullptr)
+                                             : identity_frame();
+    const auto com = general ? std::vector<GiNaC::ex>(at.p.begin(), at.p.end()) : r.vector(in["com"], where + ".inertial.com", 3);
+    auto I = r.vector(in["inertia"], where + ".inertial.inertia", 6);
+    for (int k = 0; k < 3; ++k) d.com[k] = com[k];
+    set_inertia_in_frame_axes(d, I, at.R);
+    // Physical consistency of the inertia about the centre of mass. A massless placeholder link
+    // may carry a rotational inertia only about some axes, so semidefinite is enough.
+    if (!inertia_psd(I))
+      r.fail(in["inertia"], "'" + where + ".inertial.inertia' is not positive semidefinite (Ixx, Iyy, Izz, Ixy, Ixz, Iyz)");
+    if (!inertia_triangle_inequality(I))
+      rd.warnings.push_back(r.at(in["inertia"]).str() + ": warning: " + where +
+                            ".inertial.inertia violates the triangle inequality of moments of inertia (kept as given)");
+    jd.inertial = d;
+  }
+}
+
+// friction: viscous and Coulomb coefficients, nonnegative.
+void read_friction(Reader& r, const YAML::Node& j, const std::string& where, JointDesc& jd) {
+  if (j["friction"]) {
+    const YAML::Node fr = j["friction"];
+    r.check_keys(fr, where + ".friction", {}, {"viscous", "coulomb"});
+    if (fr.size() == 0) r.fail(fr, "'" + where + ".friction' is empty (give viscous and/or coulomb)");
+    if (fr["viscous"]) jd.viscous = r.nonnegative(fr["viscous"], where + ".friction.viscous");
+    if (fr["coulomb"]) jd.coulomb = r.nonnegative(fr["coulomb"], where + ".friction.coulomb");
+  }
+}
+
+// drive: torque constant and gear ratio (torque = current x their product), for current logs.
+void read_drive(Reader& r, const YAML::Node& j, const std::string& where, JointDesc& jd) {
+  if (j["drive"]) {
+    const YAML::Node dr = j["drive"];
+    r.check_keys(dr, where + ".drive", {"torque_constant"}, {"gear_ratio"});
+    DriveDesc dd;
+    dd.torque_constant = to_double(r.positive(dr["torque_constant"], where + ".drive.torque_constant"));
+    if (dr["gear_ratio"]) dd.gear_ratio = to_double(r.positive(dr["gear_ratio"], where + ".drive.gear_ratio"));
+    else if (!jd.rotor) r.fail(dr, "'" + where + ".drive' needs a gear_ratio (the joint has no rotor to take it from)");
+    jd.drive = dd;
+  }
+}
+
+// Joint i (0-based) of the list: its frame (DH constants or origin and axis), then its optional
+// rotor, inertial data, friction, limits and drive. `joint_names`: name -> 1-based index so far.
+JointDesc read_joint(Reader& r, const YAML::Node& j, size_t i, RobotDescription& rd, std::map<std::string, size_t>& joint_names) {
+  std::string where = "joint " + std::to_string(i + 1);
+  const bool general = rd.convention == Convention::general;
+  if (general && j.IsMap())
+    for (const char* dh : {"a", "alpha", "d", "theta"})
+      if (j[dh])
+        r.fail(j[dh], "'" + where + "." + dh + "': convention general gives a joint's frame as origin {xyz, rpy} and its axis, "
+                      "not DH constants");
+  if (general)
+    r.check_keys(j, where, {"type", "origin", "axis"}, {"name", "rotor", "inertial", "friction", "limits", "drive"});
+  else
+    r.check_keys(j, where, {"type", "a", "alpha", "d", "theta"}, {"name", "rotor", "inertial", "friction", "limits", "drive"});
+  JointDesc jd;
+  jd.pos = r.at(j);
+  const bool named = static_cast<bool>(j["name"]);
+  jd.name = named ? r.scalar(j["name"], where + ".name") : "q" + std::to_string(i + 1);
+  if (!valid_identifier(jd.name)) r.fail(j["name"], "joint name " + quote_text(jd.name) + " is not an identifier");
+  auto [prev, fresh] = joint_names.emplace(jd.name, i + 1);
+  if (!fresh) {
+    if (named) r.fail(j["name"], "duplicate joint name '" + jd.name + "' (also joint " + std::to_string(prev->second) + ")");
+    r.fail(j, where + " has no name and its default name '" + jd.name + "' is taken by joint " + std::to_string(prev->second));
+  }
+  std::string type = r.scalar(j["type"], where + ".type");
+  if (type == "revolute") jd.type = JointType::revolute;
+  else if (type == "prismatic") jd.type = JointType::prismatic;
+  else {
+    std::string near = closest_name(type, {"revolute", "prismatic"});
+    r.fail(j["type"], "unknown joint type " + quote_text(type) + (near.empty() ? " (revolute or prismatic)" : " (did you mean '" + near + "'?)"));
+  }
+  if (general) {
+    jd.origin = read_origin(r, j["origin"], where + ".origin", rd, &jd.origin_rpy);
+    jd.axis = read_axis(r, j["axis"], where + ".axis", rd);
+  } else {
+    jd.a = r.value(j["a"], where + ".a");
+    jd.alpha = r.value(j["alpha"], where + ".alpha");
+    jd.d = r.value(j["d"], where + ".d");
+    jd.theta = r.value(j["theta"], where + ".theta");
+  }
+  read_rotor(r, j, where, jd);
+  read_inertial(r, j, where, general, rd, jd);
+  read_friction(r, j, where, jd);
+  if (j["limits"]) jd.limits = read_limits(r, j["limits"], where + ".limits");
+  read_drive(r, j, where, jd);
+  return jd;
+}
+
+void read_joints(Reader& r, const YAML::Node& root, RobotDescription& rd) {
   const YAML::Node js = root["joints"];
   if (!js.IsSequence()) r.fail(js, "'joints' must be a list, not " + Reader::kind(js));
   if (js.size() == 0) r.fail(js, "'joints' is empty: a robot needs at least one joint");
@@ -421,99 +549,12 @@ RobotDescription parse_robot_text(const std::string& text, const std::string& fi
     r.fail(js, "'joints' has " + std::to_string(js.size()) + " joints; dynreg supports at most " + std::to_string(max_joints));
   std::map<std::string, size_t> joint_names;  // name -> 1-based joint index
   for (size_t i = 0; i < js.size(); ++i) {
-    const YAML::Node j = js[i];
-    std::string where = "joint " + std::to_string(i + 1);
-    const bool general = rd.convention == Convention::general;
-    if (general && j.IsMap())
-      for (const char* dh : {"a", "alpha", "d", "theta"})
-        if (j[dh])
-          r.fail(j[dh], "'" + where + "." + dh + "': convention general gives a joint's frame as origin {xyz, rpy} and its axis, "
-                        "not DH constants");
-    if (general)
-      r.check_keys(j, where, {"type", "origin", "axis"}, {"name", "rotor", "inertial", "friction", "limits", "drive"});
-    else
-      r.check_keys(j, where, {"type", "a", "alpha", "d", "theta"}, {"name", "rotor", "inertial", "friction", "limits", "drive"});
-    JointDesc jd;
-    jd.pos = r.at(j);
-    const bool named = static_cast<bool>(j["name"]);
-    jd.name = named ? r.scalar(j["name"], where + ".name") : "q" + std::to_string(i + 1);
-    if (!valid_identifier(jd.name)) r.fail(j["name"], "joint name " + quote_text(jd.name) + " is not an identifier");
-    auto [prev, fresh] = joint_names.emplace(jd.name, i + 1);
-    if (!fresh) {
-      if (named) r.fail(j["name"], "duplicate joint name '" + jd.name + "' (also joint " + std::to_string(prev->second) + ")");
-      r.fail(j, where + " has no name and its default name '" + jd.name + "' is taken by joint " + std::to_string(prev->second));
-    }
-    std::string type = r.scalar(j["type"], where + ".type");
-    if (type == "revolute") jd.type = JointType::revolute;
-    else if (type == "prismatic") jd.type = JointType::prismatic;
-    else {
-      std::string near = closest_name(type, {"revolute", "prismatic"});
-      r.fail(j["type"], "unknown joint type " + quote_text(type) + (near.empty() ? " (revolute or prismatic)" : " (did you mean '" + near + "'?)"));
-    }
-    if (general) {
-      jd.origin = read_origin(r, j["origin"], where + ".origin", rd, &jd.origin_rpy);
-      jd.axis = read_axis(r, j["axis"], where + ".axis", rd);
-    } else {
-      jd.a = r.value(j["a"], where + ".a");
-      jd.alpha = r.value(j["alpha"], where + ".alpha");
-      jd.d = r.value(j["d"], where + ".d");
-      jd.theta = r.value(j["theta"], where + ".theta");
-    }
-    if (j["rotor"]) {
-      const YAML::Node rt = j["rotor"];
-      r.check_keys(rt, where + ".rotor", {"gear_ratio"}, {"inertia"});
-      RotorDesc rdsc;
-      rdsc.pos = r.at(rt);
-      rdsc.gear_ratio = r.positive(rt["gear_ratio"], where + ".rotor.gear_ratio");
-      if (rt["inertia"]) rdsc.inertia = r.positive(rt["inertia"], where + ".rotor.inertia");
-      jd.rotor = rdsc;
-    }
-    if (j["inertial"]) {
-      const YAML::Node in = j["inertial"];
-      // General joint frames: the centre of mass and the axes of the inertia tensor may be given
-      // as a frame of their own (URDF's <inertial><origin>); DH: com, inertia in frame-i axes.
-      if (general && in.IsMap() && in["com"])
-        r.fail(in["com"], "'" + where + ".inertial.com': with convention general the centre of mass is inertial.origin.xyz "
-                          "(and inertial.origin.rpy the axes of the inertia tensor)");
-      if (general) r.check_keys(in, where + ".inertial", {"mass", "inertia"}, {"origin"});
-      else r.check_keys(in, where + ".inertial", {"mass", "com", "inertia"}, {});
-      InertialData d;
-      d.mass = r.nonnegative(in["mass"], where + ".inertial.mass");
-      const Frame at = general && in["origin"] ? read_origin(r, in["origin"], where + ".inertial.origin", rd, nullptr)
-                                               : identity_frame();
-      const auto com = general ? std::vector<GiNaC::ex>(at.p.begin(), at.p.end()) : r.vector(in["com"], where + ".inertial.com", 3);
-      auto I = r.vector(in["inertia"], where + ".inertial.inertia", 6);
-      for (int k = 0; k < 3; ++k) d.com[k] = com[k];
-      set_inertia_in_frame_axes(d, I, at.R);
-      // Physical consistency of the inertia about the centre of mass. A massless placeholder link
-      // may carry a rotational inertia only about some axes, so semidefinite is enough.
-      if (!inertia_psd(I))
-        r.fail(in["inertia"], "'" + where + ".inertial.inertia' is not positive semidefinite (Ixx, Iyy, Izz, Ixy, Ixz, Iyz)");
-      if (!inertia_triangle_inequality(I))
-        rd.warnings.push_back(r.at(in["inertia"]).str() + ": warning: " + where +
-                              ".inertial.inertia violates the triangle inequality of moments of inertia (kept as given)");
-      jd.inertial = d;
-    }
-    if (j["friction"]) {
-      const YAML::Node fr = j["friction"];
-      r.check_keys(fr, where + ".friction", {}, {"viscous", "coulomb"});
-      if (fr.size() == 0) r.fail(fr, "'" + where + ".friction' is empty (give viscous and/or coulomb)");
-      if (fr["viscous"]) jd.viscous = r.nonnegative(fr["viscous"], where + ".friction.viscous");
-      if (fr["coulomb"]) jd.coulomb = r.nonnegative(fr["coulomb"], where + ".friction.coulomb");
-    }
-    if (j["limits"]) jd.limits = read_limits(r, j["limits"], where + ".limits");
-    if (j["drive"]) {
-      const YAML::Node dr = j["drive"];
-      r.check_keys(dr, where + ".drive", {"torque_constant"}, {"gear_ratio"});
-      DriveDesc dd;
-      dd.torque_constant = to_double(r.positive(dr["torque_constant"], where + ".drive.torque_constant"));
-      if (dr["gear_ratio"]) dd.gear_ratio = to_double(r.positive(dr["gear_ratio"], where + ".drive.gear_ratio"));
-      else if (!jd.rotor) r.fail(dr, "'" + where + ".drive' needs a gear_ratio (the joint has no rotor to take it from)");
-      jd.drive = dd;
-    }
-    rd.joints.push_back(std::move(jd));
+    rd.joints.push_back(read_joint(r, js[i], i, rd, joint_names));
   }
+}
 
+// base_parameters: a declared set, checked for syntax here (reduce verifies it).
+void read_declared_base(Reader& r, const YAML::Node& root, RobotDescription& rd) {
   if (root["base_parameters"]) {
     const YAML::Node bp = root["base_parameters"];
     rd.declared_base_pos = r.at(bp);
@@ -540,6 +581,21 @@ RobotDescription parse_robot_text(const std::string& text, const std::string& fi
     }
     if (rd.declared_base.empty()) r.fail(bp, "'base_parameters' is empty (omit it for automatic base parameters)");
   }
+}
+
+}  // namespace
+
+RobotDescription parse_robot_text(const std::string& text, const std::string& file) {
+  RobotDescription rd;
+  rd.file = file;
+  rd.file_sha256 = sha256_hex(text);
+  Reader r(file, text);
+  const YAML::Node root = load_root(r, text, file);
+  read_header(r, root, rd);
+  read_constants(r, root, rd);
+  read_gravity(r, root, rd);
+  read_joints(r, root, rd);
+  read_declared_base(r, root, rd);
   return rd;
 }
 
