@@ -156,144 +156,175 @@ Elimination eliminate(const std::vector<SparseVec>& cols, const std::vector<int>
 
 }  // namespace
 
-BaseParameters reduce_base_parameters(const Model& m, const Program& regressor_std_id) {
-  const int N = m.N(), n = m.n;
-  BaseParameters bp;
-  // Processing order decides which parameter of a group leads it (the earliest independent one).
-  // Link by link, with m, mz, Iyy last and rotors at the very end: these are the ones the
-  // classic regrouping rules (Khalil & Kleinfinger; Gautier) fold into the previous link or into
-  // Ixx, Izz, so the leads come out as the familiar XX, ZZ, MX, MY ... and rotor inertias join
-  // the link inertia about their axis (as the paper's k_r1^2 I_m1 in pi1).
+namespace {
+
+// Processing order decides which parameter of a group leads it (the earliest independent one).
+// Link by link, with m, mz, Iyy last and rotors at the very end: these are the ones the classic
+// regrouping rules (Khalil & Kleinfinger; Gautier) fold into the previous link or into Ixx, Izz,
+// so the leads come out as the familiar XX, ZZ, MX, MY ... and rotor inertias join the link
+// inertia about their axis (as the paper's k_r1^2 I_m1 in pi1).
+std::vector<int> processing_order(const Model& m) {
   std::vector<int> order;
-  static const int within[10] = {4, 5, 6, 8, 9, 1, 2, 7, 3, 0};  // Ixx Ixy Ixz Iyz Izz mx my Iyy mz m
-  for (int i = 0; i < n; ++i)
+  static const int within[theta_layout::per_link] = {4, 5, 6, 8, 9, 1, 2, 7, 3, 0};  // Ixx Ixy Ixz Iyz Izz mx my Iyy mz m
+  for (int i = 0; i < m.n; ++i)
     for (int k : within) order.push_back(theta_layout::link_offset(i) + k);
-  for (int j = theta_layout::inertial_count(n); j < N; ++j) order.push_back(j);
-  Elimination el;
+  for (int j = theta_layout::inertial_count(m.n); j < m.N(); ++j) order.push_back(j);
+  return order;
+}
+
+// The exact column dependencies of Y_std: modular (every rational robot), or exact algebraic
+// arithmetic on rational states for a robot constant that is not rational (sqrt(3)), with enough
+// states for N columns, then two more at a time until the rank stops growing.
+Elimination column_dependencies(const Model& m, const Program& regressor_std_id, const std::vector<int>& order,
+                                BaseParameters& bp) {
   if (std::optional<ColumnDependencies> d = modular_dependencies(m, regressor_std_id, order)) {
-    el = Elimination{d->independent, d->beta, d->zero_columns};
     bp.samples = d->samples;
-  } else {
-    // A robot constant that is not rational (sqrt(3)): exact algebraic arithmetic on rational
-    // states. Enough states for N columns, then two more at a time until the rank stops growing.
-    ExactSampler sampler(m);
-    int samples = (N + n - 1) / n + 2;
-    std::vector<SparseVec> cols = sampled_columns(m, regressor_std_id, samples, sampler, {});
-    el = eliminate(cols, order);
-    for (;;) {
-      cols = sampled_columns(m, regressor_std_id, 2, sampler, cols);
-      samples += 2;
-      Elimination more = eliminate(cols, order);
-      const bool stable = more.ind == el.ind;
-      el = std::move(more);
-      if (stable) break;
-    }
-    bp.samples = samples;
-    bp.decision = BaseParameters::Decision::rational;
+    return Elimination{d->independent, d->beta, d->zero_columns};
   }
-  bp.unidentifiable = el.zero_columns;
-  std::vector<int> ind = el.ind;
-  std::vector<std::vector<ex>>& beta = el.beta;
+  ExactSampler sampler(m);
+  int samples = (m.N() + m.n - 1) / m.n + 2;
+  std::vector<SparseVec> cols = sampled_columns(m, regressor_std_id, samples, sampler, {});
+  Elimination el = eliminate(cols, order);
+  for (;;) {
+    cols = sampled_columns(m, regressor_std_id, 2, sampler, cols);
+    samples += 2;
+    Elimination more = eliminate(cols, order);
+    const bool stable = more.ind == el.ind;
+    el = std::move(more);
+    if (stable) break;
+  }
+  bp.samples = samples;
+  bp.decision = BaseParameters::Decision::rational;
+  return el;
+}
+
+// P_a (p x N), pi_k = theta_ind[k] + sum_{dependent j} beta[j][k] theta_j, with the base
+// parameters in the standard-parameter order of their leads (`ind` and `beta` reordered so).
+matrix grouped_map(int N, std::vector<int>& ind, std::vector<std::vector<ex>>& beta) {
   const int p = static_cast<int>(ind.size());
-  // P_a: pi_k = theta_ind[k] + sum_{dependent j} beta[j][k] theta_j
-  // Base parameters in standard-parameter order of their leads.
-  {
-    std::vector<int> perm(p);
-    for (int k = 0; k < p; ++k) perm[k] = k;
-    std::sort(perm.begin(), perm.end(), [&](int a, int b) { return ind[a] < ind[b]; });
-    std::vector<int> ind2(p);
-    for (int k = 0; k < p; ++k) ind2[k] = ind[perm[k]];
-    for (auto& bj : beta)
-      if (!bj.empty()) {
-        bj.resize(p, ex(0));  // columns found later do not enter earlier combinations
-        std::vector<ex> b2(p);
-        for (int k = 0; k < p; ++k) b2[k] = bj[perm[k]];
-        bj = b2;
-      }
-    ind = ind2;
-  }
+  std::vector<int> perm(p);
+  for (int k = 0; k < p; ++k) perm[k] = k;
+  std::sort(perm.begin(), perm.end(), [&](int a, int b) { return ind[a] < ind[b]; });
+  std::vector<int> ind2(p);
+  for (int k = 0; k < p; ++k) ind2[k] = ind[perm[k]];
+  for (auto& bj : beta)
+    if (!bj.empty()) {
+      bj.resize(p, ex(0));  // columns found later do not enter earlier combinations
+      std::vector<ex> b2(p);
+      for (int k = 0; k < p; ++k) b2[k] = bj[perm[k]];
+      bj = b2;
+    }
+  ind = ind2;
   matrix Pa(p, N);
   for (int k = 0; k < p; ++k) Pa(k, ind[k]) = 1;
   for (int j = 0; j < N; ++j)
     for (size_t k = 0; k < beta[j].size(); ++k) Pa(k, j) = beta[j][k];
+  return Pa;
+}
 
-  matrix Minv = GiNaC::ex_to<matrix>(GiNaC::unit_matrix(p));
-  if (m.desc.declared_base.empty()) {
-    bp.P = Pa;
-    for (int k = 0; k < p; ++k) {
-      bp.names.push_back("pi" + std::to_string(k + 1));
-      ex v = 0;
-      for (int j = 0; j < N; ++j) v += Pa(k, j) * m.theta[j];
-      bp.values.push_back(v);
+// The robot file's declared set as a matrix Pd (d x N): each one linear in theta, no constant
+// term, not zero.
+matrix declared_matrix(const Model& m) {
+  const int N = m.N();
+  std::map<std::string, ex> names;
+  for (const auto& [nm, v] : m.desc.constants) names[nm] = v;
+  for (int j = 0; j < N; ++j) names[m.theta_names[j]] = m.theta[j];
+  const auto& decl = m.desc.declared_base;
+  matrix Pd(decl.size(), N);
+  for (size_t d = 0; d < decl.size(); ++d) {
+    ex e = parse_expression(decl[d].text, names, decl[d].pos).expand();
+    ex rest = e;
+    for (int j = 0; j < N; ++j) {
+      ex c = e.coeff(m.theta[j], 1);
+      for (int l = 0; l < N; ++l)
+        if (c.has(m.theta[l]))
+          throw InputError(decl[d].pos, "base parameter '" + decl[d].name + "' is not linear in the standard parameters");
+      Pd(d, j) = c;
+      rest -= c * m.theta[j];
     }
-  } else {
-    bp.declared = true;
-    std::map<std::string, ex> names;
-    for (const auto& [nm, v] : m.desc.constants) names[nm] = v;
-    for (int j = 0; j < N; ++j) names[m.theta_names[j]] = m.theta[j];
-    const auto& decl = m.desc.declared_base;
-    matrix Pd(decl.size(), N);
-    for (size_t d = 0; d < decl.size(); ++d) {
-      ex e = parse_expression(decl[d].text, names, decl[d].pos).expand();
-      ex rest = e;
-      for (int j = 0; j < N; ++j) {
-        ex c = e.coeff(m.theta[j], 1);
-        for (int l = 0; l < N; ++l)
-          if (c.has(m.theta[l]))
-            throw InputError(decl[d].pos, "base parameter '" + decl[d].name + "' is not linear in the standard parameters");
-        Pd(d, j) = c;
-        rest -= c * m.theta[j];
-      }
-      if (!zero(rest.expand()))
-        throw InputError(decl[d].pos, "base parameter '" + decl[d].name + "' has a constant term '" + ex_str(rest.expand()) + "'");
-      if (e.is_zero()) throw InputError(decl[d].pos, "base parameter '" + decl[d].name + "' is zero");
-    }
-    // Each declared parameter must lie in the span of the identifiable groups (rows of P_a).
-    matrix M(decl.size(), p);
-    for (size_t d = 0; d < decl.size(); ++d) {
-      for (int k = 0; k < p; ++k) M(d, k) = Pd(d, ind[k]);
-      for (int j = 0; j < N; ++j) {
-        ex r = Pd(d, j);
-        for (int k = 0; k < p; ++k) r -= M(d, k) * Pa(k, j);
-        if (!zero(r))
-          throw InputError(decl[d].pos, "base parameter '" + decl[d].name +
-                                            "' is not identifiable: standard parameters enter the dynamics only in fixed "
-                                            "combinations, and with the terms it has it would also need " +
-                                            ex_str((Pd(d, j) - r).normal()) + "*" + m.theta_names[j] + " (it has " +
-                                            ex_str(Pd(d, j)) + "*" + m.theta_names[j] + ")");
-      }
-    }
-    RowSpace rs;
-    for (size_t d = 0; d < decl.size(); ++d) {
-      std::vector<ex> row(p);
-      for (int k = 0; k < p; ++k) row[k] = M(d, k);
-      if (!rs.add(row))
+    if (!zero(rest.expand()))
+      throw InputError(decl[d].pos, "base parameter '" + decl[d].name + "' has a constant term '" + ex_str(rest.expand()) + "'");
+    if (e.is_zero()) throw InputError(decl[d].pos, "base parameter '" + decl[d].name + "' is zero");
+  }
+  return Pd;
+}
+
+// M (d x p), Pd = M P_a: each declared parameter in the span of the identifiable groups (rows of
+// P_a), none a combination of those before it, and together a base (d = p).
+matrix declared_in_groups(const Model& m, const matrix& Pd, const matrix& Pa, const std::vector<int>& ind) {
+  const int N = m.N(), p = static_cast<int>(ind.size());
+  const auto& decl = m.desc.declared_base;
+  matrix M(decl.size(), p);
+  for (size_t d = 0; d < decl.size(); ++d) {
+    for (int k = 0; k < p; ++k) M(d, k) = Pd(d, ind[k]);
+    for (int j = 0; j < N; ++j) {
+      ex r = Pd(d, j);
+      for (int k = 0; k < p; ++k) r -= M(d, k) * Pa(k, j);
+      if (!zero(r))
         throw InputError(decl[d].pos, "base parameter '" + decl[d].name +
-                                          "' is redundant: it is a combination of the declared ones before it (the dynamics have " +
-                                          std::to_string(p) + " base parameters)");
-    }
-    if (static_cast<int>(decl.size()) < p) {
-      for (int k = 0; k < p; ++k) {
-        std::vector<ex> e(p, ex(0));
-        e[k] = 1;
-        if (!rs.reduce(e))
-          throw InputError(m.desc.declared_base_pos,
-                           "the declared base parameters are not a base: standard parameter '" + m.theta_names[ind[k]] +
-                               "' cannot be expressed by them (" + std::to_string(decl.size()) + " declared, the dynamics have " +
-                               std::to_string(p) + ")");
-      }
-    }
-    Minv = M.inverse();
-    bp.P = Pd;
-    for (size_t d = 0; d < decl.size(); ++d) {
-      bp.names.push_back(decl[d].name);
-      ex v = 0;
-      for (int j = 0; j < N; ++j) v += Pd(d, j) * m.theta[j];
-      bp.values.push_back(v);
+                                          "' is not identifiable: standard parameters enter the dynamics only in fixed "
+                                          "combinations, and with the terms it has it would also need " +
+                                          ex_str((Pd(d, j) - r).normal()) + "*" + m.theta_names[j] + " (it has " +
+                                          ex_str(Pd(d, j)) + "*" + m.theta_names[j] + ")");
     }
   }
+  RowSpace rs;
+  for (size_t d = 0; d < decl.size(); ++d) {
+    std::vector<ex> row(p);
+    for (int k = 0; k < p; ++k) row[k] = M(d, k);
+    if (!rs.add(row))
+      throw InputError(decl[d].pos, "base parameter '" + decl[d].name +
+                                        "' is redundant: it is a combination of the declared ones before it (the dynamics have " +
+                                        std::to_string(p) + " base parameters)");
+  }
+  if (static_cast<int>(decl.size()) < p) {
+    for (int k = 0; k < p; ++k) {
+      std::vector<ex> e(p, ex(0));
+      e[k] = 1;
+      if (!rs.reduce(e))
+        throw InputError(m.desc.declared_base_pos,
+                         "the declared base parameters are not a base: standard parameter '" + m.theta_names[ind[k]] +
+                             "' cannot be expressed by them (" + std::to_string(decl.size()) + " declared, the dynamics have " +
+                             std::to_string(p) + ")");
+    }
+  }
+  return M;
+}
+
+// pi = P theta: names and values of the rows of P.
+void set_map(const Model& m, const matrix& P, const std::vector<std::string>& names, BaseParameters& bp) {
+  bp.P = P;
+  for (size_t k = 0; k < names.size(); ++k) {
+    bp.names.push_back(names[k]);
+    ex v = 0;
+    for (int j = 0; j < m.N(); ++j) v += P(k, j) * m.theta[j];
+    bp.values.push_back(v);
+  }
+}
+
+}  // namespace
+
+BaseParameters reduce_base_parameters(const Model& m, const Program& regressor_std_id) {
+  BaseParameters bp;
+  Elimination el = column_dependencies(m, regressor_std_id, processing_order(m), bp);
+  bp.unidentifiable = el.zero_columns;
+  std::vector<int> ind = el.ind;
+  const matrix Pa = grouped_map(m.N(), ind, el.beta);
+  const int p = static_cast<int>(ind.size());
   bp.lead = ind;
-  bp.Minv = Minv;
+  if (m.desc.declared_base.empty()) {
+    std::vector<std::string> names;
+    for (int k = 0; k < p; ++k) names.push_back("pi" + std::to_string(k + 1));
+    set_map(m, Pa, names, bp);
+    bp.Minv = GiNaC::ex_to<matrix>(GiNaC::unit_matrix(p));
+    return bp;
+  }
+  bp.declared = true;
+  const matrix Pd = declared_matrix(m);
+  bp.Minv = declared_in_groups(m, Pd, Pa, ind).inverse();
+  std::vector<std::string> names;
+  for (const auto& d : m.desc.declared_base) names.push_back(d.name);
+  set_map(m, Pd, names, bp);
   return bp;
 }
 
