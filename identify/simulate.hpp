@@ -3,7 +3,7 @@
 // log records what an encoder and a torque sensor would.
 //
 //   plant:       B(q) qdd = tau - C(q, qd) qd - g(q) - f(qd),   f = friction columns of Y_id times pi
-//                (runtime/robot_model.hpp's B, C, g at the true pi), RK4 with `substeps` steps a period
+//                (RobotModel's B, C, g at the true pi), RK4 with `substeps` steps a period
 //   controller:  tau = B(q) (qdd_d + K_d (qd_d - qd) + K_p (q_d - q)) + C qd + g + f(qd_d),
 //                computed torque on the true model with friction compensated on the desired
 //                velocity (not the measured one, whose Coulomb sign chatters at reversals),

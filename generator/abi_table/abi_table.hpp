@@ -3,7 +3,7 @@
 // arguments with their shapes, whether it returns a status, which robots have it, and its
 // documentation. Everything else that names a generated function is printed from this table:
 //   the generated code       <robot>.h / .cpp / .hpp (emit.cpp), with <robot>_robot_model();
-//   the runtime's struct     generated/dynreg_robot_model.h (RobotModel, runtime/robot_model.hpp);
+//   the runtime's struct     common/abi/dynreg_robot_model.h (RobotModel, common/abi/robot_model.hpp);
 //   the Python package       the method table and _dynreg.pyi (`dynreg abi`, at build time);
 //   README's ABI block       (`dynreg abi --readme`; a test compares).
 // Adding a generated function: an entry here, its program in the derivation (derive.hpp: keyed
