@@ -11,8 +11,8 @@ std::string AbiFunction::signature() const {
   std::string s;
   for (const auto& p : params) {
     s += s.empty() ? "" : ", ";
-    s += p.size == 0 ? fmt::format("double {}", p.name)
-                     : fmt::format("{}double {}[{}]", p.direction == AbiParam::in ? "const " : "", p.name, p.size);
+    s += p.size() == 0 ? fmt::format("double {}", p.name)
+                       : fmt::format("{}double {}[{}]", p.direction == AbiParam::in ? "const " : "", p.name, p.size());
   }
   return s;
 }
@@ -90,19 +90,10 @@ std::string task_rows(int k) {
                   "geometric Jacobian)";
 }
 
-bool reads_any(const Program& p, const std::vector<GiNaC::realsymbol>& symbols) {
-  for (const auto& s : symbols) {
-    for (const Step& st : p.steps)
-      if (st.value.has(s)) return true;
-    for (const Output& o : p.outputs)
-      if (o.value.has(s)) return true;
-  }
-  return false;
-}
-
 // One function of the table at the robot's sizes, with its program: the inputs are the array
-// arguments' symbols in order, then a status check's reciprocal, sign(qd) where the program
-// reads it (Coulomb friction), and the joints' sines and cosines where it takes q.
+// arguments' symbols in order, then a status check's reciprocal, sign(qd) where it takes qd (for
+// Coulomb friction; an input the program does not read costs nothing: the optimizer's DAG holds
+// only what the outputs use), and the joints' sines and cosines where it takes q.
 AbiFunction robot_function(const abi::Function& e, const Model& m, const BasePrograms& b, const Sizes& z,
                            const std::vector<CodeVar>& trig, const std::vector<CodeVar>& sgn) {
   AbiFunction f;
@@ -113,22 +104,23 @@ AbiFunction robot_function(const abi::Function& e, const Model& m, const BasePro
     return f;
   }
   f.program = b.program(e.name);
-  bool takes_q = false;
+  bool takes_q = false, takes_qd = false;
   for (const abi::Arg& a : e.args) {
-    const int size = a.kind == abi::Arg::scalar ? 0 : z(a.rows) * z(a.cols);
     const bool scalar = a.kind == abi::Arg::scalar;
-    f.params.push_back(AbiParam{a.name, size, eigen_type(a, z), a.kind == abi::Arg::out ? AbiParam::out : AbiParam::in,
+    f.params.push_back(AbiParam{a.name, eigen_type(a, z), a.kind == abi::Arg::out ? AbiParam::out : AbiParam::in,
                                 scalar ? 0 : z(a.rows), scalar ? 0 : z(a.cols)});
+    const int size = f.params.back().size();
     if (a.kind != abi::Arg::in) continue;
     const auto& symbols = b.arguments.at(a.name);
     f.inputs = cat({f.inputs, array_vars(a.name, std::vector<GiNaC::realsymbol>(symbols.begin(), symbols.begin() + size))});
     takes_q = takes_q || a.name == std::string("q");
+    takes_qd = takes_qd || a.name == std::string("qd");
   }
   if (e.status) {
     f.guard = AbiGuard{e.status->step, e.status->threshold, e.status->reciprocal};
     f.inputs.push_back(CodeVar{b.arguments.at(e.status->reciprocal).at(0), CodeVar::input, e.status->reciprocal, {}});
   }
-  if (reads_any(f.program, m.sgn)) f.inputs = cat({f.inputs, sgn});
+  if (takes_qd) f.inputs = cat({f.inputs, sgn});
   if (takes_q) f.inputs = cat({f.inputs, trig});
   f.doc = fmt::format(fmt::runtime(e.header_doc), fmt::arg("n", z.n), fmt::arg("p", z.p), fmt::arg("N", z.N), fmt::arg("m", z.m),
                       fmt::arg("task_rows", z.m ? task_rows(z.m) : ""),
@@ -153,7 +145,7 @@ std::vector<AbiHelper> abi_helpers(const Model& m, const BasePrograms& b) {
       for (const Step& st : part.program.steps)
         for (const auto& sym : *symbols) read = read || st.value.has(sym);
       if (!read) continue;
-      helper.params.push_back(AbiParam{name, n, "Joints"});
+      helper.params.push_back(AbiParam{name, "Joints", AbiParam::in, n, 1});
       const auto vars = array_vars(name, *symbols);
       helper.inputs.insert(helper.inputs.end(), vars.begin(), vars.end());
     }

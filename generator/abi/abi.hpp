@@ -13,15 +13,15 @@
 
 namespace dynreg::gen {
 
-// A parameter of a C function: `const double name[size]` (input) or `double name[size]`
-// (output), or with size 0 the scalar input `double name`. `eigen` is its type in the Eigen
-// layer (<robot>.hpp).
+// A parameter of a C function: `const double name[rows*cols]` (input) or `double
+// name[rows*cols]` (output), row-major (a vector: cols = 1), or with rows = cols = 0 the scalar
+// input `double name`. `eigen` is its type in the Eigen layer (<robot>.hpp).
 struct AbiParam {
   std::string name;
-  int size;  // 0: a scalar
   std::string eigen;
   enum Direction { in, out } direction = in;
-  int rows = 0, cols = 0;  // size = rows * cols (a vector: cols = 1; a scalar: 0, 0)
+  int rows = 0, cols = 0;
+  int size() const { return rows * cols; }  // 0: a scalar
 };
 
 // The status check of a function that returns int: before anything is stored it returns 1,

@@ -468,7 +468,7 @@ struct SharedSource {
       c += fmt::format("\n// {}: {}, and the subexpressions its readers share with it (t<k>).\n// Read by {}.\n"
                        "struct {} {{\n{}}};\n", h.part.name, h.part.title, who, type, member_lines(names));
       std::string params = "const JointTrig& tr";
-      for (const AbiParam& a : h.params) params += fmt::format(", const double {}[{}]", a.name, a.size);
+      for (const AbiParam& a : h.params) params += fmt::format(", const double {}[{}]", a.name, a.size());
       c += fmt::format("DYNREG_SHARED void {}({}, {}& {}) {{\n{}}}\n", h.part.name, params, type, h.part.var, code);
     }
     return c + "}  // namespace\n";
@@ -667,8 +667,8 @@ std::string eigen_layer(const std::string& head, const Model& m, const BaseParam
     for (const auto& p : f.params) {
       if (&p == &res) continue;
       args += fmt::format("{}{}", args.empty() ? "" : ", ",
-                          p.size == 0 ? fmt::format("{} {}", p.eigen, p.name) : fmt::format("const {}& {}", p.eigen, p.name));
-      call += p.size == 0 ? p.name + ", " : p.name + ".data(), ";
+                          p.size() == 0 ? fmt::format("{} {}", p.eigen, p.name) : fmt::format("const {}& {}", p.eigen, p.name));
+      call += p.size() == 0 ? p.name + ", " : p.name + ".data(), ";
     }
     if (f.guard) {  // the status is the result; the output is a reference, untouched on 1
       e += fmt::format("inline int {0}({1}, {2}& {3}) {{ return {4}_{0}({5}{3}.data()); }}\n", f.name, args, res.eigen, res.name, r,
