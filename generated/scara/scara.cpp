@@ -1077,12 +1077,18 @@ const dynreg_abi_function abi_functions[] = {
     {"task_velocity", "n = 4: the task Jacobian is square only for n = 3 (position task, m = 3) or n = 6 (position and orientation, m = 6)", 1, 0, nullptr},
 };
 const dynreg_standard_parameter abi_layout[] = {
-    {0, 0, 0}, {0, 0, 1}, {0, 0, 2}, {0, 0, 3}, {0, 0, 4}, {0, 0, 5}, {0, 0, 6}, {0, 0, 7},
-    {0, 0, 8}, {0, 0, 9}, {0, 1, 0}, {0, 1, 1}, {0, 1, 2}, {0, 1, 3}, {0, 1, 4}, {0, 1, 5},
-    {0, 1, 6}, {0, 1, 7}, {0, 1, 8}, {0, 1, 9}, {0, 2, 0}, {0, 2, 1}, {0, 2, 2}, {0, 2, 3},
-    {0, 2, 4}, {0, 2, 5}, {0, 2, 6}, {0, 2, 7}, {0, 2, 8}, {0, 2, 9}, {0, 3, 0}, {0, 3, 1},
-    {0, 3, 2}, {0, 3, 3}, {0, 3, 4}, {0, 3, 5}, {0, 3, 6}, {0, 3, 7}, {0, 3, 8}, {0, 3, 9},
-    {2, 0, 0}, {3, 0, 0}, {2, 1, 0}, {3, 1, 0}, {2, 2, 0}, {3, 2, 0}, {2, 3, 0},
+    {DYNREG_THETA_LINK, 0, 0}, {DYNREG_THETA_LINK, 0, 1}, {DYNREG_THETA_LINK, 0, 2}, {DYNREG_THETA_LINK, 0, 3},
+    {DYNREG_THETA_LINK, 0, 4}, {DYNREG_THETA_LINK, 0, 5}, {DYNREG_THETA_LINK, 0, 6}, {DYNREG_THETA_LINK, 0, 7},
+    {DYNREG_THETA_LINK, 0, 8}, {DYNREG_THETA_LINK, 0, 9}, {DYNREG_THETA_LINK, 1, 0}, {DYNREG_THETA_LINK, 1, 1},
+    {DYNREG_THETA_LINK, 1, 2}, {DYNREG_THETA_LINK, 1, 3}, {DYNREG_THETA_LINK, 1, 4}, {DYNREG_THETA_LINK, 1, 5},
+    {DYNREG_THETA_LINK, 1, 6}, {DYNREG_THETA_LINK, 1, 7}, {DYNREG_THETA_LINK, 1, 8}, {DYNREG_THETA_LINK, 1, 9},
+    {DYNREG_THETA_LINK, 2, 0}, {DYNREG_THETA_LINK, 2, 1}, {DYNREG_THETA_LINK, 2, 2}, {DYNREG_THETA_LINK, 2, 3},
+    {DYNREG_THETA_LINK, 2, 4}, {DYNREG_THETA_LINK, 2, 5}, {DYNREG_THETA_LINK, 2, 6}, {DYNREG_THETA_LINK, 2, 7},
+    {DYNREG_THETA_LINK, 2, 8}, {DYNREG_THETA_LINK, 2, 9}, {DYNREG_THETA_LINK, 3, 0}, {DYNREG_THETA_LINK, 3, 1},
+    {DYNREG_THETA_LINK, 3, 2}, {DYNREG_THETA_LINK, 3, 3}, {DYNREG_THETA_LINK, 3, 4}, {DYNREG_THETA_LINK, 3, 5},
+    {DYNREG_THETA_LINK, 3, 6}, {DYNREG_THETA_LINK, 3, 7}, {DYNREG_THETA_LINK, 3, 8}, {DYNREG_THETA_LINK, 3, 9},
+    {DYNREG_THETA_VISCOUS, 0, 0}, {DYNREG_THETA_COULOMB, 0, 0}, {DYNREG_THETA_VISCOUS, 1, 0}, {DYNREG_THETA_COULOMB, 1, 0},
+    {DYNREG_THETA_VISCOUS, 2, 0}, {DYNREG_THETA_COULOMB, 2, 0}, {DYNREG_THETA_VISCOUS, 3, 0},
 };
 const dynreg_base_map_entry abi_base_map[] = {
     {0, 0, 0.16}, {0, 1, 0.8}, {0, 9, 1}, {0, 10, 0.16},

@@ -1437,11 +1437,15 @@ const dynreg_abi_function abi_functions[] = {
     {"task_velocity", nullptr, 1, 4, abi_task_velocity_arguments},
 };
 const dynreg_standard_parameter abi_layout[] = {
-    {0, 0, 0}, {0, 0, 1}, {0, 0, 2}, {0, 0, 3}, {0, 0, 4}, {0, 0, 5}, {0, 0, 6}, {0, 0, 7},
-    {0, 0, 8}, {0, 0, 9}, {0, 1, 0}, {0, 1, 1}, {0, 1, 2}, {0, 1, 3}, {0, 1, 4}, {0, 1, 5},
-    {0, 1, 6}, {0, 1, 7}, {0, 1, 8}, {0, 1, 9}, {0, 2, 0}, {0, 2, 1}, {0, 2, 2}, {0, 2, 3},
-    {0, 2, 4}, {0, 2, 5}, {0, 2, 6}, {0, 2, 7}, {0, 2, 8}, {0, 2, 9}, {1, 0, 0}, {1, 1, 0},
-    {1, 2, 0},
+    {DYNREG_THETA_LINK, 0, 0}, {DYNREG_THETA_LINK, 0, 1}, {DYNREG_THETA_LINK, 0, 2}, {DYNREG_THETA_LINK, 0, 3},
+    {DYNREG_THETA_LINK, 0, 4}, {DYNREG_THETA_LINK, 0, 5}, {DYNREG_THETA_LINK, 0, 6}, {DYNREG_THETA_LINK, 0, 7},
+    {DYNREG_THETA_LINK, 0, 8}, {DYNREG_THETA_LINK, 0, 9}, {DYNREG_THETA_LINK, 1, 0}, {DYNREG_THETA_LINK, 1, 1},
+    {DYNREG_THETA_LINK, 1, 2}, {DYNREG_THETA_LINK, 1, 3}, {DYNREG_THETA_LINK, 1, 4}, {DYNREG_THETA_LINK, 1, 5},
+    {DYNREG_THETA_LINK, 1, 6}, {DYNREG_THETA_LINK, 1, 7}, {DYNREG_THETA_LINK, 1, 8}, {DYNREG_THETA_LINK, 1, 9},
+    {DYNREG_THETA_LINK, 2, 0}, {DYNREG_THETA_LINK, 2, 1}, {DYNREG_THETA_LINK, 2, 2}, {DYNREG_THETA_LINK, 2, 3},
+    {DYNREG_THETA_LINK, 2, 4}, {DYNREG_THETA_LINK, 2, 5}, {DYNREG_THETA_LINK, 2, 6}, {DYNREG_THETA_LINK, 2, 7},
+    {DYNREG_THETA_LINK, 2, 8}, {DYNREG_THETA_LINK, 2, 9}, {DYNREG_THETA_ROTOR, 0, 0}, {DYNREG_THETA_ROTOR, 1, 0},
+    {DYNREG_THETA_ROTOR, 2, 0},
 };
 const dynreg_base_map_entry abi_base_map[] = {
     {0, 7, 1}, {0, 17, 1}, {0, 20, 0.49}, {0, 29, 1},

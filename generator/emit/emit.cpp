@@ -624,14 +624,15 @@ std::string function_table(const Model& m, const BaseParameters& bp, const std::
   // What each theta_k is, from the model's layout (standard_parameters.hpp).
   std::vector<std::string> layout(static_cast<size_t>(m.N()));
   for (int i = 0; i < m.n; ++i)
-    for (int k = 0; k < theta_layout::per_link; ++k) layout[theta_layout::index(i, theta_layout::Component(k))] = fmt::format("{{0, {}, {}}}", i, k);
+    for (int k = 0; k < theta_layout::per_link; ++k)
+      layout[theta_layout::index(i, theta_layout::Component(k))] = fmt::format("{{DYNREG_THETA_LINK, {}, {}}}", i, k);
   for (int j = 0; j < m.n; ++j) {
-    if (m.rotor_index[j] >= 0) layout[m.rotor_index[j]] = fmt::format("{{1, {}, 0}}", j);
-    if (m.viscous_index[j] >= 0) layout[m.viscous_index[j]] = fmt::format("{{2, {}, 0}}", j);
-    if (m.coulomb_index[j] >= 0) layout[m.coulomb_index[j]] = fmt::format("{{3, {}, 0}}", j);
+    if (m.rotor_index[j] >= 0) layout[m.rotor_index[j]] = fmt::format("{{DYNREG_THETA_ROTOR, {}, 0}}", j);
+    if (m.viscous_index[j] >= 0) layout[m.viscous_index[j]] = fmt::format("{{DYNREG_THETA_VISCOUS, {}, 0}}", j);
+    if (m.coulomb_index[j] >= 0) layout[m.coulomb_index[j]] = fmt::format("{{DYNREG_THETA_COULOMB, {}, 0}}", j);
   }
   std::string lay;
-  for (size_t k = 0; k < layout.size(); ++k) lay += (k % 8 ? " " : "\n    ") + layout[k] + ",";
+  for (size_t k = 0; k < layout.size(); ++k) lay += (k % 4 ? " " : "\n    ") + layout[k] + ",";
   c += fmt::format("const dynreg_standard_parameter abi_layout[] = {{{}\n}};\n", lay);
   std::string P;
   int entries = 0;
