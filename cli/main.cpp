@@ -157,6 +157,19 @@ int info(const std::string& file, const ChainSelection& chain) {
   return 0;
 }
 
+// Writes `path` whole (write_files: a temporary renamed into place); exit code 3 if it cannot.
+int write_one_file(const std::string& path, const std::string& text) {
+  const size_t slash = path.find_last_of('/');
+  try {
+    write_files(slash == std::string::npos ? "." : path.substr(0, slash),
+                {GeneratedFile{path.substr(slash == std::string::npos ? 0 : slash + 1), text}});
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "dynreg: %s\n", e.what());
+    return 3;
+  }
+  return 0;
+}
+
 // dynreg convert: the URDF's chain as a robot file, written only when the whole file reads.
 int convert(const std::string& file, const ChainSelection& chain, const std::string& out) {
   if (!is_urdf_file(file)) {
@@ -169,15 +182,7 @@ int convert(const std::string& file, const ChainSelection& chain, const std::str
   std::string command = "dynreg convert " + file.substr(file.find_last_of('/') + 1);
   if (!chain.base.empty()) command += " --base " + chain.base;
   if (!chain.tip.empty()) command += " --tip " + chain.tip;
-  const size_t slash = out.find_last_of('/');
-  const std::string dir = slash == std::string::npos ? "." : out.substr(0, slash);
-  try {
-    write_files(dir, {GeneratedFile{out.substr(slash == std::string::npos ? 0 : slash + 1), robot_file_text(d, command)}});
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "dynreg: %s\n", e.what());
-    return 3;
-  }
-  return 0;
+  return write_one_file(out, robot_file_text(d, command));
 }
 
 // dynreg abi: a text printed from the ABI table, to stdout or (-o) a file written whole.
@@ -220,15 +225,7 @@ int abi_command(const std::vector<std::string>& args) {
     std::fputs(text.c_str(), stdout);
     return 0;
   }
-  const size_t slash = out.find_last_of('/');
-  try {
-    write_files(slash == std::string::npos ? "." : out.substr(0, slash),
-                {GeneratedFile{out.substr(slash == std::string::npos ? 0 : slash + 1), text}});
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "dynreg: %s\n", e.what());
-    return 3;
-  }
-  return 0;
+  return write_one_file(out, text);
 }
 
 }  // namespace
