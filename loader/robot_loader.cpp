@@ -110,7 +110,6 @@ LoadedRobot load_robot(const std::string& robot_file, const LoadOptions& opt) {
     if (!table || !table->abi || std::strcmp(table->abi, DYNREG_ABI_FINGERPRINT) != 0)
       throw LoadError(lib.string() + ": built for another C ABI table than " DYNREG_ABI_FINGERPRINT);
     r.model_ = *table;  // its strings and arrays are the library's, which lives as long as any copy of r
-    r.name_ = table->name;
     r.base_names_.assign(table->base_parameter_names, table->base_parameter_names + table->num_base);
     r.std_names_.assign(table->standard_parameter_names, table->standard_parameter_names + table->num_std);
     return r;

@@ -49,7 +49,6 @@ class LoadedRobot {
   friend LoadedRobot load_robot(const std::string&, const LoadOptions&);
   std::shared_ptr<void> handle_;  // dlclose when the last copy goes
   RobotModel model_{};
-  std::string name_;
   std::vector<std::string> base_names_, std_names_;
   std::string library_path_;
   bool compiled_now_ = false;
