@@ -12,7 +12,7 @@ constexpr int max_joints_flattened = 4;
 Program flattened(const Model& m, const Program& p) {
   Program flat;
   std::vector<GiNaC::ex> e = flatten(p, [&](const GiNaC::ex& x) { return m.canon(x); });
-  for (size_t k = 0; k < e.size(); ++k) flat.outputs.push_back(Output{p.outputs[k].lhs, e[k], p.outputs[k].comment});
+  for (size_t k = 0; k < e.size(); ++k) flat.outputs.push_back(Output{p.outputs[k].lhs, e[k], p.outputs[k].comment, p.outputs[k].block});
   return flat;
 }
 

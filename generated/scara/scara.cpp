@@ -55,6 +55,7 @@
 // ops scara_nominal_standard_parameters  before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
 #include "scara.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -163,10 +164,10 @@ DYNREG_SHARED void joint_trig(const double q[4], JointTrig& tr) {
   tr.s4 = s[2], tr.c4 = c[2];
 }
 
-// slotine_li_pass: the Slotine-Li forward pass (qd, sigma, sigmad): angular velocities and accelerations, and the subexpressions its readers share with it (t<k>).
+// slotine_li_pass: the Slotine-Li forward pass (qd, sigma, sigmad): angular velocities and accelerations.
 // Read by scara_regressor, scara_regressor_std, scara_regressor_times, scara_regressor_transpose_times.
 struct SlotineLiPass {
-  double wq2_z, wq4_z, ws2_z, ws4_z, a1_x, dw2_z, t0, t1, a2_x, t2, a2_y, a3_z, dw4_z, a4_x, a4_y;
+  double wq2_z, wq4_z, ws2_z, ws4_z, a1_x, dw2_z, a2_x, a2_y, a3_z, dw4_z, a4_x, a4_y;
 };
 DYNREG_SHARED void slotine_li_pass(const JointTrig& tr, const double qd[4], const double sigma[4], const double sigmad[4], SlotineLiPass& sl) {
   // angular velocities for qd
@@ -178,21 +179,18 @@ DYNREG_SHARED void slotine_li_pass(const JointTrig& tr, const double qd[4], cons
   // forward pass: angular and linear accelerations of every link
   sl.a1_x = qd[0] * sigma[0] * a1;
   sl.dw2_z = sigmad[0] + sigmad[1];
-  sl.t0 = sl.wq2_z * sl.ws2_z;
-  sl.t1 = sl.t0 * 0.25;
-  sl.a2_x = a1 * (sigmad[0] * tr.s2) - sl.a1_x * tr.c2 - sl.t1;
-  sl.t2 = sl.dw2_z * 0.25;
-  sl.a2_y = a1 * (sigmad[0] * tr.c2) + sl.a1_x * tr.s2 + sl.t2;
+  sl.a2_x = a1 * (sigmad[0] * tr.s2) - sl.a1_x * tr.c2 - sl.wq2_z * sl.ws2_z * 0.25;
+  sl.a2_y = a1 * (sigmad[0] * tr.c2) + sl.a1_x * tr.s2 + sl.dw2_z * 0.25;
   sl.a3_z = sigmad[2] - g0;
   sl.dw4_z = sigmad[3] - sl.dw2_z;
   sl.a4_x = sl.a2_x * tr.c4 - sl.a2_y * tr.s4;
   sl.a4_y = sl.a2_x * tr.s4 + sl.a2_y * tr.c4;
 }
 
-// inverse_dynamics_pass: the inverse-dynamics forward pass (qd, qdd): angular velocities and accelerations, and the subexpressions its readers share with it (t<k>).
+// inverse_dynamics_pass: the inverse-dynamics forward pass (qd, qdd): angular velocities and accelerations.
 // Read by scara_regressor_id, scara_inverse_dynamics.
 struct InverseDynamicsPass {
-  double w2_z, w4_z, a1_x, dw2_z, t0, t1, a2_x, t2, a2_y, a3_z, dw4_z, a4_x, a4_y;
+  double w2_z, w4_z, a1_x, dw2_z, a2_x, a2_y, a3_z, dw4_z, a4_x, a4_y;
 };
 DYNREG_SHARED void inverse_dynamics_pass(const JointTrig& tr, const double qd[4], const double qdd[4], InverseDynamicsPass& id) {
   // angular velocities for qd
@@ -201,18 +199,15 @@ DYNREG_SHARED void inverse_dynamics_pass(const JointTrig& tr, const double qd[4]
   // forward pass: angular and linear accelerations of every link
   id.a1_x = qd[0] * qd[0] * a1;
   id.dw2_z = qdd[0] + qdd[1];
-  id.t0 = id.w2_z * id.w2_z;
-  id.t1 = id.t0 * 0.25;
-  id.a2_x = a1 * (qdd[0] * tr.s2) - id.a1_x * tr.c2 - id.t1;
-  id.t2 = id.dw2_z * 0.25;
-  id.a2_y = a1 * (qdd[0] * tr.c2) + id.a1_x * tr.s2 + id.t2;
+  id.a2_x = a1 * (qdd[0] * tr.s2) - id.a1_x * tr.c2 - id.w2_z * id.w2_z * 0.25;
+  id.a2_y = a1 * (qdd[0] * tr.c2) + id.a1_x * tr.s2 + id.dw2_z * 0.25;
   id.a3_z = qdd[2] - g0;
   id.dw4_z = qdd[3] - id.dw2_z;
   id.a4_x = id.a2_x * tr.c4 - id.a2_y * tr.s4;
   id.a4_y = id.a2_x * tr.s4 + id.a2_y * tr.c4;
 }
 
-// unit_motions: the unit motion of every joint seen from every link beyond it, and the subexpressions its readers share with it (t<k>).
+// unit_motions: the unit motion of every joint seen from every link beyond it.
 // Read by scara_regressor, scara_regressor_id, scara_regressor_std.
 struct UnitMotions {
   double Sv1_2_y, Sv1_4_x, Sv1_4_y;
@@ -234,80 +229,50 @@ void scara_regressor(const double q[4], const double qd[4], const double sigma[4
   slotine_li_pass(tr, qd, sigma, sigmad, sl);
   UnitMotions um;
   unit_motions(tr, um);
+  // the entries that are zero at every state
+  std::fill_n(Y + 10, 6, 0.0);  // row 1, pi11 .. row 2, pi1
+  std::fill_n(Y + 23, 2, 0.0);  // row 2, pi9 .. pi10
+  std::fill_n(Y + 27, 7, 0.0);  // row 2, pi13 .. row 3, pi4
+  std::fill_n(Y + 35, 7, 0.0);  // row 3, pi6 .. pi12
+  std::fill_n(Y + 44, 6, 0.0);  // row 3, pi15 .. row 4, pi5
+  std::fill_n(Y + 53, 6, 0.0);  // row 4, pi9 .. pi14
+  // link 1: pi1
   Y[0] = sigmad[0];  // row 1, pi1
+  // link 2: pi2 pi3 pi4
   Y[3] = sl.dw2_z;  // row 1, pi4
+  Y[18] = sl.dw2_z;  // row 2, pi4
+  Y[1] = sl.a2_y + sl.dw2_z * um.Sv1_2_y - a1 * (sl.ws2_z * (sl.wq2_z * tr.s2));  // row 1, pi2
+  const double t0 = sl.wq2_z * sl.ws2_z;
+  Y[2] = sl.a2_x + a1 * (sl.dw2_z * tr.s2) + t0 * um.Sv1_2_y;  // row 1, pi3
+  Y[16] = sl.dw2_z * 0.25 + sl.a2_y;  // row 2, pi2
+  Y[17] = t0 * 0.25 + sl.a2_x;  // row 2, pi3
+  // link 3: pi5
+  Y[34] = sl.a3_z;  // row 3, pi5
+  Y[4] = a1 * (tr.s2 * sl.a2_x) + sl.a2_y * um.Sv1_2_y;  // row 1, pi5
+  Y[19] = 0.25 * sl.a2_y;  // row 2, pi5
+  // link 4: pi6 pi7 pi8
+  Y[52] = sl.dw4_z;  // row 4, pi8
+  const double t1 = sl.wq4_z * sl.ws4_z;
+  Y[5] = sl.a4_y - (um.Sv1_4_x * t1 + sl.dw4_z * um.Sv1_4_y);  // row 1, pi6
+  Y[6] = sl.a4_x + um.Sv1_4_y * t1 - sl.dw4_z * um.Sv1_4_x;  // row 1, pi7
+  const double t2 = -(sl.dw4_z);
+  Y[7] = t2;  // row 1, pi8
+  Y[22] = t2;  // row 2, pi8
+  Y[20] = sl.a4_y + 0.25 * (sl.ws4_z * (sl.wq4_z * tr.s4)) - 0.25 * (sl.dw4_z * tr.c4);  // row 2, pi6
+  Y[21] = sl.a4_x + 0.25 * (sl.dw4_z * tr.s4) + 0.25 * (sl.ws4_z * (sl.wq4_z * tr.c4));  // row 2, pi7
+  Y[50] = -(sl.a4_y);  // row 4, pi6
+  Y[51] = -(sl.a4_x);  // row 4, pi7
+  // friction of joint 1: pi9 pi10
   Y[8] = sigma[0];  // row 1, pi9
   Y[9] = (qd[0] > 0.0 ? 1.0 : (qd[0] < 0.0 ? -1.0 : 0.0));  // row 1, pi10
-  Y[10] = 0.0;  // row 1, pi11
-  Y[11] = 0.0;  // row 1, pi12
-  Y[12] = 0.0;  // row 1, pi13
-  Y[13] = 0.0;  // row 1, pi14
-  Y[14] = 0.0;  // row 1, pi15
-  Y[15] = 0.0;  // row 2, pi1
-  Y[18] = sl.dw2_z;  // row 2, pi4
-  Y[23] = 0.0;  // row 2, pi9
-  Y[24] = 0.0;  // row 2, pi10
+  // friction of joint 2: pi11 pi12
   Y[25] = sigma[1];  // row 2, pi11
   Y[26] = (qd[1] > 0.0 ? 1.0 : (qd[1] < 0.0 ? -1.0 : 0.0));  // row 2, pi12
-  Y[27] = 0.0;  // row 2, pi13
-  Y[28] = 0.0;  // row 2, pi14
-  Y[29] = 0.0;  // row 2, pi15
-  Y[30] = 0.0;  // row 3, pi1
-  Y[31] = 0.0;  // row 3, pi2
-  Y[32] = 0.0;  // row 3, pi3
-  Y[33] = 0.0;  // row 3, pi4
-  Y[34] = sl.a3_z;  // row 3, pi5
-  Y[35] = 0.0;  // row 3, pi6
-  Y[36] = 0.0;  // row 3, pi7
-  Y[37] = 0.0;  // row 3, pi8
-  Y[38] = 0.0;  // row 3, pi9
-  Y[39] = 0.0;  // row 3, pi10
-  Y[40] = 0.0;  // row 3, pi11
-  Y[41] = 0.0;  // row 3, pi12
+  // friction of joint 3: pi13 pi14
   Y[42] = sigma[2];  // row 3, pi13
   Y[43] = (qd[2] > 0.0 ? 1.0 : (qd[2] < 0.0 ? -1.0 : 0.0));  // row 3, pi14
-  Y[44] = 0.0;  // row 3, pi15
-  Y[45] = 0.0;  // row 4, pi1
-  Y[46] = 0.0;  // row 4, pi2
-  Y[47] = 0.0;  // row 4, pi3
-  Y[48] = 0.0;  // row 4, pi4
-  Y[49] = 0.0;  // row 4, pi5
-  Y[52] = sl.dw4_z;  // row 4, pi8
-  Y[53] = 0.0;  // row 4, pi9
-  Y[54] = 0.0;  // row 4, pi10
-  Y[55] = 0.0;  // row 4, pi11
-  Y[56] = 0.0;  // row 4, pi12
-  Y[57] = 0.0;  // row 4, pi13
-  Y[58] = 0.0;  // row 4, pi14
+  // friction of joint 4: pi15
   Y[59] = sigma[3];  // row 4, pi15
-  const double t0 = sl.a2_y + sl.dw2_z * um.Sv1_2_y - a1 * (sl.ws2_z * (sl.wq2_z * tr.s2));
-  Y[1] = t0;  // row 1, pi2
-  const double t1 = sl.a2_x + a1 * (sl.dw2_z * tr.s2) + sl.t0 * um.Sv1_2_y;
-  Y[2] = t1;  // row 1, pi3
-  const double t2 = a1 * (tr.s2 * sl.a2_x) + sl.a2_y * um.Sv1_2_y;
-  Y[4] = t2;  // row 1, pi5
-  const double t3 = sl.wq4_z * sl.ws4_z;
-  const double t4 = sl.a4_y - (um.Sv1_4_x * t3 + sl.dw4_z * um.Sv1_4_y);
-  Y[5] = t4;  // row 1, pi6
-  const double t5 = sl.a4_x + um.Sv1_4_y * t3 - sl.dw4_z * um.Sv1_4_x;
-  Y[6] = t5;  // row 1, pi7
-  const double t6 = -(sl.dw4_z);
-  Y[7] = t6;  // row 1, pi8
-  Y[22] = t6;  // row 2, pi8
-  const double t7 = sl.t2 + sl.a2_y;
-  Y[16] = t7;  // row 2, pi2
-  const double t8 = sl.t1 + sl.a2_x;
-  Y[17] = t8;  // row 2, pi3
-  const double t9 = 0.25 * sl.a2_y;
-  Y[19] = t9;  // row 2, pi5
-  const double t10 = sl.a4_y + 0.25 * (sl.ws4_z * (sl.wq4_z * tr.s4)) - 0.25 * (sl.dw4_z * tr.c4);
-  Y[20] = t10;  // row 2, pi6
-  const double t11 = sl.a4_x + 0.25 * (sl.dw4_z * tr.s4) + 0.25 * (sl.ws4_z * (sl.wq4_z * tr.c4));
-  Y[21] = t11;  // row 2, pi7
-  const double t12 = -(sl.a4_y);
-  Y[50] = t12;  // row 4, pi6
-  const double t13 = -(sl.a4_x);
-  Y[51] = t13;  // row 4, pi7
 }
 
 // regressor_id
@@ -318,80 +283,50 @@ void scara_regressor_id(const double q[4], const double qd[4], const double qdd[
   inverse_dynamics_pass(tr, qd, qdd, id);
   UnitMotions um;
   unit_motions(tr, um);
+  // the entries that are zero at every state
+  std::fill_n(Y + 10, 6, 0.0);  // row 1, pi11 .. row 2, pi1
+  std::fill_n(Y + 23, 2, 0.0);  // row 2, pi9 .. pi10
+  std::fill_n(Y + 27, 7, 0.0);  // row 2, pi13 .. row 3, pi4
+  std::fill_n(Y + 35, 7, 0.0);  // row 3, pi6 .. pi12
+  std::fill_n(Y + 44, 6, 0.0);  // row 3, pi15 .. row 4, pi5
+  std::fill_n(Y + 53, 6, 0.0);  // row 4, pi9 .. pi14
+  // link 1: pi1
   Y[0] = qdd[0];  // row 1, pi1
+  // link 2: pi2 pi3 pi4
   Y[3] = id.dw2_z;  // row 1, pi4
+  Y[18] = id.dw2_z;  // row 2, pi4
+  Y[1] = id.a2_y + id.dw2_z * um.Sv1_2_y - a1 * (id.w2_z * (id.w2_z * tr.s2));  // row 1, pi2
+  const double t0 = id.w2_z * id.w2_z;
+  Y[2] = id.a2_x + a1 * (id.dw2_z * tr.s2) + t0 * um.Sv1_2_y;  // row 1, pi3
+  Y[16] = id.dw2_z * 0.25 + id.a2_y;  // row 2, pi2
+  Y[17] = t0 * 0.25 + id.a2_x;  // row 2, pi3
+  // link 3: pi5
+  Y[34] = id.a3_z;  // row 3, pi5
+  Y[4] = a1 * (tr.s2 * id.a2_x) + id.a2_y * um.Sv1_2_y;  // row 1, pi5
+  Y[19] = 0.25 * id.a2_y;  // row 2, pi5
+  // link 4: pi6 pi7 pi8
+  Y[52] = id.dw4_z;  // row 4, pi8
+  const double t1 = id.w4_z * id.w4_z;
+  Y[5] = id.a4_y - (um.Sv1_4_x * t1 + id.dw4_z * um.Sv1_4_y);  // row 1, pi6
+  Y[6] = id.a4_x + um.Sv1_4_y * t1 - id.dw4_z * um.Sv1_4_x;  // row 1, pi7
+  const double t2 = -(id.dw4_z);
+  Y[7] = t2;  // row 1, pi8
+  Y[22] = t2;  // row 2, pi8
+  Y[20] = id.a4_y + 0.25 * (id.w4_z * (id.w4_z * tr.s4)) - 0.25 * (id.dw4_z * tr.c4);  // row 2, pi6
+  Y[21] = id.a4_x + 0.25 * (id.dw4_z * tr.s4) + 0.25 * (id.w4_z * (id.w4_z * tr.c4));  // row 2, pi7
+  Y[50] = -(id.a4_y);  // row 4, pi6
+  Y[51] = -(id.a4_x);  // row 4, pi7
+  // friction of joint 1: pi9 pi10
   Y[8] = qd[0];  // row 1, pi9
   Y[9] = (qd[0] > 0.0 ? 1.0 : (qd[0] < 0.0 ? -1.0 : 0.0));  // row 1, pi10
-  Y[10] = 0.0;  // row 1, pi11
-  Y[11] = 0.0;  // row 1, pi12
-  Y[12] = 0.0;  // row 1, pi13
-  Y[13] = 0.0;  // row 1, pi14
-  Y[14] = 0.0;  // row 1, pi15
-  Y[15] = 0.0;  // row 2, pi1
-  Y[18] = id.dw2_z;  // row 2, pi4
-  Y[23] = 0.0;  // row 2, pi9
-  Y[24] = 0.0;  // row 2, pi10
+  // friction of joint 2: pi11 pi12
   Y[25] = qd[1];  // row 2, pi11
   Y[26] = (qd[1] > 0.0 ? 1.0 : (qd[1] < 0.0 ? -1.0 : 0.0));  // row 2, pi12
-  Y[27] = 0.0;  // row 2, pi13
-  Y[28] = 0.0;  // row 2, pi14
-  Y[29] = 0.0;  // row 2, pi15
-  Y[30] = 0.0;  // row 3, pi1
-  Y[31] = 0.0;  // row 3, pi2
-  Y[32] = 0.0;  // row 3, pi3
-  Y[33] = 0.0;  // row 3, pi4
-  Y[34] = id.a3_z;  // row 3, pi5
-  Y[35] = 0.0;  // row 3, pi6
-  Y[36] = 0.0;  // row 3, pi7
-  Y[37] = 0.0;  // row 3, pi8
-  Y[38] = 0.0;  // row 3, pi9
-  Y[39] = 0.0;  // row 3, pi10
-  Y[40] = 0.0;  // row 3, pi11
-  Y[41] = 0.0;  // row 3, pi12
+  // friction of joint 3: pi13 pi14
   Y[42] = qd[2];  // row 3, pi13
   Y[43] = (qd[2] > 0.0 ? 1.0 : (qd[2] < 0.0 ? -1.0 : 0.0));  // row 3, pi14
-  Y[44] = 0.0;  // row 3, pi15
-  Y[45] = 0.0;  // row 4, pi1
-  Y[46] = 0.0;  // row 4, pi2
-  Y[47] = 0.0;  // row 4, pi3
-  Y[48] = 0.0;  // row 4, pi4
-  Y[49] = 0.0;  // row 4, pi5
-  Y[52] = id.dw4_z;  // row 4, pi8
-  Y[53] = 0.0;  // row 4, pi9
-  Y[54] = 0.0;  // row 4, pi10
-  Y[55] = 0.0;  // row 4, pi11
-  Y[56] = 0.0;  // row 4, pi12
-  Y[57] = 0.0;  // row 4, pi13
-  Y[58] = 0.0;  // row 4, pi14
+  // friction of joint 4: pi15
   Y[59] = qd[3];  // row 4, pi15
-  const double t0 = id.a2_y + id.dw2_z * um.Sv1_2_y - a1 * (id.w2_z * (id.w2_z * tr.s2));
-  Y[1] = t0;  // row 1, pi2
-  const double t1 = id.a2_x + a1 * (id.dw2_z * tr.s2) + id.t0 * um.Sv1_2_y;
-  Y[2] = t1;  // row 1, pi3
-  const double t2 = a1 * (tr.s2 * id.a2_x) + id.a2_y * um.Sv1_2_y;
-  Y[4] = t2;  // row 1, pi5
-  const double t3 = id.w4_z * id.w4_z;
-  const double t4 = id.a4_y - (um.Sv1_4_x * t3 + id.dw4_z * um.Sv1_4_y);
-  Y[5] = t4;  // row 1, pi6
-  const double t5 = id.a4_x + um.Sv1_4_y * t3 - id.dw4_z * um.Sv1_4_x;
-  Y[6] = t5;  // row 1, pi7
-  const double t6 = -(id.dw4_z);
-  Y[7] = t6;  // row 1, pi8
-  Y[22] = t6;  // row 2, pi8
-  const double t7 = id.t2 + id.a2_y;
-  Y[16] = t7;  // row 2, pi2
-  const double t8 = id.t1 + id.a2_x;
-  Y[17] = t8;  // row 2, pi3
-  const double t9 = 0.25 * id.a2_y;
-  Y[19] = t9;  // row 2, pi5
-  const double t10 = id.a4_y + 0.25 * (id.w4_z * (id.w4_z * tr.s4)) - 0.25 * (id.dw4_z * tr.c4);
-  Y[20] = t10;  // row 2, pi6
-  const double t11 = id.a4_x + 0.25 * (id.dw4_z * tr.s4) + 0.25 * (id.w4_z * (id.w4_z * tr.c4));
-  Y[21] = t11;  // row 2, pi7
-  const double t12 = -(id.a4_y);
-  Y[50] = t12;  // row 4, pi6
-  const double t13 = -(id.a4_x);
-  Y[51] = t13;  // row 4, pi7
 }
 
 // regressor_std
@@ -402,213 +337,79 @@ void scara_regressor_std(const double q[4], const double qd[4], const double sig
   slotine_li_pass(tr, qd, sigma, sigmad, sl);
   UnitMotions um;
   unit_motions(tr, um);
-  Y[3] = 0.0;  // row 1, mz1
-  Y[4] = 0.0;  // row 1, Ixx1
-  Y[5] = 0.0;  // row 1, Ixy1
-  Y[6] = 0.0;  // row 1, Ixz1
-  Y[7] = 0.0;  // row 1, Iyy1
-  Y[8] = 0.0;  // row 1, Iyz1
+  // the entries that are zero at every state
+  std::fill_n(Y + 3, 6, 0.0);  // row 1, mz1 .. Iyz1
+  std::fill_n(Y + 13, 6, 0.0);  // row 1, mz2 .. Iyz2
+  std::fill_n(Y + 23, 6, 0.0);  // row 1, mz3 .. Iyz3
+  std::fill_n(Y + 33, 6, 0.0);  // row 1, mz4 .. Iyz4
+  std::fill_n(Y + 42, 15, 0.0);  // row 1, fv2 .. row 2, Izz1
+  std::fill_n(Y + 60, 6, 0.0);  // row 2, mz2 .. Iyz2
+  std::fill_n(Y + 70, 6, 0.0);  // row 2, mz3 .. Iyz3
+  std::fill_n(Y + 80, 6, 0.0);  // row 2, mz4 .. Iyz4
+  std::fill_n(Y + 87, 2, 0.0);  // row 2, fv1 .. fc1
+  std::fill_n(Y + 91, 23, 0.0);  // row 2, fv3 .. row 3, Izz2
+  std::fill_n(Y + 115, 9, 0.0);  // row 3, mx3 .. Izz3
+  std::fill_n(Y + 125, 13, 0.0);  // row 3, mx4 .. fc2
+  std::fill_n(Y + 140, 32, 0.0);  // row 3, fv4 .. row 4, m4
+  std::fill_n(Y + 174, 6, 0.0);  // row 4, mz4 .. Iyz4
+  std::fill_n(Y + 181, 6, 0.0);  // row 4, fv1 .. fc3
+  // link 1: m1 mx1 my1 mz1 Ixx1 Ixy1 Ixz1 Iyy1 Iyz1 Izz1
   Y[9] = sigmad[0];  // row 1, Izz1
-  Y[13] = 0.0;  // row 1, mz2
-  Y[14] = 0.0;  // row 1, Ixx2
-  Y[15] = 0.0;  // row 1, Ixy2
-  Y[16] = 0.0;  // row 1, Ixz2
-  Y[17] = 0.0;  // row 1, Iyy2
-  Y[18] = 0.0;  // row 1, Iyz2
+  Y[0] = sigmad[0] * 0.16;  // row 1, m1
+  Y[1] = sigmad[0] * 0.8;  // row 1, mx1
+  Y[2] = sl.a1_x - sl.a1_x;  // row 1, my1
+  // link 2: m2 mx2 my2 mz2 Ixx2 Ixy2 Ixz2 Iyy2 Iyz2 Izz2
   Y[19] = sl.dw2_z;  // row 1, Izz2
-  Y[23] = 0.0;  // row 1, mz3
-  Y[24] = 0.0;  // row 1, Ixx3
-  Y[25] = 0.0;  // row 1, Ixy3
-  Y[26] = 0.0;  // row 1, Ixz3
-  Y[27] = 0.0;  // row 1, Iyy3
-  Y[28] = 0.0;  // row 1, Iyz3
+  Y[66] = sl.dw2_z;  // row 2, Izz2
+  const double t0 = a1 * (tr.s2 * sl.a2_x) + sl.a2_y * um.Sv1_2_y;
+  Y[10] = t0;  // row 1, m2
+  const double t1 = sl.a2_y + sl.dw2_z * um.Sv1_2_y - a1 * (sl.ws2_z * (sl.wq2_z * tr.s2));
+  Y[11] = t1;  // row 1, mx2
+  const double t2 = sl.wq2_z * sl.ws2_z;
+  const double t3 = sl.a2_x + a1 * (sl.dw2_z * tr.s2) + t2 * um.Sv1_2_y;
+  Y[12] = t3;  // row 1, my2
+  const double t4 = 0.25 * sl.a2_y;
+  Y[57] = t4;  // row 2, m2
+  const double t5 = sl.dw2_z * 0.25 + sl.a2_y;
+  Y[58] = t5;  // row 2, mx2
+  const double t6 = t2 * 0.25 + sl.a2_x;
+  Y[59] = t6;  // row 2, my2
+  // link 3: m3 mx3 my3 mz3 Ixx3 Ixy3 Ixz3 Iyy3 Iyz3 Izz3
   Y[29] = sl.dw2_z;  // row 1, Izz3
-  Y[33] = 0.0;  // row 1, mz4
-  Y[34] = 0.0;  // row 1, Ixx4
-  Y[35] = 0.0;  // row 1, Ixy4
-  Y[36] = 0.0;  // row 1, Ixz4
-  Y[37] = 0.0;  // row 1, Iyy4
-  Y[38] = 0.0;  // row 1, Iyz4
+  Y[76] = sl.dw2_z;  // row 2, Izz3
+  Y[114] = sl.a3_z;  // row 3, m3
+  Y[20] = t0;  // row 1, m3
+  Y[21] = t1;  // row 1, mx3
+  Y[22] = t3;  // row 1, my3
+  Y[67] = t4;  // row 2, m3
+  Y[68] = t5;  // row 2, mx3
+  Y[69] = t6;  // row 2, my3
+  // link 4: m4 mx4 my4 mz4 Ixx4 Ixy4 Ixz4 Iyy4 Iyz4 Izz4
+  Y[124] = sl.a3_z;  // row 3, m4
+  Y[180] = sl.dw4_z;  // row 4, Izz4
+  Y[30] = sl.a4_x * um.Sv1_4_x + sl.a4_y * um.Sv1_4_y;  // row 1, m4
+  const double t7 = sl.wq4_z * sl.ws4_z;
+  Y[31] = sl.a4_y - (um.Sv1_4_x * t7 + sl.dw4_z * um.Sv1_4_y);  // row 1, mx4
+  Y[32] = sl.a4_x + um.Sv1_4_y * t7 - sl.dw4_z * um.Sv1_4_x;  // row 1, my4
+  const double t8 = -(sl.dw4_z);
+  Y[39] = t8;  // row 1, Izz4
+  Y[86] = t8;  // row 2, Izz4
+  Y[77] = 0.25 * (tr.c4 * sl.a4_y - tr.s4 * sl.a4_x);  // row 2, m4
+  Y[78] = sl.a4_y + 0.25 * (sl.ws4_z * (sl.wq4_z * tr.s4)) - 0.25 * (sl.dw4_z * tr.c4);  // row 2, mx4
+  Y[79] = sl.a4_x + 0.25 * (sl.dw4_z * tr.s4) + 0.25 * (sl.ws4_z * (sl.wq4_z * tr.c4));  // row 2, my4
+  Y[172] = -(sl.a4_y);  // row 4, mx4
+  Y[173] = -(sl.a4_x);  // row 4, my4
+  // friction of joint 1: fv1 fc1
   Y[40] = sigma[0];  // row 1, fv1
   Y[41] = (qd[0] > 0.0 ? 1.0 : (qd[0] < 0.0 ? -1.0 : 0.0));  // row 1, fc1
-  Y[42] = 0.0;  // row 1, fv2
-  Y[43] = 0.0;  // row 1, fc2
-  Y[44] = 0.0;  // row 1, fv3
-  Y[45] = 0.0;  // row 1, fc3
-  Y[46] = 0.0;  // row 1, fv4
-  Y[47] = 0.0;  // row 2, m1
-  Y[48] = 0.0;  // row 2, mx1
-  Y[49] = 0.0;  // row 2, my1
-  Y[50] = 0.0;  // row 2, mz1
-  Y[51] = 0.0;  // row 2, Ixx1
-  Y[52] = 0.0;  // row 2, Ixy1
-  Y[53] = 0.0;  // row 2, Ixz1
-  Y[54] = 0.0;  // row 2, Iyy1
-  Y[55] = 0.0;  // row 2, Iyz1
-  Y[56] = 0.0;  // row 2, Izz1
-  Y[60] = 0.0;  // row 2, mz2
-  Y[61] = 0.0;  // row 2, Ixx2
-  Y[62] = 0.0;  // row 2, Ixy2
-  Y[63] = 0.0;  // row 2, Ixz2
-  Y[64] = 0.0;  // row 2, Iyy2
-  Y[65] = 0.0;  // row 2, Iyz2
-  Y[66] = sl.dw2_z;  // row 2, Izz2
-  Y[70] = 0.0;  // row 2, mz3
-  Y[71] = 0.0;  // row 2, Ixx3
-  Y[72] = 0.0;  // row 2, Ixy3
-  Y[73] = 0.0;  // row 2, Ixz3
-  Y[74] = 0.0;  // row 2, Iyy3
-  Y[75] = 0.0;  // row 2, Iyz3
-  Y[76] = sl.dw2_z;  // row 2, Izz3
-  Y[80] = 0.0;  // row 2, mz4
-  Y[81] = 0.0;  // row 2, Ixx4
-  Y[82] = 0.0;  // row 2, Ixy4
-  Y[83] = 0.0;  // row 2, Ixz4
-  Y[84] = 0.0;  // row 2, Iyy4
-  Y[85] = 0.0;  // row 2, Iyz4
-  Y[87] = 0.0;  // row 2, fv1
-  Y[88] = 0.0;  // row 2, fc1
+  // friction of joint 2: fv2 fc2
   Y[89] = sigma[1];  // row 2, fv2
   Y[90] = (qd[1] > 0.0 ? 1.0 : (qd[1] < 0.0 ? -1.0 : 0.0));  // row 2, fc2
-  Y[91] = 0.0;  // row 2, fv3
-  Y[92] = 0.0;  // row 2, fc3
-  Y[93] = 0.0;  // row 2, fv4
-  Y[94] = 0.0;  // row 3, m1
-  Y[95] = 0.0;  // row 3, mx1
-  Y[96] = 0.0;  // row 3, my1
-  Y[97] = 0.0;  // row 3, mz1
-  Y[98] = 0.0;  // row 3, Ixx1
-  Y[99] = 0.0;  // row 3, Ixy1
-  Y[100] = 0.0;  // row 3, Ixz1
-  Y[101] = 0.0;  // row 3, Iyy1
-  Y[102] = 0.0;  // row 3, Iyz1
-  Y[103] = 0.0;  // row 3, Izz1
-  Y[104] = 0.0;  // row 3, m2
-  Y[105] = 0.0;  // row 3, mx2
-  Y[106] = 0.0;  // row 3, my2
-  Y[107] = 0.0;  // row 3, mz2
-  Y[108] = 0.0;  // row 3, Ixx2
-  Y[109] = 0.0;  // row 3, Ixy2
-  Y[110] = 0.0;  // row 3, Ixz2
-  Y[111] = 0.0;  // row 3, Iyy2
-  Y[112] = 0.0;  // row 3, Iyz2
-  Y[113] = 0.0;  // row 3, Izz2
-  Y[114] = sl.a3_z;  // row 3, m3
-  Y[115] = 0.0;  // row 3, mx3
-  Y[116] = 0.0;  // row 3, my3
-  Y[117] = 0.0;  // row 3, mz3
-  Y[118] = 0.0;  // row 3, Ixx3
-  Y[119] = 0.0;  // row 3, Ixy3
-  Y[120] = 0.0;  // row 3, Ixz3
-  Y[121] = 0.0;  // row 3, Iyy3
-  Y[122] = 0.0;  // row 3, Iyz3
-  Y[123] = 0.0;  // row 3, Izz3
-  Y[124] = sl.a3_z;  // row 3, m4
-  Y[125] = 0.0;  // row 3, mx4
-  Y[126] = 0.0;  // row 3, my4
-  Y[127] = 0.0;  // row 3, mz4
-  Y[128] = 0.0;  // row 3, Ixx4
-  Y[129] = 0.0;  // row 3, Ixy4
-  Y[130] = 0.0;  // row 3, Ixz4
-  Y[131] = 0.0;  // row 3, Iyy4
-  Y[132] = 0.0;  // row 3, Iyz4
-  Y[133] = 0.0;  // row 3, Izz4
-  Y[134] = 0.0;  // row 3, fv1
-  Y[135] = 0.0;  // row 3, fc1
-  Y[136] = 0.0;  // row 3, fv2
-  Y[137] = 0.0;  // row 3, fc2
+  // friction of joint 3: fv3 fc3
   Y[138] = sigma[2];  // row 3, fv3
   Y[139] = (qd[2] > 0.0 ? 1.0 : (qd[2] < 0.0 ? -1.0 : 0.0));  // row 3, fc3
-  Y[140] = 0.0;  // row 3, fv4
-  Y[141] = 0.0;  // row 4, m1
-  Y[142] = 0.0;  // row 4, mx1
-  Y[143] = 0.0;  // row 4, my1
-  Y[144] = 0.0;  // row 4, mz1
-  Y[145] = 0.0;  // row 4, Ixx1
-  Y[146] = 0.0;  // row 4, Ixy1
-  Y[147] = 0.0;  // row 4, Ixz1
-  Y[148] = 0.0;  // row 4, Iyy1
-  Y[149] = 0.0;  // row 4, Iyz1
-  Y[150] = 0.0;  // row 4, Izz1
-  Y[151] = 0.0;  // row 4, m2
-  Y[152] = 0.0;  // row 4, mx2
-  Y[153] = 0.0;  // row 4, my2
-  Y[154] = 0.0;  // row 4, mz2
-  Y[155] = 0.0;  // row 4, Ixx2
-  Y[156] = 0.0;  // row 4, Ixy2
-  Y[157] = 0.0;  // row 4, Ixz2
-  Y[158] = 0.0;  // row 4, Iyy2
-  Y[159] = 0.0;  // row 4, Iyz2
-  Y[160] = 0.0;  // row 4, Izz2
-  Y[161] = 0.0;  // row 4, m3
-  Y[162] = 0.0;  // row 4, mx3
-  Y[163] = 0.0;  // row 4, my3
-  Y[164] = 0.0;  // row 4, mz3
-  Y[165] = 0.0;  // row 4, Ixx3
-  Y[166] = 0.0;  // row 4, Ixy3
-  Y[167] = 0.0;  // row 4, Ixz3
-  Y[168] = 0.0;  // row 4, Iyy3
-  Y[169] = 0.0;  // row 4, Iyz3
-  Y[170] = 0.0;  // row 4, Izz3
-  Y[171] = 0.0;  // row 4, m4
-  Y[174] = 0.0;  // row 4, mz4
-  Y[175] = 0.0;  // row 4, Ixx4
-  Y[176] = 0.0;  // row 4, Ixy4
-  Y[177] = 0.0;  // row 4, Ixz4
-  Y[178] = 0.0;  // row 4, Iyy4
-  Y[179] = 0.0;  // row 4, Iyz4
-  Y[180] = sl.dw4_z;  // row 4, Izz4
-  Y[181] = 0.0;  // row 4, fv1
-  Y[182] = 0.0;  // row 4, fc1
-  Y[183] = 0.0;  // row 4, fv2
-  Y[184] = 0.0;  // row 4, fc2
-  Y[185] = 0.0;  // row 4, fv3
-  Y[186] = 0.0;  // row 4, fc3
+  // friction of joint 4: fv4
   Y[187] = sigma[3];  // row 4, fv4
-  const double t0 = sigmad[0] * 0.16;
-  Y[0] = t0;  // row 1, m1
-  const double t1 = sigmad[0] * 0.8;
-  Y[1] = t1;  // row 1, mx1
-  const double t2 = sl.a1_x - sl.a1_x;
-  Y[2] = t2;  // row 1, my1
-  const double t3 = a1 * (tr.s2 * sl.a2_x) + sl.a2_y * um.Sv1_2_y;
-  Y[10] = t3;  // row 1, m2
-  Y[20] = t3;  // row 1, m3
-  const double t4 = sl.a2_y + sl.dw2_z * um.Sv1_2_y - a1 * (sl.ws2_z * (sl.wq2_z * tr.s2));
-  Y[11] = t4;  // row 1, mx2
-  Y[21] = t4;  // row 1, mx3
-  const double t5 = sl.a2_x + a1 * (sl.dw2_z * tr.s2) + sl.t0 * um.Sv1_2_y;
-  Y[12] = t5;  // row 1, my2
-  Y[22] = t5;  // row 1, my3
-  const double t6 = sl.a4_x * um.Sv1_4_x + sl.a4_y * um.Sv1_4_y;
-  Y[30] = t6;  // row 1, m4
-  const double t7 = sl.wq4_z * sl.ws4_z;
-  const double t8 = sl.a4_y - (um.Sv1_4_x * t7 + sl.dw4_z * um.Sv1_4_y);
-  Y[31] = t8;  // row 1, mx4
-  const double t9 = sl.a4_x + um.Sv1_4_y * t7 - sl.dw4_z * um.Sv1_4_x;
-  Y[32] = t9;  // row 1, my4
-  const double t10 = -(sl.dw4_z);
-  Y[39] = t10;  // row 1, Izz4
-  Y[86] = t10;  // row 2, Izz4
-  const double t11 = 0.25 * sl.a2_y;
-  Y[57] = t11;  // row 2, m2
-  Y[67] = t11;  // row 2, m3
-  const double t12 = sl.t2 + sl.a2_y;
-  Y[58] = t12;  // row 2, mx2
-  Y[68] = t12;  // row 2, mx3
-  const double t13 = sl.t1 + sl.a2_x;
-  Y[59] = t13;  // row 2, my2
-  Y[69] = t13;  // row 2, my3
-  const double t14 = 0.25 * (tr.c4 * sl.a4_y - tr.s4 * sl.a4_x);
-  Y[77] = t14;  // row 2, m4
-  const double t15 = sl.a4_y + 0.25 * (sl.ws4_z * (sl.wq4_z * tr.s4)) - 0.25 * (sl.dw4_z * tr.c4);
-  Y[78] = t15;  // row 2, mx4
-  const double t16 = sl.a4_x + 0.25 * (sl.dw4_z * tr.s4) + 0.25 * (sl.ws4_z * (sl.wq4_z * tr.c4));
-  Y[79] = t16;  // row 2, my4
-  const double t17 = -(sl.a4_y);
-  Y[172] = t17;  // row 4, mx4
-  const double t18 = -(sl.a4_x);
-  Y[173] = t18;  // row 4, my4
 }
 
 // inverse_dynamics
@@ -635,14 +436,10 @@ void scara_inverse_dynamics(const double q[4], const double qd[4], const double 
   const double Np2_z = N2_z + 0.25 * F2_y;
   // link 1, backward pass
   const double N1_z = qdd[0] * pi[0] - Np2_z;
-  const double t0 = N1_z + qd[0] * pi[8] + pi[9] * (qd[0] > 0.0 ? 1.0 : (qd[0] < 0.0 ? -1.0 : 0.0)) + a1 * Fp2_y;
-  tau[0] = t0;  // joint 1
-  const double t1 = qd[1] * pi[10] + pi[11] * (qd[1] > 0.0 ? 1.0 : (qd[1] < 0.0 ? -1.0 : 0.0)) - Np2_z;
-  tau[1] = t1;  // joint 2
-  const double t2 = F3_z + qd[2] * pi[12] + pi[13] * (qd[2] > 0.0 ? 1.0 : (qd[2] < 0.0 ? -1.0 : 0.0));
-  tau[2] = t2;  // joint 3
-  const double t3 = N4_z + qd[3] * pi[14];
-  tau[3] = t3;  // joint 4
+  tau[0] = N1_z + qd[0] * pi[8] + pi[9] * (qd[0] > 0.0 ? 1.0 : (qd[0] < 0.0 ? -1.0 : 0.0)) + a1 * Fp2_y;  // joint 1
+  tau[1] = qd[1] * pi[10] + pi[11] * (qd[1] > 0.0 ? 1.0 : (qd[1] < 0.0 ? -1.0 : 0.0)) - Np2_z;  // joint 2
+  tau[2] = F3_z + qd[2] * pi[12] + pi[13] * (qd[2] > 0.0 ? 1.0 : (qd[2] < 0.0 ? -1.0 : 0.0));  // joint 3
+  tau[3] = N4_z + qd[3] * pi[14];  // joint 4
 }
 
 // regressor_times
@@ -669,14 +466,10 @@ void scara_regressor_times(const double q[4], const double qd[4], const double s
   const double Np2_z = N2_z + 0.25 * F2_y;
   // link 1, backward pass
   const double N1_z = sigmad[0] * pi[0] - Np2_z;
-  const double t0 = N1_z + sigma[0] * pi[8] + pi[9] * (qd[0] > 0.0 ? 1.0 : (qd[0] < 0.0 ? -1.0 : 0.0)) + a1 * Fp2_y;
-  tau[0] = t0;  // joint 1
-  const double t1 = sigma[1] * pi[10] + pi[11] * (qd[1] > 0.0 ? 1.0 : (qd[1] < 0.0 ? -1.0 : 0.0)) - Np2_z;
-  tau[1] = t1;  // joint 2
-  const double t2 = F3_z + sigma[2] * pi[12] + pi[13] * (qd[2] > 0.0 ? 1.0 : (qd[2] < 0.0 ? -1.0 : 0.0));
-  tau[2] = t2;  // joint 3
-  const double t3 = N4_z + sigma[3] * pi[14];
-  tau[3] = t3;  // joint 4
+  tau[0] = N1_z + sigma[0] * pi[8] + pi[9] * (qd[0] > 0.0 ? 1.0 : (qd[0] < 0.0 ? -1.0 : 0.0)) + a1 * Fp2_y;  // joint 1
+  tau[1] = sigma[1] * pi[10] + pi[11] * (qd[1] > 0.0 ? 1.0 : (qd[1] < 0.0 ? -1.0 : 0.0)) - Np2_z;  // joint 2
+  tau[2] = F3_z + sigma[2] * pi[12] + pi[13] * (qd[2] > 0.0 ? 1.0 : (qd[2] < 0.0 ? -1.0 : 0.0));  // joint 3
+  tau[3] = N4_z + sigma[3] * pi[14];  // joint 4
 }
 
 // regressor_transpose_times
@@ -692,37 +485,31 @@ void scara_regressor_transpose_times(const double q[4], const double qd[4], cons
   const double Wv4_z = v[3] - Wv2_z;
   const double Vv4_x = tr.c4 * Vv2_x - tr.s4 * Vv2_y;
   const double Vv4_y = tr.s4 * Vv2_x + tr.c4 * Vv2_y;
-  const double t0 = sigmad[0] * v[0];
-  w[0] = t0;  // pi1
-  const double t1 = sl.dw2_z * Vv2_y - sl.t0 * Vv2_x + sl.a2_y * Wv2_z;
-  w[1] = t1;  // pi2
-  const double t2 = sl.t0 * Vv2_y + sl.dw2_z * Vv2_x + sl.a2_x * Wv2_z;
-  w[2] = t2;  // pi3
-  const double t3 = sl.dw2_z * Wv2_z;
-  w[3] = t3;  // pi4
-  const double t4 = sl.a3_z * v[2] + sl.a2_x * Vv2_x + sl.a2_y * Vv2_y;
-  w[4] = t4;  // pi5
-  const double t5 = sl.wq4_z * sl.ws4_z;
-  const double t6 = -(Vv4_x * t5 + sl.dw4_z * Vv4_y + sl.a4_y * Wv4_z);
-  w[5] = t6;  // pi6
-  const double t7 = Vv4_y * t5 - sl.dw4_z * Vv4_x - sl.a4_x * Wv4_z;
-  w[6] = t7;  // pi7
-  const double t8 = sl.dw4_z * Wv4_z;
-  w[7] = t8;  // pi8
-  const double t9 = sigma[0] * v[0];
-  w[8] = t9;  // pi9
-  const double t10 = v[0] * (qd[0] > 0.0 ? 1.0 : (qd[0] < 0.0 ? -1.0 : 0.0));
-  w[9] = t10;  // pi10
-  const double t11 = sigma[1] * v[1];
-  w[10] = t11;  // pi11
-  const double t12 = v[1] * (qd[1] > 0.0 ? 1.0 : (qd[1] < 0.0 ? -1.0 : 0.0));
-  w[11] = t12;  // pi12
-  const double t13 = v[2] * sigma[2];
-  w[12] = t13;  // pi13
-  const double t14 = v[2] * (qd[2] > 0.0 ? 1.0 : (qd[2] < 0.0 ? -1.0 : 0.0));
-  w[13] = t14;  // pi14
-  const double t15 = sigma[3] * v[3];
-  w[14] = t15;  // pi15
+  // link 1: pi1
+  w[0] = sigmad[0] * v[0];  // pi1
+  // link 2: pi2 pi3 pi4
+  const double t0 = sl.wq2_z * sl.ws2_z;
+  w[1] = sl.dw2_z * Vv2_y - t0 * Vv2_x + sl.a2_y * Wv2_z;  // pi2
+  w[2] = t0 * Vv2_y + sl.dw2_z * Vv2_x + sl.a2_x * Wv2_z;  // pi3
+  w[3] = sl.dw2_z * Wv2_z;  // pi4
+  // link 3: pi5
+  w[4] = sl.a3_z * v[2] + sl.a2_x * Vv2_x + sl.a2_y * Vv2_y;  // pi5
+  // link 4: pi6 pi7 pi8
+  const double t1 = sl.wq4_z * sl.ws4_z;
+  w[5] = -(Vv4_x * t1 + sl.dw4_z * Vv4_y + sl.a4_y * Wv4_z);  // pi6
+  w[6] = Vv4_y * t1 - sl.dw4_z * Vv4_x - sl.a4_x * Wv4_z;  // pi7
+  w[7] = sl.dw4_z * Wv4_z;  // pi8
+  // friction of joint 1: pi9 pi10
+  w[8] = sigma[0] * v[0];  // pi9
+  w[9] = v[0] * (qd[0] > 0.0 ? 1.0 : (qd[0] < 0.0 ? -1.0 : 0.0));  // pi10
+  // friction of joint 2: pi11 pi12
+  w[10] = sigma[1] * v[1];  // pi11
+  w[11] = v[1] * (qd[1] > 0.0 ? 1.0 : (qd[1] < 0.0 ? -1.0 : 0.0));  // pi12
+  // friction of joint 3: pi13 pi14
+  w[12] = v[2] * sigma[2];  // pi13
+  w[13] = v[2] * (qd[2] > 0.0 ? 1.0 : (qd[2] < 0.0 ? -1.0 : 0.0));  // pi14
+  // friction of joint 4: pi15
+  w[14] = sigma[3] * v[3];  // pi15
 }
 
 // base_parameters
@@ -737,29 +524,24 @@ void scara_base_parameters(const double theta[47], double pi[15]) {
   pi[12] = theta[44];  // pi13
   pi[13] = theta[45];  // pi14
   pi[14] = theta[46];  // pi15
-  const double t0 = theta[0] * 0.16 + theta[1] * 0.8 + theta[9] + 0.16 * theta[10];
-  pi[0] = t0;  // pi1
-  const double t1 = theta[10] * 0.25 + theta[11] + theta[21];
-  pi[1] = t1;  // pi2
-  const double t2 = theta[12] + theta[22];
-  pi[2] = t2;  // pi3
-  const double t3 = theta[19] - theta[10] * 0.0625 + theta[29];
-  pi[3] = t3;  // pi4
-  const double t4 = theta[20] + theta[30];
-  pi[4] = t4;  // pi5
+  pi[0] = theta[0] * 0.16 + theta[1] * 0.8 + theta[9] + 0.16 * theta[10];  // pi1
+  pi[1] = theta[10] * 0.25 + theta[11] + theta[21];  // pi2
+  pi[2] = theta[12] + theta[22];  // pi3
+  pi[3] = theta[19] - theta[10] * 0.0625 + theta[29];  // pi4
+  pi[4] = theta[20] + theta[30];  // pi5
 }
 
 // mass_matrix
 void scara_mass_matrix(const double q[4], const double pi[15], double B[16]) {
   JointTrig tr;
   joint_trig(q, tr);
+  // the entries that are zero at every state
   B[2] = 0.0;  // row 1, column 3
   B[6] = 0.0;  // row 2, column 3
-  B[8] = 0.0;  // row 3, column 1
-  B[9] = 0.0;  // row 3, column 2
-  B[10] = pi[4];  // row 3, column 3
+  std::fill_n(B + 8, 2, 0.0);  // row 3, column 1 .. column 2
   B[11] = 0.0;  // row 3, column 4
   B[14] = 0.0;  // row 4, column 3
+  B[10] = pi[4];  // row 3, column 3
   B[15] = pi[7];  // row 4, column 4
   // link 3, backward pass: composite body of links 3..4
   const double Hc3_x = pi[5] * tr.c4 - pi[6] * tr.s4;
@@ -798,14 +580,11 @@ void scara_mass_matrix(const double q[4], const double pi[15], double B[16]) {
 void scara_coriolis_matrix(const double q[4], const double qd[4], const double pi[15], double C[16]) {
   JointTrig tr;
   joint_trig(q, tr);
+  // the entries that are zero at every state
   C[2] = 0.0;  // row 1, column 3
   C[6] = 0.0;  // row 2, column 3
-  C[8] = 0.0;  // row 3, column 1
-  C[9] = 0.0;  // row 3, column 2
-  C[10] = 0.0;  // row 3, column 3
-  C[11] = 0.0;  // row 3, column 4
-  C[14] = 0.0;  // row 4, column 3
-  C[15] = 0.0;  // row 4, column 4
+  std::fill_n(C + 8, 4, 0.0);  // row 3, column 1 .. column 4
+  std::fill_n(C + 14, 2, 0.0);  // row 4, column 3 .. column 4
   // angular velocities for qd
   const double w2_z = qd[0] + qd[1];
   const double w4_z = qd[3] - w2_z;
@@ -852,27 +631,21 @@ void scara_coriolis_matrix(const double q[4], const double qd[4], const double p
   const double Fp4_c4_x = t0 - t1;
   // link 2, backward pass (c4)
   const double Fp2_c4_y = tr.s2 * Fp4_c4_x + tr.c2 * Fp4_c1_y;
-  const double t4 = a1 * Fp2_c1_y - Np2_c1_z;
-  C[0] = t4;  // row 1, column 1
-  const double t5 = a1 * Fp2_c2_y - Np2_c2_z;
-  C[1] = t5;  // row 1, column 2
-  const double t6 = 0.25 * Fp4_c1_y;
-  C[7] = t6;  // row 2, column 4
-  const double t7 = t6 + a1 * Fp2_c4_y;
-  C[3] = t7;  // row 1, column 4
-  const double t8 = -(Np2_c1_z);
-  C[4] = t8;  // row 2, column 1
-  const double t9 = -(Np2_c2_z);
-  C[5] = t9;  // row 2, column 2
+  C[0] = a1 * Fp2_c1_y - Np2_c1_z;  // row 1, column 1
+  C[1] = a1 * Fp2_c2_y - Np2_c2_z;  // row 1, column 2
+  const double t4 = 0.25 * Fp4_c1_y;
+  C[7] = t4;  // row 2, column 4
+  C[3] = t4 + a1 * Fp2_c4_y;  // row 1, column 4
+  C[4] = -(Np2_c1_z);  // row 2, column 1
+  C[5] = -(Np2_c2_z);  // row 2, column 2
 }
 
 // gravity
 void scara_gravity(const double q[4], const double pi[15], double g[4]) {
-  g[0] = 0.0;  // joint 1
-  g[1] = 0.0;  // joint 2
+  // the entries that are zero at every state
+  std::fill_n(g, 2, 0.0);  // joint 1 .. joint 2
   g[3] = 0.0;  // joint 4
-  const double t0 = -(g0 * pi[4]);
-  g[2] = t0;  // joint 3
+  g[2] = -(g0 * pi[4]);  // joint 3
 }
 
 // position
@@ -880,44 +653,35 @@ void scara_position(const double q[4], double x[3]) {
   JointTrig tr;
   joint_trig(q, tr);
   const double t0 = tr.c2 * 0.25 + a1;
-  const double t1 = tr.c1 * t0 - 0.25 * (tr.s1 * tr.s2);
-  x[0] = t1;  // x
-  const double t2 = t0 * tr.s1 + 0.25 * (tr.c1 * tr.s2);
-  x[1] = t2;  // y
-  const double t3 = 0.3 - q[2];
-  x[2] = t3;  // z
+  x[0] = tr.c1 * t0 - 0.25 * (tr.s1 * tr.s2);  // x
+  x[1] = t0 * tr.s1 + 0.25 * (tr.c1 * tr.s2);  // y
+  x[2] = 0.3 - q[2];  // z
 }
 
 // jacobian
 void scara_jacobian(const double q[4], double J[12]) {
   JointTrig tr;
   joint_trig(q, tr);
-  J[2] = 0.0;  // row 1, joint 3
-  J[3] = 0.0;  // row 1, joint 4
-  J[6] = 0.0;  // row 2, joint 3
-  J[7] = 0.0;  // row 2, joint 4
-  J[8] = 0.0;  // row 3, joint 1
-  J[9] = 0.0;  // row 3, joint 2
+  // the entries that are zero at every state
+  std::fill_n(J + 2, 2, 0.0);  // row 1, joint 3 .. joint 4
+  std::fill_n(J + 6, 4, 0.0);  // row 2, joint 3 .. row 3, joint 2
   J[11] = 0.0;  // row 3, joint 4
   // frame 2
   const double t0 = tr.c2 * 0.25 + a1;
   const double o2_x = tr.c1 * t0 - 0.25 * (tr.s1 * tr.s2);
   J[4] = o2_x;  // row 2, joint 1
   const double o2_y = t0 * tr.s1 + 0.25 * (tr.c1 * tr.s2);
-  const double t1 = -(o2_y);
-  J[0] = t1;  // row 1, joint 1
-  const double t2 = a1 * tr.s1 - o2_y;
-  J[1] = t2;  // row 1, joint 2
-  const double t3 = o2_x - tr.c1 * a1;
-  J[5] = t3;  // row 2, joint 2
-  const double t4 = -(1.0);
-  J[10] = t4;  // row 3, joint 3
+  J[0] = -(o2_y);  // row 1, joint 1
+  J[1] = a1 * tr.s1 - o2_y;  // row 1, joint 2
+  J[5] = o2_x - tr.c1 * a1;  // row 2, joint 2
+  J[10] = -(1.0);  // row 3, joint 3
 }
 
 // jacobian_dot_times
 void scara_jacobian_dot_times(const double q[4], const double qd[4], const double v[4], double Jdv[3]) {
   JointTrig tr;
   joint_trig(q, tr);
+  // the entries that are zero at every state
   Jdv[2] = 0.0;  // z
   // frame 2
   const double t0 = tr.c2 * 0.25 + a1;
@@ -929,58 +693,48 @@ void scara_jacobian_dot_times(const double q[4], const double qd[4], const doubl
   const double w0_2_z = qd[0] + qd[1];
   const double od0_2_x = w0_2_z * (a1 * tr.s1 - o2_y) - od0_1_x;
   const double od0_2_y = od0_1_y + w0_2_z * (o2_x - tr.c1 * a1);
-  const double t1 = v[1] * (od0_1_y - od0_2_y) - od0_2_y * v[0];
-  Jdv[0] = t1;  // x
-  const double t2 = v[1] * (od0_1_x + od0_2_x) + od0_2_x * v[0];
-  Jdv[1] = t2;  // y
+  Jdv[0] = v[1] * (od0_1_y - od0_2_y) - od0_2_y * v[0];  // x
+  Jdv[1] = v[1] * (od0_1_x + od0_2_x) + od0_2_x * v[0];  // y
 }
 
 // geometric_jacobian
 void scara_geometric_jacobian(const double q[4], double J[24]) {
   JointTrig tr;
   joint_trig(q, tr);
-  J[2] = 0.0;  // row 1, joint 3
-  J[3] = 0.0;  // row 1, joint 4
-  J[6] = 0.0;  // row 2, joint 3
-  J[7] = 0.0;  // row 2, joint 4
-  J[8] = 0.0;  // row 3, joint 1
-  J[9] = 0.0;  // row 3, joint 2
-  J[11] = 0.0;  // row 3, joint 4
-  J[12] = 0.0;  // row 4, joint 1
-  J[13] = 0.0;  // row 4, joint 2
-  J[14] = 0.0;  // row 4, joint 3
-  J[15] = 0.0;  // row 4, joint 4
-  J[16] = 0.0;  // row 5, joint 1
-  J[17] = 0.0;  // row 5, joint 2
-  J[18] = 0.0;  // row 5, joint 3
-  J[19] = 0.0;  // row 5, joint 4
+  // the entries that are zero at every state
+  std::fill_n(J + 2, 2, 0.0);  // row 1, joint 3 .. joint 4
+  std::fill_n(J + 6, 4, 0.0);  // row 2, joint 3 .. row 3, joint 2
+  std::fill_n(J + 11, 9, 0.0);  // row 3, joint 4 .. row 5, joint 4
+  J[22] = 0.0;  // row 6, joint 3
   J[20] = 1.0;  // row 6, joint 1
   J[21] = 1.0;  // row 6, joint 2
-  J[22] = 0.0;  // row 6, joint 3
   // frame 2
   const double t0 = tr.c2 * 0.25 + a1;
   const double o2_x = tr.c1 * t0 - 0.25 * (tr.s1 * tr.s2);
   J[4] = o2_x;  // row 2, joint 1
   const double o2_y = t0 * tr.s1 + 0.25 * (tr.c1 * tr.s2);
-  const double t1 = -(o2_y);
-  J[0] = t1;  // row 1, joint 1
-  const double t2 = a1 * tr.s1 - o2_y;
-  J[1] = t2;  // row 1, joint 2
-  const double t3 = o2_x - tr.c1 * a1;
-  J[5] = t3;  // row 2, joint 2
-  const double t4 = -(1.0);
-  J[10] = t4;  // row 3, joint 3
-  J[23] = t4;  // row 6, joint 4
+  J[0] = -(o2_y);  // row 1, joint 1
+  J[1] = a1 * tr.s1 - o2_y;  // row 1, joint 2
+  J[5] = o2_x - tr.c1 * a1;  // row 2, joint 2
+  const double t1 = -(1.0);
+  J[10] = t1;  // row 3, joint 3
+  J[23] = t1;  // row 6, joint 4
 }
 
 // nominal_standard_parameters
 void scara_nominal_standard_parameters(double theta[47]) {
-  theta[0] = 9.0;  // m1
+  // the entries that are zero at every state
   theta[2] = 0.0;  // my1
-  theta[4] = 0.0525;  // Ixx1
   theta[5] = 0.0;  // Ixy1
-  theta[7] = 0.5325;  // Iyy1
   theta[8] = 0.0;  // Iyz1
+  std::fill_n(theta + 21, 2, 0.0);  // mx3 .. my3
+  std::fill_n(theta + 25, 2, 0.0);  // Ixy3 .. Ixz3
+  theta[28] = 0.0;  // Iyz3
+  theta[31] = 0.0;  // mx4
+  std::fill_n(theta + 35, 2, 0.0);  // Ixy4 .. Ixz4
+  theta[0] = 9.0;  // m1
+  theta[4] = 0.0525;  // Ixx1
+  theta[7] = 0.5325;  // Iyy1
   theta[9] = 0.52;  // Izz1
   theta[10] = 6.0;  // m2
   theta[12] = 0.06;  // my2
@@ -991,20 +745,12 @@ void scara_nominal_standard_parameters(double theta[47]) {
   theta[17] = 0.146;  // Iyy2
   theta[19] = 0.147;  // Izz2
   theta[20] = 1.5;  // m3
-  theta[21] = 0.0;  // mx3
-  theta[22] = 0.0;  // my3
   theta[24] = 0.04575;  // Ixx3
-  theta[25] = 0.0;  // Ixy3
-  theta[26] = 0.0;  // Ixz3
   theta[27] = 0.04575;  // Iyy3
-  theta[28] = 0.0;  // Iyz3
   theta[29] = 0.0004;  // Izz3
   theta[30] = 0.6;  // m4
-  theta[31] = 0.0;  // mx4
   theta[32] = 0.003;  // my4
   theta[34] = 0.000855;  // Ixx4
-  theta[35] = 0.0;  // Ixy4
-  theta[36] = 0.0;  // Ixz4
   theta[37] = 0.00084;  // Iyy4
   theta[38] = 6e-05;  // Iyz4
   theta[39] = 0.000315;  // Izz4
@@ -1015,20 +761,13 @@ void scara_nominal_standard_parameters(double theta[47]) {
   theta[44] = 8.0;  // fv3
   theta[45] = 6.0;  // fc3
   theta[46] = d4;  // fv4
-  const double t0 = -(1.8);
-  theta[1] = t0;  // mx1
-  const double t1 = -(0.45);
-  theta[3] = t1;  // mz1
-  const double t2 = -(0.085);
-  theta[6] = t2;  // Ixz1
-  const double t3 = -(0.72);
-  theta[11] = t3;  // mx2
-  const double t4 = -(0.0024);
-  theta[18] = t4;  // Iyz2
-  const double t5 = -(0.225);
-  theta[23] = t5;  // mz3
-  const double t6 = -(0.012);
-  theta[33] = t6;  // mz4
+  theta[1] = -(1.8);  // mx1
+  theta[3] = -(0.45);  // mz1
+  theta[6] = -(0.085);  // Ixz1
+  theta[11] = -(0.72);  // mx2
+  theta[18] = -(0.0024);  // Iyz2
+  theta[23] = -(0.225);  // mz3
+  theta[33] = -(0.012);  // mz4
 }
 
 void scara_sincos(double x, double* s, double* c) {

@@ -71,6 +71,7 @@
 // ops smart3_task_velocity               before mul=82 add=31 calls=51           after mul=53 add=22 calls=6
 #include "smart3.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -180,11 +181,11 @@ DYNREG_SHARED void joint_trig(const double q[3], JointTrig& tr) {
   tr.s3 = s[2], tr.c3 = c[2];
 }
 
-// inverse_dynamics_pass: the inverse-dynamics forward pass (qd, qdd): angular velocities and accelerations, and the subexpressions its readers share with it (t<k>).
+// inverse_dynamics_pass: the inverse-dynamics forward pass (qd, qdd): angular velocities and accelerations.
 // Read by smart3_regressor_id, smart3_inverse_dynamics.
 struct InverseDynamicsPass {
-  double w2_x, w2_y, w3_x, w3_y, w3_z, dw2_x, dw2_y, t3, t4, t5, a2_x, t6, t7, a2_y, t8, a2_z,
-         dw3_x, dw3_y, dw3_z, t9, t10, t11, t12, a3_x, t13, t14, a3_y, t15, t16, t17, a3_z;
+  double w2_x, w2_y, w3_x, w3_y, w3_z, dw2_x, dw2_y, a2_x, a2_y, a2_z, dw3_x, dw3_y, dw3_z, a3_x,
+         a3_y, a3_z;
 };
 DYNREG_SHARED void inverse_dynamics_pass(const JointTrig& tr, const double qd[3], const double qdd[3], InverseDynamicsPass& id) {
   // angular velocities for qd
@@ -199,33 +200,20 @@ DYNREG_SHARED void inverse_dynamics_pass(const JointTrig& tr, const double qd[3]
   const double t2 = qd[0] * qd[1];
   id.dw2_x = tr.c2 * t2 + tr.s2 * qdd[0];
   id.dw2_y = tr.s2 * t2 - tr.c2 * qdd[0];
-  id.t3 = qd[1] * qd[1];
-  id.t4 = tr.s2 * g0;
-  id.t5 = id.w2_y * id.w2_y;
-  id.a2_x = id.t3 * a2 + id.t4 + a2 * id.t5;
-  id.t6 = tr.c2 * g0;
-  id.t7 = id.w2_x * id.w2_y;
-  id.a2_y = a2 * qdd[1] - id.t6 + a2 * id.t7;
-  id.t8 = id.w2_x * qd[1];
-  id.a2_z = a2 * (id.dw2_y + id.t8);
+  id.a2_x = qd[1] * qd[1] * a2 + tr.s2 * g0 + a2 * (id.w2_y * id.w2_y);
+  id.a2_y = a2 * qdd[1] - tr.c2 * g0 + a2 * (id.w2_x * id.w2_y);
+  id.a2_z = a2 * (id.dw2_y + id.w2_x * qd[1]);
   id.dw3_x = qd[2] * (t0 - t1) + tr.s3 * id.dw2_y - tr.c3 * id.dw2_x;
   id.dw3_y = qdd[1] + qdd[2];
   id.dw3_z = id.w3_x * qd[2] + tr.s3 * id.dw2_x + tr.c3 * id.dw2_y;
-  id.t9 = tr.s3 * id.a2_y - tr.c3 * id.a2_x;
-  id.t10 = id.w3_y * id.w3_y;
-  id.t11 = id.t9 - id.t10 * a3;
-  id.t12 = id.w3_z * id.w3_z;
-  id.a3_x = id.t11 - a3 * id.t12;
-  id.t13 = id.w3_x * id.w3_y;
-  id.t14 = id.dw3_z * a3;
-  id.a3_y = id.a2_z + a3 * id.t13 + id.t14;
-  id.t15 = tr.s3 * id.a2_x + tr.c3 * id.a2_y;
-  id.t16 = id.w3_x * id.w3_z;
-  id.t17 = id.dw3_y * a3;
-  id.a3_z = id.t15 + a3 * id.t16 + id.t17;
+  const double t3 = tr.s3 * id.a2_y - tr.c3 * id.a2_x;
+  id.a3_x = t3 - id.w3_y * id.w3_y * a3 - a3 * (id.w3_z * id.w3_z);
+  id.a3_y = id.a2_z + a3 * (id.w3_x * id.w3_y) + id.dw3_z * a3;
+  const double t4 = tr.s3 * id.a2_x + tr.c3 * id.a2_y;
+  id.a3_z = t4 + a3 * (id.w3_x * id.w3_z) + id.dw3_y * a3;
 }
 
-// unit_motions: the unit motion of every joint seen from every link beyond it, and the subexpressions its readers share with it (t<k>).
+// unit_motions: the unit motion of every joint seen from every link beyond it.
 // Read by smart3_regressor_id.
 struct UnitMotions {
   double Sw1_3_x, Sw1_3_z, Sv1_3_y, Sv2_3_z, Svref1_3_y, Svref2_3_z;
@@ -240,118 +228,146 @@ DYNREG_SHARED void unit_motions(const JointTrig& tr, UnitMotions& um) {
   um.Svref1_3_y = um.Sv1_3_y - um.Sw1_3_z * a3;
   um.Svref2_3_z = a3 - um.Sv2_3_z;
 }
+
+// task_jacobian: the task Jacobian J, its adjugate adj(J) and det J.
+// Read by smart3_task_regressor, smart3_task_velocity.
+struct TaskJacobian {
+  double o2_x, o2_y, R2_xy, R2_yy, o3_x, o3_y, o3_z, R3_xx, R3_xz, R3_yx, R3_yz, R3_zx, R3_zz, J1_2,
+         J2_2, J3_2, J1_3, J2_3, J3_3, U23, U13, U12, T23, T13, T12, adj1_2, adj2_2, adj3_2, det;
+};
+DYNREG_SHARED void task_jacobian(const JointTrig& tr, TaskJacobian& tj) {
+  // frame 2
+  const double t0 = tr.c1 * tr.c2;
+  tj.o2_x = t0 * a2;
+  const double t1 = tr.c2 * tr.s1;
+  tj.o2_y = a2 * t1;
+  tj.R2_xy = tr.c1 * tr.s2;
+  tj.R2_yy = tr.s1 * tr.s2;
+  // frame 3
+  const double t2 = tj.R2_xy * tr.s3;
+  const double t3 = t0 * tr.c3;
+  tj.o3_x = tj.o2_x + a3 * t3 - t2 * a3;
+  const double t4 = tj.R2_yy * tr.s3;
+  const double t5 = t1 * tr.c3;
+  tj.o3_y = tj.o2_y + a3 * t5 - a3 * t4;
+  const double t6 = tr.c2 * tr.s3;
+  tj.o3_z = tr.s2 * (a2 + a3 * tr.c3) + a3 * t6;
+  tj.R3_xx = t3 - t2;
+  tj.R3_xz = t0 * tr.s3 + tj.R2_xy * tr.c3;
+  tj.R3_yx = t5 - t4;
+  tj.R3_yz = t1 * tr.s3 + tj.R2_yy * tr.c3;
+  tj.R3_zx = t6 + tr.s2 * tr.c3;
+  tj.R3_zz = tr.c2 * tr.c3 - tr.s2 * tr.s3;
+  // task Jacobian J: linear velocity of x
+  tj.J1_2 = tr.c1 * tj.o3_z;
+  tj.J2_2 = tr.s1 * tj.o3_z;
+  tj.J3_2 = tr.s1 * tj.o3_y + tr.c1 * tj.o3_x;
+  const double t7 = a2 * tr.s2 - tj.o3_z;
+  tj.J1_3 = tr.c1 * t7;
+  tj.J2_3 = tr.s1 * t7;
+  tj.J3_3 = tr.s1 * (tj.o2_y - tj.o3_y) + tr.c1 * (tj.o2_x - tj.o3_x);
+  // minors of J (T: first rows, U: last rows), shared by the cofactors
+  tj.U23 = tj.J3_2 * tj.J2_3 - tj.J2_2 * tj.J3_3;
+  tj.U13 = tj.o3_x * tj.J3_3;
+  tj.U12 = tj.o3_x * tj.J3_2;
+  tj.T23 = tj.J2_2 * tj.J1_3 - tj.J1_2 * tj.J2_3;
+  tj.T13 = tj.o3_x * tj.J1_3 + tj.o3_y * tj.J2_3;
+  tj.T12 = tj.o3_x * tj.J1_2 + tj.o3_y * tj.J2_2;
+  // adjugate adj(J) and determinant det J
+  tj.adj1_2 = tj.J1_2 * tj.J3_3 - tj.J3_2 * tj.J1_3;
+  tj.adj2_2 = tj.o3_y * tj.J3_3;
+  tj.adj3_2 = tj.o3_y * tj.J3_2;
+  tj.det = tj.J1_2 * tj.U13 - tj.o3_y * tj.U23 - tj.J1_3 * tj.U12;
+}
 }  // namespace
 
 // regressor
 void smart3_regressor(const double q[3], const double qd[3], const double sigma[3], const double sigmad[3], double Y[48]) {
   JointTrig tr;
   joint_trig(q, tr);
-  Y[0] = sigmad[0];  // row 1, pi1
+  // the entries that are zero at every state
   Y[1] = 0.0;  // row 1, pi2
   Y[4] = 0.0;  // row 1, pi5
   Y[6] = 0.0;  // row 1, pi7
   Y[13] = 0.0;  // row 1, pi14
-  Y[15] = 0.0;  // row 1, pi16
-  Y[16] = 0.0;  // row 2, pi1
+  std::fill_n(Y + 15, 2, 0.0);  // row 1, pi16 .. row 2, pi1
+  std::fill_n(Y + 32, 5, 0.0);  // row 3, pi1 .. pi5
+  std::fill_n(Y + 38, 3, 0.0);  // row 3, pi7 .. pi9
+  // link 1: pi1
+  Y[0] = sigmad[0];  // row 1, pi1
+  // link 2: pi2 pi3 pi4 pi5 pi7 pi8 pi9
   Y[20] = sigmad[1];  // row 2, pi5
-  Y[32] = 0.0;  // row 3, pi1
-  Y[33] = 0.0;  // row 3, pi2
-  Y[34] = 0.0;  // row 3, pi3
-  Y[35] = 0.0;  // row 3, pi4
-  Y[36] = 0.0;  // row 3, pi5
-  Y[38] = 0.0;  // row 3, pi7
-  Y[39] = 0.0;  // row 3, pi8
-  Y[40] = 0.0;  // row 3, pi9
   const double t0 = qd[0] * sigma[1] + qd[1] * sigma[0];
   const double t1 = sigmad[0] * tr.c2;
-  const double t2 = sigmad[0] + tr.c2 * (tr.s2 * t0 - t1);
-  Y[2] = t2;  // row 1, pi3
-  const double t3 = sigma[1] * qd[1];
-  const double t4 = -(tr.c2 * t3 + tr.s2 * sigmad[1]);
-  Y[3] = t4;  // row 1, pi4
-  const double t5 = sigma[1] + sigma[2];
-  const double t6 = qd[0] * t5 + sigma[0] * (qd[1] + qd[2]);
-  const double t7 = sigmad[0] * tr.s3;
-  const double t8 = tr.c3 * t6 + t7;
-  const double t9 = t6 * tr.s3;
-  const double t10 = sigmad[0] * tr.c3;
-  const double t11 = t9 - t10;
-  const double t12 = tr.c2 * (tr.c3 * ((tr.s2 * t8 + tr.c2 * t11) * 2.0) + t1 - tr.s2 * t6) + tr.c3 * (t10 - t9);
-  Y[5] = t12;  // row 1, pi6
-  const double t13 = sigmad[0] * tr.s2;
-  const double t14 = tr.c2 * (2.0 * (tr.c2 * t0 + t13)) - t0;
-  Y[7] = t14;  // row 1, pi8
-  const double t15 = tr.s2 * t3 - tr.c2 * sigmad[1];
-  Y[8] = t15;  // row 1, pi9
-  const double t16 = qd[0] * (sigma[1] * 1.4 + sigma[2] * a2) + sigma[0] * (qd[1] * 1.4 + qd[2] * a2);
-  const double t17 = tr.c3 * t16 + t7 * 1.4;
-  const double t18 = t10 * 1.4 - tr.s3 * t16;
-  const double t19 = tr.c2 * (tr.c2 * t18 - tr.s2 * t17) + a2 * (t0 * tr.s3);
-  Y[9] = t19;  // row 1, pi10
-  const double t20 = tr.c2 * (tr.s2 * t18 + tr.c2 * t17) - a2 * (t0 * tr.c3);
-  Y[10] = t20;  // row 1, pi11
-  const double t21 = qd[1] * t5 + t5 * qd[2];
-  const double t22 = tr.s3 * t21;
-  const double t23 = sigmad[1] + sigmad[2];
-  Y[29] = t23;  // row 2, pi14
-  Y[45] = t23;  // row 3, pi14
-  const double t24 = tr.c3 * t23;
-  const double t25 = tr.c3 * t21 + tr.s3 * t23;
-  const double t26 = tr.s2 * (t22 - t24) - tr.c2 * t25;
-  Y[11] = t26;  // row 1, pi12
-  const double t27 = tr.c2 * (tr.c3 * ((tr.s2 * t11 - tr.c2 * t8) * 4.0) + 2.0 * (t13 + tr.c2 * t6)) + tr.c3 * (t8 * 2.0) - t6;
-  Y[12] = t27;  // row 1, pi13
-  const double t28 = tr.c2 * (t24 - t22) - tr.s2 * t25;
-  Y[14] = t28;  // row 1, pi15
-  const double t29 = -(tr.c2 * g0);
-  Y[17] = t29;  // row 2, pi2
-  const double t30 = tr.s2 * (qd[0] * sigma[0]);
-  const double t31 = -(tr.c2 * t30);
-  Y[18] = t31;  // row 2, pi3
-  const double t32 = -(t13);
-  Y[19] = t32;  // row 2, pi4
-  const double t33 = tr.c3 * tr.c3;
-  const double t34 = 1.0 - 2.0 * t33;
-  const double t35 = tr.c2 * tr.s3;
-  const double t36 = qd[0] * (sigma[0] * (tr.c2 * (tr.s2 * t34 - 2.0 * (tr.c3 * t35)) + tr.c3 * tr.s3));
-  Y[21] = t36;  // row 2, pi6
-  Y[37] = t36;  // row 3, pi6
-  const double t37 = tr.s2 * g0;
-  Y[22] = t37;  // row 2, pi7
-  const double t38 = tr.c2 * tr.c2;
-  const double t39 = qd[0] * (sigma[0] * (1.0 - 2.0 * t38));
-  Y[23] = t39;  // row 2, pi8
-  const double t40 = -(t1);
-  Y[24] = t40;  // row 2, pi9
-  const double t41 = 1.4 * t38;
-  const double t42 = qd[2] * (t5 * a2);
-  const double t43 = a2 * (qd[1] * sigma[2]);
-  const double t44 = tr.c2 * (1.4 * t30 - g0) + sigmad[1] * 1.4 + a2 * sigmad[2];
-  const double t45 = tr.s3 * (qd[0] * (sigma[0] * (t41 - a2)) + t37 - t43 - t42) + tr.c3 * t44;
-  Y[25] = t45;  // row 2, pi10
-  const double t46 = tr.c3 * (qd[0] * (sigma[0] * (a2 - t41)) + t42 + t43 - t37) + tr.s3 * t44;
-  Y[26] = t46;  // row 2, pi11
-  const double t47 = t35 + tr.s2 * tr.c3;
-  const double t48 = -(sigmad[0] * t47);
-  Y[27] = t48;  // row 2, pi12
-  Y[43] = t48;  // row 3, pi12
-  const double t49 = tr.s2 * tr.s3;
-  const double t50 = qd[0] * (sigma[0] * (t34 + tr.c2 * (tr.c2 * (4.0 * t33 - 2.0) - 4.0 * (tr.c3 * t49))));
-  Y[28] = t50;  // row 2, pi13
-  Y[44] = t50;  // row 3, pi13
-  const double t51 = tr.c2 * tr.c3;
-  const double t52 = sigmad[0] * (t51 - t49);
-  Y[30] = t52;  // row 2, pi15
-  Y[46] = t52;  // row 3, pi15
-  const double t53 = sigmad[2] * kr3;
-  Y[31] = t53;  // row 2, pi16
-  const double t54 = t37 + t3 * a2;
-  const double t55 = tr.c2 * (qd[0] * (a2 * (sigma[0] * t47)) - tr.c3 * g0) + tr.s3 * t54 + a2 * (sigmad[1] * tr.c3);
-  Y[41] = t55;  // row 3, pi10
-  const double t56 = tr.c2 * (qd[0] * (a2 * (sigma[0] * (t49 - t51))) - tr.s3 * g0) + a2 * (sigmad[1] * tr.s3) - tr.c3 * t54;
-  Y[42] = t56;  // row 3, pi11
-  const double t57 = sigmad[1] * kr3 + sigmad[2] * 3600.0;
-  Y[47] = t57;  // row 3, pi16
+  Y[2] = sigmad[0] + tr.c2 * (tr.s2 * t0 - t1);  // row 1, pi3
+  const double t2 = sigma[1] * qd[1];
+  Y[3] = -(tr.c2 * t2 + tr.s2 * sigmad[1]);  // row 1, pi4
+  const double t3 = sigmad[0] * tr.s2;
+  Y[7] = tr.c2 * ((tr.c2 * t0 + t3) * 2.0) - t0;  // row 1, pi8
+  Y[8] = tr.s2 * t2 - tr.c2 * sigmad[1];  // row 1, pi9
+  Y[17] = -(tr.c2 * g0);  // row 2, pi2
+  const double t4 = tr.s2 * (qd[0] * sigma[0]);
+  Y[18] = -(tr.c2 * t4);  // row 2, pi3
+  Y[19] = -(t3);  // row 2, pi4
+  const double t5 = tr.s2 * g0;
+  Y[22] = t5;  // row 2, pi7
+  const double t6 = tr.c2 * tr.c2;
+  Y[23] = qd[0] * (sigma[0] * (1.0 - 2.0 * t6));  // row 2, pi8
+  Y[24] = -(t1);  // row 2, pi9
+  // link 3: pi6 pi10 pi11 pi12 pi13 pi14 pi15
+  const double t7 = sigma[1] + sigma[2];
+  const double t8 = qd[0] * t7 + sigma[0] * (qd[1] + qd[2]);
+  const double t9 = sigmad[0] * tr.s3;
+  const double t10 = tr.c3 * t8 + t9;
+  const double t11 = t8 * tr.s3;
+  const double t12 = sigmad[0] * tr.c3;
+  const double t13 = t11 - t12;
+  Y[5] = tr.c2 * (tr.c3 * (2.0 * (tr.s2 * t10 + tr.c2 * t13)) + t1 - tr.s2 * t8) + tr.c3 * (t12 - t11);  // row 1, pi6
+  const double t14 = qd[0] * (sigma[1] * 1.4 + sigma[2] * a2) + sigma[0] * (qd[1] * 1.4 + qd[2] * a2);
+  const double t15 = tr.c3 * t14 + t9 * 1.4;
+  const double t16 = t12 * 1.4 - tr.s3 * t14;
+  Y[9] = tr.c2 * (tr.c2 * t16 - tr.s2 * t15) + a2 * (t0 * tr.s3);  // row 1, pi10
+  Y[10] = tr.c2 * (tr.s2 * t16 + tr.c2 * t15) - a2 * (t0 * tr.c3);  // row 1, pi11
+  const double t17 = qd[1] * t7 + t7 * qd[2];
+  const double t18 = tr.s3 * t17;
+  const double t19 = sigmad[1] + sigmad[2];
+  Y[29] = t19;  // row 2, pi14
+  Y[45] = t19;  // row 3, pi14
+  const double t20 = tr.c3 * t19;
+  const double t21 = tr.c3 * t17 + tr.s3 * t19;
+  Y[11] = tr.s2 * (t18 - t20) - tr.c2 * t21;  // row 1, pi12
+  Y[12] = tr.c2 * (tr.c3 * ((tr.s2 * t13 - tr.c2 * t10) * 4.0) + 2.0 * (t3 + tr.c2 * t8)) + tr.c3 * (2.0 * t10) - t8;  // row 1, pi13
+  Y[14] = tr.c2 * (t20 - t18) - tr.s2 * t21;  // row 1, pi15
+  const double t22 = tr.c3 * tr.c3;
+  const double t23 = 1.0 - 2.0 * t22;
+  const double t24 = tr.c2 * tr.s3;
+  const double t25 = qd[0] * (sigma[0] * (tr.c2 * (tr.s2 * t23 - 2.0 * (tr.c3 * t24)) + tr.c3 * tr.s3));
+  Y[21] = t25;  // row 2, pi6
+  Y[37] = t25;  // row 3, pi6
+  const double t26 = t6 * 1.4;
+  const double t27 = qd[2] * (t7 * a2);
+  const double t28 = a2 * (qd[1] * sigma[2]);
+  const double t29 = tr.c2 * (t4 * 1.4 - g0) + sigmad[1] * 1.4 + a2 * sigmad[2];
+  Y[25] = tr.s3 * (qd[0] * (sigma[0] * (t26 - a2)) + t5 - t28 - t27) + tr.c3 * t29;  // row 2, pi10
+  Y[26] = tr.c3 * (qd[0] * (sigma[0] * (a2 - t26)) + t27 + t28 - t5) + tr.s3 * t29;  // row 2, pi11
+  const double t30 = t24 + tr.s2 * tr.c3;
+  const double t31 = -(sigmad[0] * t30);
+  Y[27] = t31;  // row 2, pi12
+  Y[43] = t31;  // row 3, pi12
+  const double t32 = tr.s2 * tr.s3;
+  const double t33 = qd[0] * (sigma[0] * (t23 + tr.c2 * (tr.c2 * (4.0 * t22 - 2.0) - 4.0 * (tr.c3 * t32))));
+  Y[28] = t33;  // row 2, pi13
+  Y[44] = t33;  // row 3, pi13
+  const double t34 = tr.c2 * tr.c3;
+  const double t35 = sigmad[0] * (t34 - t32);
+  Y[30] = t35;  // row 2, pi15
+  Y[46] = t35;  // row 3, pi15
+  const double t36 = t5 + t2 * a2;
+  Y[41] = tr.c2 * (qd[0] * (a2 * (sigma[0] * t30)) - g0 * tr.c3) + tr.s3 * t36 + a2 * (sigmad[1] * tr.c3);  // row 3, pi10
+  Y[42] = tr.c2 * (qd[0] * (a2 * (sigma[0] * (t32 - t34))) - g0 * tr.s3) + a2 * (sigmad[1] * tr.s3) - tr.c3 * t36;  // row 3, pi11
+  // rotor of joint 3: pi16
+  Y[31] = sigmad[2] * kr3;  // row 2, pi16
+  Y[47] = sigmad[1] * kr3 + sigmad[2] * 3600.0;  // row 3, pi16
 }
 
 // regressor_id
@@ -362,266 +378,188 @@ void smart3_regressor_id(const double q[3], const double qd[3], const double qdd
   inverse_dynamics_pass(tr, qd, qdd, id);
   UnitMotions um;
   unit_motions(tr, um);
-  Y[0] = qdd[0];  // row 1, pi1
+  // the entries that are zero at every state
   Y[1] = 0.0;  // row 1, pi2
   Y[6] = 0.0;  // row 1, pi7
   Y[16] = 0.0;  // row 2, pi1
+  std::fill_n(Y + 32, 5, 0.0);  // row 3, pi1 .. pi5
+  std::fill_n(Y + 38, 3, 0.0);  // row 3, pi7 .. pi9
+  // link 1: pi1
+  Y[0] = qdd[0];  // row 1, pi1
+  // link 2: pi2 pi3 pi4 pi5 pi7 pi8 pi9
   Y[20] = qdd[1];  // row 2, pi5
-  Y[22] = id.t4;  // row 2, pi7
-  Y[29] = id.dw3_y;  // row 2, pi14
-  Y[32] = 0.0;  // row 3, pi1
-  Y[33] = 0.0;  // row 3, pi2
-  Y[34] = 0.0;  // row 3, pi3
-  Y[35] = 0.0;  // row 3, pi4
-  Y[36] = 0.0;  // row 3, pi5
-  Y[38] = 0.0;  // row 3, pi7
-  Y[39] = 0.0;  // row 3, pi8
-  Y[40] = 0.0;  // row 3, pi9
-  Y[41] = id.t15;  // row 3, pi10
-  Y[42] = id.t9;  // row 3, pi11
-  Y[45] = id.dw3_y;  // row 3, pi14
-  const double t0 = id.w2_x * (tr.c2 * qd[1]) + tr.s2 * id.dw2_x;
-  Y[2] = t0;  // row 1, pi3
+  const double t0 = tr.s2 * g0;
+  Y[22] = t0;  // row 2, pi7
+  Y[2] = id.w2_x * (tr.c2 * qd[1]) + tr.s2 * id.dw2_x;  // row 1, pi3
   const double t1 = id.w2_x * id.w2_x;
-  const double t2 = tr.c2 * (t1 - id.t3) - tr.s2 * (qdd[1] + id.t7);
-  Y[3] = t2;  // row 1, pi4
-  const double t3 = tr.s2 * id.w2_y - id.w2_x * tr.c2;
-  const double t4 = qd[1] * t3;
-  Y[4] = t4;  // row 1, pi5
-  const double t5 = id.t13 * um.Sw1_3_z - id.dw3_x * um.Sw1_3_x;
-  Y[5] = t5;  // row 1, pi6
-  const double t6 = qd[1] * (tr.c2 * id.w2_y - tr.s2 * id.w2_x) + tr.c2 * id.dw2_x - tr.s2 * id.dw2_y;
-  Y[7] = t6;  // row 1, pi8
-  const double t7 = tr.s2 * (id.t3 - id.t5) + tr.c2 * (id.t7 - qdd[1]);
-  Y[8] = t7;  // row 1, pi9
-  const double t8 = -(um.Svref1_3_y * (id.dw3_z + id.t13) + id.a2_z * um.Sw1_3_z);
-  Y[9] = t8;  // row 1, pi10
+  const double t2 = qd[1] * qd[1];
+  const double t3 = id.w2_x * id.w2_y;
+  Y[3] = tr.c2 * (t1 - t2) - tr.s2 * (qdd[1] + t3);  // row 1, pi4
+  const double t4 = tr.s2 * id.w2_y - id.w2_x * tr.c2;
+  Y[4] = qd[1] * t4;  // row 1, pi5
+  Y[7] = qd[1] * (tr.c2 * id.w2_y - tr.s2 * id.w2_x) + tr.c2 * id.dw2_x - tr.s2 * id.dw2_y;  // row 1, pi8
+  const double t5 = id.w2_y * id.w2_y;
+  Y[8] = tr.s2 * (t2 - t5) + tr.c2 * (t3 - qdd[1]);  // row 1, pi9
+  Y[17] = -(tr.c2 * g0);  // row 2, pi2
+  Y[18] = -(t3);  // row 2, pi3
+  Y[19] = id.w2_y * qd[1] - id.dw2_x;  // row 2, pi4
+  Y[23] = t1 - t5;  // row 2, pi8
+  Y[24] = id.dw2_y - id.w2_x * qd[1];  // row 2, pi9
+  // link 3: pi6 pi10 pi11 pi12 pi13 pi14 pi15
+  Y[29] = id.dw3_y;  // row 2, pi14
+  const double t6 = tr.s3 * id.a2_x + tr.c3 * id.a2_y;
+  Y[41] = t6;  // row 3, pi10
+  const double t7 = tr.s3 * id.a2_y - tr.c3 * id.a2_x;
+  Y[42] = t7;  // row 3, pi11
+  Y[45] = id.dw3_y;  // row 3, pi14
+  const double t8 = id.w3_x * id.w3_y;
+  Y[5] = t8 * um.Sw1_3_z - id.dw3_x * um.Sw1_3_x;  // row 1, pi6
+  Y[9] = -(um.Svref1_3_y * (id.dw3_z + t8) + id.a2_z * um.Sw1_3_z);  // row 1, pi10
   const double t9 = id.w3_y * id.w3_z;
-  const double t10 = um.Svref1_3_y * (t9 - id.dw3_x) - id.a2_z * um.Sw1_3_x;
-  Y[10] = t10;  // row 1, pi11
-  const double t11 = id.w3_z * um.Sw1_3_x - id.w3_x * um.Sw1_3_z;
-  const double t12 = -(id.w3_x * t11 + id.t10 * um.Sw1_3_z + id.dw3_y * um.Sw1_3_x);
-  Y[11] = t12;  // row 1, pi12
-  const double t13 = id.w3_y * (id.w3_x * um.Sw1_3_x - id.w3_z * um.Sw1_3_z) + id.dw3_x * um.Sw1_3_z + id.dw3_z * um.Sw1_3_x;
-  Y[12] = t13;  // row 1, pi13
-  const double t14 = id.w3_y * t11;
-  Y[13] = t14;  // row 1, pi14
-  const double t15 = id.w3_z * t11 + id.dw3_y * um.Sw1_3_z - id.t10 * um.Sw1_3_x;
-  Y[14] = t15;  // row 1, pi15
-  const double t16 = qd[2] * t3 * kr3;
-  Y[15] = t16;  // row 1, pi16
-  const double t17 = -(id.t6);
-  Y[17] = t17;  // row 2, pi2
-  const double t18 = -(id.t7);
-  Y[18] = t18;  // row 2, pi3
-  const double t19 = id.w2_y * qd[1] - id.dw2_x;
-  Y[19] = t19;  // row 2, pi4
-  const double t20 = -(id.t16);
-  Y[21] = t20;  // row 2, pi6
-  Y[37] = t20;  // row 3, pi6
-  const double t21 = t1 - id.t5;
-  Y[23] = t21;  // row 2, pi8
-  const double t22 = id.dw2_y - id.t8;
-  Y[24] = t22;  // row 2, pi9
-  const double t23 = id.t15 - um.Svref2_3_z * (id.dw3_y + id.t16) - tr.s3 * (a2 * (id.t10 + id.t12));
-  Y[25] = t23;  // row 2, pi10
-  const double t24 = id.w3_x * id.w3_x;
-  const double t25 = tr.s3 * (a2 * (id.dw3_y - id.t16)) + id.t9 - um.Svref2_3_z * (id.t10 + t24);
-  Y[26] = t25;  // row 2, pi11
-  const double t26 = id.dw3_x + t9;
-  Y[27] = t26;  // row 2, pi12
-  Y[43] = t26;  // row 3, pi12
-  const double t27 = id.t12 - t24;
-  Y[28] = t27;  // row 2, pi13
-  Y[44] = t27;  // row 3, pi13
-  const double t28 = id.t13 - id.dw3_z;
-  Y[30] = t28;  // row 2, pi15
-  Y[46] = t28;  // row 3, pi15
-  const double t29 = qdd[2] * kr3;
-  Y[31] = t29;  // row 2, pi16
-  const double t30 = qdd[1] * kr3 + qdd[2] * 3600.0;
-  Y[47] = t30;  // row 3, pi16
+  Y[10] = um.Svref1_3_y * (t9 - id.dw3_x) - id.a2_z * um.Sw1_3_x;  // row 1, pi11
+  const double t10 = id.w3_z * um.Sw1_3_x - id.w3_x * um.Sw1_3_z;
+  const double t11 = id.w3_y * id.w3_y;
+  Y[11] = -(id.w3_x * t10 + t11 * um.Sw1_3_z + id.dw3_y * um.Sw1_3_x);  // row 1, pi12
+  Y[12] = id.w3_y * (id.w3_x * um.Sw1_3_x - id.w3_z * um.Sw1_3_z) + id.dw3_x * um.Sw1_3_z + id.dw3_z * um.Sw1_3_x;  // row 1, pi13
+  Y[13] = id.w3_y * t10;  // row 1, pi14
+  Y[14] = id.w3_z * t10 + id.dw3_y * um.Sw1_3_z - t11 * um.Sw1_3_x;  // row 1, pi15
+  const double t12 = id.w3_x * id.w3_z;
+  const double t13 = -(t12);
+  Y[21] = t13;  // row 2, pi6
+  Y[37] = t13;  // row 3, pi6
+  const double t14 = id.w3_z * id.w3_z;
+  Y[25] = t6 - um.Svref2_3_z * (id.dw3_y + t12) - tr.s3 * (a2 * (t11 + t14));  // row 2, pi10
+  const double t15 = id.w3_x * id.w3_x;
+  Y[26] = tr.s3 * (a2 * (id.dw3_y - t12)) + t7 - um.Svref2_3_z * (t11 + t15);  // row 2, pi11
+  const double t16 = id.dw3_x + t9;
+  Y[27] = t16;  // row 2, pi12
+  Y[43] = t16;  // row 3, pi12
+  const double t17 = t14 - t15;
+  Y[28] = t17;  // row 2, pi13
+  Y[44] = t17;  // row 3, pi13
+  const double t18 = t8 - id.dw3_z;
+  Y[30] = t18;  // row 2, pi15
+  Y[46] = t18;  // row 3, pi15
+  // rotor of joint 3: pi16
+  Y[15] = qd[2] * t4 * kr3;  // row 1, pi16
+  Y[31] = qdd[2] * kr3;  // row 2, pi16
+  Y[47] = qdd[1] * kr3 + qdd[2] * 3600.0;  // row 3, pi16
 }
 
 // regressor_std
 void smart3_regressor_std(const double q[3], const double qd[3], const double sigma[3], const double sigmad[3], double Y[99]) {
   JointTrig tr;
   joint_trig(q, tr);
-  Y[0] = 0.0;  // row 1, m1
-  Y[1] = 0.0;  // row 1, mx1
-  Y[2] = 0.0;  // row 1, my1
-  Y[3] = 0.0;  // row 1, mz1
-  Y[4] = 0.0;  // row 1, Ixx1
-  Y[5] = 0.0;  // row 1, Ixy1
-  Y[6] = 0.0;  // row 1, Ixz1
-  Y[7] = sigmad[0];  // row 1, Iyy1
-  Y[8] = 0.0;  // row 1, Iyz1
-  Y[9] = 0.0;  // row 1, Izz1
-  Y[10] = 0.0;  // row 1, m2
-  Y[11] = 0.0;  // row 1, mx2
-  Y[12] = 0.0;  // row 1, my2
-  Y[13] = 0.0;  // row 1, mz2
+  // the entries that are zero at every state
+  std::fill_n(Y, 7, 0.0);  // row 1, m1 .. Ixz1
+  std::fill_n(Y + 8, 6, 0.0);  // row 1, Iyz1 .. mz2
   Y[19] = 0.0;  // row 1, Izz2
   Y[27] = 0.0;  // row 1, Iyy3
-  Y[31] = 0.0;  // row 1, Im2
-  Y[32] = 0.0;  // row 1, Im3
-  Y[33] = 0.0;  // row 2, m1
-  Y[34] = 0.0;  // row 2, mx1
-  Y[35] = 0.0;  // row 2, my1
-  Y[36] = 0.0;  // row 2, mz1
-  Y[37] = 0.0;  // row 2, Ixx1
-  Y[38] = 0.0;  // row 2, Ixy1
-  Y[39] = 0.0;  // row 2, Ixz1
-  Y[40] = 0.0;  // row 2, Iyy1
-  Y[41] = 0.0;  // row 2, Iyz1
-  Y[42] = 0.0;  // row 2, Izz1
-  Y[43] = 0.0;  // row 2, m2
+  std::fill_n(Y + 31, 13, 0.0);  // row 1, Im2 .. row 2, m2
   Y[46] = 0.0;  // row 2, mz2
-  Y[52] = sigmad[1];  // row 2, Izz2
   Y[63] = 0.0;  // row 2, Im1
-  Y[66] = 0.0;  // row 3, m1
-  Y[67] = 0.0;  // row 3, mx1
-  Y[68] = 0.0;  // row 3, my1
-  Y[69] = 0.0;  // row 3, mz1
-  Y[70] = 0.0;  // row 3, Ixx1
-  Y[71] = 0.0;  // row 3, Ixy1
-  Y[72] = 0.0;  // row 3, Ixz1
-  Y[73] = 0.0;  // row 3, Iyy1
-  Y[74] = 0.0;  // row 3, Iyz1
-  Y[75] = 0.0;  // row 3, Izz1
-  Y[76] = 0.0;  // row 3, m2
-  Y[77] = 0.0;  // row 3, mx2
-  Y[78] = 0.0;  // row 3, my2
-  Y[79] = 0.0;  // row 3, mz2
-  Y[80] = 0.0;  // row 3, Ixx2
-  Y[81] = 0.0;  // row 3, Ixy2
-  Y[82] = 0.0;  // row 3, Ixz2
-  Y[83] = 0.0;  // row 3, Iyy2
-  Y[84] = 0.0;  // row 3, Iyz2
-  Y[85] = 0.0;  // row 3, Izz2
-  Y[86] = 0.0;  // row 3, m3
+  std::fill_n(Y + 66, 21, 0.0);  // row 3, m1 .. m3
   Y[88] = 0.0;  // row 3, my3
-  Y[96] = 0.0;  // row 3, Im1
-  Y[97] = 0.0;  // row 3, Im2
+  std::fill_n(Y + 96, 2, 0.0);  // row 3, Im1 .. Im2
+  // link 1: m1 mx1 my1 mz1 Ixx1 Ixy1 Ixz1 Iyy1 Iyz1 Izz1
+  Y[7] = sigmad[0];  // row 1, Iyy1
+  // link 2: m2 mx2 my2 mz2 Ixx2 Ixy2 Ixz2 Iyy2 Iyz2 Izz2
+  Y[52] = sigmad[1];  // row 2, Izz2
   const double t0 = qd[0] * sigma[1] + qd[1] * sigma[0];
   const double t1 = tr.s2 * t0;
   const double t2 = sigmad[0] * tr.c2;
-  const double t3 = sigmad[0] + tr.c2 * (t1 - t2);
-  Y[14] = t3;  // row 1, Ixx2
-  const double t4 = sigmad[0] * tr.s2;
-  const double t5 = tr.c2 * ((tr.c2 * t0 + t4) * 2.0) - t0;
-  Y[15] = t5;  // row 1, Ixy2
-  const double t6 = sigma[1] * qd[1];
-  const double t7 = tr.c2 * t6 + tr.s2 * sigmad[1];
-  const double t8 = -(t7);
-  Y[16] = t8;  // row 1, Ixz2
-  const double t9 = tr.c2 * (t2 - t1);
-  Y[17] = t9;  // row 1, Iyy2
-  const double t10 = tr.s2 * t6 - tr.c2 * sigmad[1];
-  Y[18] = t10;  // row 1, Iyz2
-  const double t11 = t9 * 0.49;
-  Y[20] = t11;  // row 1, m3
-  const double t12 = qd[0] * (sigma[1] * 1.4 + sigma[2] * a2) + sigma[0] * (qd[1] * 1.4 + a2 * qd[2]);
-  const double t13 = sigmad[0] * tr.s3;
-  const double t14 = tr.c3 * t12 + 1.4 * t13;
-  const double t15 = sigmad[0] * tr.c3;
-  const double t16 = 1.4 * t15 - t12 * tr.s3;
-  const double t17 = tr.c2 * (tr.c2 * t16 - tr.s2 * t14) + a2 * (t0 * tr.s3);
-  Y[21] = t17;  // row 1, mx3
-  const double t18 = t7 * a2;
-  Y[22] = t18;  // row 1, my3
-  const double t19 = tr.c2 * (tr.s2 * t16 + tr.c2 * t14) - a2 * (t0 * tr.c3);
-  Y[23] = t19;  // row 1, mz3
-  const double t20 = sigma[1] + sigma[2];
-  const double t21 = qd[0] * t20 + sigma[0] * (qd[1] + qd[2]);
-  const double t22 = t13 + tr.c3 * t21;
-  const double t23 = tr.s2 * t22;
-  const double t24 = tr.s3 * t21;
-  const double t25 = t24 - t15;
-  const double t26 = tr.s2 * t21;
-  const double t27 = t15 - t24;
-  const double t28 = tr.c2 * (tr.c3 * (2.0 * (t23 + tr.c2 * t25)) + t2 - t26) + tr.c3 * t27;
-  Y[24] = t28;  // row 1, Ixx3
-  const double t29 = qd[1] * t20 + qd[2] * t20;
-  const double t30 = tr.s3 * t29;
-  const double t31 = sigmad[1] + sigmad[2];
-  Y[60] = t31;  // row 2, Iyy3
-  Y[93] = t31;  // row 3, Iyy3
-  const double t32 = tr.c3 * t31;
-  const double t33 = tr.c3 * t29 + tr.s3 * t31;
-  const double t34 = tr.s2 * (t30 - t32) - tr.c2 * t33;
-  Y[25] = t34;  // row 1, Ixy3
-  const double t35 = tr.c2 * (tr.c3 * ((tr.s2 * t25 - tr.c2 * t22) * 4.0) + 2.0 * (t4 + tr.c2 * t21)) + tr.c3 * (2.0 * t22) - t21;
-  Y[26] = t35;  // row 1, Ixz3
-  const double t36 = tr.c2 * (t32 - t30) - tr.s2 * t33;
-  Y[28] = t36;  // row 1, Iyz3
-  const double t37 = tr.c2 * (tr.c3 * (2.0 * (tr.c2 * t27 - t23)) + t26 - t2) + sigmad[0] + tr.c3 * t25;
-  Y[29] = t37;  // row 1, Izz3
-  const double t38 = sigmad[0] * 10000.0;
-  Y[30] = t38;  // row 1, Im1
-  const double t39 = -(tr.c2 * g0);
-  Y[44] = t39;  // row 2, mx2
-  const double t40 = tr.s2 * g0;
-  Y[45] = t40;  // row 2, my2
-  const double t41 = tr.s2 * (qd[0] * sigma[0]);
-  const double t42 = tr.c2 * t41;
-  Y[50] = t42;  // row 2, Iyy2
-  const double t43 = -(t42);
-  Y[47] = t43;  // row 2, Ixx2
-  const double t44 = tr.c2 * tr.c2;
-  const double t45 = qd[0] * (sigma[0] * (1.0 - 2.0 * t44));
-  Y[48] = t45;  // row 2, Ixy2
-  const double t46 = -(t4);
-  Y[49] = t46;  // row 2, Ixz2
-  const double t47 = -(t2);
-  Y[51] = t47;  // row 2, Iyz2
-  const double t48 = tr.c2 * (0.49 * t41 - 6.867) + sigmad[1] * 0.49;
-  Y[53] = t48;  // row 2, m3
-  const double t49 = 1.4 * t44;
-  const double t50 = qd[2] * (a2 * t20);
-  const double t51 = a2 * (qd[1] * sigma[2]);
-  const double t52 = tr.c2 * (1.4 * t41 - g0) + sigmad[1] * 1.4 + a2 * sigmad[2];
-  const double t53 = tr.s3 * (qd[0] * (sigma[0] * (t49 - a2)) + t40 - t51 - t50) + tr.c3 * t52;
-  Y[54] = t53;  // row 2, mx3
-  const double t54 = t4 * a2;
-  Y[55] = t54;  // row 2, my3
-  const double t55 = tr.c3 * (qd[0] * (sigma[0] * (a2 - t49)) + t50 + t51 - t40) + tr.s3 * t52;
-  Y[56] = t55;  // row 2, mz3
-  const double t56 = tr.c3 * tr.c3;
-  const double t57 = 2.0 * t56;
-  const double t58 = 1.0 - t57;
-  const double t59 = tr.c2 * tr.s3;
-  const double t60 = 2.0 * (tr.c3 * t59);
-  const double t61 = tr.c3 * tr.s3;
-  const double t62 = qd[0] * (sigma[0] * (tr.c2 * (tr.s2 * t58 - t60) + t61));
-  Y[57] = t62;  // row 2, Ixx3
-  Y[90] = t62;  // row 3, Ixx3
-  const double t63 = t59 + tr.s2 * tr.c3;
-  const double t64 = -(sigmad[0] * t63);
-  Y[58] = t64;  // row 2, Ixy3
-  Y[91] = t64;  // row 3, Ixy3
-  const double t65 = tr.s2 * tr.s3;
-  const double t66 = qd[0] * (sigma[0] * (t58 + tr.c2 * (tr.c2 * (4.0 * t56 - 2.0) - 4.0 * (tr.c3 * t65))));
-  Y[59] = t66;  // row 2, Ixz3
-  Y[92] = t66;  // row 3, Ixz3
-  const double t67 = tr.c2 * tr.c3;
-  const double t68 = sigmad[0] * (t67 - t65);
-  Y[61] = t68;  // row 2, Iyz3
-  Y[94] = t68;  // row 3, Iyz3
-  const double t69 = qd[0] * (sigma[0] * (tr.c2 * (t60 + tr.s2 * (t57 - 1.0)) - t61));
-  Y[62] = t69;  // row 2, Izz3
-  Y[95] = t69;  // row 3, Izz3
-  const double t70 = sigmad[1] * 10000.0;
-  Y[64] = t70;  // row 2, Im2
-  const double t71 = sigmad[2] * kr3;
-  Y[65] = t71;  // row 2, Im3
-  const double t72 = t40 + t6 * a2;
-  const double t73 = tr.c2 * (qd[0] * (a2 * (sigma[0] * t63)) - tr.c3 * g0) + tr.s3 * t72 + a2 * (sigmad[1] * tr.c3);
-  Y[87] = t73;  // row 3, mx3
-  const double t74 = tr.c2 * (qd[0] * (a2 * (sigma[0] * (t65 - t67))) - tr.s3 * g0) + a2 * (sigmad[1] * tr.s3) - tr.c3 * t72;
-  Y[89] = t74;  // row 3, mz3
-  const double t75 = sigmad[1] * kr3 + sigmad[2] * 3600.0;
-  Y[98] = t75;  // row 3, Im3
+  Y[14] = sigmad[0] + tr.c2 * (t1 - t2);  // row 1, Ixx2
+  const double t3 = sigmad[0] * tr.s2;
+  Y[15] = tr.c2 * ((tr.c2 * t0 + t3) * 2.0) - t0;  // row 1, Ixy2
+  const double t4 = sigma[1] * qd[1];
+  const double t5 = tr.c2 * t4 + tr.s2 * sigmad[1];
+  Y[16] = -(t5);  // row 1, Ixz2
+  const double t6 = tr.c2 * (t2 - t1);
+  Y[17] = t6;  // row 1, Iyy2
+  Y[18] = tr.s2 * t4 - tr.c2 * sigmad[1];  // row 1, Iyz2
+  Y[44] = -(tr.c2 * g0);  // row 2, mx2
+  const double t7 = tr.s2 * g0;
+  Y[45] = t7;  // row 2, my2
+  const double t8 = tr.s2 * (qd[0] * sigma[0]);
+  const double t9 = tr.c2 * t8;
+  Y[50] = t9;  // row 2, Iyy2
+  Y[47] = -(t9);  // row 2, Ixx2
+  const double t10 = tr.c2 * tr.c2;
+  Y[48] = qd[0] * (sigma[0] * (1.0 - 2.0 * t10));  // row 2, Ixy2
+  Y[49] = -(t3);  // row 2, Ixz2
+  Y[51] = -(t2);  // row 2, Iyz2
+  // link 3: m3 mx3 my3 mz3 Ixx3 Ixy3 Ixz3 Iyy3 Iyz3 Izz3
+  Y[20] = t6 * 0.49;  // row 1, m3
+  const double t11 = qd[0] * (sigma[1] * 1.4 + sigma[2] * a2) + sigma[0] * (qd[1] * 1.4 + a2 * qd[2]);
+  const double t12 = sigmad[0] * tr.s3;
+  const double t13 = tr.c3 * t11 + 1.4 * t12;
+  const double t14 = sigmad[0] * tr.c3;
+  const double t15 = 1.4 * t14 - t11 * tr.s3;
+  Y[21] = tr.c2 * (tr.c2 * t15 - tr.s2 * t13) + a2 * (t0 * tr.s3);  // row 1, mx3
+  Y[22] = t5 * a2;  // row 1, my3
+  Y[23] = tr.c2 * (tr.s2 * t15 + tr.c2 * t13) - a2 * (t0 * tr.c3);  // row 1, mz3
+  const double t16 = sigma[1] + sigma[2];
+  const double t17 = qd[0] * t16 + sigma[0] * (qd[1] + qd[2]);
+  const double t18 = t12 + tr.c3 * t17;
+  const double t19 = tr.s2 * t18;
+  const double t20 = tr.s3 * t17;
+  const double t21 = t20 - t14;
+  const double t22 = tr.s2 * t17;
+  const double t23 = t14 - t20;
+  Y[24] = tr.c2 * (tr.c3 * (2.0 * (t19 + tr.c2 * t21)) + t2 - t22) + tr.c3 * t23;  // row 1, Ixx3
+  const double t24 = qd[1] * t16 + qd[2] * t16;
+  const double t25 = tr.s3 * t24;
+  const double t26 = sigmad[1] + sigmad[2];
+  Y[60] = t26;  // row 2, Iyy3
+  Y[93] = t26;  // row 3, Iyy3
+  const double t27 = tr.c3 * t26;
+  const double t28 = tr.c3 * t24 + tr.s3 * t26;
+  Y[25] = tr.s2 * (t25 - t27) - tr.c2 * t28;  // row 1, Ixy3
+  Y[26] = tr.c2 * (tr.c3 * ((tr.s2 * t21 - tr.c2 * t18) * 4.0) + 2.0 * (t3 + tr.c2 * t17)) + tr.c3 * (2.0 * t18) - t17;  // row 1, Ixz3
+  Y[28] = tr.c2 * (t27 - t25) - tr.s2 * t28;  // row 1, Iyz3
+  Y[29] = tr.c2 * (tr.c3 * (2.0 * (tr.c2 * t23 - t19)) + t22 - t2) + sigmad[0] + tr.c3 * t21;  // row 1, Izz3
+  Y[53] = tr.c2 * (t8 * 0.49 - 6.867) + sigmad[1] * 0.49;  // row 2, m3
+  const double t29 = t10 * 1.4;
+  const double t30 = qd[2] * (a2 * t16);
+  const double t31 = a2 * (qd[1] * sigma[2]);
+  const double t32 = tr.c2 * (t8 * 1.4 - g0) + sigmad[1] * 1.4 + a2 * sigmad[2];
+  Y[54] = tr.s3 * (qd[0] * (sigma[0] * (t29 - a2)) + t7 - t31 - t30) + tr.c3 * t32;  // row 2, mx3
+  Y[55] = t3 * a2;  // row 2, my3
+  Y[56] = tr.c3 * (qd[0] * (sigma[0] * (a2 - t29)) + t30 + t31 - t7) + tr.s3 * t32;  // row 2, mz3
+  const double t33 = tr.c3 * tr.c3;
+  const double t34 = 2.0 * t33;
+  const double t35 = 1.0 - t34;
+  const double t36 = tr.c2 * tr.s3;
+  const double t37 = 2.0 * (tr.c3 * t36);
+  const double t38 = tr.c3 * tr.s3;
+  const double t39 = qd[0] * (sigma[0] * (tr.c2 * (tr.s2 * t35 - t37) + t38));
+  Y[57] = t39;  // row 2, Ixx3
+  Y[90] = t39;  // row 3, Ixx3
+  const double t40 = t36 + tr.s2 * tr.c3;
+  const double t41 = -(sigmad[0] * t40);
+  Y[58] = t41;  // row 2, Ixy3
+  Y[91] = t41;  // row 3, Ixy3
+  const double t42 = tr.s2 * tr.s3;
+  const double t43 = qd[0] * (sigma[0] * (t35 + tr.c2 * (tr.c2 * (4.0 * t33 - 2.0) - 4.0 * (tr.c3 * t42))));
+  Y[59] = t43;  // row 2, Ixz3
+  Y[92] = t43;  // row 3, Ixz3
+  const double t44 = tr.c2 * tr.c3;
+  const double t45 = sigmad[0] * (t44 - t42);
+  Y[61] = t45;  // row 2, Iyz3
+  Y[94] = t45;  // row 3, Iyz3
+  const double t46 = qd[0] * (sigma[0] * (tr.c2 * (t37 + tr.s2 * (t34 - 1.0)) - t38));
+  Y[62] = t46;  // row 2, Izz3
+  Y[95] = t46;  // row 3, Izz3
+  const double t47 = t7 + t4 * a2;
+  Y[87] = tr.c2 * (qd[0] * (a2 * (sigma[0] * t40)) - g0 * tr.c3) + tr.s3 * t47 + a2 * (sigmad[1] * tr.c3);  // row 3, mx3
+  Y[89] = tr.c2 * (qd[0] * (a2 * (sigma[0] * (t42 - t44))) - g0 * tr.s3) + a2 * (sigmad[1] * tr.s3) - tr.c3 * t47;  // row 3, mz3
+  // rotor of joint 1: Im1
+  Y[30] = sigmad[0] * 10000.0;  // row 1, Im1
+  // rotor of joint 2: Im2
+  Y[64] = sigmad[1] * 10000.0;  // row 2, Im2
+  // rotor of joint 3: Im3
+  Y[65] = sigmad[2] * kr3;  // row 2, Im3
+  Y[98] = sigmad[1] * kr3 + sigmad[2] * 3600.0;  // row 3, Im3
 }
 
 // inverse_dynamics
@@ -631,46 +569,46 @@ void smart3_inverse_dynamics(const double q[3], const double qd[3], const double
   InverseDynamicsPass id;
   inverse_dynamics_pass(tr, qd, qdd, id);
   // link 3, backward pass
-  const double t0 = id.dw3_y - id.t16;
-  const double F3_x = pi[10] * t0 - pi[9] * (id.t10 + id.t12);
-  const double t1 = id.w3_y * id.w3_z;
-  const double F3_y = pi[10] * (t1 - id.dw3_x) - pi[9] * (id.dw3_z + id.t13);
-  const double t2 = id.dw3_y + id.t16;
-  const double F3_z = pi[9] * t2 + pi[10] * (id.t10 + id.w3_x * id.w3_x);
-  const double t3 = id.w3_y * pi[14];
-  const double N3_x = id.w3_y * (t3 - (id.w3_x * pi[12] + id.w3_z * pi[13])) + t2 * pi[11] + id.dw3_x * pi[5] + id.a2_z * pi[10] - id.dw3_z * pi[12] - id.w3_z * (id.w3_z * pi[14]);
-  const double t4 = pi[12] + a3 * pi[10];
-  const double t5 = pi[5] + a3 * pi[9];
-  const double N3_y = pi[9] * (id.t15 - id.t17) + id.t11 * pi[10] + pi[11] * (id.dw3_x + t1) + id.w3_z * (id.w3_z * pi[12]) + id.dw3_y * pi[13] - id.dw3_z * pi[14] - id.w3_x * (id.w3_x * t4 + id.w3_z * t5 - t3);
-  const double N3_z = pi[9] * (id.t14 - id.a2_z) + t0 * pi[14] + id.dw3_x * t4 + id.w3_x * (id.w3_x * pi[11]) - id.w3_y * (id.w3_x * (pi[13] - t5) + id.w3_z * t4 + id.w3_y * pi[11]);
+  const double t0 = id.w3_x * id.w3_z;
+  const double t1 = id.dw3_y - t0;
+  const double t2 = id.w3_y * id.w3_y;
+  const double F3_x = pi[10] * t1 - pi[9] * (t2 + id.w3_z * id.w3_z);
+  const double t3 = id.w3_y * id.w3_z;
+  const double F3_y = pi[10] * (t3 - id.dw3_x) - pi[9] * (id.dw3_z + id.w3_x * id.w3_y);
+  const double t4 = id.dw3_y + t0;
+  const double F3_z = pi[9] * t4 + pi[10] * (t2 + id.w3_x * id.w3_x);
+  const double t5 = id.w3_y * pi[14];
+  const double N3_x = id.w3_y * (t5 - (id.w3_x * pi[12] + id.w3_z * pi[13])) + t4 * pi[11] + id.dw3_x * pi[5] + id.a2_z * pi[10] - id.dw3_z * pi[12] - id.w3_z * (id.w3_z * pi[14]);
+  const double t6 = pi[12] + a3 * pi[10];
+  const double t7 = pi[5] + a3 * pi[9];
+  const double N3_y = pi[9] * (tr.s3 * id.a2_x + tr.c3 * id.a2_y - id.dw3_y * a3) + (tr.s3 * id.a2_y - tr.c3 * id.a2_x - t2 * a3) * pi[10] + pi[11] * (id.dw3_x + t3) + id.w3_z * (id.w3_z * pi[12]) + id.dw3_y * pi[13] - id.dw3_z * pi[14] - id.w3_x * (id.w3_x * t6 + id.w3_z * t7 - t5);
+  const double N3_z = pi[9] * (id.dw3_z * a3 - id.a2_z) + t1 * pi[14] + id.dw3_x * t6 + id.w3_x * (id.w3_x * pi[11]) - id.w3_y * (id.w3_x * (pi[13] - t7) + id.w3_z * t6 + id.w3_y * pi[11]);
   const double Fp3_y = tr.s3 * F3_x + tr.c3 * F3_z;
-  const double t6 = N3_z + a3 * F3_y;
-  const double Np3_x = tr.s3 * t6 + tr.c3 * N3_x;
-  const double Np3_y = tr.s3 * N3_x - tr.c3 * t6;
+  const double t8 = N3_z + a3 * F3_y;
+  const double Np3_x = tr.s3 * t8 + tr.c3 * N3_x;
+  const double Np3_y = tr.s3 * N3_x - tr.c3 * t8;
   const double Np3_z = N3_y + a3 * F3_z;
   // link 2, backward pass
-  const double F2_y = pi[1] * (qdd[1] + id.t7) + Fp3_y - pi[6] * (id.t3 + id.w2_x * id.w2_x);
-  const double t7 = id.dw2_y * pi[1];
-  const double F2_z = F3_y - (t7 + id.dw2_x * pi[6]) - qd[1] * (id.w2_x * pi[1] + id.w2_y * pi[6]);
-  const double t8 = qd[2] * pi[15] * kr3;
-  const double t9 = id.w2_x * pi[3];
-  const double t10 = id.w2_y * pi[8];
-  const double t11 = qd[1] * pi[8];
-  const double N2_x = qd[1] * (id.w2_x * pi[7] - t11) + Np3_x + qdd[1] * pi[3] - id.dw2_x * pi[2] + id.dw2_y * pi[7] - id.w2_y * (qd[1] * pi[4] + t8 - t9 - t10);
-  const double t12 = a2 * pi[1];
-  const double t13 = pi[2] + t12;
-  const double t14 = pi[7] + a2 * pi[6];
-  const double N2_y = qd[1] * (qd[1] * pi[3] - id.w2_y * t14 - id.w2_x * (t13 - pi[4])) + Np3_y + qdd[1] * pi[8] - a2 * t7 - id.dw2_x * t14 - id.w2_x * (t10 + t9 - t8);
-  const double N2_z = qd[1] * (a2 * (qd[1] * pi[6]) + id.w2_y * pi[3]) + qdd[1] * (pi[4] - t12) + Np3_z + kr3 * (qdd[2] * pi[15]) - g0 * (tr.c2 * pi[1]) - id.dw2_x * pi[3] + g0 * (tr.s2 * pi[6]) - id.w2_y * (id.w2_y * pi[7]) + id.dw2_y * pi[8] - id.w2_x * (t11 + id.w2_y * t13 - id.w2_x * t14);
+  const double F2_y = pi[1] * (qdd[1] + id.w2_x * id.w2_y) + Fp3_y - pi[6] * (qd[1] * qd[1] + id.w2_x * id.w2_x);
+  const double t9 = id.dw2_y * pi[1];
+  const double F2_z = F3_y - (t9 + id.dw2_x * pi[6]) - qd[1] * (id.w2_x * pi[1] + id.w2_y * pi[6]);
+  const double t10 = qd[2] * pi[15] * kr3;
+  const double t11 = id.w2_x * pi[3];
+  const double t12 = id.w2_y * pi[8];
+  const double t13 = qd[1] * pi[8];
+  const double N2_x = qd[1] * (id.w2_x * pi[7] - t13) + Np3_x + qdd[1] * pi[3] - id.dw2_x * pi[2] + id.dw2_y * pi[7] - id.w2_y * (qd[1] * pi[4] + t10 - t11 - t12);
+  const double t14 = a2 * pi[1];
+  const double t15 = pi[2] + t14;
+  const double t16 = pi[7] + a2 * pi[6];
+  const double N2_y = qd[1] * (qd[1] * pi[3] - id.w2_y * t16 - id.w2_x * (t15 - pi[4])) + Np3_y + qdd[1] * pi[8] - a2 * t9 - id.dw2_x * t16 - id.w2_x * (t12 + t11 - t10);
+  const double N2_z = qd[1] * (a2 * (qd[1] * pi[6]) + id.w2_y * pi[3]) + qdd[1] * (pi[4] - t14) + Np3_z + kr3 * (qdd[2] * pi[15]) - g0 * (tr.c2 * pi[1]) - id.dw2_x * pi[3] + g0 * (tr.s2 * pi[6]) - id.w2_y * (id.w2_y * pi[7]) + id.dw2_y * pi[8] - id.w2_x * (t13 + id.w2_y * t15 - id.w2_x * t16);
   const double Np2_y = tr.c2 * (N2_y - a2 * F2_z) + tr.s2 * N2_x;
   const double Np2_z = N2_z + a2 * F2_y;
   tau[1] = Np2_z;  // joint 2
   // link 1, backward pass
   const double N1_y = Np2_y - qdd[0] * pi[0];
-  const double t15 = -(N1_y);
-  tau[0] = t15;  // joint 1
-  const double t16 = Np3_z + pi[15] * (qdd[1] * kr3 + qdd[2] * 3600.0);
-  tau[2] = t16;  // joint 3
+  tau[0] = -(N1_y);  // joint 1
+  tau[2] = Np3_z + pi[15] * (qdd[1] * kr3 + qdd[2] * 3600.0);  // joint 3
 }
 
 // regressor_times
@@ -713,98 +651,84 @@ void smart3_regressor_times(const double q[3], const double qd[3], const double 
   const double t33 = pi[9] * tr.s3;
   const double t34 = a2 * t33;
   const double t35 = t34 - pi[7] - pi[12];
-  const double t36 = tr.c2 * (tr.c3 * (tr.s2 * (qd[0] * (sigma[1] * t5 + sigma[2] * t7) + sigma[0] * (t5 * qd[1] + t7 * qd[2]) + sigmad[0] * t13) + tr.c2 * (qd[0] * (sigma[1] * t13 + sigma[2] * t16) + sigma[0] * (qd[1] * t13 + qd[2] * t16) + sigmad[0] * t17) + t22 - t20) + tr.s3 * (pi[10] * (1.4 * (tr.c2 * sigmad[0]) - tr.s2 * t23) - t24 - pi[9] * (tr.c2 * t23 + 1.4 * (tr.s2 * sigmad[0]))) + tr.s2 * (sigmad[0] * (2.0 * (pi[12] + pi[7])) + pi[2] * t26 - pi[5] * t25) + tr.c2 * (pi[12] * (2.0 * t25) + sigmad[0] * t27 + 2.0 * (pi[7] * t26)) - (t28 * pi[3] + sigmad[1] * pi[8])) + tr.c3 * (qd[0] * (sigma[1] * t31 + sigma[2] * t32) + sigma[0] * (qd[1] * t31 + qd[2] * t32) + sigmad[0] * (t0 + 2.0 * t3) - tr.s2 * t24) + tr.s2 * (tr.s3 * (t20 - t22) + t28 * pi[8] - sigmad[1] * pi[3]) + qd[0] * (sigma[1] * t35 - pi[12] * sigma[2]) + sigma[0] * (qd[1] * t35 - pi[12] * qd[2]) + sigmad[0] * (pi[2] + pi[0]);
-  tau[0] = t36;  // joint 1
-  const double t37 = tr.s3 * pi[10];
-  const double t38 = 2.0 * pi[12];
-  const double t39 = qd[2] * (a2 * t18);
-  const double t40 = a2 * (sigma[2] * qd[1]);
-  const double t41 = tr.s2 * g0;
-  const double t42 = 1.4 * sigmad[1] + a2 * sigmad[2] - tr.c2 * g0;
-  const double t43 = pi[13] + pi[15] * kr3;
-  const double t44 = qd[0] * (sigma[0] * (tr.c2 * (tr.s2 * (tr.c3 * t17 + t27 + 1.4 * t37) + tr.c2 * (tr.c3 * (t12 - t10) + 1.4 * t33 - 2.0 * pi[7] - t38)) + tr.c3 * (t29 - t30) + pi[12] + pi[7] - t34)) + tr.s3 * (pi[9] * (t41 - t40 - t39) + pi[10] * t42 - sigmad[0] * (tr.c2 * pi[11] + tr.s2 * pi[14])) + tr.c3 * (pi[10] * (t39 + t40 - t41) + pi[9] * t42 + sigmad[0] * (tr.c2 * pi[14] - tr.s2 * pi[11])) + sigmad[1] * (pi[4] + pi[13]) + sigmad[2] * t43 + g0 * (tr.s2 * pi[6] - tr.c2 * pi[1]) - sigmad[0] * (tr.s2 * pi[3] + tr.c2 * pi[8]);
-  tau[1] = t44;  // joint 2
-  const double t45 = t41 + a2 * t28;
-  const double t46 = tr.c2 * (qd[0] * (sigma[0] * (tr.c3 * (tr.s2 * (t6 - t1 - t4) + tr.c2 * (t12 - t15)) + tr.s2 * (pi[5] + a2 * t37) + tr.c2 * (t34 - t38))) + sigmad[0] * (tr.c3 * pi[14] - tr.s3 * pi[11]) - g0 * (t37 + tr.c3 * pi[9])) + tr.c3 * (qd[0] * (sigma[0] * (t8 - t30)) + a2 * (pi[9] * sigmad[1]) - tr.s2 * (sigmad[0] * pi[11]) - pi[10] * t45) + tr.s3 * (pi[9] * t45 + a2 * (pi[10] * sigmad[1]) - tr.s2 * (sigmad[0] * pi[14])) + sigmad[1] * t43 + sigmad[2] * (pi[13] + pi[15] * 3600.0) + pi[12] * (qd[0] * sigma[0]);
-  tau[2] = t46;  // joint 3
+  tau[0] = tr.c2 * (tr.c3 * (tr.s2 * (qd[0] * (sigma[1] * t5 + sigma[2] * t7) + sigma[0] * (t5 * qd[1] + t7 * qd[2]) + sigmad[0] * t13) + tr.c2 * (qd[0] * (sigma[1] * t13 + sigma[2] * t16) + sigma[0] * (qd[1] * t13 + qd[2] * t16) + sigmad[0] * t17) + t22 - t20) + tr.s3 * (pi[10] * (1.4 * (tr.c2 * sigmad[0]) - tr.s2 * t23) - t24 - pi[9] * (tr.c2 * t23 + 1.4 * (tr.s2 * sigmad[0]))) + tr.s2 * (sigmad[0] * (2.0 * (pi[12] + pi[7])) + pi[2] * t26 - pi[5] * t25) + tr.c2 * (pi[12] * (2.0 * t25) + sigmad[0] * t27 + 2.0 * (pi[7] * t26)) - (t28 * pi[3] + sigmad[1] * pi[8])) + tr.c3 * (qd[0] * (sigma[1] * t31 + sigma[2] * t32) + sigma[0] * (qd[1] * t31 + qd[2] * t32) + sigmad[0] * (t0 + 2.0 * t3) - tr.s2 * t24) + tr.s2 * (tr.s3 * (t20 - t22) + t28 * pi[8] - sigmad[1] * pi[3]) + qd[0] * (sigma[1] * t35 - pi[12] * sigma[2]) + sigma[0] * (qd[1] * t35 - pi[12] * qd[2]) + sigmad[0] * (pi[2] + pi[0]);  // joint 1
+  const double t36 = tr.s3 * pi[10];
+  const double t37 = 2.0 * pi[12];
+  const double t38 = qd[2] * (a2 * t18);
+  const double t39 = a2 * (sigma[2] * qd[1]);
+  const double t40 = tr.s2 * g0;
+  const double t41 = 1.4 * sigmad[1] + a2 * sigmad[2] - tr.c2 * g0;
+  const double t42 = pi[13] + pi[15] * kr3;
+  tau[1] = qd[0] * (sigma[0] * (tr.c2 * (tr.s2 * (tr.c3 * t17 + t27 + 1.4 * t36) + tr.c2 * (tr.c3 * (t12 - t10) + 1.4 * t33 - 2.0 * pi[7] - t37)) + tr.c3 * (t29 - t30) + pi[12] + pi[7] - t34)) + tr.s3 * (pi[9] * (t40 - t39 - t38) + pi[10] * t41 - sigmad[0] * (tr.c2 * pi[11] + tr.s2 * pi[14])) + tr.c3 * (pi[10] * (t38 + t39 - t40) + pi[9] * t41 + sigmad[0] * (tr.c2 * pi[14] - tr.s2 * pi[11])) + sigmad[1] * (pi[4] + pi[13]) + sigmad[2] * t42 + g0 * (tr.s2 * pi[6] - tr.c2 * pi[1]) - sigmad[0] * (tr.s2 * pi[3] + tr.c2 * pi[8]);  // joint 2
+  const double t43 = t40 + a2 * t28;
+  tau[2] = tr.c2 * (qd[0] * (sigma[0] * (tr.c3 * (tr.s2 * (t6 - t1 - t4) + tr.c2 * (t12 - t15)) + tr.s2 * (pi[5] + a2 * t36) + tr.c2 * (t34 - t37))) + sigmad[0] * (tr.c3 * pi[14] - tr.s3 * pi[11]) - g0 * (t36 + tr.c3 * pi[9])) + tr.c3 * (qd[0] * (sigma[0] * (t8 - t30)) + a2 * (pi[9] * sigmad[1]) - tr.s2 * (sigmad[0] * pi[11]) - pi[10] * t43) + tr.s3 * (pi[9] * t43 + a2 * (pi[10] * sigmad[1]) - tr.s2 * (sigmad[0] * pi[14])) + sigmad[1] * t42 + sigmad[2] * (pi[13] + pi[15] * 3600.0) + pi[12] * (qd[0] * sigma[0]);  // joint 3
 }
 
 // regressor_transpose_times
 void smart3_regressor_transpose_times(const double q[3], const double qd[3], const double sigma[3], const double sigmad[3], const double v[3], double w[16]) {
   JointTrig tr;
   joint_trig(q, tr);
+  // link 1: pi1
   const double t0 = sigmad[0] * v[0];
   w[0] = t0;  // pi1
-  const double t1 = -(v[1] * tr.c2 * g0);
-  w[1] = t1;  // pi2
-  const double t2 = qd[0] * sigma[1];
-  const double t3 = t2 + qd[1] * sigma[0];
-  const double t4 = sigmad[0] * tr.c2;
-  const double t5 = qd[0] * sigma[0];
-  const double t6 = v[0] * (sigmad[0] + tr.c2 * (tr.s2 * t3 - t4)) - tr.c2 * (tr.s2 * (v[1] * t5));
-  w[2] = t6;  // pi3
-  const double t7 = sigma[1] * qd[1];
-  const double t8 = sigmad[0] * v[1];
-  const double t9 = -(v[0] * (tr.c2 * t7 + tr.s2 * sigmad[1]) + tr.s2 * t8);
-  w[3] = t9;  // pi4
-  const double t10 = v[1] * sigmad[1];
-  w[4] = t10;  // pi5
-  const double t11 = sigma[1] + sigma[2];
-  const double t12 = qd[1] + qd[2];
-  const double t13 = qd[0] * t11 + sigma[0] * t12;
-  const double t14 = sigmad[0] * tr.s3;
-  const double t15 = tr.c3 * t13 + t14;
-  const double t16 = sigmad[0] * tr.c3;
-  const double t17 = t13 * tr.s3 - t16;
-  const double t18 = tr.c3 * tr.c3;
-  const double t19 = 1.0 - 2.0 * t18;
-  const double t20 = v[1] * t19 + t19 * v[2];
-  const double t21 = v[1] + v[2];
-  const double t22 = tr.c3 * t21;
-  const double t23 = tr.s3 * t22;
-  const double t24 = tr.c2 * (v[0] * (tr.c3 * ((tr.s2 * t15 + tr.c2 * t17) * 2.0) + t4 - tr.s2 * t13) + qd[0] * (sigma[0] * (tr.s2 * t20 - 2.0 * (tr.c2 * t23)))) + tr.c3 * (tr.s3 * (qd[0] * (sigma[0] * t21 - v[0] * t11) - sigma[0] * (v[0] * t12)) + t0 * tr.c3);
-  w[5] = t24;  // pi6
-  const double t25 = g0 * (v[1] * tr.s2);
-  w[6] = t25;  // pi7
-  const double t26 = sigmad[0] * tr.s2;
-  const double t27 = v[0] * (tr.c2 * (2.0 * (tr.c2 * t3 + t26)) - t3) + qd[0] * (sigma[0] * (v[1] * (1.0 - 2.0 * (tr.c2 * tr.c2))));
-  w[7] = t27;  // pi8
-  const double t28 = v[0] * (tr.s2 * t7 - tr.c2 * sigmad[1]) - tr.c2 * t8;
-  w[8] = t28;  // pi9
-  const double t29 = qd[0] * (sigma[1] * 1.4 + sigma[2] * a2) + sigma[0] * (qd[1] * 1.4 + qd[2] * a2);
-  const double t30 = tr.c3 * t29 + t14 * 1.4;
-  const double t31 = t16 * 1.4 - tr.s3 * t29;
-  const double t32 = tr.s2 * tr.c3 + tr.c2 * tr.s3;
-  const double t33 = v[2] * t32;
-  const double t34 = qd[2] * (t11 * a2);
-  const double t35 = t5 * a2 + a2 * (qd[1] * sigma[2]);
-  const double t36 = g0 * tr.s2;
-  const double t37 = qd[1] * (a2 * (v[0] * sigma[0] + sigma[1] * v[2])) + a2 * (v[0] * t2) + g0 * (tr.s2 * v[2]);
-  const double t38 = sigmad[1] * (v[1] * 1.4 + v[2] * a2) + a2 * (v[1] * sigmad[2]);
-  const double t39 = tr.c2 * (v[0] * (tr.c2 * t31 - tr.s2 * t30) + qd[0] * (sigma[0] * (v[1] * (1.4 * t32) + a2 * t33)) - g0 * t22) + tr.s3 * (v[1] * (t36 - t35 - t34) + t37) + tr.c3 * t38;
-  w[9] = t39;  // pi10
-  const double t40 = tr.s2 * tr.s3;
-  const double t41 = tr.c2 * tr.c3;
-  const double t42 = t40 - t41;
-  const double t43 = tr.c2 * (v[0] * (tr.s2 * t31 + tr.c2 * t30) + qd[0] * (sigma[0] * (v[1] * (1.4 * t42) + a2 * (v[2] * t42))) - g0 * (tr.s3 * t21)) + tr.c3 * (v[1] * (t34 + t35 - t36) - t37) + tr.s3 * t38;
-  w[10] = t43;  // pi11
-  const double t44 = qd[1] * t11 + t11 * qd[2];
-  const double t45 = tr.s3 * t44;
-  const double t46 = sigmad[1] + sigmad[2];
-  const double t47 = tr.c3 * t46;
-  const double t48 = tr.c3 * t44 + tr.s3 * t46;
-  const double t49 = v[0] * (tr.s2 * (t45 - t47) - tr.c2 * t48) - sigmad[0] * (t33 + v[1] * t32);
-  w[11] = t49;  // pi12
-  const double t50 = t18 * 4.0 - 2.0;
-  const double t51 = v[0] * (tr.c2 * (tr.c3 * ((tr.s2 * t17 - tr.c2 * t15) * 4.0) + 2.0 * (t26 + tr.c2 * t13)) + tr.c3 * (t15 * 2.0) - t13) + qd[0] * (sigma[0] * (t20 + tr.c2 * (tr.c2 * (v[1] * t50 + v[2] * t50) - 4.0 * (tr.s2 * t23))));
-  w[12] = t51;  // pi13
-  const double t52 = sigmad[1] * t21 + t21 * sigmad[2];
-  w[13] = t52;  // pi14
-  const double t53 = t41 - t40;
-  const double t54 = v[0] * (tr.c2 * (t47 - t45) - tr.s2 * t48) + sigmad[0] * (v[1] * t53 + v[2] * t53);
-  w[14] = t54;  // pi15
-  const double t55 = sigmad[2] * (v[1] * kr3 + v[2] * 3600.0) + kr3 * (sigmad[1] * v[2]);
-  w[15] = t55;  // pi16
+  // link 2: pi2 pi3 pi4 pi5 pi7 pi8 pi9
+  w[1] = -(v[1] * tr.c2 * g0);  // pi2
+  const double t1 = qd[0] * sigma[1];
+  const double t2 = t1 + qd[1] * sigma[0];
+  const double t3 = sigmad[0] * tr.c2;
+  const double t4 = qd[0] * sigma[0];
+  w[2] = v[0] * (sigmad[0] + tr.c2 * (tr.s2 * t2 - t3)) - tr.c2 * (tr.s2 * (v[1] * t4));  // pi3
+  const double t5 = sigma[1] * qd[1];
+  const double t6 = sigmad[0] * v[1];
+  w[3] = -(v[0] * (tr.c2 * t5 + tr.s2 * sigmad[1]) + tr.s2 * t6);  // pi4
+  w[4] = v[1] * sigmad[1];  // pi5
+  w[6] = g0 * (v[1] * tr.s2);  // pi7
+  const double t7 = sigmad[0] * tr.s2;
+  w[7] = v[0] * (tr.c2 * ((tr.c2 * t2 + t7) * 2.0) - t2) + qd[0] * (sigma[0] * (v[1] * (1.0 - 2.0 * (tr.c2 * tr.c2))));  // pi8
+  w[8] = v[0] * (tr.s2 * t5 - tr.c2 * sigmad[1]) - tr.c2 * t6;  // pi9
+  // link 3: pi6 pi10 pi11 pi12 pi13 pi14 pi15
+  const double t8 = sigma[1] + sigma[2];
+  const double t9 = qd[1] + qd[2];
+  const double t10 = qd[0] * t8 + sigma[0] * t9;
+  const double t11 = sigmad[0] * tr.s3;
+  const double t12 = tr.c3 * t10 + t11;
+  const double t13 = sigmad[0] * tr.c3;
+  const double t14 = t10 * tr.s3 - t13;
+  const double t15 = tr.c3 * tr.c3;
+  const double t16 = 1.0 - 2.0 * t15;
+  const double t17 = v[1] * t16 + t16 * v[2];
+  const double t18 = v[1] + v[2];
+  const double t19 = tr.c3 * t18;
+  const double t20 = tr.s3 * t19;
+  w[5] = tr.c2 * (v[0] * (tr.c3 * (2.0 * (tr.s2 * t12 + tr.c2 * t14)) + t3 - tr.s2 * t10) + qd[0] * (sigma[0] * (tr.s2 * t17 - 2.0 * (tr.c2 * t20)))) + tr.c3 * (tr.s3 * (qd[0] * (sigma[0] * t18 - v[0] * t8) - sigma[0] * (v[0] * t9)) + t0 * tr.c3);  // pi6
+  const double t21 = qd[0] * (sigma[1] * 1.4 + sigma[2] * a2) + sigma[0] * (qd[1] * 1.4 + qd[2] * a2);
+  const double t22 = tr.c3 * t21 + t11 * 1.4;
+  const double t23 = t13 * 1.4 - tr.s3 * t21;
+  const double t24 = tr.s2 * tr.c3 + tr.c2 * tr.s3;
+  const double t25 = v[2] * t24;
+  const double t26 = qd[2] * (t8 * a2);
+  const double t27 = t4 * a2 + a2 * (qd[1] * sigma[2]);
+  const double t28 = g0 * tr.s2;
+  const double t29 = qd[1] * (a2 * (v[0] * sigma[0] + sigma[1] * v[2])) + a2 * (v[0] * t1) + g0 * (tr.s2 * v[2]);
+  const double t30 = sigmad[1] * (v[1] * 1.4 + v[2] * a2) + a2 * (v[1] * sigmad[2]);
+  w[9] = tr.c2 * (v[0] * (tr.c2 * t23 - tr.s2 * t22) + qd[0] * (sigma[0] * (v[1] * (1.4 * t24) + a2 * t25)) - g0 * t19) + tr.s3 * (v[1] * (t28 - t27 - t26) + t29) + tr.c3 * t30;  // pi10
+  const double t31 = tr.s2 * tr.s3;
+  const double t32 = tr.c2 * tr.c3;
+  const double t33 = t31 - t32;
+  w[10] = tr.c2 * (v[0] * (tr.s2 * t23 + tr.c2 * t22) + qd[0] * (sigma[0] * (v[1] * (1.4 * t33) + a2 * (v[2] * t33))) - g0 * (tr.s3 * t18)) + tr.c3 * (v[1] * (t26 + t27 - t28) - t29) + tr.s3 * t30;  // pi11
+  const double t34 = qd[1] * t8 + t8 * qd[2];
+  const double t35 = tr.s3 * t34;
+  const double t36 = sigmad[1] + sigmad[2];
+  const double t37 = tr.c3 * t36;
+  const double t38 = tr.c3 * t34 + tr.s3 * t36;
+  w[11] = v[0] * (tr.s2 * (t35 - t37) - tr.c2 * t38) - sigmad[0] * (t25 + v[1] * t24);  // pi12
+  const double t39 = t15 * 4.0 - 2.0;
+  w[12] = v[0] * (tr.c2 * (tr.c3 * ((tr.s2 * t14 - tr.c2 * t12) * 4.0) + 2.0 * (t7 + tr.c2 * t10)) + tr.c3 * (2.0 * t12) - t10) + qd[0] * (sigma[0] * (t17 + tr.c2 * (tr.c2 * (v[1] * t39 + v[2] * t39) - 4.0 * (tr.s2 * t20))));  // pi13
+  w[13] = sigmad[1] * t18 + t18 * sigmad[2];  // pi14
+  const double t40 = t32 - t31;
+  w[14] = v[0] * (tr.c2 * (t37 - t35) - tr.s2 * t38) + sigmad[0] * (v[1] * t40 + v[2] * t40);  // pi15
+  // rotor of joint 3: pi16
+  w[15] = sigmad[2] * (v[1] * kr3 + v[2] * 3600.0) + kr3 * (sigmad[1] * v[2]);  // pi16
 }
 
 // base_parameters
@@ -820,18 +744,12 @@ void smart3_base_parameters(const double theta[33], double pi[16]) {
   pi[14] = theta[28];  // pi15
   pi[15] = theta[32];  // pi16
   const double t0 = theta[20] * 0.49;
-  const double t1 = theta[7] + theta[17] + t0 + theta[29] + theta[30] * 10000.0;
-  pi[0] = t1;  // pi1
-  const double t2 = theta[11] + theta[20] * a2;
-  pi[1] = t2;  // pi2
-  const double t3 = theta[14] - theta[17] - t0;
-  pi[2] = t3;  // pi3
-  const double t4 = theta[16] - a2 * theta[22];
-  pi[3] = t4;  // pi4
-  const double t5 = t0 + theta[19] + 10000.0 * theta[31];
-  pi[4] = t5;  // pi5
-  const double t6 = theta[24] - theta[29];
-  pi[5] = t6;  // pi6
+  pi[0] = theta[7] + theta[17] + t0 + theta[29] + theta[30] * 10000.0;  // pi1
+  pi[1] = theta[11] + theta[20] * a2;  // pi2
+  pi[2] = theta[14] - theta[17] - t0;  // pi3
+  pi[3] = theta[16] - a2 * theta[22];  // pi4
+  pi[4] = t0 + theta[19] + 10000.0 * theta[31];  // pi5
+  pi[5] = theta[24] - theta[29];  // pi6
 }
 
 // mass_matrix
@@ -842,28 +760,26 @@ void smart3_mass_matrix(const double q[3], const double pi[16], double B[9]) {
   const double t1 = tr.s3 * pi[12];
   const double t2 = tr.s3 * pi[10];
   const double t3 = 1.4 * t2;
-  const double t4 = tr.c2 * (tr.s2 * (tr.c3 * (pi[5] * tr.s3 * 2.0 + pi[10] * 1.4 - tr.c3 * pi[12] * 4.0) + 2.0 * pi[7] - 1.4 * (tr.s3 * pi[9]) + 2.0 * pi[12]) + tr.c2 * (tr.c3 * (1.4 * pi[9] - 2.0 * t0 - 4.0 * t1) + pi[5] - pi[2] + t3)) + tr.c3 * (t0 + 2.0 * t1) + pi[2] + pi[0];
-  B[0] = t4;  // row 1, column 1
-  const double t5 = tr.c2 * (tr.c3 * pi[14] - (pi[8] + tr.s3 * pi[11])) - tr.s2 * (pi[3] + tr.c3 * pi[11] + tr.s3 * pi[14]);
-  B[1] = t5;  // row 1, column 2
-  B[3] = t5;  // row 2, column 1
-  const double t6 = pi[14] * (tr.c2 * tr.c3 - tr.s2 * tr.s3) - pi[11] * (tr.s2 * tr.c3 + tr.c2 * tr.s3);
-  B[2] = t6;  // row 1, column 3
-  B[6] = t6;  // row 3, column 1
-  const double t7 = tr.c3 * pi[9];
-  const double t8 = t3 + pi[4] + 1.4 * t7 + pi[13];
-  B[4] = t8;  // row 2, column 2
-  const double t9 = pi[13] + t7 * a2 + t2 * a2 + pi[15] * kr3;
-  B[5] = t9;  // row 2, column 3
-  B[7] = t9;  // row 3, column 2
-  const double t10 = pi[13] + pi[15] * 3600.0;
-  B[8] = t10;  // row 3, column 3
+  B[0] = tr.c2 * (tr.s2 * (tr.c3 * (pi[5] * tr.s3 * 2.0 + pi[10] * 1.4 - tr.c3 * pi[12] * 4.0) + 2.0 * pi[7] - 1.4 * (tr.s3 * pi[9]) + 2.0 * pi[12]) + tr.c2 * (tr.c3 * (1.4 * pi[9] - 2.0 * t0 - 4.0 * t1) + pi[5] - pi[2] + t3)) + tr.c3 * (t0 + 2.0 * t1) + pi[2] + pi[0];  // row 1, column 1
+  const double t4 = tr.c2 * (tr.c3 * pi[14] - (pi[8] + tr.s3 * pi[11])) - tr.s2 * (pi[3] + tr.c3 * pi[11] + tr.s3 * pi[14]);
+  B[1] = t4;  // row 1, column 2
+  B[3] = t4;  // row 2, column 1
+  const double t5 = pi[14] * (tr.c2 * tr.c3 - tr.s2 * tr.s3) - pi[11] * (tr.s2 * tr.c3 + tr.c2 * tr.s3);
+  B[2] = t5;  // row 1, column 3
+  B[6] = t5;  // row 3, column 1
+  const double t6 = tr.c3 * pi[9];
+  B[4] = t3 + pi[4] + 1.4 * t6 + pi[13];  // row 2, column 2
+  const double t7 = pi[13] + t6 * a2 + t2 * a2 + pi[15] * kr3;
+  B[5] = t7;  // row 2, column 3
+  B[7] = t7;  // row 3, column 2
+  B[8] = pi[13] + pi[15] * 3600.0;  // row 3, column 3
 }
 
 // coriolis_matrix
 void smart3_coriolis_matrix(const double q[3], const double qd[3], const double pi[16], double C[9]) {
   JointTrig tr;
   joint_trig(q, tr);
+  // the entries that are zero at every state
   C[8] = 0.0;  // row 3, column 3
   const double t0 = tr.c3 * pi[5] * 2.0;
   const double t1 = pi[9] * 1.4;
@@ -892,37 +808,30 @@ void smart3_coriolis_matrix(const double q[3], const double qd[3], const double 
   const double t24 = 2.0 * (tr.c3 * tr.c3);
   const double t25 = tr.c3 * t5;
   const double t26 = pi[12] * (t24 - 1.0) - t25;
-  const double t27 = tr.c2 * (qd[1] * t14 + qd[2] * t20) + qd[1] * t23 + qd[2] * t26;
-  C[0] = t27;  // row 1, column 1
-  const double t28 = tr.s3 * pi[11];
-  const double t29 = tr.c3 * pi[14];
-  const double t30 = tr.c3 * pi[11];
-  const double t31 = tr.s3 * pi[14];
-  const double t32 = qd[0] * (t23 + tr.c2 * t14) + qd[1] * (tr.s2 * (pi[8] + t28 - t29) - tr.c2 * (pi[3] + t30 + t31)) + qd[2] * (pi[11] * (tr.s2 * tr.s3 - tr.c2 * tr.c3) - pi[14] * (tr.s2 * tr.c3 + tr.c2 * tr.s3));
-  C[1] = t32;  // row 1, column 2
-  const double t33 = t30 + t31;
-  const double t34 = t28 - t29;
-  const double t35 = tr.c2 * (t20 * qd[0] - (qd[1] * t33 + qd[2] * t33)) + tr.s2 * (qd[1] * t34 + qd[2] * t34) + t26 * qd[0];
-  C[2] = t35;  // row 1, column 3
-  const double t36 = qd[0] * (tr.c2 * (tr.s2 * (tr.c3 * (t1 - t0 - t2) + t4 + pi[5] - pi[2]) + tr.c2 * (tr.c3 * (t9 - t7) + t12 - t10 - t13)) + tr.c3 * (t21 - t22) + pi[12] + pi[7] - t19);
-  C[3] = t36;  // row 2, column 1
-  const double t37 = tr.c3 * pi[10];
-  const double t38 = t37 - t11;
-  const double t39 = qd[2] * t38;
-  const double t40 = a2 * t39;
-  C[4] = t40;  // row 2, column 2
-  const double t41 = a2 * (t39 + qd[1] * t38);
-  C[5] = t41;  // row 2, column 3
-  const double t42 = qd[0] * (tr.c2 * (tr.c3 * (tr.s2 * (t15 - t0 - t2) + tr.c2 * (t9 - t17)) + t18 + tr.c2 * (t19 - t13)) + t25 + pi[12] * (1.0 - t24));
-  C[6] = t42;  // row 3, column 1
-  const double t43 = a2 * (qd[1] * (t11 - t37));
-  C[7] = t43;  // row 3, column 2
+  C[0] = tr.c2 * (qd[1] * t14 + qd[2] * t20) + qd[1] * t23 + qd[2] * t26;  // row 1, column 1
+  const double t27 = tr.s3 * pi[11];
+  const double t28 = tr.c3 * pi[14];
+  const double t29 = tr.c3 * pi[11];
+  const double t30 = tr.s3 * pi[14];
+  C[1] = qd[0] * (t23 + tr.c2 * t14) + qd[1] * (tr.s2 * (pi[8] + t27 - t28) - tr.c2 * (pi[3] + t29 + t30)) + qd[2] * (pi[11] * (tr.s2 * tr.s3 - tr.c2 * tr.c3) - pi[14] * (tr.s2 * tr.c3 + tr.c2 * tr.s3));  // row 1, column 2
+  const double t31 = t29 + t30;
+  const double t32 = t27 - t28;
+  C[2] = tr.c2 * (t20 * qd[0] - (qd[1] * t31 + qd[2] * t31)) + tr.s2 * (qd[1] * t32 + qd[2] * t32) + t26 * qd[0];  // row 1, column 3
+  C[3] = qd[0] * (tr.c2 * (tr.s2 * (tr.c3 * (t1 - t0 - t2) + t4 + pi[5] - pi[2]) + tr.c2 * (tr.c3 * (t9 - t7) + t12 - t10 - t13)) + tr.c3 * (t21 - t22) + pi[12] + pi[7] - t19);  // row 2, column 1
+  const double t33 = tr.c3 * pi[10];
+  const double t34 = t33 - t11;
+  const double t35 = qd[2] * t34;
+  C[4] = a2 * t35;  // row 2, column 2
+  C[5] = a2 * (t35 + qd[1] * t34);  // row 2, column 3
+  C[6] = qd[0] * (tr.c2 * (tr.c3 * (tr.s2 * (t15 - t0 - t2) + tr.c2 * (t9 - t17)) + t18 + tr.c2 * (t19 - t13)) + t25 + pi[12] * (1.0 - t24));  // row 3, column 1
+  C[7] = a2 * (qd[1] * (t11 - t33));  // row 3, column 2
 }
 
 // gravity
 void smart3_gravity(const double q[3], const double pi[16], double g[3]) {
   JointTrig tr;
   joint_trig(q, tr);
+  // the entries that are zero at every state
   g[0] = 0.0;  // joint 1
   // forward pass: accelerations against gravity
   const double a3_x = (tr.s2 * tr.c3 + tr.c2 * tr.s3) * g0;
@@ -932,8 +841,7 @@ void smart3_gravity(const double q[3], const double pi[16], double g[3]) {
   // link 2, backward pass
   const double N2_z = g0 * (tr.s2 * pi[6]) - g0 * (tr.c2 * pi[1]) - N3_y;
   g[1] = N2_z;  // joint 2
-  const double t0 = -(N3_y);
-  g[2] = t0;  // joint 3
+  g[2] = -(N3_y);  // joint 3
 }
 
 // position
@@ -942,18 +850,16 @@ void smart3_position(const double q[3], double x[3]) {
   joint_trig(q, tr);
   const double t0 = tr.c3 * a3 + a2;
   const double t1 = tr.c2 * t0 - a3 * (tr.s2 * tr.s3);
-  const double t2 = tr.c1 * t1;
-  x[0] = t2;  // x
-  const double t3 = t1 * tr.s1;
-  x[1] = t3;  // y
-  const double t4 = -(t0 * tr.s2 + a3 * (tr.c2 * tr.s3));
-  x[2] = t4;  // z
+  x[0] = tr.c1 * t1;  // x
+  x[1] = t1 * tr.s1;  // y
+  x[2] = -(t0 * tr.s2 + a3 * (tr.c2 * tr.s3));  // z
 }
 
 // jacobian
 void smart3_jacobian(const double q[3], double J[9]) {
   JointTrig tr;
   joint_trig(q, tr);
+  // the entries that are zero at every state
   J[6] = 0.0;  // row 3, joint 1
   const double t0 = tr.c3 * a3 + a2;
   const double t1 = tr.c2 * t0;
@@ -961,23 +867,16 @@ void smart3_jacobian(const double q[3], double J[9]) {
   const double t3 = a3 * t2;
   const double t4 = t3 - t1;
   J[7] = t4;  // row 3, joint 2
-  const double t5 = tr.s1 * t4;
-  J[0] = t5;  // row 1, joint 1
-  const double t6 = tr.c2 * tr.s3;
-  const double t7 = t0 * tr.s2 + a3 * t6;
-  const double t8 = -(tr.c1 * t7);
-  J[1] = t8;  // row 1, joint 2
-  const double t9 = t6 + tr.c3 * tr.s2;
-  const double t10 = -(a3 * (tr.c1 * t9));
-  J[2] = t10;  // row 1, joint 3
-  const double t11 = tr.c1 * (t1 - t3);
-  J[3] = t11;  // row 2, joint 1
-  const double t12 = -(tr.s1 * t7);
-  J[4] = t12;  // row 2, joint 2
-  const double t13 = -(a3 * (tr.s1 * t9));
-  J[5] = t13;  // row 2, joint 3
-  const double t14 = a3 * (t2 - tr.c2 * tr.c3);
-  J[8] = t14;  // row 3, joint 3
+  J[0] = tr.s1 * t4;  // row 1, joint 1
+  const double t5 = tr.c2 * tr.s3;
+  const double t6 = t0 * tr.s2 + a3 * t5;
+  J[1] = -(tr.c1 * t6);  // row 1, joint 2
+  const double t7 = t5 + tr.c3 * tr.s2;
+  J[2] = -(a3 * (tr.c1 * t7));  // row 1, joint 3
+  J[3] = tr.c1 * (t1 - t3);  // row 2, joint 1
+  J[4] = -(tr.s1 * t6);  // row 2, joint 2
+  J[5] = -(a3 * (tr.s1 * t7));  // row 2, joint 3
+  J[8] = a3 * (t2 - tr.c2 * tr.c3);  // row 3, joint 3
 }
 
 // jacobian_dot_times
@@ -990,151 +889,102 @@ void smart3_jacobian_dot_times(const double q[3], const double qd[3], const doub
   const double t3 = a3 * (tr.s2 * (t2 * tr.s3)) - tr.c2 * (tr.c3 * (t2 * a3) + (t1 + qd[1] * v[1]) * a2);
   const double t4 = t0 * qd[0] + v[0] * (qd[1] + qd[2]);
   const double t5 = tr.s2 * (tr.c3 * (a3 * t4) + a2 * (v[1] * qd[0] + qd[1] * v[0])) + a3 * (tr.c2 * (tr.s3 * t4));
-  const double t6 = tr.c1 * t3 + tr.s1 * t5;
-  Jdv[0] = t6;  // x
-  const double t7 = t3 * tr.s1 - tr.c1 * t5;
-  Jdv[1] = t7;  // y
-  const double t8 = tr.c2 * tr.s3;
-  const double t9 = t8 + tr.c3 * tr.s2;
-  const double t10 = v[2] * t9;
-  const double t11 = qd[1] * (v[1] * (tr.s2 * (a2 + tr.c3 * a3) + a3 * t8) + a3 * t10) + a3 * (qd[2] * (t10 + v[1] * t9));
-  Jdv[2] = t11;  // z
+  Jdv[0] = tr.c1 * t3 + tr.s1 * t5;  // x
+  Jdv[1] = t3 * tr.s1 - tr.c1 * t5;  // y
+  const double t6 = tr.c2 * tr.s3;
+  const double t7 = t6 + tr.c3 * tr.s2;
+  const double t8 = v[2] * t7;
+  Jdv[2] = qd[1] * (v[1] * (tr.s2 * (a2 + tr.c3 * a3) + a3 * t6) + a3 * t8) + a3 * (qd[2] * (t8 + v[1] * t7));  // z
 }
 
 // geometric_jacobian
 void smart3_geometric_jacobian(const double q[3], double J[18]) {
   JointTrig tr;
   joint_trig(q, tr);
+  // the entries that are zero at every state
   J[6] = 0.0;  // row 3, joint 1
   J[9] = 0.0;  // row 4, joint 1
   J[12] = 0.0;  // row 5, joint 1
+  std::fill_n(J + 16, 2, 0.0);  // row 6, joint 2 .. joint 3
   J[13] = tr.c1;  // row 5, joint 2
   J[14] = tr.c1;  // row 5, joint 3
   J[15] = 1.0;  // row 6, joint 1
-  J[16] = 0.0;  // row 6, joint 2
-  J[17] = 0.0;  // row 6, joint 3
   const double t0 = tr.c3 * a3 + a2;
   const double t1 = tr.c2 * t0;
   const double t2 = tr.s2 * tr.s3;
   const double t3 = a3 * t2;
   const double t4 = t3 - t1;
   J[7] = t4;  // row 3, joint 2
-  const double t5 = tr.s1 * t4;
-  J[0] = t5;  // row 1, joint 1
-  const double t6 = tr.c2 * tr.s3;
-  const double t7 = t0 * tr.s2 + a3 * t6;
-  const double t8 = -(tr.c1 * t7);
-  J[1] = t8;  // row 1, joint 2
-  const double t9 = t6 + tr.c3 * tr.s2;
-  const double t10 = -(a3 * (tr.c1 * t9));
-  J[2] = t10;  // row 1, joint 3
-  const double t11 = tr.c1 * (t1 - t3);
-  J[3] = t11;  // row 2, joint 1
-  const double t12 = -(tr.s1 * t7);
-  J[4] = t12;  // row 2, joint 2
-  const double t13 = -(a3 * (tr.s1 * t9));
-  J[5] = t13;  // row 2, joint 3
-  const double t14 = a3 * (t2 - tr.c2 * tr.c3);
-  J[8] = t14;  // row 3, joint 3
-  const double t15 = -(tr.s1);
-  J[10] = t15;  // row 4, joint 2
-  J[11] = t15;  // row 4, joint 3
+  J[0] = tr.s1 * t4;  // row 1, joint 1
+  const double t5 = tr.c2 * tr.s3;
+  const double t6 = t0 * tr.s2 + a3 * t5;
+  J[1] = -(tr.c1 * t6);  // row 1, joint 2
+  const double t7 = t5 + tr.c3 * tr.s2;
+  J[2] = -(a3 * (tr.c1 * t7));  // row 1, joint 3
+  J[3] = tr.c1 * (t1 - t3);  // row 2, joint 1
+  J[4] = -(tr.s1 * t6);  // row 2, joint 2
+  J[5] = -(a3 * (tr.s1 * t7));  // row 2, joint 3
+  J[8] = a3 * (t2 - tr.c2 * tr.c3);  // row 3, joint 3
+  const double t8 = -(tr.s1);
+  J[10] = t8;  // row 4, joint 2
+  J[11] = t8;  // row 4, joint 3
 }
 
 // nominal_standard_parameters
 void smart3_nominal_standard_parameters(double theta[33]) {
-  theta[0] = 40.0;  // m1
+  // the entries that are zero at every state
   theta[1] = 0.0;  // mx1
-  theta[2] = 3.2;  // my1
   theta[3] = 0.0;  // mz1
-  theta[4] = 1.456;  // Ixx1
-  theta[5] = 0.0;  // Ixy1
-  theta[6] = 0.0;  // Ixz1
-  theta[7] = 0.9;  // Iyy1
+  std::fill_n(theta + 5, 2, 0.0);  // Ixy1 .. Ixz1
   theta[8] = 0.0;  // Iyz1
+  theta[12] = 0.0;  // my2
+  theta[15] = 0.0;  // Ixy2
+  theta[18] = 0.0;  // Iyz2
+  theta[22] = 0.0;  // my3
+  theta[25] = 0.0;  // Ixy3
+  theta[28] = 0.0;  // Iyz3
+  theta[0] = 40.0;  // m1
+  theta[2] = 3.2;  // my1
+  theta[4] = 1.456;  // Ixx1
+  theta[7] = 0.9;  // Iyy1
   theta[9] = 1.356;  // Izz1
   theta[10] = 25.0;  // m2
   theta[11] = 8.75;  // mx2
-  theta[12] = 0.0;  // my2
   theta[13] = 1.25;  // mz2
   theta[14] = 0.3125;  // Ixx2
-  theta[15] = 0.0;  // Ixy2
   theta[17] = 4.425;  // Iyy2
-  theta[18] = 0.0;  // Iyz2
   theta[19] = 4.3125;  // Izz2
   theta[20] = 15.0;  // m3
   theta[21] = 7.5;  // mx3
-  theta[22] = 0.0;  // my3
   theta[23] = 0.3;  // mz3
   theta[24] = 0.086;  // Ixx3
-  theta[25] = 0.0;  // Ixy3
   theta[27] = 4.406;  // Iyy3
-  theta[28] = 0.0;  // Iyz3
   theta[29] = 4.37;  // Izz3
   theta[30] = 0.0005;  // Im1
   theta[31] = 0.0005;  // Im2
   theta[32] = 0.0003;  // Im3
-  const double t0 = -(0.4175);
-  theta[16] = t0;  // Ixz2
-  const double t1 = -(0.14);
-  theta[26] = t1;  // Ixz3
+  theta[16] = -(0.4175);  // Ixz2
+  theta[26] = -(0.14);  // Ixz3
 }
 
 // task_regressor
 int smart3_task_regressor(const double q[3], const double qd[3], const double r[3], const double rd[3], double min_abs_det, double Yx[48]) {
   JointTrig tr;
   joint_trig(q, tr);
-  // frame 2
-  const double t0 = tr.c1 * tr.c2;
-  const double o2_x = t0 * a2;
-  const double t1 = tr.c2 * tr.s1;
-  const double o2_y = a2 * t1;
-  const double R2_xy = tr.c1 * tr.s2;
-  const double R2_yy = tr.s1 * tr.s2;
-  // frame 3
-  const double o3_x = o2_x + a3 * (t0 * tr.c3) - R2_xy * tr.s3 * a3;
-  const double o3_y = o2_y + a3 * (t1 * tr.c3) - a3 * (R2_yy * tr.s3);
-  const double t2 = a2 + a3 * tr.c3;
-  const double t3 = tr.c2 * tr.s3;
-  const double o3_z = tr.s2 * t2 + a3 * t3;
-  const double R3_zx = t3 + tr.s2 * tr.c3;
-  const double t4 = tr.s2 * tr.s3;
-  const double R3_zz = tr.c2 * tr.c3 - t4;
-  // task Jacobian J: linear velocity of x
-  const double J1_2 = tr.c1 * o3_z;
-  const double J2_2 = tr.s1 * o3_z;
-  const double J3_2 = tr.s1 * o3_y + tr.c1 * o3_x;
-  const double t5 = a2 * tr.s2;
-  const double t6 = t5 - o3_z;
-  const double J1_3 = tr.c1 * t6;
-  const double J2_3 = tr.s1 * t6;
-  const double t7 = o2_y - o3_y;
-  const double t8 = o2_x - o3_x;
-  const double J3_3 = tr.s1 * t7 + tr.c1 * t8;
-  // minors of J (T: first rows, U: last rows), shared by the cofactors
-  const double U23 = J3_2 * J2_3 - J2_2 * J3_3;
-  const double U13 = o3_x * J3_3;
-  const double U12 = o3_x * J3_2;
-  const double T23 = J2_2 * J1_3 - J1_2 * J2_3;
-  const double T13 = o3_x * J1_3 + o3_y * J2_3;
-  const double T12 = o3_x * J1_2 + o3_y * J2_2;
-  // adjugate adj(J) and determinant det J
-  const double adj1_2 = J1_2 * J3_3 - J3_2 * J1_3;
-  const double adj2_2 = o3_y * J3_3;
-  const double adj3_2 = o3_y * J3_2;
-  const double det = J1_2 * U13 - o3_y * U23 - J1_3 * U12;
-  if (!(std::fabs(det) >= min_abs_det)) return 1;  // singular, or not a number: nothing stored
-  const double inv_det = 1.0 / det;
+  TaskJacobian tj;
+  task_jacobian(tr, tj);
+  if (!(std::fabs(tj.det) >= min_abs_det)) return 1;  // singular, or not a number: nothing stored
+  const double inv_det = 1.0 / tj.det;
   // J^-1 = adj(J) / det J
-  const double Jinv1_1 = U23 * inv_det;
-  const double Jinv1_2 = adj1_2 * inv_det;
-  const double Jinv1_3 = T23 * inv_det;
-  const double Jinv2_1 = U13 * inv_det;
-  const double Jinv2_2 = adj2_2 * inv_det;
-  const double Jinv2_3 = T13 * inv_det;
-  const double Jinv3_1 = U12 * inv_det;
-  const double Jinv3_2 = adj3_2 * inv_det;
-  const double Jinv3_3 = T12 * inv_det;
+  const double Jinv1_1 = tj.U23 * inv_det;
+  const double Jinv1_2 = tj.adj1_2 * inv_det;
+  const double Jinv1_3 = tj.T23 * inv_det;
+  const double Jinv2_1 = tj.U13 * inv_det;
+  const double Jinv2_2 = tj.adj2_2 * inv_det;
+  const double Jinv2_3 = tj.T13 * inv_det;
+  const double Jinv3_1 = tj.U12 * inv_det;
+  const double Jinv3_2 = tj.adj3_2 * inv_det;
+  const double Jinv3_3 = tj.T12 * inv_det;
   // sigma = J^-1 r
   const double sigma1 = Jinv1_1 * r[0] + Jinv1_2 * r[1] + Jinv1_3 * r[2];
   const double sigma2 = Jinv2_3 * r[2] - (Jinv2_1 * r[0] + Jinv2_2 * r[1]);
@@ -1142,27 +992,30 @@ int smart3_task_regressor(const double q[3], const double qd[3], const double r[
   // angular velocities and origin velocities in frame 0
   const double w0_2_x = tr.s1 * qd[1];
   const double w0_2_y = tr.c1 * qd[1];
-  const double od0_2_x = o2_y * qd[0] + a2 * (tr.s2 * w0_2_y);
-  const double od0_2_y = o2_x * qd[0] - a2 * (tr.s2 * w0_2_x);
-  const double od0_2_z = o2_x * w0_2_y + o2_y * w0_2_x;
+  const double od0_2_x = tj.o2_y * qd[0] + a2 * (tr.s2 * w0_2_y);
+  const double od0_2_y = tj.o2_x * qd[0] - a2 * (tr.s2 * w0_2_x);
+  const double od0_2_z = tj.o2_x * w0_2_y + tj.o2_y * w0_2_x;
   const double w0_3_x = w0_2_x + tr.s1 * qd[2];
   const double w0_3_y = w0_2_y + tr.c1 * qd[2];
-  const double od0_3_x = t7 * qd[0] + t6 * w0_3_y - od0_2_x;
-  const double t9 = o3_x - o2_x;
-  const double t10 = o3_z - t5;
-  const double od0_3_y = qd[0] * t9 + od0_2_y - w0_3_x * t10;
-  const double od0_3_z = t8 * w0_3_y - od0_2_z - w0_3_x * (o3_y - o2_y);
+  const double t0 = tj.o2_y - tj.o3_y;
+  const double t1 = a2 * tr.s2;
+  const double t2 = t1 - tj.o3_z;
+  const double od0_3_x = t0 * qd[0] + t2 * w0_3_y - od0_2_x;
+  const double t3 = tj.o3_x - tj.o2_x;
+  const double t4 = tj.o3_z - t1;
+  const double od0_3_y = qd[0] * t3 + od0_2_y - w0_3_x * t4;
+  const double od0_3_z = (tj.o2_x - tj.o3_x) * w0_3_y - od0_2_z - w0_3_x * (tj.o3_y - tj.o2_y);
   // Jdot sigma, then sigmad = J^-1 (rd - Jdot sigma)
-  const double t11 = od0_2_z + od0_3_z;
-  const double Jds1 = sigma3 * (tr.s1 * (qd[0] * t10 + t7 * w0_2_y) + tr.c1 * (t11 - t7 * w0_2_x)) + sigma2 * (o3_z * (tr.s1 * qd[0]) + tr.c1 * od0_3_z) - sigma1 * od0_3_y;
-  const double Jds2 = sigma3 * (tr.s1 * (t11 + w0_2_y * t9) + tr.c1 * (t6 * qd[0] - w0_2_x * t9)) + sigma2 * (tr.s1 * od0_3_z - o3_z * (tr.c1 * qd[0])) + sigma1 * od0_3_x;
-  const double Jds3 = sigma3 * (qd[0] * (tr.s1 * t9 + tr.c1 * t7) + tr.s1 * (od0_2_y - od0_3_y) - tr.c1 * (od0_2_x + od0_3_x)) + sigma2 * (qd[0] * (tr.s1 * o3_x - tr.c1 * o3_y) - (tr.s1 * od0_3_y + tr.c1 * od0_3_x));
-  const double t12 = rd[0] - Jds1;
-  const double t13 = rd[1] - Jds2;
-  const double t14 = rd[2] - Jds3;
-  const double sigmad1 = Jinv1_1 * t12 + Jinv1_2 * t13 + Jinv1_3 * t14;
-  const double sigmad2 = Jinv2_3 * t14 - Jinv2_2 * t13 - Jinv2_1 * t12;
-  const double sigmad3 = Jinv3_3 * t14 - Jinv3_2 * t13 - Jinv3_1 * t12;
+  const double t5 = od0_2_z + od0_3_z;
+  const double Jds1 = sigma3 * (tr.s1 * (qd[0] * t4 + t0 * w0_2_y) + tr.c1 * (t5 - t0 * w0_2_x)) + sigma2 * (tj.o3_z * (tr.s1 * qd[0]) + tr.c1 * od0_3_z) - sigma1 * od0_3_y;
+  const double Jds2 = sigma3 * (tr.s1 * (t5 + w0_2_y * t3) + tr.c1 * (t2 * qd[0] - w0_2_x * t3)) + sigma2 * (tr.s1 * od0_3_z - tj.o3_z * (tr.c1 * qd[0])) + sigma1 * od0_3_x;
+  const double Jds3 = sigma3 * (qd[0] * (tr.s1 * t3 + tr.c1 * t0) + tr.s1 * (od0_2_y - od0_3_y) - tr.c1 * (od0_2_x + od0_3_x)) + sigma2 * (qd[0] * (tr.s1 * tj.o3_x - tr.c1 * tj.o3_y) - (tr.s1 * od0_3_y + tr.c1 * od0_3_x));
+  const double t6 = rd[0] - Jds1;
+  const double t7 = rd[1] - Jds2;
+  const double t8 = rd[2] - Jds3;
+  const double sigmad1 = Jinv1_1 * t6 + Jinv1_2 * t7 + Jinv1_3 * t8;
+  const double sigmad2 = Jinv2_3 * t8 - Jinv2_2 * t7 - Jinv2_1 * t6;
+  const double sigmad3 = Jinv3_3 * t8 - Jinv3_2 * t7 - Jinv3_1 * t6;
   // angular velocities for qd
   const double wq2_x = tr.s2 * qd[0];
   const double wq2_y = tr.c2 * qd[0];
@@ -1176,170 +1029,174 @@ int smart3_task_regressor(const double q[3], const double qd[3], const double r[
   const double ws3_y = sigma2 + sigma3;
   const double ws3_z = tr.c3 * ws2_y - tr.s3 * ws2_x;
   // forward pass: angular and linear accelerations of every link
-  const double t15 = (sigma2 * qd[0] + sigma1 * qd[1]) * 0.5;
-  const double dw2_x = tr.c2 * t15 + tr.s2 * sigmad1;
-  const double dw2_y = tr.s2 * t15 - tr.c2 * sigmad1;
-  const double t16 = sigma2 * qd[1];
-  const double t17 = wq2_y * ws2_y;
-  const double a2_x = a2 * t16 + tr.s2 * g0 + a2 * t17;
-  const double t18 = wq2_x * ws2_y;
-  const double t19 = wq2_y * ws2_x;
-  const double a2_y = a2 * sigmad2 - tr.c2 * g0 + t18 * 0.35 + 0.35 * t19;
-  const double t20 = qd[1] * ws2_x;
-  const double t21 = sigma2 * wq2_x;
-  const double a2_z = 0.35 * t20 + 0.35 * t21 + a2 * dw2_y;
-  const double t22 = dw2_y + 0.5 * (qd[2] * ws2_x) + 0.5 * (sigma3 * wq2_x);
-  const double t23 = dw2_x + 0.5 * (qd[2] * ws2_y) + 0.5 * (sigma3 * wq2_y);
-  const double dw3_x = tr.s3 * t22 - tr.c3 * t23;
+  const double t9 = (sigma2 * qd[0] + sigma1 * qd[1]) * 0.5;
+  const double dw2_x = tr.c2 * t9 + tr.s2 * sigmad1;
+  const double dw2_y = tr.s2 * t9 - tr.c2 * sigmad1;
+  const double t10 = sigma2 * qd[1];
+  const double t11 = wq2_y * ws2_y;
+  const double a2_x = a2 * t10 + tr.s2 * g0 + a2 * t11;
+  const double t12 = wq2_x * ws2_y;
+  const double t13 = wq2_y * ws2_x;
+  const double a2_y = a2 * sigmad2 - tr.c2 * g0 + t12 * 0.35 + 0.35 * t13;
+  const double t14 = qd[1] * ws2_x;
+  const double t15 = sigma2 * wq2_x;
+  const double a2_z = 0.35 * t14 + 0.35 * t15 + a2 * dw2_y;
+  const double t16 = dw2_y + 0.5 * (qd[2] * ws2_x) + 0.5 * (sigma3 * wq2_x);
+  const double t17 = dw2_x + 0.5 * (qd[2] * ws2_y) + 0.5 * (sigma3 * wq2_y);
+  const double dw3_x = tr.s3 * t16 - tr.c3 * t17;
   const double dw3_y = sigmad2 + sigmad3;
-  const double dw3_z = tr.s3 * t23 + tr.c3 * t22;
-  const double t24 = tr.s3 * a2_y - tr.c3 * a2_x;
-  const double t25 = wq3_y * ws3_y;
-  const double t26 = wq3_z * ws3_z;
-  const double t27 = wq3_x * ws3_y;
-  const double t28 = wq3_y * ws3_x;
-  const double t29 = tr.s3 * a2_x + tr.c3 * a2_y;
-  const double t30 = wq3_x * ws3_z;
-  const double t31 = wq3_z * ws3_x;
+  const double dw3_z = tr.s3 * t17 + tr.c3 * t16;
+  const double t18 = tr.s3 * a2_y - tr.c3 * a2_x;
+  const double t19 = wq3_y * ws3_y;
+  const double t20 = wq3_z * ws3_z;
+  const double t21 = wq3_x * ws3_y;
+  const double t22 = wq3_y * ws3_x;
+  const double t23 = tr.s3 * a2_x + tr.c3 * a2_y;
+  const double t24 = wq3_x * ws3_z;
+  const double t25 = wq3_z * ws3_x;
   // link 3: unit motions of joints 1..3 seen from link 3
-  const double Sv1_3_y = tr.c2 * t2 - a3 * t4;
+  const double Sv1_3_y = tr.c2 * (a2 + a3 * tr.c3) - a3 * (tr.s2 * tr.s3);
   const double Sv2_3_z = a3 + a2 * tr.c3;
-  const double Svref1_3_y = Sv1_3_y - a3 * R3_zz;
+  const double Svref1_3_y = Sv1_3_y - a3 * tj.R3_zz;
   const double Svref2_3_z = a3 - Sv2_3_z;
   // Y(q, qd, sigma, sigmad), one entry per row and standard parameter
-  const double Y1_14 = tr.c2 * (0.5 * (t20 + t21)) + tr.s2 * dw2_x;
-  const double Y2_14 = 0.5 * (t18 + t19);
-  const double t32 = 0.5 * t20 + 0.5 * t21;
-  const double t33 = 0.5 * (qd[1] * ws2_y) + 0.5 * (sigma2 * wq2_y);
-  const double Y1_15 = tr.c2 * (dw2_x + t33) - tr.s2 * (dw2_y + t32);
-  const double t34 = wq2_x * ws2_x;
-  const double Y2_15 = t34 - t17;
-  const double t35 = 0.5 * t18;
-  const double t36 = 0.5 * t19;
-  const double Y1_16 = tr.c2 * (t34 - t16) - tr.s2 * (sigmad2 + t35 + t36);
-  const double Y2_16 = t33 - dw2_x;
-  const double Y1_18 = tr.c2 * (t36 + t35 - sigmad2) + tr.s2 * (t16 - t17);
-  const double Y2_18 = dw2_y - t32;
-  const double t37 = tr.s2 * ws2_y - tr.c2 * ws2_x;
-  const double t38 = tr.s2 * wq2_y - tr.c2 * wq2_x;
-  const double Y1_19 = 0.5 * (qd[1] * t37 + sigma2 * t38);
-  const double t39 = 0.5 * t27 + 0.5 * t28;
-  const double t40 = dw3_z + t39;
-  const double Y1_21 = Svref1_3_y * t40 + R3_zz * a2_z;
-  const double t41 = 0.5 * t30 + 0.5 * t31;
-  const double t42 = dw3_y + t41;
-  const double Y2_21 = t29 - tr.s3 * (a2 * (t25 + t26)) - Svref2_3_z * t42;
-  const double t43 = wq3_x * ws3_x;
-  const double t44 = 0.5 * (wq3_y * ws3_z) + 0.5 * (wq3_z * ws3_y);
-  const double t45 = dw3_x + t44;
-  const double Y1_23 = Svref1_3_y * (t44 - dw3_x) - R3_zx * a2_z;
-  const double Y2_23 = tr.s3 * (a2 * dw3_y - (0.35 * t30 + 0.35 * t31)) + t24 - Svref2_3_z * (t25 + t43);
-  const double Y1_24 = R3_zz * (0.5 * (t27 + t28)) - R3_zx * dw3_x;
-  const double Y2_24 = 0.5 * (t30 + t31);
-  const double Y1_25 = R3_zz * (t43 - t25) - R3_zx * t42;
-  const double Y1_26 = R3_zx * t40 + R3_zz * (dw3_x - t44);
-  const double Y2_26 = t26 - t43;
-  const double Y1_27 = 0.5 * (wq3_y * (R3_zx * ws3_z - R3_zz * ws3_x) + ws3_y * (R3_zx * wq3_z - R3_zz * wq3_x));
-  const double Y1_28 = R3_zz * (dw3_y - t41) - R3_zx * (t25 - t26);
-  const double Y2_28 = t39 - dw3_z;
-  const double Y1_32 = (qd[2] * t37 + sigma3 * t38) * 30.0;
+  const double Y1_14 = tr.c2 * (0.5 * (t14 + t15)) + tr.s2 * dw2_x;
+  const double Y2_14 = 0.5 * (t12 + t13);
+  const double t26 = 0.5 * t14 + 0.5 * t15;
+  const double t27 = 0.5 * (qd[1] * ws2_y) + 0.5 * (sigma2 * wq2_y);
+  const double Y1_15 = tr.c2 * (dw2_x + t27) - tr.s2 * (dw2_y + t26);
+  const double t28 = wq2_x * ws2_x;
+  const double Y2_15 = t28 - t11;
+  const double t29 = 0.5 * t12;
+  const double t30 = 0.5 * t13;
+  const double Y1_16 = tr.c2 * (t28 - t10) - tr.s2 * (sigmad2 + t29 + t30);
+  const double Y2_16 = t27 - dw2_x;
+  const double Y1_18 = tr.c2 * (t30 + t29 - sigmad2) + tr.s2 * (t10 - t11);
+  const double Y2_18 = dw2_y - t26;
+  const double t31 = tr.s2 * ws2_y - tr.c2 * ws2_x;
+  const double t32 = tr.s2 * wq2_y - tr.c2 * wq2_x;
+  const double Y1_19 = 0.5 * (qd[1] * t31 + sigma2 * t32);
+  const double t33 = 0.5 * t21 + 0.5 * t22;
+  const double t34 = dw3_z + t33;
+  const double Y1_21 = Svref1_3_y * t34 + tj.R3_zz * a2_z;
+  const double t35 = 0.5 * t24 + 0.5 * t25;
+  const double t36 = dw3_y + t35;
+  const double Y2_21 = t23 - tr.s3 * (a2 * (t19 + t20)) - Svref2_3_z * t36;
+  const double t37 = wq3_x * ws3_x;
+  const double t38 = 0.5 * (wq3_y * ws3_z) + 0.5 * (wq3_z * ws3_y);
+  const double t39 = dw3_x + t38;
+  const double Y1_23 = Svref1_3_y * (t38 - dw3_x) - tj.R3_zx * a2_z;
+  const double Y2_23 = tr.s3 * (a2 * dw3_y - (0.35 * t24 + 0.35 * t25)) + t18 - Svref2_3_z * (t19 + t37);
+  const double Y1_24 = tj.R3_zz * (0.5 * (t21 + t22)) - tj.R3_zx * dw3_x;
+  const double Y2_24 = 0.5 * (t24 + t25);
+  const double Y1_25 = tj.R3_zz * (t37 - t19) - tj.R3_zx * t36;
+  const double Y1_26 = tj.R3_zx * t34 + tj.R3_zz * (dw3_x - t38);
+  const double Y2_26 = t20 - t37;
+  const double Y1_27 = 0.5 * (wq3_y * (tj.R3_zx * ws3_z - tj.R3_zz * ws3_x) + ws3_y * (tj.R3_zx * wq3_z - tj.R3_zz * wq3_x));
+  const double Y1_28 = tj.R3_zz * (dw3_y - t35) - tj.R3_zx * (t19 - t20);
+  const double Y2_28 = t33 - dw3_z;
+  const double Y1_32 = (qd[2] * t31 + sigma3 * t32) * 30.0;
   const double Y3_32 = sigmad2 * kr3 + sigmad3 * 3600.0;
-  const double t46 = Jinv1_1 * sigmad1;
-  const double t47 = g0 * (tr.c2 * Jinv2_1);
-  const double t48 = Jinv1_1 * Y1_14 + Jinv2_1 * Y2_14;
-  const double t49 = Jinv1_1 * Y1_16 - Jinv2_1 * Y2_16;
-  const double t50 = Jinv1_1 * Y1_19 - Jinv2_1 * sigmad2;
-  const double t51 = Jinv1_1 * Y1_24 + Jinv2_1 * Y2_24 + Jinv3_1 * Y2_24;
-  const double t52 = -(g0 * (tr.s2 * Jinv2_1));
-  const double t53 = Jinv1_1 * Y1_15 - Jinv2_1 * Y2_15;
-  const double t54 = Jinv1_1 * Y1_18 - Jinv2_1 * Y2_18;
-  const double t55 = -(Jinv1_1 * Y1_21 + Jinv2_1 * Y2_21 + Jinv3_1 * t29);
-  const double t56 = Jinv1_1 * Y1_23 - Jinv2_1 * Y2_23 - Jinv3_1 * t24;
-  const double t57 = Jinv1_1 * Y1_25 - Jinv2_1 * t45 - Jinv3_1 * t45;
-  const double t58 = Jinv1_1 * Y1_26 - Jinv2_1 * Y2_26 - Jinv3_1 * Y2_26;
-  const double t59 = Jinv1_1 * Y1_27 - dw3_y * (Jinv2_1 + Jinv3_1);
-  const double t60 = Jinv1_1 * Y1_28 - Jinv2_1 * Y2_28 - Jinv3_1 * Y2_28;
-  const double t61 = Jinv1_1 * Y1_32 - kr3 * (Jinv2_1 * sigmad3) - Jinv3_1 * Y3_32;
-  const double t62 = Jinv1_2 * sigmad1;
-  const double t63 = g0 * (tr.c2 * Jinv2_2);
-  const double t64 = Jinv1_2 * Y1_14 + Jinv2_2 * Y2_14;
-  const double t65 = Jinv1_2 * Y1_16 - Jinv2_2 * Y2_16;
-  const double t66 = Jinv1_2 * Y1_19 - Jinv2_2 * sigmad2;
-  const double t67 = Jinv1_2 * Y1_24 + Jinv2_2 * Y2_24 + Jinv3_2 * Y2_24;
-  const double t68 = -(g0 * (tr.s2 * Jinv2_2));
-  const double t69 = Jinv1_2 * Y1_15 - Jinv2_2 * Y2_15;
-  const double t70 = Jinv1_2 * Y1_18 - Jinv2_2 * Y2_18;
-  const double t71 = -(Jinv1_2 * Y1_21 + Jinv2_2 * Y2_21 + Jinv3_2 * t29);
-  const double t72 = Jinv1_2 * Y1_23 - Jinv2_2 * Y2_23 - Jinv3_2 * t24;
-  const double t73 = Jinv1_2 * Y1_25 - Jinv2_2 * t45 - Jinv3_2 * t45;
-  const double t74 = Jinv1_2 * Y1_26 - Jinv2_2 * Y2_26 - Jinv3_2 * Y2_26;
-  const double t75 = Jinv1_2 * Y1_27 - dw3_y * (Jinv2_2 + Jinv3_2);
-  const double t76 = Jinv1_2 * Y1_28 - Jinv2_2 * Y2_28 - Jinv3_2 * Y2_28;
-  const double t77 = Jinv1_2 * Y1_32 - kr3 * (Jinv2_2 * sigmad3) - Jinv3_2 * Y3_32;
-  const double t78 = Jinv1_3 * sigmad1;
-  const double t79 = -(g0 * (tr.c2 * Jinv2_3));
-  const double t80 = Jinv1_3 * Y1_14 - Jinv2_3 * Y2_14;
-  const double t81 = Jinv1_3 * Y1_16 + Jinv2_3 * Y2_16;
-  const double t82 = Jinv1_3 * Y1_19 + Jinv2_3 * sigmad2;
-  const double t83 = Jinv1_3 * Y1_24 - Jinv2_3 * Y2_24 - Jinv3_3 * Y2_24;
-  const double t84 = g0 * (tr.s2 * Jinv2_3);
-  const double t85 = Jinv1_3 * Y1_15 + Jinv2_3 * Y2_15;
-  const double t86 = Jinv1_3 * Y1_18 + Jinv2_3 * Y2_18;
-  const double t87 = Jinv2_3 * Y2_21 - Jinv1_3 * Y1_21 + Jinv3_3 * t29;
-  const double t88 = Jinv1_3 * Y1_23 + Jinv2_3 * Y2_23 + Jinv3_3 * t24;
-  const double t89 = Jinv1_3 * Y1_25 + Jinv2_3 * t45 + Jinv3_3 * t45;
-  const double t90 = Jinv1_3 * Y1_26 + Jinv2_3 * Y2_26 + Jinv3_3 * Y2_26;
-  const double t91 = dw3_y * (Jinv2_3 + Jinv3_3) + Jinv1_3 * Y1_27;
-  const double t92 = Jinv1_3 * Y1_28 + Jinv2_3 * Y2_28 + Jinv3_3 * Y2_28;
-  const double t93 = Jinv1_3 * Y1_32 + kr3 * (Jinv2_3 * sigmad3) + Jinv3_3 * Y3_32;
-  Yx[0] = t46;  // row 1, pi1
-  Yx[1] = t47;  // row 1, pi2
-  Yx[2] = t48;  // row 1, pi3
-  Yx[3] = t49;  // row 1, pi4
-  Yx[4] = t50;  // row 1, pi5
-  Yx[5] = t51;  // row 1, pi6
-  Yx[6] = t52;  // row 1, pi7
-  Yx[7] = t53;  // row 1, pi8
-  Yx[8] = t54;  // row 1, pi9
-  Yx[9] = t55;  // row 1, pi10
-  Yx[10] = t56;  // row 1, pi11
-  Yx[11] = t57;  // row 1, pi12
-  Yx[12] = t58;  // row 1, pi13
-  Yx[13] = t59;  // row 1, pi14
-  Yx[14] = t60;  // row 1, pi15
-  Yx[15] = t61;  // row 1, pi16
-  Yx[16] = t62;  // row 2, pi1
-  Yx[17] = t63;  // row 2, pi2
-  Yx[18] = t64;  // row 2, pi3
-  Yx[19] = t65;  // row 2, pi4
-  Yx[20] = t66;  // row 2, pi5
-  Yx[21] = t67;  // row 2, pi6
-  Yx[22] = t68;  // row 2, pi7
-  Yx[23] = t69;  // row 2, pi8
-  Yx[24] = t70;  // row 2, pi9
-  Yx[25] = t71;  // row 2, pi10
-  Yx[26] = t72;  // row 2, pi11
-  Yx[27] = t73;  // row 2, pi12
-  Yx[28] = t74;  // row 2, pi13
-  Yx[29] = t75;  // row 2, pi14
-  Yx[30] = t76;  // row 2, pi15
-  Yx[31] = t77;  // row 2, pi16
-  Yx[32] = t78;  // row 3, pi1
-  Yx[33] = t79;  // row 3, pi2
-  Yx[34] = t80;  // row 3, pi3
-  Yx[35] = t81;  // row 3, pi4
-  Yx[36] = t82;  // row 3, pi5
-  Yx[37] = t83;  // row 3, pi6
-  Yx[38] = t84;  // row 3, pi7
-  Yx[39] = t85;  // row 3, pi8
-  Yx[40] = t86;  // row 3, pi9
-  Yx[41] = t87;  // row 3, pi10
-  Yx[42] = t88;  // row 3, pi11
-  Yx[43] = t89;  // row 3, pi12
-  Yx[44] = t90;  // row 3, pi13
-  Yx[45] = t91;  // row 3, pi14
-  Yx[46] = t92;  // row 3, pi15
-  Yx[47] = t93;  // row 3, pi16
+  const double t40 = Jinv1_1 * sigmad1;
+  const double t41 = Jinv1_2 * sigmad1;
+  const double t42 = Jinv1_3 * sigmad1;
+  const double t43 = g0 * (tr.c2 * Jinv2_1);
+  const double t44 = Jinv1_1 * Y1_14 + Jinv2_1 * Y2_14;
+  const double t45 = Jinv1_1 * Y1_16 - Jinv2_1 * Y2_16;
+  const double t46 = Jinv1_1 * Y1_19 - Jinv2_1 * sigmad2;
+  const double t47 = -(g0 * (tr.s2 * Jinv2_1));
+  const double t48 = Jinv1_1 * Y1_15 - Jinv2_1 * Y2_15;
+  const double t49 = Jinv1_1 * Y1_18 - Jinv2_1 * Y2_18;
+  const double t50 = g0 * (tr.c2 * Jinv2_2);
+  const double t51 = Jinv1_2 * Y1_14 + Jinv2_2 * Y2_14;
+  const double t52 = Jinv1_2 * Y1_16 - Jinv2_2 * Y2_16;
+  const double t53 = Jinv1_2 * Y1_19 - Jinv2_2 * sigmad2;
+  const double t54 = -(g0 * (tr.s2 * Jinv2_2));
+  const double t55 = Jinv1_2 * Y1_15 - Jinv2_2 * Y2_15;
+  const double t56 = Jinv1_2 * Y1_18 - Jinv2_2 * Y2_18;
+  const double t57 = -(g0 * (tr.c2 * Jinv2_3));
+  const double t58 = Jinv1_3 * Y1_14 - Jinv2_3 * Y2_14;
+  const double t59 = Jinv1_3 * Y1_16 + Jinv2_3 * Y2_16;
+  const double t60 = Jinv1_3 * Y1_19 + Jinv2_3 * sigmad2;
+  const double t61 = g0 * (tr.s2 * Jinv2_3);
+  const double t62 = Jinv1_3 * Y1_15 + Jinv2_3 * Y2_15;
+  const double t63 = Jinv1_3 * Y1_18 + Jinv2_3 * Y2_18;
+  const double t64 = Jinv1_1 * Y1_24 + Jinv2_1 * Y2_24 + Jinv3_1 * Y2_24;
+  const double t65 = -(Jinv1_1 * Y1_21 + Jinv2_1 * Y2_21 + Jinv3_1 * t23);
+  const double t66 = Jinv1_1 * Y1_23 - Jinv2_1 * Y2_23 - Jinv3_1 * t18;
+  const double t67 = Jinv1_1 * Y1_25 - Jinv2_1 * t39 - Jinv3_1 * t39;
+  const double t68 = Jinv1_1 * Y1_26 - Jinv2_1 * Y2_26 - Jinv3_1 * Y2_26;
+  const double t69 = Jinv1_1 * Y1_27 - dw3_y * (Jinv2_1 + Jinv3_1);
+  const double t70 = Jinv1_1 * Y1_28 - Jinv2_1 * Y2_28 - Jinv3_1 * Y2_28;
+  const double t71 = Jinv1_2 * Y1_24 + Jinv2_2 * Y2_24 + Jinv3_2 * Y2_24;
+  const double t72 = -(Jinv1_2 * Y1_21 + Jinv2_2 * Y2_21 + Jinv3_2 * t23);
+  const double t73 = Jinv1_2 * Y1_23 - Jinv2_2 * Y2_23 - Jinv3_2 * t18;
+  const double t74 = Jinv1_2 * Y1_25 - Jinv2_2 * t39 - Jinv3_2 * t39;
+  const double t75 = Jinv1_2 * Y1_26 - Jinv2_2 * Y2_26 - Jinv3_2 * Y2_26;
+  const double t76 = Jinv1_2 * Y1_27 - dw3_y * (Jinv2_2 + Jinv3_2);
+  const double t77 = Jinv1_2 * Y1_28 - Jinv2_2 * Y2_28 - Jinv3_2 * Y2_28;
+  const double t78 = Jinv1_3 * Y1_24 - Jinv2_3 * Y2_24 - Jinv3_3 * Y2_24;
+  const double t79 = Jinv2_3 * Y2_21 - Jinv1_3 * Y1_21 + Jinv3_3 * t23;
+  const double t80 = Jinv1_3 * Y1_23 + Jinv2_3 * Y2_23 + Jinv3_3 * t18;
+  const double t81 = Jinv1_3 * Y1_25 + Jinv2_3 * t39 + Jinv3_3 * t39;
+  const double t82 = Jinv1_3 * Y1_26 + Jinv2_3 * Y2_26 + Jinv3_3 * Y2_26;
+  const double t83 = dw3_y * (Jinv2_3 + Jinv3_3) + Jinv1_3 * Y1_27;
+  const double t84 = Jinv1_3 * Y1_28 + Jinv2_3 * Y2_28 + Jinv3_3 * Y2_28;
+  const double t85 = Jinv1_1 * Y1_32 - kr3 * (Jinv2_1 * sigmad3) - Jinv3_1 * Y3_32;
+  const double t86 = Jinv1_2 * Y1_32 - kr3 * (Jinv2_2 * sigmad3) - Jinv3_2 * Y3_32;
+  const double t87 = Jinv1_3 * Y1_32 + kr3 * (Jinv2_3 * sigmad3) + Jinv3_3 * Y3_32;
+  // link 1: pi1
+  Yx[0] = t40;  // row 1, pi1
+  Yx[16] = t41;  // row 2, pi1
+  Yx[32] = t42;  // row 3, pi1
+  // link 2: pi2 pi3 pi4 pi5 pi7 pi8 pi9
+  Yx[1] = t43;  // row 1, pi2
+  Yx[2] = t44;  // row 1, pi3
+  Yx[3] = t45;  // row 1, pi4
+  Yx[4] = t46;  // row 1, pi5
+  Yx[6] = t47;  // row 1, pi7
+  Yx[7] = t48;  // row 1, pi8
+  Yx[8] = t49;  // row 1, pi9
+  Yx[17] = t50;  // row 2, pi2
+  Yx[18] = t51;  // row 2, pi3
+  Yx[19] = t52;  // row 2, pi4
+  Yx[20] = t53;  // row 2, pi5
+  Yx[22] = t54;  // row 2, pi7
+  Yx[23] = t55;  // row 2, pi8
+  Yx[24] = t56;  // row 2, pi9
+  Yx[33] = t57;  // row 3, pi2
+  Yx[34] = t58;  // row 3, pi3
+  Yx[35] = t59;  // row 3, pi4
+  Yx[36] = t60;  // row 3, pi5
+  Yx[38] = t61;  // row 3, pi7
+  Yx[39] = t62;  // row 3, pi8
+  Yx[40] = t63;  // row 3, pi9
+  // link 3: pi6 pi10 pi11 pi12 pi13 pi14 pi15
+  Yx[5] = t64;  // row 1, pi6
+  Yx[9] = t65;  // row 1, pi10
+  Yx[10] = t66;  // row 1, pi11
+  Yx[11] = t67;  // row 1, pi12
+  Yx[12] = t68;  // row 1, pi13
+  Yx[13] = t69;  // row 1, pi14
+  Yx[14] = t70;  // row 1, pi15
+  Yx[21] = t71;  // row 2, pi6
+  Yx[25] = t72;  // row 2, pi10
+  Yx[26] = t73;  // row 2, pi11
+  Yx[27] = t74;  // row 2, pi12
+  Yx[28] = t75;  // row 2, pi13
+  Yx[29] = t76;  // row 2, pi14
+  Yx[30] = t77;  // row 2, pi15
+  Yx[37] = t78;  // row 3, pi6
+  Yx[41] = t79;  // row 3, pi10
+  Yx[42] = t80;  // row 3, pi11
+  Yx[43] = t81;  // row 3, pi12
+  Yx[44] = t82;  // row 3, pi13
+  Yx[45] = t83;  // row 3, pi14
+  Yx[46] = t84;  // row 3, pi15
+  // rotor of joint 3: pi16
+  Yx[15] = t85;  // row 1, pi16
+  Yx[31] = t86;  // row 2, pi16
+  Yx[47] = t87;  // row 3, pi16
   return 0;
 }
 
@@ -1347,45 +1204,16 @@ int smart3_task_regressor(const double q[3], const double qd[3], const double r[
 int smart3_task_velocity(const double q[3], const double r[3], double min_abs_det, double sigma[3]) {
   JointTrig tr;
   joint_trig(q, tr);
-  // frame 2
-  const double t0 = tr.c1 * tr.c2;
-  const double o2_x = t0 * a2;
-  const double t1 = tr.c2 * tr.s1;
-  const double o2_y = a2 * t1;
-  const double R2_xy = tr.c1 * tr.s2;
-  const double R2_yy = tr.s1 * tr.s2;
-  // frame 3
-  const double o3_x = o2_x + a3 * (t0 * tr.c3) - R2_xy * tr.s3 * a3;
-  const double o3_y = o2_y + a3 * (t1 * tr.c3) - a3 * (R2_yy * tr.s3);
-  const double o3_z = tr.s2 * (a2 + a3 * tr.c3) + a3 * (tr.c2 * tr.s3);
-  // task Jacobian J: linear velocity of x
-  const double J1_2 = tr.c1 * o3_z;
-  const double J2_2 = tr.s1 * o3_z;
-  const double J3_2 = tr.s1 * o3_y + tr.c1 * o3_x;
-  const double t2 = a2 * tr.s2 - o3_z;
-  const double J1_3 = tr.c1 * t2;
-  const double J2_3 = tr.s1 * t2;
-  const double J3_3 = tr.s1 * (o2_y - o3_y) + tr.c1 * (o2_x - o3_x);
-  // minors of J (T: first rows, U: last rows), shared by the cofactors
-  const double U23 = J3_2 * J2_3 - J2_2 * J3_3;
-  const double U13 = o3_x * J3_3;
-  const double U12 = o3_x * J3_2;
-  const double T23 = J2_2 * J1_3 - J1_2 * J2_3;
-  const double T13 = o3_x * J1_3 + o3_y * J2_3;
-  const double T12 = o3_x * J1_2 + o3_y * J2_2;
-  // adjugate adj(J) and determinant det J
-  const double adj1_2 = J1_2 * J3_3 - J3_2 * J1_3;
-  const double adj2_2 = o3_y * J3_3;
-  const double adj3_2 = o3_y * J3_2;
-  const double det = J1_2 * U13 - o3_y * U23 - J1_3 * U12;
-  if (!(std::fabs(det) >= min_abs_det)) return 1;  // singular, or not a number: nothing stored
-  const double inv_det = 1.0 / det;
-  const double t3 = inv_det * (U23 * r[0] + adj1_2 * r[1] + T23 * r[2]);
-  const double t4 = inv_det * (T13 * r[2] - (U13 * r[0] + adj2_2 * r[1]));
-  const double t5 = inv_det * (T12 * r[2] - (U12 * r[0] + adj3_2 * r[1]));
-  sigma[0] = t3;  // joint 1
-  sigma[1] = t4;  // joint 2
-  sigma[2] = t5;  // joint 3
+  TaskJacobian tj;
+  task_jacobian(tr, tj);
+  if (!(std::fabs(tj.det) >= min_abs_det)) return 1;  // singular, or not a number: nothing stored
+  const double inv_det = 1.0 / tj.det;
+  const double t0 = inv_det * (tj.U23 * r[0] + tj.adj1_2 * r[1] + tj.T23 * r[2]);
+  const double t1 = inv_det * (tj.T13 * r[2] - (tj.U13 * r[0] + tj.adj2_2 * r[1]));
+  const double t2 = inv_det * (tj.T12 * r[2] - (tj.U12 * r[0] + tj.adj3_2 * r[1]));
+  sigma[0] = t0;  // joint 1
+  sigma[1] = t1;  // joint 2
+  sigma[2] = t2;  // joint 3
   return 0;
 }
 

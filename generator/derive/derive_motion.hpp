@@ -109,6 +109,11 @@ void rotor_regressor(const Model& m, const Rates& r, const std::vector<LinkMotio
 // regressor builds on it with w = sigma = J^-1 r).
 std::vector<std::vector<GiNaC::ex>> regressor_columns(const Model& m, ProgramBuilder& P, const Rates& r);
 
+// One output block per link (and per rotor, per joint's friction) for a regressor's outputs:
+// the block of each standard parameter's column, titled by what it belongs to and its columns
+// ("link 3: m3 mx3 ... Izz3"), so that the printed regressor reads link by link.
+std::vector<int> column_blocks(const Model& m, ProgramBuilder& P);
+
 // Generalized forces of joints 0..k produced by a wrench applied to link k: f, and the moment n
 // about the origin o_k, in frame-k axes. Each transported step is named <name>_<frame>.
 std::vector<GiNaC::ex> transport_to_joints(const Model& m, ProgramBuilder& P, int k, V3 f, V3 n,

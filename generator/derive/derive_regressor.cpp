@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include <map>
+
 namespace dynreg::gen {
 
 using GiNaC::ex;
@@ -103,6 +105,24 @@ std::vector<std::vector<ex>> regressor_columns(const Model& m, ProgramBuilder& P
   return Y;
 }
 
+std::vector<int> column_blocks(const Model& m, ProgramBuilder& P) {
+  std::vector<int> block(m.N());
+  std::map<std::string, std::vector<int>> columns;  // subject -> its columns
+  std::vector<std::string> order;
+  for (int col = 0; col < m.N(); ++col) {
+    const std::string subject = m.column_subject(col);
+    if (columns[subject].empty()) order.push_back(subject);
+    columns[subject].push_back(col);
+  }
+  for (const std::string& subject : order) {
+    std::string names;
+    for (int col : columns[subject]) names += " " + m.theta_names[col];
+    const int b = P.block(subject + ":" + names);
+    for (int col : columns[subject]) block[col] = b;
+  }
+  return block;
+}
+
 namespace {
 
 Program regressor_program(const Model& m, const Rates& r, const SharedPass& pass, const SharedTwists& twists) {
@@ -112,12 +132,13 @@ Program regressor_program(const Model& m, const Rates& r, const SharedPass& pass
   const std::vector<LinkMotion>& lm = pass.links;
   const std::vector<std::vector<Twist>>& S = twists.S;
   const int n = m.n, N = m.N();
-  P.block("columns: the joint forces of each standard parameter, by virtual power");
+  // Each column is the joint forces of one standard parameter, by virtual power.
   std::vector<std::vector<ex>> Y(N);
   for (int col = 0; col < N; ++col) Y[col] = column(m, r, lm, S, col);
+  const std::vector<int> block = column_blocks(m, P);
   for (int i = 0; i < n; ++i)
     for (int col = 0; col < N; ++col)
-      P.output(fmt::format("Y[{}]", i * N + col), Y[col][i], fmt::format("row {}, {}", i + 1, m.theta_names[col]));
+      P.output(fmt::format("Y[{}]", i * N + col), Y[col][i], fmt::format("row {}, {}", i + 1, m.theta_names[col]), block[col]);
   return P.take();
 }
 
@@ -147,7 +168,8 @@ Program transpose_program(const Model& m, const Rates& r, const SharedPass& pass
     Vref[k] = J.ref_is_origin ? vo : let3(P, vo + cross(om, J.ref), "Vvref" + id);
     om_prev = om, vo_prev = vo;
   }
-  P.block("columns: dot products with the wrench regressors");
+  // Each column: dot products with the wrench regressors.
+  const std::vector<int> block = column_blocks(m, P);
   for (int col = 0; col < N; ++col) {
     ex w = 0;
     if (col < theta_layout::inertial_count(n)) {
@@ -166,7 +188,7 @@ Program transpose_program(const Model& m, const Rates& r, const SharedPass& pass
       if (m.viscous_index[j] == col) w = r.w[j] * v[j];
       if (m.coulomb_index[j] == col) w = m.sgn[j] * v[j];
     }
-    P.output(fmt::format("w[{}]", col), w, m.theta_names[col]);
+    P.output(fmt::format("w[{}]", col), w, m.theta_names[col], block[col]);
   }
   return P.take();
 }

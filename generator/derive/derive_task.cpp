@@ -141,23 +141,38 @@ ProgramBuilder builder(const Model& m) {
   return ProgramBuilder([&m](const ex& e) { return m.canon(e); });
 }
 
+// J, adj(J) and det J derived once, as a shared part both task programs include: the emitter
+// prints it once, as the helper task_jacobian that fills the struct tj.
+struct SharedTaskJacobian {
+  SharedPart part;
+  TaskJacobian t;  // in the part's symbols
+};
+
+SharedTaskJacobian shared_task_jacobian(const Model& m, int rows) {
+  ProgramBuilder P = builder(m);
+  SharedTaskJacobian s;
+  s.t = task_jacobian(m, rows, P);
+  s.part = SharedPart{"task_jacobian", "tj", "the task Jacobian J, its adjugate adj(J) and det J", P.take()};
+  return s;
+}
+
 // A structurally rank-deficient J has det J = 0 at every state: exact values at a few random
 // states tell (a polynomial that is not identically zero vanishes at a random rational point
 // with negligible probability, and three agree).
-bool identically_singular(const Model& m, int rows) {
-  ProgramBuilder P = builder(m);
-  TaskJacobian t = task_jacobian(m, rows, P);
-  P.output("det", t.det, "");
-  const Program prog = P.take();
+bool identically_singular(const Model& m, const SharedTaskJacobian& tj) {
+  Program prog = tj.part.program;
+  prog.outputs.push_back(Output{"det", tj.t.det, ""});
   ExactSampler sampler(m);
   for (int k = 0; k < 3; ++k)
     if (!evaluate_exactly(prog, sampler.next())[0].is_zero()) return false;
   return true;
 }
 
-Program velocity_program(const Model& m, const ExtraInputs& in, int rows) {
+Program velocity_program(const Model& m, const ExtraInputs& in, const SharedTaskJacobian& tj) {
   ProgramBuilder P = builder(m);
-  TaskJacobian t = task_jacobian(m, rows, P);
+  P.include(tj.part);
+  const TaskJacobian& t = tj.t;
+  const int rows = static_cast<int>(t.J.size());
   P.block("sigma = adj(J) r / det J");
   for (int j = 0; j < m.n; ++j) {
     ex s = 0;
@@ -167,10 +182,11 @@ Program velocity_program(const Model& m, const ExtraInputs& in, int rows) {
   return P.take();
 }
 
-Program regressor_program(const Model& m, const ExtraInputs& in, int rows) {
+Program regressor_program(const Model& m, const ExtraInputs& in, const SharedTaskJacobian& tj) {
   ProgramBuilder P = builder(m);
-  const int n = m.n, N = m.N();
-  TaskJacobian t = task_jacobian(m, rows, P);
+  P.include(tj.part);
+  const TaskJacobian& t = tj.t;
+  const int n = m.n, N = m.N(), rows = static_cast<int>(t.J.size());
   P.block("J^-1 = adj(J) / det J");
   Matrix Jinv(n, std::vector<ex>(rows));
   for (int j = 0; j < n; ++j)
@@ -203,11 +219,12 @@ Program regressor_program(const Model& m, const ExtraInputs& in, int rows) {
   std::vector<std::vector<ex>> y(N, std::vector<ex>(n));
   for (int col = 0; col < N; ++col)
     for (int k = 0; k < n; ++k) y[col][k] = P.let(Y[col][k], fmt::format("Y{}_{}", k + 1, col));
+  const std::vector<int> block = column_blocks(m, P);
   for (int i = 0; i < rows; ++i)
     for (int col = 0; col < N; ++col) {
       ex e = 0;
       for (int k = 0; k < n; ++k) e += Jinv[k][i] * y[col][k];
-      P.output(fmt::format("Yx[{}]", i * N + col), e, fmt::format("row {}, {}", i + 1, m.theta_names[col]));
+      P.output(fmt::format("Yx[{}]", i * N + col), e, fmt::format("row {}, {}", i + 1, m.theta_names[col]), block[col]);
     }
   return P.take();
 }
@@ -221,14 +238,16 @@ void derive_task(const Model& m, const ExtraInputs& in, DerivedPrograms& out) {
                            "(position and orientation, m = 6)", m.n);
     return;
   }
-  if (identically_singular(m, m.n)) {
+  const SharedTaskJacobian tj = shared_task_jacobian(m, m.n);
+  if (identically_singular(m, tj)) {
     t.absent = fmt::format("det J = 0 at every configuration: the {} x {} task Jacobian is rank-deficient by its structure",
                            m.n, m.n);
     return;
   }
   t.m = m.n;
-  out.programs["task_regressor"] = regressor_program(m, in, t.m);
-  out.programs["task_velocity"] = velocity_program(m, in, t.m);
+  out.parts.push_back(tj.part);
+  out.programs["task_regressor"] = regressor_program(m, in, tj);
+  out.programs["task_velocity"] = velocity_program(m, in, tj);
 }
 
 }  // namespace dynreg::gen

@@ -175,19 +175,20 @@ inline void sincos_angles(const double* x, double* s, double* c, int count) {
 // it into its struct ("sl.w3_x = ...", "sl.t4 = ...").
 class BodyPrinter {
  public:
-  // `exported`: in a helper (holder non-empty), the nodes its readers read.
   // `guard`: a function's status check (AbiGuard), printed before any store; `fname` names the
   // function in internal errors.
+  // `part_steps`: per shared part, the nodes of its own DAG that are its named steps, the members
+  // a function may read (a part's other subexpressions stay local to whoever computes them).
   BodyPrinter(const Program& p, const OptimizedProgram& o, Print print, const ConstantNames& constants,
-              const std::string& holder = "", const std::set<int>& exported = {}, const AbiGuard* guard = nullptr,
-              const std::string& fname = "")
-      : p_(p), o_(o), print_(print), constants_(constants), holder_(holder), exported_(exported), guard_(guard), fname_(fname) {
+              const std::string& holder = "", const AbiGuard* guard = nullptr,
+              const std::string& fname = "", const std::vector<std::set<int>>* part_steps = nullptr)
+      : p_(p), o_(o), print_(print), constants_(constants), holder_(holder), guard_(guard), fname_(fname),
+        part_steps_(part_steps) {
     const auto& nodes = o.dag.nodes();
     uses_.assign(nodes.size(), 0);
     alive_.assign(nodes.size(), 0);
     for (int out : o.outputs)
       if (out >= 0) alive_[out] = 1, uses_[out] += 2;  // outputs are referenced by name
-    for (int id : exported) alive_[id] = 1, uses_[id] += 2;
     // The value a guard checks is printed by name too (the outputs read only its reciprocal).
     if (guard_)
       for (size_t k = 0; k < o.step_var.size(); ++k)
@@ -257,46 +258,156 @@ class BodyPrinter {
     const auto& nodes = o_.dag.nodes();
     const Program& p = p_;
     // Each output is stored as soon as its value is computed, so that no value stays live to the
-    // end of the function (fewer registers spilled); zeros and values computed elsewhere first.
-    // The --naive baseline stores at the end: a store may alias q (double*), and GCC merges the
-    // repeated std::sin(q[j]) of the expanded expressions only when no store comes between them.
-    std::vector<std::vector<size_t>> stored_at(nodes.size());
+    // end of the function (fewer registers spilled); the zeros first, in one place. A function
+    // with a status check stores after it, at the end. The --naive baseline stores at the end: a
+    // store may alias q (double*), and GCC merges the repeated std::sin(q[j]) of the expanded
+    // expressions only when no store comes between them.
     const bool at_end = print_ == Print::naive || guard_;  // a status check comes before any store
+    // A program whose outputs have blocks (a regressor: one per link) has its outputs' DAG built
+    // block by block (optimize_program), so in node order each block's quantities follow its
+    // title; an output that is a copy of an input or of a part's member opens its block.
+    std::vector<int> node_block(nodes.size(), -1), blocks;
+    std::vector<std::vector<size_t>> copies(p.blocks.size());
+    for (size_t k = 0; k < p.outputs.size() && holder_.empty() && print_ != Print::naive; ++k)
+      if (p.outputs[k].block >= 0) blocks.push_back(p.outputs[k].block);
+    std::sort(blocks.begin(), blocks.end());
+    blocks.erase(std::unique(blocks.begin(), blocks.end()), blocks.end());
+    for (int b : blocks)
+      for (size_t k = 0; k < p.outputs.size(); ++k) {
+        if (p.outputs[k].block != b) continue;
+        std::vector<int> todo{o_.outputs[k]};
+        while (!todo.empty()) {
+          const int id = todo.back();
+          todo.pop_back();
+          if (id < 0 || node_block[id] >= 0 || nodes[id].kind == Dag::Var || nodes[id].kind == Dag::Const || imported(id)) continue;
+          node_block[id] = b;
+          todo.push_back(nodes[id].a);
+          todo.push_back(nodes[id].b);
+        }
+      }
+    int tmp = 0, block = -1;
+    // A part's subexpression that is not one of its members is computed here, where first needed.
+    auto own = [&](int id) { return id >= static_cast<int>(o_.node_part.size()) || o_.node_part[id] < 0; };
+    std::function<void(int)> need = [&](int id) {
+      if (id < 0 || !name_[id].empty() || nodes[id].kind == Dag::Var || nodes[id].kind == Dag::Const || imported(id)) return;
+      need(nodes[id].a);
+      need(nodes[id].b);
+      if (own(id) || uses_[id] < 2) return;
+      const std::string t = text(id, 0, false);
+      name_[id] = fmt::format("t{}", tmp++);
+      code += fmt::format("  const double {} = {};\n", name_[id], t);
+    };
+    size_t opened = 0;
+    auto open_blocks_to = [&](int b) {
+      for (; opened < blocks.size() && blocks[opened] <= b; ++opened) {
+        if (!p.blocks[blocks[opened]].empty()) code += fmt::format("  // {}\n", p.blocks[blocks[opened]]);
+        for (size_t k : copies[blocks[opened]]) {
+          need(o_.outputs[k]);
+          code += store(k);
+        }
+      }
+    };
+    std::vector<std::vector<size_t>> stored_at(nodes.size());
+    if (!guard_) code += zero_lines();
     for (size_t k = 0; k < p.outputs.size() && !at_end; ++k) {
       const int out = o_.outputs[k];
-      if (out < 0 || nodes[out].kind == Dag::Var || nodes[out].kind == Dag::Const || imported(out)) code += store(k);
-      else stored_at[out].push_back(k);
+      if (out < 0) continue;
+      const bool computed = nodes[out].kind != Dag::Var && nodes[out].kind != Dag::Const && !imported(out);
+      // Stored under its block: a copy, or a part's subexpression (computed there, by need()).
+      if (!blocks.empty() && p.outputs[k].block >= 0 && (!computed || !own(out))) copies[p.outputs[k].block].push_back(k);
+      else if (computed) stored_at[out].push_back(k);
+      else code += store(k);
     }
-    int tmp = 0, block = -1;
     for (size_t id = 0; id < nodes.size(); ++id) {
       const auto& nd = nodes[id];
       if (!alive_[id] || nd.kind == Dag::Var || nd.kind == Dag::Const || imported(static_cast<int>(id))) continue;
       const bool step = step_of_[id] >= 0;
       if (!step && uses_[id] < 2) continue;
+      if (!own(static_cast<int>(id)) && stored_at[id].empty()) continue;  // need() prints it where first needed
       if (static_cast<int>(id) > guard_node_) code += guard_lines();
       const int s = o_.node_step[id];
       if (s >= 0 && p.steps[s].block != block) {
         block = p.steps[s].block;
         if (!p.blocks[block].empty()) code += fmt::format("  // {}\n", p.blocks[block]);
       }
-      std::string t = text(static_cast<int>(id), 0, false);
-      const std::string local = step ? p.steps[step_of_[id]].name : fmt::format("t{}", tmp++);
-      if (!holder_.empty() && (step || exported_.count(static_cast<int>(id)))) {
-        members_.emplace_back(static_cast<int>(id), local);
-        name_[id] = holder_ + "." + local;
-        code += fmt::format("  {} = {};\n", name_[id], t);
-        continue;
+      if (s < 0 && own(static_cast<int>(id)) && node_block[id] >= 0 && !at_end) open_blocks_to(node_block[id]);
+      if (name_[id].empty()) {  // not printed by need() already
+        need(nd.a);
+        need(nd.b);
+        std::string t = text(static_cast<int>(id), 0, false);
+        if (holder_.empty() && !step && uses_[id] == 2 && stored_at[id].size() == 1) {  // one output's value alone
+          code += store(stored_at[id][0], t);
+          continue;
+        }
+        const std::string local = step ? p.steps[step_of_[id]].name : fmt::format("t{}", tmp++);
+        if (!holder_.empty() && step) {
+          members_.emplace_back(static_cast<int>(id), local);
+          name_[id] = holder_ + "." + local;
+          code += fmt::format("  {} = {};\n", name_[id], t);
+          continue;
+        }
+        name_[id] = local;
+        code += fmt::format("  const double {} = {};\n", name_[id], t);
       }
-      name_[id] = local;
-      code += fmt::format("  const double {} = {};\n", name_[id], t);
-      for (size_t k : stored_at[id]) code += store(k);
+      for (size_t k : stored_at[id]) {  // an entry of a later block is stored under its title
+        if (opened > 0 && p.outputs[k].block > blocks[opened - 1]) copies[p.outputs[k].block].push_back(k);
+        else code += store(k);
+      }
     }
     code += guard_lines();
-    for (size_t k = 0; k < p.outputs.size() && at_end; ++k) code += store(k);
+    if (!at_end && !blocks.empty()) open_blocks_to(blocks.back());
+    // At the end, a program with output blocks stores block by block, under the titles.
+    for (int b = -1; at_end && b < static_cast<int>(p.blocks.size()); ++b) {
+      std::vector<size_t> here;
+      for (size_t k = 0; k < p.outputs.size(); ++k)
+        if (o_.outputs[k] >= 0 && (blocks.empty() ? b == -1 : p.outputs[k].block == b)) here.push_back(k);
+      if (b >= 0 && !here.empty() && !p.blocks[b].empty()) code += fmt::format("  // {}\n", p.blocks[b]);
+      for (size_t k : here) {
+        need(o_.outputs[k]);
+        code += store(k);
+      }
+    }
     return guard_ ? code + "  return 0;\n" : code;
   }
 
  private:
+  // The outputs that are exactly zero at every state, in one place: a run of consecutive entries
+  // of an array is filled at once.
+  std::string zero_lines() const {
+    struct Entry {
+      std::string array;
+      long index;
+      size_t k;
+    };
+    std::vector<Entry> zeros;
+    for (size_t k = 0; k < p_.outputs.size(); ++k) {
+      if (o_.outputs[k] >= 0) continue;
+      const std::string& lhs = p_.outputs[k].lhs;
+      const size_t open = lhs.find('[');
+      long index = -1;
+      if (open != std::string::npos && lhs.back() == ']') index = std::stol(lhs.substr(open + 1, lhs.size() - open - 2));
+      zeros.push_back(Entry{open == std::string::npos ? lhs : lhs.substr(0, open), index, k});
+    }
+    if (zeros.empty()) return "";
+    std::string code = "  // the entries that are zero at every state\n";
+    for (size_t a = 0; a < zeros.size();) {
+      size_t b = a + 1;
+      while (b < zeros.size() && zeros[a].index >= 0 && zeros[b].array == zeros[a].array && zeros[b].index == zeros[b - 1].index + 1) ++b;
+      if (b - a < 2) {
+        for (size_t z = a; z < b; ++z) code += store(zeros[z].k);
+      } else {
+        const std::string& first = p_.outputs[zeros[a].k].comment;
+        std::string last = p_.outputs[zeros[b - 1].k].comment;
+        const size_t cut = first.rfind(", ");
+        if (cut != std::string::npos && last.compare(0, cut + 2, first, 0, cut + 2) == 0) last = last.substr(cut + 2);
+        code += fmt::format("  std::fill_n({}{}, {}, 0.0);{}\n", zeros[a].array, zeros[a].index ? fmt::format(" + {}", zeros[a].index) : "",
+                            b - a, first.empty() ? "" : "  // " + first + " .. " + last);
+      }
+      a = b;
+    }
+    return code;
+  }
+
   // The status check, once, right after the node it checks: nothing is stored before it, and
   // everything that reads the reciprocal comes after it (var_text checks).
   std::string guard_lines() {
@@ -305,21 +416,24 @@ class BodyPrinter {
     const AbiGuard& g = *guard_;
     const std::string v = text(guard_node_, 3, false);  // the node may stand for the step negated
     return fmt::format("  if (!(std::fabs({0}) >= {1})) return 1;  // singular, or not a number: nothing stored\n"
-                       "  const double {2} = {3}1.0 / {0};\n", v, g.threshold, g.reciprocal, guard_negated_ ? "-" : "");
+                       "  const double {2} = {3}1.0 / {0};\n", v, g.threshold, g.reciprocal, guard_negated_ ? "-" : "") + zero_lines();
   }
 
   // Variables and constants are shared by the part and the function alike: they are not read
   // from the struct.
+  // Of a part's nodes, a function reads only the part's named steps from its struct; it computes
+  // the others itself (the compiler sees the inlined helper and shares them again).
   bool imported(int id) const {
     if (id >= static_cast<int>(o_.node_part.size()) || o_.node_part[id] < 0) return false;
     const Dag::Kind k = o_.dag.nodes()[id].kind;
-    return k != Dag::Var && k != Dag::Const;
+    return k != Dag::Var && k != Dag::Const && part_steps_ && (*part_steps_)[o_.node_part[id]].count(o_.part_node[id]);
   }
 
-  std::string store(size_t k) const {
+  // Output k's store, of its value's text (by default its name, or 0.0).
+  std::string store(size_t k, const std::string& value = "") const {
     const int out = o_.outputs[k];
     const Output& o = p_.outputs[k];
-    return fmt::format("  {} = {};{}\n", o.lhs, out < 0 ? std::string("0.0") : text(out, 0, false),
+    return fmt::format("  {} = {};{}\n", o.lhs, !value.empty() ? value : out < 0 ? std::string("0.0") : text(out, 0, false),
                        o.comment.empty() ? "" : "  // " + o.comment);
   }
 
@@ -371,9 +485,9 @@ class BodyPrinter {
   Print print_;
   const ConstantNames& constants_;
   std::string holder_;
-  std::set<int> exported_;
   const AbiGuard* guard_;
   std::string fname_;
+  const std::vector<std::set<int>>* part_steps_;
   std::vector<std::pair<int, std::string>> members_;
   std::vector<int> uses_, step_of_;
   int guard_node_ = -1;  // the node the guard checks (-1: no guard), standing for the step negated or not
@@ -417,7 +531,6 @@ struct SharedSource {
   const std::vector<OptimizedProgram>& parts;
   std::vector<std::string> part_vars;              // per helper: its struct variable
   std::vector<std::vector<std::string>> readers;   // per helper: the functions that read it
-  std::vector<std::set<int>> exported;             // per helper: the nodes its readers read
   std::vector<std::map<int, std::string>> members;  // per helper: node -> member, once printed
   bool trig_read = false;                          // some function reads JointTrig
 
@@ -458,14 +571,14 @@ struct SharedSource {
     for (size_t k = 0; k < helpers.size(); ++k) {
       if (readers[k].empty()) continue;
       const AbiHelper& h = helpers[k];
-      BodyPrinter body(h.part.program, parts[k], print, constants, h.part.var, exported[k]);
+      BodyPrinter body(h.part.program, parts[k], print, constants, h.part.var);
       const std::string code = body.print();
       std::vector<std::string> names;
       for (const auto& [node, name] : body.members()) names.push_back(name), members[k][node] = name;
       std::string who;
       for (const auto& f : readers[k]) who += (who.empty() ? "" : ", ") + r + "_" + f;
       const std::string type = camel_case(h.part.name);
-      c += fmt::format("\n// {}: {}, and the subexpressions its readers share with it (t<k>).\n// Read by {}.\n"
+      c += fmt::format("\n// {}: {}.\n// Read by {}.\n"
                        "struct {} {{\n{}}};\n", h.part.name, h.part.title, who, type, member_lines(names));
       std::string params = "const JointTrig& tr";
       for (const AbiParam& a : h.params) params += fmt::format(", const double {}[{}]", a.name, a.size());
@@ -716,7 +829,7 @@ GeneratedCode emit_code(const Model& m, const BaseParameters& bp, const std::vec
   const std::string head = file_header(m, bp, gc.stats, r, opt);
 
   std::string c = head;
-  c += fmt::format("#include \"{}.h\"\n\n#include <cmath>\n#include <cstring>\n\n", r);
+  c += fmt::format("#include \"{}.h\"\n\n#include <algorithm>\n#include <cmath>\n#include <cstring>\n\n", r);
   const ConstantNames constants = opt.print == Print::optimized ? robot_constants(m, fns) : ConstantNames{};
   c += constants_block(constants, m.desc.file.substr(m.desc.file.find_last_of('/') + 1));
   c += sincos_source;
@@ -726,21 +839,25 @@ GeneratedCode emit_code(const Model& m, const BaseParameters& bp, const std::vec
   c += fmt::format("const char* const {}_standard_parameter_names[{}] = {{", r, m.N());
   for (int j = 0; j < m.N(); ++j) c += fmt::format("{}\"{}\"", j ? ", " : "", m.theta_names[j]);
   c += "};\n";
-  // Which function reads what of which part decides what each helper stores; the helpers are
-  // printed first, then the functions read the members they stored.
+  // Which functions read which part decides which helpers are printed (and the "Read by" line);
+  // the helpers are printed first, then the functions read the members (steps) they stored.
   const size_t nh = helpers.size();
-  SharedSource shared{helpers, parts, {}, std::vector<std::vector<std::string>>(nh), std::vector<std::set<int>>(nh),
-                      std::vector<std::map<int, std::string>>(nh)};
+  SharedSource shared{helpers, parts, {}, std::vector<std::vector<std::string>>(nh), std::vector<std::map<int, std::string>>(nh)};
   for (const AbiHelper& h : helpers) shared.part_vars.push_back(h.part.var);
+  // The members a function may read from a helper's struct: the part's named steps.
+  std::vector<std::set<int>> part_steps(parts.size());
+  for (size_t k = 0; k < parts.size(); ++k)
+    for (size_t j = 0; j < parts[k].step_var.size(); ++j) {
+      const int node = parts[k].dag.vars()[parts[k].step_var[j]].node;
+      if (node >= 0 && parts[k].node_step[node] == static_cast<int>(j)) part_steps[k].insert(node);
+    }
   std::vector<BodyPrinter> bodies;
   for (size_t f = 0; f < fns.size(); ++f) {
-    bodies.emplace_back(fns[f].program, code[f], opt.print, constants, "", std::set<int>{},
-                        fns[f].guard ? &*fns[f].guard : nullptr, fns[f].name);
+    bodies.emplace_back(fns[f].program, code[f], opt.print, constants, "", fns[f].guard ? &*fns[f].guard : nullptr, fns[f].name,
+                        &part_steps);
     shared.trig_read = shared.trig_read || !bodies.back().holders(shared.part_vars).empty();
-    for (const auto& [part, node] : bodies.back().reads()) {
+    for (const auto& [part, node] : bodies.back().reads())
       if (shared.readers[part].empty() || shared.readers[part].back() != fns[f].name) shared.readers[part].push_back(fns[f].name);
-      shared.exported[part].insert(node);
-    }
   }
   c += shared.definitions(m, r, opt.print, constants);
   for (size_t f = 0; f < fns.size(); ++f) {

@@ -4,6 +4,7 @@
 #include "standard_parameters.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace dynreg::gen {
 
@@ -124,6 +125,15 @@ void set_reference(const Model& m, int j, JointTransform& t) {
 }
 
 }  // namespace
+
+std::string Model::column_subject(int col) const {
+  if (col < theta_layout::inertial_count(n)) return "link " + std::to_string(col / theta_layout::per_link + 1);
+  for (int j = 0; j < n; ++j) {
+    if (rotor_index[j] == col) return "rotor of joint " + std::to_string(j + 1);
+    if (viscous_index[j] == col || coulomb_index[j] == col) return "friction of joint " + std::to_string(j + 1);
+  }
+  throw std::logic_error("column_subject: no standard parameter " + std::to_string(col));
+}
 
 GiNaC::ex Model::canon(const ex& f) const {
   ReduceSquares rs(s, c);

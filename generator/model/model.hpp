@@ -59,6 +59,9 @@ struct Model {
   // Friction parameters after the rotors, per joint in joint order: f_v then f_c (or -1).
   std::vector<int> viscous_index, coulomb_index;
   int N() const { return static_cast<int>(theta.size()); }
+  // What theta_col belongs to, as a regressor's column block is titled: "link 3", "rotor of
+  // joint 2", "friction of joint 2".
+  std::string column_subject(int col) const;
   bool revolute(int j) const { return desc.joints[j].type == JointType::revolute; }
 
   // Canonical form: expanded, with every s_j^e (e >= 2) reduced by s_j^2 = 1 - c_j^2.

@@ -279,7 +279,15 @@ OptimizedProgram optimize_program(const Program& p, const std::vector<CodeVar>& 
     r.node_step.resize(r.dag.nodes().size(), -1);
     for (size_t id = before; id < r.dag.nodes().size(); ++id) r.node_step[id] = static_cast<int>(k);
   }
-  for (const auto& o : p.outputs) r.outputs.push_back(r.dag.add_output(o.value, f == Factoring::horner));
+  // Outputs with blocks (a regressor's, one block per link) are built block by block, so that
+  // the node order, which the emitter prints in, reads block by block.
+  {
+    std::vector<size_t> order(p.outputs.size());
+    for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return p.outputs[a].block < p.outputs[b].block; });
+    r.outputs.assign(p.outputs.size(), -1);
+    for (size_t k : order) r.outputs[k] = r.dag.add_output(p.outputs[k].value, f == Factoring::horner);
+  }
   r.node_step.resize(r.dag.nodes().size(), -1);
   r.node_part.resize(r.dag.nodes().size(), -1);
   r.part_node.resize(r.dag.nodes().size(), -1);

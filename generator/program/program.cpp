@@ -49,7 +49,10 @@ ex eval_node(const ex& e, const ExactValues& v) {
 
 }  // namespace
 
-void ProgramBuilder::block(const std::string& title) { p_.blocks.push_back(title); }
+int ProgramBuilder::block(const std::string& title) {
+  p_.blocks.push_back(title);
+  return static_cast<int>(p_.blocks.size()) - 1;
+}
 
 void ProgramBuilder::include(const SharedPart& part) {
   const int offset = static_cast<int>(p_.blocks.size());
@@ -80,8 +83,8 @@ GiNaC::ex ProgramBuilder::step(const ex& e, const std::string& name) {
   return t;
 }
 
-void ProgramBuilder::output(const std::string& lhs, const ex& e, const std::string& comment) {
-  p_.outputs.push_back(Output{lhs, canon_(e), comment});
+void ProgramBuilder::output(const std::string& lhs, const ex& e, const std::string& comment, int block) {
+  p_.outputs.push_back(Output{lhs, canon_(e), comment, block});
 }
 
 Program simplified(const Program& p, GiNaC::exmap sub, const std::function<GiNaC::ex(const GiNaC::ex&)>& canon) {
@@ -92,7 +95,7 @@ Program simplified(const Program& p, GiNaC::exmap sub, const std::function<GiNaC
     if (trivial(v)) sub[st.symbol] = v;
     else r.steps.push_back(Step{st.symbol, v, st.name, st.block, st.part});
   }
-  for (const auto& o : p.outputs) r.outputs.push_back(Output{o.lhs, canon(o.value.subs(sub)), o.comment});
+  for (const auto& o : p.outputs) r.outputs.push_back(Output{o.lhs, canon(o.value.subs(sub)), o.comment, o.block});
   return r;
 }
 

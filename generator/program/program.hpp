@@ -27,6 +27,10 @@ struct Output {
   std::string lhs;      // C lvalue, e.g. "Y[5]"
   GiNaC::ex value;      // polynomial in the inputs and the steps' symbols
   std::string comment;  // what the entry is, e.g. "row 1, pi6"
+  // The block it is printed under (index into Program::blocks), -1 for none. A program whose
+  // outputs have blocks (a regressor: one per link) is printed output block by output block,
+  // each with the quantities it is the first to need; otherwise step block by step block.
+  int block = -1;
 };
 
 struct Program {
@@ -51,8 +55,8 @@ struct SharedPart {
 class ProgramBuilder {
  public:
   explicit ProgramBuilder(std::function<GiNaC::ex(const GiNaC::ex&)> canon) : canon_(std::move(canon)) {}
-  // Starts a new block; the steps that follow belong to it.
-  void block(const std::string& title);
+  // Starts a new block; the steps that follow belong to it. Returns its index (for output()).
+  int block(const std::string& title);
   // Opens the program with a shared part's steps (before any step of its own).
   void include(const SharedPart& part);
   // Names a non-trivial quantity; numbers and (signed, scaled) symbols stay inline. The name
@@ -61,7 +65,7 @@ class ProgramBuilder {
   // Names e even when it is trivial: a value the generated code refers to by name (the
   // determinant a status check compares).
   GiNaC::ex keep(const GiNaC::ex& e, const std::string& name);
-  void output(const std::string& lhs, const GiNaC::ex& e, const std::string& comment);
+  void output(const std::string& lhs, const GiNaC::ex& e, const std::string& comment, int block = -1);
   Program take() { return std::move(p_); }
   const Program& program() const { return p_; }
 

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <map>
 #include <stdexcept>
 
 namespace dynreg::gen {
@@ -15,11 +16,23 @@ namespace {
 
 // Y = Y_std[:, lead] Minv: output (i, d) = sum_k Minv(k, d) * output (i, lead_k) of `std`, which
 // has `cols` outputs per row. The steps are kept; those of non-lead columns are dead code the
-// optimizer drops.
-Program recombined(const Program& std_prog, int rows, int cols, const BaseParameters& bp, const std::string& lhs) {
+// optimizer drops. The outputs are grouped as the standard columns are, by what their first
+// lead column belongs to ("link 3: pi9 pi10 ..."; derive_motion.hpp's column_blocks).
+Program recombined(const Model& m, const Program& std_prog, int rows, int cols, const BaseParameters& bp, const std::string& lhs) {
   Program r = std_prog;
   r.outputs.clear();
   const int p = bp.p();
+  std::vector<int> block(p);
+  std::map<std::string, int> by_subject;
+  for (int d = 0; d < p; ++d) {
+    size_t k = 0;
+    while (k + 1 < bp.lead.size() && bp.Minv(k, d).is_zero()) ++k;
+    const std::string subject = m.column_subject(bp.lead[k]);
+    auto [it, added] = by_subject.emplace(subject, static_cast<int>(r.blocks.size()));
+    if (added) r.blocks.push_back(subject + ":");
+    block[d] = it->second;
+    r.blocks[it->second] += " " + bp.names[d];
+  }
   for (int i = 0; i < rows; ++i)
     for (int d = 0; d < p; ++d) {
       ex y = 0;
@@ -28,7 +41,7 @@ Program recombined(const Program& std_prog, int rows, int cols, const BaseParame
         if (!wgt.is_zero()) y += wgt * std_prog.outputs[i * cols + bp.lead[k]].value;
       }
       std::string where = rows > 1 ? fmt::format("row {}, {}", i + 1, bp.names[d]) : bp.names[d];
-      r.outputs.push_back(Output{fmt::format("{}[{}]", lhs, i * p + d), y.expand(), where});
+      r.outputs.push_back(Output{fmt::format("{}[{}]", lhs, i * p + d), y.expand(), where, block[d]});
     }
   return r;
 }
@@ -91,7 +104,7 @@ BasePrograms express_in_base_parameters(const Model& m, const DerivedPrograms& d
     Program& r = b.programs[f.name];
     if (out.cols == abi::Dim::p || out.rows == abi::Dim::p) {
       const int rows = out.rows == abi::Dim::p ? 1 : out.rows == abi::Dim::m ? d.task.m : m.n;
-      r = recombined(derived->second, rows, N, bp, out.name);
+      r = recombined(m, derived->second, rows, N, bp, out.name);
     } else if (reads_pi) {
       r = substituted(m, derived->second, sub);
     } else {
