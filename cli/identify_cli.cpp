@@ -146,7 +146,7 @@ static int simulate(const std::vector<std::string>& a) {
   st.seed = static_cast<unsigned>(args.integer("--seed", static_cast<int>(st.seed)));
   double dt = 0;
   const auto desired = ident::read_trajectory(traj, r.dof, &dt);
-  const auto roles = ident::parameter_roles(r, lr.standard_parameter_names());
+  const auto roles = ident::parameter_roles(r);
   const ident::JointLog log = ident::simulate_tracking(r, roles, identify_files::nominal_base_parameters(r), desired, dt, st);
   try {
     ident::write_joint_log(out, log);
@@ -216,7 +216,7 @@ int guarded(int (*command)(const std::vector<std::string>&), const std::vector<s
   } catch (const UsageError& e) {
     std::fprintf(stderr, "dynreg: %s\n", e.what());
     return 2;
-  } catch (const gen::InputError& e) {
+  } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 1;
   } catch (const loader::RobotFileError& e) {

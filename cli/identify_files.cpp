@@ -1,5 +1,6 @@
 #include "identify_files.hpp"
 
+#include "exact_text.hpp"
 #include "model.hpp"
 #include "parse.hpp"
 #include "robot_file_writer.hpp"
@@ -17,7 +18,7 @@ namespace dynreg::identify_files {
 
 namespace {
 
-double to_double(const GiNaC::ex& e) { return GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e)).to_double(); }
+using exact::to_double;
 
 // The reference point of each link's inertial parameters in frame-i coordinates (the model's
 // JointTransform::ref, constant by construction).
@@ -59,12 +60,12 @@ std::vector<ident::JointLimits> excitation_limits(const gen::RobotDescription& d
     const auto& j = d.joints[i];
     const bool complete = j.limits && j.limits->position_min && j.limits->velocity && j.limits->acceleration;
     if (!complete && gen::is_urdf_file(j.pos.file))
-      throw gen::InputError(j.pos, "joint " + std::to_string(i + 1) +
+      throw InputError(j.pos, "joint " + std::to_string(i + 1) +
                                        " needs position, velocity and acceleration limits for dynreg excite, and URDF has no "
                                        "acceleration limit: convert it to a robot file (dynreg convert) and add limits: "
                                        "{position: [min, max], velocity: v, acceleration: a}");
     if (!complete)
-      throw gen::InputError(j.pos, "joint " + std::to_string(i + 1) +
+      throw InputError(j.pos, "joint " + std::to_string(i + 1) +
                                        " needs limits for dynreg excite: limits: {position: [min, max], velocity: v, acceleration: a}");
     out.push_back({*j.limits->position_min, *j.limits->position_max, *j.limits->velocity, *j.limits->acceleration, j.limits->effort});
   }
@@ -115,7 +116,7 @@ std::vector<double> current_gains(const gen::RobotDescription& d) {
 Identification identify(const loader::LoadedRobot& robot, const ident::JointLog& data, const ident::JointLog* validation,
                         const ident::ProcessingSettings& settings) {
   const RobotModel& r = robot.model();
-  const auto roles = ident::parameter_roles(r, robot.standard_parameter_names());
+  const auto roles = ident::parameter_roles(r);
   Identification id{data.file, validation ? validation->file : "", ident::build_regression(r, roles, data, settings),
                     std::nullopt, {}};
   if (validation) id.validation = ident::build_regression(r, roles, *validation, settings);
@@ -192,7 +193,7 @@ void write_outputs(const OutputPaths& paths, const std::string& robot_file, cons
                    const gen::RobotDescription& d,
                    const loader::LoadedRobot& robot, const Identification& id, const ident::ProcessingSettings& settings) {
   const RobotModel& r = robot.model();
-  const auto roles = ident::parameter_roles(r, robot.standard_parameter_names());
+  const auto roles = ident::parameter_roles(r);
   ident::StagedOutputs staged;
   staged.stage_text(paths.result, result_json(robot_file, robot, id, settings));
   staged.stage_text(paths.robot, identified_robot_file(robot_file, robot_text, d, roles, id.result.consistent.theta, id.data_file));

@@ -18,6 +18,7 @@
 #include <thread>
 
 using namespace dynreg::gen;
+using dynreg::InputError;
 
 namespace {
 

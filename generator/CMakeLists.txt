@@ -6,7 +6,7 @@
 set(_stages abi_table program parse model derive reduce abi optimize emit)
 add_library(dynreg_generator STATIC
   abi_table/abi_table.cpp program/program.cpp
-  parse/input_error.cpp parse/expression.cpp parse/exact_frames.cpp parse/physical_checks.cpp
+  parse/expression.cpp parse/exact_frames.cpp parse/physical_checks.cpp
   parse/parse.cpp parse/parse_yaml.cpp parse/parse_urdf.cpp parse/robot_file_writer.cpp
   model/model.cpp
   derive/derive_motion.cpp derive/derive_kinematics.cpp derive/derive_regressor.cpp derive/derive_rnea.cpp
@@ -19,5 +19,5 @@ add_library(dynreg_generator STATIC
 list(TRANSFORM _stages PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 target_include_directories(dynreg_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${_stages})
 pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
-target_link_libraries(dynreg_generator PUBLIC dynreg_abi PkgConfig::GINAC yaml-cpp fmt::fmt PRIVATE tinyxml2::tinyxml2 PkgConfig::NETTLE)
+target_link_libraries(dynreg_generator PUBLIC dynreg_abi dynreg_checked_yaml dynreg_exact PkgConfig::GINAC yaml-cpp fmt::fmt PRIVATE tinyxml2::tinyxml2 PkgConfig::NETTLE)
 target_compile_definitions(dynreg_generator PUBLIC DYNREG_VERSION="${PROJECT_VERSION}")

@@ -54,8 +54,11 @@ PipelineResult run_pipeline(const std::string& file, const EmitOptions& opt, con
   return run_pipeline(file, ChainSelection{}, opt, stage);
 }
 
-PipelineResult run_pipeline(const std::string& file, const ChainSelection& chain, const EmitOptions& opt,
-                            const std::function<void(const char*)>& stage) {
+namespace {
+
+// The stages after parse, `parse` giving the description (and timed as the first stage).
+PipelineResult run_stages(const std::function<RobotDescription()>& parse, const EmitOptions& opt,
+                          const std::function<void(const char*)>& stage) {
   PipelineResult p;
   auto step = [&](const char* what, double& seconds, auto&& fn) {
     if (stage) stage(what);
@@ -67,7 +70,7 @@ PipelineResult run_pipeline(const std::string& file, const ChainSelection& chain
   DerivedPrograms derived;
   std::vector<OptimizedProgram> optimized, parts;
   step("reading the robot file", p.seconds_parse, [&] {
-    p.desc = parse_robot_file(file, chain);
+    p.desc = parse();
     p.model = build_model(p.desc);
     p.extra = extra_inputs(p.model);
   });
@@ -84,6 +87,17 @@ PipelineResult run_pipeline(const std::string& file, const ChainSelection& chain
   });
   step("emitting code", p.seconds_emit, [&] { p.code = emit_code(p.model, p.base, p.functions, optimized, p.helpers, parts, opt); });
   return p;
+}
+
+}  // namespace
+
+PipelineResult run_pipeline(const std::string& file, const ChainSelection& chain, const EmitOptions& opt,
+                            const std::function<void(const char*)>& stage) {
+  return run_stages([&] { return parse_robot_file(file, chain); }, opt, stage);
+}
+
+PipelineResult run_pipeline(const RobotDescription& desc, const EmitOptions& opt, const std::function<void(const char*)>& stage) {
+  return run_stages([&] { return desc; }, opt, stage);
 }
 
 }  // namespace dynreg::gen

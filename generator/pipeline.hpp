@@ -29,6 +29,8 @@ PipelineResult run_pipeline(const std::string& robot_file, const EmitOptions& op
 // The same for a chain picked out of a URDF tree (--base, --tip).
 PipelineResult run_pipeline(const std::string& robot_file, const ChainSelection& chain, const EmitOptions& opt,
                             const std::function<void(const char*)>& stage = {});
+// The same from a description already parsed (the file is not read again).
+PipelineResult run_pipeline(const RobotDescription& desc, const EmitOptions& opt, const std::function<void(const char*)>& stage = {});
 
 // Stage 5 for every function: the optimized DAG of its program (for Print::naive, the flattened
 // program with nothing factored for regressor and regressor_id, the two naive baselines).

@@ -2,13 +2,12 @@
 
 namespace dynreg::ident {
 
-BenchmarkRun run_benchmark(const RobotModel& r, const std::vector<std::string>& standard_names,
-                           const std::vector<std::string>& base_names, const std::vector<JointLimits>& limits,
+BenchmarkRun run_benchmark(const RobotModel& r, const std::vector<std::string>& base_names, const std::vector<JointLimits>& limits,
                            const BenchmarkSettings& st) {
   Eigen::VectorXd theta(r.num_std), pi(r.num_base);
   r.nominal_standard_parameters(theta.data());
   r.base_parameters(theta.data(), pi.data());
-  const ParameterRoles roles = parameter_roles(r, standard_names);
+  const ParameterRoles roles = parameter_roles(r);
   BenchmarkRun run{design_excitation(r, limits, pi, st.excitation), {}, {}, {}, {}, {}};
   // Validation: another excitation, optimized from the random start of another seed.
   ExcitationSettings vs = st.excitation;

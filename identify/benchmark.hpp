@@ -25,8 +25,7 @@ struct BenchmarkRun {
   IdentificationResult result;
 };
 
-BenchmarkRun run_benchmark(const RobotModel& robot, const std::vector<std::string>& standard_names,
-                           const std::vector<std::string>& base_names, const std::vector<JointLimits>& limits,
+BenchmarkRun run_benchmark(const RobotModel& robot, const std::vector<std::string>& base_names, const std::vector<JointLimits>& limits,
                            const BenchmarkSettings& settings);
 
 }  // namespace dynreg::ident

@@ -27,11 +27,10 @@ Eigen::MatrixXd base_map(const RobotModel& r) {
   return P;
 }
 
-ParameterRoles parameter_roles(const RobotModel& r, const std::vector<std::string>& names) {
-  if (static_cast<int>(names.size()) != r.num_std) throw std::invalid_argument("standard parameter names do not match the robot");
+ParameterRoles parameter_roles(const RobotModel& r) {
   ParameterRoles roles;
   roles.links = r.dof;
-  const size_t N = names.size();
+  const size_t N = static_cast<size_t>(r.num_std);
   roles.rotor_joint.assign(N, -1), roles.viscous_joint.assign(N, -1), roles.coulomb_joint.assign(N, -1);
   roles.coulomb_modelled.assign(r.dof, false);
   for (size_t k = 0; k < N; ++k) {

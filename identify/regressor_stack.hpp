@@ -33,8 +33,7 @@ struct ParameterRoles {
   std::vector<bool> base_is_friction;   // base index: pi_b is a friction coefficient only
   std::vector<bool> coulomb_modelled;   // per joint
 };
-// `standard_names`: the robot's names, checked against its sizes (a caller's list of another
-// robot is a mistake).
-ParameterRoles parameter_roles(const RobotModel& robot, const std::vector<std::string>& standard_names);
+// From the robot's generated layout of theta (standard_parameter_layout) and its base map.
+ParameterRoles parameter_roles(const RobotModel& robot);
 
 }  // namespace dynreg::ident

@@ -80,19 +80,26 @@ std::string cache_key(const std::string& bytes, const std::string& base, const s
 // ever a consistent view of one open library).
 LoadedRobot load_robot(const std::string& robot_file, const LoadOptions& opt) {
   std::ifstream in(robot_file, std::ios::binary);
-  std::string bytes;
-  if (in && fs::is_regular_file(robot_file)) {
-    std::stringstream ss;
-    ss << in.rdbuf();
-    bytes = ss.str();
-  } else {
+  if (!in || !fs::is_regular_file(robot_file)) {
     try {
       gen::parse_robot_file(robot_file, {opt.base, opt.tip});  // throws the generator's own message
-    } catch (const gen::InputError& e) {
+    } catch (const InputError& e) {
       throw RobotFileError(e.what());
     }
     throw RobotFileError(robot_file + ": cannot read robot file");
   }
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return detail::load(robot_file, ss.str(), nullptr, opt);
+}
+
+LoadedRobot load_robot(const std::string& robot_file, const std::string& bytes, const gen::RobotDescription& desc,
+                       const LoadOptions& opt) {
+  return detail::load(robot_file, bytes, &desc, opt);
+}
+
+LoadedRobot detail::load(const std::string& robot_file, const std::string& bytes, const gen::RobotDescription* desc,
+                         const LoadOptions& opt) {
   const fs::path dir = fs::path(opt.cache_dir.empty() ? default_cache_dir() : opt.cache_dir) / cache_key(bytes, opt.base, opt.tip);
   const fs::path lib = dir / "robot.so";
 
@@ -125,8 +132,9 @@ LoadedRobot load_robot(const std::string& robot_file, const LoadOptions& opt) {
 
   gen::PipelineResult p;
   try {
-    p = gen::run_pipeline(robot_file, gen::ChainSelection{opt.base, opt.tip}, gen::EmitOptions{});
-  } catch (const gen::InputError& e) {
+    p = desc ? gen::run_pipeline(*desc, gen::EmitOptions{})
+             : gen::run_pipeline(gen::parse_robot_source(bytes, robot_file, {opt.base, opt.tip}), gen::EmitOptions{});
+  } catch (const InputError& e) {
     throw RobotFileError(e.what());
   }
   std::error_code ec;

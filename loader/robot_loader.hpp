@@ -17,6 +17,10 @@
 #include <string>
 #include <vector>
 
+namespace dynreg::gen {
+struct RobotDescription;
+}
+
 namespace dynreg::loader {
 
 struct LoadOptions {
@@ -34,6 +38,13 @@ class LoadError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+class LoadedRobot;
+namespace detail {
+// Both load_robot: `bytes` is the file's content; `desc` its description, parsed here from the
+// bytes on a cache miss when null.
+LoadedRobot load(const std::string& robot_file, const std::string& bytes, const gen::RobotDescription* desc, const LoadOptions& opt);
+}  // namespace detail
+
 class LoadedRobot {
  public:
   const RobotModel& model() const { return model_; }
@@ -46,7 +57,7 @@ class LoadedRobot {
   bool compiled_now() const { return compiled_now_; }  // false: taken from the cache
 
  private:
-  friend LoadedRobot load_robot(const std::string&, const LoadOptions&);
+  friend LoadedRobot detail::load(const std::string&, const std::string&, const gen::RobotDescription*, const LoadOptions&);
   std::shared_ptr<void> handle_;  // dlclose when the last copy goes
   RobotModel model_{};
   std::vector<std::string> base_names_, std_names_;
@@ -59,5 +70,9 @@ std::string default_cache_dir();
 // The cache entry's name for a robot file's bytes (and the chain picked out of it: base, tip).
 std::string cache_key(const std::string& robot_file_bytes, const std::string& base = "", const std::string& tip = "");
 LoadedRobot load_robot(const std::string& robot_file, const LoadOptions& options = {});
+// The same for a robot file the caller has read (`bytes`, the cache key) and parsed (`desc`,
+// generated on a cache miss): the file is not read again.
+LoadedRobot load_robot(const std::string& robot_file, const std::string& bytes, const gen::RobotDescription& desc,
+                       const LoadOptions& options = {});
 
 }  // namespace dynreg::loader

@@ -2,6 +2,7 @@
 #include "emit.hpp"
 
 #include "emit_abi.hpp"
+#include "exact_text.hpp"
 #include "standard_parameters.hpp"
 
 #include <fmt/format.h>
@@ -22,11 +23,6 @@ using GiNaC::matrix;
 
 namespace {
 
-std::string num_text(const ex& c) {
-  std::ostringstream os;
-  os << c;
-  return os.str();
-}
 
 std::string ops_text(const OpCount& c) { return fmt::format("mul={} add={} calls={}", c.mul, c.add, c.calls); }
 
@@ -752,7 +748,7 @@ std::string function_table(const Model& m, const BaseParameters& bp, const std::
   for (int b = 0; b < bp.p(); ++b)
     for (int j = 0; j < m.N(); ++j) {
       if (bp.P(b, j).is_zero()) continue;
-      const double v = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(bp.P(b, j))).to_double();
+      const double v = exact::to_double(bp.P(b, j));
       P += fmt::format("{}{{{}, {}, {}}},", entries % 4 ? " " : "\n    ", b, j, v);
       ++entries;
     }
@@ -809,9 +805,9 @@ std::string linear_combination_text(const Model& m, const matrix& P, int row) {
       GiNaC::numeric v = GiNaC::ex_to<GiNaC::numeric>(c);
       neg = v.is_negative();
       if (neg) v = -v;
-      term = v.is_equal(1) ? m.theta_names[j] : num_text(v) + "*" + m.theta_names[j];
+      term = v.is_equal(1) ? m.theta_names[j] : exact::text(v) + "*" + m.theta_names[j];
     } else {
-      term = "(" + num_text(c) + ")*" + m.theta_names[j];
+      term = "(" + exact::text(c) + ")*" + m.theta_names[j];
     }
     if (s.empty()) s = neg ? "-" + term : term;
     else s += (neg ? " - " : " + ") + term;

@@ -1,5 +1,6 @@
 // Exact rigid-body geometry: see exact_frames.hpp.
 #include "exact_frames.hpp"
+#include "exact_text.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -11,7 +12,7 @@ using GiNaC::numeric;
 
 namespace {
 
-double to_double(const ex& e) { return GiNaC::ex_to<numeric>(GiNaC::evalf(e)).to_double(); }
+using exact::to_double;
 
 // The exact rational value of a double.
 numeric exact_double(double x) {

@@ -1,5 +1,6 @@
 // The exact expression language of robot files (expression.hpp).
 #include "expression.hpp"
+#include "exact_text.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -133,7 +134,7 @@ class ExprParser {
       if (GiNaC::abs(n) > max_power_exponent) {
         i_ = at;
         skip();
-        fail("exponent " + to_text(n) + " is too large (at most " + std::to_string(max_power_exponent) + ")");
+        fail("exponent " + exact::text(n) + " is too large (at most " + std::to_string(max_power_exponent) + ")");
       }
       if (n.is_zero() && is_zero_constant(b)) fail("0^0 is undefined");
       if (n.is_negative() && is_zero_constant(b)) fail("division by zero (0 to a negative power)");
@@ -146,11 +147,6 @@ class ExprParser {
       return GiNaC::pow(b, e);
     }
     return b;
-  }
-  static std::string to_text(const GiNaC::ex& e) {
-    std::ostringstream os;
-    os << e;
-    return os.str();
   }
   GiNaC::ex primary() {
     skip();

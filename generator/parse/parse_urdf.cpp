@@ -13,6 +13,7 @@
 // links behind fixed joints, and links behind movable joints off the chain or beyond the tip,
 // which are locked at zero (with a warning listing those joints). Bodies on the base do not move
 // and do not count.
+#include "exact_text.hpp"
 #include "parse.hpp"
 #include "physical_checks.hpp"
 
@@ -197,8 +198,6 @@ class UrdfReader {
     return in;
   }
 
-  static double to_double(const ex& v) { return GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(v)).to_double(); }
-
   // <axis xyz> (default 1 0 0): components snapped to 0, +-1 within 1e-12, then exactly unit.
   V3 axis(const XMLElement* j, const std::string& where) {
     const XMLElement* a = j->FirstChildElement("axis");
@@ -216,7 +215,7 @@ class UrdfReader {
     V3 unit;
     if (!exact_unit_axis(s, unit))
       fail(a, where + ": <axis xyz=\"" + std::string(a->Attribute("xyz")) + "\"> is not a unit vector (length " +
-                  fmt_double(std::sqrt(to_double(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]))) + ")");
+                  fmt_double(std::sqrt(exact::to_double(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]))) + ")");
     return unit;
   }
 
@@ -234,7 +233,7 @@ class UrdfReader {
     JointLimits lim;
     auto optional_number = [&](const char* a) -> std::optional<double> {
       if (!l->Attribute(a)) return std::nullopt;
-      return to_double(numbers(l, a, 1, where)[0]);
+      return exact::to_double(numbers(l, a, 1, where)[0]);
     };
     const auto lo = optional_number("lower"), hi = optional_number("upper");
     const auto vel = optional_number("velocity"), eff = optional_number("effort");

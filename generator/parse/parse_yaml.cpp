@@ -1,5 +1,7 @@
 // Stage 1, the YAML robot file: text -> RobotDescription (exact numbers, checked fields, every
 // message at file:line:column).
+#include "checked_yaml.hpp"
+#include "exact_text.hpp"
 #include "expression.hpp"
 #include "parse.hpp"
 #include "physical_checks.hpp"
@@ -19,12 +21,6 @@ namespace dynreg::gen {
 // ---------------------------------------------------------------------------------------------
 // The YAML reader.
 namespace {
-
-std::string ex_text(const GiNaC::ex& e) {
-  std::ostringstream os;
-  os << e;
-  return os.str();
-}
 
 bool valid_identifier(const std::string& s) {
   if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
@@ -61,33 +57,10 @@ bool is_standard_parameter_name(const std::string& s) {
   return false;
 }
 
-class Reader {
+// The robot file's reader: the checked-YAML core (common/yaml) and the exact values.
+class Reader : public yaml::Source {
  public:
-  Reader(std::string file, const std::string& text) : file_(std::move(file)), text_(text) {}
-
-  SourcePos at(const YAML::Node& n) const {
-    if (!n.IsDefined()) return {file_, 0, 0};
-    if (n.IsNull())  // an empty value's own mark is where the next token starts: use its key's
-      for (const auto& [v, k] : null_values_)
-        if (v.is(n)) return at(k);
-    auto m = n.Mark();
-    if (m.line < 0) return {file_, 0, 0};
-    return {file_, m.line + 1, m.column + 1};
-  }
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& what) const { throw InputError(at(n), what); }
-  // Remembers the keys of a map's empty values, for at().
-  void note_null_values(const YAML::Node& map) {
-    if (!map.IsMap()) return;
-    for (auto it = map.begin(); it != map.end(); ++it)
-      if (it->second.IsNull() && !it->first.IsNull()) null_values_.emplace_back(it->second, it->first);
-  }
-
-  static std::string kind(const YAML::Node& n) {
-    if (n.IsSequence()) return "a list";
-    if (n.IsMap()) return "a mapping";
-    if (n.IsNull()) return "empty";
-    return "a scalar";
-  }
+  Reader(std::string file, const std::string& text) : Source(std::move(file)), text_(text) {}
 
   // Where an expression's text starts, and whether character offsets in it are columns in the
   // source (a plain or simply quoted scalar on one line). Otherwise errors point at the scalar.
@@ -116,20 +89,15 @@ class Reader {
                   const std::vector<std::string>& optional) {
     if (!map.IsMap()) fail(map, what + " must be a mapping, not " + kind(map));
     note_null_values(map);
-    std::vector<std::string> all = required;
-    all.insert(all.end(), optional.begin(), optional.end());
-    std::set<std::string> seen;
-    for (auto it = map.begin(); it != map.end(); ++it) {
-      if (!it->first.IsScalar()) fail(it->first.IsNull() ? map : it->first, "keys of " + what + " must be plain names");
-      std::string key = it->first.Scalar();
-      if (std::find(all.begin(), all.end(), key) == all.end()) {
-        std::string near = closest_name(key, all);
-        fail(it->first, "unknown key " + quote_text(key) + " in " + what + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
-      }
-      if (!seen.insert(key).second) fail(it->first, "duplicate key '" + key + "' in " + what);
+    const KeyProblem k = key_problem(map, required, optional);
+    switch (k.kind) {
+      case KeyProblem::none: return;
+      case KeyProblem::not_a_name: fail(k.node, "keys of " + what + " must be plain names");
+      case KeyProblem::unknown:
+        fail(k.node, "unknown key " + quote_text(k.key) + " in " + what + (k.nearest.empty() ? "" : " (did you mean '" + k.nearest + "'?)"));
+      case KeyProblem::duplicate: fail(k.node, "duplicate key '" + k.key + "' in " + what);
+      case KeyProblem::missing: fail(k.node, what + " is missing the required key '" + k.key + "'");
     }
-    for (const auto& r : required)
-      if (!seen.count(r)) fail(map, what + " is missing the required key '" + r + "'");
   }
 
   std::string scalar(const YAML::Node& n, const std::string& field) const {
@@ -170,7 +138,7 @@ class Reader {
     return v;
   }
   std::string got(const YAML::Node& n, const GiNaC::ex& v) const {
-    std::string t = ex_text(v);
+    std::string t = exact::text(v);
     return t == n.Scalar() ? quote_text(t) : quote_text(n.Scalar()) + " = " + quote_text(t);
   }
   GiNaC::ex positive(const YAML::Node& n, const std::string& field) const {
@@ -195,9 +163,7 @@ class Reader {
 
   std::map<std::string, GiNaC::ex> names;  // constants usable in expressions
   std::set<std::string> later_constants;    // while reading 'constants': the ones below
-  std::string file_;
   const std::string& text_;
-  std::vector<std::pair<YAML::Node, YAML::Node>> null_values_;  // (empty value, its key)
 };
 
 }  // namespace
@@ -247,7 +213,7 @@ DocumentCount count_documents(const std::string& text, const std::string& file) 
 
 namespace {
 
-double to_double(const GiNaC::ex& v) { return GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(v)).to_double(); }
+using exact::to_double;
 
 // A joint's `limits`: {position: [min, max], velocity: v, acceleration: a, effort: e}, each
 // optional; the magnitudes are positive and the position range is not empty.

@@ -1,5 +1,6 @@
 // Stage 4: reduce. Exact base parameters; verification of a declared set.
 #include "reduce.hpp"
+#include "exact_text.hpp"
 
 #include "standard_parameters.hpp"
 
@@ -94,11 +95,6 @@ struct RowSpace {
   }
 };
 
-std::string ex_str(const ex& e) {
-  std::ostringstream os;
-  os << e;
-  return os.str();
-}
 
 // Forward elimination over the columns in `order`: the independent ones, and every dependent
 // column as a combination of the independent ones before it.
@@ -243,7 +239,7 @@ matrix declared_matrix(const Model& m) {
       rest -= c * m.theta[j];
     }
     if (!zero(rest.expand()))
-      throw InputError(decl[d].pos, "base parameter '" + decl[d].name + "' has a constant term '" + ex_str(rest.expand()) + "'");
+      throw InputError(decl[d].pos, "base parameter '" + decl[d].name + "' has a constant term '" + exact::text(rest.expand()) + "'");
     if (e.is_zero()) throw InputError(decl[d].pos, "base parameter '" + decl[d].name + "' is zero");
   }
   return Pd;
@@ -264,8 +260,8 @@ matrix declared_in_groups(const Model& m, const matrix& Pd, const matrix& Pa, co
         throw InputError(decl[d].pos, "base parameter '" + decl[d].name +
                                           "' is not identifiable: standard parameters enter the dynamics only in fixed "
                                           "combinations, and with the terms it has it would also need " +
-                                          ex_str((Pd(d, j) - r).normal()) + "*" + m.theta_names[j] + " (it has " +
-                                          ex_str(Pd(d, j)) + "*" + m.theta_names[j] + ")");
+                                          exact::text((Pd(d, j) - r).normal()) + "*" + m.theta_names[j] + " (it has " +
+                                          exact::text(Pd(d, j)) + "*" + m.theta_names[j] + ")");
     }
   }
   RowSpace rs;

@@ -248,7 +248,7 @@ py::dict simulate(const Robot& robot, const py::object& trajectory, const py::ob
     if (bits < 1 || bits > 62) throw py::value_error("encoder_bits must be in 1..62, got " + std::to_string(bits));
     st.encoder_step = 2 * M_PI / std::ldexp(1.0, static_cast<int>(bits));
   }
-  const auto roles = ident::parameter_roles(r, robot.loaded.standard_parameter_names());
+  const auto roles = ident::parameter_roles(r);
   std::optional<ident::JointLog> log;
   {
     py::gil_scoped_release nogil;

@@ -1,5 +1,6 @@
 #include "info.hpp"
 
+#include "exact_text.hpp"
 #include "pipeline.hpp"
 
 #include <pybind11/numpy.h>
@@ -12,11 +13,7 @@
 namespace dynreg::python {
 namespace {
 
-std::string text(const GiNaC::ex& e) {
-  std::ostringstream os;
-  os << e;
-  return os.str();
-}
+using exact::text;
 
 // An exact entry of P: a fractions.Fraction when rational (every robot with rational geometry),
 // else the exact expression as text ("1/2*sqrt(3)").
@@ -80,7 +77,7 @@ py::dict robot_info(const std::string& robot_file, const gen::ChainSelection& ch
     for (int j = 0; j < m.N(); ++j) {
       const GiNaC::ex e = b.P(static_cast<unsigned>(i), static_cast<unsigned>(j));
       row.append(exact(e, fraction));
-      Pf(i, j) = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e)).to_double();
+      Pf(i, j) = exact::to_double(e);
     }
     P.append(row);
   }

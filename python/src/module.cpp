@@ -59,7 +59,7 @@ PYBIND11_MODULE(_dynreg, m) {
       if (p) std::rethrow_exception(p);
     } catch (const loader::RobotFileError& e) {
       PyErr_SetString(robot_file_error, e.what());
-    } catch (const gen::InputError& e) {
+    } catch (const InputError& e) {
       PyErr_SetString(robot_file_error, e.what());
     } catch (const loader::LoadError& e) {
       PyErr_SetString(load_error, e.what());

@@ -182,11 +182,11 @@ void def_stacked(py::class_<Robot>& c, const char* name, const char* of) {
 }  // namespace
 
 Robot load(const std::string& file, const loader::LoadOptions& opt) {
-  std::string text = gen::read_robot_file_text(file);  // gen::InputError: RobotFileError in Python
+  // The file is read and parsed once: the loader takes the bytes (its cache key) and the
+  // description (what it generates on a cache miss).
+  std::string text = gen::read_robot_file_text(file);  // InputError: RobotFileError in Python
   auto description = std::make_shared<const gen::RobotDescription>(gen::parse_robot_source(text, file, {opt.base, opt.tip}));
-  loader::LoadedRobot loaded = loader::load_robot(file, opt);
-  if (std::filesystem::path(loaded.library_path()).parent_path().filename() != loader::cache_key(text, opt.base, opt.tip))
-    throw loader::LoadError(file + " changed while it was being loaded; load it again");
+  loader::LoadedRobot loaded = loader::load_robot(file, text, *description, opt);
   return {std::move(loaded), file, std::filesystem::absolute(file).string(), std::move(text), std::move(description)};
 }
 

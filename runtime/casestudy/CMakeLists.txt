@@ -20,7 +20,7 @@ configure_file(default_config.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_config.
 add_library(dynreg_casestudy STATIC case_config.cpp case_study.cpp identified_start.cpp outputs.cpp
             ${CMAKE_CURRENT_BINARY_DIR}/robot_registry.cpp ${CMAKE_CURRENT_BINARY_DIR}/default_config.cpp)
 target_include_directories(dynreg_casestudy PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
-target_link_libraries(dynreg_casestudy PUBLIC dynreg_runtime PRIVATE yaml-cpp dynreg_identify ${_registry_libs})
+target_link_libraries(dynreg_casestudy PUBLIC dynreg_runtime PRIVATE dynreg_checked_yaml yaml-cpp dynreg_identify ${_registry_libs})
 target_compile_options(dynreg_casestudy PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 
 add_executable(dynreg-casestudy main.cpp)

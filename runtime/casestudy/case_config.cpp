@@ -1,5 +1,7 @@
 #include "case_config.hpp"
 
+#include "checked_yaml.hpp"
+
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
@@ -19,22 +21,29 @@ using control::Manipulator;
 using control::SegmentStart;
 namespace fs = std::filesystem;
 
-// Reads one YAML document; every error names file:line:column and the dotted key.
+// Reads one YAML document; every error names file:line:column and the dotted key. Positions and
+// the check of a mapping's keys are the checked-YAML core's (common/yaml), which the robot files'
+// reader uses too.
 class Reader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
+  explicit Reader(std::string file) : source_(std::move(file)) {}
 
   [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& why) const {
-    const YAML::Mark m = at.Mark();
-    if (m.line >= 0) throw ConfigError(fmt::format("{}:{}:{}: {}: {}", file_, m.line + 1, m.column + 1, key, why));
-    throw ConfigError(fmt::format("{}: {}: {}", file_, key, why));
+    throw ConfigError(fmt::format("{}: {}: {}", source_.at(at).str(), key, why));
   }
-  // The mapping `node` may hold only `allowed` keys.
+  // The mapping `node` may hold only `allowed` keys, each once.
   void keys(const YAML::Node& node, const std::set<std::string>& allowed, const std::string& where) const {
-    if (!node.IsMap()) fail(node, where.empty() ? "(top level)" : where, "expected a mapping");
-    for (const auto& kv : node) {
-      const std::string key = kv.first.as<std::string>();
-      if (!allowed.count(key)) fail(kv.first, where.empty() ? key : where + "." + key, "unknown key");
+    const std::string here = where.empty() ? "(top level)" : where;
+    if (!node.IsMap()) fail(node, here, "expected a mapping");
+    const yaml::Source::KeyProblem k = source_.key_problem(node, {}, std::vector<std::string>(allowed.begin(), allowed.end()));
+    const std::string key = where.empty() ? k.key : where + "." + k.key;
+    switch (k.kind) {
+      case yaml::Source::KeyProblem::none:
+      case yaml::Source::KeyProblem::missing: return;  // nothing is required
+      case yaml::Source::KeyProblem::not_a_name: fail(k.node, here, "keys must be plain names");
+      case yaml::Source::KeyProblem::unknown:
+        fail(k.node, key, "unknown key" + (k.nearest.empty() ? std::string() : " (did you mean '" + k.nearest + "'?)"));
+      case yaml::Source::KeyProblem::duplicate: fail(k.node, key, "duplicate key");
     }
   }
   double number(const YAML::Node& n, const std::string& key) const {
@@ -83,7 +92,7 @@ class Reader {
   Vector3d vec3(const YAML::Node& n, const std::string& key) const { return vector(n, 3, key); }
 
  private:
-  std::string file_;
+  yaml::Source source_;
 };
 
 void read_gains(const Reader& R, const YAML::Node& g, CaseStudyConfig& c, int p, YAML::Node& gamma_node) {

@@ -31,7 +31,7 @@ IdentifiedStart identify_unloaded(const control::Manipulator& arm, const CaseStu
   sim.seed = I.noise_seed;
   const double dt = 1 / ex.sample_rate;
   const auto desired = ident::sample_trajectory(design.trajectory, I.periods * design.trajectory.period(), dt);
-  const ident::ParameterRoles roles = ident::parameter_roles(r, standard_parameter_names(cfg.robot));
+  const ident::ParameterRoles roles = ident::parameter_roles(r);
   const ident::JointLog log = ident::simulate_tracking(r, roles, pi, desired, dt, sim);
 
   const ident::ProcessingSettings processing;

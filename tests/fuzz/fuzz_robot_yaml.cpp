@@ -11,7 +11,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  dynreg::fuzz::expect_only_labelled_refusals<dynreg::gen::InputError>("fuzz_robot_yaml", "fuzz.yaml", [&] {
+  dynreg::fuzz::expect_only_labelled_refusals<dynreg::InputError>("fuzz_robot_yaml", "fuzz.yaml", [&] {
     dynreg::fuzz::model_and_derive(dynreg::gen::parse_robot_text(text, "fuzz.yaml"), size, 4096);
   });
   return 0;

@@ -2,6 +2,7 @@
 // Shared by the generator tests: a shipped robot as (1) its generated C ABI and (2) the
 // independent numeric oracle's model built from the same robot file. Only the parse stage is
 // shared with the generator (to read the DH numbers); the dynamics come from separate code.
+#include "exact_text.hpp"
 #include "numeric_dynamics.hpp"
 #include "parse.hpp"
 #include "robot_model.hpp"
@@ -12,7 +13,7 @@
 
 namespace dynreg::test {
 
-inline double to_double(const GiNaC::ex& e) { return GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e)).to_double(); }
+using dynreg::exact::to_double;
 
 inline oracle::Robot oracle_robot(const std::string& yaml_path) {
   gen::RobotDescription d = gen::parse_robot_file(yaml_path);

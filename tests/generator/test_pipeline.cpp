@@ -14,6 +14,7 @@
 #include <sstream>
 
 using namespace dynreg::gen;
+using dynreg::InputError;
 
 namespace {
 

@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
       for (std::string s; std::getline(ss, s, ',');) v.push_back(std::atof(s.c_str()));
       st.simulation.torque_noise_sigma = Eigen::Map<Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
     }
-    const auto run = ident::run_benchmark(r, lr.standard_parameter_names(), lr.base_parameter_names(), limits, st);
+    const auto run = ident::run_benchmark(r, lr.base_parameter_names(), limits, st);
     Eigen::VectorXd theta(r.num_std), pi(r.num_base);
     r.nominal_standard_parameters(theta.data());
     r.base_parameters(theta.data(), pi.data());

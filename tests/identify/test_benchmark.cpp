@@ -53,9 +53,9 @@ struct Claims {
 // validation_factor: how far above the noise floor the validation RMS may be. The excess is the
 // parameters' own uncertainty projected on another trajectory; it shrinks with the log's length
 // (README's full-size run: within 1.25x).
-Claims check_benchmark(const RobotModel& r, const std::vector<std::string>& std_names, const std::vector<std::string>& base_names,
+Claims check_benchmark(const RobotModel& r, const std::vector<std::string>& base_names,
                        const std::string& robot_file, const ident::BenchmarkSettings& st, double validation_factor) {
-  const auto run = ident::run_benchmark(r, std_names, base_names, limits_of(robot_file), st);
+  const auto run = ident::run_benchmark(r, base_names, limits_of(robot_file), st);
   Eigen::VectorXd theta(r.num_std), pi(r.num_base);
   r.nominal_standard_parameters(theta.data());
   r.base_parameters(theta.data(), pi.data());
@@ -97,7 +97,7 @@ TEST_CASE("benchmark: Puma 560 with rotors and friction, simulated with stated n
   st.excitation.max_evaluations = 1000;
   st.periods = 6;                      // 30 s of log
   st.simulation.torque_noise_sigma = benchmark_noise(6);
-  const Claims c = check_benchmark(r, names(puma560_rotors_standard_parameter_names, r.num_std),
+  const Claims c = check_benchmark(r,
                                    names(puma560_rotors_base_parameter_names, r.num_base),
                                    // Joint 4 sits at 2.4-2.6x its floor at this size whatever the
                                    // log length (2.51x at 30 s, 2.58x at 40 s, measured
@@ -117,7 +117,7 @@ TEST_CASE("benchmark: SMART-3 simulated with stated noise is identified within a
   st.excitation.max_evaluations = 1000;
   st.periods = 2;
   st.simulation.torque_noise_sigma = benchmark_noise(3);
-  const Claims c = check_benchmark(r, names(smart3_standard_parameter_names, r.num_std), names(smart3_base_parameter_names, r.num_base),
+  const Claims c = check_benchmark(r, names(smart3_base_parameter_names, r.num_base),
                                    DYNREG_SOURCE_DIR "/examples/identify/smart3.yaml", st, 1.5);
   WARN("SMART-3 (CI size): worst error " << c.worst_sigma << " sigma; validation RMS / noise floor "
                                          << c.validation_over_floor.transpose());

@@ -277,6 +277,18 @@ TEST_CASE("configs/smart3.yaml is the built-in default; bad files are rejected w
   std::remove(bad.c_str());
 }
 
+TEST_CASE("configuration keys are checked by the same core as the robot files: near misses named, duplicates refused",
+          "[runtime][config]") {
+  using Catch::Matchers::Equals;
+  CHECK_THROWS_WITH(casestudy::load_config_text("gains: {lambda1: 200, lamda2: 0.1}\n", "c.yaml"),
+                    Equals("c.yaml:1:23: gains.lamda2: unknown key (did you mean 'lambda2'?)"));
+  CHECK_THROWS_WITH(casestudy::load_config_text("gains: {lambda1: 200, lambda1: 100}\n", "c.yaml"),
+                    Equals("c.yaml:1:23: gains.lambda1: duplicate key"));
+  CHECK_THROWS_WITH(casestudy::load_config_text("gains: {lambda1: 200, [1]: 100}\n", "c.yaml"),
+                    Equals("c.yaml:1:23: gains: keys must be plain names"));
+  CHECK_THROWS_WITH(casestudy::load_config_text("frobnicate: 1\n", "c.yaml"), Equals("c.yaml:1:1: frobnicate: unknown key"));
+}
+
 TEST_CASE("force set point: zero until a contact force is sensed, then kept", "[runtime][setpoint]") {
   ForceSetpoint sp(Vector3d(30, 0, 0), 0.0);
   CHECK(sp.update(0.0, Vector3d::Zero()).norm() == 0.0);

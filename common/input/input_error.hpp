@@ -1,11 +1,12 @@
 #pragma once
-// Bad input, for every reader: where it is (file:line:column) and what is wrong, the input text
-// quoted safely in the message, and the "did you mean" of a near miss.
+// Bad input, for every reader of a user's file (robot files, the case-study configuration): where
+// it is (file:line:column) and what is wrong, the input text quoted safely in the message, and the
+// "did you mean" of a near miss.
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-namespace dynreg::gen {
+namespace dynreg {
 
 struct SourcePos {
   std::string file;
@@ -27,4 +28,4 @@ std::string char_text(char ch);
 // Closest candidate by edit distance (for "did you mean"), or "" if none is close.
 std::string closest_name(const std::string& word, const std::vector<std::string>& candidates);
 
-}  // namespace dynreg::gen
+}  // namespace dynreg

@@ -5,7 +5,7 @@
 #include <cctype>
 #include <cstdio>
 
-namespace dynreg::gen {
+namespace dynreg {
 
 std::string SourcePos::str() const {
   std::string s = file;
@@ -86,4 +86,4 @@ std::string closest_name(const std::string& word, const std::vector<std::string>
   return best;
 }
 
-}  // namespace dynreg::gen
+}  // namespace dynreg
