@@ -7,7 +7,7 @@
 # (Ir(K) - Ir(0)) / K is reported: set-up cancels out; the libm sin/cos that a variant calls and
 # the driver loop's few instructions stay in.
 #
-# usage: bench/callgrind.sh [-b BUILD_DIR] [-o OUT_DIR] [-k K] [-f "FLAGS"]
+# usage: bench/callgrind.sh [-b BUILD_DIR] [-o OUT_DIR] [-k K] [-f "FLAGS"] [-g GENERATED_DIR]
 #   BUILD_DIR  a configured and built dynreg tree (needs generator/dynreg, bench/dynreg_bench);
 #              default: ./build
 #   OUT_DIR    where the drivers, the callgrind files and callgrind.md go; default BUILD_DIR/callgrind
@@ -15,6 +15,8 @@
 #   FLAGS      compiler flags of the drivers and the code under test; default
 #              "-O2 -march=native -mno-avx512f" (this machine's instruction set without AVX-512);
 #              "-O2 -mno-avx512f" gives the x86-64 baseline (SSE2) code
+#   GENERATED_DIR  the generated code measured (default: the repository's generated/), e.g. an
+#              older commit's: git worktree add /tmp/before REV; -g /tmp/before/generated
 # Prints a Markdown table (also written to OUT_DIR/callgrind.md).
 set -euo pipefail
 repo="$(cd "$(dirname "$0")/.." && pwd)"
@@ -22,13 +24,15 @@ build="$repo/build"
 out=""
 K=1000
 user_flags="-O2 -march=native -mno-avx512f"
-while getopts "b:o:k:f:h" opt; do
+gen="$repo/generated"
+while getopts "b:o:k:f:g:h" opt; do
   case "$opt" in
     b) build="$(cd "$OPTARG" && pwd)" ;;
     o) out="$OPTARG" ;;
     k) K="$OPTARG" ;;
     f) user_flags="$OPTARG" ;;
-    *) sed -n '2,19p' "$0"; exit 2 ;;
+    g) gen="$(cd "$OPTARG" && pwd)" ;;
+    *) sed -n '2,21p' "$0"; exit 2 ;;
   esac
 done
 [ -n "$out" ] || out="$build/callgrind"
@@ -46,7 +50,7 @@ read -r -a FLAGS <<< "$user_flags"
 FLAGS+=(-std=c++17 -DNDEBUG)
 work="$out/work"
 mkdir -p "$work/obj" "$work/bin" "$work/naive"
-INC=(-I"$repo/generated" -I"$repo/runtime" -I"$repo/common/abi" -I"$repo/bench" -I"$work/naive" -I/usr/include/eigen3)
+INC=(-I"$gen" -I"$repo/runtime" -I"$repo/common/abi" -I"$repo/bench" -I"$work/naive" -I/usr/include/eigen3)
 
 # Inputs from the robot files: naive code and the numeric geometry.
 for r in smart3 puma560; do
@@ -65,7 +69,7 @@ compile() {
   "$CXX" "${FLAGS[@]}" "${extra[@]}" "${INC[@]}" -c "$1" -o "$2"
 }
 objects=(smart3.o puma560.o smart3_naive.o puma560_naive.o smart3_naive_calls.o puma560_naive_calls.o smart3_paper.o)
-sources=("$repo/generated/smart3/smart3.cpp:smart3.o" "$repo/generated/puma560/puma560.cpp:puma560.o"
+sources=("$gen/smart3/smart3.cpp:smart3.o" "$gen/puma560/puma560.cpp:puma560.o"
          "$work/naive/smart3_naive/smart3_naive.cpp:smart3_naive.o" "$work/naive/puma560_naive/puma560_naive.cpp:puma560_naive.o"
          "$work/naive/smart3_naive_calls/smart3_naive_calls.cpp:smart3_naive_calls.o"
          "$work/naive/puma560_naive_calls/puma560_naive_calls.cpp:puma560_naive_calls.o"
@@ -145,7 +149,7 @@ pu="${per_call[puma560_id/generated]}"
 pu_numeric="${per_call[puma560_id/numeric_rnea_std]}"
 goal=$(awk -v x="$pu" 'BEGIN { printf "puma560_regressor_id: %d instructions/call = %.2f x SymPyBotics (about 2 500; goal <= 0.70) and 1/%.1f of Pinocchio'"'"'s numeric regressor (about 20 700; goal >= 10)", x, x / 2500, 20700 / x }')
 goal2=$(awk -v x="$pu" -v y="$pu_numeric" 'BEGIN { printf "against the numeric RNEA regressor of bench/ measured here (%d instructions/call): 1/%.1f", y, y / x }')
-ops=$(grep -E '^// ops puma560_regressor_id ' "$repo/generated/puma560/puma560.h" | sed 's|^// ops ||')
+ops=$(grep -E '^// ops puma560_regressor_id ' "$gen/puma560/puma560.h" | sed 's|^// ops ||')
 
 {
   echo "Instructions per call (valgrind --tool=callgrind, (Ir(K) - Ir(0)) / K, K = $K; drivers and generated code built with ${FLAGS[*]}, $("$CXX" --version | head -1)):"
