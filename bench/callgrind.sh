@@ -121,7 +121,7 @@ for v in "${variants[@]}"; do
   # compiled without -march like the library.
   dflags=("${FLAGS[@]}")
   if [[ "$v" == smart3_task/numeric ]]; then
-    libs+=("$build/runtime/control/libdynreg_runtime.a" -lfmt)
+    libs+=("$build/runtime/control/libdynreg_runtime.a" "$build/common/libdynreg_eigen_decompositions.a" -lfmt)
     dflags=()
     for f in "${FLAGS[@]}"; do [[ "$f" == -march=* ]] || dflags+=("$f"); done
   fi
