@@ -409,7 +409,25 @@ class UrdfReader {
     return candidates[0];
   }
 
+  // The description of the chain `sel` picks (base and tip links, defaults: the root, the one
+  // chain below it): its joints, then each body with what is rigidly attached to it.
   void build(const ChainSelection& sel) {
+    const Chain c = select_chain(sel);
+    lump_bodies(c);
+    rd_.chain_base = links_[c.base].name;
+    rd_.chain_tip = links_[c.tip].name;
+  }
+
+  const XMLElement* robot() const { return robot_; }
+
+ private:
+  struct Chain {
+    int base = 0, tip = 0;
+    std::map<int, int> dof_of;  // joint index -> 1-based degree of freedom
+  };
+
+  // The links and movable joints from base to tip, every joint of it one dynreg can model.
+  Chain select_chain(const ChainSelection& sel) const {
     int root = 0;
     while (links_[root].parent_joint >= 0) root = joints_[links_[root].parent_joint].parent;
     const int base = sel.base.empty() ? root : find_link(sel.base, "--base");
@@ -421,7 +439,8 @@ class UrdfReader {
     std::vector<int> chain;
     for (int l = tip; l != base; l = joints_[links_[l].parent_joint].parent) chain.push_back(links_[l].parent_joint);
     std::reverse(chain.begin(), chain.end());
-    std::map<int, int> dof_of;  // joint index -> 1-based degree of freedom
+    Chain c{base, tip, {}};
+    std::map<int, int>& dof_of = c.dof_of;
     for (int j : chain) {
       const UrdfJoint& J = joints_[j];
       const std::string where = "joint '" + J.name + "'";
@@ -443,11 +462,20 @@ class UrdfReader {
     if (n > max_joints)
       throw InputError(at(links_[tip].element), "the chain from '" + links_[base].name + "' to '" + links_[tip].name + "' has " +
                                                     std::to_string(n) + " movable joints; dynreg supports at most " + std::to_string(max_joints));
+    return c;
+  }
+
+  // Every link below the base lumped onto the chain's body it is rigidly attached to (0 = the
+  // base): the joints' frames and axes, the bodies' inertia, the warnings for what is locked or
+  // ignored, the names made C identifiers.
+  void lump_bodies(const Chain& chain) {
+    const int base = chain.base;
+    const std::map<int, int>& dof_of = chain.dof_of;
+    const int n = static_cast<int>(dof_of.size());
     // Every link below the base: its body (0 = the base) and its frame in the body's frame.
     std::vector<int> body(links_.size(), -1);
     std::vector<Frame> in_body(links_.size(), identity_frame());
     std::vector<MassMoments> bodies(n + 1);
-    std::vector<bool> has_data(n + 1, false);
     std::vector<std::vector<std::string>> merged(n + 1);
     std::vector<std::string> locked, on_base;
     rd_.joints.resize(n);
@@ -458,16 +486,15 @@ class UrdfReader {
         const M3 Ic{in.inertia[0], in.inertia[3], in.inertia[4], in.inertia[3], in.inertia[1],
                     in.inertia[5], in.inertia[4], in.inertia[5], in.inertia[2]};
         bodies[body[l]] = bodies[body[l]] + body_in_parent(in.mass, {0, 0, 0}, Ic, compose(in_body[l], in.origin));
-        has_data[body[l]] = true;
       }
       for (int j : L.child_joints) {
         const UrdfJoint& J = joints_[j];
-        const int c = J.child;
+        const int ch = J.child;
         auto dof = dof_of.find(j);
         if (dof != dof_of.end()) {
           const int k = dof->second;
-          body[c] = k;
-          in_body[c] = identity_frame();
+          body[ch] = k;
+          in_body[ch] = identity_frame();
           JointDesc& jd = rd_.joints[k - 1];
           jd.origin = compose(in_body[l], J.origin);
           if (is_identity(in_body[l].R)) jd.origin_rpy = J.rpy;
@@ -477,18 +504,33 @@ class UrdfReader {
           jd.limits = J.limits;
           jd.pos = at(J.element);
           jd.source = "URDF joint '" + J.name + "' (line " + std::to_string(J.element->GetLineNum()) + "), moving link '" +
-                      links_[c].name + "'";
+                      links_[ch].name + "'";
         } else {
-          body[c] = body[l];
-          in_body[c] = compose(in_body[l], J.origin);
-          if (body[c] > 0) merged[body[c]].push_back(links_[c].name);
+          body[ch] = body[l];
+          in_body[ch] = compose(in_body[l], J.origin);
+          if (body[ch] > 0) merged[body[ch]].push_back(links_[ch].name);
           if (J.movable()) (body[l] > 0 ? locked : on_base).push_back(J.name);
         }
-        visit(c);
+        visit(ch);
       }
     };
     body[base] = 0;
     visit(base);
+    describe_bodies(chain, bodies, merged);
+    warn_off_chain(chain, locked, on_base);
+    // Names as C identifiers, unique.
+    std::set<std::string> used;
+    for (auto& jd : rd_.joints) {
+      std::string id = identifier(jd.name);
+      while (!used.insert(id).second) id += "_";
+      jd.name = id;
+    }
+  }
+
+  // Each body's mass, centre of mass and inertia about it (a link without <inertial> is
+  // massless, as in URDF), and which links were merged into it.
+  void describe_bodies(const Chain& chain, const std::vector<MassMoments>& bodies, const std::vector<std::vector<std::string>>& merged) {
+    const int n = static_cast<int>(chain.dof_of.size());
     for (int k = 1; k <= n; ++k) {
       InertialData d;
       V3 c;
@@ -504,6 +546,11 @@ class UrdfReader {
         rd_.joints[k - 1].source += "; merged: " + list;
       }
     }
+  }
+
+  // What is off the chain: movable joints locked (their links merged) or ignored (on the base).
+  void warn_off_chain(const Chain& chain, const std::vector<std::string>& locked, const std::vector<std::string>& on_base) {
+    const int base = chain.base, tip = chain.tip;
     if (!locked.empty()) {
       std::string list;
       for (const auto& j : locked) list += (list.empty() ? "'" : ", '") + j + "'";
@@ -516,20 +563,8 @@ class UrdfReader {
       rd_.warnings.push_back(file_ + ": warning: movable joints off the chain on the base link '" + links_[base].name +
                              "' are ignored (what they carry does not move with the chain): " + list);
     }
-    // Names as C identifiers, unique.
-    std::set<std::string> used;
-    for (auto& jd : rd_.joints) {
-      std::string id = identifier(jd.name);
-      while (!used.insert(id).second) id += "_";
-      jd.name = id;
-    }
-    rd_.chain_base = links_[base].name;
-    rd_.chain_tip = links_[tip].name;
   }
 
-  const XMLElement* robot() const { return robot_; }
-
- private:
   std::string file_;
   RobotDescription& rd_;
   tinyxml2::XMLDocument doc_;
