@@ -1,5 +1,6 @@
 // Physical consistency of inertial data (physical_checks.hpp).
 #include "physical_checks.hpp"
+#include "exact_text.hpp"
 
 namespace dynreg::gen {
 
@@ -31,7 +32,7 @@ bool inertia_psd(const std::vector<GiNaC::ex>& I) {
 }
 
 bool inertia_triangle_inequality(const std::vector<GiNaC::ex>& I) {
-  auto d = [&](int k) { return GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(I[k])).to_double(); };
+  auto d = [&](int k) { return exact::to_double(I[k]); };
   const double xx = d(0), yy = d(1), zz = d(2);
   return xx + yy >= zz && yy + zz >= xx && xx + zz >= yy;
 }

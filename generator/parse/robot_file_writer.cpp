@@ -1,5 +1,6 @@
 // The robot-file format written back (see robot_file_writer.hpp).
 #include "robot_file_writer.hpp"
+#include "exact_text.hpp"
 
 #include <fmt/format.h>
 
@@ -23,7 +24,7 @@ bool same(const M3& A, const M3& B) {
   return true;
 }
 
-double value(const ex& e) { return GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e)).to_double(); }
+double value(const ex& e) { return exact::to_double(e); }
 
 // rpy of a rotation composed of several URDF origins: read off numerically, then snapped; exact
 // when the rotation is one rpy of the snapped angles (all multiples of pi/2, as in most URDFs).
