@@ -249,124 +249,148 @@ class BodyPrinter {
   // In a helper, after print(): the member of each node it stores, in the order it stores them.
   const std::vector<std::pair<int, std::string>>& members() const { return members_; }
 
+  // Each output is stored as soon as its value is computed, so that no value stays live to the
+  // end of the function (fewer registers spilled); the zeros first, in one place. A function with
+  // a status check stores after it, at the end. The --naive baseline stores at the end: a store
+  // may alias q (double*), and GCC merges the repeated std::sin(q[j]) of the expanded expressions
+  // only when no store comes between them.
   std::string print() {
-    std::string code;
-    const auto& nodes = o_.dag.nodes();
-    const Program& p = p_;
-    // Each output is stored as soon as its value is computed, so that no value stays live to the
-    // end of the function (fewer registers spilled); the zeros first, in one place. A function
-    // with a status check stores after it, at the end. The --naive baseline stores at the end: a
-    // store may alias q (double*), and GCC merges the repeated std::sin(q[j]) of the expanded
-    // expressions only when no store comes between them.
-    const bool at_end = print_ == Print::naive || guard_;  // a status check comes before any store
-    // A program whose outputs have blocks (a regressor: one per link) has its outputs' DAG built
-    // block by block (optimize_program), so in node order each block's quantities follow its
-    // title; an output that is a copy of an input or of a part's member opens its block.
-    std::vector<int> node_block(nodes.size(), -1), blocks;
-    std::vector<std::vector<size_t>> copies(p.blocks.size());
-    for (size_t k = 0; k < p.outputs.size() && holder_.empty() && print_ != Print::naive; ++k)
-      if (p.outputs[k].block >= 0) blocks.push_back(p.outputs[k].block);
-    std::sort(blocks.begin(), blocks.end());
-    blocks.erase(std::unique(blocks.begin(), blocks.end()), blocks.end());
-    for (int b : blocks)
-      for (size_t k = 0; k < p.outputs.size(); ++k) {
-        if (p.outputs[k].block != b) continue;
-        std::vector<int> todo{o_.outputs[k]};
-        while (!todo.empty()) {
-          const int id = todo.back();
-          todo.pop_back();
-          if (id < 0 || node_block[id] >= 0 || nodes[id].kind == Dag::Var || nodes[id].kind == Dag::Const || imported(id)) continue;
-          node_block[id] = b;
-          todo.push_back(nodes[id].a);
-          todo.push_back(nodes[id].b);
-        }
-      }
-    int tmp = 0, block = -1;
-    // A part's subexpression that is not one of its members is computed here, where first needed.
-    auto own = [&](int id) { return id >= static_cast<int>(o_.node_part.size()) || o_.node_part[id] < 0; };
-    std::function<void(int)> need = [&](int id) {
-      if (id < 0 || !name_[id].empty() || nodes[id].kind == Dag::Var || nodes[id].kind == Dag::Const || imported(id)) return;
-      need(nodes[id].a);
-      need(nodes[id].b);
-      if (own(id) || uses_[id] < 2) return;
-      const std::string t = text(id, 0, false);
-      name_[id] = fmt::format("t{}", tmp++);
-      code += fmt::format("  const double {} = {};\n", name_[id], t);
-    };
-    size_t opened = 0;
-    auto open_blocks_to = [&](int b) {
-      for (; opened < blocks.size() && blocks[opened] <= b; ++opened) {
-        if (!p.blocks[blocks[opened]].empty()) code += fmt::format("  // {}\n", p.blocks[blocks[opened]]);
-        for (size_t k : copies[blocks[opened]]) {
-          need(o_.outputs[k]);
-          code += store(k);
-        }
-      }
-    };
-    std::vector<std::vector<size_t>> stored_at(nodes.size());
-    if (!guard_) code += zero_lines();
-    for (size_t k = 0; k < p.outputs.size() && !at_end; ++k) {
-      const int out = o_.outputs[k];
-      if (out < 0) continue;
-      const bool computed = nodes[out].kind != Dag::Var && nodes[out].kind != Dag::Const && !imported(out);
-      // Stored under its block: a copy, or a part's subexpression (computed there, by need()).
-      if (!blocks.empty() && p.outputs[k].block >= 0 && (!computed || !own(out))) copies[p.outputs[k].block].push_back(k);
-      else if (computed) stored_at[out].push_back(k);
-      else code += store(k);
-    }
-    for (size_t id = 0; id < nodes.size(); ++id) {
-      const auto& nd = nodes[id];
-      if (!alive_[id] || nd.kind == Dag::Var || nd.kind == Dag::Const || imported(static_cast<int>(id))) continue;
-      const bool step = step_of_[id] >= 0;
-      if (!step && uses_[id] < 2) continue;
-      if (!own(static_cast<int>(id)) && stored_at[id].empty()) continue;  // need() prints it where first needed
-      if (static_cast<int>(id) > guard_node_) code += guard_lines();
-      const int s = o_.node_step[id];
-      if (s >= 0 && p.steps[s].block != block) {
-        block = p.steps[s].block;
-        if (!p.blocks[block].empty()) code += fmt::format("  // {}\n", p.blocks[block]);
-      }
-      if (s < 0 && own(static_cast<int>(id)) && node_block[id] >= 0 && !at_end) open_blocks_to(node_block[id]);
-      if (name_[id].empty()) {  // not printed by need() already
-        need(nd.a);
-        need(nd.b);
-        std::string t = text(static_cast<int>(id), 0, false);
-        if (holder_.empty() && !step && uses_[id] == 2 && stored_at[id].size() == 1) {  // one output's value alone
-          code += store(stored_at[id][0], t);
-          continue;
-        }
-        const std::string local = step ? p.steps[step_of_[id]].name : fmt::format("t{}", tmp++);
-        if (!holder_.empty() && step) {
-          members_.emplace_back(static_cast<int>(id), local);
-          name_[id] = holder_ + "." + local;
-          code += fmt::format("  {} = {};\n", name_[id], t);
-          continue;
-        }
-        name_[id] = local;
-        code += fmt::format("  const double {} = {};\n", name_[id], t);
-      }
-      for (size_t k : stored_at[id]) {  // an entry of a later block is stored under its title
-        if (opened > 0 && p.outputs[k].block > blocks[opened - 1]) copies[p.outputs[k].block].push_back(k);
-        else code += store(k);
-      }
-    }
+    at_end_ = print_ == Print::naive || guard_;
+    find_output_blocks();
+    std::string code = guard_ ? "" : zero_lines();
+    code += sort_stores();
+    for (size_t id = 0; id < o_.dag.nodes().size(); ++id) code += node_lines(static_cast<int>(id));
     code += guard_lines();
-    if (!at_end && !blocks.empty()) open_blocks_to(blocks.back());
-    // At the end, a program with output blocks stores block by block, under the titles.
-    for (int b = -1; at_end && b < static_cast<int>(p.blocks.size()); ++b) {
-      std::vector<size_t> here;
-      for (size_t k = 0; k < p.outputs.size(); ++k)
-        if (o_.outputs[k] >= 0 && (blocks.empty() ? b == -1 : p.outputs[k].block == b)) here.push_back(k);
-      if (b >= 0 && !here.empty() && !p.blocks[b].empty()) code += fmt::format("  // {}\n", p.blocks[b]);
-      for (size_t k : here) {
-        need(o_.outputs[k]);
-        code += store(k);
-      }
-    }
+    code += at_end_ ? stores_at_end() : open_blocks_to(blocks_.empty() ? -1 : blocks_.back());
     return guard_ ? code + "  return 0;\n" : code;
   }
 
  private:
+  // A program whose outputs have blocks (a regressor: one per link) has its outputs' DAG built
+  // block by block (optimize_program), so in node order each block's quantities follow its
+  // title: blocks_ are the blocks in order, node_block_ the first block that needs each node.
+  void find_output_blocks() {
+    const auto& nodes = o_.dag.nodes();
+    node_block_.assign(nodes.size(), -1);
+    for (size_t k = 0; k < p_.outputs.size() && holder_.empty() && print_ != Print::naive; ++k)
+      if (p_.outputs[k].block >= 0) blocks_.push_back(p_.outputs[k].block);
+    std::sort(blocks_.begin(), blocks_.end());
+    blocks_.erase(std::unique(blocks_.begin(), blocks_.end()), blocks_.end());
+    for (int b : blocks_)
+      for (size_t k = 0; k < p_.outputs.size(); ++k) {
+        if (p_.outputs[k].block != b) continue;
+        std::vector<int> todo{o_.outputs[k]};
+        while (!todo.empty()) {
+          const int id = todo.back();
+          todo.pop_back();
+          if (id < 0 || node_block_[id] >= 0 || nodes[id].kind == Dag::Var || nodes[id].kind == Dag::Const || imported(id)) continue;
+          node_block_[id] = b;
+          todo.push_back(nodes[id].a);
+          todo.push_back(nodes[id].b);
+        }
+      }
+    copies_.assign(p_.blocks.size(), {});
+  }
+
+  // Where each output is stored: with its node (stored_at_), under its block's title (copies_: a
+  // copy of an input or member, or a part's subexpression computed there by need()), or right
+  // away (the text returned). Nothing when every store comes at the end.
+  std::string sort_stores() {
+    const auto& nodes = o_.dag.nodes();
+    stored_at_.assign(nodes.size(), {});
+    std::string code;
+    for (size_t k = 0; k < p_.outputs.size() && !at_end_; ++k) {
+      const int out = o_.outputs[k];
+      if (out < 0) continue;
+      const bool computed = nodes[out].kind != Dag::Var && nodes[out].kind != Dag::Const && !imported(out);
+      if (!blocks_.empty() && p_.outputs[k].block >= 0 && (!computed || !own(out))) copies_[p_.outputs[k].block].push_back(k);
+      else if (computed) stored_at_[out].push_back(k);
+      else code += store(k);
+    }
+    return code;
+  }
+
+  // The line of node `id` if it is named (a step, a shared subexpression t<k>, an output's value),
+  // after the block titles it opens, and the stores of its outputs.
+  std::string node_lines(int id) {
+    const Dag::Node& nd = o_.dag.nodes()[id];
+    if (!alive_[id] || nd.kind == Dag::Var || nd.kind == Dag::Const || imported(id)) return "";
+    const bool step = step_of_[id] >= 0;
+    if (!step && uses_[id] < 2) return "";
+    if (!own(id) && stored_at_[id].empty()) return "";  // need() prints it where first needed
+    std::string code;
+    if (id > guard_node_) code += guard_lines();
+    const int s = o_.node_step[id];
+    if (s >= 0 && p_.steps[s].block != step_block_) {
+      step_block_ = p_.steps[s].block;
+      if (!p_.blocks[step_block_].empty()) code += fmt::format("  // {}\n", p_.blocks[step_block_]);
+    }
+    if (s < 0 && own(id) && node_block_[id] >= 0 && !at_end_) code += open_blocks_to(node_block_[id]);
+    if (name_[id].empty()) {  // not printed by need() already
+      code += need(nd.a);
+      code += need(nd.b);
+      const std::string t = text(id, 0, false);
+      if (holder_.empty() && !step && uses_[id] == 2 && stored_at_[id].size() == 1)  // one output's value alone
+        return code + store(stored_at_[id][0], t);
+      const std::string local = step ? p_.steps[step_of_[id]].name : fmt::format("t{}", tmp_++);
+      if (!holder_.empty() && step) {
+        members_.emplace_back(id, local);
+        name_[id] = holder_ + "." + local;
+        return code + fmt::format("  {} = {};\n", name_[id], t);
+      }
+      name_[id] = local;
+      code += fmt::format("  const double {} = {};\n", name_[id], t);
+    }
+    for (size_t k : stored_at_[id]) {  // an entry of a later block is stored under its title
+      if (opened_ > 0 && p_.outputs[k].block > blocks_[opened_ - 1]) copies_[p_.outputs[k].block].push_back(k);
+      else code += store(k);
+    }
+    return code;
+  }
+
+  // A part's subexpression that is not one of its members is computed here, where first needed:
+  // the lines of those `id` needs that are not printed yet.
+  bool own(int id) const { return id >= static_cast<int>(o_.node_part.size()) || o_.node_part[id] < 0; }
+  std::string need(int id) {
+    const auto& nodes = o_.dag.nodes();
+    if (id < 0 || !name_[id].empty() || nodes[id].kind == Dag::Var || nodes[id].kind == Dag::Const || imported(id)) return "";
+    std::string code = need(nodes[id].a);
+    code += need(nodes[id].b);
+    if (own(id) || uses_[id] < 2) return code;
+    const std::string t = text(id, 0, false);
+    name_[id] = fmt::format("t{}", tmp_++);
+    return code + fmt::format("  const double {} = {};\n", name_[id], t);
+  }
+
+  // The titles of the output blocks up to `b` not opened yet, each with its deferred stores.
+  std::string open_blocks_to(int b) {
+    std::string code;
+    for (; opened_ < blocks_.size() && blocks_[opened_] <= b; ++opened_) {
+      if (!p_.blocks[blocks_[opened_]].empty()) code += fmt::format("  // {}\n", p_.blocks[blocks_[opened_]]);
+      for (size_t k : copies_[blocks_[opened_]]) {
+        code += need(o_.outputs[k]);  // before the store, which reads the names need() gives
+        code += store(k);
+      }
+    }
+    return code;
+  }
+
+  // Every store at the end (after the status check), block by block under the titles.
+  std::string stores_at_end() {
+    std::string code;
+    for (int b = -1; b < static_cast<int>(p_.blocks.size()); ++b) {
+      std::vector<size_t> here;
+      for (size_t k = 0; k < p_.outputs.size(); ++k)
+        if (o_.outputs[k] >= 0 && (blocks_.empty() ? b == -1 : p_.outputs[k].block == b)) here.push_back(k);
+      if (b >= 0 && !here.empty() && !p_.blocks[b].empty()) code += fmt::format("  // {}\n", p_.blocks[b]);
+      for (size_t k : here) {
+        code += need(o_.outputs[k]);
+        code += store(k);
+      }
+    }
+    return code;
+  }
+
   // The outputs that are exactly zero at every state, in one place: a run of consecutive entries
   // of an array is filled at once.
   std::string zero_lines() const {
@@ -489,6 +513,13 @@ class BodyPrinter {
   int guard_node_ = -1;  // the node the guard checks (-1: no guard), standing for the step negated or not
   bool guard_negated_ = false;
   bool guard_done_ = false;
+  // print()'s state: every store at the end; the output blocks; where each output is stored; the
+  // next t<k>, the step block and the output blocks printed so far.
+  bool at_end_ = false;
+  std::vector<int> blocks_, node_block_;
+  std::vector<std::vector<size_t>> copies_, stored_at_;
+  int tmp_ = 0, step_block_ = -1;
+  size_t opened_ = 0;
   std::vector<char> alive_;
   std::vector<std::string> name_;
 };
