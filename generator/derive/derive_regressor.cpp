@@ -6,8 +6,6 @@
 
 #include <fmt/format.h>
 
-#include <map>
-
 namespace dynreg::gen {
 
 using GiNaC::ex;
@@ -106,21 +104,9 @@ std::vector<std::vector<ex>> regressor_columns(const Model& m, ProgramBuilder& P
 }
 
 std::vector<int> column_blocks(const Model& m, ProgramBuilder& P) {
-  std::vector<int> block(m.N());
-  std::map<std::string, std::vector<int>> columns;  // subject -> its columns
-  std::vector<std::string> order;
-  for (int col = 0; col < m.N(); ++col) {
-    const std::string subject = m.column_subject(col);
-    if (columns[subject].empty()) order.push_back(subject);
-    columns[subject].push_back(col);
-  }
-  for (const std::string& subject : order) {
-    std::string names;
-    for (int col : columns[subject]) names += " " + m.theta_names[col];
-    const int b = P.block(subject + ":" + names);
-    for (int col : columns[subject]) block[col] = b;
-  }
-  return block;
+  std::vector<std::string> subjects;
+  for (int col = 0; col < m.N(); ++col) subjects.push_back(m.column_subject(col));
+  return P.blocks_by(subjects, m.theta_names);
 }
 
 namespace {

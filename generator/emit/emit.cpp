@@ -23,7 +23,6 @@ using GiNaC::matrix;
 
 namespace {
 
-
 std::string ops_text(const OpCount& c) { return fmt::format("mul={} add={} calls={}", c.mul, c.add, c.calls); }
 
 // The robot's constants, each printed once at the top of the .cpp under its own name: the robot
@@ -165,10 +164,9 @@ inline void sincos_angles(const double* x, double* s, double* c, int count) {
 )";
 
 // Prints one function body from its DAG: one line per named quantity of the program (and per
-// shared subexpression, t<k>), under the comment of its block, then the stores. The nodes a
-// function imported from a shared part are not printed: they are read from the part's struct.
-// A part's helper prints the same way, its steps and the subexpressions its readers share with
-// it into its struct ("sl.w3_x = ...", "sl.t4 = ...").
+// shared subexpression, t<k>), under the comment of its block, with the stores. The named steps
+// of a shared part are not printed: they are read from the part's struct. A part's helper prints
+// the same way, its steps into its struct ("sl.w3_x = ...") and its subexpressions as locals.
 class BodyPrinter {
  public:
   // `guard`: a function's status check (AbiGuard), printed before any store; `fname` names the
@@ -289,7 +287,6 @@ class BodyPrinter {
           todo.push_back(nodes[id].b);
         }
       }
-    copies_.assign(p_.blocks.size(), {});
   }
 
   // Where each output is stored: with its node (stored_at_), under its block's title (copies_: a
@@ -298,6 +295,7 @@ class BodyPrinter {
   std::string sort_stores() {
     const auto& nodes = o_.dag.nodes();
     stored_at_.assign(nodes.size(), {});
+    copies_.assign(p_.blocks.size(), {});
     std::string code;
     for (size_t k = 0; k < p_.outputs.size() && !at_end_; ++k) {
       const int out = o_.outputs[k];
@@ -377,16 +375,20 @@ class BodyPrinter {
 
   // Every store at the end (after the status check), block by block under the titles.
   std::string stores_at_end() {
+    auto block_of = [&](size_t k) { return blocks_.empty() ? -1 : p_.outputs[k].block; };
+    std::vector<size_t> order;
+    for (size_t k = 0; k < p_.outputs.size(); ++k)
+      if (o_.outputs[k] >= 0) order.push_back(k);
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return block_of(a) < block_of(b); });
     std::string code;
-    for (int b = -1; b < static_cast<int>(p_.blocks.size()); ++b) {
-      std::vector<size_t> here;
-      for (size_t k = 0; k < p_.outputs.size(); ++k)
-        if (o_.outputs[k] >= 0 && (blocks_.empty() ? b == -1 : p_.outputs[k].block == b)) here.push_back(k);
-      if (b >= 0 && !here.empty() && !p_.blocks[b].empty()) code += fmt::format("  // {}\n", p_.blocks[b]);
-      for (size_t k : here) {
-        code += need(o_.outputs[k]);
-        code += store(k);
+    int block = -1;
+    for (size_t k : order) {
+      if (block_of(k) != block) {  // a new output block (block -1, untitled, comes first)
+        block = block_of(k);
+        if (!p_.blocks[block].empty()) code += fmt::format("  // {}\n", p_.blocks[block]);
       }
+      code += need(o_.outputs[k]);
+      code += store(k);
     }
     return code;
   }
@@ -439,12 +441,11 @@ class BodyPrinter {
                        "  const double {2} = {3}1.0 / {0};\n", v, g.threshold, g.reciprocal, guard_negated_ ? "-" : "") + zero_lines();
   }
 
-  // Variables and constants are shared by the part and the function alike: they are not read
-  // from the struct.
   // Of a part's nodes, a function reads only the part's named steps from its struct; it computes
-  // the others itself (the compiler sees the inlined helper and shares them again).
+  // the others itself (the compiler sees the inlined helper and shares them again). Variables
+  // and constants are the part's and the function's alike: they are not read from the struct.
   bool imported(int id) const {
-    if (id >= static_cast<int>(o_.node_part.size()) || o_.node_part[id] < 0) return false;
+    if (own(id)) return false;
     const Dag::Kind k = o_.dag.nodes()[id].kind;
     return k != Dag::Var && k != Dag::Const && part_steps_ && (*part_steps_)[o_.node_part[id]].count(o_.part_node[id]);
   }

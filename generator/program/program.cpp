@@ -49,6 +49,19 @@ ex eval_node(const ex& e, const ExactValues& v) {
 
 }  // namespace
 
+std::vector<int> grouped_blocks(std::vector<std::string>& blocks, const std::vector<std::string>& subjects,
+                                const std::vector<std::string>& names) {
+  std::vector<int> block(subjects.size());
+  std::map<std::string, int> of_subject;
+  for (size_t k = 0; k < subjects.size(); ++k) {
+    const auto [it, added] = of_subject.emplace(subjects[k], static_cast<int>(blocks.size()));
+    if (added) blocks.push_back(subjects[k] + ":");
+    block[k] = it->second;
+    blocks[it->second] += " " + names[k];
+  }
+  return block;
+}
+
 int ProgramBuilder::block(const std::string& title) {
   p_.blocks.push_back(title);
   return static_cast<int>(p_.blocks.size()) - 1;

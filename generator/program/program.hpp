@@ -50,6 +50,12 @@ struct SharedPart {
   Program program;    // steps only
 };
 
+// Groups items into titled blocks, one per distinct subject in the order of first appearance,
+// titled "subject: name name ..." (a regressor's columns: "link 3: pi9 pi10 ..."), appended to
+// `blocks`; returns the block of each item.
+std::vector<int> grouped_blocks(std::vector<std::string>& blocks, const std::vector<std::string>& subjects,
+                                const std::vector<std::string>& names);
+
 // Builds a program step by step. `canon` puts every step into the model's canonical form
 // (expanded, sin^2 reduced), so identities inside a step (s^2 + c^2) vanish on the spot.
 class ProgramBuilder {
@@ -57,6 +63,10 @@ class ProgramBuilder {
   explicit ProgramBuilder(std::function<GiNaC::ex(const GiNaC::ex&)> canon) : canon_(std::move(canon)) {}
   // Starts a new block; the steps that follow belong to it. Returns its index (for output()).
   int block(const std::string& title);
+  // Output blocks by subject (grouped_blocks), for output().
+  std::vector<int> blocks_by(const std::vector<std::string>& subjects, const std::vector<std::string>& names) {
+    return grouped_blocks(p_.blocks, subjects, names);
+  }
   // Opens the program with a shared part's steps (before any step of its own).
   void include(const SharedPart& part);
   // Names a non-trivial quantity; numbers and (signed, scaled) symbols stay inline. The name

@@ -5,7 +5,6 @@
 
 #include <fmt/format.h>
 
-#include <map>
 #include <stdexcept>
 
 namespace dynreg::gen {
@@ -16,23 +15,19 @@ namespace {
 
 // Y = Y_std[:, lead] Minv: output (i, d) = sum_k Minv(k, d) * output (i, lead_k) of `std`, which
 // has `cols` outputs per row. The steps are kept; those of non-lead columns are dead code the
-// optimizer drops. The outputs are grouped as the standard columns are, by what their first
-// lead column belongs to ("link 3: pi9 pi10 ..."; derive_motion.hpp's column_blocks).
+// optimizer drops. The outputs are grouped as the standard columns are (grouped_blocks, as in
+// derive's column_blocks), by what their first lead column belongs to ("link 3: pi9 pi10 ...").
 Program recombined(const Model& m, const Program& std_prog, int rows, int cols, const BaseParameters& bp, const std::string& lhs) {
   Program r = std_prog;
   r.outputs.clear();
   const int p = bp.p();
-  std::vector<int> block(p);
-  std::map<std::string, int> by_subject;
+  std::vector<std::string> subjects;
   for (int d = 0; d < p; ++d) {
     size_t k = 0;
     while (k + 1 < bp.lead.size() && bp.Minv(k, d).is_zero()) ++k;
-    const std::string subject = m.column_subject(bp.lead[k]);
-    auto [it, added] = by_subject.emplace(subject, static_cast<int>(r.blocks.size()));
-    if (added) r.blocks.push_back(subject + ":");
-    block[d] = it->second;
-    r.blocks[it->second] += " " + bp.names[d];
+    subjects.push_back(m.column_subject(bp.lead[k]));
   }
+  const std::vector<int> block = grouped_blocks(r.blocks, subjects, bp.names);
   for (int i = 0; i < rows; ++i)
     for (int d = 0; d < p; ++d) {
       ex y = 0;
