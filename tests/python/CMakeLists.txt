@@ -1,5 +1,5 @@
-# The Python package (issue 14), tested with pytest through ctest. The robots are compiled once
-# per ctest run into one fresh cache shared by every test here (fixture "python-cache").
+# The Python package (issue 14), tested with pytest through ctest. Every test here shares one fresh
+# cache per ctest run (fixture "python-cache"), seeded with the shipped robots.
 if(NOT TARGET _dynreg)
   return()
 endif()
@@ -15,9 +15,26 @@ target_include_directories(dynreg-python-reference PRIVATE ${PROJECT_SOURCE_DIR}
                            ${PROJECT_SOURCE_DIR}/tests/robots)
 target_link_libraries(dynreg-python-reference PRIVATE dynreg_abi)
 
-# XDG_CACHE_HOME of the tests: the loader's default cache is then <xdg>/dynreg.
+# The shipped robots as the loader would build them, from the build's own compiled code: the
+# loader's shim (loader/robot_loader.cpp, shim_source; test_cache.py compares the two) linked with
+# libdynreg_<robot>. Seeded into the tests' cache, they spare every ctest run compiling the
+# generated code a second time (a minute of the two cores' time, chain12 alone 15 s).
+set(_python_seed ${CMAKE_CURRENT_BINARY_DIR}/seed)
+foreach(robot IN LISTS DYNREG_ROBOTS)
+  configure_file(loader_shim.cpp.in ${_python_seed}/${robot}/dynreg_loader_shim.cpp @ONLY)
+  add_library(dynreg_python_seed_${robot} MODULE ${_python_seed}/${robot}/dynreg_loader_shim.cpp)
+  target_include_directories(dynreg_python_seed_${robot} PRIVATE ${PROJECT_SOURCE_DIR}/generated/${robot})
+  target_link_libraries(dynreg_python_seed_${robot} PRIVATE dynreg_${robot})
+  set_target_properties(dynreg_python_seed_${robot} PROPERTIES PREFIX "" OUTPUT_NAME robot SUFFIX ".so"
+                        LIBRARY_OUTPUT_DIRECTORY ${_python_seed}/${robot})
+endforeach()
+
+# XDG_CACHE_HOME of the tests: the loader's default cache is then <xdg>/dynreg, fresh and seeded.
 set(_python_xdg ${CMAKE_CURRENT_BINARY_DIR}/xdg)
-add_test(NAME "python: fresh cache" COMMAND ${CMAKE_COMMAND} -E rm -rf ${_python_xdg})
+add_test(NAME "python: fresh cache"
+         COMMAND ${CMAKE_COMMAND} -DCACHE=${_python_xdg}/dynreg -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DSEED_DIR=${_python_seed} -DVERSION=${PROJECT_VERSION} "-DROBOTS=${DYNREG_ROBOTS}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/seed_cache.cmake)
 set_tests_properties("python: fresh cache" PROPERTIES FIXTURES_SETUP python-cache)
 
 set(_python_env

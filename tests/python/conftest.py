@@ -1,9 +1,9 @@
 """Shared set-up of the Python tests (run by ctest, see CMakeLists.txt, or by hand with
 PYTHONPATH=build/python python3 -m pytest tests/python).
 
-Every robot is compiled once per session into one cache: ctest points XDG_CACHE_HOME to a fresh
-folder of the build tree (fixture "python-cache"); run by hand, a temporary folder is used, never
-the user's own cache.
+ctest points XDG_CACHE_HOME to a fresh folder of the build tree, seeded with the shipped robots
+from the build's own compiled code (fixture "python-cache", see CMakeLists.txt); run by hand, a
+temporary folder is used (every robot compiled once per session), never the user's own cache.
 """
 import json
 import os

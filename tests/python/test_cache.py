@@ -52,6 +52,32 @@ def test_second_load_is_a_cache_hit_and_an_edited_file_recompiles(scratch):
     assert sorted(p.name for p in (cache / key).iterdir()) == ["robot.so", "src"]
 
 
+def test_the_seeded_entries_are_what_the_loader_builds(scratch):
+    """ctest seeds the tests' cache with the build's compiled shipped robots (CMakeLists.txt): each
+    entry must hold what a load that compiles leaves, the same files with the same bytes."""
+    seeded_cache = Path(dynreg.default_cache_dir())
+    for name in ["smart3"]:
+        robot = SOURCE_DIR / "robots" / f"{name}.yaml"
+        key = hashlib.sha256(robot.read_bytes()).hexdigest() + "-" + dynreg.__version__
+        if not (seeded_cache / key).is_dir():
+            pytest.skip("no seeded cache: run through ctest")
+        fresh = dynreg.load(robot, cache_dir=scratch / "cache")
+        assert fresh.compiled_now
+        fresh_src = Path(fresh.library_path).parent / "src"
+        seeded = sorted(p.name for p in (seeded_cache / key).iterdir())
+        assert seeded == sorted(p.name for p in Path(fresh.library_path).parent.iterdir()) == ["robot.so", "src"]
+        names = sorted(p.name for p in fresh_src.iterdir())
+        assert sorted(p.name for p in (seeded_cache / key / "src").iterdir()) == names
+        for f in names:
+            assert (seeded_cache / key / "src" / f).read_bytes() == (fresh_src / f).read_bytes(), f
+        theta = fresh.nominal_standard_parameters()
+        q = np.linspace(-0.7, 0.9, fresh.dof)
+        old = dynreg.load(robot)  # from the seeded cache
+        assert not old.compiled_now
+        np.testing.assert_allclose(old.gravity(q, old.base_parameters(theta)), fresh.gravity(q, fresh.base_parameters(theta)),
+                                   rtol=1e-13, atol=0)
+
+
 def test_the_default_cache_is_in_xdg_cache_home(scratch, monkeypatch):
     monkeypatch.setenv("XDG_CACHE_HOME", str(scratch / "xdg"))
     assert dynreg.default_cache_dir() == str(scratch / "xdg" / "dynreg")
