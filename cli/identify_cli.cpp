@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -36,9 +37,16 @@ struct Args {
   std::string robot;
   std::map<std::string, std::string> opt;
 
-  Args(const std::string& cmd, const std::vector<std::string>& a, const std::vector<std::string>& known) {
+  std::set<std::string> flags;  // options without a value that were given
+
+  Args(const std::string& cmd, const std::vector<std::string>& a, const std::vector<std::string>& known,
+       const std::vector<std::string>& known_flags = {}) {
     for (size_t i = 1; i < a.size(); ++i) {
       if (!a[i].empty() && a[i][0] == '-') {
+        if (std::find(known_flags.begin(), known_flags.end(), a[i]) != known_flags.end()) {
+          flags.insert(a[i]);
+          continue;
+        }
         if (std::find(known.begin(), known.end(), a[i]) == known.end())
           throw UsageError("unknown option '" + a[i] + "' for '" + cmd + "' (try --help)");
         if (i + 1 >= a.size()) throw UsageError("option '" + a[i] + "' needs a value");
@@ -53,6 +61,7 @@ struct Args {
     if (robot.empty()) throw UsageError("'" + cmd + "' needs a robot file (try --help)");
   }
   bool has(const std::string& k) const { return opt.count(k) > 0; }
+  bool flag(const std::string& k) const { return flags.count(k) > 0; }
   std::string get(const std::string& k) const { return opt.at(k); }
   double number(const std::string& k, double fallback) const {
     if (!has(k)) return fallback;
@@ -157,8 +166,33 @@ static int simulate(const std::vector<std::string>& a) {
   return 0;
 }
 
+// The options of a log as it comes (identify, and every command reading logs).
+identify_files::LogOptions log_options(const Args& args) {
+  identify_files::LogOptions o;
+  if (args.has("--columns")) o.columns = ident::parse_column_map(args.get("--columns"));
+  if (args.has("--rows")) {
+    try {
+      const auto [a, b] = ident::parse_line_range(args.get("--rows"), "--rows");
+      o.first_line = a, o.last_line = b;
+    } catch (const ident::DataError& e) {
+      throw UsageError(e.what());
+    }
+  }
+  o.skip_bad_rows = args.flag("--skip-bad-rows");
+  o.trim = !args.flag("--no-trim");
+  o.rate_hz = args.number("--rate", 0);
+  return o;
+}
+
+void print_preparation(const ident::PreparationReport& r) {
+  for (const auto& line : ident::describe(r)) std::printf("%s\n", line.c_str());
+}
+
 static int identify(const std::vector<std::string>& a) {
-  const Args args("identify", a, {"-o", "--data", "--validate", "--columns", "--cutoff", "--reversal-velocity", "--robot-out", "--plot"});
+  const Args args("identify", a,
+                  {"-o", "--data", "--validate", "--columns", "--cutoff", "--reversal-velocity", "--robot-out", "--plot", "--rows",
+                   "--rate", "--drive-gains"},
+                  {"--skip-bad-rows", "--no-trim"});
   const std::string data_file = args.required("--data", "identify");
   const auto optional = [&](const std::string& k) { return args.has(k) ? std::optional<std::string>(args.get(k)) : std::nullopt; };
   const identify_files::OutputPaths paths =
@@ -168,20 +202,36 @@ static int identify(const std::vector<std::string>& a) {
   ident::ProcessingSettings ps;
   ps.cutoff_hz = args.number("--cutoff", ps.cutoff_hz);
   ps.reversal_velocity = args.number("--reversal-velocity", ps.reversal_velocity);
-  const ident::ColumnMap columns = args.has("--columns") ? ident::parse_column_map(args.get("--columns")) : ident::ColumnMap{};
+  const identify_files::LogOptions lo = log_options(args);
   const std::string robot_text = gen::read_robot_file_text(args.robot);
   const gen::RobotDescription desc = gen::parse_robot_source(robot_text, args.robot);
   const loader::LoadedRobot lr = loader::load_robot(args.robot);
   print_loading(lr);
   const RobotModel& r = lr.model();
-  const auto gains = identify_files::current_gains(desc);
-  const ident::JointLog log = ident::read_joint_log(data_file, r.dof, columns, gains);
-  std::optional<ident::JointLog> val_log;
-  if (args.has("--validate")) val_log = ident::read_joint_log(args.get("--validate"), r.dof, columns, gains);
+  std::vector<double> gains = identify_files::current_gains(desc);
+  if (args.has("--drive-gains")) try {
+      gains = identify_files::parse_drive_gains(args.get("--drive-gains"), r.dof);
+    } catch (const ident::DataError& e) {
+      throw UsageError(e.what());
+    }
+  const ident::PreparedLog log = identify_files::read_log(data_file, r.dof, gains, lo, ps);
+  std::optional<ident::PreparedLog> val_log;
+  if (args.has("--validate")) val_log = identify_files::read_log(args.get("--validate"), r.dof, gains, lo, ps);
+  print_preparation(log.report);
+  if (val_log) print_preparation(val_log->report);
   const identify_files::Identification id = identify_files::identify(lr, log, val_log ? &*val_log : nullptr, ps);
   const ident::IdentificationResult& res = id.result;
   const ident::RegressionData& data = id.data;
   const bool val = id.validation.has_value();
+  const auto print_segments = [&](const ident::PreparationReport& rep, const ident::RegressionData& d) {
+    if (rep.segments.size() < 2) return;
+    for (size_t k = 0; k < rep.segments.size(); ++k)
+      std::printf("%s: segment %zu (lines %d-%d, %.3g s): %d equations%s\n", rep.file.c_str(), k + 1, rep.segments[k].lines.first,
+                  rep.segments[k].lines.last, rep.segments[k].duration, d.segment_equations[k],
+                  d.segment_equations[k] ? "" : " (shorter than the filters' edges at both ends)");
+  };
+  print_segments(id.data_log, data);
+  if (val) print_segments(*id.validation_log, *id.validation);
   for (const auto& w : res.warnings) std::fprintf(stderr, "%s: %s\n", data_file.c_str(), w.c_str());
   try {
     identify_files::write_outputs(paths, args.robot, robot_text, desc, lr, id, ps);

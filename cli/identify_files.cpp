@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <sstream>
 
 namespace fs = std::filesystem;
 
@@ -113,13 +114,54 @@ std::vector<double> current_gains(const gen::RobotDescription& d) {
   return g;
 }
 
-Identification identify(const loader::LoadedRobot& robot, const ident::JointLog& data, const ident::JointLog* validation,
+std::vector<double> parse_drive_gains(const std::string& text, int n, const std::string& what) {
+  std::vector<double> g;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    char* end = nullptr;
+    const double x = std::strtod(item.c_str(), &end);
+    if (item.empty() || *end || !std::isfinite(x) || !(x > 0))
+      throw ident::DataError(what + ": '" + item + "' is not a positive number (torque per unit current, N m/A)");
+    g.push_back(x);
+  }
+  if (static_cast<int>(g.size()) != n)
+    throw ident::DataError(what + ": " + std::to_string(g.size()) + " gain(s), the robot has " + std::to_string(n) + " joints");
+  return g;
+}
+
+namespace {
+ident::PreparationSettings preparation(const LogOptions& o, const ident::ProcessingSettings& st) {
+  ident::PreparationSettings p;
+  p.rate_hz = o.rate_hz;
+  p.trim = o.trim;
+  p.trim_margin = ident::filter_edge_seconds(st);
+  return p;
+}
+}  // namespace
+
+ident::PreparedLog read_log(const std::string& path, int n, const std::vector<double>& gains, const LogOptions& o,
+                            const ident::ProcessingSettings& st) {
+  ident::CsvOptions csv;
+  csv.header = !ident::map_by_index(o.columns);
+  csv.first_line = o.first_line, csv.last_line = o.last_line, csv.skip_bad_rows = o.skip_bad_rows;
+  return ident::prepare_log(ident::read_joint_log(path, n, o.columns, gains, csv), preparation(o, st));
+}
+
+ident::PreparedLog prepare(const ident::JointLog& log, const LogOptions& o, const ident::ProcessingSettings& st) {
+  return ident::prepare_log(log, preparation(o, st));
+}
+
+Identification identify(const loader::LoadedRobot& robot, const ident::PreparedLog& data, const ident::PreparedLog* validation,
                         const ident::ProcessingSettings& settings) {
   const RobotModel& r = robot.model();
   const auto roles = ident::parameter_roles(r);
-  Identification id{data.file, validation ? validation->file : "", ident::build_regression(r, roles, data, settings),
-                    std::nullopt, {}};
-  if (validation) id.validation = ident::build_regression(r, roles, *validation, settings);
+  Identification id{data.report.file, validation ? validation->report.file : "", data.report, std::nullopt,
+                    ident::build_regression(r, roles, data, settings), std::nullopt, {}};
+  if (validation) {
+    id.validation_log = validation->report;
+    id.validation = ident::build_regression(r, roles, *validation, settings);
+  }
   Eigen::VectorXd prior(r.num_std);
   r.nominal_standard_parameters(prior.data());
   id.result = ident::identify(r, roles, robot.base_parameter_names(), id.data, id.validation ? &*id.validation : nullptr, prior,
@@ -136,7 +178,10 @@ std::string result_json(const std::string& robot_file, const loader::LoadedRobot
                                  robot.standard_parameter_names(),
                                  &id.result,
                                  &id.data,
-                                 settings};
+                                 settings,
+                                 &id.data_log,
+                                 id.validation_log ? &*id.validation_log : nullptr,
+                                 id.validation ? &*id.validation : nullptr};
   return ident::result_json(sum);
 }
 

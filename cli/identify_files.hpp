@@ -45,15 +45,36 @@ Eigen::VectorXd nominal_base_parameters(const RobotModel& r);
 // Joint torque per unit motor current (gear ratio x torque constant), or empty without drive data.
 std::vector<double> current_gains(const gen::RobotDescription& d);
 
+// Drive gains from `--drive-gains g1,...,gn` (n positive numbers); DataError naming the option
+// `what` ("--drive-gains", Python's "drive_gains").
+std::vector<double> parse_drive_gains(const std::string& text, int dof, const std::string& what = "--drive-gains");
+
+// How a log is read and prepared: the reader's options and the preparation's (log_preparation.hpp).
+struct LogOptions {
+  ident::ColumnMap columns;
+  int first_line = 1, last_line = 0;  // --rows A-B
+  bool skip_bad_rows = false;
+  double rate_hz = 0;                 // --rate
+  bool trim = true;                   // --no-trim: false
+};
+// A CSV log as it comes (`gains`: current_gains or --drive-gains), prepared for identification
+// with `settings`' filter edge as the trimming margin.
+ident::PreparedLog read_log(const std::string& path, int dof, const std::vector<double>& gains, const LogOptions& options,
+                            const ident::ProcessingSettings& settings);
+// A log in memory (no file lines), prepared the same way.
+ident::PreparedLog prepare(const ident::JointLog& log, const LogOptions& options, const ident::ProcessingSettings& settings);
+
 // The estimates from one identification log (and an optional validation log), with the robot
 // file's nominal parameters as the consistency prior.
 struct Identification {
   std::string data_file, validation_file;  // the logs' JointLog::file ("" without validation)
+  ident::PreparationReport data_log;
+  std::optional<ident::PreparationReport> validation_log;
   ident::RegressionData data;
   std::optional<ident::RegressionData> validation;
   ident::IdentificationResult result;
 };
-Identification identify(const loader::LoadedRobot& robot, const ident::JointLog& data, const ident::JointLog* validation,
+Identification identify(const loader::LoadedRobot& robot, const ident::PreparedLog& data, const ident::PreparedLog* validation,
                         const ident::ProcessingSettings& settings);
 
 // result.json's text.

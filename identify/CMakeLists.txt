@@ -4,7 +4,7 @@
 # through RobotModel's function table (common/abi/robot_model.hpp).
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
 add_library(dynreg_identify STATIC
-  fourier.cpp excitation.cpp regressor_stack.cpp csv_log.cpp butterworth.cpp differentiate.cpp
+  fourier.cpp excitation.cpp regressor_stack.cpp csv_log.cpp log_preparation.cpp butterworth.cpp differentiate.cpp
   least_squares.cpp physical_consistency.cpp identification.cpp simulate.cpp report.cpp benchmark.cpp)
 add_library(dynreg::identify ALIAS dynreg_identify)
 target_include_directories(dynreg_identify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -20,8 +20,19 @@ std::string end_of(const JointLog& log) {
 
 }  // namespace
 
-RegressionData build_regression(const RobotModel& r, const ParameterRoles& roles, const JointLog& log,
-                                const ProcessingSettings& st) {
+double filter_edge_seconds(const ProcessingSettings& st) { return st.edge_periods / st.cutoff_hz; }
+
+namespace {
+
+[[noreturn]] void too_few_equations(const std::string& where, Eigen::Index S, size_t rows, int D, int p) {
+  throw DataError(where + ": too few samples: " + std::to_string(S) + " samples give " + std::to_string(rows) +
+                  " equations after decimation by " + std::to_string(D) + ", the filters' edges and velocity reversals; " +
+                  std::to_string(p) + " base parameters need more than " + std::to_string(2 * p) +
+                  " (log longer or a higher cut-off)");
+}
+
+// The equations of one regular log, however few.
+RegressionData regression_part(const RobotModel& r, const ParameterRoles& roles, const JointLog& log, const ProcessingSettings& st) {
   const int n = r.dof, p = r.num_base;
   const Eigen::Index S = log.t.size();
   RegressionData d;
@@ -81,11 +92,6 @@ RegressionData build_regression(const RobotModel& r, const ParameterRoles& roles
       }
       rows.emplace_back(k, j);
     }
-  if (static_cast<int>(rows.size()) <= 2 * p)
-    throw DataError(end_of(log) + ": too few samples: " + std::to_string(S) + " samples give " +
-                    std::to_string(rows.size()) + " equations after decimation by " + std::to_string(D) +
-                    ", the filters' edges and velocity reversals; " + std::to_string(p) +
-                    " base parameters need more than " + std::to_string(2 * p) + " (log longer or a higher cut-off)");
   d.W.resize(static_cast<Eigen::Index>(rows.size()), p);
   d.y.resize(static_cast<Eigen::Index>(rows.size()));
   for (size_t i = 0; i < rows.size(); ++i) {
@@ -93,6 +99,57 @@ RegressionData build_regression(const RobotModel& r, const ParameterRoles& roles
     d.W.row(static_cast<Eigen::Index>(i)) = Wj[static_cast<size_t>(j)].row(k);
     d.y[static_cast<Eigen::Index>(i)] = d.tau_filtered(k, j);
     d.joint_of_row.push_back(j);
+  }
+  return d;
+}
+
+Eigen::MatrixXd stacked(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  if (a.size() == 0) return b;
+  Eigen::MatrixXd m(a.rows() + b.rows(), a.cols());
+  m << a, b;
+  return m;
+}
+
+}  // namespace
+
+RegressionData build_regression(const RobotModel& r, const ParameterRoles& roles, const JointLog& log, const ProcessingSettings& st) {
+  RegressionData d = regression_part(r, roles, log, st);
+  if (d.W.rows() <= 2 * r.num_base) too_few_equations(end_of(log), log.t.size(), static_cast<size_t>(d.W.rows()), d.decimation, r.num_base);
+  return d;
+}
+
+RegressionData build_regression(const RobotModel& r, const ParameterRoles& roles, const PreparedLog& log, const ProcessingSettings& st) {
+  RegressionData d;
+  Eigen::Index samples = 0;
+  std::string where;
+  for (const LogSegment& seg : log.segments) {
+    samples += seg.log.t.size();
+    where = end_of(seg.log);
+    // Too short to give a row: the segment's edges overlap (or fewer samples than the filter needs).
+    if (seg.duration <= 2 * filter_edge_seconds(st) || seg.log.t.size() < 8) {
+      d.segment_equations.push_back(0);
+      continue;
+    }
+    const RegressionData part = regression_part(r, roles, seg.log, st);
+    d.segment_equations.push_back(static_cast<int>(part.W.rows()));
+    if (d.Y.empty() && d.W.size() == 0) {
+      std::vector<int> seg_rows = std::move(d.segment_equations);
+      d = part;
+      d.segment_equations = std::move(seg_rows);
+      continue;
+    }
+    d.W = stacked(d.W, part.W);
+    d.y = stacked(d.y, part.y);
+    for (int j : part.joint_of_row) d.joint_of_row.push_back(j);
+    d.t = stacked(d.t, part.t);
+    d.tau_measured = stacked(d.tau_measured, part.tau_measured);
+    d.tau_filtered = stacked(d.tau_filtered, part.tau_filtered);
+    d.Y.insert(d.Y.end(), part.Y.begin(), part.Y.end());
+    for (size_t j = 0; j < d.rows_dropped.size(); ++j) d.rows_dropped[j] += part.rows_dropped[j];
+  }
+  if (d.W.rows() <= 2 * r.num_base) {
+    const int D = st.decimation > 0 ? st.decimation : std::max(1, static_cast<int>(std::floor(log.report.rate / (2 * st.cutoff_hz))));
+    too_few_equations(where, samples, static_cast<size_t>(d.W.rows()), D, r.num_base);
   }
   return d;
 }

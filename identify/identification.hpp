@@ -20,6 +20,7 @@
 // Estimation: least_squares.hpp (WLS is the reported estimate) and physical_consistency.hpp.
 #include "csv_log.hpp"
 #include "least_squares.hpp"
+#include "log_preparation.hpp"
 #include "physical_consistency.hpp"
 #include "regressor_stack.hpp"
 
@@ -50,10 +51,18 @@ struct RegressionData {
   double sample_rate = 0;
   int decimation = 1;
   std::vector<int> rows_dropped;   // per joint, near velocity reversals
+  std::vector<int> segment_equations;  // per segment of a prepared log: the rows it gave (0: too short)
 };
 
+// One regular log (constant step).
 RegressionData build_regression(const RobotModel& robot, const ParameterRoles& roles, const JointLog& log,
                                 const ProcessingSettings& settings);
+// A prepared log (log_preparation.hpp): each segment filtered on its own, its edges dropped, the
+// equations stacked; a segment shorter than the filters' edges gives none.
+RegressionData build_regression(const RobotModel& robot, const ParameterRoles& roles, const PreparedLog& log,
+                                const ProcessingSettings& settings);
+// The seconds identification drops at each end of a (segment of a) log: edge_periods / fc.
+double filter_edge_seconds(const ProcessingSettings& settings);
 
 struct IdentificationResult {
   LeastSquaresResult ols, wls;

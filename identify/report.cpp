@@ -93,8 +93,39 @@ std::string result_json(const ResultSummary& s) {
     << "  \"processing\": {\"cutoff_hz\": " << num(s.processing.cutoff_hz) << ", \"filter_order\": " << s.processing.filter_order
     << ", \"sample_rate_hz\": " << num(s.data->sample_rate) << ", \"decimation\": " << s.data->decimation
     << ", \"equations\": " << s.data->W.rows() << ", \"reversal_velocity\": " << num(s.processing.reversal_velocity)
-    << ", \"rows_dropped_near_reversals\": " << int_array(s.data->rows_dropped) << "}\n"
-    << "}\n";
+    << ", \"rows_dropped_near_reversals\": " << int_array(s.data->rows_dropped) << "}";
+  if (s.data_log) o << ",\n  " << log_json_fields(*s.data_log, s.data->segment_equations, "  ");
+  if (s.validation_log && s.validation)
+    o << ",\n  \"validation_log\": " << log_json(*s.validation_log, s.validation->segment_equations);
+  o << "\n}\n";
+  return o.str();
+}
+
+std::string log_json(const PreparationReport& r, const std::vector<int>& equations) {
+  return "{" + log_json_fields(r, equations, "    ") + "}";
+}
+
+std::string log_json_fields(const PreparationReport& r, const std::vector<int>& equations, const std::string& indent) {
+  std::ostringstream o;
+  const auto span = [](const std::optional<LineSpan>& l) {
+    return l ? "[" + std::to_string(l->first) + ", " + std::to_string(l->last) + "]" : std::string("null");
+  };
+  const std::string nl = ",\n" + indent;
+  o << "\"log_file\": " << str(r.file) << ", \"samples_read\": " << r.samples_read << nl << "\"skipped_rows\": [";
+  for (size_t k = 0; k < r.skipped.size(); ++k)
+    o << (k ? ", " : "") << "{\"line\": " << r.skipped[k].line << ", \"what\": " << str(r.skipped[k].what) << "}";
+  o << "]" << nl << "\"trimmed\": {\"begin\": " << span(r.trimmed_begin) << ", \"end\": " << span(r.trimmed_end) << "}" << nl
+    << "\"resampling\": {\"original_mean_step\": " << num(r.mean_step) << ", \"original_median_step\": " << num(r.median_step)
+    << ", \"original_max_step\": " << num(r.max_step) << ", \"resampled\": " << (r.resampled ? "true" : "false")
+    << ", \"method\": " << str(r.method()) << ", \"rate_hz\": " << num(r.rate) << "}" << nl << "\"gaps\": [";
+  for (size_t k = 0; k < r.gaps.size(); ++k)
+    o << (k ? ", " : "") << "{\"line\": " << r.gaps[k].first << ", \"step\": " << num(r.gaps[k].second) << "}";
+  o << "]" << nl << "\"segments\": [";
+  for (size_t k = 0; k < r.segments.size(); ++k)
+    o << (k ? ", " : "") << "{\"first_line\": " << r.segments[k].lines.first << ", \"last_line\": " << r.segments[k].lines.last
+      << ", \"duration\": " << num(r.segments[k].duration) << ", \"samples\": " << r.segments[k].samples
+      << ", \"equations\": " << (k < equations.size() ? equations[k] : 0) << "}";
+  o << "]" << nl << "\"velocities\": " << (r.velocities_logged ? "\"logged\"" : "\"differentiated\"");
   return o.str();
 }
 

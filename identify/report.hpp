@@ -16,7 +16,21 @@ struct ResultSummary {
   const IdentificationResult* result = nullptr;
   const RegressionData* data = nullptr;
   ProcessingSettings processing;
+  // How each log was prepared (log_preparation.hpp): result.json's "log" and "validation_log".
+  const PreparationReport* data_log = nullptr;
+  const PreparationReport* validation_log = nullptr;
+  const RegressionData* validation = nullptr;
 };
+
+// A log's preparation as a JSON object ("validation_log"; the identification log's fields are
+// result.json's own): "log_file", "samples_read", "skipped_rows" [{"line", "what"}],
+// "trimmed" {"begin", "end": [first, last] lines or null}, "resampling" {"original_mean_step",
+// "original_median_step", "original_max_step", "resampled", "method", "rate_hz"}, "gaps"
+// [{"line", "step"}], "segments" [{"first_line", "last_line", "duration", "equations"}],
+// "velocities" ("logged" or "differentiated").
+std::string log_json(const PreparationReport& report, const std::vector<int>& segment_equations);
+// The same fields without the braces, each further line starting with `indent`.
+std::string log_json_fields(const PreparationReport& report, const std::vector<int>& segment_equations, const std::string& indent);
 
 std::string result_json(const ResultSummary& s);
 

@@ -98,12 +98,14 @@ py::object required_key(const py::handle& mapping, const std::string& name, cons
   return mapping[key];
 }
 
-// The time of a sampled mapping: (S,) with S >= 2, increasing at a constant step (the filters'
-// and the simulator's assumption, identify/csv_log.hpp).
-Eigen::VectorXd time_arg(const py::handle& mapping, const std::string& name) {
+// The time of a sampled mapping: (S,) with S >= 2, increasing; at a constant step for a
+// trajectory (the simulator's assumption), jitter allowed in a log (identify resamples it,
+// identify/log_preparation.hpp).
+Eigen::VectorXd time_arg(const py::handle& mapping, const std::string& name, bool constant_step = true) {
   const Eigen::VectorXd t = vector_arg(required_key(mapping, name, "t", "time, s"), name + "['t']", -1);
   if (t.size() < 2) throw py::value_error(name + "['t'] has " + std::to_string(t.size()) + " samples: too few");
-  if (const auto f = ident::sampling_fault(t)) throw py::value_error(name + "['t'][" + std::to_string(f->sample) + "]: " + f->what);
+  if (const auto f = constant_step ? ident::sampling_fault(t) : ident::time_order_fault(t))
+    throw py::value_error(name + "['t'][" + std::to_string(f->sample) + "]: " + f->what);
   return t;
 }
 
@@ -112,7 +114,7 @@ Eigen::VectorXd time_arg(const py::handle& mapping, const std::string& name) {
 ident::JointLog log_from_mapping(const py::handle& m, const std::string& name, int n, const std::vector<double>& current_gain) {
   ident::JointLog log;
   log.file = name;
-  log.t = time_arg(m, name);
+  log.t = time_arg(m, name, false);
   const py::ssize_t S = log.t.size();
   log.q = samples_arg(required_key(m, name, "q", "joint positions"), name + "['q']", S, n);
   if (!has_key(m, "tau") && has_key(m, "i") && !current_gain.empty()) {
@@ -145,13 +147,26 @@ ident::ColumnMap column_map(const py::object& columns) {
   return map;
 }
 
-ident::JointLog joint_log(const Robot& robot, const py::handle& value, const std::string& name, const ident::ColumnMap& columns,
-                          const gen::RobotDescription& d) {
+ident::PreparedLog prepared_log(const Robot& robot, const py::handle& value, const std::string& name,
+                                const identify_files::LogOptions& options, const std::vector<double>& gains,
+                                const ident::ProcessingSettings& ps) {
   const int n = robot.loaded.dof();
-  const std::vector<double> gains = identify_files::current_gains(d);
-  if (const auto path = path_or_mapping(value, name)) return ident::read_joint_log(*path, n, columns, gains);
-  if (!columns.empty()) throw py::value_error("columns= applies to CSV logs; " + name + " is a mapping of arrays");
-  return log_from_mapping(value, name, n, gains);
+  if (const auto path = path_or_mapping(value, name)) return identify_files::read_log(*path, n, gains, options, ps);
+  if (!options.columns.empty()) throw py::value_error("columns= applies to CSV logs; " + name + " is a mapping of arrays");
+  if (options.first_line != 1 || options.last_line != 0) throw py::value_error("rows= applies to CSV logs; " + name + " is a mapping of arrays");
+  return identify_files::prepare(log_from_mapping(value, name, n, gains), options, ps);
+}
+
+// rows= as "A-B" or (A, B): the file's lines to read.
+std::pair<int, int> rows_arg(const py::object& rows) {
+  if (py::isinstance<py::str>(rows)) return ident::parse_line_range(rows.cast<std::string>(), "rows");
+  try {
+    const auto t = rows.cast<std::pair<int, int>>();
+    if (t.first < 1 || t.second < t.first) throw py::value_error("rows must be 1 <= A <= B, got (" + std::to_string(t.first) + ", " + std::to_string(t.second) + ")");
+    return t;
+  } catch (const py::cast_error&) {
+    throw py::type_error("rows must be 'A-B' or a pair (A, B) of the file's 1-based lines");
+  }
 }
 
 void positive(double x, const char* name) {
@@ -300,8 +315,20 @@ struct IdentifyOutputs {
   py::object output, robot_out, plot;
 };
 
+// The gains as --drive-gains spells them (one checker for both front ends).
+std::string gains_text(const Eigen::VectorXd& g) {
+  std::string s;
+  for (Index j = 0; j < g.size(); ++j) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.17g", g[j]);
+    s += (j ? "," : "") + std::string(buf);
+  }
+  return s;
+}
+
 py::dict identify(const Robot& robot, const py::object& data, const py::object& validate, const py::object& columns,
-                  const ident::ProcessingSettings& ps, const IdentifyOutputs& files) {
+                  const identify_files::LogOptions& log, const py::object& drive_gains, const ident::ProcessingSettings& ps,
+                  const IdentifyOutputs& files) {
   positive(ps.cutoff_hz, "cutoff_hz");
   positive(ps.reversal_velocity, "reversal_velocity");
   if (files.output.is_none() && !(files.robot_out.is_none() && files.plot.is_none()))
@@ -313,21 +340,28 @@ py::dict identify(const Robot& robot, const py::object& data, const py::object& 
     if (identify_files::overwrites_robot_file(*paths, robot.absolute))
       throw py::value_error("the identified robot file would overwrite " + robot.file + " (use robot_out=)");
   }
-  const ident::ColumnMap map = column_map(columns);
+  identify_files::LogOptions lo = log;
+  lo.columns = column_map(columns);
   const gen::RobotDescription& d = *robot.description;
-  const ident::JointLog log = joint_log(robot, data, "data", map, d);
-  std::optional<ident::JointLog> val;
-  if (!validate.is_none()) val = joint_log(robot, validate, "validate", map, d);
+  const int n = robot.loaded.dof();
+  const std::vector<double> gains = drive_gains.is_none() ? identify_files::current_gains(d)
+                                                          : [&] {
+                                                              const Eigen::VectorXd g = vector_arg(drive_gains, "drive_gains", -1);
+                                                              return identify_files::parse_drive_gains(gains_text(g), n, "drive_gains");
+                                                            }();
+  const ident::PreparedLog prepared = prepared_log(robot, data, "data", lo, gains, ps);
+  std::optional<ident::PreparedLog> val;
+  if (!validate.is_none()) val = prepared_log(robot, validate, "validate", lo, gains, ps);
   std::optional<identify_files::Identification> id;
   {
     py::gil_scoped_release nogil;
-    id = identify_files::identify(robot.loaded, log, val ? &*val : nullptr, ps);
+    id = identify_files::identify(robot.loaded, prepared, val ? &*val : nullptr, ps);
   }
   if (paths) write_or_oserror([&] { identify_files::write_outputs(*paths, robot.file, robot.text, d, robot.loaded, *id, ps); });
   const py::object warn = py::module_::import("warnings").attr("warn");
   const py::object category = py::module_::import("dynreg._dynreg").attr("IdentificationWarning");
   // stacklevel 1: from C++, the first Python frame is already the caller's.
-  for (const auto& w : id->result.warnings) warn(log.file + ": " + w, category, 1);
+  for (const auto& w : id->result.warnings) warn(prepared.report.file + ": " + w, category, 1);
   return result_dict(robot, *id, ps);
 }
 
@@ -387,25 +421,40 @@ void bind_identify(py::module_& m) {
   m.def(
       "identify",
       [](const Robot& robot, const py::object& data, const py::object& validate, const py::object& columns, double cutoff_hz,
-         double reversal_velocity, const py::object& output, const py::object& robot_out, const py::object& plot) {
+         double reversal_velocity, const py::object& output, const py::object& robot_out, const py::object& plot,
+         const py::object& rows, bool skip_bad_rows, const py::object& rate, bool trim, const py::object& drive_gains) {
         ident::ProcessingSettings ps;
         ps.cutoff_hz = cutoff_hz, ps.reversal_velocity = reversal_velocity;
-        return identify(robot, data, validate, columns, ps, {output, robot_out, plot});
+        identify_files::LogOptions lo;
+        if (!rows.is_none()) std::tie(lo.first_line, lo.last_line) = rows_arg(rows);
+        lo.skip_bad_rows = skip_bad_rows, lo.trim = trim;
+        if (!rate.is_none()) {
+          lo.rate_hz = check_scalar(rate, "rate");
+          positive(lo.rate_hz, "rate");
+        }
+        return identify(robot, data, validate, columns, lo, drive_gains, ps, {output, robot_out, plot});
       },
       py::arg("robot"), py::arg("data"), py::arg("validate") = py::none(), py::kw_only(), py::arg("columns") = py::none(),
       py::arg("cutoff_hz") = proc.cutoff_hz, py::arg("reversal_velocity") = proc.reversal_velocity, py::arg("output") = py::none(),
-      py::arg("robot_out") = py::none(), py::arg("plot") = py::none(),
+      py::arg("robot_out") = py::none(), py::arg("plot") = py::none(), py::arg("rows") = py::none(),
+      py::arg("skip_bad_rows") = false, py::arg("rate") = py::none(), py::arg("trim") = true, py::arg("drive_gains") = py::none(),
       ("identify(robot, data, validate=None, *, columns=None, cutoff_hz=" + py::repr(py::float_(proc.cutoff_hz)).cast<std::string>() +
        ", reversal_velocity=" + py::repr(py::float_(proc.reversal_velocity)).cast<std::string>() +
-       ", output=None, robot_out=None, plot=None) -> dict\n\n"
+       ", output=None, robot_out=None, plot=None, rows=None, skip_bad_rows=False, rate=None, trim=True, "
+       "drive_gains=None) -> dict\n\n"
        "`dynreg identify`: the base parameters from a joint log by weighted least squares after\n"
        "zero-phase filtering (cut-off cutoff_hz), parallel filtering of the regressor, decimation and\n"
        "removal of samples near velocity reversals, and a physically consistent estimate\n"
        "(log-Cholesky pseudo-inertias, Levenberg-Marquardt; identify/identification.hpp).\n"
        "  data, validate: a CSV path (t, q1..qn, [qd.., qdd..], tau1..taun or motor currents i1..in\n"
-       "    with drive data in the robot file; columns: {'q1': 'pos_0', ...} or 'q1=pos_0,...' for other\n"
-       "    names), or a mapping {'t': (S,), 'q': (S, n), 'tau': (S, n)[, 'qd', 'qdd']} such as\n"
+       "    with drive data in the robot file or drive_gains; columns: {'q1': 'pos_0', ...} or\n"
+       "    'q1=pos_0,...' for other names, 't=1,q=2-7,i=14-19' by 1-based index for a log without a\n"
+       "    header), or a mapping {'t': (S,), 'q': (S, n), 'tau': (S, n)[, 'qd', 'qdd']} such as\n"
        "    simulate()'s result\n"
+       "  rows: 'A-B' or (A, B), the file's lines to read; skip_bad_rows: leave corrupted rows out\n"
+       "    (reported in 'skipped_rows') instead of raising DataError; trim: drop the rest at both ends;\n"
+       "    rate: resample onto this rate (Hz; default: the median step, jittered logs only);\n"
+       "    drive_gains: (n,) torque per unit current, instead of the robot file's drive data\n"
        "  output: a path to also write result.json, the identified robot file (robot_out, default\n"
        "    output's sibling .yaml) and the torque plot (plot, default sibling .png, gnuplot) to, all\n"
        "    or none, as `dynreg identify -o` does\n"

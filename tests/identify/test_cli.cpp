@@ -12,6 +12,7 @@
 #include <fstream>
 #include <unistd.h>
 #include <map>
+#include <random>
 #include <set>
 #include <sstream>
 
@@ -143,6 +144,67 @@ TEST_CASE("excite -> simulate -> identify -> generate on the SMART-3", "[identif
   lr.model().nominal_standard_parameters(th2.data());
   for (size_t k = 0; k < th2.size(); ++k) CHECK(th2[k] == Approx(theta[k]).margin(1e-9).epsilon(1e-9));
   CHECK(read(work / "result.png").substr(0, 8) == std::string("\x89PNG\r\n\x1a\n"));
+}
+
+// A controller's log, made from a simulation at 1 kHz: stamps every 10 ms +- 3 ms (the samples the
+// simulation has at those times, so the values are true to their stamps), a gap of 80 ms in the
+// middle, two corrupted rows at the start (a short row, an absurd position), no header, no final
+// newline. Refused by default naming the first bad line; with --skip-bad-rows read, resampled,
+// split at the gap and identified near the simulation's truth.
+TEST_CASE("a real-looking log: no header, jitter, a gap, corrupted rows, no final newline", "[identify][cli]") {
+  const fs::path work = fs::path(DYNREG_TEST_SCRATCH) / "real-looking";
+  fs::remove_all(work);
+  fs::create_directories(work);
+  const std::string robot = DYNREG_SOURCE_DIR "/examples/identify/smart3.yaml";
+  const std::string small = " --harmonics 3 --base-frequency 0.25 --duration 8 --evaluations 300 --rate 1000";
+  REQUIRE(run_dynreg("excite " + robot + " -o traj.csv" + small, work).exit_code == 0);
+  REQUIRE(run_dynreg("simulate " + robot + " --trajectory traj.csv -o sim.csv --torque-noise 0.2", work).exit_code == 0);
+  std::vector<std::string> rows;
+  {
+    std::stringstream in(read(work / "sim.csv"));
+    std::string line;
+    std::getline(in, line);  // the header goes
+    while (std::getline(in, line)) rows.push_back(line);
+  }
+  REQUIRE(rows.size() == 8001);
+  std::string log = "0.0,1.5\n";  // corrupted: 2 fields
+  log += "0.0,1e30,0,0,0,0,0\n";     // corrupted: no arm is at 1e30 rad
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> jitter(-3, 3);
+  int kept = 0;
+  for (size_t k = 0; k < rows.size(); k += static_cast<size_t>(10 + jitter(rng))) {
+    if (k > 4000 && k < 4080) continue;  // the gap
+    log += (kept++ ? "\n" : "") + rows[k];
+  }
+  std::ofstream(work / "log.csv") << log;  // no final newline
+
+  const std::string cmd = "identify " + robot + " --data log.csv --columns t=1,q=2-4,tau=5-7 -o result.json";
+  Run r = run_dynreg(cmd, work);
+  CHECK(r.exit_code == 1);
+  CHECK(r.err == "log.csv:1: 2 fields, but most lines of the file have 7\n");
+  CHECK(!fs::exists(work / "result.json"));
+
+  r = run_dynreg(cmd + " --skip-bad-rows", work);
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("log.csv: skipped 2 corrupted row(s), line(s) 1, 2\n") != std::string::npos);
+  CHECK(r.out.find("  log.csv:2:5: column 2: 1e+30 is not a joint position an arm produces (|value| > 1000)\n") != std::string::npos);
+  CHECK(r.out.find("resampled to 100 Hz by cubic Lagrange (4 nearest samples)") != std::string::npos);
+  CHECK(r.out.find(": a new segment (filtered on its own)") != std::string::npos);
+  CHECK(r.out.find("log.csv: segment 2 (lines ") != std::string::npos);
+  const Json j = Json::parse(read(work / "result.json"));
+  CHECK(j.fields.at("segments").find("\"equations\": 0") == std::string::npos);  // both segments used
+  CHECK(j.fields.at("velocities").find("\"differentiated\"") != std::string::npos);
+  CHECK(j.fields.at("resampling").find("\"resampled\": true") != std::string::npos);
+  CHECK(j.fields.at("skipped_rows").find("{\"line\": 2, \"what\": \"log.csv:2:5: column 2: 1e+30") != std::string::npos);
+  std::vector<double> truth(smart3_NUM_STD_PARAMS), pi_true(smart3_NUM_BASE_PARAMS);
+  smart3_nominal_standard_parameters(truth.data());
+  smart3_base_parameters(truth.data(), pi_true.data());
+  const std::vector<double> pi_hat = j.numbers("base_parameters"), sd = j.numbers("std_dev");
+  for (int i = 0; i < smart3_NUM_BASE_PARAMS; ++i) {
+    INFO("pi" << i + 1);
+    CHECK(std::abs(pi_hat[static_cast<size_t>(i)] - pi_true[static_cast<size_t>(i)]) < 5 * sd[static_cast<size_t>(i)]);
+  }
 }
 
 TEST_CASE("an output that cannot be written leaves nothing behind", "[identify][cli]") {

@@ -182,16 +182,54 @@ def test_the_bad_log_corpus_gives_the_cli_messages(case, monkeypatch, scratch):
     columns = re.search(r"--columns (\S+)", args)
     expected = (BAD_LOGS / f"{case}.expected").read_text().strip()
     kwargs = dict(columns=columns.group(1) if columns else None, output=scratch / "result.json")
+    if rows := re.search(r"--rows (\S+)", args):
+        kwargs["rows"] = rows.group(1)
+    if gains := re.search(r"--drive-gains (\S+)", args):
+        kwargs["drive_gains"] = [float(g) for g in gains.group(1).split(",")]
+    if "--skip-bad-rows" in args:
+        kwargs["skip_bad_rows"] = True
     if "exit: 0" in args:  # a warning, not an error: the estimates and the files are still made
         with pytest.warns(dynreg.IdentificationWarning) as caught:
             r = dynreg.identify(arm, f"{case}.csv", **kwargs)
         assert [str(w.message) for w in caught] == [expected]
         assert r["badly_excited_parameters"] and sorted(os.listdir(scratch)) == ["result.json", "result.png", "result.yaml"]
+    elif "exit: 2" in args:  # the CLI's usage errors: ValueError, the same message
+        with pytest.raises(ValueError) as e:
+            dynreg.identify(arm, f"{case}.csv", **kwargs)
+        # Python names the keyword (rows=, drive_gains=) where the CLI names the option.
+        assert "dynreg: " + str(e.value) == expected.replace("--rows", "rows").replace("--drive-gains", "drive_gains")
+        assert os.listdir(scratch) == []
     else:
         with pytest.raises(dynreg.DataError) as e:
             dynreg.identify(arm, f"{case}.csv", **kwargs)
         assert str(e.value) == expected
         assert isinstance(e.value, ValueError) and os.listdir(scratch) == []
+
+
+def test_a_jittered_log_with_a_gap_is_resampled_split_and_identified(arm, chain):
+    """The samples of the regular log at irregular times (steps h and 2h in turn) with 60 samples
+    missing in the middle: the values are the true ones at their times, as a jittering controller
+    logs them. Resampled (cubic Lagrange) and split at the gap, it identifies what the regular log
+    does, within a few standard deviations."""
+    _, log, log2, regular = chain
+    S = len(log["t"])
+    keep = np.sort(np.concatenate([np.arange(0, S, 3), np.arange(1, S, 3)]))  # steps h, 2h, h, 2h, ...
+    middle = len(keep) // 2
+    keep = np.concatenate([keep[:middle], keep[middle + 60:]])  # a gap of about 90 steps
+    jittered = {k: log[k][keep] for k in ["t", "q", "tau"]}
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", dynreg.IdentificationWarning)
+        r = dynreg.identify(arm, jittered, log2)
+    h = log["t"][1] - log["t"][0]
+    assert r["resampling"]["resampled"] is True
+    assert r["resampling"]["method"] == "cubic Lagrange (4 nearest samples)"
+    assert r["resampling"]["original_max_step"] > 50 * h  # the gap, as read
+    assert len(r["gaps"]) == 1 and len(r["segments"]) == 2
+    assert all(seg["equations"] > 0 for seg in r["segments"])
+    assert r["velocities"] == "differentiated"
+    assert r["validation_log"]["resampling"]["resampled"] is False
+    sd = np.hypot(r["std_dev"], regular["std_dev"])
+    assert np.all(np.abs(r["base_parameters"] - regular["base_parameters"]) < 4 * sd)
 
 
 def test_bad_arrays_raise_value_error_naming_the_key(arm, chain):
@@ -201,8 +239,6 @@ def test_bad_arrays_raise_value_error_naming_the_key(arm, chain):
     q_nan[12, 1] = np.nan
     t_back = t.copy()
     t_back[30] = t_back[29]
-    t_jump = t.copy()
-    t_jump[40:] += 0.5 * (t[1] - t[0])
     cases = [
         ({"t": t, "q": q}, r"^data has no 'tau' \(joint torques\)$"),
         ({"t": t, "q": q, "i": tau}, r"^data has no 'tau' \(joint torques\)$"),  # currents need drive data
@@ -210,7 +246,6 @@ def test_bad_arrays_raise_value_error_naming_the_key(arm, chain):
         ({"t": t, "q": q_nan, "tau": tau}, r"^data\['q'\]\[12, 1\] is nan: every value must be finite$"),
         ({"t": t, "q": q.astype(complex), "tau": tau}, r"^data\['q'\] must be a real \(float64\) array"),
         ({"t": t_back, "q": q, "tau": tau}, r"^data\['t'\]\[30\]: time does not increase: t = "),
-        ({"t": t_jump, "q": q, "tau": tau}, r"^data\['t'\]\[40\]: irregular sampling: step "),
         ({"t": t[:1], "q": q[:1], "tau": tau[:1]}, r"^data\['t'\] has 1 samples: too few$"),
     ]
     for data, message in cases:
