@@ -238,8 +238,8 @@ int find_column(const CsvTable& t, const ColumnMap& map, const std::string& name
   const int width = static_cast<int>(t.names.size());
   const auto in_file = [&](int c, const std::string& entry) {
     if (c > width)
-      throw DataError("--columns: " + entry + ": column " + std::to_string(c) + ", but the file (" + t.file + ") has " +
-                      std::to_string(width) + " columns");
+      throw DataError(t.file + ": --columns " + entry + ": column " + std::to_string(c) + ", but the file has " + std::to_string(width) +
+                      " columns");
     return c - 1;
   };
   if (auto it = map.find(name); it != map.end()) {

@@ -101,6 +101,10 @@ PreparedLog prepare_log(const JointLog& raw, const PreparationSettings& st) {
   if (S < 2) throw DataError(raw.file + ": too few samples after trimming the rest: " + std::to_string(S));
   std::vector<double> steps;
   for (Eigen::Index s = 1; s < S; ++s) steps.push_back(log.t[s] - log.t[s - 1]);
+  for (size_t k = 0; k < steps.size(); ++k)
+    if (!std::isfinite(steps[k]) || !(steps[k] > 0))
+      throw DataError(raw.file + (log.lines.empty() ? "" : ":" + std::to_string(line_of(log, static_cast<Eigen::Index>(k) + 1))) +
+                      ": the time step from the previous sample is not a finite positive number of seconds");
   rep.median_step = median(steps);
   rep.max_step = *std::max_element(steps.begin(), steps.end());
   rep.mean_step = (log.t[S - 1] - log.t[0]) / static_cast<double>(S - 1);
@@ -131,7 +135,11 @@ PreparedLog prepare_log(const JointLog& raw, const PreparationSettings& st) {
     if ((!regular || st.rate_hz > 0) && b - a + 1 >= 2) {
       rep.resampled = true;
       const double h = 1 / rep.rate;
-      const Eigen::Index K = static_cast<Eigen::Index>(std::floor(seg.duration / h + 1e-9)) + 1;
+      const double grid = std::floor(seg.duration / h + 1e-9) + 1;
+      if (!(grid <= 1e8))
+        throw DataError(raw.file + ": resampling " + g(seg.duration) + " s at " + g(rep.rate) + " Hz would make " + g(grid) +
+                        " samples (more than 1e8)");
+      const Eigen::Index K = static_cast<Eigen::Index>(grid);
       Eigen::VectorXd at(K);
       for (Eigen::Index k = 0; k < K; ++k) at[k] = log.t[a] + static_cast<double>(k) * h;
       JointLog& r = seg.log;

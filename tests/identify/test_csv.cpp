@@ -74,7 +74,7 @@ TEST_CASE("csv: a headerless log by column index and range; rows by line; corrup
   // Map errors name the entry.
   CHECK_THROWS_WITH(joint_log(table, 3, map, {1, 1, 1}, true), "--columns: q=2-3 is 2 column(s), but the robot has 3 joints");
   CHECK_THROWS_WITH(joint_log(table, 2, parse_column_map("t=1,q=2-3,i=6-7"), {1, 1}, true),
-                    "--columns: i=6-7: column 7, but the file (log.csv) has 6 columns");
+                    "log.csv: --columns i=6-7: column 7, but the file has 6 columns");
   CHECK_THROWS_WITH(parse_column_map("q1=2-3"), Catch::Contains("a range fills q1..qn of a quantity (e.g. q=2-3)"));
   CHECK_THROWS_WITH(parse_line_range("7", "--rows"), "--rows: '7' is not a range of lines A-B (1-based, A <= B)");
 }
