@@ -114,6 +114,12 @@ std::vector<double> current_gains(const gen::RobotDescription& d) {
   return g;
 }
 
+namespace {
+[[noreturn]] void not_a_gain(const std::string& what, const std::string& item) {
+  throw ident::DataError(what + ": '" + item + "' is not a positive number (torque per unit current, N m/A)");
+}
+}  // namespace
+
 std::vector<double> parse_drive_gains(const std::string& text, int n, const std::string& what) {
   std::vector<double> g;
   std::stringstream ss(text);
@@ -121,10 +127,15 @@ std::vector<double> parse_drive_gains(const std::string& text, int n, const std:
   while (std::getline(ss, item, ',')) {
     char* end = nullptr;
     const double x = std::strtod(item.c_str(), &end);
-    if (item.empty() || *end || !std::isfinite(x) || !(x > 0))
-      throw ident::DataError(what + ": '" + item + "' is not a positive number (torque per unit current, N m/A)");
+    if (item.empty() || *end || !std::isfinite(x) || !(x > 0)) not_a_gain(what, item);  // named as written
     g.push_back(x);
   }
+  return checked_drive_gains(std::move(g), n, what);
+}
+
+std::vector<double> checked_drive_gains(std::vector<double> g, int n, const std::string& what) {
+  for (double x : g)
+    if (!std::isfinite(x) || !(x > 0)) not_a_gain(what, number_text(x));
   if (static_cast<int>(g.size()) != n)
     throw ident::DataError(what + ": " + std::to_string(g.size()) + " gain(s), the robot has " + std::to_string(n) + " joints");
   return g;

@@ -48,6 +48,8 @@ std::vector<double> current_gains(const gen::RobotDescription& d);
 // Drive gains from `--drive-gains g1,...,gn` (n positive numbers); DataError naming the option
 // `what` ("--drive-gains", Python's "drive_gains").
 std::vector<double> parse_drive_gains(const std::string& text, int dof, const std::string& what = "--drive-gains");
+// The same check on gains already numbers (Python's drive_gains=): n of them, each positive.
+std::vector<double> checked_drive_gains(std::vector<double> gains, int dof, const std::string& what);
 
 // How a log is read and prepared: the reader's options and the preparation's (log_preparation.hpp).
 struct LogOptions {

@@ -13,11 +13,16 @@ namespace dynreg::ident {
 
 namespace {
 
-[[noreturn]] void fail(const std::string& file, int line, int column, const std::string& what) {
+// "file:line:column: what" (line, column left out when 0): the message of a refusal or a skipped row.
+std::string located(const std::string& file, int line, int column, const std::string& what) {
   std::string where = file;
   if (line > 0) where += ":" + std::to_string(line);
   if (column > 0) where += ":" + std::to_string(column);
-  throw DataError(where + ": " + what);
+  return where + ": " + what;
+}
+
+[[noreturn]] void fail(const std::string& file, int line, int column, const std::string& what) {
+  throw DataError(located(file, line, column, what));
 }
 
 struct Field {
@@ -126,10 +131,6 @@ std::optional<RowFault> parse_row(const CsvTable& t, const Line& l, std::vector<
   return std::nullopt;
 }
 
-std::string where_text(const std::string& file, int line, int column) {
-  return file + ":" + std::to_string(line) + (column > 0 ? ":" + std::to_string(column) : "");
-}
-
 }  // namespace
 
 CsvTable read_csv(std::istream& in, const std::string& path, const CsvOptions& opt) {
@@ -164,7 +165,7 @@ CsvTable read_csv(std::istream& in, const std::string& path, const CsvOptions& o
   for (size_t k = first_data; k < lines.size(); ++k) {
     if (const auto f = parse_row(t, lines[k], row, cols)) {
       if (!opt.skip_bad_rows) fail(path, lines[k].number, f->column, f->what);
-      t.skipped.push_back({lines[k].number, where_text(path, lines[k].number, f->column) + ": " + f->what});
+      t.skipped.push_back({lines[k].number, located(path, lines[k].number, f->column, f->what)});
       continue;
     }
     t.rows.push_back(row);
@@ -315,9 +316,15 @@ Eigen::MatrixXd gather(const CsvTable& t, const std::vector<int>& columns, const
 
 }  // namespace
 
+namespace {
+SamplingFault not_increasing(Eigen::Index r, double before, double at) {
+  return {r, false, "time does not increase: t = " + g(at) + " after " + g(before)};
+}
+}  // namespace
+
 std::optional<SamplingFault> time_order_fault(const Eigen::VectorXd& t) {
   for (Eigen::Index r = 1; r < t.size(); ++r)
-    if (!(t[r] > t[r - 1])) return SamplingFault{r, false, "time does not increase: t = " + g(t[r]) + " after " + g(t[r - 1])};
+    if (!(t[r] > t[r - 1])) return not_increasing(r, t[r - 1], t[r]);
   return std::nullopt;
 }
 
@@ -327,7 +334,7 @@ std::optional<SamplingFault> sampling_fault(const Eigen::VectorXd& t) {
   const double step = (t[S - 1] - t[0]) / static_cast<double>(S - 1);
   for (Eigen::Index r = 1; r < S; ++r) {
     const double a = t[r - 1], b = t[r];
-    if (!(b > a)) return SamplingFault{r, false, "time does not increase: t = " + g(b) + " after " + g(a)};
+    if (!(b > a)) return not_increasing(r, a, b);
     if (std::abs((b - a) - step) > 0.01 * step)
       return SamplingFault{r, true, "irregular sampling: step " + g(b - a) + " s, the log's mean step is " + g(step) +
                                         " s (resample the log to a constant step)"};
@@ -375,7 +382,7 @@ JointLog joint_log(const CsvTable& t, int n, const ColumnMap& map, const std::ve
       continue;
     }
     if (!skip_bad_rows) fail(t.file, t.lines[r], bad_column, *bad);
-    log.skipped.push_back({t.lines[r], t.file + ":" + std::to_string(t.lines[r]) + ":" + std::to_string(bad_column) + ": " + *bad});
+    log.skipped.push_back({t.lines[r], located(t.file, t.lines[r], bad_column, *bad)});
   }
   std::sort(log.skipped.begin(), log.skipped.end(), [](const SkippedRow& a, const SkippedRow& b) { return a.line < b.line; });
   log.q = gather(t, qs[0].columns, kept);

@@ -31,6 +31,14 @@ namespace {
                   " (log longer or a higher cut-off)");
 }
 
+// Fewer samples than this give no regression (the filters' start-up alone takes more).
+constexpr Eigen::Index min_samples = 8;
+
+// D: decimation to 2 fc after the filter, unless the settings fix it.
+int decimation_factor(const ProcessingSettings& st, double sample_rate) {
+  return st.decimation > 0 ? st.decimation : std::max(1, static_cast<int>(std::floor(sample_rate / (2 * st.cutoff_hz))));
+}
+
 // The equations of one regular log, however few.
 RegressionData regression_part(const RobotModel& r, const ParameterRoles& roles, const JointLog& log, const ProcessingSettings& st) {
   const int n = r.dof, p = r.num_base;
@@ -40,7 +48,7 @@ RegressionData regression_part(const RobotModel& r, const ParameterRoles& roles,
   if (!(st.cutoff_hz < 0.5 * d.sample_rate))
     throw DataError(log.file + ": the filter cut-off " + std::to_string(st.cutoff_hz) + " Hz is not below half the sample rate (" +
                     std::to_string(d.sample_rate) + " Hz): use --cutoff");
-  if (S < 8) throw DataError(end_of(log) + ": too few samples: " + std::to_string(S));
+  if (S < min_samples) throw DataError(end_of(log) + ": too few samples: " + std::to_string(S));
   const Butterworth bw(st.filter_order, st.cutoff_hz, d.sample_rate);
   const double h = log.dt();
   const Eigen::MatrixXd q = bw.filtfilt_columns(log.q);
@@ -56,7 +64,7 @@ RegressionData regression_part(const RobotModel& r, const ParameterRoles& roles,
     for (int j = 0; j < n; ++j) Yj[static_cast<size_t>(j)].row(s) = Y.row(j);
   }
   const Eigen::MatrixXd tau_f = bw.filtfilt_columns(log.tau);
-  d.decimation = st.decimation > 0 ? st.decimation : std::max(1, static_cast<int>(std::floor(d.sample_rate / (2 * st.cutoff_hz))));
+  d.decimation = decimation_factor(st, d.sample_rate);
   const int D = d.decimation;
   const Eigen::Index kept = (S + D - 1) / D;
   d.t = decimate_rows(log.t, D);
@@ -120,37 +128,33 @@ RegressionData build_regression(const RobotModel& r, const ParameterRoles& roles
 
 RegressionData build_regression(const RobotModel& r, const ParameterRoles& roles, const PreparedLog& log, const ProcessingSettings& st) {
   RegressionData d;
+  d.sample_rate = log.report.rate;
+  d.decimation = decimation_factor(st, log.report.rate);
+  d.rows_dropped.assign(static_cast<size_t>(r.dof), 0);
   Eigen::Index samples = 0;
   std::string where;
-  for (const LogSegment& seg : log.segments) {
-    samples += seg.log.t.size();
-    where = end_of(seg.log);
+  for (size_t k = 0; k < log.segments.size(); ++k) {
+    const JointLog& seg = log.segments[k];
+    samples += seg.t.size();
+    where = end_of(seg);
     // Too short to give a row: the segment's edges overlap (or fewer samples than the filter needs).
-    if (seg.duration <= 2 * filter_edge_seconds(st) || seg.log.t.size() < 8) {
+    if (log.report.segments[k].duration <= 2 * filter_edge_seconds(st) || seg.t.size() < min_samples) {
       d.segment_equations.push_back(0);
       continue;
     }
-    const RegressionData part = regression_part(r, roles, seg.log, st);
+    const RegressionData part = regression_part(r, roles, seg, st);
     d.segment_equations.push_back(static_cast<int>(part.W.rows()));
-    if (d.Y.empty() && d.W.size() == 0) {
-      std::vector<int> seg_rows = std::move(d.segment_equations);
-      d = part;
-      d.segment_equations = std::move(seg_rows);
-      continue;
-    }
+    d.sample_rate = part.sample_rate, d.decimation = part.decimation;
     d.W = stacked(d.W, part.W);
     d.y = stacked(d.y, part.y);
-    for (int j : part.joint_of_row) d.joint_of_row.push_back(j);
+    d.joint_of_row.insert(d.joint_of_row.end(), part.joint_of_row.begin(), part.joint_of_row.end());
     d.t = stacked(d.t, part.t);
     d.tau_measured = stacked(d.tau_measured, part.tau_measured);
     d.tau_filtered = stacked(d.tau_filtered, part.tau_filtered);
     d.Y.insert(d.Y.end(), part.Y.begin(), part.Y.end());
     for (size_t j = 0; j < d.rows_dropped.size(); ++j) d.rows_dropped[j] += part.rows_dropped[j];
   }
-  if (d.W.rows() <= 2 * r.num_base) {
-    const int D = st.decimation > 0 ? st.decimation : std::max(1, static_cast<int>(std::floor(log.report.rate / (2 * st.cutoff_hz))));
-    too_few_equations(where, samples, static_cast<size_t>(d.W.rows()), D, r.num_base);
-  }
+  if (d.W.rows() <= 2 * r.num_base) too_few_equations(where, samples, static_cast<size_t>(d.W.rows()), d.decimation, r.num_base);
   return d;
 }
 

@@ -125,24 +125,22 @@ PreparedLog prepare_log(const JointLog& raw, const PreparationSettings& st) {
   spans.emplace_back(begin, S - 1);
 
   for (const auto& [a, b] : spans) {
-    LogSegment seg;
-    seg.lines = {line_of(log, a), line_of(log, b)};
-    seg.log = slice(log, a, b);
-    seg.duration = log.t[b] - log.t[a];
+    JointLog seg = slice(log, a, b);
+    const double duration = log.t[b] - log.t[a];
     bool regular = true;
     for (Eigen::Index s = a + 1; s <= b; ++s)
       regular = regular && std::abs(steps[static_cast<size_t>(s - 1)] - rep.median_step) <= st.regular_tolerance * rep.median_step;
     if ((!regular || st.rate_hz > 0) && b - a + 1 >= 2) {
       rep.resampled = true;
       const double h = 1 / rep.rate;
-      const double grid = std::floor(seg.duration / h + 1e-9) + 1;
+      const double grid = std::floor(duration / h + 1e-9) + 1;
       if (!(grid <= 1e8))
-        throw DataError(raw.file + ": resampling " + g(seg.duration) + " s at " + g(rep.rate) + " Hz would make " + g(grid) +
+        throw DataError(raw.file + ": resampling " + g(duration) + " s at " + g(rep.rate) + " Hz would make " + g(grid) +
                         " samples (more than 1e8)");
       const Eigen::Index K = static_cast<Eigen::Index>(grid);
       Eigen::VectorXd at(K);
       for (Eigen::Index k = 0; k < K; ++k) at[k] = log.t[a] + static_cast<double>(k) * h;
-      JointLog& r = seg.log;
+      JointLog& r = seg;
       const Eigen::VectorXd t = r.t;
       r.q = resample_cubic(t, r.q, at);
       if (r.qd.size()) r.qd = resample_cubic(t, r.qd, at);
@@ -151,7 +149,7 @@ PreparedLog prepare_log(const JointLog& raw, const PreparationSettings& st) {
       r.t = at;
       r.lines.clear();  // a resampled sample is no line of the file
     }
-    rep.segments.push_back({seg.lines, seg.duration, seg.log.t.size()});
+    rep.segments.push_back({{line_of(log, a), line_of(log, b)}, duration, seg.t.size()});
     out.segments.push_back(std::move(seg));
   }
   if (!rep.resampled) rep.rate = 1 / rep.mean_step;

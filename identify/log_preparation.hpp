@@ -41,12 +41,6 @@ struct LineSpan {
   int first = 0, last = 0;
 };
 
-struct LogSegment {
-  JointLog log;  // regular: constant step
-  LineSpan lines;
-  double duration = 0;  // s
-};
-
 // What preparation did, for stdout and result.json.
 struct PreparationReport {
   std::string file;
@@ -68,7 +62,7 @@ struct PreparationReport {
 };
 
 struct PreparedLog {
-  std::vector<LogSegment> segments;
+  std::vector<JointLog> segments;  // regular: constant step; lines and durations in report.segments
   PreparationReport report;
 };
 

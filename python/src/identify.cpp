@@ -315,17 +315,6 @@ struct IdentifyOutputs {
   py::object output, robot_out, plot;
 };
 
-// The gains as --drive-gains spells them (one checker for both front ends).
-std::string gains_text(const Eigen::VectorXd& g) {
-  std::string s;
-  for (Index j = 0; j < g.size(); ++j) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.17g", g[j]);
-    s += (j ? "," : "") + std::string(buf);
-  }
-  return s;
-}
-
 py::dict identify(const Robot& robot, const py::object& data, const py::object& validate, const py::object& columns,
                   const identify_files::LogOptions& log, const py::object& drive_gains, const ident::ProcessingSettings& ps,
                   const IdentifyOutputs& files) {
@@ -344,11 +333,11 @@ py::dict identify(const Robot& robot, const py::object& data, const py::object& 
   lo.columns = column_map(columns);
   const gen::RobotDescription& d = *robot.description;
   const int n = robot.loaded.dof();
-  const std::vector<double> gains = drive_gains.is_none() ? identify_files::current_gains(d)
-                                                          : [&] {
-                                                              const Eigen::VectorXd g = vector_arg(drive_gains, "drive_gains", -1);
-                                                              return identify_files::parse_drive_gains(gains_text(g), n, "drive_gains");
-                                                            }();
+  std::vector<double> gains = identify_files::current_gains(d);
+  if (!drive_gains.is_none()) {
+    const Eigen::VectorXd g = vector_arg(drive_gains, "drive_gains", -1);
+    gains = identify_files::checked_drive_gains({g.data(), g.data() + g.size()}, n, "drive_gains");
+  }
   const ident::PreparedLog prepared = prepared_log(robot, data, "data", lo, gains, ps);
   std::optional<ident::PreparedLog> val;
   if (!validate.is_none()) val = prepared_log(robot, validate, "validate", lo, gains, ps);

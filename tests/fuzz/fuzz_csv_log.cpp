@@ -28,8 +28,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     PreparationSettings st;
     st.trim_margin = 0.05;
     const PreparedLog p = prepare_log(log, st);
-    for (const LogSegment& s : p.segments)
-      if (s.log.t.size() != s.log.q.rows() || s.log.t.size() != s.log.tau.rows() || !s.log.q.allFinite() || !s.log.tau.allFinite())
+    for (const JointLog& s : p.segments)
+      if (s.t.size() != s.q.rows() || s.t.size() != s.tau.rows() || !s.q.allFinite() || !s.tau.allFinite())
         dynreg::fuzz::bug("fuzz_csv_log", "inconsistent prepared segment", "sizes differ or a value is not finite");
   });
   return 0;

@@ -117,5 +117,5 @@ TEST_CASE("resampling: cubic Lagrange reproduces cubics on jittered nodes; gaps 
   CHECK(log.t[p.report.trimmed_begin->last - 1] == Approx(0.4).margin(0.011));  // motion from 0.5 s, 0.1 s kept (lines 1-based)
   CHECK(p.report.resampled);
   CHECK(p.report.rate == Approx(100).epsilon(0.25));
-  for (const auto& seg : p.segments) CHECK_FALSE(sampling_fault(seg.log.t).has_value());
+  for (const JointLog& seg : p.segments) CHECK_FALSE(sampling_fault(seg.t).has_value());
 }
