@@ -14,7 +14,7 @@ extern "C" {
 #ifndef DYNREG_ROBOT_MODEL_DEFINED
 #define DYNREG_ROBOT_MODEL_DEFINED
 /* The struct of every generated robot, printed from dynreg's ABI table (generator/abi_table/abi_table.cpp). */
-#define DYNREG_ABI_FINGERPRINT "ba3778c6562af140"
+#define DYNREG_ABI_FINGERPRINT "e0b9df9b52e9cedf"
 
 /* An argument of a generated function: rows x cols doubles, row-major (cols = 1: a vector);
    rows = 0: a scalar. `output`: 1 for the array the function writes (the last one). */
@@ -116,6 +116,9 @@ struct dynreg_robot_model {
   /* sigma = J^-1 r (n), the reference velocity of eq. (34) (null unless n = 3 or 6): q[n], r[m],
      min_abs_det -> sigma[n] */
   int (*task_velocity)(const double* q, const double* r, double min_abs_det, double* sigma);
+  /* w = C(q, qd)^T v (n) without forming C: the momentum observer's C^T qd: q[n], qd[n], pi[p],
+     v[n] -> w[n] */
+  void (*coriolis_transpose_times)(const double* q, const double* qd, const double* pi, const double* v, double* w);
 };
 #endif /* DYNREG_ROBOT_MODEL_DEFINED */
 

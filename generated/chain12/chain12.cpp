@@ -115,6 +115,7 @@
 // ops chain12_jacobian_dot_times         before mul=1094 add=539 calls=210       after mul=498 add=482 calls=18
 // ops chain12_geometric_jacobian         before mul=274 add=168 calls=174        after mul=185 add=152 calls=18
 // ops chain12_nominal_standard_parameters before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
+// ops chain12_coriolis_transpose_times   before mul=1658 add=905 calls=336       after mul=939 add=815 calls=18
 #include "chain12.h"
 
 #include <algorithm>
@@ -8402,6 +8403,500 @@ void chain12_nominal_standard_parameters(double theta[120]) {
   theta[113] = -(0.008);  // mz12
 }
 
+// coriolis_transpose_times
+void chain12_coriolis_transpose_times(const double q[12], const double qd[12], const double pi[72], const double v[12], double w[12]) {
+  JointTrig tr;
+  joint_trig(q, tr);
+  // link 2, velocities for qd (V) and v (U)
+  const double wV2_x = qd[0] * tr.s2;
+  const double wV2_y = qd[0] * tr.c2;
+  const double vV2_z = wV2_y * a2;
+  const double wU2_x = tr.s2 * v[0];
+  const double wU2_y = tr.c2 * v[0];
+  const double vU2_z = a2 * wU2_y;
+  // link 3, velocities for qd (V) and v (U)
+  const double t0 = wV2_y * tr.s3;
+  const double t1 = wV2_x * tr.c3;
+  const double wV3_x = t0 + t1;
+  const double wV3_y = qd[1] + qd[2];
+  const double t2 = wV2_x * tr.s3;
+  const double t3 = wV2_y * tr.c3;
+  const double wV3_z = t3 - t2;
+  const double vV3_x = tr.s3 * (a2 * qd[1] - wV2_x * d3) + t3 * d3;
+  const double vV3_y = vV2_z + t3 * a3 - t2 * a3;
+  const double t4 = a3 + a2 * tr.c3;
+  const double vV3_z = qd[1] * t4 + qd[2] * a3 - t0 * d3 - t1 * d3;
+  const double t5 = wU2_y * tr.s3;
+  const double t6 = wU2_x * tr.c3;
+  const double wU3_x = t5 + t6;
+  const double wU3_y = v[1] + v[2];
+  const double t7 = wU2_x * tr.s3;
+  const double t8 = wU2_y * tr.c3;
+  const double wU3_z = t8 - t7;
+  const double vU3_x = tr.s3 * (a2 * v[1] - wU2_x * d3) + d3 * t8;
+  const double vU3_y = vU2_z + a3 * t8 - a3 * t7;
+  const double vU3_z = t4 * v[1] + a3 * v[2] - d3 * t5 - d3 * t6;
+  // link 4, velocities for qd (V) and v (U)
+  const double t9 = q[3] + d4;
+  const double vV4_x = vV3_x - wV3_y * t9;
+  const double vV4_y = vV3_z + qd[3];
+  const double vV4_z = wV3_x * t9 - vV3_y;
+  const double vU4_x = vU3_x - wU3_y * t9;
+  const double vU4_y = vU3_z + v[3];
+  const double vU4_z = wU3_x * t9 - vU3_y;
+  // link 5, velocities for qd (V) and v (U)
+  const double wV5_x = wV3_z * tr.s5 + wV3_x * tr.c5;
+  const double wV5_y = wV3_y + qd[4];
+  const double t10 = wV3_x * tr.s5;
+  const double t11 = wV3_z * tr.c5;
+  const double wV5_z = t11 - t10;
+  const double t12 = vV4_y - wV3_x * 0.25;
+  const double t13 = vV4_x + wV3_z * 0.25;
+  const double vV5_x = tr.s5 * t12 + tr.c5 * t13;
+  const double vV5_y = d3 * t11 - d3 * t10 - vV4_z;
+  const double t14 = d3 * wV5_y;
+  const double vV5_z = tr.c5 * t12 + t14 - tr.s5 * t13;
+  const double wU5_x = wU3_z * tr.s5 + wU3_x * tr.c5;
+  const double wU5_y = wU3_y + v[4];
+  const double t15 = wU3_x * tr.s5;
+  const double t16 = wU3_z * tr.c5;
+  const double wU5_z = t16 - t15;
+  const double t17 = vU4_y - wU3_x * 0.25;
+  const double t18 = vU4_x + wU3_z * 0.25;
+  const double vU5_x = tr.s5 * t17 + tr.c5 * t18;
+  const double vU5_y = d3 * t16 - d3 * t15 - vU4_z;
+  const double vU5_z = tr.c5 * t17 + d3 * wU5_y - tr.s5 * t18;
+  // link 6, velocities for qd (V) and v (U)
+  const double wV6_x = wV5_x * tr.c6 - wV5_y * tr.s6;
+  const double t19 = wV5_x * tr.s6;
+  const double t20 = wV5_y * tr.c6;
+  const double wV6_y = t19 + t20;
+  const double wV6_z = wV5_z + qd[5];
+  const double vV6_x = vV5_y * tr.s6 + vV5_x * tr.c6;
+  const double vV6_y = qd[5] * d1 - vV5_x * tr.s6 + vV5_y * tr.c6 + wV5_z * d1;
+  const double vV6_z = vV5_z + t19 * d1 + t20 * d1;
+  const double wU6_x = wU5_x * tr.c6 - wU5_y * tr.s6;
+  const double t21 = wU5_x * tr.s6;
+  const double t22 = wU5_y * tr.c6;
+  const double wU6_y = t21 + t22;
+  const double wU6_z = wU5_z + v[5];
+  const double vU6_x = vU5_y * tr.s6 + vU5_x * tr.c6;
+  const double vU6_y = d1 * v[5] - vU5_x * tr.s6 + vU5_y * tr.c6 + wU5_z * d1;
+  const double vU6_z = vU5_z + d1 * t21 + d1 * t22;
+  // link 7, velocities for qd (V) and v (U)
+  const double wV7_x = wV6_x * tr.c7 - wV6_y * tr.s7;
+  const double wV7_y = wV6_z + qd[6];
+  const double wV7_z = wV6_x * tr.s7 + wV6_y * tr.c7;
+  const double t23 = wV6_x * d7;
+  const double t24 = vV6_x - wV6_y * d7;
+  const double vV7_x = tr.s7 * (vV6_y - t23) + tr.c7 * t24;
+  const double vV7_z = tr.s7 * t24 + tr.c7 * (t23 - vV6_y);
+  const double wU7_x = wU6_x * tr.c7 - wU6_y * tr.s7;
+  const double wU7_y = wU6_z + v[6];
+  const double wU7_z = wU6_x * tr.s7 + wU6_y * tr.c7;
+  const double t25 = wU6_x * d7;
+  const double t26 = vU6_x - wU6_y * d7;
+  const double vU7_x = tr.s7 * (vU6_y - t25) + tr.c7 * t26;
+  const double vU7_z = tr.s7 * t26 + tr.c7 * (t25 - vU6_y);
+  // link 8, velocities for qd (V) and v (U)
+  const double wV8_x = wV7_y * tr.s8 + wV7_x * tr.c8;
+  const double wV8_y = wV7_z + qd[7];
+  const double wV8_z = wV7_y * tr.c8 - wV7_x * tr.s8;
+  const double t27 = vV6_z - wV7_x * d8;
+  const double t28 = vV7_x + wV7_y * d8;
+  const double vV8_x = tr.s8 * t27 + tr.c8 * t28;
+  const double vV8_z = tr.c8 * t27 - tr.s8 * t28;
+  const double wU8_x = wU7_y * tr.s8 + wU7_x * tr.c8;
+  const double wU8_y = wU7_z + v[7];
+  const double wU8_z = wU7_y * tr.c8 - wU7_x * tr.s8;
+  const double t29 = vU6_z - wU7_x * d8;
+  const double t30 = vU7_x + wU7_y * d8;
+  const double vU8_x = tr.s8 * t29 + tr.c8 * t30;
+  const double vU8_z = tr.c8 * t29 - tr.s8 * t30;
+  // link 9, velocities for qd (V) and v (U)
+  const double t31 = a3 + q[8];
+  const double vV9_x = vV7_z + wV8_x * t31;
+  const double vV9_y = wV8_y * t31 + wV8_z * a9 - vV8_x;
+  const double vV9_z = vV8_z + qd[8] + wV8_x * a9;
+  const double vU9_x = vU7_z + wU8_x * t31;
+  const double vU9_y = wU8_y * t31 + wU8_z * a9 - vU8_x;
+  const double vU9_z = vU8_z + v[8] + wU8_x * a9;
+  // link 10, velocities for qd (V) and v (U)
+  const double wV10_x = wV8_x * tr.s10 + wV8_y * tr.c10;
+  const double wV10_y = wV8_z + qd[9];
+  const double wV10_z = wV8_x * tr.c10 - wV8_y * tr.s10;
+  const double t32 = vV9_y + wV8_y * d10;
+  const double t33 = vV9_x + wV8_x * d10;
+  const double vV10_x = tr.s10 * t32 - tr.c10 * t33;
+  const double vV10_z = tr.s10 * t33 + tr.c10 * t32;
+  const double wU10_x = wU8_x * tr.s10 + wU8_y * tr.c10;
+  const double wU10_y = wU8_z + v[9];
+  const double wU10_z = wU8_x * tr.c10 - wU8_y * tr.s10;
+  const double t34 = vU9_y + wU8_y * d10;
+  const double t35 = vU9_x + wU8_x * d10;
+  const double vU10_x = tr.s10 * t34 - tr.c10 * t35;
+  const double vU10_z = tr.s10 * t35 + tr.c10 * t34;
+  // link 11, velocities for qd (V) and v (U)
+  const double wV11_x = wV10_y * tr.s11 - wV10_x * tr.c11;
+  const double wV11_y = wV10_z + qd[10];
+  const double t36 = wV10_x * tr.s11;
+  const double t37 = wV10_y * tr.c11;
+  const double wV11_z = t36 + t37;
+  const double vV11_x = vV9_z * tr.s11 + vV10_x * tr.c11;
+  const double vV11_y = vV10_z + t36 * a11 + t37 * a11;
+  const double vV11_z = qd[10] * a11 - vV10_x * tr.s11 + vV9_z * tr.c11 + wV10_z * a11;
+  const double wU11_x = wU10_y * tr.s11 - wU10_x * tr.c11;
+  const double wU11_y = wU10_z + v[10];
+  const double t38 = wU10_x * tr.s11;
+  const double t39 = wU10_y * tr.c11;
+  const double wU11_z = t38 + t39;
+  const double vU11_x = vU9_z * tr.s11 + vU10_x * tr.c11;
+  const double vU11_y = vU10_z + a11 * t38 + a11 * t39;
+  const double vU11_z = a11 * v[10] - vU10_x * tr.s11 + vU9_z * tr.c11 + wU10_z * a11;
+  // link 12, velocities for qd (V) and v (U)
+  const double wV12_x = wV11_x * tr.c12 - wV11_y * tr.s12;
+  const double wV12_y = wV11_x * tr.s12 + wV11_y * tr.c12;
+  const double wV12_z = wV11_z + qd[11];
+  const double t40 = vV11_y - wV11_x * d12;
+  const double t41 = wV11_y * d12;
+  const double vV12_x = tr.s12 * t40 + tr.c12 * (vV11_x - t41);
+  const double vV12_y = tr.s12 * (t41 - vV11_x) + tr.c12 * t40;
+  const double wU12_x = wU11_x * tr.c12 - wU11_y * tr.s12;
+  const double wU12_y = wU11_x * tr.s12 + wU11_y * tr.c12;
+  const double wU12_z = wU11_z + v[11];
+  const double t42 = vU11_y - wU11_x * d12;
+  const double t43 = wU11_y * d12;
+  const double vU12_x = tr.s12 * t42 + tr.c12 * (vU11_x - t43);
+  const double vU12_y = tr.s12 * (t43 - vU11_x) + tr.c12 * t42;
+  // link 12, backward pass
+  const double t44 = wU12_y * pi[68];
+  const double NP12_x = vU11_z * pi[66] + wU12_x * pi[67] - t44 + wU12_z * pi[69];
+  const double t45 = wU12_x * pi[68];
+  const double NP12_y = t45 - vU11_z * pi[65] + wU12_z * pi[70];
+  const double t46 = wU12_x * pi[69];
+  const double t47 = wU12_y * pi[70];
+  const double NP12_z = vU12_y * pi[65] - vU12_x * pi[66] + t46 - t47 + wU12_z * pi[71];
+  const double FP12_x = wU12_z * pi[66];
+  const double FP12_y = wU12_z * pi[65];
+  const double FP12_z = wU12_y * pi[65] + wU12_x * pi[66];
+  const double t48 = vU11_z * wV12_z - vV11_z * wU12_z;
+  const double t49 = vU12_y * pi[66];
+  const double t50 = wU12_z * pi[68];
+  const double t51 = wU12_y * pi[69];
+  const double t52 = vV12_y * pi[66];
+  const double NQ12_x = pi[65] * (t48 - wV12_y * vU12_y + vV12_y * wU12_y) + wV12_x * (t50 - t49 + t51) + wU12_x * t52 - wV12_z * (t45 + wU12_y * (0.5 * (pi[67] - pi[71]))) - wV12_y * (t46 + wU12_z * ((pi[71] - pi[67]) * 0.5));
+  const double t53 = 0.5 * (pi[67] + pi[71]);
+  const double t54 = vU12_x * pi[65];
+  const double t55 = wU12_x * pi[70];
+  const double t56 = vV12_x * pi[65];
+  const double NQ12_y = pi[66] * (t48 + wV12_x * vU12_x - vV12_x * wU12_x) + wV12_x * (t47 - wU12_z * t53) + wV12_z * (wU12_x * t53 - t44) - wU12_y * t56 - wV12_y * (t55 - (t50 + t54));
+  const double t57 = wV12_x * wU12_y;
+  const double t58 = wV12_y * wU12_x;
+  const double NQ12_z = wU12_z * (t52 + t56 + wV12_y * pi[69] + wV12_x * pi[70]) + 0.5 * (pi[67] * (t58 - t57) + pi[71] * (t57 - t58)) - wV12_z * (t55 + t51 + t49 + t54);
+  const double t59 = d12 * FP12_x;
+  const double t60 = NP12_x - d12 * FP12_y;
+  const double NPp12_x = tr.s12 * (t59 - NP12_y) + tr.c12 * t60;
+  const double NPp12_y = tr.s12 * t60 + tr.c12 * (NP12_y - t59);
+  const double FPp12_x = tr.s12 * FP12_y + tr.c12 * FP12_x;
+  const double FPp12_y = tr.c12 * FP12_y - tr.s12 * FP12_x;
+  const double NQp12_x = tr.c12 * NQ12_x - tr.s12 * NQ12_y;
+  const double NQp12_y = tr.s12 * NQ12_x + tr.c12 * NQ12_y;
+  // link 11, backward pass
+  const double t61 = wU11_z * pi[62];
+  const double NP11_x = NPp12_x + wU11_x * pi[60] - vU11_y * pi[59] - wU11_y * pi[61] + t61;
+  const double t62 = wU11_x * pi[61];
+  const double t63 = wU11_z * pi[64];
+  const double NP11_y = NPp12_y + vU11_x * pi[59] - vU11_z * pi[58] + t62 - wU11_y * pi[63] + t63;
+  const double t64 = wU11_x * pi[62];
+  const double NP11_z = NP12_z + vU11_y * pi[58] + t64 - wU11_y * pi[64];
+  const double FP11_x = FPp12_x + wU11_y * pi[59];
+  const double FP11_y = FPp12_y + wU11_z * pi[58] - wU11_x * pi[59];
+  const double FP11_z = FP12_z + wU11_y * pi[58];
+  const double t65 = wV11_y * vU11_y;
+  const double t66 = vV11_y * wU11_y;
+  const double t67 = vU11_z * pi[59];
+  const double t68 = wU11_z * pi[61];
+  const double t69 = wU11_y * pi[62];
+  const double t70 = vV11_z * pi[59];
+  const double NQ11_x = pi[58] * (wV11_z * vU11_z - t65 + t66 - vV11_z * wU11_z) + wV11_x * (t68 - t67 + t69) + NQp12_x + wU11_x * t70 - wV11_z * (t62 + wU11_y * (0.5 * (pi[60] - pi[63]))) - wV11_y * (t64 + wU11_z * (0.5 * (pi[63] - pi[60])));
+  const double t71 = vU11_x * pi[58];
+  const double t72 = wU11_x * pi[64];
+  const double t73 = vV11_x * pi[58];
+  const double t74 = wV11_x * wU11_z;
+  const double t75 = wV11_z * wU11_x;
+  const double NQ11_y = pi[60] * (0.5 * (t75 - t74)) + NQp12_y + pi[63] * (0.5 * (t74 - t75)) - wU11_y * (t70 + t73 + wV11_z * pi[61] - wV11_x * pi[64]) - wV11_y * (t72 - (t68 + t67 + t71));
+  const double t76 = 0.5 * (pi[60] + pi[63]);
+  const double NQ11_z = pi[59] * (t66 + wV11_x * vU11_x - t65 - vV11_x * wU11_x) + wV11_x * (t63 - wU11_y * t76) + wV11_y * (t61 + wU11_x * t76) + NQ12_z + wU11_z * t73 - wV11_z * (t72 + t69 + t71);
+  const double t77 = NP11_z + a11 * FP11_y;
+  const double NPp11_x = tr.c11 * NP11_x - tr.s11 * t77;
+  const double NPp11_y = tr.c11 * t77 + tr.s11 * NP11_x;
+  const double NPp11_z = a11 * FP11_z - NP11_y;
+  const double FPp11_x = tr.s11 * FP11_z + tr.c11 * FP11_x;
+  const double FPp11_y = tr.c11 * FP11_z - tr.s11 * FP11_x;
+  const double NQp11_x = tr.c11 * NQ11_x - tr.s11 * NQ11_z;
+  const double NQp11_y = tr.s11 * NQ11_x + tr.c11 * NQ11_z;
+  // link 10, backward pass
+  const double t78 = wU10_z * pi[55];
+  const double NP10_x = NPp11_x + wU10_y * pi[54] - (vU9_z * pi[52] + wU10_x * pi[53]) + t78;
+  const double t79 = wU10_x * pi[54];
+  const double t80 = wU10_z * pi[57];
+  const double NP10_y = NPp11_y + vU10_z * pi[51] + vU10_x * pi[52] - t79 + wU10_y * pi[56] + t80;
+  const double t81 = wU10_x * pi[55];
+  const double NP10_z = NPp11_z + vU9_z * pi[51] - t81 + wU10_y * pi[57];
+  const double FP10_x = wU10_y * pi[52] - FPp11_x;
+  const double FP10_y = FPp11_y + wU10_z * pi[51] + wU10_x * pi[52];
+  const double FP10_z = FP11_y + wU10_y * pi[51];
+  const double t82 = vU9_z * wV10_y - vV9_z * wU10_y;
+  const double t83 = vU10_z * pi[52];
+  const double t84 = wU10_z * pi[54];
+  const double t85 = wU10_y * pi[55];
+  const double t86 = vV10_z * pi[52];
+  const double NQ10_x = pi[51] * (t82 - wV10_z * vU10_z + vV10_z * wU10_z) + wV10_y * (wU10_z * (0.5 * (pi[56] - pi[53])) - t81) + wV10_z * (t79 + wU10_y * (0.5 * (pi[53] - pi[56]))) + NQp11_x + wU10_x * t86 - wV10_x * (t83 + t84 - t85);
+  const double t87 = vU10_x * pi[51];
+  const double t88 = wU10_x * pi[57];
+  const double t89 = vV10_x * pi[51];
+  const double t90 = wV10_x * wU10_z;
+  const double t91 = wV10_z * wU10_x;
+  const double NQ10_y = wV10_y * (t83 - t87 - t84 - t88) + wU10_y * (t89 - t86 + wV10_z * pi[54] + wV10_x * pi[57]) + pi[53] * (0.5 * (t90 - t91)) + NQp11_y + pi[56] * (0.5 * (t91 - t90));
+  const double t92 = 0.5 * (pi[53] + pi[56]);
+  const double NQ10_z = pi[52] * (t82 - wV10_x * vU10_x + vV10_x * wU10_x) + wV10_y * (wU10_x * t92 - t78) + wV10_z * (t88 + t85 - t87) + wU10_z * t89 - NQ11_y - wV10_x * (t80 + wU10_y * t92);
+  const double t93 = d10 * FP10_x;
+  const double t94 = NP10_x - d10 * FP10_z;
+  const double NPp10_x = tr.s10 * (NP10_z - t93) + tr.c10 * t94;
+  const double NPp10_y = tr.s10 * t94 + tr.c10 * (t93 - NP10_z);
+  const double FPp10_x = tr.c10 * FP10_x - tr.s10 * FP10_z;
+  const double FPp10_y = tr.s10 * FP10_x + tr.c10 * FP10_z;
+  const double NQp10_x = tr.s10 * NQ10_z + tr.c10 * NQ10_x;
+  const double NQp10_y = tr.s10 * NQ10_x - tr.c10 * NQ10_z;
+  // link 9, backward pass
+  const double NP9_x = NPp10_x + vU9_z * pi[49] - vU9_y * pi[50];
+  const double NP9_y = NPp10_y - (vU9_z * pi[48] + vU9_x * pi[50]);
+  const double NP9_z = NP10_y + vU9_y * pi[48] + vU9_x * pi[49];
+  const double FP9_x = FPp10_x - (vU9_x * pi[47] + wU8_z * pi[49] + wU8_x * pi[50]);
+  const double FP9_y = FPp10_y + vU9_y * pi[47] + wU8_z * pi[48] + wU8_y * pi[50];
+  const double FP9_z = FP10_y + vU9_z * pi[47] + wU8_x * pi[48] - wU8_y * pi[49];
+  const double t95 = wV8_x * vU9_y;
+  const double t96 = wV8_z * vU9_z;
+  const double t97 = wU8_x * vV9_y;
+  const double t98 = wU8_z * vV9_z;
+  const double NQ9_x = pi[48] * (t96 - t95 + t97 - t98) + pi[47] * (vV9_y * vU9_z - vV9_z * vU9_y) + pi[49] * (wV8_y * vU9_y - wU8_y * vV9_y) + NQp10_x + pi[50] * (wV8_y * vU9_z - wU8_y * vV9_z);
+  const double t99 = wV8_y * vU9_x;
+  const double t100 = wU8_y * vV9_x;
+  const double NQ9_y = pi[49] * (t96 + t99 - t100 - t98) + pi[47] * (vV9_x * vU9_z - vV9_z * vU9_x) + pi[48] * (wU8_x * vV9_x - wV8_x * vU9_x) + NQp10_y + pi[50] * (wV8_x * vU9_z - wU8_x * vV9_z);
+  const double NQ9_z = pi[50] * (t97 + t99 - t95 - t100) + pi[47] * (vV9_y * vU9_x - vV9_x * vU9_y) + pi[48] * (wV8_z * vU9_x - wU8_z * vV9_x) + NQ10_y + pi[49] * (wU8_z * vV9_y - wV8_z * vU9_y);
+  const double NPp9_x = a9 * FP9_z - NP9_y - t31 * FP9_x;
+  const double NPp9_y = NP9_x - t31 * FP9_y;
+  const double NPp9_z = NP9_z + a9 * FP9_y;
+  // link 8, backward pass
+  const double t101 = wU8_z * pi[44];
+  const double NP8_x = NPp9_x + vU7_z * pi[41] + wU8_x * pi[42] - wU8_y * pi[43] + t101;
+  const double t102 = wU8_x * pi[43];
+  const double t103 = wU8_z * pi[46];
+  const double NP8_y = NPp9_y + vU8_x * pi[41] - vU8_z * pi[40] + t102 - wU8_y * pi[45] + t103;
+  const double t104 = wU8_x * pi[44];
+  const double NP8_z = NPp9_z + t104 - vU7_z * pi[40] - wU8_y * pi[46];
+  const double FP8_x = FP9_y + wU8_y * pi[41];
+  const double FP8_y = FP9_x + wU8_z * pi[40] - wU8_x * pi[41];
+  const double FP8_z = FP9_z + wU8_y * pi[40];
+  const double t105 = vU7_z * wV8_y - vV7_z * wU8_y;
+  const double t106 = vU8_z * pi[41];
+  const double t107 = wU8_z * pi[43];
+  const double t108 = wU8_y * pi[44];
+  const double t109 = vV8_z * pi[41];
+  const double NQ8_x = pi[40] * (t105 + wV8_z * vU8_z - vV8_z * wU8_z) + wV8_x * (t107 - t106 + t108) + wU8_x * t109 - NQ9_y - wV8_z * (t102 + wU8_y * (0.5 * (pi[42] - pi[45]))) - wV8_y * (t104 + wU8_z * (0.5 * (pi[45] - pi[42])));
+  const double t110 = vU8_x * pi[40];
+  const double t111 = wU8_x * pi[46];
+  const double t112 = vV8_x * pi[40];
+  const double t113 = wV8_x * wU8_z;
+  const double t114 = wV8_z * wU8_x;
+  const double NQ8_y = pi[42] * (0.5 * (t114 - t113)) + NQ9_x + pi[45] * (0.5 * (t113 - t114)) - wU8_y * (t109 + t112 + wV8_z * pi[43] - wV8_x * pi[46]) - wV8_y * (t111 - (t107 + t106 + t110));
+  const double t115 = 0.5 * (pi[42] + pi[45]);
+  const double NQ8_z = pi[41] * (t105 + wV8_x * vU8_x - vV8_x * wU8_x) + wV8_x * (t103 - wU8_y * t115) + wV8_y * (t101 + wU8_x * t115) + NQ9_z + wU8_z * t112 - wV8_z * (t111 + t108 + t110);
+  const double t116 = d8 * FP8_x;
+  const double t117 = NP8_x - d8 * FP8_z;
+  const double NPp8_x = tr.s8 * (t116 - NP8_z) + tr.c8 * t117;
+  const double NPp8_y = tr.s8 * t117 + tr.c8 * (NP8_z - t116);
+  const double FPp8_x = tr.s8 * FP8_z + tr.c8 * FP8_x;
+  const double FPp8_y = tr.c8 * FP8_z - tr.s8 * FP8_x;
+  const double NQp8_x = tr.c8 * NQ8_x - tr.s8 * NQ8_z;
+  const double NQp8_y = tr.s8 * NQ8_x + tr.c8 * NQ8_z;
+  // link 7, backward pass
+  const double t118 = wU7_z * pi[37];
+  const double NP7_x = NPp8_x + wU7_x * pi[35] - vU6_z * pi[34] + wU7_y * pi[36] + t118;
+  const double t119 = wU7_x * pi[36];
+  const double t120 = wU7_z * pi[39];
+  const double NP7_y = NPp8_y + vU7_x * pi[34] - vU7_z * pi[33] + t119 + wU7_y * pi[38] + t120;
+  const double t121 = wU7_x * pi[37];
+  const double NP7_z = vU6_z * pi[33] + t121 + wU7_y * pi[39] - NP8_y;
+  const double FP7_x = wU7_y * pi[34] - FPp8_x;
+  const double FP7_y = FPp8_y + wU7_z * pi[33] - wU7_x * pi[34];
+  const double FP7_z = FP8_y + wU7_y * pi[33];
+  const double t122 = vU6_z * wV7_y - vV6_z * wU7_y;
+  const double t123 = vU7_z * pi[34];
+  const double t124 = wU7_z * pi[36];
+  const double t125 = wU7_y * pi[37];
+  const double t126 = vV7_z * pi[34];
+  const double NQ7_x = pi[33] * (t122 + wV7_z * vU7_z - vV7_z * wU7_z) + wV7_x * (t124 - t123 - t125) + wV7_y * (t121 + wU7_z * (0.5 * (pi[38] - pi[35]))) + wV7_z * (wU7_y * (0.5 * (pi[35] - pi[38])) - t119) + NQp8_x + wU7_x * t126;
+  const double t127 = vU7_x * pi[33];
+  const double t128 = wU7_x * pi[39];
+  const double t129 = vV7_x * pi[33];
+  const double t130 = wV7_x * wU7_z;
+  const double t131 = wV7_z * wU7_x;
+  const double NQ7_y = wV7_y * (t128 - (t124 + t123 + t127)) + wU7_y * (t126 + t129 + wV7_z * pi[36] - wV7_x * pi[39]) + pi[35] * (0.5 * (t131 - t130)) + NQp8_y + pi[38] * (0.5 * (t130 - t131));
+  const double t132 = 0.5 * (pi[35] + pi[38]);
+  const double NQ7_z = pi[34] * (t122 + wV7_x * vU7_x - vV7_x * wU7_x) + wV7_x * (t120 + wU7_y * t132) + wV7_z * (t125 - t127 - t128) + wU7_z * t129 - NQ8_y - wV7_y * (t118 + wU7_x * t132);
+  const double t133 = d7 * FP7_x;
+  const double t134 = NP7_x - d7 * FP7_z;
+  const double NPp7_x = tr.s7 * (NP7_z - t133) + tr.c7 * t134;
+  const double NPp7_y = tr.s7 * t134 + tr.c7 * (t133 - NP7_z);
+  const double FPp7_x = tr.c7 * FP7_x - tr.s7 * FP7_z;
+  const double FPp7_y = tr.s7 * FP7_x + tr.c7 * FP7_z;
+  const double NQp7_x = tr.s7 * NQ7_z + tr.c7 * NQ7_x;
+  const double NQp7_y = tr.s7 * NQ7_x - tr.c7 * NQ7_z;
+  // link 6, backward pass
+  const double t135 = wU6_y * pi[29];
+  const double NP6_x = NPp7_x + vU6_z * pi[27] + wU6_x * pi[28] - t135 + wU6_z * pi[30];
+  const double t136 = wU6_x * pi[29];
+  const double NP6_y = NPp7_y + t136 - vU6_z * pi[26] + wU6_z * pi[31];
+  const double t137 = wU6_x * pi[30];
+  const double t138 = wU6_y * pi[31];
+  const double NP6_z = NP7_y + vU6_y * pi[26] - vU6_x * pi[27] + t137 - t138 + wU6_z * pi[32];
+  const double FP6_x = FPp7_x - wU6_z * pi[27];
+  const double FP6_y = FPp7_y + wU6_z * pi[26];
+  const double FP6_z = FP7_y + wU6_y * pi[26] + wU6_x * pi[27];
+  const double t139 = wV6_z * vU6_z;
+  const double t140 = vV6_z * wU6_z;
+  const double t141 = vU6_y * pi[27];
+  const double t142 = wU6_z * pi[29];
+  const double t143 = wU6_y * pi[30];
+  const double t144 = vV6_y * pi[27];
+  const double NQ6_x = pi[26] * (t139 - wV6_y * vU6_y + vV6_y * wU6_y - t140) + wV6_x * (t142 - t141 + t143) + NQp7_x + wU6_x * t144 - wV6_z * (t136 + wU6_y * (0.5 * (pi[28] - pi[32]))) - wV6_y * (t137 + wU6_z * (0.5 * (pi[32] - pi[28])));
+  const double t145 = 0.5 * (pi[28] + pi[32]);
+  const double t146 = vU6_x * pi[26];
+  const double t147 = wU6_x * pi[31];
+  const double t148 = vV6_x * pi[26];
+  const double NQ6_y = pi[27] * (t139 + wV6_x * vU6_x - vV6_x * wU6_x - t140) + wV6_x * (t138 - wU6_z * t145) + wV6_z * (wU6_x * t145 - t135) + NQp7_y - wU6_y * t148 - wV6_y * (t147 - (t142 + t146));
+  const double t149 = wV6_x * wU6_y;
+  const double t150 = wV6_y * wU6_x;
+  const double NQ6_z = wU6_z * (t144 + t148 + wV6_y * pi[30] + wV6_x * pi[31]) + pi[28] * (0.5 * (t150 - t149)) + NQ7_y + pi[32] * (0.5 * (t149 - t150)) - wV6_z * (t147 + t143 + t141 + t146);
+  const double t151 = d1 * FP6_z - NP6_y;
+  const double NPp6_x = tr.s6 * t151 + tr.c6 * NP6_x;
+  const double NPp6_z = NP6_z + d1 * FP6_y;
+  const double FPp6_x = tr.c6 * FP6_x - tr.s6 * FP6_y;
+  const double FPp6_y = tr.s6 * FP6_x + tr.c6 * FP6_y;
+  const double NQp6_x = tr.c6 * NQ6_x - tr.s6 * NQ6_y;
+  const double NQp6_y = tr.s6 * NQ6_x + tr.c6 * NQ6_y;
+  // link 5, backward pass
+  const double t152 = wU5_z * pi[23];
+  const double NP5_x = NPp6_x + wU5_x * pi[21] - vU5_y * pi[20] - wU5_y * pi[22] + t152;
+  const double t153 = wU5_x * pi[23];
+  const double NP5_z = NPp6_z + vU5_y * pi[19] + t153 - wU5_y * pi[25];
+  const double FP5_x = FPp6_x - wU5_y * pi[20];
+  const double FP5_y = FPp6_y + wU5_z * pi[19] - wU5_x * pi[20];
+  const double FP5_z = FP6_z + wU5_y * pi[19];
+  const double t154 = wV5_y * vU5_y;
+  const double t155 = vV5_y * wU5_y;
+  const double t156 = vU5_z * pi[20];
+  const double t157 = wU5_z * pi[22];
+  const double t158 = wU5_y * pi[23];
+  const double t159 = vV5_z * pi[20];
+  const double NQ5_x = pi[19] * (wV5_z * vU5_z - t154 + t155 - vV5_z * wU5_z) + wV5_x * (t157 - t156 + t158) + NQp6_x + wU5_x * t159 - wV5_z * (wU5_x * pi[22] + wU5_y * (0.5 * (pi[21] - pi[24]))) - wV5_y * (t153 + wU5_z * (0.5 * (pi[24] - pi[21])));
+  const double t160 = vU5_x * pi[19];
+  const double t161 = wU5_x * pi[25];
+  const double t162 = vV5_x * pi[19];
+  const double t163 = wV5_x * wU5_z;
+  const double t164 = wV5_z * wU5_x;
+  const double NQ5_y = pi[21] * (0.5 * (t164 - t163)) + NQp6_y + pi[24] * (0.5 * (t163 - t164)) - wU5_y * (t159 + t162 + wV5_z * pi[22] - wV5_x * pi[25]) - wV5_y * (t161 - (t157 + t156 + t160));
+  const double t165 = 0.5 * (pi[21] + pi[24]);
+  const double NQ5_z = pi[20] * (t155 + wV5_x * vU5_x - t154 - vV5_x * wU5_x) + wV5_x * (wU5_z * pi[25] - wU5_y * t165) + wV5_y * (t152 + wU5_x * t165) + NQ6_z + wU5_z * t162 - wV5_z * (t161 + t158 + t160);
+  const double t166 = d3 * FP5_y;
+  const double t167 = NP5_z + 0.25 * FP5_x + t166;
+  const double t168 = NP5_x - 0.25 * FP5_z;
+  const double NPp5_x = tr.c5 * t168 - tr.s5 * t167;
+  const double NPp5_y = tr.c5 * t167 + tr.s5 * t168;
+  const double FPp5_x = tr.c5 * FP5_x - tr.s5 * FP5_z;
+  const double FPp5_y = tr.s5 * FP5_x + tr.c5 * FP5_z;
+  const double NQp5_x = tr.c5 * NQ5_x - tr.s5 * NQ5_z;
+  const double NQp5_y = tr.s5 * NQ5_x + tr.c5 * NQ5_z;
+  // link 4, backward pass
+  const double NP4_x = NPp5_x + vU4_z * pi[17] - vU4_y * pi[18];
+  const double NP4_y = NPp5_y + vU4_x * pi[18] - vU4_z * pi[16];
+  const double FP4_x = FPp5_x + vU4_x * pi[15] - wU3_y * pi[17] + wU3_z * pi[18];
+  const double FP4_y = FPp5_y + vU4_y * pi[15] + wU3_y * pi[16] - wU3_x * pi[18];
+  const double FP4_z = vU4_z * pi[15] - wU3_z * pi[16] + wU3_x * pi[17] - FP5_y;
+  const double t169 = wV3_y * vU4_z;
+  const double t170 = wV3_z * vU4_y;
+  const double t171 = wU3_y * vV4_z;
+  const double t172 = wU3_z * vV4_y;
+  const double NQ4_x = pi[16] * (t169 + t170 - t171 - t172) + pi[15] * (vV4_y * vU4_z - vV4_z * vU4_y) + pi[17] * (wU3_x * vV4_y - wV3_x * vU4_y) + NQp5_x + pi[18] * (wU3_x * vV4_z - wV3_x * vU4_z);
+  const double t173 = wV3_x * vU4_x;
+  const double t174 = wU3_x * vV4_x;
+  const double NQ4_y = pi[17] * (t169 + t173 - t174 - t171) + pi[15] * (vV4_z * vU4_x - vV4_x * vU4_z) + pi[16] * (wU3_z * vV4_x - wV3_z * vU4_x) + NQp5_y + pi[18] * (wU3_z * vV4_z - wV3_z * vU4_z);
+  const double NQ4_z = pi[18] * (t170 + t173 - t174 - t172) + pi[15] * (vV4_x * vU4_y - vV4_y * vU4_x) + pi[16] * (wU3_y * vV4_x - wV3_y * vU4_x) + pi[17] * (wU3_y * vV4_y - wV3_y * vU4_y) - NQ5_y;
+  const double NPp4_x = NP4_x + t9 * FP4_z;
+  // link 3, backward pass
+  const double t175 = wU3_z * pi[12];
+  const double NP3_x = NPp4_x + wU3_x * pi[10] - vU3_y * pi[9] - wU3_y * pi[11] + t175;
+  const double t176 = wU3_x * pi[12];
+  const double NP3_z = NP4_y + vU3_y * pi[8] + t176 - wU3_y * pi[14];
+  const double FP3_x = FP4_x - wU3_y * pi[9];
+  const double FP3_y = wU3_z * pi[8] - wU3_x * pi[9] - FP4_z;
+  const double FP3_z = FP4_y + wU3_y * pi[8];
+  const double t177 = wV3_y * vU3_y;
+  const double t178 = vV3_y * wU3_y;
+  const double t179 = vU3_z * pi[9];
+  const double t180 = wU3_z * pi[11];
+  const double t181 = wU3_y * pi[12];
+  const double t182 = vV3_z * pi[9];
+  const double NQ3_x = pi[8] * (wV3_z * vU3_z - t177 + t178 - vV3_z * wU3_z) + wV3_x * (t180 - t179 + t181) + NQ4_x + wU3_x * t182 - wV3_z * (wU3_x * pi[11] + wU3_y * (0.5 * (pi[10] - pi[13]))) - wV3_y * (t176 + wU3_z * (0.5 * (pi[13] - pi[10])));
+  const double t183 = vU3_x * pi[8];
+  const double t184 = wU3_x * pi[14];
+  const double t185 = vV3_x * pi[8];
+  const double t186 = wV3_x * wU3_z;
+  const double t187 = wV3_z * wU3_x;
+  const double NQ3_y = pi[10] * (0.5 * (t187 - t186)) + pi[13] * (0.5 * (t186 - t187)) - NQ4_z - wU3_y * (t182 + t185 + wV3_z * pi[11] - wV3_x * pi[14]) - wV3_y * (t184 - (t180 + t179 + t183));
+  const double t188 = 0.5 * (pi[10] + pi[13]);
+  const double NQ3_z = pi[9] * (t178 + wV3_x * vU3_x - t177 - vV3_x * wU3_x) + wV3_x * (wU3_z * pi[14] - wU3_y * t188) + wV3_y * (t175 + wU3_x * t188) + NQ4_y + wU3_z * t185 - wV3_z * (t184 + t181 + t183);
+  const double t189 = a3 * FP3_y;
+  const double t190 = NP3_z + d3 * FP3_x + t189;
+  const double t191 = NP3_x - d3 * FP3_z;
+  const double NPp3_x = tr.c3 * t191 - tr.s3 * t190;
+  const double NPp3_y = tr.c3 * t190 + tr.s3 * t191;
+  const double NQp3_x = tr.c3 * NQ3_x - tr.s3 * NQ3_z;
+  const double NQp3_y = tr.s3 * NQ3_x + tr.c3 * NQ3_z;
+  // link 2, backward pass
+  const double t192 = vU2_z * pi[2];
+  const double t193 = wU2_y * pi[4];
+  const double t194 = v[1] * pi[5];
+  const double NP2_x = NPp3_x + wU2_x * pi[3] - t192 + t193 + t194;
+  const double t195 = vU2_z * pi[1];
+  const double t196 = v[1] * pi[6];
+  const double NP2_y = NPp3_y + t195 + wU2_x * pi[4] + t196;
+  const double t197 = a2 * pi[1];
+  const double FP2_z = wU2_x * pi[2] - wU2_y * pi[1] - FP3_y;
+  const double t198 = 0.5 * pi[3];
+  const double t199 = 0.5 * pi[7];
+  const double t200 = a2 * pi[2];
+  const double t201 = wV2_y * wU2_x - wV2_x * wU2_y;
+  const double NQ2_x = qd[1] * (wU2_y * (t198 - t197 - t199) + wU2_x * (t200 - pi[4]) - t195) + v[1] * (wV2_y * (t199 + t197 - t198) + wV2_x * (pi[4] - t200) + vV2_z * pi[1]) + NQp3_x + pi[5] * t201;
+  const double t202 = 0.5 * (pi[3] + pi[7]);
+  const double NQ2_y = qd[1] * (wU2_x * t202 + t193 - t192) + v[1] * (vV2_z * pi[2] - wV2_y * pi[4] - wV2_x * t202) + NQp3_y + pi[6] * t201;
+  const double NQ2_z = wV2_x * (t196 + wU2_y * (0.5 * (pi[3] - pi[7]))) + wV2_y * (wU2_x * (0.5 * (pi[7] - pi[3])) - t194) + qd[1] * (wU2_y * pi[5] - wU2_x * pi[6]) - NQ3_y;
+  const double NQp2_y = tr.s2 * NQ2_x + tr.c2 * NQ2_y;
+  w[0] = NQp2_y;  // joint 1
+  w[1] = wV2_x * (a2 * FP2_z - NP2_y) + NQ2_z + wV2_y * NP2_x;  // joint 2
+  w[2] = FP3_x * (vV3_z - wV3_y * a3) + wV3_z * NP3_x - vV3_x * FP3_z - NQ3_y - wV3_x * (NP3_z + t189);  // joint 3
+  w[3] = wV3_x * FP4_z - wV3_y * FP4_x;  // joint 4
+  w[4] = FP5_x * (vV5_z - t14) + wV5_z * NP5_x - vV5_x * FP5_z - NQ5_y - wV5_x * (NP5_z + t166);  // joint 5
+  w[5] = wV6_x * t151 + FP6_x * (vV6_y - wV6_z * d1) + NQ6_z - (wV6_y * NP6_x + vV6_x * FP6_y);  // joint 6
+  w[6] = NQ7_y + wV7_x * NP7_z - wV7_z * NP7_x - vV7_x * FP7_z - vV7_z * FP7_x;  // joint 7
+  w[7] = wV8_z * NP8_x - wV8_x * NP8_z - vV8_x * FP8_z - vV8_z * FP8_x - NQ8_y;  // joint 8
+  w[8] = wV8_y * FP9_y - wV8_x * FP9_x;  // joint 9
+  w[9] = NQ10_y + vV10_z * FP10_x - (wV10_x * NP10_z + wV10_z * NP10_x + vV10_x * FP10_z);  // joint 10
+  w[10] = wV11_z * NP11_x - vV11_x * FP11_z - NQ11_y - FP11_x * (vV11_z - wV11_y * a11) - wV11_x * t77;  // joint 11
+  w[11] = NQ12_z - (wV12_x * NP12_y + wV12_y * NP12_x + vV12_x * FP12_y + vV12_y * FP12_x);  // joint 12
+}
+
 void chain12_sincos(double x, double* s, double* c) {
   const double xs[4] = {x, 0.0, 0.0, 0.0};  // the path of joint_trig
   double ss[4], cs[4];
@@ -8428,6 +8923,7 @@ const dynreg_abi_argument abi_jacobian_arguments[] = {{"q", 12, 1, 0}, {"J", 3, 
 const dynreg_abi_argument abi_jacobian_dot_times_arguments[] = {{"q", 12, 1, 0}, {"qd", 12, 1, 0}, {"v", 12, 1, 0}, {"Jdv", 3, 1, 1}};
 const dynreg_abi_argument abi_geometric_jacobian_arguments[] = {{"q", 12, 1, 0}, {"J", 6, 12, 1}};
 const dynreg_abi_argument abi_nominal_standard_parameters_arguments[] = {{"theta", 120, 1, 1}};
+const dynreg_abi_argument abi_coriolis_transpose_times_arguments[] = {{"q", 12, 1, 0}, {"qd", 12, 1, 0}, {"pi", 72, 1, 0}, {"v", 12, 1, 0}, {"w", 12, 1, 1}};
 const dynreg_abi_function abi_functions[] = {
     {"regressor", nullptr, 0, 5, abi_regressor_arguments},
     {"regressor_id", nullptr, 0, 4, abi_regressor_id_arguments},
@@ -8446,6 +8942,7 @@ const dynreg_abi_function abi_functions[] = {
     {"nominal_standard_parameters", nullptr, 0, 1, abi_nominal_standard_parameters_arguments},
     {"task_regressor", "n = 12: the task Jacobian is square only for n = 3 (position task, m = 3) or n = 6 (position and orientation, m = 6)", 1, 0, nullptr},
     {"task_velocity", "n = 12: the task Jacobian is square only for n = 3 (position task, m = 3) or n = 6 (position and orientation, m = 6)", 1, 0, nullptr},
+    {"coriolis_transpose_times", nullptr, 0, 5, abi_coriolis_transpose_times_arguments},
 };
 const dynreg_standard_parameter abi_layout[] = {
     {DYNREG_THETA_LINK, 0, 0}, {DYNREG_THETA_LINK, 0, 1}, {DYNREG_THETA_LINK, 0, 2}, {DYNREG_THETA_LINK, 0, 3},
@@ -8537,7 +9034,7 @@ const dynreg_base_map_entry abi_base_map[] = {
 const dynreg_robot_model abi_model = {
     DYNREG_ABI_FINGERPRINT, "chain12", 12, 72, 120, chain12_base_parameter_names, chain12_standard_parameter_names,
     abi_layout, 210, abi_base_map,
-    17, abi_functions,
+    18, abi_functions,
     &chain12_regressor,
     &chain12_regressor_id,
     &chain12_regressor_std,
@@ -8554,7 +9051,8 @@ const dynreg_robot_model abi_model = {
     &chain12_geometric_jacobian,
     &chain12_nominal_standard_parameters,
     nullptr,
-    nullptr
+    nullptr,
+    &chain12_coriolis_transpose_times
 };
 }  // namespace
 

@@ -115,6 +115,7 @@
 // ops chain12_jacobian_dot_times         before mul=1094 add=539 calls=210       after mul=498 add=482 calls=18
 // ops chain12_geometric_jacobian         before mul=274 add=168 calls=174        after mul=185 add=152 calls=18
 // ops chain12_nominal_standard_parameters before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
+// ops chain12_coriolis_transpose_times   before mul=1658 add=905 calls=336       after mul=939 add=815 calls=18
 #ifndef DYNREG_GENERATED_CHAIN12_H
 #define DYNREG_GENERATED_CHAIN12_H
 
@@ -180,6 +181,10 @@ void chain12_geometric_jacobian(const double q[12], double J[72]);
 /* theta (N): the nominal standard parameters of the robot file's inertial data. */
 void chain12_nominal_standard_parameters(double theta[120]);
 
+/* w (12) = C(q, qd)^T v, C from the Christoffel symbols, without forming C: Bdot v - C v, */
+/* Bdot v the tangent along qd of the recursive B v (the momentum observer needs C^T qd). */
+void chain12_coriolis_transpose_times(const double q[12], const double qd[12], const double pi[72], const double v[12], double w[12]);
+
 /* For the runtime's RobotModel (robot_model.hpp): functions not every robot has. */
 /* chain12_task_regressor: not emitted (n = 12: the task Jacobian is square only for n = 3 (position task, m = 3) or n = 6 (position and orientation, m = 6)). */
 #define chain12_TASK_REGRESSOR 0
@@ -189,7 +194,7 @@ void chain12_nominal_standard_parameters(double theta[120]);
 #ifndef DYNREG_ROBOT_MODEL_DEFINED
 #define DYNREG_ROBOT_MODEL_DEFINED
 /* The struct of every generated robot, printed from dynreg's ABI table (generator/abi_table/abi_table.cpp). */
-#define DYNREG_ABI_FINGERPRINT "ba3778c6562af140"
+#define DYNREG_ABI_FINGERPRINT "e0b9df9b52e9cedf"
 
 /* An argument of a generated function: rows x cols doubles, row-major (cols = 1: a vector);
    rows = 0: a scalar. `output`: 1 for the array the function writes (the last one). */
@@ -291,6 +296,9 @@ struct dynreg_robot_model {
   /* sigma = J^-1 r (n), the reference velocity of eq. (34) (null unless n = 3 or 6): q[n], r[m],
      min_abs_det -> sigma[n] */
   int (*task_velocity)(const double* q, const double* r, double min_abs_det, double* sigma);
+  /* w = C(q, qd)^T v (n) without forming C: the momentum observer's C^T qd: q[n], qd[n], pi[p],
+     v[n] -> w[n] */
+  void (*coriolis_transpose_times)(const double* q, const double* qd, const double* pi, const double* v, double* w);
 };
 #endif /* DYNREG_ROBOT_MODEL_DEFINED */
 

@@ -115,6 +115,7 @@
 // ops chain12_jacobian_dot_times         before mul=1094 add=539 calls=210       after mul=498 add=482 calls=18
 // ops chain12_geometric_jacobian         before mul=274 add=168 calls=174        after mul=185 add=152 calls=18
 // ops chain12_nominal_standard_parameters before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
+// ops chain12_coriolis_transpose_times   before mul=1658 add=905 calls=336       after mul=939 add=815 calls=18
 #pragma once
 
 #include "chain12.h"
@@ -206,6 +207,11 @@ inline Standard nominal_standard_parameters() {
   Standard theta;
   chain12_nominal_standard_parameters(theta.data());
   return theta;
+}
+inline Joints coriolis_transpose_times(const Joints& q, const Joints& qd, const Base& pi, const Joints& v) {
+  Joints w;
+  chain12_coriolis_transpose_times(q.data(), qd.data(), pi.data(), v.data(), w.data());
+  return w;
 }
 
 }  // namespace dynreg::generated::chain12

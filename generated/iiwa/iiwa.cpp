@@ -81,6 +81,7 @@
 // ops iiwa_jacobian_dot_times            before mul=616 add=254 calls=96         after mul=213 add=182 calls=12
 // ops iiwa_geometric_jacobian            before mul=141 add=79 calls=86          after mul=87 add=54 calls=12
 // ops iiwa_nominal_standard_parameters   before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
+// ops iiwa_coriolis_transpose_times      before mul=841 add=434 calls=180        after mul=473 add=392 calls=12
 #include "iiwa.h"
 
 #include <algorithm>
@@ -3674,6 +3675,252 @@ void iiwa_nominal_standard_parameters(double theta[70]) {
   theta[63] = -(0.006);  // mz7
 }
 
+// coriolis_transpose_times
+void iiwa_coriolis_transpose_times(const double q[7], const double qd[7], const double pi[43], const double v[7], double w[7]) {
+  JointTrig tr;
+  joint_trig(q, tr);
+  // link 2, velocities for qd (V) and v (U)
+  const double wV2_x = qd[0] * tr.s2;
+  const double wV2_z = qd[0] * tr.c2;
+  const double wU2_x = tr.s2 * v[0];
+  const double wU2_z = tr.c2 * v[0];
+  // link 3, velocities for qd (V) and v (U)
+  const double t0 = qd[1] * tr.s3;
+  const double t1 = wV2_x * tr.c3;
+  const double wV3_x = t1 - t0;
+  const double wV3_y = wV2_z + qd[2];
+  const double wV3_z = qd[1] * tr.c3 + wV2_x * tr.s3;
+  const double vV3_x = wV3_z * d3;
+  const double vV3_z = d3 * (t0 - t1);
+  const double t2 = tr.s3 * v[1];
+  const double t3 = wU2_x * tr.c3;
+  const double wU3_x = t3 - t2;
+  const double wU3_y = wU2_z + v[2];
+  const double wU3_z = tr.c3 * v[1] + wU2_x * tr.s3;
+  const double vU3_x = d3 * wU3_z;
+  const double vU3_z = d3 * (t2 - t3);
+  // link 4, velocities for qd (V) and v (U)
+  const double wV4_x = wV3_x * tr.c4 - wV3_y * tr.s4;
+  const double wV4_y = qd[3] - wV3_z;
+  const double wV4_z = wV3_x * tr.s4 + wV3_y * tr.c4;
+  const double vV4_x = vV3_x * tr.c4;
+  const double vV4_z = vV3_x * tr.s4;
+  const double wU4_x = wU3_x * tr.c4 - wU3_y * tr.s4;
+  const double wU4_y = v[3] - wU3_z;
+  const double wU4_z = wU3_x * tr.s4 + wU3_y * tr.c4;
+  const double vU4_x = vU3_x * tr.c4;
+  const double vU4_z = vU3_x * tr.s4;
+  // link 5, velocities for qd (V) and v (U)
+  const double wV5_x = wV4_y * tr.s5 + wV4_x * tr.c5;
+  const double wV5_y = wV4_z + qd[4];
+  const double wV5_z = wV4_x * tr.s5 - wV4_y * tr.c5;
+  const double t4 = wV4_x * d5;
+  const double t5 = wV4_y * d5 - vV4_x;
+  const double vV5_x = tr.s5 * (vV3_z - t4) + tr.c5 * t5;
+  const double vV5_z = tr.s5 * t5 + tr.c5 * (t4 - vV3_z);
+  const double wU5_x = wU4_y * tr.s5 + wU4_x * tr.c5;
+  const double wU5_y = wU4_z + v[4];
+  const double wU5_z = wU4_x * tr.s5 - wU4_y * tr.c5;
+  const double t6 = wU4_x * d5;
+  const double t7 = wU4_y * d5 - vU4_x;
+  const double vU5_x = tr.s5 * (vU3_z - t6) + tr.c5 * t7;
+  const double vU5_z = tr.s5 * t7 + tr.c5 * (t6 - vU3_z);
+  // link 6, velocities for qd (V) and v (U)
+  const double wV6_x = wV5_y * tr.s6 + wV5_x * tr.c6;
+  const double wV6_y = wV5_z + qd[5];
+  const double wV6_z = wV5_y * tr.c6 - wV5_x * tr.s6;
+  const double vV6_x = vV5_x * tr.c6 - vV4_z * tr.s6;
+  const double vV6_z = vV5_x * tr.s6 + vV4_z * tr.c6;
+  const double wU6_x = wU5_y * tr.s6 + wU5_x * tr.c6;
+  const double wU6_y = wU5_z + v[5];
+  const double wU6_z = wU5_y * tr.c6 - wU5_x * tr.s6;
+  const double vU6_x = vU5_x * tr.c6 - vU4_z * tr.s6;
+  const double vU6_z = vU5_x * tr.s6 + vU4_z * tr.c6;
+  // link 7, velocities for qd (V) and v (U)
+  const double wV7_x = wV6_x * tr.c7 - wV6_y * tr.s7;
+  const double wV7_y = wV6_x * tr.s7 + wV6_y * tr.c7;
+  const double wV7_z = wV6_z + qd[6];
+  const double t8 = vV5_z + wV6_x * d7;
+  const double t9 = wV6_y * d7;
+  const double vV7_x = tr.c7 * (vV6_x - t9) - tr.s7 * t8;
+  const double vV7_y = tr.s7 * (t9 - vV6_x) - tr.c7 * t8;
+  const double wU7_x = wU6_x * tr.c7 - wU6_y * tr.s7;
+  const double wU7_y = wU6_x * tr.s7 + wU6_y * tr.c7;
+  const double wU7_z = wU6_z + v[6];
+  const double t10 = vU5_z + wU6_x * d7;
+  const double t11 = wU6_y * d7;
+  const double vU7_x = tr.c7 * (vU6_x - t11) - tr.s7 * t10;
+  const double vU7_y = tr.s7 * (t11 - vU6_x) - tr.c7 * t10;
+  // link 7, backward pass
+  const double t12 = wU7_y * pi[39];
+  const double NP7_x = wU7_x * pi[38] - vU6_z * pi[37] - t12 + wU7_z * pi[40];
+  const double t13 = wU7_x * pi[39];
+  const double NP7_y = vU6_z * pi[36] + t13 + wU7_z * pi[41];
+  const double t14 = wU7_x * pi[40];
+  const double t15 = wU7_y * pi[41];
+  const double NP7_z = vU7_y * pi[36] - vU7_x * pi[37] + t14 - t15 + wU7_z * pi[42];
+  const double FP7_x = wU7_z * pi[37];
+  const double FP7_y = wU7_z * pi[36];
+  const double FP7_z = wU7_y * pi[36] + wU7_x * pi[37];
+  const double t16 = vV6_z * wU7_z - vU6_z * wV7_z;
+  const double t17 = vU7_y * pi[37];
+  const double t18 = wU7_z * pi[39];
+  const double t19 = wU7_y * pi[40];
+  const double t20 = vV7_y * pi[37];
+  const double NQ7_x = pi[36] * (t16 - wV7_y * vU7_y + vV7_y * wU7_y) + wV7_x * (t18 - t17 + t19) + wU7_x * t20 - wV7_z * (t13 + wU7_y * (0.5 * (pi[38] - pi[42]))) - wV7_y * (t14 + wU7_z * ((pi[42] - pi[38]) * 0.5));
+  const double t21 = 0.5 * (pi[38] + pi[42]);
+  const double t22 = vU7_x * pi[36];
+  const double t23 = wU7_x * pi[41];
+  const double t24 = vV7_x * pi[36];
+  const double NQ7_y = pi[37] * (t16 + wV7_x * vU7_x - vV7_x * wU7_x) + wV7_x * (t15 - wU7_z * t21) + wV7_z * (wU7_x * t21 - t12) - wU7_y * t24 - wV7_y * (t23 - (t18 + t22));
+  const double t25 = wV7_x * wU7_y;
+  const double t26 = wV7_y * wU7_x;
+  const double NQ7_z = wU7_z * (t20 + t24 + wV7_y * pi[40] + wV7_x * pi[41]) + 0.5 * (pi[38] * (t26 - t25) + pi[42] * (t25 - t26)) - wV7_z * (t23 + t19 + t17 + t22);
+  const double t27 = d7 * FP7_x;
+  const double t28 = NP7_x - d7 * FP7_y;
+  const double NPp7_x = tr.s7 * (t27 - NP7_y) + tr.c7 * t28;
+  const double NPp7_y = tr.s7 * t28 + tr.c7 * (NP7_y - t27);
+  const double FPp7_x = tr.s7 * FP7_y + tr.c7 * FP7_x;
+  const double FPp7_y = tr.c7 * FP7_y - tr.s7 * FP7_x;
+  const double NQp7_x = tr.c7 * NQ7_x - tr.s7 * NQ7_y;
+  const double NQp7_y = tr.s7 * NQ7_x + tr.c7 * NQ7_y;
+  // link 6, backward pass
+  const double t29 = wU6_z * pi[33];
+  const double NP6_x = NPp7_x + vU5_z * pi[30] + wU6_x * pi[31] - wU6_y * pi[32] + t29;
+  const double t30 = wU6_x * pi[32];
+  const double t31 = wU6_z * pi[35];
+  const double NP6_y = NPp7_y + vU6_z * pi[29] + vU6_x * pi[30] + t30 - wU6_y * pi[34] + t31;
+  const double t32 = wU6_x * pi[33];
+  const double NP6_z = NP7_z + t32 - vU5_z * pi[29] - wU6_y * pi[35];
+  const double FP6_x = FPp7_x + wU6_y * pi[30];
+  const double FP6_y = FPp7_y + wU6_z * pi[29] - wU6_x * pi[30];
+  const double FP6_z = FP7_z + wU6_y * pi[29];
+  const double t33 = vU5_z * wV6_y - vV5_z * wU6_y;
+  const double t34 = vU6_z * pi[30];
+  const double t35 = wU6_z * pi[32];
+  const double t36 = wU6_y * pi[33];
+  const double t37 = vV6_z * pi[30];
+  const double NQ6_x = pi[29] * (t33 - wV6_z * vU6_z + vV6_z * wU6_z) + wV6_x * (t34 + t35 + t36) + NQp7_x - wU6_x * t37 - wV6_z * (t30 + wU6_y * (0.5 * (pi[31] - pi[34]))) - wV6_y * (t32 + wU6_z * (0.5 * (pi[34] - pi[31])));
+  const double t38 = vU6_x * pi[29];
+  const double t39 = wU6_x * pi[35];
+  const double t40 = vV6_x * pi[29];
+  const double t41 = wV6_x * wU6_z;
+  const double t42 = wV6_z * wU6_x;
+  const double NQ6_y = pi[31] * (0.5 * (t42 - t41)) + NQp7_y + pi[34] * (0.5 * (t41 - t42)) - wU6_y * (t40 - t37 + wV6_z * pi[32] - wV6_x * pi[35]) - wV6_y * (t34 - t38 - t35 + t39);
+  const double t43 = 0.5 * (pi[31] + pi[34]);
+  const double NQ6_z = pi[30] * (t33 + wV6_x * vU6_x - vV6_x * wU6_x) + wV6_x * (t31 - wU6_y * t43) + wV6_y * (t29 + wU6_x * t43) + NQ7_z + wU6_z * t40 - wV6_z * (t39 + t36 + t38);
+  const double NPp6_x = tr.c6 * NP6_x - tr.s6 * NP6_z;
+  const double NPp6_y = tr.s6 * NP6_x + tr.c6 * NP6_z;
+  const double FPp6_x = tr.s6 * FP6_z + tr.c6 * FP6_x;
+  const double FPp6_y = tr.c6 * FP6_z - tr.s6 * FP6_x;
+  const double NQp6_x = tr.c6 * NQ6_x - tr.s6 * NQ6_z;
+  const double NQp6_y = tr.s6 * NQ6_x + tr.c6 * NQ6_z;
+  // link 5, backward pass
+  const double t44 = wU5_z * pi[26];
+  const double NP5_x = NPp6_x + vU4_z * pi[23] + wU5_x * pi[24] + wU5_y * pi[25] + t44;
+  const double t45 = wU5_x * pi[25];
+  const double t46 = wU5_z * pi[28];
+  const double NP5_y = NPp6_y + vU5_x * pi[23] - vU5_z * pi[22] + t45 + wU5_y * pi[27] + t46;
+  const double t47 = wU5_x * pi[26];
+  const double NP5_z = t47 - vU4_z * pi[22] + wU5_y * pi[28] - NP6_y;
+  const double FP5_x = wU5_y * pi[23] - FPp6_x;
+  const double FP5_y = FPp6_y + wU5_z * pi[22] - wU5_x * pi[23];
+  const double FP5_z = FP6_y + wU5_y * pi[22];
+  const double t48 = vV4_z * wU5_y - vU4_z * wV5_y;
+  const double t49 = vU5_z * pi[23];
+  const double t50 = wU5_z * pi[25];
+  const double t51 = wU5_y * pi[26];
+  const double t52 = vV5_z * pi[23];
+  const double NQ5_x = pi[22] * (t48 + wV5_z * vU5_z - vV5_z * wU5_z) + wV5_x * (t50 - t49 - t51) + wV5_y * (t47 + wU5_z * (0.5 * (pi[27] - pi[24]))) + wV5_z * (wU5_y * (0.5 * (pi[24] - pi[27])) - t45) + NQp6_x + wU5_x * t52;
+  const double t53 = vU5_x * pi[22];
+  const double t54 = wU5_x * pi[28];
+  const double t55 = vV5_x * pi[22];
+  const double t56 = wV5_x * wU5_z;
+  const double t57 = wV5_z * wU5_x;
+  const double NQ5_y = wV5_y * (t54 - (t50 + t49 + t53)) + wU5_y * (t52 + t55 + wV5_z * pi[25] - wV5_x * pi[28]) + pi[24] * (0.5 * (t57 - t56)) + NQp6_y + pi[27] * (0.5 * (t56 - t57));
+  const double t58 = 0.5 * (pi[24] + pi[27]);
+  const double NQ5_z = pi[23] * (t48 + wV5_x * vU5_x - vV5_x * wU5_x) + wV5_x * (t46 + wU5_y * t58) + wV5_z * (t51 - t53 - t54) + wU5_z * t55 - NQ6_y - wV5_y * (t44 + wU5_x * t58);
+  const double t59 = d5 * FP5_x;
+  const double t60 = NP5_x - d5 * FP5_z;
+  const double NPp5_x = tr.s5 * (NP5_z - t59) + tr.c5 * t60;
+  const double NPp5_y = tr.s5 * t60 + tr.c5 * (t59 - NP5_z);
+  const double FPp5_x = tr.c5 * FP5_x - tr.s5 * FP5_z;
+  const double FPp5_y = tr.s5 * FP5_x + tr.c5 * FP5_z;
+  const double NQp5_x = tr.s5 * NQ5_z + tr.c5 * NQ5_x;
+  const double NQp5_y = tr.s5 * NQ5_x - tr.c5 * NQ5_z;
+  // link 4, backward pass
+  const double t61 = wU4_z * pi[19];
+  const double NP4_x = NPp5_x + wU4_x * pi[17] - vU3_z * pi[16] + wU4_y * pi[18] + t61;
+  const double t62 = wU4_x * pi[18];
+  const double t63 = wU4_z * pi[21];
+  const double NP4_y = NPp5_y + vU4_z * pi[15] - vU4_x * pi[16] + t62 + wU4_y * pi[20] + t63;
+  const double t64 = wU4_x * pi[19];
+  const double NP4_z = NP5_y + vU3_z * pi[15] + t64 + wU4_y * pi[21];
+  const double FP4_x = FPp5_x + wU4_y * pi[16];
+  const double FP4_y = FPp5_y + wU4_z * pi[15] - wU4_x * pi[16];
+  const double FP4_z = FP5_y - wU4_y * pi[15];
+  const double t65 = vU3_z * wV4_y - vV3_z * wU4_y;
+  const double t66 = vU4_z * pi[16];
+  const double t67 = wU4_z * pi[18];
+  const double t68 = wU4_y * pi[19];
+  const double t69 = vV4_z * pi[16];
+  const double NQ4_x = pi[15] * (t65 - wV4_z * vU4_z + vV4_z * wU4_z) + wV4_x * (t66 + t67 - t68) + wV4_y * (t64 + wU4_z * (0.5 * (pi[20] - pi[17]))) + wV4_z * (wU4_y * (0.5 * (pi[17] - pi[20])) - t62) + NQp5_x - wU4_x * t69;
+  const double t70 = vU4_x * pi[15];
+  const double t71 = wU4_x * pi[21];
+  const double t72 = vV4_x * pi[15];
+  const double t73 = wV4_x * wU4_z;
+  const double t74 = wV4_z * wU4_x;
+  const double NQ4_y = wV4_y * (t66 + t70 - t67 + t71) + wU4_y * (wV4_z * pi[18] - (t69 + t72) - wV4_x * pi[21]) + pi[17] * (0.5 * (t74 - t73)) + NQp5_y + pi[20] * (0.5 * (t73 - t74));
+  const double t75 = 0.5 * (pi[17] + pi[20]);
+  const double NQ4_z = pi[16] * (t65 - wV4_x * vU4_x + vV4_x * wU4_x) + wV4_x * (t63 + wU4_y * t75) + wV4_z * (t68 + t70 - t71) + NQ5_y - wU4_z * t72 - wV4_y * (t61 + wU4_x * t75);
+  const double NPp4_x = tr.s4 * NP4_z + tr.c4 * NP4_x;
+  const double NPp4_y = tr.s4 * NP4_x - tr.c4 * NP4_z;
+  const double FPp4_x = tr.s4 * FP4_z + tr.c4 * FP4_x;
+  const double NQp4_x = tr.s4 * NQ4_z + tr.c4 * NQ4_x;
+  const double NQp4_y = tr.s4 * NQ4_x - tr.c4 * NQ4_z;
+  // link 3, backward pass
+  const double NP3_x = NPp4_x + wU3_x * pi[10] - wU3_y * pi[11] - wU3_z * pi[12];
+  const double t76 = vU3_z * pi[8];
+  const double t77 = vU3_x * pi[9];
+  const double t78 = wU3_x * pi[11];
+  const double t79 = wU3_z * pi[14];
+  const double NP3_y = NPp4_y + t78 - (t76 + t77) - wU3_y * pi[13] - t79;
+  const double NP3_z = NP4_y + wU3_x * pi[12] - wU3_y * pi[14];
+  const double FP3_x = FPp4_x - wU3_y * pi[9];
+  const double FP3_z = FP4_y + wU3_y * pi[8];
+  const double NQ3_x = pi[9] * (vV3_z * wU3_x - wV3_x * vU3_z) + NQp4_x + pi[12] * (wV3_x * wU3_y - wV3_y * wU3_x) - wU3_z * (wV3_x * pi[11] - vV3_z * pi[8] - wV3_y * (0.5 * (pi[13] - pi[10]))) - wV3_z * (t76 - t78 - wU3_y * (0.5 * (pi[10] - pi[13])));
+  const double t80 = wV3_x * wU3_z;
+  const double t81 = wV3_z * wU3_x;
+  const double NQ3_y = pi[10] * (0.5 * (t80 - t81)) + NQp4_y + pi[13] * (0.5 * (t81 - t80)) - wU3_y * (vV3_z * pi[9] - vV3_x * pi[8] - wV3_z * pi[11] - wV3_x * pi[14]) - wV3_y * (vU3_x * pi[8] - vU3_z * pi[9] + wU3_z * pi[11] + wU3_x * pi[14]);
+  const double t82 = 0.5 * (pi[10] + pi[13]);
+  const double NQ3_z = wU3_x * (wV3_y * t82 + vV3_x * pi[9] + wV3_z * pi[14]) + pi[8] * (vV3_x * wU3_z - wV3_z * vU3_x) + NQ4_y + pi[12] * (wV3_z * wU3_y - wV3_y * wU3_z) - wV3_x * (wU3_y * t82 + t77 + t79);
+  const double NPp3_x = tr.c3 * (NP3_x - d3 * FP3_z) - tr.s3 * (NP3_z + d3 * FP3_x);
+  const double NQp3_x = tr.c3 * NQ3_x - tr.s3 * NQ3_z;
+  const double NQp3_y = tr.s3 * NQ3_x + tr.c3 * NQ3_z;
+  // link 2, backward pass
+  const double t83 = v[1] * pi[4];
+  const double t84 = wU2_z * pi[5];
+  const double NP2_x = NPp3_x + wU2_x * pi[3] - t83 + t84;
+  const double t85 = wU2_x * pi[5];
+  const double t86 = v[1] * pi[7];
+  const double NP2_z = t85 - t86 - NP3_y;
+  const double t87 = 0.5 * (pi[3] - pi[6]);
+  const double t88 = 0.5 * (pi[6] - pi[3]);
+  const double t89 = wV2_x * wU2_z - wV2_z * wU2_x;
+  const double NQ2_x = qd[1] * (wU2_z * t87 - t85) + v[1] * (wV2_z * t88 + wV2_x * pi[5]) + NQp3_x + pi[4] * t89;
+  const double NQ2_y = wV2_x * (t86 + wU2_z * t88) + wV2_z * (wU2_x * t87 - t83) + NQp3_y + qd[1] * (wU2_z * pi[4] - wU2_x * pi[7]);
+  const double t90 = 0.5 * (pi[3] + pi[6]);
+  const double NQ2_z = qd[1] * (t84 + wU2_x * t90) + pi[7] * t89 - NQ3_y - v[1] * (wV2_x * t90 + wV2_z * pi[5]);
+  const double NQp2_y = tr.s2 * NQ2_x + tr.c2 * NQ2_z;
+  w[0] = NQp2_y;  // joint 1
+  w[1] = wV2_z * NP2_x - wV2_x * NP2_z - NQ2_y;  // joint 2
+  w[2] = vV3_x * FP3_z - (wV3_x * NP3_z + wV3_z * NP3_x) + vV3_z * FP3_x - NQ3_y;  // joint 3
+  w[3] = NQ4_y + wV4_x * NP4_z - wV4_z * NP4_x - vV4_x * FP4_z + vV4_z * FP4_x;  // joint 4
+  w[4] = NQ5_y + wV5_x * NP5_z - wV5_z * NP5_x - vV5_x * FP5_z - vV5_z * FP5_x;  // joint 5
+  w[5] = wV6_z * NP6_x - wV6_x * NP6_z - vV6_x * FP6_z + vV6_z * FP6_x - NQ6_y;  // joint 6
+  w[6] = NQ7_z - (wV7_x * NP7_y + wV7_y * NP7_x + vV7_x * FP7_y + vV7_y * FP7_x);  // joint 7
+}
+
 void iiwa_sincos(double x, double* s, double* c) {
   const double xs[4] = {x, 0.0, 0.0, 0.0};  // the path of joint_trig
   double ss[4], cs[4];
@@ -3700,6 +3947,7 @@ const dynreg_abi_argument abi_jacobian_arguments[] = {{"q", 7, 1, 0}, {"J", 3, 7
 const dynreg_abi_argument abi_jacobian_dot_times_arguments[] = {{"q", 7, 1, 0}, {"qd", 7, 1, 0}, {"v", 7, 1, 0}, {"Jdv", 3, 1, 1}};
 const dynreg_abi_argument abi_geometric_jacobian_arguments[] = {{"q", 7, 1, 0}, {"J", 6, 7, 1}};
 const dynreg_abi_argument abi_nominal_standard_parameters_arguments[] = {{"theta", 70, 1, 1}};
+const dynreg_abi_argument abi_coriolis_transpose_times_arguments[] = {{"q", 7, 1, 0}, {"qd", 7, 1, 0}, {"pi", 43, 1, 0}, {"v", 7, 1, 0}, {"w", 7, 1, 1}};
 const dynreg_abi_function abi_functions[] = {
     {"regressor", nullptr, 0, 5, abi_regressor_arguments},
     {"regressor_id", nullptr, 0, 4, abi_regressor_id_arguments},
@@ -3718,6 +3966,7 @@ const dynreg_abi_function abi_functions[] = {
     {"nominal_standard_parameters", nullptr, 0, 1, abi_nominal_standard_parameters_arguments},
     {"task_regressor", "n = 7: the task Jacobian is square only for n = 3 (position task, m = 3) or n = 6 (position and orientation, m = 6)", 1, 0, nullptr},
     {"task_velocity", "n = 7: the task Jacobian is square only for n = 3 (position task, m = 3) or n = 6 (position and orientation, m = 6)", 1, 0, nullptr},
+    {"coriolis_transpose_times", nullptr, 0, 5, abi_coriolis_transpose_times_arguments},
 };
 const dynreg_standard_parameter abi_layout[] = {
     {DYNREG_THETA_LINK, 0, 0}, {DYNREG_THETA_LINK, 0, 1}, {DYNREG_THETA_LINK, 0, 2}, {DYNREG_THETA_LINK, 0, 3},
@@ -3769,7 +4018,7 @@ const dynreg_base_map_entry abi_base_map[] = {
 const dynreg_robot_model abi_model = {
     DYNREG_ABI_FINGERPRINT, "iiwa", 7, 43, 70, iiwa_base_parameter_names, iiwa_standard_parameter_names,
     abi_layout, 98, abi_base_map,
-    17, abi_functions,
+    18, abi_functions,
     &iiwa_regressor,
     &iiwa_regressor_id,
     &iiwa_regressor_std,
@@ -3786,7 +4035,8 @@ const dynreg_robot_model abi_model = {
     &iiwa_geometric_jacobian,
     &iiwa_nominal_standard_parameters,
     nullptr,
-    nullptr
+    nullptr,
+    &iiwa_coriolis_transpose_times
 };
 }  // namespace
 

@@ -81,6 +81,7 @@
 // ops iiwa_jacobian_dot_times            before mul=616 add=254 calls=96         after mul=213 add=182 calls=12
 // ops iiwa_geometric_jacobian            before mul=141 add=79 calls=86          after mul=87 add=54 calls=12
 // ops iiwa_nominal_standard_parameters   before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
+// ops iiwa_coriolis_transpose_times      before mul=841 add=434 calls=180        after mul=473 add=392 calls=12
 #ifndef DYNREG_GENERATED_IIWA_H
 #define DYNREG_GENERATED_IIWA_H
 
@@ -146,6 +147,10 @@ void iiwa_geometric_jacobian(const double q[7], double J[42]);
 /* theta (N): the nominal standard parameters of the robot file's inertial data. */
 void iiwa_nominal_standard_parameters(double theta[70]);
 
+/* w (7) = C(q, qd)^T v, C from the Christoffel symbols, without forming C: Bdot v - C v, */
+/* Bdot v the tangent along qd of the recursive B v (the momentum observer needs C^T qd). */
+void iiwa_coriolis_transpose_times(const double q[7], const double qd[7], const double pi[43], const double v[7], double w[7]);
+
 /* For the runtime's RobotModel (robot_model.hpp): functions not every robot has. */
 /* iiwa_task_regressor: not emitted (n = 7: the task Jacobian is square only for n = 3 (position task, m = 3) or n = 6 (position and orientation, m = 6)). */
 #define iiwa_TASK_REGRESSOR 0
@@ -155,7 +160,7 @@ void iiwa_nominal_standard_parameters(double theta[70]);
 #ifndef DYNREG_ROBOT_MODEL_DEFINED
 #define DYNREG_ROBOT_MODEL_DEFINED
 /* The struct of every generated robot, printed from dynreg's ABI table (generator/abi_table/abi_table.cpp). */
-#define DYNREG_ABI_FINGERPRINT "ba3778c6562af140"
+#define DYNREG_ABI_FINGERPRINT "e0b9df9b52e9cedf"
 
 /* An argument of a generated function: rows x cols doubles, row-major (cols = 1: a vector);
    rows = 0: a scalar. `output`: 1 for the array the function writes (the last one). */
@@ -257,6 +262,9 @@ struct dynreg_robot_model {
   /* sigma = J^-1 r (n), the reference velocity of eq. (34) (null unless n = 3 or 6): q[n], r[m],
      min_abs_det -> sigma[n] */
   int (*task_velocity)(const double* q, const double* r, double min_abs_det, double* sigma);
+  /* w = C(q, qd)^T v (n) without forming C: the momentum observer's C^T qd: q[n], qd[n], pi[p],
+     v[n] -> w[n] */
+  void (*coriolis_transpose_times)(const double* q, const double* qd, const double* pi, const double* v, double* w);
 };
 #endif /* DYNREG_ROBOT_MODEL_DEFINED */
 

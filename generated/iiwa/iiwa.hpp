@@ -81,6 +81,7 @@
 // ops iiwa_jacobian_dot_times            before mul=616 add=254 calls=96         after mul=213 add=182 calls=12
 // ops iiwa_geometric_jacobian            before mul=141 add=79 calls=86          after mul=87 add=54 calls=12
 // ops iiwa_nominal_standard_parameters   before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
+// ops iiwa_coriolis_transpose_times      before mul=841 add=434 calls=180        after mul=473 add=392 calls=12
 #pragma once
 
 #include "iiwa.h"
@@ -172,6 +173,11 @@ inline Standard nominal_standard_parameters() {
   Standard theta;
   iiwa_nominal_standard_parameters(theta.data());
   return theta;
+}
+inline Joints coriolis_transpose_times(const Joints& q, const Joints& qd, const Base& pi, const Joints& v) {
+  Joints w;
+  iiwa_coriolis_transpose_times(q.data(), qd.data(), pi.data(), v.data(), w.data());
+  return w;
 }
 
 }  // namespace dynreg::generated::iiwa

@@ -75,6 +75,7 @@
 // ops puma560_mdh_nominal_standard_parameters before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
 // ops puma560_mdh_task_regressor         before mul=3378 add=1519 calls=657      after mul=1499 add=986 calls=12
 // ops puma560_mdh_task_velocity          before mul=273 add=124 calls=109        after mul=189 add=94 calls=10
+// ops puma560_mdh_coriolis_transpose_times before mul=729 add=372 calls=156        after mul=403 add=328 calls=10
 #include "puma560_mdh.h"
 
 #include <algorithm>
@@ -3730,6 +3731,218 @@ int puma560_mdh_task_velocity(const double q[6], const double r[6], double min_a
   return 0;
 }
 
+// coriolis_transpose_times
+void puma560_mdh_coriolis_transpose_times(const double q[6], const double qd[6], const double pi[36], const double v[6], double w[6]) {
+  JointTrig tr;
+  joint_trig(q, tr);
+  // link 2, velocities for qd (V) and v (U)
+  const double wV2_x = qd[0] * tr.s2;
+  const double wV2_y = qd[0] * tr.c2;
+  const double wU2_x = tr.s2 * v[0];
+  const double wU2_y = tr.c2 * v[0];
+  // link 3, velocities for qd (V) and v (U)
+  const double t0 = wV2_y * tr.s3;
+  const double wV3_x = t0 + wV2_x * tr.c3;
+  const double t1 = wV2_y * tr.c3;
+  const double wV3_y = t1 - wV2_x * tr.s3;
+  const double wV3_z = qd[1] + qd[2];
+  const double t2 = qd[1] * a3 - wV2_x * d3;
+  const double vV3_x = tr.s3 * t2 + t1 * d3;
+  const double vV3_y = tr.c3 * t2 - t0 * d3;
+  const double t3 = wU2_y * tr.s3;
+  const double wU3_x = t3 + wU2_x * tr.c3;
+  const double t4 = wU2_y * tr.c3;
+  const double wU3_y = t4 - wU2_x * tr.s3;
+  const double wU3_z = v[1] + v[2];
+  const double t5 = a3 * v[1] - wU2_x * d3;
+  const double vU3_x = tr.s3 * t5 + d3 * t4;
+  const double vU3_y = tr.c3 * t5 - d3 * t3;
+  // link 4, velocities for qd (V) and v (U)
+  const double wV4_x = wV3_x * tr.c4 - wV3_z * tr.s4;
+  const double wV4_y = wV3_x * tr.s4 + wV3_z * tr.c4;
+  const double wV4_z = wV3_y + qd[3];
+  const double t6 = wV2_y * a3 - wV3_x * a3 + wV3_y * a4;
+  const double t7 = wV3_z * a3;
+  const double vV4_x = tr.s4 * t6 + tr.c4 * (vV3_x - t7);
+  const double vV4_y = tr.c4 * t6 + tr.s4 * (t7 - vV3_x);
+  const double vV4_z = vV3_y + wV3_z * a4;
+  const double wU4_x = wU3_x * tr.c4 - wU3_z * tr.s4;
+  const double wU4_y = wU3_x * tr.s4 + wU3_z * tr.c4;
+  const double wU4_z = wU3_y + v[3];
+  const double t8 = wU2_y * a3 - a3 * wU3_x + wU3_y * a4;
+  const double t9 = a3 * wU3_z;
+  const double vU4_x = tr.s4 * t8 + tr.c4 * (vU3_x - t9);
+  const double vU4_y = tr.c4 * t8 + tr.s4 * (t9 - vU3_x);
+  const double vU4_z = vU3_y + wU3_z * a4;
+  // link 5, velocities for qd (V) and v (U)
+  const double wV5_x = wV4_z * tr.s5 + wV4_x * tr.c5;
+  const double wV5_y = wV4_z * tr.c5 - wV4_x * tr.s5;
+  const double wV5_z = wV4_y + qd[4];
+  const double vV5_x = vV4_z * tr.s5 + vV4_x * tr.c5;
+  const double vV5_y = vV4_z * tr.c5 - vV4_x * tr.s5;
+  const double wU5_x = wU4_z * tr.s5 + wU4_x * tr.c5;
+  const double wU5_y = wU4_z * tr.c5 - wU4_x * tr.s5;
+  const double wU5_z = wU4_y + v[4];
+  const double vU5_x = vU4_z * tr.s5 + vU4_x * tr.c5;
+  const double vU5_y = vU4_z * tr.c5 - vU4_x * tr.s5;
+  // link 6, velocities for qd (V) and v (U)
+  const double wV6_x = wV5_x * tr.c6 - wV5_z * tr.s6;
+  const double wV6_y = wV5_x * tr.s6 + wV5_z * tr.c6;
+  const double wV6_z = wV5_y + qd[5];
+  const double vV6_x = vV4_y * tr.s6 + vV5_x * tr.c6;
+  const double vV6_y = vV4_y * tr.c6 - vV5_x * tr.s6;
+  const double wU6_x = wU5_x * tr.c6 - wU5_z * tr.s6;
+  const double wU6_y = wU5_x * tr.s6 + wU5_z * tr.c6;
+  const double wU6_z = wU5_y + v[5];
+  const double vU6_x = vU4_y * tr.s6 + vU5_x * tr.c6;
+  const double vU6_y = vU4_y * tr.c6 - vU5_x * tr.s6;
+  // link 6, backward pass
+  const double t10 = wU6_y * pi[32];
+  const double NP6_x = vU5_y * pi[30] + wU6_x * pi[31] - t10 + wU6_z * pi[33];
+  const double t11 = wU6_x * pi[32];
+  const double NP6_y = t11 - vU5_y * pi[29] + wU6_z * pi[34];
+  const double t12 = wU6_x * pi[33];
+  const double t13 = wU6_y * pi[34];
+  const double NP6_z = vU6_y * pi[29] - vU6_x * pi[30] + t12 - t13 + wU6_z * pi[35];
+  const double FP6_x = wU6_z * pi[30];
+  const double FP6_y = wU6_z * pi[29];
+  const double FP6_z = wU6_y * pi[29] + wU6_x * pi[30];
+  const double t14 = vU5_y * wV6_z - vV5_y * wU6_z;
+  const double t15 = vU6_y * pi[30];
+  const double t16 = wU6_z * pi[32];
+  const double t17 = wU6_y * pi[33];
+  const double t18 = vV6_y * pi[30];
+  const double NQ6_x = pi[29] * (t14 - wV6_y * vU6_y + vV6_y * wU6_y) + wV6_x * (t16 - t15 + t17) + wU6_x * t18 - wV6_z * (t11 + wU6_y * (0.5 * (pi[31] - pi[35]))) - wV6_y * (t12 + wU6_z * ((pi[35] - pi[31]) * 0.5));
+  const double t19 = 0.5 * (pi[31] + pi[35]);
+  const double t20 = vU6_x * pi[29];
+  const double t21 = wU6_x * pi[34];
+  const double t22 = vV6_x * pi[29];
+  const double NQ6_y = pi[30] * (t14 + wV6_x * vU6_x - vV6_x * wU6_x) + wV6_x * (t13 - wU6_z * t19) + wV6_z * (wU6_x * t19 - t10) - wU6_y * t22 - wV6_y * (t21 - (t16 + t20));
+  const double t23 = wV6_x * wU6_y;
+  const double t24 = wV6_y * wU6_x;
+  const double NQ6_z = wU6_z * (t18 + t22 + wV6_y * pi[33] + wV6_x * pi[34]) + 0.5 * (pi[31] * (t24 - t23) + pi[35] * (t23 - t24)) - wV6_z * (t21 + t17 + t15 + t20);
+  const double NPp6_x = tr.c6 * NP6_x - tr.s6 * NP6_y;
+  const double NPp6_z = tr.s6 * NP6_x + tr.c6 * NP6_y;
+  const double FPp6_x = tr.s6 * FP6_y + tr.c6 * FP6_x;
+  const double FPp6_z = tr.s6 * FP6_x - tr.c6 * FP6_y;
+  const double NQp6_x = tr.c6 * NQ6_x - tr.s6 * NQ6_y;
+  const double NQp6_z = tr.s6 * NQ6_x + tr.c6 * NQ6_y;
+  // link 5, backward pass
+  const double t25 = wU5_y * pi[25];
+  const double NP5_x = NPp6_x + wU5_x * pi[24] - vU4_y * pi[23] + t25 + wU5_z * pi[26];
+  const double t26 = wU5_x * pi[25];
+  const double NP5_y = NP6_z + vU4_y * pi[22] + t26 + wU5_z * pi[27];
+  const double t27 = wU5_x * pi[26];
+  const double t28 = wU5_y * pi[27];
+  const double NP5_z = vU5_y * pi[22] - vU5_x * pi[23] + t27 + t28 + wU5_z * pi[28] - NPp6_z;
+  const double FP5_x = FPp6_x + wU5_z * pi[23];
+  const double FP5_y = FP6_z + wU5_z * pi[22];
+  const double FP5_z = FPp6_z + wU5_x * pi[23] - wU5_y * pi[22];
+  const double t29 = vV4_y * wU5_z - vU4_y * wV5_z;
+  const double t30 = vU5_y * pi[23];
+  const double t31 = wU5_z * pi[25];
+  const double t32 = wU5_y * pi[26];
+  const double t33 = vV5_y * pi[23];
+  const double NQ5_x = pi[22] * (t29 + wV5_y * vU5_y - vV5_y * wU5_y) + wV5_x * (t31 - t30 - t32) + wV5_y * (t27 + wU5_z * (0.5 * (pi[28] - pi[24]))) + wV5_z * (wU5_y * (0.5 * (pi[24] - pi[28])) - t26) + NQp6_x + wU5_x * t33;
+  const double t34 = 0.5 * (pi[24] + pi[28]);
+  const double t35 = vU5_x * pi[22];
+  const double t36 = wU5_x * pi[27];
+  const double t37 = vV5_x * pi[22];
+  const double NQ5_y = pi[23] * (t29 + wV5_x * vU5_x - vV5_x * wU5_x) + wV5_y * (t36 - (t31 + t35)) + wV5_z * (t25 + wU5_x * t34) + NQ6_z + wU5_y * t37 - wV5_x * (t28 + wU5_z * t34);
+  const double t38 = wV5_x * wU5_y;
+  const double t39 = wV5_y * wU5_x;
+  const double NQ5_z = wV5_z * (t32 - (t30 + t35) - t36) + wU5_z * (t33 + t37 - wV5_y * pi[26] + wV5_x * pi[27]) + pi[24] * (0.5 * (t38 - t39)) + pi[28] * (0.5 * (t39 - t38)) - NQp6_z;
+  const double NPp5_x = tr.c5 * NP5_x - tr.s5 * NP5_y;
+  const double NPp5_z = tr.s5 * NP5_x + tr.c5 * NP5_y;
+  const double FPp5_x = tr.s5 * FP5_y + tr.c5 * FP5_x;
+  const double FPp5_z = tr.c5 * FP5_y - tr.s5 * FP5_x;
+  const double NQp5_x = tr.c5 * NQ5_x - tr.s5 * NQ5_y;
+  const double NQp5_z = tr.s5 * NQ5_x + tr.c5 * NQ5_y;
+  // link 4, backward pass
+  const double t40 = wU4_y * pi[18];
+  const double NP4_x = NPp5_x + vU4_z * pi[16] + wU4_x * pi[17] - t40 + wU4_z * pi[19];
+  const double t41 = wU4_x * pi[18];
+  const double NP4_y = t41 - vU4_z * pi[15] + wU4_z * pi[20] - NP5_z;
+  const double t42 = wU4_x * pi[19];
+  const double t43 = wU4_y * pi[20];
+  const double NP4_z = NPp5_z + vU4_y * pi[15] - vU4_x * pi[16] + t42 - t43 + wU4_z * pi[21];
+  const double FP4_x = FPp5_x + wU4_z * pi[16];
+  const double FP4_y = wU4_z * pi[15] - FP5_z;
+  const double FP4_z = FPp5_z + wU4_y * pi[15] + wU4_x * pi[16];
+  const double t44 = wV4_z * vU4_z;
+  const double t45 = vV4_z * wU4_z;
+  const double t46 = vU4_y * pi[16];
+  const double t47 = wU4_z * pi[18];
+  const double t48 = wU4_y * pi[19];
+  const double t49 = vV4_y * pi[16];
+  const double NQ4_x = pi[15] * (t44 - wV4_y * vU4_y + vV4_y * wU4_y - t45) + wV4_x * (t47 - t46 + t48) + NQp5_x + wU4_x * t49 - wV4_z * (t41 + wU4_y * (0.5 * (pi[17] - pi[21]))) - wV4_y * (t42 + wU4_z * (0.5 * (pi[21] - pi[17])));
+  const double t50 = 0.5 * (pi[17] + pi[21]);
+  const double t51 = vU4_x * pi[15];
+  const double t52 = wU4_x * pi[20];
+  const double t53 = vV4_x * pi[15];
+  const double NQ4_y = pi[16] * (t44 + wV4_x * vU4_x - vV4_x * wU4_x - t45) + wV4_x * (t43 - wU4_z * t50) + wV4_z * (wU4_x * t50 - t40) - (NQ5_z + wU4_y * t53) - wV4_y * (t52 - (t47 + t51));
+  const double t54 = wV4_x * wU4_y;
+  const double t55 = wV4_y * wU4_x;
+  const double NQ4_z = wU4_z * (t49 + t53 + wV4_y * pi[19] + wV4_x * pi[20]) + pi[17] * (0.5 * (t55 - t54)) + NQp5_z + pi[21] * (0.5 * (t54 - t55)) - wV4_z * (t52 + t48 + t46 + t51);
+  const double NPp4_x = tr.s4 * (a3 * FP4_x - NP4_y) + tr.c4 * (NP4_x - a3 * FP4_y);
+  const double t56 = tr.s4 * FP4_x;
+  const double t57 = tr.c4 * FP4_y;
+  const double NPp4_y = NP4_z + a4 * t57 - a4 * t56;
+  const double FPp4_x = tr.s4 * FP4_y + tr.c4 * FP4_x;
+  const double FPp4_z = t56 - t57;
+  const double NQp4_x = tr.c4 * NQ4_x - tr.s4 * NQ4_y;
+  const double NQp4_z = tr.s4 * NQ4_x + tr.c4 * NQ4_y;
+  // link 3, backward pass
+  const double t58 = wU3_y * pi[11];
+  const double NP3_x = NPp4_x + wU3_x * pi[10] - a3 * (wU2_y * pi[9]) + t58 + wU3_z * pi[12];
+  const double t59 = wU3_x * pi[11];
+  const double NP3_y = NPp4_y + a3 * (wU2_y * pi[8]) + t59 + wU3_z * pi[13];
+  const double FP3_x = FPp4_x + wU3_z * pi[9];
+  const double FP3_y = FP4_z + wU3_z * pi[8];
+  const double FP3_z = FPp4_z + wU3_x * pi[9] - wU3_y * pi[8];
+  const double t60 = a3 * (wV2_y * wU3_z) - a3 * (wU2_y * wV3_z);
+  const double t61 = vU3_y * pi[9];
+  const double t62 = wU3_z * pi[11];
+  const double t63 = wU3_y * pi[12];
+  const double t64 = vV3_y * pi[9];
+  const double NQ3_x = pi[8] * (t60 + wV3_y * vU3_y - vV3_y * wU3_y) + wV3_x * (t62 - t61 - t63) + wV3_y * (wU3_x * pi[12] + wU3_z * (0.5 * (pi[14] - pi[10]))) + wV3_z * (wU3_y * (0.5 * (pi[10] - pi[14])) - t59) + NQp4_x + wU3_x * t64;
+  const double t65 = 0.5 * (pi[10] + pi[14]);
+  const double t66 = vU3_x * pi[8];
+  const double t67 = wU3_x * pi[13];
+  const double t68 = vV3_x * pi[8];
+  const double NQ3_y = pi[9] * (t60 + wV3_x * vU3_x - vV3_x * wU3_x) + wV3_y * (t67 - (t62 + t66)) + wV3_z * (t58 + wU3_x * t65) + NQ4_z + wU3_y * t68 - wV3_x * (wU3_y * pi[13] + wU3_z * t65);
+  const double t69 = wV3_x * wU3_y;
+  const double t70 = wV3_y * wU3_x;
+  const double NQ3_z = wV3_z * (t63 - (t61 + t66) - t67) + wU3_z * (t64 + t68 - wV3_y * pi[12] + wV3_x * pi[13]) + pi[10] * (0.5 * (t69 - t70)) + pi[14] * (0.5 * (t70 - t69)) - NQp4_z;
+  const double t71 = d3 * FP3_x;
+  const double t72 = NP3_x - d3 * FP3_y;
+  const double NPp3_x = tr.s3 * (t71 - NP3_y) + tr.c3 * t72;
+  const double NPp3_y = tr.s3 * t72 + tr.c3 * (NP3_y - t71) - a3 * FP3_z;
+  const double NQp3_x = tr.c3 * NQ3_x - tr.s3 * NQ3_y;
+  const double NQp3_y = tr.s3 * NQ3_x + tr.c3 * NQ3_y;
+  // link 2, backward pass
+  const double t73 = wU2_y * pi[4];
+  const double t74 = v[1] * pi[5];
+  const double NP2_x = NPp3_x + wU2_x * pi[3] + t73 + t74;
+  const double t75 = wU2_x * pi[4];
+  const double t76 = v[1] * pi[6];
+  const double NP2_y = NPp3_y + t75 + t76;
+  const double t77 = wU2_y * (0.5 * (pi[3] - pi[7]));
+  const double t78 = 0.5 * (pi[7] - pi[3]);
+  const double t79 = wV2_y * wU2_x - wV2_x * wU2_y;
+  const double NQ2_x = qd[1] * (t77 - t75) + v[1] * (wV2_y * t78 + wV2_x * pi[4]) + NQp3_x + pi[5] * t79;
+  const double t80 = 0.5 * (pi[3] + pi[7]);
+  const double NQ2_y = qd[1] * (t73 + wU2_x * t80) + NQp3_y + pi[6] * t79 - v[1] * (wV2_x * t80 + wV2_y * pi[4]);
+  const double NQ2_z = wV2_x * (t76 + t77) + wV2_y * (wU2_x * t78 - t74) + NQ3_z + qd[1] * (wU2_y * pi[5] - wU2_x * pi[6]);
+  const double NQp2_z = tr.s2 * NQ2_x + tr.c2 * NQ2_y;
+  w[0] = NQp2_z;  // joint 1
+  w[1] = NQ2_z + wV2_y * NP2_x - wV2_x * NP2_y;  // joint 2
+  w[2] = NQ3_z + wV3_y * NP3_x - wV3_x * NP3_y - vV3_x * FP3_y - vV3_y * FP3_x;  // joint 3
+  w[3] = NQ4_z - (wV4_x * NP4_y + wV4_y * NP4_x + vV4_x * FP4_y + vV4_y * FP4_x);  // joint 4
+  w[4] = NQ5_z + wV5_y * NP5_x - wV5_x * NP5_y - vV5_x * FP5_y - vV5_y * FP5_x;  // joint 5
+  w[5] = NQ6_z - (wV6_x * NP6_y + wV6_y * NP6_x + vV6_x * FP6_y + vV6_y * FP6_x);  // joint 6
+}
+
 void puma560_mdh_sincos(double x, double* s, double* c) {
   const double xs[4] = {x, 0.0, 0.0, 0.0};  // the path of joint_trig
   double ss[4], cs[4];
@@ -3758,6 +3971,7 @@ const dynreg_abi_argument abi_geometric_jacobian_arguments[] = {{"q", 6, 1, 0}, 
 const dynreg_abi_argument abi_nominal_standard_parameters_arguments[] = {{"theta", 60, 1, 1}};
 const dynreg_abi_argument abi_task_regressor_arguments[] = {{"q", 6, 1, 0}, {"qd", 6, 1, 0}, {"r", 6, 1, 0}, {"rd", 6, 1, 0}, {"min_abs_det", 0, 0, 0}, {"Yx", 6, 36, 1}};
 const dynreg_abi_argument abi_task_velocity_arguments[] = {{"q", 6, 1, 0}, {"r", 6, 1, 0}, {"min_abs_det", 0, 0, 0}, {"sigma", 6, 1, 1}};
+const dynreg_abi_argument abi_coriolis_transpose_times_arguments[] = {{"q", 6, 1, 0}, {"qd", 6, 1, 0}, {"pi", 36, 1, 0}, {"v", 6, 1, 0}, {"w", 6, 1, 1}};
 const dynreg_abi_function abi_functions[] = {
     {"regressor", nullptr, 0, 5, abi_regressor_arguments},
     {"regressor_id", nullptr, 0, 4, abi_regressor_id_arguments},
@@ -3776,6 +3990,7 @@ const dynreg_abi_function abi_functions[] = {
     {"nominal_standard_parameters", nullptr, 0, 1, abi_nominal_standard_parameters_arguments},
     {"task_regressor", nullptr, 1, 6, abi_task_regressor_arguments},
     {"task_velocity", nullptr, 1, 4, abi_task_velocity_arguments},
+    {"coriolis_transpose_times", nullptr, 0, 5, abi_coriolis_transpose_times_arguments},
 };
 const dynreg_standard_parameter abi_layout[] = {
     {DYNREG_THETA_LINK, 0, 0}, {DYNREG_THETA_LINK, 0, 1}, {DYNREG_THETA_LINK, 0, 2}, {DYNREG_THETA_LINK, 0, 3},
@@ -3822,7 +4037,7 @@ const dynreg_base_map_entry abi_base_map[] = {
 const dynreg_robot_model abi_model = {
     DYNREG_ABI_FINGERPRINT, "puma560_mdh", 6, 36, 60, puma560_mdh_base_parameter_names, puma560_mdh_standard_parameter_names,
     abi_layout, 92, abi_base_map,
-    17, abi_functions,
+    18, abi_functions,
     &puma560_mdh_regressor,
     &puma560_mdh_regressor_id,
     &puma560_mdh_regressor_std,
@@ -3839,7 +4054,8 @@ const dynreg_robot_model abi_model = {
     &puma560_mdh_geometric_jacobian,
     &puma560_mdh_nominal_standard_parameters,
     &puma560_mdh_task_regressor,
-    &puma560_mdh_task_velocity
+    &puma560_mdh_task_velocity,
+    &puma560_mdh_coriolis_transpose_times
 };
 }  // namespace
 

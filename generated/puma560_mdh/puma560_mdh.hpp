@@ -75,6 +75,7 @@
 // ops puma560_mdh_nominal_standard_parameters before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
 // ops puma560_mdh_task_regressor         before mul=3378 add=1519 calls=657      after mul=1499 add=986 calls=12
 // ops puma560_mdh_task_velocity          before mul=273 add=124 calls=109        after mul=189 add=94 calls=10
+// ops puma560_mdh_coriolis_transpose_times before mul=729 add=372 calls=156        after mul=403 add=328 calls=10
 #pragma once
 
 #include "puma560_mdh.h"
@@ -169,5 +170,10 @@ inline Standard nominal_standard_parameters() {
 }
 inline int task_regressor(const Joints& q, const Joints& qd, const Eigen::Matrix<double, 6, 1>& r, const Eigen::Matrix<double, 6, 1>& rd, double min_abs_det, Mat<6, num_base>& Yx) { return puma560_mdh_task_regressor(q.data(), qd.data(), r.data(), rd.data(), min_abs_det, Yx.data()); }
 inline int task_velocity(const Joints& q, const Eigen::Matrix<double, 6, 1>& r, double min_abs_det, Joints& sigma) { return puma560_mdh_task_velocity(q.data(), r.data(), min_abs_det, sigma.data()); }
+inline Joints coriolis_transpose_times(const Joints& q, const Joints& qd, const Base& pi, const Joints& v) {
+  Joints w;
+  puma560_mdh_coriolis_transpose_times(q.data(), qd.data(), pi.data(), v.data(), w.data());
+  return w;
+}
 
 }  // namespace dynreg::generated::puma560_mdh

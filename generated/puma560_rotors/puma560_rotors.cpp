@@ -95,6 +95,7 @@
 // ops puma560_rotors_nominal_standard_parameters before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
 // ops puma560_rotors_task_regressor      before mul=4195 add=2046 calls=636      after mul=2183 add=1479 calls=12
 // ops puma560_rotors_task_velocity       before mul=396 add=207 calls=127        after mul=292 add=182 calls=10
+// ops puma560_rotors_coriolis_transpose_times before mul=835 add=416 calls=158        after mul=461 add=366 calls=10
 #include "puma560_rotors.h"
 
 #include <algorithm>
@@ -4457,6 +4458,222 @@ int puma560_rotors_task_velocity(const double q[6], const double r[6], double mi
   return 0;
 }
 
+// coriolis_transpose_times
+void puma560_rotors_coriolis_transpose_times(const double q[6], const double qd[6], const double pi[52], const double v[6], double w[6]) {
+  JointTrig tr;
+  joint_trig(q, tr);
+  // link 2, velocities for qd (V) and v (U)
+  const double wV2_x = qd[0] * tr.s2;
+  const double wV2_y = qd[0] * tr.c2;
+  const double vV2_z = wV2_y * a2;
+  const double wU2_x = tr.s2 * v[0];
+  const double wU2_y = tr.c2 * v[0];
+  const double vU2_z = a2 * wU2_y;
+  // link 3, velocities for qd (V) and v (U)
+  const double t0 = wV2_y * tr.s3;
+  const double t1 = wV2_x * tr.c3;
+  const double wV3_x = t0 + t1;
+  const double wV3_y = qd[1] + qd[2];
+  const double t2 = wV2_x * tr.s3;
+  const double t3 = wV2_y * tr.c3;
+  const double wV3_z = t3 - t2;
+  const double vV3_x = tr.s3 * (a2 * qd[1] - wV2_x * d3) + t3 * d3;
+  const double vV3_y = vV2_z + t3 * a3 - t2 * a3;
+  const double t4 = a3 + a2 * tr.c3;
+  const double vV3_z = qd[1] * t4 + qd[2] * a3 - t0 * d3 - t1 * d3;
+  const double t5 = wU2_y * tr.s3;
+  const double t6 = wU2_x * tr.c3;
+  const double wU3_x = t5 + t6;
+  const double wU3_y = v[1] + v[2];
+  const double t7 = wU2_x * tr.s3;
+  const double t8 = wU2_y * tr.c3;
+  const double wU3_z = t8 - t7;
+  const double vU3_x = tr.s3 * (a2 * v[1] - wU2_x * d3) + d3 * t8;
+  const double vU3_y = vU2_z + a3 * t8 - a3 * t7;
+  const double vU3_z = t4 * v[1] + a3 * v[2] - d3 * t5 - d3 * t6;
+  // link 4, velocities for qd (V) and v (U)
+  const double wV4_x = wV3_x * tr.c4 - wV3_y * tr.s4;
+  const double wV4_y = wV3_z + qd[3];
+  const double wV4_z = wV3_x * tr.s4 + wV3_y * tr.c4;
+  const double t9 = a2 * wV3_x;
+  const double t10 = vV3_x - a2 * wV3_y;
+  const double vV4_x = tr.s4 * (vV3_y - t9) + tr.c4 * t10;
+  const double vV4_z = tr.s4 * t10 + tr.c4 * (t9 - vV3_y);
+  const double wU4_x = wU3_x * tr.c4 - wU3_y * tr.s4;
+  const double wU4_y = wU3_z + v[3];
+  const double wU4_z = wU3_x * tr.s4 + wU3_y * tr.c4;
+  const double t11 = a2 * wU3_x;
+  const double t12 = vU3_x - a2 * wU3_y;
+  const double vU4_x = tr.s4 * (vU3_y - t11) + tr.c4 * t12;
+  const double vU4_z = tr.s4 * t12 + tr.c4 * (t11 - vU3_y);
+  // link 5, velocities for qd (V) and v (U)
+  const double wV5_x = wV4_y * tr.s5 + wV4_x * tr.c5;
+  const double wV5_y = wV4_z + qd[4];
+  const double wV5_z = wV4_y * tr.c5 - wV4_x * tr.s5;
+  const double vV5_x = vV3_z * tr.s5 + vV4_x * tr.c5;
+  const double vV5_z = vV3_z * tr.c5 - vV4_x * tr.s5;
+  const double wU5_x = wU4_y * tr.s5 + wU4_x * tr.c5;
+  const double wU5_y = wU4_z + v[4];
+  const double wU5_z = wU4_y * tr.c5 - wU4_x * tr.s5;
+  const double vU5_x = vU3_z * tr.s5 + vU4_x * tr.c5;
+  const double vU5_z = vU3_z * tr.c5 - vU4_x * tr.s5;
+  // link 6, velocities for qd (V) and v (U)
+  const double wV6_x = wV5_x * tr.c6 - wV5_y * tr.s6;
+  const double wV6_y = wV5_x * tr.s6 + wV5_y * tr.c6;
+  const double wV6_z = wV5_z + qd[5];
+  const double vV6_x = vV5_x * tr.c6 - vV4_z * tr.s6;
+  const double vV6_y = vV5_x * tr.s6 + vV4_z * tr.c6;
+  const double wU6_x = wU5_x * tr.c6 - wU5_y * tr.s6;
+  const double wU6_y = wU5_x * tr.s6 + wU5_y * tr.c6;
+  const double wU6_z = wU5_z + v[5];
+  const double vU6_x = vU5_x * tr.c6 - vU4_z * tr.s6;
+  const double vU6_y = vU5_x * tr.s6 + vU4_z * tr.c6;
+  // link 6, backward pass
+  const double t13 = wU6_y * pi[32];
+  const double NP6_x = vU5_z * pi[30] + wU6_x * pi[31] - t13 + wU6_z * pi[33];
+  const double t14 = wU6_x * pi[32];
+  const double NP6_y = t14 - vU5_z * pi[29] + wU6_z * pi[34];
+  const double t15 = wU6_x * pi[33];
+  const double t16 = wU6_y * pi[34];
+  const double NP6_z = t15 - (vU6_y * pi[29] + vU6_x * pi[30]) - t16 + wU6_z * pi[35];
+  const double FP6_x = wU6_z * pi[30];
+  const double FP6_y = wU6_z * pi[29];
+  const double FP6_z = wU6_y * pi[29] + wU6_x * pi[30];
+  const double t17 = vU5_z * wV6_z - vV5_z * wU6_z;
+  const double t18 = vU6_y * pi[30];
+  const double t19 = wU6_z * pi[32];
+  const double t20 = wU6_y * pi[33];
+  const double t21 = vV6_y * pi[30];
+  const double NQ6_x = pi[29] * (t17 + wV6_y * vU6_y - vV6_y * wU6_y) + wV6_x * (t18 + t19 + t20) - (wV6_y * (t15 + wU6_z * ((pi[35] - pi[31]) * 0.5)) + wV6_z * (t14 + wU6_y * (0.5 * (pi[31] - pi[35]))) + wU6_x * t21);
+  const double t22 = 0.5 * (pi[31] + pi[35]);
+  const double t23 = vU6_x * pi[29];
+  const double t24 = wU6_x * pi[34];
+  const double t25 = vV6_x * pi[29];
+  const double NQ6_y = pi[30] * (t17 + wV6_x * vU6_x - vV6_x * wU6_x) + wV6_x * (t16 - wU6_z * t22) + wV6_z * (wU6_x * t22 - t13) - wU6_y * t25 - wV6_y * (t24 - (t19 + t23));
+  const double t26 = wV6_x * wU6_y;
+  const double t27 = wV6_y * wU6_x;
+  const double NQ6_z = wV6_z * (t18 - t23 - t20 - t24) + wU6_z * (t25 - t21 + wV6_y * pi[33] + wV6_x * pi[34]) + 0.5 * (pi[31] * (t27 - t26) + pi[35] * (t26 - t27));
+  const double NPp6_x = tr.c6 * NP6_x - tr.s6 * NP6_y;
+  const double NPp6_y = tr.s6 * NP6_x + tr.c6 * NP6_y;
+  const double FPp6_x = tr.s6 * FP6_y + tr.c6 * FP6_x;
+  const double FPp6_y = tr.c6 * FP6_y - tr.s6 * FP6_x;
+  const double NQp6_x = tr.c6 * NQ6_x - tr.s6 * NQ6_y;
+  const double NQp6_y = tr.s6 * NQ6_x + tr.c6 * NQ6_y;
+  // link 5, backward pass
+  const double t28 = wU5_y * pi[25];
+  const double t29 = wU5_z * pi[26];
+  const double NP5_x = NPp6_x + vU4_z * pi[23] + wU5_x * pi[24] - t28 + t29;
+  const double t30 = wU5_z * pi[28];
+  const double NP5_y = NPp6_y + vU5_x * pi[23] - vU5_z * pi[22] + wU5_x * pi[25] - wU5_y * pi[27] + t30;
+  const double t31 = wU5_x * pi[26] - vU4_z * pi[22];
+  const double t32 = wU5_y * pi[28];
+  const double t33 = v[5] * pi[39];
+  const double NP5_z = NP6_z + t31 - t32 + t33 * G6;
+  const double FP5_x = FPp6_x + wU5_y * pi[23];
+  const double FP5_y = FPp6_y + wU5_z * pi[22] - wU5_x * pi[23];
+  const double FP5_z = FP6_z + wU5_y * pi[22];
+  const double t34 = wU5_z * (0.5 * (pi[27] - pi[24]));
+  const double t35 = t33 * 38.343;
+  const double t36 = 0.5 * (pi[24] - pi[27]);
+  const double t37 = qd[5] * pi[39];
+  const double NQ5_x = pi[22] * (wV5_z * vU5_z - vV5_z * wU5_z) + pi[23] * (vV5_z * wU5_x - wV5_x * vU5_z) + NQp6_x + pi[25] * (wV5_x * wU5_z - wV5_z * wU5_x) - wU5_y * (wV5_z * t36 + vV4_z * pi[22] - 38.343 * t37 - wV5_x * pi[26]) - wV5_y * (t34 + t31 + t35);
+  const double t38 = vU5_x * pi[22];
+  const double t39 = wU5_x * pi[28];
+  const double t40 = vV5_x * pi[22];
+  const double NQ5_y = wV5_x * (t34 + t32 - t35) + wV5_z * (wU5_x * t36 - t28) + NQp6_y + 38.343 * (wU5_x * t37) - wU5_y * (t40 + vV5_z * pi[23]) - wV5_y * (t39 - (t38 + vU5_z * pi[23] + wU5_z * pi[25]));
+  const double t41 = 0.5 * (pi[24] + pi[27]);
+  const double NQ5_z = pi[23] * (vU4_z * wV5_y - vV4_z * wU5_y + wV5_x * vU5_x - vV5_x * wU5_x) + wV5_x * (t30 - wU5_y * t41) + wV5_y * (t29 + wU5_x * t41) + NQ6_z + wU5_z * t40 - wV5_z * (t39 + t38 + wU5_y * pi[26]);
+  const double NPp5_x = tr.c5 * NP5_x - tr.s5 * NP5_z;
+  const double NPp5_y = tr.s5 * NP5_x + tr.c5 * NP5_z;
+  const double FPp5_x = tr.s5 * FP5_z + tr.c5 * FP5_x;
+  const double FPp5_y = tr.c5 * FP5_z - tr.s5 * FP5_x;
+  const double NQp5_x = tr.c5 * NQ5_x - tr.s5 * NQ5_z;
+  const double NQp5_y = tr.s5 * NQ5_x + tr.c5 * NQ5_z;
+  // link 4, backward pass
+  const double t42 = wU4_y * pi[18];
+  const double t43 = wU4_z * pi[19];
+  const double NP4_x = NPp5_x + wU4_x * pi[17] - vU3_z * pi[16] + t42 + t43;
+  const double t44 = wU4_z * pi[21];
+  const double NP4_y = NPp5_y + vU4_x * pi[16] - vU4_z * pi[15] + wU4_x * pi[18] + wU4_y * pi[20] + t44;
+  const double t45 = vU3_z * pi[15] + wU4_x * pi[19];
+  const double t46 = wU4_y * pi[21];
+  const double t47 = v[4] * pi[38];
+  const double NP4_z = t45 + t46 + t47 * G5 - NP5_y;
+  const double FP4_x = wU4_y * pi[16] - FPp5_x;
+  const double FP4_y = FPp5_y + wU4_z * pi[15] - wU4_x * pi[16];
+  const double FP4_z = FP5_y + wU4_y * pi[15];
+  const double t48 = wU4_z * (0.5 * (pi[20] - pi[17]));
+  const double t49 = t47 * 35.9615;
+  const double t50 = 0.5 * (pi[17] - pi[20]);
+  const double t51 = qd[4] * pi[38];
+  const double NQ4_x = wV4_y * (t48 + t45 + t49) + wU4_y * (wV4_z * t50 - (35.9615 * t51 + vV3_z * pi[15] + wV4_x * pi[19])) + pi[15] * (wV4_z * vU4_z - vV4_z * wU4_z) + pi[16] * (vV4_z * wU4_x - wV4_x * vU4_z) + NQp5_x + pi[18] * (wV4_x * wU4_z - wV4_z * wU4_x);
+  const double t52 = vU4_x * pi[15];
+  const double t53 = wU4_x * pi[21];
+  const double t54 = vV4_x * pi[15];
+  const double NQ4_y = wV4_x * (t48 - (t46 + t49)) + wV4_y * (t53 - (t52 + vU4_z * pi[16] + wU4_z * pi[18])) + wV4_z * (t42 + wU4_x * t50) + wU4_y * (t54 + vV4_z * pi[16]) + NQp5_y + 35.9615 * (wU4_x * t51);
+  const double t55 = 0.5 * (pi[17] + pi[20]);
+  const double NQ4_z = pi[16] * (vU3_z * wV4_y - vV3_z * wU4_y + wV4_x * vU4_x - vV4_x * wU4_x) + wV4_x * (t44 + wU4_y * t55) + wV4_z * (wU4_y * pi[19] - t52 - t53) + wU4_z * t54 - NQ5_y - wV4_y * (t43 + wU4_x * t55);
+  const double NPp4_x = tr.s4 * (NP4_z - a2 * FP4_x) + tr.c4 * (NP4_x - a2 * FP4_z);
+  const double FPp4_x = tr.c4 * FP4_x - tr.s4 * FP4_z;
+  const double FPp4_y = tr.s4 * FP4_x + tr.c4 * FP4_z;
+  const double NQp4_x = tr.s4 * NQ4_z + tr.c4 * NQ4_x;
+  const double NQp4_y = tr.s4 * NQ4_x - tr.c4 * NQ4_z;
+  // link 3, backward pass
+  const double t56 = wU3_y * pi[11];
+  const double t57 = wU3_z * pi[12];
+  const double NP3_x = NPp4_x + wU3_x * pi[10] - vU3_y * pi[9] - t56 + t57;
+  const double t58 = vU3_y * pi[8] + wU3_x * pi[12];
+  const double t59 = wU3_y * pi[14];
+  const double t60 = v[3] * pi[37];
+  const double NP3_z = NP4_y + t58 - t59 + t60 * G4;
+  const double FP3_x = FPp4_x - wU3_y * pi[9];
+  const double FP3_y = FPp4_y + wU3_z * pi[8] - wU3_x * pi[9];
+  const double FP3_z = FP4_y + wU3_y * pi[8];
+  const double t61 = wU3_z * (0.5 * (pi[13] - pi[10]));
+  const double t62 = t60 * 38.0182;
+  const double t63 = 0.5 * (pi[10] - pi[13]);
+  const double t64 = qd[3] * pi[37];
+  const double NQ3_x = pi[8] * (wV3_z * vU3_z - vV3_z * wU3_z) + pi[9] * (vV3_z * wU3_x - wV3_x * vU3_z) + NQp4_x + pi[11] * (wV3_x * wU3_z - wV3_z * wU3_x) - wU3_y * (wV3_z * t63 - (38.0182 * t64 + vV3_y * pi[8] + wV3_x * pi[12])) - wV3_y * (t61 + t58 + t62);
+  const double t65 = vU3_x * pi[8];
+  const double t66 = wU3_x * pi[14];
+  const double t67 = vV3_x * pi[8];
+  const double NQ3_y = wV3_x * (t61 + t59 - t62) + wV3_z * (wU3_x * t63 - t56) + NQp4_y + 38.0182 * (wU3_x * t64) - wU3_y * (t67 + vV3_z * pi[9]) - wV3_y * (t66 - (t65 + vU3_z * pi[9] + wU3_z * pi[11]));
+  const double t68 = 0.5 * (pi[10] + pi[13]);
+  const double NQ3_z = pi[9] * (wV3_x * vU3_x - wV3_y * vU3_y - vV3_x * wU3_x + vV3_y * wU3_y) + wV3_x * (wU3_z * pi[14] - wU3_y * t68) + wV3_y * (t57 + wU3_x * t68) + NQ4_y + wU3_z * t67 - wV3_z * (t66 + t65 + wU3_y * pi[12]);
+  const double t69 = a3 * FP3_y;
+  const double t70 = NP3_z + d3 * FP3_x + t69;
+  const double t71 = NP3_x - d3 * FP3_z;
+  const double NPp3_x = tr.c3 * t71 - tr.s3 * t70;
+  const double NPp3_y = tr.c3 * t70 + tr.s3 * t71;
+  const double NQp3_x = tr.c3 * NQ3_x - tr.s3 * NQ3_z;
+  const double NQp3_y = tr.s3 * NQ3_x + tr.c3 * NQ3_z;
+  // link 2, backward pass
+  const double t72 = vU2_z * pi[2];
+  const double t73 = wU2_y * pi[4];
+  const double t74 = v[1] * pi[5];
+  const double NP2_x = NPp3_x + wU2_x * pi[3] - t72 + t73 + t74;
+  const double t75 = vU2_z * pi[1];
+  const double t76 = v[1] * pi[6];
+  const double NP2_y = NPp3_y + t75 + wU2_x * pi[4] + t76;
+  const double t77 = a2 * pi[1];
+  const double FP2_z = wU2_x * pi[2] - wU2_y * pi[1] - FP3_y;
+  const double t78 = 0.5 * pi[3];
+  const double t79 = 0.5 * pi[7];
+  const double t80 = a2 * pi[2];
+  const double t81 = wV2_y * wU2_x - wV2_x * wU2_y;
+  const double NQ2_x = qd[1] * (wU2_y * (t78 - t77 - t79) + wU2_x * (t80 - pi[4]) - t75) + v[1] * (wV2_y * (t79 + t77 - t78) + wV2_x * (pi[4] - t80) + vV2_z * pi[1]) + pi[5] * t81 + NQp3_x + pi[36] * ((wV2_y * v[2] - wU2_y * qd[2]) * 26.85315);
+  const double t82 = 0.5 * (pi[3] + pi[7]);
+  const double NQ2_y = qd[1] * (wU2_x * t82 + t73 - t72) + v[1] * (vV2_z * pi[2] - wV2_y * pi[4] - wV2_x * t82) + pi[6] * t81 + NQp3_y + pi[36] * (26.85315 * (wU2_x * qd[2] - wV2_x * v[2]));
+  const double NQ2_z = wV2_x * (t76 + wU2_y * (0.5 * (pi[3] - pi[7]))) + wV2_y * (wU2_x * (0.5 * (pi[7] - pi[3])) - t74) + qd[1] * (wU2_y * pi[5] - wU2_x * pi[6]) - NQ3_y;
+  const double NQp2_y = tr.s2 * NQ2_x + tr.c2 * NQ2_y;
+  w[0] = NQp2_y;  // joint 1
+  w[1] = wV2_x * (a2 * FP2_z - NP2_y) + NQ2_z + wV2_y * NP2_x;  // joint 2
+  w[2] = pi[36] * (t81 * 26.85315) + FP3_x * (vV3_z - wV3_y * a3) + wV3_z * NP3_x - vV3_x * FP3_z - NQ3_y - wV3_x * (NP3_z + t69);  // joint 3
+  w[3] = pi[37] * (38.0182 * (wV3_x * wU3_y - wV3_y * wU3_x)) + NQ4_y + wV4_x * NP4_z - wV4_z * NP4_x - vV4_x * FP4_z - vV4_z * FP4_x;  // joint 4
+  w[4] = pi[38] * (35.9615 * (wV4_y * wU4_x - wV4_x * wU4_y)) + wV5_z * NP5_x - wV5_x * NP5_z - vV5_x * FP5_z - vV5_z * FP5_x - NQ5_y;  // joint 5
+  w[5] = pi[39] * (38.343 * (wV5_x * wU5_y - wV5_y * wU5_x)) + NQ6_z + vV6_y * FP6_x - (wV6_x * NP6_y + wV6_y * NP6_x + vV6_x * FP6_y);  // joint 6
+}
+
 void puma560_rotors_sincos(double x, double* s, double* c) {
   const double xs[4] = {x, 0.0, 0.0, 0.0};  // the path of joint_trig
   double ss[4], cs[4];
@@ -4485,6 +4702,7 @@ const dynreg_abi_argument abi_geometric_jacobian_arguments[] = {{"q", 6, 1, 0}, 
 const dynreg_abi_argument abi_nominal_standard_parameters_arguments[] = {{"theta", 78, 1, 1}};
 const dynreg_abi_argument abi_task_regressor_arguments[] = {{"q", 6, 1, 0}, {"qd", 6, 1, 0}, {"r", 6, 1, 0}, {"rd", 6, 1, 0}, {"min_abs_det", 0, 0, 0}, {"Yx", 6, 52, 1}};
 const dynreg_abi_argument abi_task_velocity_arguments[] = {{"q", 6, 1, 0}, {"r", 6, 1, 0}, {"min_abs_det", 0, 0, 0}, {"sigma", 6, 1, 1}};
+const dynreg_abi_argument abi_coriolis_transpose_times_arguments[] = {{"q", 6, 1, 0}, {"qd", 6, 1, 0}, {"pi", 52, 1, 0}, {"v", 6, 1, 0}, {"w", 6, 1, 1}};
 const dynreg_abi_function abi_functions[] = {
     {"regressor", nullptr, 0, 5, abi_regressor_arguments},
     {"regressor_id", nullptr, 0, 4, abi_regressor_id_arguments},
@@ -4503,6 +4721,7 @@ const dynreg_abi_function abi_functions[] = {
     {"nominal_standard_parameters", nullptr, 0, 1, abi_nominal_standard_parameters_arguments},
     {"task_regressor", nullptr, 1, 6, abi_task_regressor_arguments},
     {"task_velocity", nullptr, 1, 4, abi_task_velocity_arguments},
+    {"coriolis_transpose_times", nullptr, 0, 5, abi_coriolis_transpose_times_arguments},
 };
 const dynreg_standard_parameter abi_layout[] = {
     {DYNREG_THETA_LINK, 0, 0}, {DYNREG_THETA_LINK, 0, 1}, {DYNREG_THETA_LINK, 0, 2}, {DYNREG_THETA_LINK, 0, 3},
@@ -4560,7 +4779,7 @@ const dynreg_base_map_entry abi_base_map[] = {
 const dynreg_robot_model abi_model = {
     DYNREG_ABI_FINGERPRINT, "puma560_rotors", 6, 52, 78, puma560_rotors_base_parameter_names, puma560_rotors_standard_parameter_names,
     abi_layout, 115, abi_base_map,
-    17, abi_functions,
+    18, abi_functions,
     &puma560_rotors_regressor,
     &puma560_rotors_regressor_id,
     &puma560_rotors_regressor_std,
@@ -4577,7 +4796,8 @@ const dynreg_robot_model abi_model = {
     &puma560_rotors_geometric_jacobian,
     &puma560_rotors_nominal_standard_parameters,
     &puma560_rotors_task_regressor,
-    &puma560_rotors_task_velocity
+    &puma560_rotors_task_velocity,
+    &puma560_rotors_coriolis_transpose_times
 };
 }  // namespace
 

@@ -95,6 +95,7 @@
 // ops puma560_rotors_nominal_standard_parameters before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
 // ops puma560_rotors_task_regressor      before mul=4195 add=2046 calls=636      after mul=2183 add=1479 calls=12
 // ops puma560_rotors_task_velocity       before mul=396 add=207 calls=127        after mul=292 add=182 calls=10
+// ops puma560_rotors_coriolis_transpose_times before mul=835 add=416 calls=158        after mul=461 add=366 calls=10
 #ifndef DYNREG_GENERATED_PUMA560_ROTORS_H
 #define DYNREG_GENERATED_PUMA560_ROTORS_H
 
@@ -177,6 +178,10 @@ int puma560_rotors_task_regressor(const double q[6], const double qd[6], const d
 /* what x, J and adj(J) cost. The counts leave out the one division 1 / det J. */
 int puma560_rotors_task_velocity(const double q[6], const double r[6], double min_abs_det, double sigma[6]);
 
+/* w (6) = C(q, qd)^T v, C from the Christoffel symbols, without forming C: Bdot v - C v, */
+/* Bdot v the tangent along qd of the recursive B v (the momentum observer needs C^T qd). */
+void puma560_rotors_coriolis_transpose_times(const double q[6], const double qd[6], const double pi[52], const double v[6], double w[6]);
+
 /* For the runtime's RobotModel (robot_model.hpp): functions not every robot has. */
 #define puma560_rotors_TASK_REGRESSOR (&puma560_rotors_task_regressor)
 #define puma560_rotors_TASK_VELOCITY (&puma560_rotors_task_velocity)
@@ -184,7 +189,7 @@ int puma560_rotors_task_velocity(const double q[6], const double r[6], double mi
 #ifndef DYNREG_ROBOT_MODEL_DEFINED
 #define DYNREG_ROBOT_MODEL_DEFINED
 /* The struct of every generated robot, printed from dynreg's ABI table (generator/abi_table/abi_table.cpp). */
-#define DYNREG_ABI_FINGERPRINT "ba3778c6562af140"
+#define DYNREG_ABI_FINGERPRINT "e0b9df9b52e9cedf"
 
 /* An argument of a generated function: rows x cols doubles, row-major (cols = 1: a vector);
    rows = 0: a scalar. `output`: 1 for the array the function writes (the last one). */
@@ -286,6 +291,9 @@ struct dynreg_robot_model {
   /* sigma = J^-1 r (n), the reference velocity of eq. (34) (null unless n = 3 or 6): q[n], r[m],
      min_abs_det -> sigma[n] */
   int (*task_velocity)(const double* q, const double* r, double min_abs_det, double* sigma);
+  /* w = C(q, qd)^T v (n) without forming C: the momentum observer's C^T qd: q[n], qd[n], pi[p],
+     v[n] -> w[n] */
+  void (*coriolis_transpose_times)(const double* q, const double* qd, const double* pi, const double* v, double* w);
 };
 #endif /* DYNREG_ROBOT_MODEL_DEFINED */
 

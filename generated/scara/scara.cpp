@@ -53,6 +53,7 @@
 // ops scara_jacobian_dot_times           before mul=42 add=24 calls=38           after mul=19 add=12 calls=4
 // ops scara_geometric_jacobian           before mul=28 add=16 calls=36           after mul=9 add=5 calls=4
 // ops scara_nominal_standard_parameters  before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
+// ops scara_coriolis_transpose_times     before mul=117 add=63 calls=42          after mul=47 add=31 calls=4
 #include "scara.h"
 
 #include <algorithm>
@@ -770,6 +771,46 @@ void scara_nominal_standard_parameters(double theta[47]) {
   theta[33] = -(0.012);  // mz4
 }
 
+// coriolis_transpose_times
+void scara_coriolis_transpose_times(const double q[4], const double qd[4], const double pi[15], const double v[4], double w[4]) {
+  JointTrig tr;
+  joint_trig(q, tr);
+  // the entries that are zero at every state
+  w[2] = 0.0;  // joint 3
+  // link 2, velocities for qd (V) and v (U)
+  const double wV2_z = qd[0] + qd[1];
+  const double vV2_x = qd[0] * tr.s2 * a1;
+  const double t0 = a1 * tr.c2 + 0.25;
+  const double vV2_y = qd[0] * t0 + qd[1] * 0.25;
+  const double wU2_z = v[0] + v[1];
+  const double vU2_x = a1 * (tr.s2 * v[0]);
+  const double vU2_y = t0 * v[0] + 0.25 * v[1];
+  // link 4, velocities for qd (V) and v (U)
+  const double wV4_z = qd[3] - wV2_z;
+  const double vV4_x = vV2_x * tr.c4 - vV2_y * tr.s4;
+  const double vV4_y = vV2_x * tr.s4 + vV2_y * tr.c4;
+  const double wU4_z = v[3] - wU2_z;
+  const double vU4_x = vU2_x * tr.c4 - vU2_y * tr.s4;
+  const double vU4_y = vU2_x * tr.s4 + vU2_y * tr.c4;
+  // link 4, backward pass
+  const double FP4_x = wU4_z * pi[6];
+  const double FP4_y = wU4_z * pi[5];
+  const double NQ4_z = pi[5] * (vV4_x * wU4_z - wV4_z * vU4_x) + pi[6] * (wV4_z * vU4_y - vV4_y * wU4_z);
+  const double FPp4_x = tr.s4 * FP4_y + tr.c4 * FP4_x;
+  const double FPp4_y = tr.c4 * FP4_y - tr.s4 * FP4_x;
+  // link 3, backward pass
+  const double FP3_x = vU2_x * pi[4] - FPp4_x;
+  const double FP3_y = FPp4_y - vU2_y * pi[4];
+  const double NQ3_z = NQ4_z + pi[4] * (vV2_y * vU2_x - vV2_x * vU2_y);
+  // link 2, backward pass
+  const double FP2_x = FP3_x + wU2_z * pi[2];
+  const double FP2_y = FP3_y - wU2_z * pi[1];
+  const double NQ2_z = pi[1] * (wV2_z * vU2_x - vV2_x * wU2_z) + NQ3_z + pi[2] * (vV2_y * wU2_z - wV2_z * vU2_y);
+  w[0] = -(NQ2_z);  // joint 1
+  w[1] = FP2_x * (vV2_y - wV2_z * 0.25) + vV2_x * FP2_y - NQ2_z;  // joint 2
+  w[3] = NQ4_z + vV4_y * FP4_x - vV4_x * FP4_y;  // joint 4
+}
+
 void scara_sincos(double x, double* s, double* c) {
   const double xs[4] = {x, 0.0, 0.0, 0.0};  // the path of joint_trig
   double ss[4], cs[4];
@@ -796,6 +837,7 @@ const dynreg_abi_argument abi_jacobian_arguments[] = {{"q", 4, 1, 0}, {"J", 3, 4
 const dynreg_abi_argument abi_jacobian_dot_times_arguments[] = {{"q", 4, 1, 0}, {"qd", 4, 1, 0}, {"v", 4, 1, 0}, {"Jdv", 3, 1, 1}};
 const dynreg_abi_argument abi_geometric_jacobian_arguments[] = {{"q", 4, 1, 0}, {"J", 6, 4, 1}};
 const dynreg_abi_argument abi_nominal_standard_parameters_arguments[] = {{"theta", 47, 1, 1}};
+const dynreg_abi_argument abi_coriolis_transpose_times_arguments[] = {{"q", 4, 1, 0}, {"qd", 4, 1, 0}, {"pi", 15, 1, 0}, {"v", 4, 1, 0}, {"w", 4, 1, 1}};
 const dynreg_abi_function abi_functions[] = {
     {"regressor", nullptr, 0, 5, abi_regressor_arguments},
     {"regressor_id", nullptr, 0, 4, abi_regressor_id_arguments},
@@ -814,6 +856,7 @@ const dynreg_abi_function abi_functions[] = {
     {"nominal_standard_parameters", nullptr, 0, 1, abi_nominal_standard_parameters_arguments},
     {"task_regressor", "n = 4: the task Jacobian is square only for n = 3 (position task, m = 3) or n = 6 (position and orientation, m = 6)", 1, 0, nullptr},
     {"task_velocity", "n = 4: the task Jacobian is square only for n = 3 (position task, m = 3) or n = 6 (position and orientation, m = 6)", 1, 0, nullptr},
+    {"coriolis_transpose_times", nullptr, 0, 5, abi_coriolis_transpose_times_arguments},
 };
 const dynreg_standard_parameter abi_layout[] = {
     {DYNREG_THETA_LINK, 0, 0}, {DYNREG_THETA_LINK, 0, 1}, {DYNREG_THETA_LINK, 0, 2}, {DYNREG_THETA_LINK, 0, 3},
@@ -840,7 +883,7 @@ const dynreg_base_map_entry abi_base_map[] = {
 const dynreg_robot_model abi_model = {
     DYNREG_ABI_FINGERPRINT, "scara", 4, 15, 47, scara_base_parameter_names, scara_standard_parameter_names,
     abi_layout, 24, abi_base_map,
-    17, abi_functions,
+    18, abi_functions,
     &scara_regressor,
     &scara_regressor_id,
     &scara_regressor_std,
@@ -857,7 +900,8 @@ const dynreg_robot_model abi_model = {
     &scara_geometric_jacobian,
     &scara_nominal_standard_parameters,
     nullptr,
-    nullptr
+    nullptr,
+    &scara_coriolis_transpose_times
 };
 }  // namespace
 

@@ -53,6 +53,7 @@
 // ops scara_jacobian_dot_times           before mul=42 add=24 calls=38           after mul=19 add=12 calls=4
 // ops scara_geometric_jacobian           before mul=28 add=16 calls=36           after mul=9 add=5 calls=4
 // ops scara_nominal_standard_parameters  before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
+// ops scara_coriolis_transpose_times     before mul=117 add=63 calls=42          after mul=47 add=31 calls=4
 #ifndef DYNREG_GENERATED_SCARA_H
 #define DYNREG_GENERATED_SCARA_H
 
@@ -118,6 +119,10 @@ void scara_geometric_jacobian(const double q[4], double J[24]);
 /* theta (N): the nominal standard parameters of the robot file's inertial data. */
 void scara_nominal_standard_parameters(double theta[47]);
 
+/* w (4) = C(q, qd)^T v, C from the Christoffel symbols, without forming C: Bdot v - C v, */
+/* Bdot v the tangent along qd of the recursive B v (the momentum observer needs C^T qd). */
+void scara_coriolis_transpose_times(const double q[4], const double qd[4], const double pi[15], const double v[4], double w[4]);
+
 /* For the runtime's RobotModel (robot_model.hpp): functions not every robot has. */
 /* scara_task_regressor: not emitted (n = 4: the task Jacobian is square only for n = 3 (position task, m = 3) or n = 6 (position and orientation, m = 6)). */
 #define scara_TASK_REGRESSOR 0
@@ -127,7 +132,7 @@ void scara_nominal_standard_parameters(double theta[47]);
 #ifndef DYNREG_ROBOT_MODEL_DEFINED
 #define DYNREG_ROBOT_MODEL_DEFINED
 /* The struct of every generated robot, printed from dynreg's ABI table (generator/abi_table/abi_table.cpp). */
-#define DYNREG_ABI_FINGERPRINT "ba3778c6562af140"
+#define DYNREG_ABI_FINGERPRINT "e0b9df9b52e9cedf"
 
 /* An argument of a generated function: rows x cols doubles, row-major (cols = 1: a vector);
    rows = 0: a scalar. `output`: 1 for the array the function writes (the last one). */
@@ -229,6 +234,9 @@ struct dynreg_robot_model {
   /* sigma = J^-1 r (n), the reference velocity of eq. (34) (null unless n = 3 or 6): q[n], r[m],
      min_abs_det -> sigma[n] */
   int (*task_velocity)(const double* q, const double* r, double min_abs_det, double* sigma);
+  /* w = C(q, qd)^T v (n) without forming C: the momentum observer's C^T qd: q[n], qd[n], pi[p],
+     v[n] -> w[n] */
+  void (*coriolis_transpose_times)(const double* q, const double* qd, const double* pi, const double* v, double* w);
 };
 #endif /* DYNREG_ROBOT_MODEL_DEFINED */
 

@@ -53,6 +53,7 @@
 // ops scara_jacobian_dot_times           before mul=42 add=24 calls=38           after mul=19 add=12 calls=4
 // ops scara_geometric_jacobian           before mul=28 add=16 calls=36           after mul=9 add=5 calls=4
 // ops scara_nominal_standard_parameters  before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
+// ops scara_coriolis_transpose_times     before mul=117 add=63 calls=42          after mul=47 add=31 calls=4
 #pragma once
 
 #include "scara.h"
@@ -144,6 +145,11 @@ inline Standard nominal_standard_parameters() {
   Standard theta;
   scara_nominal_standard_parameters(theta.data());
   return theta;
+}
+inline Joints coriolis_transpose_times(const Joints& q, const Joints& qd, const Base& pi, const Joints& v) {
+  Joints w;
+  scara_coriolis_transpose_times(q.data(), qd.data(), pi.data(), v.data(), w.data());
+  return w;
 }
 
 }  // namespace dynreg::generated::scara

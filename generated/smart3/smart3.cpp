@@ -69,6 +69,7 @@
 // ops smart3_nominal_standard_parameters before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
 // ops smart3_task_regressor              before mul=695 add=294 calls=192        after mul=370 add=217 calls=6
 // ops smart3_task_velocity               before mul=82 add=31 calls=51           after mul=53 add=22 calls=6
+// ops smart3_coriolis_transpose_times    before mul=339 add=156 calls=50         after mul=109 add=88 calls=4
 #include "smart3.h"
 
 #include <algorithm>
@@ -1217,6 +1218,52 @@ int smart3_task_velocity(const double q[3], const double r[3], double min_abs_de
   return 0;
 }
 
+// coriolis_transpose_times
+void smart3_coriolis_transpose_times(const double q[3], const double qd[3], const double pi[16], const double v[3], double w[3]) {
+  JointTrig tr;
+  joint_trig(q, tr);
+  const double t0 = tr.c3 * pi[5] * 2.0;
+  const double t1 = pi[9] * 1.4;
+  const double t2 = pi[12] * tr.s3 * 4.0;
+  const double t3 = pi[5] * tr.s3;
+  const double t4 = 2.0 * t3;
+  const double t5 = t4 + 1.4 * pi[10];
+  const double t6 = tr.c3 * pi[12];
+  const double t7 = 4.0 * t6;
+  const double t8 = pi[9] * a2;
+  const double t9 = pi[10] * a2;
+  const double t10 = t4 + t9;
+  const double t11 = t2 + t0 - t1;
+  const double t12 = t5 - t7;
+  const double t13 = tr.s2 * (t2 + t0 - t8) + tr.c2 * (t10 - t7);
+  const double t14 = tr.s3 * pi[10];
+  const double t15 = 1.4 * t14;
+  const double t16 = 2.0 * pi[7];
+  const double t17 = pi[9] * tr.s3;
+  const double t18 = 1.4 * t17;
+  const double t19 = 2.0 * pi[12];
+  const double t20 = tr.s2 * (pi[5] + a2 * t14);
+  const double t21 = a2 * t17;
+  const double t22 = pi[2] - pi[5] - t15;
+  const double t23 = t19 + t16 - t18;
+  const double t24 = tr.c2 * (t19 - t21) - t20;
+  const double t25 = t3 + t9;
+  const double t26 = 2.0 * t6;
+  const double t27 = t26 - t25;
+  const double t28 = t21 - pi[7] - pi[12];
+  w[0] = tr.c2 * (tr.c3 * (qd[0] * (v[1] * (tr.s2 * (t1 - t0 - t2) + tr.c2 * (t7 - t5)) + v[2] * (tr.s2 * (t8 - t0 - t2) + tr.c2 * (t7 - t10))) + v[0] * (qd[1] * (tr.s2 * t11 + tr.c2 * t12) + qd[2] * t13)) + qd[0] * (v[1] * (tr.s2 * (pi[5] - pi[2] + t15) + tr.c2 * (t18 - t16 - t19)) + v[2] * (t20 + tr.c2 * (t21 - t19))) + v[0] * (qd[1] * (tr.s2 * t22 + tr.c2 * t23) + qd[2] * t24)) + tr.c3 * (qd[0] * (v[1] * (t25 - t26) + v[2] * (t3 - t26)) + v[0] * (qd[1] * t27 + qd[2] * (t26 - t3))) + qd[0] * (v[1] * (pi[12] + pi[7] - t21) + pi[12] * v[2]) + v[0] * (qd[1] * t28 - pi[12] * qd[2]);  // joint 1
+  const double t29 = tr.s3 * pi[11];
+  const double t30 = tr.c3 * pi[14];
+  const double t31 = tr.c3 * pi[11];
+  const double t32 = tr.s3 * pi[14];
+  const double t33 = tr.c3 * pi[10];
+  const double t34 = t33 - t17;
+  w[1] = v[0] * (qd[0] * (tr.c2 * (tr.s2 * (t22 + tr.c3 * t11) + tr.c2 * (t23 + tr.c3 * t12)) + t28 + tr.c3 * t27) + qd[1] * (tr.s2 * (pi[8] + t29 - t30) - tr.c2 * (pi[3] + t31 + t32)) + qd[2] * (pi[11] * (tr.s2 * tr.s3 - tr.c2 * tr.c3) - pi[14] * (tr.c3 * tr.s2 + tr.c2 * tr.s3))) + a2 * (qd[1] * (v[2] * (t17 - t33)) + qd[2] * (v[1] * t34));  // joint 2
+  const double t35 = t31 + t32;
+  const double t36 = t29 - t30;
+  w[2] = v[0] * (tr.c2 * (qd[0] * (t24 + tr.c3 * t13) - (qd[1] * t35 + qd[2] * t35)) + tr.s2 * (qd[1] * t36 + qd[2] * t36) + qd[0] * (pi[12] * (2.0 * (tr.c3 * tr.c3) - 1.0) - tr.c3 * t3)) + a2 * (v[1] * (qd[1] * t34 + qd[2] * t34));  // joint 3
+}
+
 void smart3_sincos(double x, double* s, double* c) {
   const double xs[4] = {x, 0.0, 0.0, 0.0};  // the path of joint_trig
   double ss[4], cs[4];
@@ -1245,6 +1292,7 @@ const dynreg_abi_argument abi_geometric_jacobian_arguments[] = {{"q", 3, 1, 0}, 
 const dynreg_abi_argument abi_nominal_standard_parameters_arguments[] = {{"theta", 33, 1, 1}};
 const dynreg_abi_argument abi_task_regressor_arguments[] = {{"q", 3, 1, 0}, {"qd", 3, 1, 0}, {"r", 3, 1, 0}, {"rd", 3, 1, 0}, {"min_abs_det", 0, 0, 0}, {"Yx", 3, 16, 1}};
 const dynreg_abi_argument abi_task_velocity_arguments[] = {{"q", 3, 1, 0}, {"r", 3, 1, 0}, {"min_abs_det", 0, 0, 0}, {"sigma", 3, 1, 1}};
+const dynreg_abi_argument abi_coriolis_transpose_times_arguments[] = {{"q", 3, 1, 0}, {"qd", 3, 1, 0}, {"pi", 16, 1, 0}, {"v", 3, 1, 0}, {"w", 3, 1, 1}};
 const dynreg_abi_function abi_functions[] = {
     {"regressor", nullptr, 0, 5, abi_regressor_arguments},
     {"regressor_id", nullptr, 0, 4, abi_regressor_id_arguments},
@@ -1263,6 +1311,7 @@ const dynreg_abi_function abi_functions[] = {
     {"nominal_standard_parameters", nullptr, 0, 1, abi_nominal_standard_parameters_arguments},
     {"task_regressor", nullptr, 1, 6, abi_task_regressor_arguments},
     {"task_velocity", nullptr, 1, 4, abi_task_velocity_arguments},
+    {"coriolis_transpose_times", nullptr, 0, 5, abi_coriolis_transpose_times_arguments},
 };
 const dynreg_standard_parameter abi_layout[] = {
     {DYNREG_THETA_LINK, 0, 0}, {DYNREG_THETA_LINK, 0, 1}, {DYNREG_THETA_LINK, 0, 2}, {DYNREG_THETA_LINK, 0, 3},
@@ -1287,7 +1336,7 @@ const dynreg_base_map_entry abi_base_map[] = {
 const dynreg_robot_model abi_model = {
     DYNREG_ABI_FINGERPRINT, "smart3", 3, 16, 33, smart3_base_parameter_names, smart3_standard_parameter_names,
     abi_layout, 27, abi_base_map,
-    17, abi_functions,
+    18, abi_functions,
     &smart3_regressor,
     &smart3_regressor_id,
     &smart3_regressor_std,
@@ -1304,7 +1353,8 @@ const dynreg_robot_model abi_model = {
     &smart3_geometric_jacobian,
     &smart3_nominal_standard_parameters,
     &smart3_task_regressor,
-    &smart3_task_velocity
+    &smart3_task_velocity,
+    &smart3_coriolis_transpose_times
 };
 }  // namespace
 

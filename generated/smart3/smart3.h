@@ -69,6 +69,7 @@
 // ops smart3_nominal_standard_parameters before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
 // ops smart3_task_regressor              before mul=695 add=294 calls=192        after mul=370 add=217 calls=6
 // ops smart3_task_velocity               before mul=82 add=31 calls=51           after mul=53 add=22 calls=6
+// ops smart3_coriolis_transpose_times    before mul=339 add=156 calls=50         after mul=109 add=88 calls=4
 #ifndef DYNREG_GENERATED_SMART3_H
 #define DYNREG_GENERATED_SMART3_H
 
@@ -150,6 +151,10 @@ int smart3_task_regressor(const double q[3], const double qd[3], const double r[
 /* what x, J and adj(J) cost. The counts leave out the one division 1 / det J. */
 int smart3_task_velocity(const double q[3], const double r[3], double min_abs_det, double sigma[3]);
 
+/* w (3) = C(q, qd)^T v, C from the Christoffel symbols, without forming C: Bdot v - C v, */
+/* Bdot v the tangent along qd of the recursive B v (the momentum observer needs C^T qd). */
+void smart3_coriolis_transpose_times(const double q[3], const double qd[3], const double pi[16], const double v[3], double w[3]);
+
 /* For the runtime's RobotModel (robot_model.hpp): functions not every robot has. */
 #define smart3_TASK_REGRESSOR (&smart3_task_regressor)
 #define smart3_TASK_VELOCITY (&smart3_task_velocity)
@@ -157,7 +162,7 @@ int smart3_task_velocity(const double q[3], const double r[3], double min_abs_de
 #ifndef DYNREG_ROBOT_MODEL_DEFINED
 #define DYNREG_ROBOT_MODEL_DEFINED
 /* The struct of every generated robot, printed from dynreg's ABI table (generator/abi_table/abi_table.cpp). */
-#define DYNREG_ABI_FINGERPRINT "ba3778c6562af140"
+#define DYNREG_ABI_FINGERPRINT "e0b9df9b52e9cedf"
 
 /* An argument of a generated function: rows x cols doubles, row-major (cols = 1: a vector);
    rows = 0: a scalar. `output`: 1 for the array the function writes (the last one). */
@@ -259,6 +264,9 @@ struct dynreg_robot_model {
   /* sigma = J^-1 r (n), the reference velocity of eq. (34) (null unless n = 3 or 6): q[n], r[m],
      min_abs_det -> sigma[n] */
   int (*task_velocity)(const double* q, const double* r, double min_abs_det, double* sigma);
+  /* w = C(q, qd)^T v (n) without forming C: the momentum observer's C^T qd: q[n], qd[n], pi[p],
+     v[n] -> w[n] */
+  void (*coriolis_transpose_times)(const double* q, const double* qd, const double* pi, const double* v, double* w);
 };
 #endif /* DYNREG_ROBOT_MODEL_DEFINED */
 

@@ -69,6 +69,7 @@
 // ops smart3_nominal_standard_parameters before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
 // ops smart3_task_regressor              before mul=695 add=294 calls=192        after mul=370 add=217 calls=6
 // ops smart3_task_velocity               before mul=82 add=31 calls=51           after mul=53 add=22 calls=6
+// ops smart3_coriolis_transpose_times    before mul=339 add=156 calls=50         after mul=109 add=88 calls=4
 #pragma once
 
 #include "smart3.h"
@@ -163,5 +164,10 @@ inline Standard nominal_standard_parameters() {
 }
 inline int task_regressor(const Joints& q, const Joints& qd, const Eigen::Matrix<double, 3, 1>& r, const Eigen::Matrix<double, 3, 1>& rd, double min_abs_det, Mat<3, num_base>& Yx) { return smart3_task_regressor(q.data(), qd.data(), r.data(), rd.data(), min_abs_det, Yx.data()); }
 inline int task_velocity(const Joints& q, const Eigen::Matrix<double, 3, 1>& r, double min_abs_det, Joints& sigma) { return smart3_task_velocity(q.data(), r.data(), min_abs_det, sigma.data()); }
+inline Joints coriolis_transpose_times(const Joints& q, const Joints& qd, const Base& pi, const Joints& v) {
+  Joints w;
+  smart3_coriolis_transpose_times(q.data(), qd.data(), pi.data(), v.data(), w.data());
+  return w;
+}
 
 }  // namespace dynreg::generated::smart3

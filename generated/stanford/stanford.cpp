@@ -72,6 +72,7 @@
 // ops stanford_nominal_standard_parameters before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
 // ops stanford_task_regressor            before mul=3648 add=1819 calls=602      after mul=1903 add=1330 calls=10
 // ops stanford_task_velocity             before mul=510 add=319 calls=122        after mul=435 add=292 calls=8
+// ops stanford_coriolis_transpose_times  before mul=668 add=354 calls=120        after mul=397 add=320 calls=8
 #include "stanford.h"
 
 #include <algorithm>
@@ -3606,6 +3607,193 @@ int stanford_task_velocity(const double q[6], const double r[6], double min_abs_
   return 0;
 }
 
+// coriolis_transpose_times
+void stanford_coriolis_transpose_times(const double q[6], const double qd[6], const double pi[33], const double v[6], double w[6]) {
+  JointTrig tr;
+  joint_trig(q, tr);
+  // link 2, velocities for qd (V) and v (U)
+  const double wV2_x = qd[0] * tr.s2;
+  const double wV2_z = qd[0] * tr.c2;
+  const double vV2_x = wV2_z * d2;
+  const double vV2_z = wV2_x * d2;
+  const double wU2_x = tr.s2 * v[0];
+  const double wU2_z = tr.c2 * v[0];
+  const double vU2_x = d2 * wU2_z;
+  const double vU2_z = d2 * wU2_x;
+  // link 3, velocities for qd (V) and v (U)
+  const double vV3_x = wV2_x * q[2];
+  const double vV3_y = q[2] * qd[1] + wV2_z * a3 - vV2_x;
+  const double vV3_z = qd[2] + wV2_x * a3 - vV2_z;
+  const double vU3_x = wU2_x * q[2];
+  const double vU3_y = q[2] * v[1] + wU2_z * a3 - vU2_x;
+  const double vU3_z = v[2] + wU2_x * a3 - vU2_z;
+  // link 4, velocities for qd (V) and v (U)
+  const double wV4_x = qd[1] * tr.c4 + wV2_x * tr.s4;
+  const double wV4_y = wV2_z + qd[3];
+  const double wV4_z = qd[1] * tr.s4 - wV2_x * tr.c4;
+  const double vV4_x = vV3_y * tr.s4 - vV3_x * tr.c4;
+  const double vV4_z = vV3_x * tr.s4 + vV3_y * tr.c4;
+  const double wU4_x = v[1] * tr.c4 + wU2_x * tr.s4;
+  const double wU4_y = wU2_z + v[3];
+  const double wU4_z = v[1] * tr.s4 - wU2_x * tr.c4;
+  const double vU4_x = vU3_y * tr.s4 - vU3_x * tr.c4;
+  const double vU4_z = vU3_x * tr.s4 + vU3_y * tr.c4;
+  // link 5, velocities for qd (V) and v (U)
+  const double wV5_x = wV4_y * tr.s5 + wV4_x * tr.c5;
+  const double wV5_y = wV4_z + qd[4];
+  const double wV5_z = wV4_y * tr.c5 - wV4_x * tr.s5;
+  const double vV5_x = vV4_x * tr.c5 - vV3_z * tr.s5;
+  const double vV5_z = vV4_x * tr.s5 + vV3_z * tr.c5;
+  const double wU5_x = wU4_y * tr.s5 + wU4_x * tr.c5;
+  const double wU5_y = wU4_z + v[4];
+  const double wU5_z = wU4_y * tr.c5 - wU4_x * tr.s5;
+  const double vU5_x = vU4_x * tr.c5 - vU3_z * tr.s5;
+  const double vU5_z = vU4_x * tr.s5 + vU3_z * tr.c5;
+  // link 6, velocities for qd (V) and v (U)
+  const double wV6_x = wV5_y * tr.s6 - wV5_x * tr.c6;
+  const double wV6_y = wV5_x * tr.s6 + wV5_y * tr.c6;
+  const double wV6_z = wV5_z + qd[5];
+  const double t0 = vV4_z + wV5_x * d6;
+  const double t1 = vV5_x + wV5_y * d6;
+  const double vV6_x = tr.s6 * t0 + tr.c6 * t1;
+  const double vV6_y = tr.c6 * t0 - tr.s6 * t1;
+  const double wU6_x = wU5_y * tr.s6 - wU5_x * tr.c6;
+  const double wU6_y = wU5_x * tr.s6 + wU5_y * tr.c6;
+  const double wU6_z = wU5_z + v[5];
+  const double t2 = vU4_z + wU5_x * d6;
+  const double t3 = vU5_x + wU5_y * d6;
+  const double vU6_x = tr.s6 * t2 + tr.c6 * t3;
+  const double vU6_y = tr.c6 * t2 - tr.s6 * t3;
+  // link 6, backward pass
+  const double t4 = wU6_y * pi[29];
+  const double NP6_x = vU5_z * pi[27] + wU6_x * pi[28] + t4 + wU6_z * pi[30];
+  const double t5 = wU6_x * pi[29];
+  const double NP6_y = t5 - vU5_z * pi[26] + wU6_z * pi[31];
+  const double t6 = wU6_x * pi[30];
+  const double t7 = wU6_y * pi[31];
+  const double NP6_z = vU6_y * pi[26] - vU6_x * pi[27] + t6 + t7 + wU6_z * pi[32];
+  const double FP6_x = wU6_z * pi[27];
+  const double FP6_y = wU6_z * pi[26];
+  const double FP6_z = wU6_x * pi[27] - wU6_y * pi[26];
+  const double t8 = vU5_z * wV6_z - vV5_z * wU6_z;
+  const double t9 = vU6_y * pi[27];
+  const double t10 = wU6_z * pi[29];
+  const double t11 = wU6_y * pi[30];
+  const double t12 = vV6_y * pi[27];
+  const double NQ6_x = pi[26] * (t8 + wV6_y * vU6_y - vV6_y * wU6_y) + wV6_x * (t10 - t9 - t11) + wV6_y * (t6 + wU6_z * ((pi[32] - pi[28]) * 0.5)) + wV6_z * (wU6_y * (0.5 * (pi[28] - pi[32])) - t5) + wU6_x * t12;
+  const double t13 = 0.5 * (pi[28] + pi[32]);
+  const double t14 = vU6_x * pi[26];
+  const double t15 = wU6_x * pi[31];
+  const double t16 = vV6_x * pi[26];
+  const double NQ6_y = pi[27] * (t8 + wV6_x * vU6_x - vV6_x * wU6_x) + wV6_y * (t15 - (t10 + t14)) + wV6_z * (t4 + wU6_x * t13) + wU6_y * t16 - wV6_x * (t7 + wU6_z * t13);
+  const double t17 = wV6_x * wU6_y;
+  const double t18 = wV6_y * wU6_x;
+  const double NQ6_z = wV6_z * (t11 - (t9 + t14) - t15) + wU6_z * (t12 + t16 - wV6_y * pi[30] + wV6_x * pi[31]) + 0.5 * (pi[28] * (t17 - t18) + pi[32] * (t18 - t17));
+  const double t19 = d6 * FP6_x;
+  const double t20 = NP6_x - d6 * FP6_y;
+  const double NPp6_x = tr.s6 * (t19 - NP6_y) + tr.c6 * t20;
+  const double NPp6_y = tr.s6 * t20 + tr.c6 * (NP6_y - t19);
+  const double FPp6_x = tr.s6 * FP6_y + tr.c6 * FP6_x;
+  const double FPp6_y = tr.c6 * FP6_y - tr.s6 * FP6_x;
+  const double NQp6_x = tr.c6 * NQ6_x - tr.s6 * NQ6_y;
+  const double NQp6_y = tr.s6 * NQ6_x + tr.c6 * NQ6_y;
+  // link 5, backward pass
+  const double t21 = wU5_z * pi[23];
+  const double NP5_x = NPp6_x + wU5_y * pi[22] - (vU4_z * pi[20] + wU5_x * pi[21]) + t21;
+  const double t22 = wU5_x * pi[22];
+  const double t23 = wU5_z * pi[25];
+  const double NP5_y = NPp6_y + vU5_x * pi[20] - vU5_z * pi[19] - t22 + wU5_y * pi[24] + t23;
+  const double t24 = wU5_x * pi[23];
+  const double NP5_z = NP6_z + vU4_z * pi[19] - t24 + wU5_y * pi[25];
+  const double FP5_x = wU5_y * pi[20] - FPp6_x;
+  const double FP5_y = FPp6_y + wU5_z * pi[19] + wU5_x * pi[20];
+  const double FP5_z = FP6_z - wU5_y * pi[19];
+  const double t25 = vU4_z * wV5_y - vV4_z * wU5_y;
+  const double t26 = vU5_z * pi[20];
+  const double t27 = wU5_z * pi[22];
+  const double t28 = wU5_y * pi[23];
+  const double t29 = vV5_z * pi[20];
+  const double NQ5_x = pi[19] * (t25 + wV5_z * vU5_z - vV5_z * wU5_z) + wV5_y * (wU5_z * (0.5 * (pi[24] - pi[21])) - t24) + wV5_z * (t22 + wU5_y * (0.5 * (pi[21] - pi[24]))) + NQp6_x - wU5_x * t29 - wV5_x * (t27 - t26 - t28);
+  const double t30 = vU5_x * pi[19];
+  const double t31 = wU5_x * pi[25];
+  const double t32 = vV5_x * pi[19];
+  const double t33 = wV5_x * wU5_z;
+  const double t34 = wV5_z * wU5_x;
+  const double NQ5_y = wU5_y * (t29 + t32 + wV5_z * pi[22] + wV5_x * pi[25]) + pi[21] * (0.5 * (t33 - t34)) + NQp6_y + pi[24] * (0.5 * (t34 - t33)) - wV5_y * (t27 + t26 + t30 + t31);
+  const double t35 = 0.5 * (pi[21] + pi[24]);
+  const double NQ5_z = pi[20] * (t25 - wV5_x * vU5_x + vV5_x * wU5_x) + wV5_y * (wU5_x * t35 - t21) + wV5_z * (t31 + t28 - t30) + NQ6_z + wU5_z * t32 - wV5_x * (t23 + wU5_y * t35);
+  const double NPp5_x = tr.s5 * NP5_z + tr.c5 * NP5_x;
+  const double NPp5_y = tr.s5 * NP5_x - tr.c5 * NP5_z;
+  const double FPp5_x = tr.s5 * FP5_z + tr.c5 * FP5_x;
+  const double FPp5_y = tr.s5 * FP5_x - tr.c5 * FP5_z;
+  const double NQp5_x = tr.s5 * NQ5_z + tr.c5 * NQ5_x;
+  const double NQp5_y = tr.s5 * NQ5_x - tr.c5 * NQ5_z;
+  // link 4, backward pass
+  const double t36 = wU4_z * pi[16];
+  const double NP4_x = NPp5_x + vU3_z * pi[13] - wU4_x * pi[14] - wU4_y * pi[15] + t36;
+  const double t37 = wU4_x * pi[15];
+  const double t38 = wU4_z * pi[18];
+  const double NP4_y = NPp5_y + vU4_x * pi[13] - vU4_z * pi[12] - t37 - wU4_y * pi[17] + t38;
+  const double t39 = wU4_x * pi[16];
+  const double NP4_z = NP5_y - (vU3_z * pi[12] + t39 + wU4_y * pi[18]);
+  const double FP4_x = FPp5_x - wU4_y * pi[13];
+  const double FP4_y = FPp5_y + wU4_z * pi[12] + wU4_x * pi[13];
+  const double FP4_z = FP5_y + wU4_y * pi[12];
+  const double t40 = vU3_z * wV4_y - vV3_z * wU4_y;
+  const double t41 = vU4_z * pi[13];
+  const double t42 = wU4_z * pi[15];
+  const double t43 = wU4_y * pi[16];
+  const double t44 = vV4_z * pi[13];
+  const double NQ4_x = pi[12] * (t40 + wV4_z * vU4_z - vV4_z * wU4_z) + wV4_z * (t37 - wU4_y * (0.5 * (pi[14] - pi[17]))) + NQp5_x - wU4_x * t44 - wV4_y * (wU4_z * (0.5 * (pi[17] - pi[14])) - t39) - wV4_x * (t42 - t41 + t43);
+  const double t45 = vU4_x * pi[12];
+  const double t46 = wU4_x * pi[18];
+  const double t47 = vV4_x * pi[12];
+  const double t48 = wV4_x * wU4_z;
+  const double t49 = wV4_z * wU4_x;
+  const double NQ4_y = wV4_y * (t42 + t41 + t45 + t46) + pi[14] * (0.5 * (t48 - t49)) + NQp5_y + pi[17] * (0.5 * (t49 - t48)) - wU4_y * (t44 + t47 + wV4_z * pi[15] + wV4_x * pi[18]);
+  const double t50 = 0.5 * (pi[14] + pi[17]);
+  const double NQ4_z = pi[13] * (t40 - wV4_x * vU4_x + vV4_x * wU4_x) + wV4_z * (t46 - (t43 + t45)) + NQ5_y + wU4_z * t47 - wV4_y * (wU4_x * t50 - t36) - wV4_x * (t38 - wU4_y * t50);
+  const double NPp4_y = tr.s4 * NP4_x + tr.c4 * NP4_z;
+  const double FPp4_x = tr.c4 * FP4_x - tr.s4 * FP4_z;
+  const double FPp4_y = tr.s4 * FP4_x + tr.c4 * FP4_z;
+  const double NQp4_x = tr.c4 * NQ4_x - tr.s4 * NQ4_z;
+  const double NQp4_y = tr.s4 * NQ4_x + tr.c4 * NQ4_z;
+  // link 3, backward pass
+  const double NP3_y = NPp4_y - (vU3_z * pi[9] + vU3_x * pi[11]);
+  const double NP3_z = vU3_y * pi[9] + vU3_x * pi[10] - NP4_y;
+  const double FP3_x = FPp4_x - (vU3_x * pi[8] + wU2_z * pi[10] + wU2_x * pi[11]);
+  const double FP3_y = FPp4_y + vU3_y * pi[8] + wU2_z * pi[9] + v[1] * pi[11];
+  const double FP3_z = vU3_z * pi[8] + wU2_x * pi[9] - v[1] * pi[10] - FP4_y;
+  const double t51 = wV2_x * vU3_y;
+  const double t52 = wV2_z * vU3_z;
+  const double t53 = wU2_x * vV3_y;
+  const double t54 = wU2_z * vV3_z;
+  const double NQ3_x = pi[9] * (t52 - t51 + t53 - t54) + qd[1] * (vU3_y * pi[10] + vU3_z * pi[11]) + pi[8] * (vV3_y * vU3_z - vV3_z * vU3_y) + NQp4_x - v[1] * (vV3_y * pi[10] + vV3_z * pi[11]);
+  const double t55 = qd[1] * vU3_x - vV3_x * v[1];
+  const double NQ3_y = pi[10] * (t52 + t55 - t54) + pi[8] * (vV3_x * vU3_z - vV3_z * vU3_x) + pi[9] * (wU2_x * vV3_x - wV2_x * vU3_x) + NQp4_y + pi[11] * (wV2_x * vU3_z - wU2_x * vV3_z);
+  const double NQ3_z = pi[11] * (t53 + t55 - t51) + pi[8] * (vV3_y * vU3_x - vV3_x * vU3_y) + pi[9] * (wV2_z * vU3_x - wU2_z * vV3_x) + pi[10] * (wU2_z * vV3_y - wV2_z * vU3_y) - NQ4_y;
+  const double NPp3_x = NP3_y + q[2] * FP3_x - a3 * FP3_z;
+  const double NPp3_z = NP3_z + a3 * FP3_y;
+  // link 2, backward pass
+  const double NP2_x = NPp3_x + v[1] * pi[4] - wU2_x * pi[3] + wU2_z * pi[5];
+  const double NP2_z = NPp3_z + v[1] * pi[7] - wU2_x * pi[5];
+  const double FP2_x = FP3_y + v[1] * pi[2];
+  const double FP2_z = FP3_z - v[1] * pi[1];
+  const double NQ2_x = wV2_z * (v[1] * (0.5 * (pi[3] - pi[6])) + wU2_x * pi[4] - vU2_z * pi[1]) + wU2_z * (qd[1] * (0.5 * (pi[6] - pi[3])) + vV2_z * pi[1] - wV2_x * pi[4]) + pi[2] * (vV2_z * wU2_x - wV2_x * vU2_z) + NQ3_y + pi[5] * (wV2_x * v[1] - wU2_x * qd[1]);
+  const double t56 = wV2_x * wU2_z;
+  const double t57 = wV2_z * wU2_x;
+  const double NQ2_y = qd[1] * (vU2_x * pi[1] + vU2_z * pi[2] - wU2_z * pi[4] - wU2_x * pi[7]) + v[1] * (wV2_z * pi[4] - (vV2_x * pi[1] + vV2_z * pi[2]) + wV2_x * pi[7]) + pi[3] * (0.5 * (t56 - t57)) + pi[6] * (0.5 * (t57 - t56)) - NQ3_x;
+  const double t58 = 0.5 * (pi[3] + pi[6]);
+  const double NQ2_z = pi[1] * (wV2_z * vU2_x - vV2_x * wU2_z) + NQ3_z + pi[5] * (wV2_z * v[1] - wU2_z * qd[1]) - wU2_x * (vV2_x * pi[2] - wV2_z * pi[7] - qd[1] * t58) - wV2_x * (v[1] * t58 + wU2_z * pi[7] - vU2_x * pi[2]);
+  const double NQp2_y = tr.s2 * NQ2_x - tr.c2 * NQ2_z;
+  w[0] = -(NQp2_y);  // joint 1
+  w[1] = NQ2_y + vV2_z * FP2_x - (wV2_x * NP2_z + wV2_z * NP2_x + vV2_x * FP2_z);  // joint 2
+  w[2] = qd[1] * FP3_y - wV2_x * FP3_x;  // joint 3
+  w[3] = wV4_x * NP4_z + wV4_z * NP4_x - vV4_x * FP4_z + vV4_z * FP4_x - NQ4_y;  // joint 4
+  w[4] = NQ5_y + vV5_x * FP5_z - (wV5_x * NP5_z + wV5_z * NP5_x) - vV5_z * FP5_x;  // joint 5
+  w[5] = NQ6_z + wV6_y * NP6_x - wV6_x * NP6_y - vV6_x * FP6_y - vV6_y * FP6_x;  // joint 6
+}
+
 void stanford_sincos(double x, double* s, double* c) {
   const double xs[4] = {x, 0.0, 0.0, 0.0};  // the path of joint_trig
   double ss[4], cs[4];
@@ -3634,6 +3822,7 @@ const dynreg_abi_argument abi_geometric_jacobian_arguments[] = {{"q", 6, 1, 0}, 
 const dynreg_abi_argument abi_nominal_standard_parameters_arguments[] = {{"theta", 60, 1, 1}};
 const dynreg_abi_argument abi_task_regressor_arguments[] = {{"q", 6, 1, 0}, {"qd", 6, 1, 0}, {"r", 6, 1, 0}, {"rd", 6, 1, 0}, {"min_abs_det", 0, 0, 0}, {"Yx", 6, 33, 1}};
 const dynreg_abi_argument abi_task_velocity_arguments[] = {{"q", 6, 1, 0}, {"r", 6, 1, 0}, {"min_abs_det", 0, 0, 0}, {"sigma", 6, 1, 1}};
+const dynreg_abi_argument abi_coriolis_transpose_times_arguments[] = {{"q", 6, 1, 0}, {"qd", 6, 1, 0}, {"pi", 33, 1, 0}, {"v", 6, 1, 0}, {"w", 6, 1, 1}};
 const dynreg_abi_function abi_functions[] = {
     {"regressor", nullptr, 0, 5, abi_regressor_arguments},
     {"regressor_id", nullptr, 0, 4, abi_regressor_id_arguments},
@@ -3652,6 +3841,7 @@ const dynreg_abi_function abi_functions[] = {
     {"nominal_standard_parameters", nullptr, 0, 1, abi_nominal_standard_parameters_arguments},
     {"task_regressor", nullptr, 1, 6, abi_task_regressor_arguments},
     {"task_velocity", nullptr, 1, 4, abi_task_velocity_arguments},
+    {"coriolis_transpose_times", nullptr, 0, 5, abi_coriolis_transpose_times_arguments},
 };
 const dynreg_standard_parameter abi_layout[] = {
     {DYNREG_THETA_LINK, 0, 0}, {DYNREG_THETA_LINK, 0, 1}, {DYNREG_THETA_LINK, 0, 2}, {DYNREG_THETA_LINK, 0, 3},
@@ -3691,7 +3881,7 @@ const dynreg_base_map_entry abi_base_map[] = {
 const dynreg_robot_model abi_model = {
     DYNREG_ABI_FINGERPRINT, "stanford", 6, 33, 60, stanford_base_parameter_names, stanford_standard_parameter_names,
     abi_layout, 64, abi_base_map,
-    17, abi_functions,
+    18, abi_functions,
     &stanford_regressor,
     &stanford_regressor_id,
     &stanford_regressor_std,
@@ -3708,7 +3898,8 @@ const dynreg_robot_model abi_model = {
     &stanford_geometric_jacobian,
     &stanford_nominal_standard_parameters,
     &stanford_task_regressor,
-    &stanford_task_velocity
+    &stanford_task_velocity,
+    &stanford_coriolis_transpose_times
 };
 }  // namespace
 

@@ -72,6 +72,7 @@
 // ops stanford_nominal_standard_parameters before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
 // ops stanford_task_regressor            before mul=3648 add=1819 calls=602      after mul=1903 add=1330 calls=10
 // ops stanford_task_velocity             before mul=510 add=319 calls=122        after mul=435 add=292 calls=8
+// ops stanford_coriolis_transpose_times  before mul=668 add=354 calls=120        after mul=397 add=320 calls=8
 #ifndef DYNREG_GENERATED_STANFORD_H
 #define DYNREG_GENERATED_STANFORD_H
 
@@ -154,6 +155,10 @@ int stanford_task_regressor(const double q[6], const double qd[6], const double 
 /* what x, J and adj(J) cost. The counts leave out the one division 1 / det J. */
 int stanford_task_velocity(const double q[6], const double r[6], double min_abs_det, double sigma[6]);
 
+/* w (6) = C(q, qd)^T v, C from the Christoffel symbols, without forming C: Bdot v - C v, */
+/* Bdot v the tangent along qd of the recursive B v (the momentum observer needs C^T qd). */
+void stanford_coriolis_transpose_times(const double q[6], const double qd[6], const double pi[33], const double v[6], double w[6]);
+
 /* For the runtime's RobotModel (robot_model.hpp): functions not every robot has. */
 #define stanford_TASK_REGRESSOR (&stanford_task_regressor)
 #define stanford_TASK_VELOCITY (&stanford_task_velocity)
@@ -161,7 +166,7 @@ int stanford_task_velocity(const double q[6], const double r[6], double min_abs_
 #ifndef DYNREG_ROBOT_MODEL_DEFINED
 #define DYNREG_ROBOT_MODEL_DEFINED
 /* The struct of every generated robot, printed from dynreg's ABI table (generator/abi_table/abi_table.cpp). */
-#define DYNREG_ABI_FINGERPRINT "ba3778c6562af140"
+#define DYNREG_ABI_FINGERPRINT "e0b9df9b52e9cedf"
 
 /* An argument of a generated function: rows x cols doubles, row-major (cols = 1: a vector);
    rows = 0: a scalar. `output`: 1 for the array the function writes (the last one). */
@@ -263,6 +268,9 @@ struct dynreg_robot_model {
   /* sigma = J^-1 r (n), the reference velocity of eq. (34) (null unless n = 3 or 6): q[n], r[m],
      min_abs_det -> sigma[n] */
   int (*task_velocity)(const double* q, const double* r, double min_abs_det, double* sigma);
+  /* w = C(q, qd)^T v (n) without forming C: the momentum observer's C^T qd: q[n], qd[n], pi[p],
+     v[n] -> w[n] */
+  void (*coriolis_transpose_times)(const double* q, const double* qd, const double* pi, const double* v, double* w);
 };
 #endif /* DYNREG_ROBOT_MODEL_DEFINED */
 

@@ -72,6 +72,7 @@
 // ops stanford_nominal_standard_parameters before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
 // ops stanford_task_regressor            before mul=3648 add=1819 calls=602      after mul=1903 add=1330 calls=10
 // ops stanford_task_velocity             before mul=510 add=319 calls=122        after mul=435 add=292 calls=8
+// ops stanford_coriolis_transpose_times  before mul=668 add=354 calls=120        after mul=397 add=320 calls=8
 #pragma once
 
 #include "stanford.h"
@@ -166,5 +167,10 @@ inline Standard nominal_standard_parameters() {
 }
 inline int task_regressor(const Joints& q, const Joints& qd, const Eigen::Matrix<double, 6, 1>& r, const Eigen::Matrix<double, 6, 1>& rd, double min_abs_det, Mat<6, num_base>& Yx) { return stanford_task_regressor(q.data(), qd.data(), r.data(), rd.data(), min_abs_det, Yx.data()); }
 inline int task_velocity(const Joints& q, const Eigen::Matrix<double, 6, 1>& r, double min_abs_det, Joints& sigma) { return stanford_task_velocity(q.data(), r.data(), min_abs_det, sigma.data()); }
+inline Joints coriolis_transpose_times(const Joints& q, const Joints& qd, const Base& pi, const Joints& v) {
+  Joints w;
+  stanford_coriolis_transpose_times(q.data(), qd.data(), pi.data(), v.data(), w.data());
+  return w;
+}
 
 }  // namespace dynreg::generated::stanford

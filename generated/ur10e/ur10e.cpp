@@ -98,6 +98,7 @@
 // ops ur10e_nominal_standard_parameters  before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
 // ops ur10e_task_regressor               before mul=4253 add=2146 calls=752      after mul=2090 add=1569 calls=12
 // ops ur10e_task_velocity                before mul=598 add=384 calls=189        after mul=418 add=352 calls=10
+// ops ur10e_coriolis_transpose_times     before mul=779 add=400 calls=170        after mul=415 add=343 calls=10
 #include "ur10e.h"
 
 #include <algorithm>
@@ -4461,6 +4462,227 @@ int ur10e_task_velocity(const double q[6], const double r[6], double min_abs_det
   return 0;
 }
 
+// coriolis_transpose_times
+void ur10e_coriolis_transpose_times(const double q[6], const double qd[6], const double pi[54], const double v[6], double w[6]) {
+  JointTrig tr;
+  joint_trig(q, tr);
+  // link 2, velocities for qd (V) and v (U)
+  const double wV2_x = qd[0] * tr.s2;
+  const double wV2_y = qd[0] * tr.c2;
+  const double vV2_z = wV2_y * a2;
+  const double wU2_x = tr.s2 * v[0];
+  const double wU2_y = tr.c2 * v[0];
+  const double vU2_z = a2 * wU2_y;
+  // link 3, velocities for qd (V) and v (U)
+  const double wV3_x = wV2_y * tr.s3 + wV2_x * tr.c3;
+  const double t0 = wV2_x * tr.s3;
+  const double t1 = wV2_y * tr.c3;
+  const double wV3_y = t1 - t0;
+  const double wV3_z = qd[1] + qd[2];
+  const double vV3_x = a2 * (tr.s3 * qd[1]);
+  const double t2 = a2 * tr.c3 + a3;
+  const double vV3_y = qd[1] * t2 + qd[2] * a3;
+  const double vV3_z = vV2_z + t1 * a3 - t0 * a3;
+  const double wU3_x = wU2_y * tr.s3 + wU2_x * tr.c3;
+  const double t3 = wU2_x * tr.s3;
+  const double t4 = wU2_y * tr.c3;
+  const double wU3_y = t4 - t3;
+  const double wU3_z = v[1] + v[2];
+  const double vU3_x = a2 * (tr.s3 * v[1]);
+  const double vU3_y = t2 * v[1] + a3 * v[2];
+  const double vU3_z = vU2_z + a3 * t4 - a3 * t3;
+  // link 4, velocities for qd (V) and v (U)
+  const double wV4_x = wV3_y * tr.s4 + wV3_x * tr.c4;
+  const double wV4_y = wV3_z + qd[3];
+  const double wV4_z = wV3_x * tr.s4 - wV3_y * tr.c4;
+  const double t5 = vV3_y + wV3_x * d4;
+  const double t6 = wV3_y * d4 - vV3_x;
+  const double vV4_x = tr.c4 * t6 - tr.s4 * t5;
+  const double vV4_z = tr.s4 * t6 + tr.c4 * t5;
+  const double wU4_x = wU3_y * tr.s4 + wU3_x * tr.c4;
+  const double wU4_y = wU3_z + v[3];
+  const double wU4_z = wU3_x * tr.s4 - wU3_y * tr.c4;
+  const double t7 = vU3_y + wU3_x * d4;
+  const double t8 = wU3_y * d4 - vU3_x;
+  const double vU4_x = tr.c4 * t8 - tr.s4 * t7;
+  const double vU4_z = tr.s4 * t8 + tr.c4 * t7;
+  // link 5, velocities for qd (V) and v (U)
+  const double wV5_x = wV4_y * tr.s5 + wV4_x * tr.c5;
+  const double wV5_y = wV4_z + qd[4];
+  const double wV5_z = wV4_y * tr.c5 - wV4_x * tr.s5;
+  const double t9 = vV3_z - wV4_x * d5;
+  const double t10 = vV4_x + wV4_y * d5;
+  const double vV5_x = tr.s5 * t9 + tr.c5 * t10;
+  const double vV5_z = tr.c5 * t9 - tr.s5 * t10;
+  const double wU5_x = wU4_y * tr.s5 + wU4_x * tr.c5;
+  const double wU5_y = wU4_z + v[4];
+  const double wU5_z = wU4_y * tr.c5 - wU4_x * tr.s5;
+  const double t11 = vU3_z - wU4_x * d5;
+  const double t12 = vU4_x + wU4_y * d5;
+  const double vU5_x = tr.s5 * t11 + tr.c5 * t12;
+  const double vU5_z = tr.c5 * t11 - tr.s5 * t12;
+  // link 6, velocities for qd (V) and v (U)
+  const double wV6_x = wV5_x * tr.c6 - wV5_y * tr.s6;
+  const double wV6_y = wV5_x * tr.s6 + wV5_y * tr.c6;
+  const double wV6_z = wV5_z + qd[5];
+  const double t13 = vV4_z + wV5_x * d6;
+  const double t14 = wV5_y * d6;
+  const double vV6_x = tr.c6 * (vV5_x - t14) - tr.s6 * t13;
+  const double vV6_y = tr.s6 * (t14 - vV5_x) - tr.c6 * t13;
+  const double wU6_x = wU5_x * tr.c6 - wU5_y * tr.s6;
+  const double wU6_y = wU5_x * tr.s6 + wU5_y * tr.c6;
+  const double wU6_z = wU5_z + v[5];
+  const double t15 = vU4_z + wU5_x * d6;
+  const double t16 = wU5_y * d6;
+  const double vU6_x = tr.c6 * (vU5_x - t16) - tr.s6 * t15;
+  const double vU6_y = tr.s6 * (t16 - vU5_x) - tr.c6 * t15;
+  // link 6, backward pass
+  const double t17 = wU6_y * pi[32];
+  const double NP6_x = vU5_z * pi[30] + wU6_x * pi[31] - t17 + wU6_z * pi[33];
+  const double t18 = wU6_x * pi[32];
+  const double NP6_y = t18 - vU5_z * pi[29] + wU6_z * pi[34];
+  const double t19 = wU6_x * pi[33];
+  const double t20 = wU6_y * pi[34];
+  const double NP6_z = vU6_y * pi[29] - vU6_x * pi[30] + t19 - t20 + wU6_z * pi[35];
+  const double FP6_x = wU6_z * pi[30];
+  const double FP6_y = wU6_z * pi[29];
+  const double FP6_z = wU6_y * pi[29] + wU6_x * pi[30];
+  const double t21 = vU5_z * wV6_z - vV5_z * wU6_z;
+  const double t22 = vU6_y * pi[30];
+  const double t23 = wU6_z * pi[32];
+  const double t24 = wU6_y * pi[33];
+  const double t25 = vV6_y * pi[30];
+  const double NQ6_x = pi[29] * (t21 - wV6_y * vU6_y + vV6_y * wU6_y) + wV6_x * (t23 - t22 + t24) + wU6_x * t25 - wV6_z * (t18 + wU6_y * (0.5 * (pi[31] - pi[35]))) - wV6_y * (t19 + wU6_z * ((pi[35] - pi[31]) * 0.5));
+  const double t26 = 0.5 * (pi[31] + pi[35]);
+  const double t27 = vU6_x * pi[29];
+  const double t28 = wU6_x * pi[34];
+  const double t29 = vV6_x * pi[29];
+  const double NQ6_y = pi[30] * (t21 + wV6_x * vU6_x - vV6_x * wU6_x) + wV6_x * (t20 - wU6_z * t26) + wV6_z * (wU6_x * t26 - t17) - wU6_y * t29 - wV6_y * (t28 - (t23 + t27));
+  const double t30 = wV6_x * wU6_y;
+  const double t31 = wV6_y * wU6_x;
+  const double NQ6_z = wU6_z * (t25 + t29 + wV6_y * pi[33] + wV6_x * pi[34]) + 0.5 * (pi[31] * (t31 - t30) + pi[35] * (t30 - t31)) - wV6_z * (t28 + t24 + t22 + t27);
+  const double t32 = d6 * FP6_x;
+  const double t33 = NP6_x - d6 * FP6_y;
+  const double NPp6_x = tr.s6 * (t32 - NP6_y) + tr.c6 * t33;
+  const double NPp6_y = tr.s6 * t33 + tr.c6 * (NP6_y - t32);
+  const double FPp6_x = tr.s6 * FP6_y + tr.c6 * FP6_x;
+  const double FPp6_y = tr.c6 * FP6_y - tr.s6 * FP6_x;
+  const double NQp6_x = tr.c6 * NQ6_x - tr.s6 * NQ6_y;
+  const double NQp6_y = tr.s6 * NQ6_x + tr.c6 * NQ6_y;
+  // link 5, backward pass
+  const double t34 = wU5_z * pi[26];
+  const double NP5_x = NPp6_x + vU4_z * pi[23] + wU5_x * pi[24] - wU5_y * pi[25] + t34;
+  const double t35 = wU5_x * pi[25];
+  const double t36 = wU5_z * pi[28];
+  const double NP5_y = NPp6_y + vU5_x * pi[23] - vU5_z * pi[22] + t35 - wU5_y * pi[27] + t36;
+  const double t37 = wU5_x * pi[26];
+  const double NP5_z = NP6_z + t37 - vU4_z * pi[22] - wU5_y * pi[28];
+  const double FP5_x = FPp6_x + wU5_y * pi[23];
+  const double FP5_y = FPp6_y + wU5_z * pi[22] - wU5_x * pi[23];
+  const double FP5_z = FP6_z + wU5_y * pi[22];
+  const double t38 = vU4_z * wV5_y - vV4_z * wU5_y;
+  const double t39 = vU5_z * pi[23];
+  const double t40 = wU5_z * pi[25];
+  const double t41 = wU5_y * pi[26];
+  const double t42 = vV5_z * pi[23];
+  const double NQ5_x = pi[22] * (t38 + wV5_z * vU5_z - vV5_z * wU5_z) + wV5_x * (t40 - t39 + t41) + NQp6_x + wU5_x * t42 - wV5_z * (t35 + wU5_y * (0.5 * (pi[24] - pi[27]))) - wV5_y * (t37 + wU5_z * (0.5 * (pi[27] - pi[24])));
+  const double t43 = vU5_x * pi[22];
+  const double t44 = wU5_x * pi[28];
+  const double t45 = vV5_x * pi[22];
+  const double t46 = wV5_x * wU5_z;
+  const double t47 = wV5_z * wU5_x;
+  const double NQ5_y = pi[24] * (0.5 * (t47 - t46)) + NQp6_y + pi[27] * (0.5 * (t46 - t47)) - wU5_y * (t42 + t45 + wV5_z * pi[25] - wV5_x * pi[28]) - wV5_y * (t44 - (t40 + t39 + t43));
+  const double t48 = 0.5 * (pi[24] + pi[27]);
+  const double NQ5_z = pi[23] * (t38 + wV5_x * vU5_x - vV5_x * wU5_x) + wV5_x * (t36 - wU5_y * t48) + wV5_y * (t34 + wU5_x * t48) + NQ6_z + wU5_z * t45 - wV5_z * (t44 + t41 + t43);
+  const double NPp5_x = tr.s5 * (d5 * FP5_x - NP5_z) + tr.c5 * (NP5_x - d5 * FP5_z);
+  const double FPp5_x = tr.s5 * FP5_z + tr.c5 * FP5_x;
+  const double FPp5_y = tr.c5 * FP5_z - tr.s5 * FP5_x;
+  const double NQp5_x = tr.c5 * NQ5_x - tr.s5 * NQ5_z;
+  const double NQp5_y = tr.s5 * NQ5_x + tr.c5 * NQ5_z;
+  // link 4, backward pass
+  const double t49 = wU4_z * pi[19];
+  const double NP4_x = NPp5_x + wU4_x * pi[17] - vU3_z * pi[16] + wU4_y * pi[18] + t49;
+  const double t50 = wU4_x * pi[19];
+  const double NP4_z = vU3_z * pi[15] + t50 + wU4_y * pi[21] - NP5_y;
+  const double FP4_x = wU4_y * pi[16] - FPp5_x;
+  const double FP4_y = FPp5_y + wU4_z * pi[15] - wU4_x * pi[16];
+  const double FP4_z = FP5_y + wU4_y * pi[15];
+  const double t51 = vU3_z * wV4_y - vV3_z * wU4_y;
+  const double t52 = vU4_z * pi[16];
+  const double t53 = wU4_z * pi[18];
+  const double t54 = wU4_y * pi[19];
+  const double t55 = vV4_z * pi[16];
+  const double NQ4_x = pi[15] * (t51 + wV4_z * vU4_z - vV4_z * wU4_z) + wV4_x * (t53 - t52 - t54) + wV4_y * (t50 + wU4_z * (0.5 * (pi[20] - pi[17]))) + wV4_z * (wU4_y * (0.5 * (pi[17] - pi[20])) - wU4_x * pi[18]) + NQp5_x + wU4_x * t55;
+  const double t56 = vU4_x * pi[15];
+  const double t57 = wU4_x * pi[21];
+  const double t58 = vV4_x * pi[15];
+  const double t59 = wV4_x * wU4_z;
+  const double t60 = wV4_z * wU4_x;
+  const double NQ4_y = wV4_y * (t57 - (t53 + t52 + t56)) + wU4_y * (t55 + t58 + wV4_z * pi[18] - wV4_x * pi[21]) + pi[17] * (0.5 * (t60 - t59)) + NQp5_y + pi[20] * (0.5 * (t59 - t60));
+  const double t61 = 0.5 * (pi[17] + pi[20]);
+  const double NQ4_z = pi[16] * (t51 + wV4_x * vU4_x - vV4_x * wU4_x) + wV4_x * (wU4_z * pi[21] + wU4_y * t61) + wV4_z * (t54 - t56 - t57) + wU4_z * t58 - NQ5_y - wV4_y * (t49 + wU4_x * t61);
+  const double t62 = d4 * FP4_x;
+  const double t63 = NP4_x - d4 * FP4_z;
+  const double NPp4_x = tr.s4 * (NP4_z - t62) + tr.c4 * t63;
+  const double NPp4_y = tr.s4 * t63 + tr.c4 * (t62 - NP4_z);
+  const double FPp4_x = tr.c4 * FP4_x - tr.s4 * FP4_z;
+  const double FPp4_y = tr.s4 * FP4_x + tr.c4 * FP4_z;
+  const double NQp4_x = tr.s4 * NQ4_z + tr.c4 * NQ4_x;
+  const double NQp4_y = tr.s4 * NQ4_x - tr.c4 * NQ4_z;
+  // link 3, backward pass
+  const double t64 = wU3_y * pi[11];
+  const double NP3_x = NPp4_x + vU3_z * pi[9] + wU3_x * pi[10] + t64 + wU3_z * pi[12];
+  const double t65 = wU3_x * pi[11];
+  const double NP3_y = NPp4_y + t65 - vU3_z * pi[8] + wU3_z * pi[13];
+  const double FP3_x = FPp4_x - wU3_z * pi[9];
+  const double FP3_y = FPp4_y + wU3_z * pi[8];
+  const double FP3_z = FP4_y + wU3_x * pi[9] - wU3_y * pi[8];
+  const double t66 = wV3_z * vU3_z;
+  const double t67 = vV3_z * wU3_z;
+  const double t68 = vU3_y * pi[9];
+  const double t69 = wU3_z * pi[11];
+  const double t70 = wU3_y * pi[12];
+  const double t71 = vV3_y * pi[9];
+  const double NQ3_x = pi[8] * (t66 - wV3_y * vU3_y + vV3_y * wU3_y - t67) + wV3_x * (t68 + t69 - t70) + wV3_y * (wU3_x * pi[12] + wU3_z * (0.5 * (pi[14] - pi[10]))) + wV3_z * (wU3_y * (0.5 * (pi[10] - pi[14])) - t65) + NQp4_x - wU3_x * t71;
+  const double t72 = 0.5 * (pi[10] + pi[14]);
+  const double t73 = vU3_x * pi[8];
+  const double t74 = wU3_x * pi[13];
+  const double t75 = vV3_x * pi[8];
+  const double NQ3_y = pi[9] * (t66 - wV3_x * vU3_x + vV3_x * wU3_x - t67) + wV3_y * (t73 - t69 + t74) + wV3_z * (t64 + wU3_x * t72) + NQp4_y - wU3_y * t75 - wV3_x * (wU3_y * pi[13] + wU3_z * t72);
+  const double t76 = wV3_x * wU3_y;
+  const double t77 = wV3_y * wU3_x;
+  const double NQ3_z = wV3_z * (t70 + t68 + t73 - t74) + wU3_z * (wV3_x * pi[13] - (t71 + t75 + wV3_y * pi[12])) + pi[10] * (0.5 * (t76 - t77)) + NQ4_y + pi[14] * (0.5 * (t77 - t76));
+  const double t78 = NP3_y + a3 * FP3_z;
+  const double NPp3_x = tr.c3 * NP3_x - tr.s3 * t78;
+  const double NPp3_y = tr.c3 * t78 + tr.s3 * NP3_x;
+  const double NQp3_x = tr.c3 * NQ3_x - tr.s3 * NQ3_y;
+  const double NQp3_y = tr.s3 * NQ3_x + tr.c3 * NQ3_y;
+  // link 2, backward pass
+  const double t79 = vU2_z * pi[2];
+  const double t80 = wU2_y * pi[4];
+  const double t81 = v[1] * pi[5];
+  const double NP2_x = NPp3_x + t79 + wU2_x * pi[3] + t80 + t81;
+  const double t82 = vU2_z * pi[1];
+  const double t83 = v[1] * pi[6];
+  const double NP2_y = NPp3_y + wU2_x * pi[4] - t82 + t83;
+  const double FP2_z = FP3_z + wU2_x * pi[2] - wU2_y * pi[1];
+  const double t84 = a2 * pi[1] + 0.5 * pi[3];
+  const double t85 = 0.5 * pi[7];
+  const double t86 = pi[4] + a2 * pi[2];
+  const double t87 = wV2_y * wU2_x - wV2_x * wU2_y;
+  const double NQ2_x = qd[1] * (wU2_y * (t84 - t85) + t82 - wU2_x * t86) + v[1] * (wV2_y * (t85 - t84) + wV2_x * t86 - vV2_z * pi[1]) + NQp3_x + pi[5] * t87;
+  const double t88 = 0.5 * (pi[3] + pi[7]);
+  const double NQ2_y = qd[1] * (wU2_x * t88 + t79 + t80) + NQp3_y + pi[6] * t87 - v[1] * (wV2_x * t88 + vV2_z * pi[2] + wV2_y * pi[4]);
+  const double NQ2_z = wV2_x * (t83 + wU2_y * (0.5 * (pi[3] - pi[7]))) + wV2_y * (wU2_x * (0.5 * (pi[7] - pi[3])) - t81) + NQ3_z + qd[1] * (wU2_y * pi[5] - wU2_x * pi[6]);
+  const double NQp2_y = tr.s2 * NQ2_x + tr.c2 * NQ2_y;
+  w[0] = NQp2_y;  // joint 1
+  w[1] = NQ2_z + wV2_y * NP2_x - wV2_x * (NP2_y + a2 * FP2_z);  // joint 2
+  w[2] = FP3_x * (wV3_z * a3 - vV3_y) + NQ3_z + wV3_y * NP3_x + vV3_x * FP3_y - wV3_x * t78;  // joint 3
+  w[3] = NQ4_y + wV4_x * NP4_z - wV4_z * NP4_x - vV4_x * FP4_z - vV4_z * FP4_x;  // joint 4
+  w[4] = wV5_z * NP5_x - wV5_x * NP5_z - vV5_x * FP5_z - vV5_z * FP5_x - NQ5_y;  // joint 5
+  w[5] = NQ6_z - (wV6_x * NP6_y + wV6_y * NP6_x + vV6_x * FP6_y + vV6_y * FP6_x);  // joint 6
+}
+
 void ur10e_sincos(double x, double* s, double* c) {
   const double xs[4] = {x, 0.0, 0.0, 0.0};  // the path of joint_trig
   double ss[4], cs[4];
@@ -4489,6 +4711,7 @@ const dynreg_abi_argument abi_geometric_jacobian_arguments[] = {{"q", 6, 1, 0}, 
 const dynreg_abi_argument abi_nominal_standard_parameters_arguments[] = {{"theta", 78, 1, 1}};
 const dynreg_abi_argument abi_task_regressor_arguments[] = {{"q", 6, 1, 0}, {"qd", 6, 1, 0}, {"r", 6, 1, 0}, {"rd", 6, 1, 0}, {"min_abs_det", 0, 0, 0}, {"Yx", 6, 54, 1}};
 const dynreg_abi_argument abi_task_velocity_arguments[] = {{"q", 6, 1, 0}, {"r", 6, 1, 0}, {"min_abs_det", 0, 0, 0}, {"sigma", 6, 1, 1}};
+const dynreg_abi_argument abi_coriolis_transpose_times_arguments[] = {{"q", 6, 1, 0}, {"qd", 6, 1, 0}, {"pi", 54, 1, 0}, {"v", 6, 1, 0}, {"w", 6, 1, 1}};
 const dynreg_abi_function abi_functions[] = {
     {"regressor", nullptr, 0, 5, abi_regressor_arguments},
     {"regressor_id", nullptr, 0, 4, abi_regressor_id_arguments},
@@ -4507,6 +4730,7 @@ const dynreg_abi_function abi_functions[] = {
     {"nominal_standard_parameters", nullptr, 0, 1, abi_nominal_standard_parameters_arguments},
     {"task_regressor", nullptr, 1, 6, abi_task_regressor_arguments},
     {"task_velocity", nullptr, 1, 4, abi_task_velocity_arguments},
+    {"coriolis_transpose_times", nullptr, 0, 5, abi_coriolis_transpose_times_arguments},
 };
 const dynreg_standard_parameter abi_layout[] = {
     {DYNREG_THETA_LINK, 0, 0}, {DYNREG_THETA_LINK, 0, 1}, {DYNREG_THETA_LINK, 0, 2}, {DYNREG_THETA_LINK, 0, 3},
@@ -4567,7 +4791,7 @@ const dynreg_base_map_entry abi_base_map[] = {
 const dynreg_robot_model abi_model = {
     DYNREG_ABI_FINGERPRINT, "ur10e", 6, 54, 78, ur10e_base_parameter_names, ur10e_standard_parameter_names,
     abi_layout, 125, abi_base_map,
-    17, abi_functions,
+    18, abi_functions,
     &ur10e_regressor,
     &ur10e_regressor_id,
     &ur10e_regressor_std,
@@ -4584,7 +4808,8 @@ const dynreg_robot_model abi_model = {
     &ur10e_geometric_jacobian,
     &ur10e_nominal_standard_parameters,
     &ur10e_task_regressor,
-    &ur10e_task_velocity
+    &ur10e_task_velocity,
+    &ur10e_coriolis_transpose_times
 };
 }  // namespace
 

@@ -98,6 +98,7 @@
 // ops ur10e_nominal_standard_parameters  before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
 // ops ur10e_task_regressor               before mul=4253 add=2146 calls=752      after mul=2090 add=1569 calls=12
 // ops ur10e_task_velocity                before mul=598 add=384 calls=189        after mul=418 add=352 calls=10
+// ops ur10e_coriolis_transpose_times     before mul=779 add=400 calls=170        after mul=415 add=343 calls=10
 #pragma once
 
 #include "ur10e.h"
@@ -192,5 +193,10 @@ inline Standard nominal_standard_parameters() {
 }
 inline int task_regressor(const Joints& q, const Joints& qd, const Eigen::Matrix<double, 6, 1>& r, const Eigen::Matrix<double, 6, 1>& rd, double min_abs_det, Mat<6, num_base>& Yx) { return ur10e_task_regressor(q.data(), qd.data(), r.data(), rd.data(), min_abs_det, Yx.data()); }
 inline int task_velocity(const Joints& q, const Eigen::Matrix<double, 6, 1>& r, double min_abs_det, Joints& sigma) { return ur10e_task_velocity(q.data(), r.data(), min_abs_det, sigma.data()); }
+inline Joints coriolis_transpose_times(const Joints& q, const Joints& qd, const Base& pi, const Joints& v) {
+  Joints w;
+  ur10e_coriolis_transpose_times(q.data(), qd.data(), pi.data(), v.data(), w.data());
+  return w;
+}
 
 }  // namespace dynreg::generated::ur10e

@@ -111,6 +111,11 @@ std::vector<Function> make_table() {
        "Joint velocity sigma = J(q)^-1 r of a task velocity r (the Jacobian of task_regressor).\n"
        "status 0, or 1 where |det J(q)| < min_abs_det (> 0): that row of sigma is then NaN (or, with out=,\n"
        "untouched)."},
+      {"coriolis_transpose_times", {q, qd, pi, v, out("w", D::n)}, nullptr, Availability::every_robot,
+       "w = C(q, qd)^T v (n) without forming C: the momentum observer's C^T qd",
+       "w ({n}) = C(q, qd)^T v, C from the Christoffel symbols, without forming C: Bdot v - C v,\n"
+       "Bdot v the tangent along qd of the recursive B v (the momentum observer needs C^T qd).",
+       "w = C(q, qd)^T v without forming C (Bdot v - C v, recursively): the momentum observer's C^T qd."},
   };
 }
 

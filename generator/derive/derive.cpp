@@ -25,7 +25,7 @@ DerivedPrograms derive_programs(const Model& m, const ExtraInputs& in) {
   out.parts = {sl.part, id.part};
   derive_kinematics(m, in, out);
   derive_regressors(m, in, sl, id, out);
-  derive_rnea(m, sl, id, out);
+  derive_rnea(m, in, sl, id, out);
   derive_crba(m, out);
   derive_task(m, in, out);
   out.arguments = {{"q", m.q},         {"qd", m.qd}, {"qdd", m.qdd}, {"sigma", m.sigma}, {"sigmad", m.sigmad},

@@ -7,6 +7,7 @@
 //                        symmetrization (derive_motion.hpp), Y^T v by virtual power
 //                        (derive_regressor.cpp);
 //   tau, Y theta, C, g   recursive Newton-Euler with the parameters as symbols (derive_rnea.cpp);
+//   C^T v                a velocity pass and a spatial wrench pass (derive_rnea.cpp);
 //   B                    composite rigid bodies (derive_crba.cpp);
 //   Y_x, sigma = J^-1 r  the task-space regressor of a non-redundant arm (derive_task.cpp).
 // Nothing is derived from the Lagrangian: no energy is expanded, no expression is differentiated.
@@ -59,7 +60,7 @@ DerivedPrograms derive_programs(const Model& m, const ExtraInputs& in);
 struct SharedPass;
 void derive_kinematics(const Model& m, const ExtraInputs& in, DerivedPrograms& out);
 void derive_regressors(const Model& m, const ExtraInputs& in, const SharedPass& sl, const SharedPass& id, DerivedPrograms& out);
-void derive_rnea(const Model& m, const SharedPass& sl, const SharedPass& id, DerivedPrograms& out);
+void derive_rnea(const Model& m, const ExtraInputs& in, const SharedPass& sl, const SharedPass& id, DerivedPrograms& out);
 void derive_crba(const Model& m, DerivedPrograms& out);
 void derive_task(const Model& m, const ExtraInputs& in, DerivedPrograms& out);
 

@@ -1,7 +1,7 @@
 // Stage 3: recursive Newton-Euler with the standard parameters as symbols: inverse dynamics
 // tau(q, qd, qdd; theta), the Slotine-Li product Y_std theta, gravity g(q; theta) and the
-// Christoffel matrix C(q, qd; theta) column by column. One forward pass and one backward pass
-// per product; the backward pass sums each link's wrench with the wrench of the links beyond it.
+// Christoffel matrix C(q, qd; theta) column by column, and C^T v (a velocity pass up, a spatial
+// wrench pass down). One forward pass and one backward pass per product; the backward pass sums each link's wrench with the wrench of the links beyond it.
 #include "derive.hpp"
 #include "derive_motion.hpp"
 
@@ -130,13 +130,120 @@ Program coriolis_program(const Model& m) {
   return P.take();
 }
 
+// C(q, qd)^T v without forming C, in spatial vectors: motion (w, v) (angular velocity, velocity
+// of a point), force (n, f) (moment about that point, force), link frames. With V_k = J_k qd and
+// U_k = J_k v the velocities of link k for the rates qd and v, I_k its spatial inertia and S_j
+// joint j's motion, the Christoffel C is sum_k J_k^T (I_k Jdot_k + B(I_k, V_k) J_k) with
+// B(I, V) = (V x* I + (I V) x-bar - I V x) / 2 (Echeandia & Wensing 2021, eq. 14; world frame,
+// but every term is a pairing of a motion and a force, the same in any frame), and column j of
+// Jdot_k is V_j x S_j (j <= k). Hence, one velocity pass up and one wrench pass down:
+//   (C^T v)_j = (V_j x S_j) . P_j + S_j . Q_j,
+//   P_j = sum_{k >= j} I_k U_k,   Q_j = sum_{k >= j} B_k^T U_k,
+//   B^T U = (V x* (I U) - U x* (I V) - I (V x U)) / 2,
+// each sum transported to o_j as the backward pass transports wrenches. A rotor of joint j rides
+// on link j-1 as a body of inertia I_m a a^T (no mass) with velocities V_{j-1} + k_r qd_j a and
+// U_{j-1} + k_r v_j a, less the same body fixed to link j-1: its sums join link j-1's, and joint
+// j gets k_r times the spinning body's own terms.
+using gen::cross;  // the 3-vector operations, overloaded below for spatial vectors
+using gen::dot;
+using gen::operator+;
+using gen::operator-;
+using gen::operator*;
+struct Motion {
+  V3 w, v;
+};
+struct Force {
+  V3 n, f;
+};
+Motion operator+(const Motion& a, const Motion& b) { return {a.w + b.w, a.v + b.v}; }
+Force operator+(const Force& a, const Force& b) { return {a.n + b.n, a.f + b.f}; }
+Force operator-(const Force& a, const Force& b) { return {a.n - b.n, a.f - b.f}; }
+Force operator*(const ex& s, const Force& a) { return {s * a.n, s * a.f}; }
+Motion cross(const Motion& a, const Motion& b) { return {cross(a.w, b.w), cross(a.w, b.v) + cross(a.v, b.w)}; }
+Force cross(const Motion& a, const Force& b) { return {cross(a.w, b.n) + cross(a.v, b.f), cross(a.w, b.f)}; }
+ex dot(const Motion& a, const Force& b) { return dot(a.w, b.n) + dot(a.v, b.f); }
+Force operator*(const Body& I, const Motion& V) { return {mul(I.I, V.w) + cross(I.H, V.v), I.M * V.v - cross(I.H, V.w)}; }
+Force coriolis_transpose_term(const Body& I, const Motion& V, const Motion& U) {  // B(I, V)^T U
+  return GiNaC::numeric(1, 2) * (cross(V, I * U) - cross(U, I * V) - I * cross(V, U));
+}
+Motion let6(ProgramBuilder& P, const Motion& m, const std::string& name) {
+  return {let3(P, m.w, "w" + name), let3(P, m.v, "v" + name)};
+}
+Force let6(ProgramBuilder& P, const Force& f, const std::string& name) {
+  return {let3(P, f.n, "N" + name), let3(P, f.f, "F" + name)};
+}
+
+Program coriolis_transpose_program(const Model& m, const std::vector<ex>& v) {
+  const int n = m.n;
+  ProgramBuilder P([&](const ex& e) { return m.canon(e); });
+  std::vector<Motion> V(n), U(n), S(n);
+  Motion Vp{zero3(), zero3()}, Up = Vp;  // the base's
+  for (int k = 0; k < n; ++k) {
+    const JointTransform& J = m.joints[k];
+    P.block(fmt::format("link {}, velocities for qd (V) and v (U)", k + 1));
+    // Joint k's motion at o_k: about an axis through o_{k-1} (standard DH) or o_k, or a slide.
+    const V3 rk = tmul(J.R, J.p);  // o_k - o_{k-1}, frame k
+    if (!m.revolute(k)) S[k] = {zero3(), J.axis};
+    else S[k] = {J.axis, J.axis_at == AxisAt::parent_origin ? cross(J.axis, rk) : zero3()};
+    auto carried = [&](const Motion& X) {  // the parent's motion at o_k, frame k
+      return Motion{tmul(J.R, X.w), tmul(J.R, X.v + cross(X.w, J.p))};
+    };
+    V[k] = let6(P, carried(Vp) + Motion{m.qd[k] * S[k].w, m.qd[k] * S[k].v}, "V" + std::to_string(k + 1));
+    U[k] = let6(P, carried(Up) + Motion{v[k] * S[k].w, v[k] * S[k].v}, "U" + std::to_string(k + 1));
+    Vp = V[k], Up = U[k];
+  }
+  std::vector<ex> w(n, ex(0));
+  Force Pc{zero3(), zero3()}, Qc = Pc;  // the sums of the links beyond, at o_k, frame k
+  for (int k = n - 1; k >= 0; --k) {
+    const JointTransform& J = m.joints[k];
+    const std::string id = std::to_string(k + 1);
+    P.block(fmt::format("link {}, backward pass", k + 1));
+    const Body I = link_parameters(m, k);
+    auto at_ref = [&](const Motion& X) {  // the motion at link k's reference point
+      return J.ref_is_origin ? X : Motion{X.w, X.v + cross(X.w, J.ref)};
+    };
+    auto at_origin = [&](const Force& F) { return Force{moment_about_origin(m, k, F.f, F.n), F.f}; };
+    const Motion Vr = at_ref(V[k]), Ur = at_ref(U[k]);
+    Force Pk = at_origin(I * Ur) + Pc, Qk = at_origin(coriolis_transpose_term(I, Vr, Ur)) + Qc;
+    if (k + 1 < n && m.rotor_index[k + 1] >= 0) {  // the rotor of joint k+1 rides on link k
+      const ex kr = m.desc.joints[k + 1].rotor->gear_ratio;
+      const V3& a = m.joints[k + 1].rotor_axis;
+      const ex Im = m.theta[m.rotor_index[k + 1]];
+      const Body R{0, zero3(), {Im * a[0] * a[0], Im * a[0] * a[1], Im * a[0] * a[2], Im * a[1] * a[1], Im * a[1] * a[2], Im * a[2] * a[2]}};
+      const Motion Sr{kr * a, zero3()};
+      const Motion Vr_ = V[k] + Motion{m.qd[k + 1] * Sr.w, zero3()}, Ur_ = U[k] + Motion{v[k + 1] * Sr.w, zero3()};
+      const Force Pr = R * Ur_, Qr = coriolis_transpose_term(R, Vr_, Ur_);
+      w[k + 1] += dot(cross(Vr_, Sr), Pr) + dot(Sr, Qr);
+      // The model's rotor (derive_motion.hpp) leaves out what it would have as a rigid part of
+      // link k, 1/2 I_m (a . w_k)^2 (that is in link k's inertia): the same body fixed to link k
+      // is taken off again.
+      Pk = Pk + Pr - R * U[k], Qk = Qk + Qr - coriolis_transpose_term(R, V[k], U[k]);
+    }
+    Pk = let6(P, Pk, "P" + id);
+    Qk = let6(P, Qk, "Q" + id);
+    w[k] += dot(cross(V[k], S[k]), Pk) + dot(S[k], Qk);
+    if (k > 0) {  // to o_{k-1}, frame k-1
+      auto transported = [&](const Force& F) {
+        const V3 f = mul(J.R, F.f);
+        return Force{mul(J.R, F.n) + cross(J.p, f), f};
+      };
+      Pc = let6(P, transported(Pk), "Pp" + id);
+      Qc = let6(P, transported(Qk), "Qp" + id);
+    }
+  }
+  // A rotor of joint 1 sits on the base: its V and U are both along its axis, and both of its terms vanish.
+  for (int i = 0; i < n; ++i) P.output(fmt::format("w[{}]", i), w[i], fmt::format("joint {}", i + 1));
+  return P.take();
+}
+
 }  // namespace
 
-void derive_rnea(const Model& m, const SharedPass& sl, const SharedPass& id, DerivedPrograms& out) {
+void derive_rnea(const Model& m, const ExtraInputs& in, const SharedPass& sl, const SharedPass& id, DerivedPrograms& out) {
   out.programs["inverse_dynamics"] = torque_program(m, id, inverse_dynamics_rates(m), "tau");
   out.programs["regressor_times"] = torque_program(m, sl, slotine_li_rates(m), "tau");
   out.programs["gravity"] = gravity_program(m);
   out.programs["coriolis_matrix"] = coriolis_program(m);
+  out.programs["coriolis_transpose_times"] = coriolis_transpose_program(m, {in.v.begin(), in.v.end()});
 }
 
 }  // namespace dynreg::gen

@@ -130,6 +130,9 @@ void print_robot(const RobotSpec& spec, int states, bool last) {
   gen("coriolis_matrix", nn * nn,
       [&](const Inputs& x, const double* pi, double* o) { m.coriolis_matrix(x.s.q.data(), x.s.qd.data(), pi, o); });
   gen("gravity", nn, [&](const Inputs& x, const double* pi, double* o) { m.gravity(x.s.q.data(), pi, o); });
+  gen("coriolis_transpose_times", nn, [&](const Inputs& x, const double* pi, double* o) {
+    m.coriolis_transpose_times(x.s.q.data(), x.s.qd.data(), pi, x.v.data(), o);
+  });
   gen("position", 3, [&](const Inputs& x, const double*, double* o) { m.position(x.s.q.data(), o); });
   gen("jacobian", 3 * nn, [&](const Inputs& x, const double*, double* o) { m.jacobian(x.s.q.data(), o); });
   gen("jacobian_dot_times", 3, [&](const Inputs& x, const double*, double* o) {

@@ -28,6 +28,7 @@ ABI = {
     "jacobian_dot_times": ["q", "qd", "v"],
     "geometric_jacobian": ["q"],
     "nominal_standard_parameters": [],
+    "coriolis_transpose_times": ["q", "qd", "pi", "v"],
 }
 NOT_ABI = {"stacked_regressor_id"}
 # The task-space functions, only for arms with a square task Jacobian: r = sigma, rd = sigmad of
@@ -127,6 +128,9 @@ def test_every_function_against_the_numeric_oracle(robot, reference):
     check(np.einsum("bij,bj->bi", Y_or, theta[:, :Nor]), "inverse_dynamics")
     check(arm.mass_matrix(q, pi), "mass_matrix")
     check(arm.coriolis_matrix(q, qd, pi), "coriolis_matrix")
+    # C^T v against the oracle's Christoffel C, transposed.
+    C_or = np.array(orc["coriolis_matrix"]).reshape(B, n, n)
+    assert rel_err(arm.coriolis_transpose_times(q, qd, pi, v), np.einsum("bij,bi->bj", C_or, v)) < ORACLE_TOL
     check(arm.gravity(q, pi), "gravity")
     check(arm.position(q), "position")
     check(arm.jacobian(q), "jacobian")

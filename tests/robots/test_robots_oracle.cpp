@@ -71,6 +71,37 @@ TEST_CASE("inverse-dynamics regressor, B, C and g equal the oracle", "[robots][o
   }
 }
 
+TEST_CASE("coriolis_transpose_times: C(q, qd)^T v equals the oracle's Christoffel C transposed, and the generated C's",
+          "[robots][oracle][observer]") {
+  for (const auto& r : shipped_robots()) {  // the oracle reads standard DH only
+    INFO(r.name);
+    const int n = r.abi.n;
+    std::mt19937_64 rng(31);
+    double w_oracle = 0, w_generated = 0;
+    for (int k = 0; k < kStates; ++k) {
+      const Vec th = random_theta(r, rng, true, false);
+      const Vec pi = base_of(r, th);
+      const State s = random_state(r, rng);
+      const Vec& v = s.sigma;  // any vector
+      Vec w(n);
+      r.abi.coriolis_transpose_times(s.q.data(), s.qd.data(), pi.data(), v.data(), w.data());
+      auto transposed_times_v = [&](const Vec& C) {
+        Vec out(n, 0.0);
+        for (int i = 0; i < n; ++i)
+          for (int j = 0; j < n; ++j) out[j] += C[i * n + j] * v[i];
+        return out;
+      };
+      w_generated = std::max(w_generated, rel_err(w, transposed_times_v(coriolis(r, s.q, s.qd, pi))));
+      if (!r.modified_dh)
+        w_oracle = std::max(w_oracle, rel_err(w, transposed_times_v(oracle::coriolis_christoffel(r.oracle(), s.q, s.qd,
+                                                                                                 oracle_theta(r, th)))));
+    }
+    UNSCOPED_INFO(r.name << ": C^T v worst relative error against the oracle " << w_oracle << ", against C^T " << w_generated);
+    CHECK(w_oracle < kTol);
+    CHECK(w_generated < kTol);
+  }
+}
+
 TEST_CASE("fused products: inverse_dynamics equals RNEA, regressor_times equals B sigmad + C sigma + g", "[robots][oracle][fused]") {
   for (const auto& r : standard_dh_robots()) {
     INFO(r.name);
