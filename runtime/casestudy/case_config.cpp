@@ -169,9 +169,10 @@ void read_rest(const Reader& R, const YAML::Node& root, CaseStudyConfig& c, int 
     if (p["stiffness"]) c.plane.k = R.positive(p["stiffness"], "plane.stiffness");
   }
   if (const auto f = root["force_setpoint"]) {
-    R.keys(f, {"value", "contact_threshold"}, "force_setpoint");
+    R.keys(f, {"value", "contact_threshold", "estimate_threshold"}, "force_setpoint");
     if (f["value"]) c.f_commanded = R.vec3(f["value"], "force_setpoint.value");
     if (f["contact_threshold"]) c.contact_threshold = R.non_negative(f["contact_threshold"], "force_setpoint.contact_threshold");
+    if (f["estimate_threshold"]) c.estimate_threshold = R.positive(f["estimate_threshold"], "force_setpoint.estimate_threshold");
   }
   if (const auto t = root["trajectory"]) read_trajectory(R, t, c.trajectory);
   if (const auto p = root["payload"]) {

@@ -83,6 +83,9 @@ struct CaseStudyConfig {
   CompliantPlane plane{Vector3d(1, 0, 0), Vector3d(0.97, 0, 0), 1e5};  // the TRUE plane
   Vector3d f_commanded{30.0, 0.0, 0.0};
   double contact_threshold = 0.0;
+  // Case (e): the contact threshold on the observer's estimate, above its error on free motion
+  // (the simulated sensor reads exactly 0 there, the estimate does not).
+  double estimate_threshold = 1.0;
   PayloadConfig payload;
   TrajectoryConfig trajectory;
   PostureConfig posture;

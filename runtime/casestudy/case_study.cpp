@@ -53,11 +53,11 @@ VectorXd initial_configuration(const Manipulator& arm, const CaseStudyConfig& cf
 control::ControllerSettings controller_settings(const CaseStudyConfig& cfg, char id, const VectorXd& q0) {
   control::ControllerSettings cs;
   cs.gains = cfg.gains;
-  cs.gains.adaptation = (id == 'c' || id == 'd') ? control::Adaptation::On : control::Adaptation::Off;
+  cs.gains.adaptation = (id == 'c' || id == 'd' || id == 'e') ? control::Adaptation::On : control::Adaptation::Off;
   if (cs.gains.adapt()) cs.gains.Gamma = cfg.gamma_diagonal.asDiagonal();
   cs.Ts = cfg.Ts;
   cs.f_commanded = cfg.f_commanded;
-  cs.contact_threshold = cfg.contact_threshold;
+  cs.contact_threshold = id == 'e' ? cfg.estimate_threshold : cfg.contact_threshold;
   cs.max_condition = cfg.max_condition;
   cs.posture = {cfg.posture.target.value_or(q0), cfg.posture.gain, cfg.posture.damping, VectorXd()};
   return cs;
@@ -69,8 +69,9 @@ std::string case_description(char id) {
     case 'b': return "(b) no adaptation, payload not compensated";
     case 'c': return "(c) payload not compensated, adaptive law (36)";
     case 'd': return "(d) as (c), pi_hat(0) identified without payload";
+    case 'e': return "(e) as (c), force from the momentum observer (no force sensor)";
   }
-  throw std::invalid_argument(fmt::format("unknown case '{}': expected a, b, c or d", id));
+  throw std::invalid_argument(fmt::format("unknown case '{}': expected a, b, c, d or e", id));
 }
 
 CaseResult run_case(const Manipulator& arm, const CaseStudyConfig& cfg, char id, const RunOptions& opt) {
@@ -99,6 +100,12 @@ CaseResult run_case(const Manipulator& arm, const CaseStudyConfig& cfg, char id,
   ls.faults = opt.faults;
   ls.monitor = cfg.monitor;
   ls.monitor.normal = cfg.plane.n;  // the orientation of the surface is known (section 6)
+  if (id == 'e') {
+    // No force sensor to supervise; the observer's model is the arm and payload as identified
+    // beforehand (dynreg identify-payload), here the truth: what a good identification gives.
+    ls.monitor.enabled = false;
+    ls.observed_force = {true, cfg.monitor.observer_gain, P.pi_true};
+  }
   ls.progress = opt.progress;
   out.run = control::run_closed_loop(ctrl, sim, ls);
   out.summary = summarize(out.run, cfg);
@@ -113,7 +120,7 @@ Summary summarize(const control::RunResult& run, const CaseStudyConfig& cfg) {
   s.force_desired_N = n.dot(cfg.f_commanded);
   const bool oriented = cfg.task == control::TaskKind::PositionOrientation;
   if (run.samples.empty()) {
-    s.contact_time_s = s.force_peak_N = s.force_final_N = s.force_rms_error_sliding_N = nan;
+    s.contact_time_s = s.force_peak_N = s.force_final_N = s.force_rms_error_sliding_N = s.force_estimate_error_rms_N = nan;
     s.z_error_max_sliding_m = s.z_error_final_m = s.param_error_norm_initial = nan;
     s.param_error_norm_max = s.param_error_norm_final = s.slide_start_s = s.slide_end_s = nan;
     s.orientation_error_max_sliding_rad = nan;
@@ -121,7 +128,7 @@ Summary summarize(const control::RunResult& run, const CaseStudyConfig& cfg) {
   }
   std::optional<double> t_contact;
   for (const auto& smp : run.samples) {
-    if (smp.step.f.norm() > cfg.contact_threshold) {
+    if (smp.f_true.norm() > cfg.contact_threshold) {
       t_contact = smp.step.t;
       break;
     }
@@ -133,13 +140,17 @@ Summary summarize(const control::RunResult& run, const CaseStudyConfig& cfg) {
   s.slide_end_s = t1.value_or(nan);
   s.force_peak_N = -std::numeric_limits<double>::infinity();
   s.param_error_norm_max = 0;
-  double sq = 0;
-  int count = 0;
+  double sq = 0, sq_estimate = 0;
+  int count = 0, in_contact = 0;
   s.z_error_max_sliding_m = 0;
   s.orientation_error_max_sliding_rad = oriented ? 0.0 : nan;
   for (const auto& smp : run.samples) {
     const auto& st = smp.step;
-    const double fn = n.dot(st.f);
+    const double fn = n.dot(smp.f_true);  // the plane's force: in case (e) st.f is an estimate
+    if (smp.f_true.norm() > cfg.contact_threshold) {
+      sq_estimate += (smp.f_observer - smp.f_true).squaredNorm();
+      ++in_contact;
+    }
     s.force_peak_N = std::max(s.force_peak_N, fn);
     s.param_error_norm_max = std::max(s.param_error_norm_max, smp.param_error_norm);
     if (t0 && t1 && st.t >= *t0 - 1e-9 && st.t <= *t1 + 1e-9) {
@@ -151,9 +162,10 @@ Summary summarize(const control::RunResult& run, const CaseStudyConfig& cfg) {
     }
   }
   s.force_rms_error_sliding_N = count ? std::sqrt(sq / count) : nan;
+  s.force_estimate_error_rms_N = in_contact ? std::sqrt(sq_estimate / in_contact) : nan;
   if (!count) s.z_error_max_sliding_m = s.orientation_error_max_sliding_rad = nan;
   const auto& last = run.samples.back();
-  s.force_final_N = n.dot(last.step.f);
+  s.force_final_N = n.dot(last.f_true);
   s.z_error_final_m = last.step.x.z() - last.step.desired.x.z();
   s.param_error_norm_initial = run.samples.front().param_error_norm;
   s.param_error_norm_final = last.param_error_norm;

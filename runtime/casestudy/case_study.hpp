@@ -1,6 +1,7 @@
 #pragma once
 // The case study of the paper (section 6) on any generated arm: a compliant plane, an unknown
-// payload on the last link, cases (a), (b), (c), and (d) = (c) started from identified parameters. The paper's is the first three joints of a
+// payload on the last link, cases (a), (b), (c), (d) = (c) started from identified parameters,
+// and (e) = (c) without a force sensor (the momentum observer's estimate closes the force loop). The paper's is the first three joints of a
 // COMAU SMART-3 6.12R (configs/smart3.yaml); configs/puma560.yaml and iiwa.yaml run the same
 // task with a tool of fixed orientation (m = 6), the iiwa with its redundancy resolved.
 // See docs/casestudy.md for the choices made where the paper is silent or ambiguous.
@@ -31,7 +32,7 @@ control::SegmentChain make_trajectory(const TrajectoryConfig& t);
 // The initial configuration: x_d(0) by inverse kinematics from the seed q_branch.
 VectorXd initial_configuration(const control::Manipulator& arm, const CaseStudyConfig& cfg);
 
-// The controller settings of case 'a', 'b', 'c' or 'd' (adaptation and Γ on in (c), (d)); the posture
+// The controller settings of case 'a' .. 'e' (adaptation and Γ on in (c), (d), (e)); the posture
 // target defaults to q0.
 control::ControllerSettings controller_settings(const CaseStudyConfig& cfg, char id, const VectorXd& q0);
 
@@ -41,6 +42,9 @@ struct Summary {
   double force_peak_N = 0;
   double force_final_N = 0;
   double force_rms_error_sliding_N = 0;
+  // |f̂ − f| RMS while in contact (‖f‖ above the contact threshold): the momentum observer's
+  // estimate against the plane's force (the controller's f in case (e), the monitor's otherwise).
+  double force_estimate_error_rms_N = 0;
   double z_error_max_sliding_m = 0;
   double z_error_final_m = 0;
   double orientation_error_max_sliding_rad = 0;  // m = 6 only (NaN otherwise)
@@ -64,7 +68,8 @@ struct CaseResult {
   control::TaskKind task = control::TaskKind::Position;
 };
 
-// Runs case 'a', 'b', 'c' or 'd' ((d): (c) from π̂(0) identified without payload,
+// Runs case 'a' .. 'e' ((d): (c) from π̂(0) identified without payload; (e): (c) with the force
+// loop closed on the momentum observer's f̂ instead of the sensor,
 // identified_start.hpp). `faults` injects sensor faults (tests of issue 7); `plane_x0`
 // optionally moves the true plane over time. progress(t, t_final) may be empty.
 struct RunOptions {

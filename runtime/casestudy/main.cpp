@@ -17,10 +17,11 @@ namespace {
 
 void usage(std::FILE* to) {
   std::fputs(
-      "usage: dynreg-casestudy [--out DIR] [--case a|b|c|d|all] [--config FILE] [--substeps N] [--quiet]\n"
+      "usage: dynreg-casestudy [--out DIR] [--case a|b|c|d|e|all] [--config FILE] [--substeps N] [--quiet]\n"
       "  --out DIR       output directory (default: out)\n"
       "  --case X        which case to run: a, b, c of section 6, d = c started from parameters identified\n"
-      "                  without payload; all = a, b, c, d (default: all)\n"
+      "                  without payload, e = c without a force sensor (the momentum observer's\n"
+      "                  estimate closes the force loop); all = a, b, c, d, e (default: all)\n"
       "  --config FILE   YAML configuration (default: runtime/casestudy/configs/smart3.yaml, compiled in;\n"
       "                  also puma560.yaml, iiwa.yaml there)\n"
       "  --substeps N    RK4 steps per control period (default from the configuration)\n"
@@ -70,10 +71,10 @@ int main(int argc, char** argv) {
     }
   }
   std::string cases;
-  if (which == "all") cases = "abcd";
-  else if (which == "a" || which == "b" || which == "c" || which == "d") cases = which;
+  if (which == "all") cases = "abcde";
+  else if (which.size() == 1 && std::string("abcde").find(which) != std::string::npos) cases = which;
   else {
-    fmt::print(stderr, "dynreg-casestudy: --case must be a, b, c, d or all, not '{}'\n", which);
+    fmt::print(stderr, "dynreg-casestudy: --case must be a, b, c, d, e or all, not '{}'\n", which);
     return 2;
   }
 

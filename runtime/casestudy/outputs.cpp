@@ -52,6 +52,9 @@ void write_csv(std::ostream& os, const CaseResult& r) {
   for (int i = 1; i <= p; ++i) os << ",pi_hat" << i;
   os << ",param_error_norm,V";
   if (oriented) os << ",e_o_x,e_o_y,e_o_z,orientation_error_rad";
+  // The plane's force (the sensor's reading but for injected faults; in case (e) f above is the
+  // observer's estimate) and the momentum observer's estimate.
+  os << ",f_true_x,f_true_y,f_true_z,f_hat_x,f_hat_y,f_hat_z";
   os << "\n";
   for (const auto& s : r.run.samples) {
     const auto& st = s.step;
@@ -72,6 +75,8 @@ void write_csv(std::ostream& os, const CaseResult& r) {
       for (int i = 0; i < 3; ++i) put(st.orientation.e(i));
       put(st.orientation.angle());
     }
+    for (int i = 0; i < 3; ++i) put(s.f_true(i));
+    for (int i = 0; i < 3; ++i) put(s.f_observer(i));
     b.push_back('\n');
     os.write(b.data(), std::streamsize(b.size()));
   }
@@ -91,6 +96,7 @@ std::string summary_json(const std::vector<CaseResult>& results, const CaseStudy
         "      \"force_peak_N\": {},\n"
         "      \"force_final_N\": {},\n"
         "      \"force_rms_error_sliding_N\": {},\n"
+        "      \"force_estimate_error_rms_N\": {},\n"
         "      \"z_error_max_sliding_m\": {},\n"
         "      \"z_error_final_m\": {},\n"
         "{}"
@@ -102,7 +108,7 @@ std::string summary_json(const std::vector<CaseResult>& results, const CaseStudy
         "    }}",
         i ? "," : "", r.id, r.description, control::to_string(r.run.status), num(s.contact_time_s),
         num(s.force_desired_N), num(s.force_peak_N), num(s.force_final_N), num(s.force_rms_error_sliding_N),
-        num(s.z_error_max_sliding_m), num(s.z_error_final_m),
+        num(s.force_estimate_error_rms_N), num(s.z_error_max_sliding_m), num(s.z_error_final_m),
         r.task == control::TaskKind::PositionOrientation
             ? fmt::format("      \"orientation_error_max_sliding_rad\": {},\n", num(s.orientation_error_max_sliding_rad))
             : std::string(),
@@ -138,6 +144,7 @@ std::string summary_table(const std::vector<CaseResult>& results) {
       {"force_peak_N", &Summary::force_peak_N, "{:>14.6g}"},
       {"force_final_N", &Summary::force_final_N, "{:>14.6g}"},
       {"force_rms_error_sliding_N", &Summary::force_rms_error_sliding_N, "{:>14.6g}"},
+      {"force_estimate_error_rms_N", &Summary::force_estimate_error_rms_N, "{:>14.6g}"},
       {"z_error_max_sliding_m", &Summary::z_error_max_sliding_m, "{:>14.4e}"},
       {"z_error_final_m", &Summary::z_error_final_m, "{:>14.4e}"},
       {"orientation_error_max_sliding_rad", &Summary::orientation_error_max_sliding_rad, "{:>14.4e}"},
@@ -166,9 +173,11 @@ std::string gnuplot_script(const std::vector<CaseResult>& results, const std::st
   const int n = results.empty() || results.front().run.samples.empty() ? 3 : int(results.front().run.samples.front().step.q.size());
   const int p = results.empty() || results.front().run.samples.empty() ? 16 : int(results.front().run.samples.front().step.pi_hat.size());
   const std::string robot = results.empty() ? std::string() : " (" + results.front().robot + ")";
-  const int c_x = 2 + 2 * n, c_z = c_x + 2, c_xd = c_x + 3, c_zd = c_x + 5, c_fx = c_x + 6;
+  const bool oriented = !results.empty() && results.front().task == control::TaskKind::PositionOrientation;
+  const int c_x = 2 + 2 * n, c_z = c_x + 2, c_xd = c_x + 3, c_zd = c_x + 5;
   const int c_err = c_x + 12 + n + p;
-  const char* colors[4] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd"};
+  const int c_fx = c_err + 2 + (oriented ? 4 : 0);  // f_true_x: the plane's force, also in case (e)
+  const char* colors[5] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e"};
   // Case (d) is drawn in Figs 3 and 4 (z error, parameter error) next to (b) and (c); Figs 1 and
   // 2 are the paper's (a)-(c), unless (d) is all there is.
   const bool only_d = std::all_of(results.begin(), results.end(), [](const CaseResult& r) { return r.id == 'd'; });
@@ -193,7 +202,7 @@ std::string gnuplot_script(const std::vector<CaseResult>& results, const std::st
     for (size_t i = 0; i < results.size(); ++i) {
       const char id = results[i].id;
       if (id == 'd' && f < 2 && !only_d) continue;
-      const char* col = colors[(id - 'a') % 4];
+      const char* col = colors[(id - 'a') % 5];
       const char* dash = id == 'd' ? " dt 2" : "";  // (d) lies close to (c): dashed over it
       if (!first) plot << ", \\\n     ";
       first = false;

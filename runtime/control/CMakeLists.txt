@@ -17,6 +17,8 @@ add_library(dynreg_runtime STATIC
   task_space.cpp
   lyapunov.cpp
   contact_simulator.cpp
+  joint_friction.cpp
+  momentum_observer.cpp
   signal_monitor.cpp
   closed_loop.cpp)
 add_library(dynreg::runtime ALIAS dynreg_runtime)

@@ -14,11 +14,16 @@ RunResult run_closed_loop(ForcePositionController& ctrl, ContactSimulator& sim, 
   const double Ts = ctrl.settings().Ts;
   const double t0 = sim.time();
   const long steps = std::lround(std::floor((cfg.t_final - t0) / Ts + 1e-9));
-  SignalMonitor monitor(arm, cfg.monitor, Ts, ctrl.settings().contact_threshold);
+  SignalMonitor monitor(arm, cfg.monitor, ctrl.settings().contact_threshold);
   RunResult res;
   res.samples.reserve(size_t(steps + 1));
   const double nan = std::numeric_limits<double>::quiet_NaN();
   long next_progress = 0;
+  const ObservedForce& of = cfg.observed_force;
+  std::optional<MomentumObserver> observer;
+  if (of.enabled) observer.emplace(arm.model(), VectorXd::Constant(arm.dof(), of.gain), TorqueSignal::held);
+  VectorXd last_tau = VectorXd::Zero(arm.dof()), F;
+  MatrixXd J;
 
   auto stop = [&](RunStatus status, std::optional<FaultKind> kind, const std::string& msg, double t) {
     res.status = status;
@@ -46,10 +51,18 @@ RunResult run_closed_loop(ForcePositionController& ctrl, ContactSimulator& sim, 
       }
     }
     try {
+      if (observer) {  // case (e): no force sensor
+        observer->update(t, q, qd, last_tau, of.pi.size() ? of.pi : ctrl.pi_hat());
+        ctrl.frame().jacobian(q, J);
+        if (!observer->external_force(J, F))
+          throw ControlFault(FaultKind::SingularJacobian, t, fmt::format("t = {:.4f} s: J J^T of the force estimate is singular", t));
+        f = -F.head<3>();
+      }
       const ControlStep& st = ctrl.step(t, q, qd, f);
       monitor.observe(st);
+      last_tau = st.tau;
       Sample s{st, f_true, lyapunov(ctrl.frame(), st, ctrl.settings().gains, sim.plane_at(t), sim.pi_true()),
-               (st.pi_hat - sim.pi_true()).norm(), monitor.force_estimate()};
+               (st.pi_hat - sim.pi_true()).norm(), observer ? f : monitor.force_estimate()};
       res.samples.push_back(std::move(s));
       res.t_end = t;
       if (k == steps) break;

@@ -1,6 +1,6 @@
 #pragma once
 // A closed-loop run: every T_s the controller samples q, q̇ (joint sensors) and f (force
-// sensor) from the simulator, computes τ (eq. (33)) and the simulator integrates the arm over
+// sensor, or the momentum observer's estimate: ObservedForce) from the simulator, computes τ (eq. (33)) and the simulator integrates the arm over
 // the period with τ held. Sensor faults can be injected to exercise the fault handling.
 // A ControlFault or a simulator failure ends the run with a clear status; the samples up to
 // the fault are kept.
@@ -12,6 +12,7 @@
 #include "control/contact_simulator.hpp"
 #include "control/force_position_controller.hpp"
 #include "control/lyapunov.hpp"
+#include "control/momentum_observer.hpp"
 #include "control/signal_monitor.hpp"
 
 namespace dynreg::control {
@@ -31,7 +32,7 @@ struct Sample {
   Vector3d f_true;           // the plane's force at the sample (equals step.f without faults)
   LyapunovTerms lyapunov;    // V of eq. (31)
   double param_error_norm;   // ‖π̂ − π‖ (π = π_true)
-  Vector3d f_observer;       // the monitor's momentum-observer estimate f̂ of the contact force
+  Vector3d f_observer;       // the momentum observer's f̂ (the monitor's; the controller's f in case (e))
 };
 
 enum class RunStatus { Completed, Fault, SimulationFailure };
@@ -49,10 +50,20 @@ struct RunResult {
   double t_end = 0;                   // last sample time
 };
 
+// Sensorless contact (case (e)): the controller's f is the momentum observer's estimate
+// f̂ = −F̂, F̂ = (Jᵀ)⁺ r with the controller's task Jacobian J (m = 3 or 6, the force part),
+// instead of the force sensor's reading; the command of each period is held over it.
+struct ObservedForce {
+  bool enabled = false;
+  double gain = kUnset;  // K [1/s], every joint
+  VectorXd pi;           // the observer's model (e.g. identified, payload included); empty: the controller's π̂
+};
+
 struct ClosedLoopSettings {
   double t_final = 3.0;
   SensorFaults faults;
   MonitorSettings monitor;
+  ObservedForce observed_force;
   // Called now and then with (t, t_final) for progress reports; may be empty.
   std::function<void(double, double)> progress;
 };

@@ -22,7 +22,8 @@ Manipulator::Manipulator(const RobotModel& model) : model_(model) {
   if (model_.dof <= 0 || model_.num_base <= 0 || model_.num_std <= 0 || !model_.regressor ||
       !model_.base_parameters || !model_.mass_matrix || !model_.coriolis_matrix || !model_.gravity ||
       !model_.position || !model_.jacobian || !model_.jacobian_dot_times || !model_.geometric_jacobian ||
-      !model_.nominal_standard_parameters || !model_.regressor_times || !model_.regressor_transpose_times) {
+      !model_.nominal_standard_parameters || !model_.regressor_times || !model_.regressor_transpose_times ||
+      !model_.coriolis_transpose_times) {
     throw std::invalid_argument("Manipulator: incomplete RobotModel function table");
   }
 }
@@ -105,6 +106,16 @@ MatrixXd Manipulator::coriolis_matrix(const VectorXd& q, const VectorXd& qd, con
   RowMajor C(dof(), dof());
   model_.coriolis_matrix(q.data(), qd.data(), pi.data(), C.data());
   return C;
+}
+
+void Manipulator::coriolis_transpose_times(const VectorXd& q, const VectorXd& qd, const VectorXd& pi, const VectorXd& v,
+                                           VectorXd& w) const {
+  require_size(q, dof(), "coriolis_transpose_times q");
+  require_size(qd, dof(), "coriolis_transpose_times qd");
+  require_size(pi, num_base(), "coriolis_transpose_times pi");
+  require_size(v, dof(), "coriolis_transpose_times v");
+  w.resize(dof());
+  model_.coriolis_transpose_times(q.data(), qd.data(), pi.data(), v.data(), w.data());
 }
 
 VectorXd Manipulator::gravity(const VectorXd& q, const VectorXd& pi) const {

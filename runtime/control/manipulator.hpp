@@ -44,6 +44,9 @@ class Manipulator {
   MatrixXd mass_matrix(const VectorXd& q, const VectorXd& pi) const;                         // B(q)
   MatrixXd coriolis_matrix(const VectorXd& q, const VectorXd& qd, const VectorXd& pi) const;  // C(q, q̇)
   VectorXd gravity(const VectorXd& q, const VectorXd& pi) const;                             // g(q)
+  // w = C(q, q̇)ᵀ v without forming C (the momentum observer's Cᵀq̇), into w (resized to n).
+  void coriolis_transpose_times(const VectorXd& q, const VectorXd& qd, const VectorXd& pi, const VectorXd& v,
+                                VectorXd& w) const;
 
   Vector3d position(const VectorXd& q) const;   // x: origin of the last frame
   MatrixXd jacobian(const VectorXd& q) const;   // J (3 x n), ẋ = J q̇

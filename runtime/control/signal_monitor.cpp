@@ -4,25 +4,18 @@
 
 namespace dynreg::control {
 
-SignalMonitor::SignalMonitor(const Manipulator& arm, MonitorSettings settings, double Ts, double contact_threshold)
-    : arm_(arm), settings_(std::move(settings)), Ts_(Ts), threshold_(contact_threshold) {}
+SignalMonitor::SignalMonitor(const Manipulator& arm, MonitorSettings settings, double contact_threshold)
+    : arm_(arm), settings_(std::move(settings)), threshold_(contact_threshold) {}
 
 void SignalMonitor::observe(const ControlStep& st) {
   if (!settings_.enabled) return;
-  const VectorXd& pi_hat = st.pi_hat;
-  // Momentum observer (update with the input of the previous period, then the residual now).
-  const VectorXd p = arm_.mass_matrix(st.q, pi_hat) * st.qd;
-  if (!started_) {
-    p0_ = p;
-    integral_ = VectorXd::Zero(arm_.dof());
-    rho_ = VectorXd::Zero(arm_.dof());
-    started_ = true;
-  } else {
-    integral_ += Ts_ * last_input_;
-    rho_ = settings_.observer_gain * (p - p0_ - integral_);
-  }
-  last_input_ = st.tau + arm_.coriolis_matrix(st.q, st.qd, pi_hat).transpose() * st.qd - arm_.gravity(st.q, pi_hat) + rho_;
-  f_hat_ = -arm_.jacobian(st.q).transpose().completeOrthogonalDecomposition().solve(rho_);
+  // The momentum observer on the controller's model π̂, with the command of the last period held
+  // over it; f̂ = −(J_vᵀ)⁺ ρ is the force the arm exerts (the sensor's sign).
+  if (!observer_) observer_.emplace(arm_.model(), VectorXd::Constant(arm_.dof(), settings_.observer_gain), TorqueSignal::held);
+  observer_->update(st.t, st.q, st.qd, observer_->started() ? last_tau_ : st.tau, st.pi_hat);
+  last_tau_ = st.tau;
+  arm_.jacobian(st.q, J_);
+  if (observer_->external_force(J_, f_ext_)) f_hat_ = -f_ext_;
 
   const bool sensed = st.f.norm() > threshold_;
   if (sensed && !ever_contact_) {

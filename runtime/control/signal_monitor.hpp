@@ -5,18 +5,19 @@
 //   keeps acting and drives the end effector back onto the surface), which is what the
 //   controller of eqs. (33)–(36) does; the paper assumes contact is not lost (section 3).
 // - Force sensor stuck at zero: a zero reading is told apart from a real loss of contact by a
-//   generalized-momentum observer (joint torque residual) built on the controller's model π̂:
-//     ρ_k = K_O·(B(q_k)q̇_k − B(q_0)q̇_0 − Σ T_s·(τ + Cᵀq̇ − g + ρ)_{j<k}) → −Jᵀ f,
-//   f̂ = −J_v⁻ᵀ ρ (least squares for n > 3). After contact has once been sensed, a reading ‖f‖ ≤ threshold while
+//   generalized-momentum observer (momentum_observer.hpp, the command held over each period)
+//   built on the controller's model π̂: its residual ρ → −J_vᵀ f, f̂ = −(J_vᵀ)⁺ ρ (least squares for n > 3). After contact has once been sensed, a reading ‖f‖ ≤ threshold while
 //   n̂ᵀf̂ > stuck_force for stuck_time stops the run: ControlFault(ForceSensorStuck).
 //   With a stuck sensor the force-error integral winds up and the true force ramps up fast
 //   (order 10³ N/s with the paper's gains), so the threshold is crossed within tens of ms; a
 //   real loss of contact leaves only the observer's decay and the model error (payload
 //   inertia in cases (b), (c)) along n̂, which stay below it.
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "control/force_position_controller.hpp"
+#include "control/momentum_observer.hpp"
 
 namespace dynreg::control {
 
@@ -48,7 +49,7 @@ struct MonitorEvent {
 
 class SignalMonitor {
  public:
-  SignalMonitor(const Manipulator& arm, MonitorSettings settings, double Ts, double contact_threshold);
+  SignalMonitor(const Manipulator& arm, MonitorSettings settings, double contact_threshold);
 
   // After each controller step (its samples, τ and π̂). Throws ControlFault(ForceSensorStuck).
   void observe(const ControlStep& step);
@@ -62,11 +63,13 @@ class SignalMonitor {
  private:
   const Manipulator& arm_;
   MonitorSettings settings_;
-  double Ts_, threshold_;
+  double threshold_;
   bool started_ = false, ever_contact_ = false, in_contact_ = false;
   int losses_ = 0;
   double suspicious_since_ = -1.0;
-  VectorXd p0_, integral_, rho_, last_input_;
+  std::optional<MomentumObserver> observer_;
+  VectorXd last_tau_, f_ext_;
+  MatrixXd J_;
   Vector3d f_hat_ = Vector3d::Zero();
   std::vector<MonitorEvent> events_;
 };

@@ -21,6 +21,11 @@ endif()
 
 # The oracle's DH kinematics and the robot files' data typed into tests/robots/robot_table.hpp.
 target_include_directories(test_runtime_arms PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../robots)
+# The observer's log test uses a robot with friction.
+add_executable(test_momentum_observer test_momentum_observer.cpp)
+target_link_libraries(test_momentum_observer PRIVATE dynreg_casestudy dynreg_catch_main dynreg_puma560_rotors)
+target_compile_definitions(test_momentum_observer PRIVATE DYNREG_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../..")
+catch_discover_tests(test_momentum_observer TEST_PREFIX "runtime/")
 target_link_libraries(test_runtime_arms PRIVATE dynreg_oracle dynreg_smart3 dynreg_puma560 dynreg_puma560_rotors
                       dynreg_puma560_mdh dynreg_stanford dynreg_scara dynreg_iiwa)
 
@@ -38,7 +43,7 @@ endforeach()
 # The control step, the simulator and the outputs end to end: the sanitized smoke of .ci/run.
 set_tests_properties(runtime/casestudy_cli_case_a PROPERTIES LABELS smoke)
 add_dependencies(dynreg-smoke dynreg-casestudy)
-add_test(NAME runtime/casestudy_cli_rejects_unknown_case COMMAND dynreg-casestudy --case e --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/cli_bad)
+add_test(NAME runtime/casestudy_cli_rejects_unknown_case COMMAND dynreg-casestudy --case f --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/cli_bad)
 set_tests_properties(runtime/casestudy_cli_rejects_unknown_case PROPERTIES WILL_FAIL TRUE)
 add_test(NAME runtime/casestudy_cli_rejects_missing_config
          COMMAND dynreg-casestudy --config ${CMAKE_CURRENT_BINARY_DIR}/no_such.yaml --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/cli_bad)

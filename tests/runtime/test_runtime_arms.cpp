@@ -213,7 +213,7 @@ const CaseResult& result(const std::string& robot, char id) {
 double settling_time(const RunResult& run, double fd, double band) {
   double t = 0;
   for (const auto& s : run.samples)
-    if (std::abs(s.step.f.x() - fd) > band) t = s.step.t;
+    if (std::abs(s.f_true.x() - fd) > band) t = s.step.t;  // the plane's force (case (e) has no sensor)
   return t;
 }
 const double kApproachEnd = 1.5;  // s: from here on n'x_d is constant (assumption of eq. (32))
@@ -250,9 +250,10 @@ TEST_CASE("6-DOF and 7-DOF: the payload is a rigid body on the last link, centre
 }
 
 TEST_CASE("6-DOF and 7-DOF: all cases complete, force settles at f_d (Fig. 1)", "[runtime][arms][claim]") {
-  // Tolerance as for the SMART-3: ±1.5 N from 1.6 s on, ±0.1 N at the end, RMS in sliding < 0.5 N.
+  // Tolerance as for the SMART-3: ±1.5 N from 1.6 s on, ±0.1 N at the end, RMS in sliding < 0.5 N;
+  // (e) closes the force loop on the momentum observer's estimate.
   for (const char* robot : kArms) {
-    for (char id : {'a', 'b', 'c'}) {
+    for (char id : {'a', 'b', 'c', 'e'}) {
       const auto& r = result(robot, id);
       const auto& s = r.summary;
       INFO(robot << " case " << id << ": " << r.run.message << " settling " << settling_time(r.run, s.force_desired_N, 1.5)
@@ -285,7 +286,7 @@ TEST_CASE("6-DOF and 7-DOF: z error larger without compensation, recovered by ad
 
 TEST_CASE("6-DOF and 7-DOF: the orientation error stays below 1e-3 rad while sliding", "[runtime][arms][claim]") {
   for (const char* robot : kArms)
-    for (char id : {'a', 'b', 'c'}) {
+    for (char id : {'a', 'b', 'c', 'e'}) {
       INFO(robot << " case " << id << ": " << result(robot, id).summary.orientation_error_max_sliding_rad << " rad");
       CHECK(result(robot, id).summary.orientation_error_max_sliding_rad < 1e-3);
     }

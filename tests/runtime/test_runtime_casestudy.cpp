@@ -48,7 +48,7 @@ const CaseResult& halved(char id) {  // same case, RK4 step halved
 double settling_time(const RunResult& run, double band) {
   double t = 0;
   for (const auto& s : run.samples)
-    if (std::abs(s.step.f.x() - 30.0) > band) t = s.step.t;
+    if (std::abs(s.f_true.x() - 30.0) > band) t = s.step.t;  // the plane's force (case (e) has no sensor)
   return t;
 }
 double max_V_increase_after(const RunResult& run, double t0, double* V0) {
@@ -306,18 +306,40 @@ TEST_CASE("case (d): the identification keys of a configuration are read and che
                     Contains("x.yaml:2:27: identification.periods: expected a positive integer"));
   CHECK_THROWS_WITH(casestudy::load_config_text(seed + "identification: {noise: 1}\n", "x.yaml"),
                     Contains("identification.noise: unknown key"));
-  CHECK_THROWS_WITH(casestudy::run_case(arm(), config(), 'e'), Contains("expected a, b, c or d"));
+  CHECK_THROWS_WITH(casestudy::run_case(arm(), config(), 'f'), Contains("expected a, b, c, d or e"));
+}
+
+TEST_CASE("case (e), no force sensor: on the momentum observer's estimate the force settles at 30 N and z stays bounded",
+          "[runtime][casestudy][observer][claim]") {
+  const auto& e = result('e');
+  const auto &se = e.summary, &sb = result('b').summary, &sc = result('c').summary;
+  // The estimate against the plane's force once the approach transient is over (t >= 1.6 s).
+  double late = 0;
+  for (const auto& s : e.run.samples)
+    if (s.step.t >= 1.6) late = std::max(late, (s.step.f - s.f_true).norm());
+  INFO("(e): settling into ±1.5 N " << settling_time(e.run, 1.5) << " s, final " << se.force_final_N << " N, rms in sliding "
+                                    << se.force_rms_error_sliding_N << " N, max |z error| in sliding " << se.z_error_max_sliding_m
+                                    << " m (c: " << sc.z_error_max_sliding_m << "), estimate error rms in contact "
+                                    << se.force_estimate_error_rms_N << " N, after 1.6 s at most " << late << " N");
+  REQUIRE(e.run.status == RunStatus::Completed);
+  CHECK(se.contact_time_s == Approx(result('c').summary.contact_time_s).margin(0.003));  // no false contact
+  CHECK(settling_time(e.run, 1.5) <= 1.6);
+  CHECK(se.force_final_N == Approx(30.0).margin(0.05));
+  CHECK(se.force_rms_error_sliding_N < 0.5);
+  CHECK(sb.z_error_max_sliding_m > 10.0 * se.z_error_max_sliding_m);
+  CHECK(std::isfinite(se.force_estimate_error_rms_N));
+  CHECK(late < 0.5);
 }
 
 TEST_CASE("outputs: CSV columns, summary.json and figures, and nothing left by a failed write", "[runtime][casestudy][outputs]") {
   namespace fs = std::filesystem;
-  const std::vector<CaseResult> all = {result('a'), result('b'), result('c'), result('d')};
+  const std::vector<CaseResult> all = {result('a'), result('b'), result('c'), result('d'), result('e')};
   std::ostringstream csv;
   casestudy::write_csv(csv, all[0]);
   const std::string text = csv.str();
   const std::string header = text.substr(0, text.find('\n'));
   for (const char* col : {"t,", ",q1,", ",qd3,", ",x,", ",z_d,", ",f_x,", ",f_d_x,", ",tau3,", ",pi_hat16,",
-                          ",param_error_norm,", ",V"})
+                          ",param_error_norm,", ",V,", ",f_true_x,", ",f_hat_z"})
     CHECK_THAT(header, Catch::Matchers::Contains(col));
   CHECK(std::count(text.begin(), text.end(), '\n') == long(all[0].run.samples.size()) + 1);
 
@@ -325,7 +347,7 @@ TEST_CASE("outputs: CSV columns, summary.json and figures, and nothing left by a
   for (const char* key : {"\"cases\"", "\"a\"", "\"b\"", "\"c\"", "\"d\"", "\"contact_time_s\"", "\"force_peak_N\"", "\"force_final_N\"",
                           "\"force_rms_error_sliding_N\"", "\"z_error_max_sliding_m\"", "\"z_error_final_m\"",
                           "\"param_error_norm_initial\"", "\"param_error_norm_max\"", "\"param_error_norm_final\"",
-                          "\"wall_time_s\""})
+                          "\"wall_time_s\"", "\"e\"", "\"force_estimate_error_rms_N\""})
     CHECK_THAT(json, Catch::Matchers::Contains(key));
 
   // Case (d) is drawn in Figs 3 and 4 only: two figures, PNG and SVG each.
@@ -334,6 +356,11 @@ TEST_CASE("outputs: CSV columns, summary.json and figures, and nothing left by a
   for (size_t at = gp.find("title 'case (d)'"); at != std::string::npos; at = gp.find("title 'case (d)'", at + 1)) ++d_curves;
   CHECK(d_curves == 4);
   CHECK(gp.find("title 'case (d)'") > gp.find("fig3_z_error"));
+  // Case (e) is drawn in all four, next to (c); Fig. 1 plots the plane's force (f_true_x), which
+  // in (e) differs from the controller's f.
+  size_t e_curves = 0;
+  for (size_t at = gp.find("title 'case (e)'"); at != std::string::npos; at = gp.find("title 'case (e)'", at + 1)) ++e_curves;
+  CHECK(e_curves == 8);
 
   const fs::path base = fs::temp_directory_path() / fs::path("dynreg_runtime_outputs_" + std::to_string(::getpid()));
   fs::remove_all(base);
