@@ -1,6 +1,7 @@
 #include "identify_cli.hpp"
 
 #include "identify_files.hpp"
+#include "observe_files.hpp"
 
 #include "excitation.hpp"
 #include "identification.hpp"
@@ -11,6 +12,7 @@
 #include "simulate.hpp"
 #include "standard_parameters.hpp"
 
+#include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -341,6 +343,82 @@ static int identify_payload(const std::vector<std::string>& a) {
   return 0;
 }
 
+// A comma-separated list of positive numbers (--gain K or K1,...,Kn).
+static std::vector<double> positive_list(const Args& args, const std::string& k) {
+  std::vector<double> v;
+  std::stringstream ss(args.get(k));
+  for (std::string item; std::getline(ss, item, ',');) {
+    char* end = nullptr;
+    const double x = std::strtod(item.c_str(), &end);
+    if (item.empty() || *end || !std::isfinite(x) || x <= 0)
+      throw UsageError("option '" + k + "' needs positive numbers separated by commas, got '" + args.get(k) + "'");
+    v.push_back(x);
+  }
+  return v;
+}
+
+static int observe(const std::vector<std::string>& a) {
+  const Args args("observe", a, {"-o", "--data", "--calibrate", "--gain", "--margin", "--columns", "--rows", "--drive-gains"},
+                  {"--skip-bad-rows"});
+  const std::string data_file = args.required("--data", "observe");
+  const std::string out = args.required("-o", "observe");
+  observe_files::ObserveSettings st;
+  if (args.has("--gain")) st.gain = positive_list(args, "--gain");
+  st.margin = args.number("--margin", st.margin);
+  const identify_files::LogOptions lo = log_options(args);
+  std::vector<std::string> calibration_files;
+  if (args.has("--calibrate")) {
+    std::stringstream ss(args.get("--calibrate"));
+    for (std::string f; std::getline(ss, f, ',');)
+      if (!f.empty()) calibration_files.push_back(f);
+    if (calibration_files.empty()) throw UsageError("--calibrate needs a comma-separated list of collision-free logs");
+  }
+  const gen::RobotDescription desc = gen::parse_robot_source(gen::read_robot_file_text(args.robot), args.robot);
+  const loader::LoadedRobot lr = loader::load_robot(args.robot);
+  print_loading(lr);
+  const RobotModel& m = lr.model();
+  if (st.gain.size() != 1 && st.gain.size() != static_cast<size_t>(m.dof))
+    throw UsageError(fmt::format("--gain: {} values for {} joints (give one, or one per joint)", st.gain.size(), m.dof));
+  const std::vector<double> gains = drive_gains(args, desc, m.dof);
+  const Eigen::VectorXd pi = identify_files::nominal_base_parameters(m);  // the robot file's (identified or not)
+  std::vector<observe_files::Residual> free;
+  for (const std::string& f : calibration_files)
+    free.push_back(observe_files::observe_log(m, pi, identify_files::read_raw_log(f, m.dof, gains, lo.whole_file()), st));
+  const observe_files::Residual r = observe_files::observe_log(m, pi, identify_files::read_raw_log(data_file, m.dof, gains, lo), st);
+  std::optional<Eigen::VectorXd> thresholds;
+  if (!free.empty()) thresholds = observe_files::calibrated_thresholds(free, st.margin);
+  const std::vector<int> collision = observe_files::collisions(r, thresholds);
+  try {
+    ident::StagedOutputs staged;
+    staged.stage_text(out, observe_files::residual_csv(r, collision));
+    staged.stage_text(observe_files::json_beside(out), observe_files::residual_json(r, thresholds, free, st));
+    staged.commit();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "dynreg: %s\n", e.what());
+    return 3;
+  }
+  std::printf("%s: %ld samples, %d observer restart(s) at gaps%s\n", r.file.c_str(), static_cast<long>(r.t.size()), r.restarts,
+              r.velocities_logged ? "" : ", velocities by central differences of q");
+  const Eigen::VectorXd rms = observe_files::residual_rms(r);
+  std::printf("residual RMS per joint:");
+  for (int j = 0; j < rms.size(); ++j) std::printf(" %.4g", rms[j]);
+  std::printf("\n");
+  if (thresholds) {
+    std::printf("thresholds (%.3g x max |r| of %zu collision-free log(s)):", st.margin, free.size());
+    for (int j = 0; j < thresholds->size(); ++j) std::printf(" %.4g", (*thresholds)[j]);
+    std::printf("\n");
+    const auto ds = observe_files::detections(r, *thresholds, st.merge_gap);
+    std::printf("%zu detection(s), %ld collision sample(s)\n", ds.size(), static_cast<long>(std::count(collision.begin(), collision.end(), 1)));
+    for (const auto& d : ds) {
+      std::printf("  %.3f .. %.3f s, joints", d.start, d.end);
+      for (int j : d.joints) std::printf(" %d", j);
+      std::printf("\n");
+    }
+  }
+  std::printf("wrote %s and %s\n", out.c_str(), observe_files::json_beside(out).c_str());
+  return 0;
+}
+
 namespace {
 
 // Errors to exit codes: bad input files 1, bad usage 2 (unwritable outputs return 3 directly).
@@ -371,5 +449,6 @@ int excite_command(const std::vector<std::string>& a) { return guarded(excite, a
 int simulate_command(const std::vector<std::string>& a) { return guarded(simulate, a); }
 int identify_command(const std::vector<std::string>& a) { return guarded(identify, a); }
 int identify_payload_command(const std::vector<std::string>& a) { return guarded(identify_payload, a); }
+int observe_command(const std::vector<std::string>& a) { return guarded(observe, a); }
 
 }  // namespace dynreg::cli

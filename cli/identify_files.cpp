@@ -151,12 +151,16 @@ ident::PreparationSettings preparation(const LogOptions& o, const ident::Process
 }
 }  // namespace
 
-ident::PreparedLog read_log(const std::string& path, int n, const std::vector<double>& gains, const LogOptions& o,
-                            const ident::ProcessingSettings& st) {
+ident::JointLog read_raw_log(const std::string& path, int n, const std::vector<double>& gains, const LogOptions& o) {
   ident::CsvOptions csv;
   csv.header = !ident::map_by_index(o.columns);
   csv.first_line = o.first_line, csv.last_line = o.last_line, csv.skip_bad_rows = o.skip_bad_rows;
-  return ident::prepare_log(ident::read_joint_log(path, n, o.columns, gains, csv), preparation(o, st));
+  return ident::read_joint_log(path, n, o.columns, gains, csv);
+}
+
+ident::PreparedLog read_log(const std::string& path, int n, const std::vector<double>& gains, const LogOptions& o,
+                            const ident::ProcessingSettings& st) {
+  return ident::prepare_log(read_raw_log(path, n, gains, o), preparation(o, st));
 }
 
 ident::PreparedLog prepare(const ident::JointLog& log, const LogOptions& o, const ident::ProcessingSettings& st) {

@@ -66,7 +66,10 @@ struct LogOptions {
     return o;
   }
 };
-// A CSV log as it comes (`gains`: current_gains or --drive-gains), prepared for identification
+// A CSV log as it comes (`gains`: current_gains or --drive-gains), read (columns, rows, corrupted
+// rows) but not prepared: what the observer takes.
+ident::JointLog read_raw_log(const std::string& path, int dof, const std::vector<double>& gains, const LogOptions& options);
+// A CSV log as it comes, prepared for identification
 // with `settings`' filter edge as the trimming margin.
 ident::PreparedLog read_log(const std::string& path, int dof, const std::vector<double>& gains, const LogOptions& options,
                             const ident::ProcessingSettings& settings);

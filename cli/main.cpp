@@ -1,5 +1,5 @@
 // dynreg: the command line. generate | info | convert | abi | excite | simulate | identify |
-// identify-payload | --help.
+// identify-payload | observe | --help.
 #include "emit_abi.hpp"
 #include "identify_cli.hpp"
 #include "pipeline.hpp"
@@ -260,6 +260,7 @@ int main(int argc, char** argv) {
     if (args[0] == "simulate") return dynreg::cli::simulate_command(args);
     if (args[0] == "identify") return dynreg::cli::identify_command(args);
     if (args[0] == "identify-payload") return dynreg::cli::identify_payload_command(args);
+    if (args[0] == "observe") return dynreg::cli::observe_command(args);
     if (args[0] == "info" || args[0] == "generate" || args[0] == "convert") {
       const std::string& cmd = args[0];
       std::string file, out;

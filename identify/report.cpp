@@ -1,5 +1,7 @@
 #include "report.hpp"
 
+#include "json_text.hpp"
+
 #include "process.hpp"
 #include "standard_parameters.hpp"
 
@@ -16,49 +18,10 @@ namespace dynreg::ident {
 
 namespace {
 
-std::string num(double v) {
-  if (!std::isfinite(v)) return "null";  // JSON has no inf/nan
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
-std::string str(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      o += buf;
-      continue;
-    }
-    o += c;
-  }
-  return o + "\"";
-}
-
-std::string array(const Eigen::VectorXd& v) {
-  std::string o = "[";
-  for (Eigen::Index i = 0; i < v.size(); ++i) o += (i ? ", " : "") + num(v[i]);
-  return o + "]";
-}
-
-std::string array(const std::vector<std::string>& v) {
-  std::string o = "[";
-  for (size_t i = 0; i < v.size(); ++i) o += (i ? ", " : "") + str(v[i]);
-  return o + "]";
-}
-
-std::string array(const std::vector<double>& v) {
-  return array(Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));
-}
-
-std::string int_array(const std::vector<int>& v) {
-  std::string o = "[";
-  for (size_t i = 0; i < v.size(); ++i) o += (i ? ", " : "") + std::to_string(v[i]);
-  return o + "]";
-}
+using json::array;
+std::string num(double v) { return json::number(v); }
+std::string str(const std::string& s) { return json::string(s); }
+std::string int_array(const std::vector<int>& v) { return json::array(v); }
 
 // "mass", "com" and "inertia" about the COM of ten parameters about the reference point.
 std::string body_fields(const Eigen::Matrix<double, 10, 1>& phi, const Eigen::Vector3d& offset) {
