@@ -171,6 +171,6 @@ TEST_CASE("emit: each forward pass is printed once, as a helper the functions of
   CHECK(count("  slotine_li_pass(tr, qd, sigma, sigmad, sl);\n") == 4);  // regressor, _std, _times, _transpose_times
   CHECK(count("  inverse_dynamics_pass(tr, qd, qdd, id);\n") == 2);     // regressor_id, inverse_dynamics
   CHECK(count("  unit_motions(tr, um);\n") == 3);                       // the three regressors
-  CHECK(count("  joint_trig(q, tr);\n") == 15);                       // every function of q (not base_parameters ...)
+  CHECK(count("  joint_trig(q, tr);\n") == 16);                       // every function of q (not base_parameters ...)
   CHECK(count("sincos_angles(") == 3);                                  // defined, in joint_trig, in puma560_sincos
 }
