@@ -26,7 +26,7 @@ catch_discover_tests(test_loader TEST_PREFIX "loader: ")
 add_executable(dynreg-identify-benchmark benchmark_main.cpp)
 target_link_libraries(dynreg-identify-benchmark PRIVATE dynreg_identify dynreg_loader dynreg_generator)
 
-add_executable(test_cli test_cli.cpp test_payload.cpp)
+add_executable(test_cli test_cli.cpp test_payload.cpp test_observe.cpp)
 target_link_libraries(test_cli PRIVATE dynreg_loader dynreg_smart3 dynreg_catch_main)
 target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR}/generated)
 target_compile_definitions(test_cli PRIVATE DYNREG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DYNREG_EXE="$<TARGET_FILE:dynreg>"
