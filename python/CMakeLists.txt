@@ -24,13 +24,14 @@ find_package(Python3 3.8 REQUIRED COMPONENTS Interpreter Development.Module NumP
 find_package(pybind11 2.6 CONFIG REQUIRED)
 
 # The static libraries the module links must be position independent.
-set_target_properties(dynreg_generator dynreg_loader dynreg_identify dynreg_identify_files PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(dynreg_generator dynreg_loader dynreg_identify dynreg_identify_files dynreg_observe_files dynreg_runtime
+                      PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 set(DYNREG_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/dynreg)
 # NO_EXTRAS: no link-time optimization (minutes of link for nothing: the hot loops are in the
 # generated code, compiled by the loader).
 pybind11_add_module(_dynreg MODULE NO_EXTRAS src/module.cpp src/robot.cpp src/arrays.cpp src/info.cpp src/identify.cpp)
-target_link_libraries(_dynreg PRIVATE dynreg_loader dynreg_generator dynreg_identify_files)
+target_link_libraries(_dynreg PRIVATE dynreg_loader dynreg_generator dynreg_identify_files dynreg_observe_files)
 
 # The C ABI's methods and their stubs, printed from the generator's ABI table at build time.
 set(_abi_dir ${CMAKE_CURRENT_BINARY_DIR}/abi)

@@ -11,6 +11,7 @@
     log = dynreg.simulate(arm, traj, torque_noise=0.1)
     result = dynreg.identify(arm, log)         # result.json's content, vectors as arrays
     payload = dynreg.identify_payload(arm, loaded_log, unloaded_log)  # payload.json's content
+    res = dynreg.observe(arm, log, calibrate=[free1, free2])  # the momentum observer: r, detections
 
 Every function of the generated C ABI is a method of Robot; see help(dynreg.Robot).
 """
@@ -29,6 +30,7 @@ from ._dynreg import (
     identify_payload,
     info,
     load,
+    observe,
     simulate,
 )
 
@@ -47,5 +49,6 @@ __all__ = [
     "identify_payload",
     "info",
     "load",
+    "observe",
     "simulate",
 ]

@@ -2,6 +2,7 @@
 
 #include "arrays.hpp"
 #include "identify_files.hpp"
+#include "observe_files.hpp"
 #include "parse.hpp"
 #include "robot.hpp"
 #include "simulate.hpp"
@@ -419,6 +420,63 @@ py::dict identify_payload(const Robot& robot, const py::object& data, const py::
   return py::module_::import("json").attr("loads")(identify_files::payload_json(robot.file, robot.loaded, *run));
 }
 
+// A log as it comes for the observer: a CSV path (read, not prepared) or a mapping of arrays.
+ident::JointLog raw_log(const Robot& robot, const py::handle& value, const std::string& name, const identify_files::LogOptions& options,
+                        const std::vector<double>& gains) {
+  const int n = robot.loaded.dof();
+  if (const auto path = path_or_mapping(value, name)) return identify_files::read_raw_log(*path, n, gains, options);
+  if (!options.columns.empty()) throw py::value_error("columns= applies to CSV logs; " + name + " is a mapping of arrays");
+  return log_from_mapping(value, name, n, gains);
+}
+
+// residual.json's content as a dict, with the residual itself: 't' (S,), 'r' (S, n), 'collision' (S,).
+py::dict observe(const Robot& robot, const py::object& data, const py::object& calibrate, const py::object& gain, double margin,
+                 const py::object& columns, const identify_files::LogOptions& log, const py::object& drive_gains, const py::object& output) {
+  observe_files::ObserveSettings st;
+  if (py::isinstance<py::float_>(gain) || py::isinstance<py::int_>(gain)) {
+    st.gain = {check_scalar(gain, "gain")};
+  } else {
+    const Eigen::VectorXd K = vector_arg(gain, "gain", -1);
+    st.gain.assign(K.data(), K.data() + K.size());
+  }
+  if (st.gain.size() != 1 && st.gain.size() != static_cast<size_t>(robot.loaded.dof()))
+    throw py::value_error("gain: " + std::to_string(st.gain.size()) + " values for " + std::to_string(robot.loaded.dof()) +
+                          " joints (give one, or one per joint)");
+  for (double k : st.gain) positive(k, "gain");
+  positive(margin, "margin");
+  st.margin = margin;
+  identify_files::LogOptions lo = log;
+  lo.columns = column_map(columns);
+  const std::vector<double> gains = log_gains(robot, drive_gains);
+  const RobotModel& m = robot.loaded.model();
+  const Eigen::VectorXd pi = identify_files::nominal_base_parameters(m);
+  std::vector<observe_files::Residual> free;
+  if (!calibrate.is_none()) {
+    if (py::isinstance<py::str>(calibrate) || py::hasattr(calibrate, "items"))
+      throw py::type_error("calibrate must be a list of collision-free logs (paths or mappings of arrays)");
+    for (const auto& c : calibrate) free.push_back(observe_files::observe_log(m, pi, raw_log(robot, c, "calibrate", lo.whole_file(), gains), st));
+    if (free.empty()) throw py::value_error("calibrate is an empty list");
+  }
+  const observe_files::Residual r = observe_files::observe_log(m, pi, raw_log(robot, data, "data", lo, gains), st);
+  std::optional<Eigen::VectorXd> thresholds;
+  if (!free.empty()) thresholds = observe_files::calibrated_thresholds(free, st.margin);
+  const std::vector<int> collision = observe_files::collisions(r, thresholds);
+  const std::string json = observe_files::residual_json(r, thresholds, free, st);
+  if (!output.is_none())
+    write_or_oserror([&] {
+      const std::string csv = path_text(output);
+      ident::StagedOutputs staged;
+      staged.stage_text(csv, observe_files::residual_csv(r, collision));
+      staged.stage_text(observe_files::json_beside(csv), json);
+      staged.commit();
+    });
+  py::dict d = py::module_::import("json").attr("loads")(json);
+  d["t"] = to_numpy(r.t);
+  d["r"] = to_numpy(r.r);
+  d["collision"] = py::array_t<int>(static_cast<py::ssize_t>(collision.size()), collision.data());
+  return d;
+}
+
 }  // namespace
 
 void bind_identify(py::module_& m) {
@@ -517,6 +575,25 @@ void bind_identify(py::module_& m) {
        "excited parameter gives an IdentificationWarning naming it. Raises DataError\n"
        "('file:line:column: ...') for a bad log, ValueError for bad arrays or settings.")
           .c_str());
+  m.def(
+      "observe",
+      [](const Robot& robot, const py::object& data, const py::object& calibrate, const py::object& gain, double margin,
+         const py::object& columns, const py::object& rows, bool skip_bad_rows, const py::object& drive_gains, const py::object& output) {
+        const identify_files::LogOptions lo = log_options(rows, skip_bad_rows, py::none(), true);
+        return observe(robot, data, calibrate, gain, margin, columns, lo, drive_gains, output);
+      },
+      py::arg("robot"), py::arg("data"), py::kw_only(), py::arg("calibrate") = py::none(), py::arg("gain") = observe_files::ObserveSettings().gain[0],
+      py::arg("margin") = observe_files::ObserveSettings().margin, py::arg("columns") = py::none(), py::arg("rows") = py::none(),
+      py::arg("skip_bad_rows") = false, py::arg("drive_gains") = py::none(), py::arg("output") = py::none(),
+      "observe(robot, data, *, calibrate=None, gain=20.0, margin=1.2, columns=None, rows=None, skip_bad_rows=False,\n"
+      "        drive_gains=None, output=None) -> dict\n\n"
+      "`dynreg observe`: the momentum observer (the robot file's B, g, C^T qd and friction) over a log as\n"
+      "it comes (a CSV path or a mapping of arrays t, q, qd, tau or i; not trimmed, not resampled,\n"
+      "restarted after gaps). calibrate: collision-free logs; thresholds = margin x max |r_j| on them.\n"
+      "gain: K [1/s], one or one per joint (K dt <= 1). output: also write the CSV (t, r1..rn,\n"
+      "collision) and the JSON beside it. Returns the JSON's content ('thresholds', 'detections'\n"
+      "[{'start', 'end', 'joints'}], 'residual_rms', 'residual_max', 'collision_samples', ...) and\n"
+      "'t' (S,), 'r' (S, n), 'collision' (S,). Raises DataError for a bad log or K dt > 1.");
   m.def(
       "identify_payload",
       [](const Robot& robot, const py::object& data, const py::object& unloaded, const py::object& mass, const py::object& columns,

@@ -445,3 +445,38 @@ def test_a_simulated_payload_is_recovered_within_three_sigma(arm):
     assert fixed["mass"] == m and fixed["mass_fixed"] is True and fixed["std_dev"][0] == 0
     with pytest.raises(ValueError):
         dynreg.identify_payload(arm, loaded, log, mass=-1)
+
+
+def _observed_log(arm, phase, pulse=0.0, seed=0):
+    """A jittered log of arrays from the generated inverse dynamics (tested against the oracle),
+    minus an external torque pulse on joint 2 from 1.0 s to 1.3 s: B qdd + ... = tau + tau_ext."""
+    rng = np.random.default_rng(seed)
+    t = np.round(np.arange(0, 3.0, 0.004) + rng.uniform(-0.0015, 0.0015, 750) * (np.arange(750) > 0), 3)
+    w = 1.2 + 0.5 * np.arange(arm.dof)
+    q = -0.5 + 0.4 * np.arange(arm.dof) + 0.3 * np.sin(np.outer(t, w) + phase)
+    qd = 0.3 * w * np.cos(np.outer(t, w) + phase)
+    qdd = -0.3 * w * w * np.sin(np.outer(t, w) + phase)
+    pi = arm.base_parameters(arm.nominal_standard_parameters())
+    tau = arm.inverse_dynamics(q, qd, qdd, np.tile(pi, (len(t), 1))) + rng.normal(0, 0.2, (len(t), arm.dof))
+    tau[(t >= 1.0) & (t < 1.3), 1] -= pulse
+    return {"t": t, "q": q, "qd": qd, "tau": tau}
+
+
+def test_observe_detects_a_pulse_and_returns_the_cli_keys(arm, scratch):
+    free = [_observed_log(arm, 0.0, seed=1), _observed_log(arm, 1.0, seed=2)]
+    pushed = _observed_log(arm, 0.5, pulse=40.0, seed=3)
+    res = dynreg.observe(arm, pushed, calibrate=free, gain=30, output=scratch / "residual.csv")
+    assert res["r"].shape == (750, arm.dof) and res["t"].shape == (750,) and res["collision"].shape == (750,)
+    assert len(res["detections"]) == 1, res["detections"]
+    d = res["detections"][0]
+    assert 1.0 <= d["start"] < 1.1 and 1.25 < d["end"] < 1.5 and 2 in d["joints"]
+    assert not res["collision"][res["t"] < 1.0].any()
+    # The same keys as the file, and the residual as the CSV holds it.
+    on_disk = json.loads((scratch / "residual.json").read_text())
+    assert set(res) - {"t", "r", "collision"} == set(on_disk)
+    csv = np.loadtxt(scratch / "residual.csv", delimiter=",", skiprows=1)
+    np.testing.assert_allclose(csv[:, 1:-1], res["r"], rtol=1e-8, atol=1e-8)
+    with pytest.raises(ValueError, match="gain: 2 values for 3 joints"):
+        dynreg.observe(arm, pushed, gain=[1.0, 2.0])
+    with pytest.raises(dynreg.DataError, match="> 1"):
+        dynreg.observe(arm, pushed, gain=400)
