@@ -1,6 +1,7 @@
 """Synthetic stand-ins for the real UR10e logs that bench/real_ur10e.sh reads, for its smoke run
-under ctest (a fresh clone has no ../shared): the same ten file names and the same format (no
+under ctest (a fresh clone has no ../shared): the same eleven file names and the same format (no
 header; t, q1..6, qd1..6, actual currents i1..6, target currents, target moments; 31 columns),
+and push_pose_1 with two pushes on joint 2 for bench/real_ur10e_observer.sh,
 the same faults as the real ones (stamps every 8-12 ms rounded to 1 ms, rest at both ends, the
 last newline missing), simulated with robots/ur10e.yaml plus friction, a 2.805 kg payload on the
 flange for the loaded run, and the data's drive gains. The figures it gives are the simulation's,
@@ -73,6 +74,15 @@ def main():
         S = 2500
         hold = {"t": np.arange(S) / 500.0, "q": np.tile(q0, (S, 1)), "qd": np.zeros((S, 6)), "qdd": np.zeros((S, 6))}
         write_real_format(out / f"ur-20_01_17-p{k + 1}.csv", sim(hold, pi, 10 + k), rng, rest_seconds=0.0)
+    # push_pose_1: a held pose pushed twice (an external torque of -40 N m on joint 2 for 0.5 s at
+    # 2 s and 4 s, which the drive holds against: tau = tau_model - tau_ext).
+    S = 3000
+    hold = {"t": np.arange(S) / 500.0, "q": np.tile(poses[0], (S, 1)), "qd": np.zeros((S, 6)), "qdd": np.zeros((S, 6))}
+    pushed = sim(hold, pi, 20)
+    pushed["tau"] = np.array(pushed["tau"])
+    for t0 in (2.0, 4.0):
+        pushed["tau"][(pushed["t"] >= t0) & (pushed["t"] < t0 + 0.5), 1] += 40.0
+    write_real_format(out / "ur-20_01_22-push_pose_1.csv", pushed, rng, rest_seconds=0.0)
 
 
 if __name__ == "__main__":

@@ -8,6 +8,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <Eigen/Eigenvalues>
+
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -38,10 +41,31 @@ std::vector<Eigen::Vector3d> reference_offsets(const gen::RobotDescription& d) {
   return out;
 }
 
+// A robot file's number. Values below 1e-100 in magnitude are written as 0: the reader refuses
+// them as out of range (they are rounding residue, e.g. an inertia product of 1e-106 kg m^2).
 std::string number_text(double v) {
+  if (std::abs(v) < 1e-100) v = 0.0;
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
+}
+
+// An inertia about the COM (xx yy zz xy xz yz) as the robot file's reader accepts it: a
+// consistent estimate on the boundary of positive semidefiniteness (a link seen as a rod, say)
+// can, once rounded to decimals, have a principal minor of -1e-110 that the reader's exact check
+// refuses. Entries below 1e-12 of the largest go to 0, and the diagonal is raised until the
+// smallest eigenvalue is 1e-12 of the largest: nothing a torque can see.
+std::array<double, 6> readable_inertia(const double* in) {
+  std::array<double, 6> I;
+  double scale = 0;
+  for (int k = 0; k < 6; ++k) scale = std::max(scale, std::abs(in[k]));
+  for (int k = 0; k < 6; ++k) I[k] = std::abs(in[k]) < 1e-12 * scale ? 0.0 : in[k];
+  Eigen::Matrix3d M;
+  M << I[0], I[3], I[4], I[3], I[1], I[5], I[4], I[5], I[2];
+  const double lowest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(M, Eigen::EigenvaluesOnly).eigenvalues()[0];
+  if (scale > 0 && lowest < 1e-12 * scale)
+    for (int k = 0; k < 3; ++k) I[k] += 1e-12 * scale - lowest;
+  return I;
 }
 
 YAML::Node flow_list(std::initializer_list<double> v) {
@@ -255,7 +279,8 @@ std::string robot_file_with_theta(const std::string& robot_file, const std::stri
     } else {
       in["com"] = flow_list({li.com[0], li.com[1], li.com[2]});
     }
-    in["inertia"] = flow_list({li.inertia[0], li.inertia[1], li.inertia[2], li.inertia[3], li.inertia[4], li.inertia[5]});
+    const std::array<double, 6> I = readable_inertia(li.inertia);
+    in["inertia"] = flow_list({I[0], I[1], I[2], I[3], I[4], I[5]});
     in.SetStyle(YAML::EmitterStyle::Flow);
     j["inertial"] = in;
   }

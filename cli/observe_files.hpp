@@ -9,7 +9,8 @@
 // restarts the observer after it. Without logged velocities q̇ is the central difference of q.
 //
 // Rules, stated once here:
-//   threshold_j = margin × max |r_j| over the calibration logs (default margin 1.2);
+//   threshold_j = margin × max |r_j| over the calibration logs (default margin 2: on the real UR10e's
+//   held poses, 1.2 flagged two of five free logs under leave-one-out, 2 none; docs/real_ur10e.md);
 //   a sample is a collision when |r_j| > threshold_j for some joint j;
 //   a detection is a run of collision samples, runs less than merge_gap apart being one; its
 //   `joints` are those (1-based) above their threshold in it.
@@ -25,7 +26,7 @@ namespace dynreg::observe_files {
 
 struct ObserveSettings {
   std::vector<double> gain{20.0};  // K [1/s]: one value for every joint, or one per joint
-  double margin = 1.2;
+  double margin = 2.0;
   double merge_gap = 0.1;  // s
   double gap_steps = 3;
 };

@@ -585,7 +585,7 @@ void bind_identify(py::module_& m) {
       py::arg("robot"), py::arg("data"), py::kw_only(), py::arg("calibrate") = py::none(), py::arg("gain") = observe_files::ObserveSettings().gain[0],
       py::arg("margin") = observe_files::ObserveSettings().margin, py::arg("columns") = py::none(), py::arg("rows") = py::none(),
       py::arg("skip_bad_rows") = false, py::arg("drive_gains") = py::none(), py::arg("output") = py::none(),
-      "observe(robot, data, *, calibrate=None, gain=20.0, margin=1.2, columns=None, rows=None, skip_bad_rows=False,\n"
+      "observe(robot, data, *, calibrate=None, gain=20.0, margin=2.0, columns=None, rows=None, skip_bad_rows=False,\n"
       "        drive_gains=None, output=None) -> dict\n\n"
       "`dynreg observe`: the momentum observer (the robot file's B, g, C^T qd and friction) over a log as\n"
       "it comes (a CSV path or a mapping of arrays t, q, qd, tau or i; not trimmed, not resampled,\n"

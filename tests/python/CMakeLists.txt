@@ -55,8 +55,10 @@ endforeach()
 
 # bench/real_ur10e.sh's smoke run: on synthetic logs in the real UR10e files' format and faults
 # (bench/real_ur10e_synthetic.py, through the Python package), the benchmark (-q: one held pose), the CLI's
-# identify, identify-payload and --calibrate-drive-gains as the real run calls them.
-add_test(NAME "bench: real_ur10e.sh on synthetic UR10e logs, smoke run"
-         COMMAND sh -c "${DYNREG_PYTHON_EXECUTABLE} '${PROJECT_SOURCE_DIR}/bench/real_ur10e_synthetic.py' '${CMAKE_CURRENT_BINARY_DIR}/ur10e-synthetic' && '${PROJECT_SOURCE_DIR}/bench/real_ur10e.sh' '${CMAKE_CURRENT_BINARY_DIR}/ur10e-synthetic' -b '${CMAKE_BINARY_DIR}' -o '${CMAKE_CURRENT_BINARY_DIR}/ur10e-synthetic-out' -q > /dev/null && grep -q '^## drive gains' '${CMAKE_CURRENT_BINARY_DIR}/ur10e-synthetic-out/summary.md'")
-set_tests_properties("bench: real_ur10e.sh on synthetic UR10e logs, smoke run"
+# identify, identify-payload and --calibrate-drive-gains as the real run calls them; then
+# bench/real_ur10e_observer.sh on the same logs (identify --robot-out, observe with leave-one-out),
+# whose synthetic push_pose_1 has two pushes: two detections.
+add_test(NAME "bench: real_ur10e.sh and real_ur10e_observer.sh on synthetic UR10e logs, smoke run"
+         COMMAND sh -c "${DYNREG_PYTHON_EXECUTABLE} '${PROJECT_SOURCE_DIR}/bench/real_ur10e_synthetic.py' '${CMAKE_CURRENT_BINARY_DIR}/ur10e-synthetic' && '${PROJECT_SOURCE_DIR}/bench/real_ur10e.sh' '${CMAKE_CURRENT_BINARY_DIR}/ur10e-synthetic' -b '${CMAKE_BINARY_DIR}' -o '${CMAKE_CURRENT_BINARY_DIR}/ur10e-synthetic-out' -q > /dev/null && grep -q '^## drive gains' '${CMAKE_CURRENT_BINARY_DIR}/ur10e-synthetic-out/summary.md' && '${PROJECT_SOURCE_DIR}/bench/real_ur10e_observer.sh' '${CMAKE_CURRENT_BINARY_DIR}/ur10e-synthetic' -b '${CMAKE_BINARY_DIR}' -o '${CMAKE_CURRENT_BINARY_DIR}/ur10e-synthetic-observer' > /dev/null && grep -q 'push_pose_1, identified model: 2 detection(s)' '${CMAKE_CURRENT_BINARY_DIR}/ur10e-synthetic-observer/summary.md'")
+set_tests_properties("bench: real_ur10e.sh and real_ur10e_observer.sh on synthetic UR10e logs, smoke run"
                      PROPERTIES ENVIRONMENT "${_python_env}" FIXTURES_REQUIRED python-cache)
