@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "case_study.hpp"
+#include "control/momentum_observer.hpp"
 #include "casestudy_bench.hpp"
 #include "robot_registry.hpp"
 
@@ -56,6 +57,33 @@ void register_casestudy_benchmarks() {
         ctrl = replay->controller();
         i = 0;
         st.ResumeTiming();
+      }
+    }
+  });
+  // The momentum observer's step of case (e) on the same samples (the arm's true π, the command
+  // held): to compare with casestudy/control_step (issue: observer step <= 0.2 x a control step).
+  benchmark::RegisterBenchmark("casestudy/observer_step", [replay](benchmark::State& st) {
+    const auto& S = replay->samples;
+    if (S.empty()) {
+      st.SkipWithError("no samples recorded");
+      return;
+    }
+    const int n = replay->arm.dof();
+    control::MomentumObserver obs(replay->arm.model(), Eigen::VectorXd::Constant(n, replay->cfg.monitor.observer_gain),
+                                  control::TorqueSignal::held);
+    Eigen::MatrixXd J;
+    Eigen::VectorXd F;
+    size_t i = 0;
+    for (auto _ : st) {
+      const control::Sample& s = S[i];
+      obs.update(s.step.t, s.step.q, s.step.qd, s.step.tau, replay->P.pi_true);
+      replay->arm.jacobian(s.step.q, J);
+      obs.external_force(J, F);
+      benchmark::DoNotOptimize(F.data());
+      benchmark::ClobberMemory();
+      if (++i == S.size()) {
+        i = 0;
+        obs.reset();
       }
     }
   });

@@ -18,17 +18,18 @@ MomentumObserver::MomentumObserver(const RobotModel& model, VectorXd gain, Torqu
       throw std::invalid_argument(fmt::format("momentum observer: gain K{} = {} is not a positive number", j + 1, K_[j]));
 }
 
-// m = Cᵀ(q, q̇) q̇ − g(q) − τ_f(q̇): u without τ.
+// m = Cᵀ(q, q̇) q̇ − g(q) − τ_f(q̇): u without τ. (Loops over n here and below: for the few
+// joints of an arm they are faster than Eigen's dynamic-size expressions.)
 void MomentumObserver::model_terms(const VectorXd& q, const VectorXd& qd, const VectorXd& pi, VectorXd& m) {
   const int n = model_.dof;
   m.resize(n);
   work_.resize(n);
   model_.coriolis_transpose_times(q.data(), qd.data(), pi.data(), qd.data(), m.data());
   model_.gravity(q.data(), pi.data(), work_.data());
-  m -= work_;
+  for (int j = 0; j < n; ++j) m[j] -= work_[j];
   if (friction_.any()) {
     friction_.torques(qd, pi, work_);
-    m -= work_;
+    for (int j = 0; j < n; ++j) m[j] -= work_[j];
   }
 }
 
@@ -59,15 +60,20 @@ const VectorXd& MomentumObserver::update(double t, const VectorXd& q, const Vect
       throw std::runtime_error(fmt::format("momentum observer: K{} dt = {:.3g} > 1 at t = {:.6g} s (step {:.3g} s): lower the gain",
                                            j + 1, K_[j] * dt, t, dt));
   model_terms(q, qd, pi, terms_);
-  // ū: the model's terms by the trapezoid; τ likewise when sampled, as held otherwise.
-  ubar_ = 0.5 * (terms_prev_ + terms_);
-  if (torque_ == TorqueSignal::held) ubar_ += tau;
-  else ubar_ += 0.5 * (tau_prev_ + tau);
-  integral_next_ = integral_ + dt * (ubar_ + r_);
-  p_next_.noalias() = B_ * qd;
-  r_next_ = K_.cwiseProduct(p_next_ - p0_ - integral_next_);
-  if (!r_next_.allFinite())
-    throw std::runtime_error(fmt::format("momentum observer: the residual is not finite at t = {:.6g} s", t));
+  integral_next_.resize(n), p_next_.resize(n), r_next_.resize(n);
+  const bool held = torque_ == TorqueSignal::held;
+  bool finite = true;
+  for (int i = 0; i < n; ++i) {
+    double p = 0;
+    for (int j = 0; j < n; ++j) p += B_(i, j) * qd[j];
+    // ū: the model's terms by the trapezoid; τ likewise when sampled, as held otherwise.
+    const double u = 0.5 * (terms_prev_[i] + terms_[i]) + (held ? tau[i] : 0.5 * (tau_prev_[i] + tau[i]));
+    integral_next_[i] = integral_[i] + dt * (u + r_[i]);
+    p_next_[i] = p;
+    r_next_[i] = K_[i] * (p - p0_[i] - integral_next_[i]);
+    finite = finite && std::isfinite(r_next_[i]);
+  }
+  if (!finite) throw std::runtime_error(fmt::format("momentum observer: the residual is not finite at t = {:.6g} s", t));
   r_.swap(r_next_);
   p_.swap(p_next_);
   integral_.swap(integral_next_);
@@ -77,14 +83,44 @@ const VectorXd& MomentumObserver::update(double t, const VectorXd& q, const Vect
   return r_;
 }
 
+namespace {
+
+// F = (J Jᵀ)⁻¹ J r for an M x n J, M fixed (3 or 6: no heap, no dynamic-size products).
+template <int M>
+bool external_force_fixed(const MatrixXd& J, const VectorXd& r, VectorXd& F) {
+  Eigen::Matrix<double, M, M> A;
+  Eigen::Matrix<double, M, 1> b;
+  for (int a = 0; a < M; ++a) {
+    b[a] = 0;
+    for (Eigen::Index k = 0; k < J.cols(); ++k) b[a] += J(a, k) * r[k];
+    for (int c = 0; c <= a; ++c) {
+      double s = 0;
+      for (Eigen::Index k = 0; k < J.cols(); ++k) s += J(a, k) * J(c, k);
+      A(a, c) = A(c, a) = s;
+    }
+  }
+  const Eigen::LLT<Eigen::Matrix<double, M, M>> llt(A);
+  if (llt.info() != Eigen::Success) return false;
+  const Eigen::Matrix<double, M, 1> x = llt.solve(b);
+  if (!x.allFinite()) return false;
+  F = x;
+  return true;
+}
+
+}  // namespace
+
 bool MomentumObserver::external_force(const MatrixXd& J, VectorXd& F) {
   if (J.cols() != model_.dof) throw std::invalid_argument("momentum observer: J has the wrong number of columns");
+  if (J.rows() == 3) return external_force_fixed<3>(J, r_, F);
+  if (J.rows() == 6) return external_force_fixed<6>(J, r_, F);
   JJt_.noalias() = J * J.transpose();
   llt_.compute(JJt_);
   if (llt_.info() != Eigen::Success) return false;
   Jr_.noalias() = J * r_;
-  F = llt_.solve(Jr_);
-  return F.allFinite();
+  const VectorXd x = llt_.solve(Jr_);
+  if (!x.allFinite()) return false;
+  F = x;
+  return true;
 }
 
 }  // namespace dynreg::control

@@ -60,7 +60,7 @@ class MomentumObserver {
   bool started_ = false;
   double t_ = 0;
   VectorXd p_, p0_, integral_, r_, terms_prev_, tau_prev_;                // the state
-  VectorXd terms_, work_, ubar_, integral_next_, p_next_, r_next_;  // work arrays of one update
+  VectorXd terms_, work_, integral_next_, p_next_, r_next_;  // work arrays of one update
   MatrixXd B_;
   MatrixXd JJt_;
   VectorXd Jr_;
