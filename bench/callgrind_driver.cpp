@@ -154,6 +154,15 @@ int main(int argc, char** argv) {
     puma560_mass_matrix(s.q, pi, out);
 #elif defined(DYNREG_VARIANT_puma560_C_generated)
     puma560_coriolis_matrix(s.q, s.qd, pi, out);
+#elif defined(DYNREG_VARIANT_puma560_CTv_generated)
+    puma560_coriolis_transpose_times(s.q, s.qd, pi, s.qd, out);
+#elif defined(DYNREG_VARIANT_puma560_CTv_via_C)
+    double C[36];  // C formed, then C^T qd: what the observer did before coriolis_transpose_times
+    puma560_coriolis_matrix(s.q, s.qd, pi, C);
+    for (int j = 0; j < 6; ++j) {
+      out[j] = 0;
+      for (int i = 0; i < 6; ++i) out[j] += C[i * 6 + j] * s.qd[i];
+    }
 #elif defined(DYNREG_VARIANT_puma560_tau_naive)
     double Y[216];
     puma560_naive_regressor_id(s.q, s.qd, s.qdd, Y);
