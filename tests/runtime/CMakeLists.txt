@@ -35,13 +35,16 @@ add_test(NAME runtime/casestudy_cli_case_a
          COMMAND dynreg-casestudy --case a --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
 add_test(NAME runtime/casestudy_cli_case_d
          COMMAND dynreg-casestudy --case d --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out_d)
+add_test(NAME runtime/casestudy_cli_case_e
+         COMMAND dynreg-casestudy --case e --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out_e)
 foreach(robot puma560 iiwa)
   add_test(NAME runtime/casestudy_cli_${robot}_case_b
            COMMAND dynreg-casestudy --config ${CMAKE_CURRENT_SOURCE_DIR}/../../runtime/casestudy/configs/${robot}.yaml
                    --case b --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out_${robot})
 endforeach()
-# The control step, the simulator and the outputs end to end: the sanitized smoke of .ci/run.
-set_tests_properties(runtime/casestudy_cli_case_a PROPERTIES LABELS smoke)
+# The control step, the simulator, the momentum observer (case (e)) and the outputs end to end:
+# the sanitized smoke of .ci/run.
+set_tests_properties(runtime/casestudy_cli_case_a runtime/casestudy_cli_case_e PROPERTIES LABELS smoke)
 add_dependencies(dynreg-smoke dynreg-casestudy)
 add_test(NAME runtime/casestudy_cli_rejects_unknown_case COMMAND dynreg-casestudy --case f --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/cli_bad)
 set_tests_properties(runtime/casestudy_cli_rejects_unknown_case PROPERTIES WILL_FAIL TRUE)
