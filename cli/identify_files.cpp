@@ -8,8 +8,6 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <Eigen/Eigenvalues>
-
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -48,24 +46,6 @@ std::string number_text(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
-}
-
-// An inertia about the COM (xx yy zz xy xz yz) as the robot file's reader accepts it: a
-// consistent estimate on the boundary of positive semidefiniteness (a link seen as a rod, say)
-// can, once rounded to decimals, have a principal minor of -1e-110 that the reader's exact check
-// refuses. Entries below 1e-12 of the largest go to 0, and the diagonal is raised until the
-// smallest eigenvalue is 1e-12 of the largest: nothing a torque can see.
-std::array<double, 6> readable_inertia(const double* in) {
-  std::array<double, 6> I;
-  double scale = 0;
-  for (int k = 0; k < 6; ++k) scale = std::max(scale, std::abs(in[k]));
-  for (int k = 0; k < 6; ++k) I[k] = std::abs(in[k]) < 1e-12 * scale ? 0.0 : in[k];
-  Eigen::Matrix3d M;
-  M << I[0], I[3], I[4], I[3], I[1], I[5], I[4], I[5], I[2];
-  const double lowest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(M, Eigen::EigenvaluesOnly).eigenvalues()[0];
-  if (scale > 0 && lowest < 1e-12 * scale)
-    for (int k = 0; k < 3; ++k) I[k] += 1e-12 * scale - lowest;
-  return I;
 }
 
 YAML::Node flow_list(std::initializer_list<double> v) {
@@ -279,7 +259,7 @@ std::string robot_file_with_theta(const std::string& robot_file, const std::stri
     } else {
       in["com"] = flow_list({li.com[0], li.com[1], li.com[2]});
     }
-    const std::array<double, 6> I = readable_inertia(li.inertia);
+    const std::array<double, 6> I = ident::robot_file_inertia(li.inertia);
     in["inertia"] = flow_list({I[0], I[1], I[2], I[3], I[4], I[5]});
     in.SetStyle(YAML::EmitterStyle::Flow);
     j["inertial"] = in;

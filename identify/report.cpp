@@ -8,6 +8,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -243,6 +246,19 @@ LinkInertial link_inertial(const double* t, const Eigen::Vector3d& o) {
   li.inertia[4] = t[6] + m * r[0] * r[2];
   li.inertia[5] = t[8] + m * r[1] * r[2];
   return li;
+}
+
+std::array<double, 6> robot_file_inertia(const double* in) {
+  std::array<double, 6> I;
+  double scale = 0;
+  for (int k = 0; k < 6; ++k) scale = std::max(scale, std::abs(in[k]));
+  for (int k = 0; k < 6; ++k) I[k] = std::abs(in[k]) < 1e-12 * scale ? 0.0 : in[k];
+  Eigen::Matrix3d M;
+  M << I[0], I[3], I[4], I[3], I[1], I[5], I[4], I[5], I[2];
+  const double lowest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(M, Eigen::EigenvaluesOnly).eigenvalues()[0];
+  if (scale > 0 && lowest < 1e-12 * scale)
+    for (int k = 0; k < 3; ++k) I[k] += 1e-12 * scale - lowest;
+  return I;
 }
 
 }  // namespace dynreg::ident

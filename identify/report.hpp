@@ -5,6 +5,7 @@
 #include "identification.hpp"
 #include "payload.hpp"
 
+#include <array>
 #include <string>
 #include <utility>
 #include <vector>
@@ -93,5 +94,11 @@ struct LinkInertial {
   double inertia[6];
 };
 LinkInertial link_inertial(const double* theta_link, const Eigen::Vector3d& reference_offset);
+// An inertia about the COM (xx yy zz xy xz yz) as a robot file's reader accepts it: a consistent
+// estimate on the boundary of positive semidefiniteness (a link seen as a rod, say) can, once
+// rounded to decimals, have a principal minor of -1e-110 that the reader's exact check refuses,
+// or an entry of 1e-106 below its range. Entries below 1e-12 of the largest become 0, and the
+// diagonal is raised until the smallest eigenvalue is 1e-12 of the largest: nothing a torque sees.
+std::array<double, 6> robot_file_inertia(const double inertia[6]);
 
 }  // namespace dynreg::ident

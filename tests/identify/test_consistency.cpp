@@ -3,6 +3,7 @@
 // classical criteria: m >= 0, inertia about the centre of mass positive semidefinite, triangle
 // inequalities — not with the pseudo-inertia the code under test uses).
 #include "physical_consistency.hpp"
+#include "report.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -77,4 +78,24 @@ TEST_CASE("consistency: the consistent estimate reproduces a physical pi^ and re
   // The repair is the nearest body: moving any one entry of it back towards bad must leave the
   // set of bodies or cost more; at least it is closer to bad than the prior is.
   CHECK((fixed.theta - bad).norm() < (prior - bad).norm());
+}
+
+TEST_CASE("consistency: an inertia on the PSD boundary is written so that a robot file's reader takes it", "[identify]") {
+  // What identify --robot-out met on the real UR10e: link 1 as a rod, with rounding residue.
+  const double rod[6] = {7.5040913965500816e-05, 7.5040913965500816e-05, -9.36528447090908e-106, 0, -1.2231001363927046e-68,
+                         -6.9250162327664212e-55};
+  const std::array<double, 6> I = robot_file_inertia(rod);
+  for (double x : I) CHECK((x == 0 || std::abs(x) >= 1e-100));  // the reader's range
+  // Every principal minor strictly positive, in long double (the reader checks them exactly).
+  const long double xx = I[0], yy = I[1], zz = I[2], xy = I[3], xz = I[4], yz = I[5];
+  CHECK(zz > 0);
+  CHECK(xx * yy - xy * xy > 0);
+  CHECK(xx * zz - xz * xz > 0);
+  CHECK(yy * zz - yz * yz > 0);
+  CHECK(xx * (yy * zz - yz * yz) - xy * (xy * zz - yz * xz) + xz * (xy * yz - yy * xz) > 0);
+  CHECK(I[0] == Approx(rod[0]).epsilon(1e-11));  // nothing a torque would see
+  // A tensor well inside the cone is left as it is.
+  const double box[6] = {0.5, 0.4, 0.3, 0.01, -0.02, 0.03};
+  const std::array<double, 6> B = robot_file_inertia(box);
+  for (int k = 0; k < 6; ++k) CHECK(B[k] == box[k]);
 }
