@@ -44,7 +44,13 @@ std::vector<std::string> body(const std::vector<std::string>& file, const std::s
   return {};
 }
 
-const std::vector<std::string> robots = {"smart3", "puma560", "stanford", "scara", "iiwa", "puma560_mdh", "puma560_rotors", "chain12", "ur10e"};
+// The shipped robots, CMake's DYNREG_ROBOTS.
+const std::vector<std::string> robots = [] {
+  std::vector<std::string> v;
+  std::istringstream list(DYNREG_ROBOT_LIST);
+  for (std::string r; std::getline(list, r, ',');) v.push_back(r);
+  return v;
+}();
 
 }  // namespace
 

@@ -37,8 +37,10 @@ add_test(NAME "python: fresh cache"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/seed_cache.cmake)
 set_tests_properties("python: fresh cache" PROPERTIES FIXTURES_SETUP python-cache)
 
+string(REPLACE ";" "," _python_robots "${DYNREG_ROBOTS}")
 set(_python_env
     PYTHONPATH=${CMAKE_BINARY_DIR}/python
+    DYNREG_ROBOTS=${_python_robots}
     XDG_CACHE_HOME=${_python_xdg}
     DYNREG_SOURCE_DIR=${PROJECT_SOURCE_DIR}
     DYNREG_REFERENCE=$<TARGET_FILE:dynreg-python-reference>

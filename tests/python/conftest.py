@@ -14,7 +14,10 @@ from pathlib import Path
 import pytest
 
 SOURCE_DIR = Path(os.environ.get("DYNREG_SOURCE_DIR", Path(__file__).resolve().parents[2]))
-SHIPPED = ["smart3", "puma560", "puma560_rotors", "puma560_mdh", "stanford", "scara", "iiwa", "chain12", "ur10e"]
+# The shipped robots: CMake's DYNREG_ROBOTS under ctest; by hand, the folders of generated/ (the
+# staleness test keeps them the same).
+SHIPPED = (os.environ["DYNREG_ROBOTS"].split(",") if os.environ.get("DYNREG_ROBOTS")
+           else sorted(p.name for p in (SOURCE_DIR / "generated").iterdir() if (p / f"{p.name}.h").exists()))
 
 if "DYNREG_TEST_SCRATCH" not in os.environ:  # by hand: keep away from ~/.cache
     _tmp = tempfile.mkdtemp(prefix="dynreg-pytest-")
