@@ -90,6 +90,7 @@ variants=(
   puma560_id/generated puma560_id/naive puma560_id/naive_calls puma560_id/generated_std puma560_id/numeric_rnea_std
   puma560_tau/generated puma560_tau/fused puma560_tau/naive puma560_tau/numeric_rnea puma560_tau/kdl_rne
   puma560_B/generated puma560_C/generated puma560_CTv/generated puma560_CTv/via_C
+  puma560_fd/generated puma560_fd/via_C
   smart3_tau/generated smart3_tau/fused smart3_tau/numeric_rnea
   smart3_task/generated smart3_task/numeric
 )

@@ -56,6 +56,28 @@ std::vector<State> states(int n) {
   return s;
 }
 
+// x = B^-1 b by L D L^T, the simulator's numeric path before forward_dynamics (n x n, row-major).
+[[maybe_unused]] void ldlt_solve(const double* B, const double* b, int n, double* x) {
+  double L[144], d[12];
+  for (int j = 0; j < n; ++j) {
+    d[j] = B[j * n + j];
+    for (int k = 0; k < j; ++k) d[j] -= L[j * n + k] * L[j * n + k] * d[k];
+    for (int i = j + 1; i < n; ++i) {
+      double s = B[i * n + j];
+      for (int k = 0; k < j; ++k) s -= L[i * n + k] * L[j * n + k] * d[k];
+      L[i * n + j] = s / d[j];
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    x[i] = b[i];
+    for (int k = 0; k < i; ++k) x[i] -= L[i * n + k] * x[k];
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    x[i] /= d[i];
+    for (int k = i + 1; k < n; ++k) x[i] -= L[k * n + i] * x[k];
+  }
+}
+
 void matvec(const double* Y, const double* p, int rows, int cols, double* out) {
   for (int i = 0; i < rows; ++i) {
     double s = 0;
@@ -154,6 +176,19 @@ int main(int argc, char** argv) {
     puma560_mass_matrix(s.q, pi, out);
 #elif defined(DYNREG_VARIANT_puma560_C_generated)
     puma560_coriolis_matrix(s.q, s.qd, pi, out);
+#elif defined(DYNREG_VARIANT_puma560_fd_generated)
+    puma560_forward_dynamics(s.q, s.qd, s.qdd, pi, out);  // qdd as the torque: any vector
+#elif defined(DYNREG_VARIANT_puma560_fd_via_C)
+    // What the simulator did before: B, C qd + g by the generated functions, an LDL^T of its own.
+    double B[36], C[36], g[6], rhs[6];
+    puma560_mass_matrix(s.q, pi, B);
+    puma560_coriolis_matrix(s.q, s.qd, pi, C);
+    puma560_gravity(s.q, pi, g);
+    for (int i = 0; i < 6; ++i) {
+      rhs[i] = s.qdd[i] - g[i];
+      for (int j = 0; j < 6; ++j) rhs[i] -= C[i * 6 + j] * s.qd[j];
+    }
+    ldlt_solve(B, rhs, 6, out);
 #elif defined(DYNREG_VARIANT_puma560_CTv_generated)
     puma560_coriolis_transpose_times(s.q, s.qd, pi, s.qd, out);
 #elif defined(DYNREG_VARIANT_puma560_CTv_via_C)

@@ -25,6 +25,10 @@ std::vector<OptimizedProgram> optimize_functions(const Model& m, const std::vect
   for (const AbiHelper& h : helpers) vars.push_back(h.part.var);
   std::vector<OptimizedProgram> out;
   for (const auto& f : fns) {
+    if (f.body != abi::Body::program) {  // composed by the emitter: nothing to optimize
+      out.push_back(optimize_program(f.program, f.inputs, Factoring::horner));
+      continue;
+    }
     if (print == Print::naive) {
       // --naive is a baseline for the regressors (what the optimizer gains over printing the
       // expanded expressions); the expanded form of the other functions only grows the file.

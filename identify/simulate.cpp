@@ -38,8 +38,12 @@ struct Plant {
   Eigen::VectorXd friction(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
     return inverse_dynamics(r, JointSample{q, qd, Eigen::VectorXd::Zero(r.dof)}, pi_friction);
   }
+  // B^-1 (tau - C qd - g - f(qd)): the generated forward dynamics (B = L D L^T at fixed size).
   Eigen::VectorXd acceleration(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& tau) const {
-    return B(q).ldlt().solve(tau - coriolis_gravity(q, qd) - friction(q, qd));
+    Eigen::VectorXd qdd(r.dof);
+    if (r.forward_dynamics(q.data(), qd.data(), tau.data(), pi.data(), qdd.data()) != 0)
+      throw std::runtime_error("simulate: B(q) is not positive definite (the robot file's inertial data?)");
+    return qdd;
   }
 };
 

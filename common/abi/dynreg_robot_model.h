@@ -14,7 +14,7 @@ extern "C" {
 #ifndef DYNREG_ROBOT_MODEL_DEFINED
 #define DYNREG_ROBOT_MODEL_DEFINED
 /* The struct of every generated robot, printed from dynreg's ABI table (generator/abi_table/abi_table.cpp). */
-#define DYNREG_ABI_FINGERPRINT "e0b9df9b52e9cedf"
+#define DYNREG_ABI_FINGERPRINT "f1486f4530dd193d"
 
 /* An argument of a generated function: rows x cols doubles, row-major (cols = 1: a vector);
    rows = 0: a scalar. `output`: 1 for the array the function writes (the last one). */
@@ -119,6 +119,9 @@ struct dynreg_robot_model {
   /* w = C(q, qd)^T v (n) without forming C: the momentum observer's C^T qd: q[n], qd[n], pi[p],
      v[n] -> w[n] */
   void (*coriolis_transpose_times)(const double* q, const double* qd, const double* pi, const double* v, double* w);
+  /* qdd = B(q)^-1 (tau - C(q, qd) qd - g(q) - friction) (n): forward dynamics; status: q[n],
+     qd[n], tau[n], pi[p] -> qdd[n] */
+  int (*forward_dynamics)(const double* q, const double* qd, const double* tau, const double* pi, double* qdd);
 };
 #endif /* DYNREG_ROBOT_MODEL_DEFINED */
 

@@ -8897,6 +8897,38 @@ void chain12_coriolis_transpose_times(const double q[12], const double qd[12], c
   w[11] = NQ12_z - (wV12_x * NP12_y + wV12_y * NP12_x + vV12_x * FP12_y + vV12_y * FP12_x);  // joint 12
 }
 
+// forward_dynamics
+int chain12_forward_dynamics(const double q[12], const double qd[12], const double tau[12], const double pi[72], double qdd[12]) {
+  // B(q) qdd = tau - (C qd + g + friction): chain12_mass_matrix, chain12_inverse_dynamics at qdd = 0.
+  constexpr int n = 12;
+  static const double zero[n] = {};
+  double B[n * n], L[n * n], d[n], y[n];
+  chain12_mass_matrix(q, pi, B);
+  chain12_inverse_dynamics(q, qd, zero, pi, y);
+  for (int i = 0; i < n; ++i) y[i] = tau[i] - y[i];
+  // B = L D L^T, L unit lower triangular; a pivot that is not positive (or not a number) stops.
+  for (int j = 0; j < n; ++j) {
+    double dj = B[j * n + j];
+    for (int k = 0; k < j; ++k) dj -= L[j * n + k] * L[j * n + k] * d[k];
+    if (!(dj > 0.0)) return 1;  // qdd untouched
+    d[j] = dj;
+    const double inv = 1.0 / dj;
+    for (int i = j + 1; i < n; ++i) {
+      double s = B[i * n + j];
+      for (int k = 0; k < j; ++k) s -= L[i * n + k] * L[j * n + k] * d[k];
+      L[i * n + j] = s * inv;
+    }
+  }
+  for (int i = 0; i < n; ++i)  // L z = y
+    for (int k = 0; k < i; ++k) y[i] -= L[i * n + k] * y[k];
+  for (int i = n - 1; i >= 0; --i) {  // D L^T qdd = z
+    y[i] /= d[i];
+    for (int k = i + 1; k < n; ++k) y[i] -= L[k * n + i] * y[k];
+  }
+  std::copy(y, y + n, qdd);
+  return 0;
+}
+
 void chain12_sincos(double x, double* s, double* c) {
   const double xs[4] = {x, 0.0, 0.0, 0.0};  // the path of joint_trig
   double ss[4], cs[4];
@@ -8924,6 +8956,7 @@ const dynreg_abi_argument abi_jacobian_dot_times_arguments[] = {{"q", 12, 1, 0},
 const dynreg_abi_argument abi_geometric_jacobian_arguments[] = {{"q", 12, 1, 0}, {"J", 6, 12, 1}};
 const dynreg_abi_argument abi_nominal_standard_parameters_arguments[] = {{"theta", 120, 1, 1}};
 const dynreg_abi_argument abi_coriolis_transpose_times_arguments[] = {{"q", 12, 1, 0}, {"qd", 12, 1, 0}, {"pi", 72, 1, 0}, {"v", 12, 1, 0}, {"w", 12, 1, 1}};
+const dynreg_abi_argument abi_forward_dynamics_arguments[] = {{"q", 12, 1, 0}, {"qd", 12, 1, 0}, {"tau", 12, 1, 0}, {"pi", 72, 1, 0}, {"qdd", 12, 1, 1}};
 const dynreg_abi_function abi_functions[] = {
     {"regressor", nullptr, 0, 5, abi_regressor_arguments},
     {"regressor_id", nullptr, 0, 4, abi_regressor_id_arguments},
@@ -8943,6 +8976,7 @@ const dynreg_abi_function abi_functions[] = {
     {"task_regressor", "n = 12: the task Jacobian is square only for n = 3 (position task, m = 3) or n = 6 (position and orientation, m = 6)", 1, 0, nullptr},
     {"task_velocity", "n = 12: the task Jacobian is square only for n = 3 (position task, m = 3) or n = 6 (position and orientation, m = 6)", 1, 0, nullptr},
     {"coriolis_transpose_times", nullptr, 0, 5, abi_coriolis_transpose_times_arguments},
+    {"forward_dynamics", nullptr, 1, 5, abi_forward_dynamics_arguments},
 };
 const dynreg_standard_parameter abi_layout[] = {
     {DYNREG_THETA_LINK, 0, 0}, {DYNREG_THETA_LINK, 0, 1}, {DYNREG_THETA_LINK, 0, 2}, {DYNREG_THETA_LINK, 0, 3},
@@ -9034,7 +9068,7 @@ const dynreg_base_map_entry abi_base_map[] = {
 const dynreg_robot_model abi_model = {
     DYNREG_ABI_FINGERPRINT, "chain12", 12, 72, 120, chain12_base_parameter_names, chain12_standard_parameter_names,
     abi_layout, 210, abi_base_map,
-    18, abi_functions,
+    19, abi_functions,
     &chain12_regressor,
     &chain12_regressor_id,
     &chain12_regressor_std,
@@ -9052,7 +9086,8 @@ const dynreg_robot_model abi_model = {
     &chain12_nominal_standard_parameters,
     nullptr,
     nullptr,
-    &chain12_coriolis_transpose_times
+    &chain12_coriolis_transpose_times,
+    &chain12_forward_dynamics
 };
 }  // namespace
 

@@ -147,9 +147,15 @@ void iiwa_geometric_jacobian(const double q[7], double J[42]);
 /* theta (N): the nominal standard parameters of the robot file's inertial data. */
 void iiwa_nominal_standard_parameters(double theta[70]);
 
-/* w (7) = C(q, qd)^T v, C from the Christoffel symbols, without forming C: Bdot v - C v, */
-/* Bdot v the tangent along qd of the recursive B v (the momentum observer needs C^T qd). */
+/* w (7) = C(q, qd)^T v, C from the Christoffel symbols, without forming C: a velocity pass */
+/* and a spatial wrench pass (the momentum observer needs C^T qd). */
 void iiwa_coriolis_transpose_times(const double q[7], const double qd[7], const double pi[43], const double v[7], double w[7]);
+
+/* qdd (7) = B(q)^-1 (tau - C(q, qd) qd - g(q) - friction): the generated mass_matrix and */
+/* inverse_dynamics at qdd = 0, then B = L D L^T at fixed size and two triangular solves. */
+/* Coulomb friction enters as sign(qd) (0 at qd = 0). Returns 0, or 1 with qdd untouched when a */
+/* pivot of D is not positive (B not positive definite, or not a number). */
+int iiwa_forward_dynamics(const double q[7], const double qd[7], const double tau[7], const double pi[43], double qdd[7]);
 
 /* For the runtime's RobotModel (robot_model.hpp): functions not every robot has. */
 /* iiwa_task_regressor: not emitted (n = 7: the task Jacobian is square only for n = 3 (position task, m = 3) or n = 6 (position and orientation, m = 6)). */
@@ -160,7 +166,7 @@ void iiwa_coriolis_transpose_times(const double q[7], const double qd[7], const 
 #ifndef DYNREG_ROBOT_MODEL_DEFINED
 #define DYNREG_ROBOT_MODEL_DEFINED
 /* The struct of every generated robot, printed from dynreg's ABI table (generator/abi_table/abi_table.cpp). */
-#define DYNREG_ABI_FINGERPRINT "e0b9df9b52e9cedf"
+#define DYNREG_ABI_FINGERPRINT "f1486f4530dd193d"
 
 /* An argument of a generated function: rows x cols doubles, row-major (cols = 1: a vector);
    rows = 0: a scalar. `output`: 1 for the array the function writes (the last one). */
@@ -265,6 +271,9 @@ struct dynreg_robot_model {
   /* w = C(q, qd)^T v (n) without forming C: the momentum observer's C^T qd: q[n], qd[n], pi[p],
      v[n] -> w[n] */
   void (*coriolis_transpose_times)(const double* q, const double* qd, const double* pi, const double* v, double* w);
+  /* qdd = B(q)^-1 (tau - C(q, qd) qd - g(q) - friction) (n): forward dynamics; status: q[n],
+     qd[n], tau[n], pi[p] -> qdd[n] */
+  int (*forward_dynamics)(const double* q, const double* qd, const double* tau, const double* pi, double* qdd);
 };
 #endif /* DYNREG_ROBOT_MODEL_DEFINED */
 

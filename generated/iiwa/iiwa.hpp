@@ -179,5 +179,6 @@ inline Joints coriolis_transpose_times(const Joints& q, const Joints& qd, const 
   iiwa_coriolis_transpose_times(q.data(), qd.data(), pi.data(), v.data(), w.data());
   return w;
 }
+inline int forward_dynamics(const Joints& q, const Joints& qd, const Joints& tau, const Base& pi, Joints& qdd) { return iiwa_forward_dynamics(q.data(), qd.data(), tau.data(), pi.data(), qdd.data()); }
 
 }  // namespace dynreg::generated::iiwa

@@ -175,5 +175,6 @@ inline Joints coriolis_transpose_times(const Joints& q, const Joints& qd, const 
   puma560_mdh_coriolis_transpose_times(q.data(), qd.data(), pi.data(), v.data(), w.data());
   return w;
 }
+inline int forward_dynamics(const Joints& q, const Joints& qd, const Joints& tau, const Base& pi, Joints& qdd) { return puma560_mdh_forward_dynamics(q.data(), qd.data(), tau.data(), pi.data(), qdd.data()); }
 
 }  // namespace dynreg::generated::puma560_mdh

@@ -811,6 +811,38 @@ void scara_coriolis_transpose_times(const double q[4], const double qd[4], const
   w[3] = NQ4_z + vV4_y * FP4_x - vV4_x * FP4_y;  // joint 4
 }
 
+// forward_dynamics
+int scara_forward_dynamics(const double q[4], const double qd[4], const double tau[4], const double pi[15], double qdd[4]) {
+  // B(q) qdd = tau - (C qd + g + friction): scara_mass_matrix, scara_inverse_dynamics at qdd = 0.
+  constexpr int n = 4;
+  static const double zero[n] = {};
+  double B[n * n], L[n * n], d[n], y[n];
+  scara_mass_matrix(q, pi, B);
+  scara_inverse_dynamics(q, qd, zero, pi, y);
+  for (int i = 0; i < n; ++i) y[i] = tau[i] - y[i];
+  // B = L D L^T, L unit lower triangular; a pivot that is not positive (or not a number) stops.
+  for (int j = 0; j < n; ++j) {
+    double dj = B[j * n + j];
+    for (int k = 0; k < j; ++k) dj -= L[j * n + k] * L[j * n + k] * d[k];
+    if (!(dj > 0.0)) return 1;  // qdd untouched
+    d[j] = dj;
+    const double inv = 1.0 / dj;
+    for (int i = j + 1; i < n; ++i) {
+      double s = B[i * n + j];
+      for (int k = 0; k < j; ++k) s -= L[i * n + k] * L[j * n + k] * d[k];
+      L[i * n + j] = s * inv;
+    }
+  }
+  for (int i = 0; i < n; ++i)  // L z = y
+    for (int k = 0; k < i; ++k) y[i] -= L[i * n + k] * y[k];
+  for (int i = n - 1; i >= 0; --i) {  // D L^T qdd = z
+    y[i] /= d[i];
+    for (int k = i + 1; k < n; ++k) y[i] -= L[k * n + i] * y[k];
+  }
+  std::copy(y, y + n, qdd);
+  return 0;
+}
+
 void scara_sincos(double x, double* s, double* c) {
   const double xs[4] = {x, 0.0, 0.0, 0.0};  // the path of joint_trig
   double ss[4], cs[4];
@@ -838,6 +870,7 @@ const dynreg_abi_argument abi_jacobian_dot_times_arguments[] = {{"q", 4, 1, 0}, 
 const dynreg_abi_argument abi_geometric_jacobian_arguments[] = {{"q", 4, 1, 0}, {"J", 6, 4, 1}};
 const dynreg_abi_argument abi_nominal_standard_parameters_arguments[] = {{"theta", 47, 1, 1}};
 const dynreg_abi_argument abi_coriolis_transpose_times_arguments[] = {{"q", 4, 1, 0}, {"qd", 4, 1, 0}, {"pi", 15, 1, 0}, {"v", 4, 1, 0}, {"w", 4, 1, 1}};
+const dynreg_abi_argument abi_forward_dynamics_arguments[] = {{"q", 4, 1, 0}, {"qd", 4, 1, 0}, {"tau", 4, 1, 0}, {"pi", 15, 1, 0}, {"qdd", 4, 1, 1}};
 const dynreg_abi_function abi_functions[] = {
     {"regressor", nullptr, 0, 5, abi_regressor_arguments},
     {"regressor_id", nullptr, 0, 4, abi_regressor_id_arguments},
@@ -857,6 +890,7 @@ const dynreg_abi_function abi_functions[] = {
     {"task_regressor", "n = 4: the task Jacobian is square only for n = 3 (position task, m = 3) or n = 6 (position and orientation, m = 6)", 1, 0, nullptr},
     {"task_velocity", "n = 4: the task Jacobian is square only for n = 3 (position task, m = 3) or n = 6 (position and orientation, m = 6)", 1, 0, nullptr},
     {"coriolis_transpose_times", nullptr, 0, 5, abi_coriolis_transpose_times_arguments},
+    {"forward_dynamics", nullptr, 1, 5, abi_forward_dynamics_arguments},
 };
 const dynreg_standard_parameter abi_layout[] = {
     {DYNREG_THETA_LINK, 0, 0}, {DYNREG_THETA_LINK, 0, 1}, {DYNREG_THETA_LINK, 0, 2}, {DYNREG_THETA_LINK, 0, 3},
@@ -883,7 +917,7 @@ const dynreg_base_map_entry abi_base_map[] = {
 const dynreg_robot_model abi_model = {
     DYNREG_ABI_FINGERPRINT, "scara", 4, 15, 47, scara_base_parameter_names, scara_standard_parameter_names,
     abi_layout, 24, abi_base_map,
-    18, abi_functions,
+    19, abi_functions,
     &scara_regressor,
     &scara_regressor_id,
     &scara_regressor_std,
@@ -901,7 +935,8 @@ const dynreg_robot_model abi_model = {
     &scara_nominal_standard_parameters,
     nullptr,
     nullptr,
-    &scara_coriolis_transpose_times
+    &scara_coriolis_transpose_times,
+    &scara_forward_dynamics
 };
 }  // namespace
 

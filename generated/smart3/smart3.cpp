@@ -1264,6 +1264,38 @@ void smart3_coriolis_transpose_times(const double q[3], const double qd[3], cons
   w[2] = v[0] * (tr.c2 * (qd[0] * (t24 + tr.c3 * t13) - (qd[1] * t35 + qd[2] * t35)) + tr.s2 * (qd[1] * t36 + qd[2] * t36) + qd[0] * (pi[12] * (2.0 * (tr.c3 * tr.c3) - 1.0) - tr.c3 * t3)) + a2 * (v[1] * (qd[1] * t34 + qd[2] * t34));  // joint 3
 }
 
+// forward_dynamics
+int smart3_forward_dynamics(const double q[3], const double qd[3], const double tau[3], const double pi[16], double qdd[3]) {
+  // B(q) qdd = tau - (C qd + g + friction): smart3_mass_matrix, smart3_inverse_dynamics at qdd = 0.
+  constexpr int n = 3;
+  static const double zero[n] = {};
+  double B[n * n], L[n * n], d[n], y[n];
+  smart3_mass_matrix(q, pi, B);
+  smart3_inverse_dynamics(q, qd, zero, pi, y);
+  for (int i = 0; i < n; ++i) y[i] = tau[i] - y[i];
+  // B = L D L^T, L unit lower triangular; a pivot that is not positive (or not a number) stops.
+  for (int j = 0; j < n; ++j) {
+    double dj = B[j * n + j];
+    for (int k = 0; k < j; ++k) dj -= L[j * n + k] * L[j * n + k] * d[k];
+    if (!(dj > 0.0)) return 1;  // qdd untouched
+    d[j] = dj;
+    const double inv = 1.0 / dj;
+    for (int i = j + 1; i < n; ++i) {
+      double s = B[i * n + j];
+      for (int k = 0; k < j; ++k) s -= L[i * n + k] * L[j * n + k] * d[k];
+      L[i * n + j] = s * inv;
+    }
+  }
+  for (int i = 0; i < n; ++i)  // L z = y
+    for (int k = 0; k < i; ++k) y[i] -= L[i * n + k] * y[k];
+  for (int i = n - 1; i >= 0; --i) {  // D L^T qdd = z
+    y[i] /= d[i];
+    for (int k = i + 1; k < n; ++k) y[i] -= L[k * n + i] * y[k];
+  }
+  std::copy(y, y + n, qdd);
+  return 0;
+}
+
 void smart3_sincos(double x, double* s, double* c) {
   const double xs[4] = {x, 0.0, 0.0, 0.0};  // the path of joint_trig
   double ss[4], cs[4];
@@ -1293,6 +1325,7 @@ const dynreg_abi_argument abi_nominal_standard_parameters_arguments[] = {{"theta
 const dynreg_abi_argument abi_task_regressor_arguments[] = {{"q", 3, 1, 0}, {"qd", 3, 1, 0}, {"r", 3, 1, 0}, {"rd", 3, 1, 0}, {"min_abs_det", 0, 0, 0}, {"Yx", 3, 16, 1}};
 const dynreg_abi_argument abi_task_velocity_arguments[] = {{"q", 3, 1, 0}, {"r", 3, 1, 0}, {"min_abs_det", 0, 0, 0}, {"sigma", 3, 1, 1}};
 const dynreg_abi_argument abi_coriolis_transpose_times_arguments[] = {{"q", 3, 1, 0}, {"qd", 3, 1, 0}, {"pi", 16, 1, 0}, {"v", 3, 1, 0}, {"w", 3, 1, 1}};
+const dynreg_abi_argument abi_forward_dynamics_arguments[] = {{"q", 3, 1, 0}, {"qd", 3, 1, 0}, {"tau", 3, 1, 0}, {"pi", 16, 1, 0}, {"qdd", 3, 1, 1}};
 const dynreg_abi_function abi_functions[] = {
     {"regressor", nullptr, 0, 5, abi_regressor_arguments},
     {"regressor_id", nullptr, 0, 4, abi_regressor_id_arguments},
@@ -1312,6 +1345,7 @@ const dynreg_abi_function abi_functions[] = {
     {"task_regressor", nullptr, 1, 6, abi_task_regressor_arguments},
     {"task_velocity", nullptr, 1, 4, abi_task_velocity_arguments},
     {"coriolis_transpose_times", nullptr, 0, 5, abi_coriolis_transpose_times_arguments},
+    {"forward_dynamics", nullptr, 1, 5, abi_forward_dynamics_arguments},
 };
 const dynreg_standard_parameter abi_layout[] = {
     {DYNREG_THETA_LINK, 0, 0}, {DYNREG_THETA_LINK, 0, 1}, {DYNREG_THETA_LINK, 0, 2}, {DYNREG_THETA_LINK, 0, 3},
@@ -1336,7 +1370,7 @@ const dynreg_base_map_entry abi_base_map[] = {
 const dynreg_robot_model abi_model = {
     DYNREG_ABI_FINGERPRINT, "smart3", 3, 16, 33, smart3_base_parameter_names, smart3_standard_parameter_names,
     abi_layout, 27, abi_base_map,
-    18, abi_functions,
+    19, abi_functions,
     &smart3_regressor,
     &smart3_regressor_id,
     &smart3_regressor_std,
@@ -1354,7 +1388,8 @@ const dynreg_robot_model abi_model = {
     &smart3_nominal_standard_parameters,
     &smart3_task_regressor,
     &smart3_task_velocity,
-    &smart3_coriolis_transpose_times
+    &smart3_coriolis_transpose_times,
+    &smart3_forward_dynamics
 };
 }  // namespace
 

@@ -3794,6 +3794,38 @@ void stanford_coriolis_transpose_times(const double q[6], const double qd[6], co
   w[5] = NQ6_z + wV6_y * NP6_x - wV6_x * NP6_y - vV6_x * FP6_y - vV6_y * FP6_x;  // joint 6
 }
 
+// forward_dynamics
+int stanford_forward_dynamics(const double q[6], const double qd[6], const double tau[6], const double pi[33], double qdd[6]) {
+  // B(q) qdd = tau - (C qd + g + friction): stanford_mass_matrix, stanford_inverse_dynamics at qdd = 0.
+  constexpr int n = 6;
+  static const double zero[n] = {};
+  double B[n * n], L[n * n], d[n], y[n];
+  stanford_mass_matrix(q, pi, B);
+  stanford_inverse_dynamics(q, qd, zero, pi, y);
+  for (int i = 0; i < n; ++i) y[i] = tau[i] - y[i];
+  // B = L D L^T, L unit lower triangular; a pivot that is not positive (or not a number) stops.
+  for (int j = 0; j < n; ++j) {
+    double dj = B[j * n + j];
+    for (int k = 0; k < j; ++k) dj -= L[j * n + k] * L[j * n + k] * d[k];
+    if (!(dj > 0.0)) return 1;  // qdd untouched
+    d[j] = dj;
+    const double inv = 1.0 / dj;
+    for (int i = j + 1; i < n; ++i) {
+      double s = B[i * n + j];
+      for (int k = 0; k < j; ++k) s -= L[i * n + k] * L[j * n + k] * d[k];
+      L[i * n + j] = s * inv;
+    }
+  }
+  for (int i = 0; i < n; ++i)  // L z = y
+    for (int k = 0; k < i; ++k) y[i] -= L[i * n + k] * y[k];
+  for (int i = n - 1; i >= 0; --i) {  // D L^T qdd = z
+    y[i] /= d[i];
+    for (int k = i + 1; k < n; ++k) y[i] -= L[k * n + i] * y[k];
+  }
+  std::copy(y, y + n, qdd);
+  return 0;
+}
+
 void stanford_sincos(double x, double* s, double* c) {
   const double xs[4] = {x, 0.0, 0.0, 0.0};  // the path of joint_trig
   double ss[4], cs[4];
@@ -3823,6 +3855,7 @@ const dynreg_abi_argument abi_nominal_standard_parameters_arguments[] = {{"theta
 const dynreg_abi_argument abi_task_regressor_arguments[] = {{"q", 6, 1, 0}, {"qd", 6, 1, 0}, {"r", 6, 1, 0}, {"rd", 6, 1, 0}, {"min_abs_det", 0, 0, 0}, {"Yx", 6, 33, 1}};
 const dynreg_abi_argument abi_task_velocity_arguments[] = {{"q", 6, 1, 0}, {"r", 6, 1, 0}, {"min_abs_det", 0, 0, 0}, {"sigma", 6, 1, 1}};
 const dynreg_abi_argument abi_coriolis_transpose_times_arguments[] = {{"q", 6, 1, 0}, {"qd", 6, 1, 0}, {"pi", 33, 1, 0}, {"v", 6, 1, 0}, {"w", 6, 1, 1}};
+const dynreg_abi_argument abi_forward_dynamics_arguments[] = {{"q", 6, 1, 0}, {"qd", 6, 1, 0}, {"tau", 6, 1, 0}, {"pi", 33, 1, 0}, {"qdd", 6, 1, 1}};
 const dynreg_abi_function abi_functions[] = {
     {"regressor", nullptr, 0, 5, abi_regressor_arguments},
     {"regressor_id", nullptr, 0, 4, abi_regressor_id_arguments},
@@ -3842,6 +3875,7 @@ const dynreg_abi_function abi_functions[] = {
     {"task_regressor", nullptr, 1, 6, abi_task_regressor_arguments},
     {"task_velocity", nullptr, 1, 4, abi_task_velocity_arguments},
     {"coriolis_transpose_times", nullptr, 0, 5, abi_coriolis_transpose_times_arguments},
+    {"forward_dynamics", nullptr, 1, 5, abi_forward_dynamics_arguments},
 };
 const dynreg_standard_parameter abi_layout[] = {
     {DYNREG_THETA_LINK, 0, 0}, {DYNREG_THETA_LINK, 0, 1}, {DYNREG_THETA_LINK, 0, 2}, {DYNREG_THETA_LINK, 0, 3},
@@ -3881,7 +3915,7 @@ const dynreg_base_map_entry abi_base_map[] = {
 const dynreg_robot_model abi_model = {
     DYNREG_ABI_FINGERPRINT, "stanford", 6, 33, 60, stanford_base_parameter_names, stanford_standard_parameter_names,
     abi_layout, 64, abi_base_map,
-    18, abi_functions,
+    19, abi_functions,
     &stanford_regressor,
     &stanford_regressor_id,
     &stanford_regressor_std,
@@ -3899,7 +3933,8 @@ const dynreg_robot_model abi_model = {
     &stanford_nominal_standard_parameters,
     &stanford_task_regressor,
     &stanford_task_velocity,
-    &stanford_coriolis_transpose_times
+    &stanford_coriolis_transpose_times,
+    &stanford_forward_dynamics
 };
 }  // namespace
 

@@ -189,9 +189,15 @@ int ur10e_task_regressor(const double q[6], const double qd[6], const double r[6
 /* what x, J and adj(J) cost. The counts leave out the one division 1 / det J. */
 int ur10e_task_velocity(const double q[6], const double r[6], double min_abs_det, double sigma[6]);
 
-/* w (6) = C(q, qd)^T v, C from the Christoffel symbols, without forming C: Bdot v - C v, */
-/* Bdot v the tangent along qd of the recursive B v (the momentum observer needs C^T qd). */
+/* w (6) = C(q, qd)^T v, C from the Christoffel symbols, without forming C: a velocity pass */
+/* and a spatial wrench pass (the momentum observer needs C^T qd). */
 void ur10e_coriolis_transpose_times(const double q[6], const double qd[6], const double pi[54], const double v[6], double w[6]);
+
+/* qdd (6) = B(q)^-1 (tau - C(q, qd) qd - g(q) - friction): the generated mass_matrix and */
+/* inverse_dynamics at qdd = 0, then B = L D L^T at fixed size and two triangular solves. */
+/* Coulomb friction enters as sign(qd) (0 at qd = 0). Returns 0, or 1 with qdd untouched when a */
+/* pivot of D is not positive (B not positive definite, or not a number). */
+int ur10e_forward_dynamics(const double q[6], const double qd[6], const double tau[6], const double pi[54], double qdd[6]);
 
 /* For the runtime's RobotModel (robot_model.hpp): functions not every robot has. */
 #define ur10e_TASK_REGRESSOR (&ur10e_task_regressor)
@@ -200,7 +206,7 @@ void ur10e_coriolis_transpose_times(const double q[6], const double qd[6], const
 #ifndef DYNREG_ROBOT_MODEL_DEFINED
 #define DYNREG_ROBOT_MODEL_DEFINED
 /* The struct of every generated robot, printed from dynreg's ABI table (generator/abi_table/abi_table.cpp). */
-#define DYNREG_ABI_FINGERPRINT "e0b9df9b52e9cedf"
+#define DYNREG_ABI_FINGERPRINT "f1486f4530dd193d"
 
 /* An argument of a generated function: rows x cols doubles, row-major (cols = 1: a vector);
    rows = 0: a scalar. `output`: 1 for the array the function writes (the last one). */
@@ -305,6 +311,9 @@ struct dynreg_robot_model {
   /* w = C(q, qd)^T v (n) without forming C: the momentum observer's C^T qd: q[n], qd[n], pi[p],
      v[n] -> w[n] */
   void (*coriolis_transpose_times)(const double* q, const double* qd, const double* pi, const double* v, double* w);
+  /* qdd = B(q)^-1 (tau - C(q, qd) qd - g(q) - friction) (n): forward dynamics; status: q[n],
+     qd[n], tau[n], pi[p] -> qdd[n] */
+  int (*forward_dynamics)(const double* q, const double* qd, const double* tau, const double* pi, double* qdd);
 };
 #endif /* DYNREG_ROBOT_MODEL_DEFINED */
 

@@ -103,14 +103,15 @@ AbiFunction robot_function(const abi::Function& e, const Model& m, const BasePro
     f.absent = b.task.absent;
     return f;
   }
-  f.program = b.program(e.name);
+  const bool own_program = e.body == abi::Body::program;  // else the emitter composes it
+  if (own_program) f.program = b.program(e.name);
   bool takes_q = false, takes_qd = false;
   for (const abi::Arg& a : e.args) {
     const bool scalar = a.kind == abi::Arg::scalar;
     f.params.push_back(AbiParam{a.name, eigen_type(a, z), a.kind == abi::Arg::out ? AbiParam::out : AbiParam::in,
                                 scalar ? 0 : z(a.rows), scalar ? 0 : z(a.cols)});
     const int size = f.params.back().size();
-    if (a.kind != abi::Arg::in) continue;
+    if (a.kind != abi::Arg::in || !own_program) continue;
     const auto& symbols = b.arguments.at(a.name);
     f.inputs = cat({f.inputs, array_vars(a.name, std::vector<GiNaC::realsymbol>(symbols.begin(), symbols.begin() + size))});
     takes_q = takes_q || a.name == std::string("q");
@@ -122,6 +123,7 @@ AbiFunction robot_function(const abi::Function& e, const Model& m, const BasePro
   }
   if (takes_qd) f.inputs = cat({f.inputs, sgn});
   if (takes_q) f.inputs = cat({f.inputs, trig});
+  f.body = e.body;
   f.doc = fmt::format(fmt::runtime(e.header_doc), fmt::arg("n", z.n), fmt::arg("p", z.p), fmt::arg("N", z.N), fmt::arg("m", z.m),
                       fmt::arg("task_rows", z.m ? task_rows(z.m) : ""),
                       fmt::arg("incomplete", b.nominal_complete ? "" : "\n(INCOMPLETE: links or rotors without data give 0)"));

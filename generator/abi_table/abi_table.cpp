@@ -113,9 +113,19 @@ std::vector<Function> make_table() {
        "untouched)."},
       {"coriolis_transpose_times", {q, qd, pi, v, out("w", D::n)}, nullptr, Availability::every_robot,
        "w = C(q, qd)^T v (n) without forming C: the momentum observer's C^T qd",
-       "w ({n}) = C(q, qd)^T v, C from the Christoffel symbols, without forming C: Bdot v - C v,\n"
-       "Bdot v the tangent along qd of the recursive B v (the momentum observer needs C^T qd).",
-       "w = C(q, qd)^T v without forming C (Bdot v - C v, recursively): the momentum observer's C^T qd."},
+       "w ({n}) = C(q, qd)^T v, C from the Christoffel symbols, without forming C: a velocity pass\n"
+       "and a spatial wrench pass (the momentum observer needs C^T qd).",
+       "w = C(q, qd)^T v without forming C (one velocity and one wrench pass): the momentum observer's C^T qd."},
+      {"forward_dynamics", {q, qd, in("tau", D::n), pi, out("qdd", D::n)}, nullptr, Availability::every_robot,
+       "qdd = B(q)^-1 (tau - C(q, qd) qd - g(q) - friction) (n): forward dynamics; status",
+       "qdd ({n}) = B(q)^-1 (tau - C(q, qd) qd - g(q) - friction): the generated mass_matrix and\n"
+       "inverse_dynamics at qdd = 0, then B = L D L^T at fixed size and two triangular solves.\n"
+       "Coulomb friction enters as sign(qd) (0 at qd = 0). Returns 0, or 1 with qdd untouched when a\n"
+       "pivot of D is not positive (B not positive definite, or not a number).",
+       "Forward dynamics qdd = B(q)^-1 (tau - C(q, qd) qd - g(q) - friction) (B = L D L^T).\n"
+       "status 0, or 1 where B(q) is not positive definite (that row of qdd is then NaN, or, with\n"
+       "out=, untouched).",
+       Body::mass_matrix_solve},
   };
 }
 

@@ -37,6 +37,12 @@ struct Status {
   const char* reciprocal;  // e.g. "inv_det"
 };
 
+// How a function's body comes about: its own program from the derivation (every function but
+// one), or the generated mass_matrix and inverse_dynamics composed with a fixed-size L D L^T
+// solve, printed by the emitter (forward dynamics; it returns 1, the output untouched, when a
+// pivot is not positive).
+enum class Body { program, mass_matrix_solve };
+
 // Which robots have a function.
 enum class Availability {
   every_robot,
@@ -55,6 +61,8 @@ struct Function {
   const char* header_doc = "";
   // The Python method's docstring (before its generated shapes and batch rule).
   const char* python_doc = "";
+  Body body = Body::program;
+  bool returns_status() const { return status != nullptr || body != Body::program; }
 };
 
 const std::vector<Function>& abi_table();

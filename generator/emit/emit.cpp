@@ -700,7 +700,44 @@ std::string file_header(const Model& m, const BaseParameters& bp, const std::vec
   return head;
 }
 
-std::string return_type(const AbiFunction& f) { return f.guard ? "int" : "void"; }
+std::string return_type(const AbiFunction& f) { return f.returns_status() ? "int" : "void"; }
+
+// The body of forward dynamics (abi::Body::mass_matrix_solve): B and the bias from the generated
+// functions above, then L D L^T of B and the two triangular solves, at this robot's fixed n (the
+// loops' bounds are constants: the compiler unrolls them).
+std::string mass_matrix_solve_body(const AbiFunction& f, const std::string& r, int n) {
+  const std::string& out = f.params.back().name;
+  return fmt::format(
+      "  // B(q) qdd = tau - (C qd + g + friction): {0}_mass_matrix, {0}_inverse_dynamics at qdd = 0.\n"
+      "  constexpr int n = {1};\n"
+      "  static const double zero[n] = {{}};\n"
+      "  double B[n * n], L[n * n], d[n], y[n];\n"
+      "  {0}_mass_matrix(q, pi, B);\n"
+      "  {0}_inverse_dynamics(q, qd, zero, pi, y);\n"
+      "  for (int i = 0; i < n; ++i) y[i] = tau[i] - y[i];\n"
+      "  // B = L D L^T, L unit lower triangular; a pivot that is not positive (or not a number) stops.\n"
+      "  for (int j = 0; j < n; ++j) {{\n"
+      "    double dj = B[j * n + j];\n"
+      "    for (int k = 0; k < j; ++k) dj -= L[j * n + k] * L[j * n + k] * d[k];\n"
+      "    if (!(dj > 0.0)) return 1;  // qdd untouched\n"
+      "    d[j] = dj;\n"
+      "    const double inv = 1.0 / dj;\n"
+      "    for (int i = j + 1; i < n; ++i) {{\n"
+      "      double s = B[i * n + j];\n"
+      "      for (int k = 0; k < j; ++k) s -= L[i * n + k] * L[j * n + k] * d[k];\n"
+      "      L[i * n + j] = s * inv;\n"
+      "    }}\n"
+      "  }}\n"
+      "  for (int i = 0; i < n; ++i)  // L z = y\n"
+      "    for (int k = 0; k < i; ++k) y[i] -= L[i * n + k] * y[k];\n"
+      "  for (int i = n - 1; i >= 0; --i) {{  // D L^T qdd = z\n"
+      "    y[i] /= d[i];\n"
+      "    for (int k = i + 1; k < n; ++k) y[i] -= L[k * n + i] * y[k];\n"
+      "  }}\n"
+      "  std::copy(y, y + n, {2});\n"
+      "  return 0;\n",
+      r, n, out);
+}
 
 // <robot>_<MACRO>: the address of a function not every robot has, or 0 (with the reason).
 std::string model_macros(const std::vector<AbiFunction>& fns, const std::string& r) {
@@ -755,10 +792,10 @@ std::string function_table(const Model& m, const BaseParameters& bp, const std::
       for (const AbiParam& p : f.params)
         args += fmt::format("{}{{\"{}\", {}, {}, {}}}", args.empty() ? "" : ", ", p.name, p.rows, p.cols, p.direction == AbiParam::out ? 1 : 0);
       c += fmt::format("const dynreg_abi_argument abi_{}_arguments[] = {{{}}};\n", f.name, args);
-      list += fmt::format("    {{\"{}\", nullptr, {}, {}, abi_{}_arguments}},\n", f.name, f.guard ? 1 : 0, f.params.size(), f.name);
+      list += fmt::format("    {{\"{}\", nullptr, {}, {}, abi_{}_arguments}},\n", f.name, f.returns_status() ? 1 : 0, f.params.size(), f.name);
       pointers += fmt::format("    &{}_{},\n", r, f.name);
     } else {
-      list += fmt::format("    {{\"{}\", \"{}\", {}, 0, nullptr}},\n", f.name, f.absent, f.entry->status ? 1 : 0);
+      list += fmt::format("    {{\"{}\", \"{}\", {}, 0, nullptr}},\n", f.name, f.absent, f.entry->returns_status() ? 1 : 0);
       pointers += "    nullptr,\n";
     }
   }
@@ -814,7 +851,7 @@ std::string eigen_layer(const std::string& head, const Model& m, const BaseParam
                           p.size() == 0 ? fmt::format("{} {}", p.eigen, p.name) : fmt::format("const {}& {}", p.eigen, p.name));
       call += p.size() == 0 ? p.name + ", " : p.name + ".data(), ";
     }
-    if (f.guard) {  // the status is the result; the output is a reference, untouched on 1
+    if (f.returns_status()) {  // the status is the result; the output is a reference, untouched on 1
       e += fmt::format("inline int {0}({1}, {2}& {3}) {{ return {4}_{0}({5}{3}.data()); }}\n", f.name, args, res.eigen, res.name, r,
                        call);
       continue;
@@ -854,8 +891,9 @@ GeneratedCode emit_code(const Model& m, const BaseParameters& bp, const std::vec
                         const std::vector<OptimizedProgram>& parts, const EmitOptions& opt) {
   const std::string r = m.name + opt.name_suffix;
   GeneratedCode gc;
-  for (size_t f = 0; f < fns.size(); ++f)
-    if (fns[f].absent.empty()) gc.stats.push_back(FunctionStats{fns[f].name, code[f].before, code[f].after});
+  for (size_t f = 0; f < fns.size(); ++f)  // (a composed body has no program: no counts of its own)
+    if (fns[f].absent.empty() && fns[f].body == abi::Body::program)
+      gc.stats.push_back(FunctionStats{fns[f].name, code[f].before, code[f].after});
   const std::string head = file_header(m, bp, gc.stats, r, opt);
 
   std::string c = head;
@@ -893,6 +931,10 @@ GeneratedCode emit_code(const Model& m, const BaseParameters& bp, const std::vec
   for (size_t f = 0; f < fns.size(); ++f) {
     if (!fns[f].absent.empty()) continue;
     c += fmt::format("\n// {}\n{} {}_{}({}) {{\n", fns[f].name, return_type(fns[f]), r, fns[f].name, fns[f].signature());
+    if (fns[f].body == abi::Body::mass_matrix_solve) {
+      c += mass_matrix_solve_body(fns[f], r, m.n) + "}\n";
+      continue;
+    }
     bodies[f].name_imported(shared.members, shared.part_vars);
     c += shared.calls(bodies[f].holders(shared.part_vars)) + bodies[f].print();
     c += "}\n";

@@ -100,7 +100,7 @@ std::string struct_body() {
     s += comment(fmt::format("{}{}: {} -> {}", f.summary,
                              f.availability == abi::Availability::every_robot ? "" : " (null unless n = 3 or 6)", ins, sized(o)),
                  "  ");
-    s += fmt::format("  {} (*{})({});\n", f.status ? "int" : "void", f.name, pointer_parameters(f));
+    s += fmt::format("  {} (*{})({});\n", f.returns_status() ? "int" : "void", f.name, pointer_parameters(f));
   }
   s += "};\n";
   return s;
@@ -155,8 +155,8 @@ std::string python_stubs(const std::string& stub_template) {
     const Arg& o = abi::output(f);
     const std::string shape = o.cols == Dim::one ? "(" + python_dim(o.rows) + ",)" : "(" + python_dim(o.rows) + ", " + python_dim(o.cols) + ")";
     const std::string batched = o.cols == Dim::one ? "(B, " + python_dim(o.rows) + ")" : "(B, " + shape.substr(1);
-    const std::string result = f.status ? "tuple[_Out, Union[int, npt.NDArray[np.int32]]]" : "_Out";
-    const std::string shapes = f.status ? fmt::format("({}, status) or ({}, (B,))", shape, batched) : fmt::format("{}, or {}", shape, batched);
+    const std::string result = f.returns_status() ? "tuple[_Out, Union[int, npt.NDArray[np.int32]]]" : "_Out";
+    const std::string shapes = f.returns_status() ? fmt::format("({}, status) or ({}, (B,))", shape, batched) : fmt::format("{}, or {}", shape, batched);
     m += fmt::format("    def {}(self, {}*, out: Optional[_Out] = None) -> {}:\n        \"\"\"{}: {}.{}\"\"\"\n", f.name, params, result,
                      f.summary, shapes,
                      f.availability == abi::Availability::every_robot ? "" : " Only if has_task_functions (n = 3 or 6).");
@@ -170,7 +170,7 @@ std::string readme_abi_block() {
   for (const Function& f : abi::abi_table()) {
     if (f.availability != abi::Availability::every_robot) macros.push_back("`<robot>_" + abi::absent_macro(f) + "`");
     std::string& s = f.availability == abi::Availability::every_robot ? every : task;
-    const std::string head = fmt::format("{} <robot>_{}(", f.status ? "int" : "void", f.name);
+    const std::string head = fmt::format("{} <robot>_{}(", f.returns_status() ? "int" : "void", f.name);
     std::string line = head;
     std::string text;
     for (size_t k = 0; k < f.args.size(); ++k) {

@@ -28,15 +28,14 @@ CompliantPlane ContactSimulator::plane_at(double t) const {
 }
 
 VectorXd ContactSimulator::acceleration(double t, const VectorXd& q, const VectorXd& qd, const VectorXd& tau) const {
-  const MatrixXd B = arm_.mass_matrix(q, pi_);
   const Vector3d f = plane_at(t).force(arm_.position(q));
-  VectorXd rhs = tau - arm_.coriolis_matrix(q, qd, pi_) * qd - arm_.gravity(q, pi_);
-  if (f.squaredNorm() > 0.0) rhs -= arm_.jacobian(q).transpose() * f;
-  const Eigen::LLT<MatrixXd> llt(B);
-  if (llt.info() != Eigen::Success) {
+  VectorXd u = tau, qdd;
+  if (f.squaredNorm() > 0.0) u -= arm_.jacobian(q).transpose() * f;
+  // The generated forward dynamics: B by composite rigid bodies, L D L^T at fixed size.
+  if (!arm_.forward_dynamics(q, qd, u, pi_, qdd)) {
     throw std::runtime_error(fmt::format("simulator: B(q) not positive definite at t = {:.5f} s", t));
   }
-  return llt.solve(rhs);
+  return qdd;
 }
 
 void ContactSimulator::advance(const VectorXd& tau, double dt) {

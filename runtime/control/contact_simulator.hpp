@@ -1,7 +1,7 @@
 #pragma once
-// The plant: the arm B(q)q̈ + C(q, q̇)q̇ + g(q) = τ − Jᵀ(q) f in contact with the compliant
-// plane of eqs. (13)–(14), evaluated with the generated model and the TRUE parameters π (payload
-// included). Fixed-step classical Runge–Kutta (RK4) with `substeps` steps inside each control
+// The plant: the arm B(q)q̈ + C(q, q̇)q̇ + g(q) (+ friction, where the robot has it) = τ − Jᵀ(q) f
+// in contact with the compliant plane of eqs. (13)–(14), evaluated with the generated model and
+// the TRUE parameters π (payload included): q̈ by the generated forward_dynamics. Fixed-step classical Runge–Kutta (RK4) with `substeps` steps inside each control
 // period; τ is held constant over the period (zero-order hold). Contact may be lost and
 // regained: f is evaluated at every RK4 stage, so the kink of f at nᵀ(x − x0) = 0 costs only a
 // local loss of order, which the substeps keep below the stated tolerance.

@@ -44,6 +44,9 @@ class Manipulator {
   MatrixXd mass_matrix(const VectorXd& q, const VectorXd& pi) const;                         // B(q)
   MatrixXd coriolis_matrix(const VectorXd& q, const VectorXd& qd, const VectorXd& pi) const;  // C(q, q̇)
   VectorXd gravity(const VectorXd& q, const VectorXd& pi) const;                             // g(q)
+  // q̈ = B⁻¹(τ − C q̇ − g − friction) by the generated forward_dynamics into qdd (resized to n);
+  // false, qdd unchanged, when B(q) is not positive definite.
+  bool forward_dynamics(const VectorXd& q, const VectorXd& qd, const VectorXd& tau, const VectorXd& pi, VectorXd& qdd) const;
   // w = C(q, q̇)ᵀ v without forming C (the momentum observer's Cᵀq̇), into w (resized to n).
   void coriolis_transpose_times(const VectorXd& q, const VectorXd& qd, const VectorXd& pi, const VectorXd& v,
                                 VectorXd& w) const;

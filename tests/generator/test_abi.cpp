@@ -64,7 +64,7 @@ TEST_CASE("the robot's function table has every ABI function, in table order, wi
       INFO(e.name);
       CHECK(std::string(f.name) == e.name);
       CHECK(f.absent == nullptr);  // n = 3 and n = 6: every function, the task ones too
-      CHECK(f.returns_status == (e.status ? 1 : 0));
+      CHECK(f.returns_status == (e.returns_status() ? 1 : 0));
       REQUIRE(f.num_arguments == static_cast<int>(e.args.size()));
       for (int a = 0; a < f.num_arguments; ++a) {
         const abi::Arg& x = e.args[static_cast<size_t>(a)];

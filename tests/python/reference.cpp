@@ -15,6 +15,7 @@
 #include "robot_table.hpp"
 
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 using robots_test::RobotSpec;
@@ -130,6 +131,9 @@ void print_robot(const RobotSpec& spec, int states, bool last) {
   gen("coriolis_matrix", nn * nn,
       [&](const Inputs& x, const double* pi, double* o) { m.coriolis_matrix(x.s.q.data(), x.s.qd.data(), pi, o); });
   gen("gravity", nn, [&](const Inputs& x, const double* pi, double* o) { m.gravity(x.s.q.data(), pi, o); });
+  gen("forward_dynamics", nn, [&](const Inputs& x, const double* pi, double* o) {  // tau = sigma
+    if (m.forward_dynamics(x.s.q.data(), x.s.qd.data(), x.s.sigma.data(), pi, o) != 0) std::abort();
+  });
   gen("coriolis_transpose_times", nn, [&](const Inputs& x, const double* pi, double* o) {
     m.coriolis_transpose_times(x.s.q.data(), x.s.qd.data(), pi, x.v.data(), o);
   });

@@ -31,6 +31,8 @@ ABI = {
     "coriolis_transpose_times": ["q", "qd", "pi", "v"],
 }
 NOT_ABI = {"stacked_regressor_id"}
+# Functions that return (output, status) on every robot: their reference inputs ("tau" is sigma).
+STATUS_ABI = {"forward_dynamics": ["q", "qd", "sigma", "pi"]}
 # The task-space functions, only for arms with a square task Jacobian: r = sigma, rd = sigmad of
 # the reference; they return (output, status).
 TASK_ABI = {
@@ -48,7 +50,7 @@ def rel_err(a, b):
 
 def test_every_abi_function_is_tested():
     methods = {m for m in dir(dynreg_robot()) if not m.startswith("_") and callable(getattr(dynreg_robot(), m))}
-    assert methods - NOT_ABI == set(ABI) | set(TASK_ABI)
+    assert methods - NOT_ABI == set(ABI) | set(TASK_ABI) | set(STATUS_ABI)
 
 
 def dynreg_robot():
@@ -86,6 +88,10 @@ def test_every_function_equals_the_generated_code_called_from_cpp(robot, referen
             y = getattr(arm, fn)(*[one[a] for a in args])
             assert y.shape == Y.shape[1:], fn
             assert rel_err(y.reshape(-1), expected[k]) <= 1e-13, fn
+    for fn, args in STATUS_ABI.items():
+        out, status = getattr(arm, fn)(*[inputs(arm, ref)[a] for a in args])
+        assert (status == 0).all(), fn
+        assert rel_err(out.reshape(states, -1), np.array(gen[fn])) <= 1e-13, fn
 
 
 ORACLE_TOL = 1e-10  # as the C++ oracle tests (measured: worst 1e-15)
@@ -128,6 +134,10 @@ def test_every_function_against_the_numeric_oracle(robot, reference):
     check(np.einsum("bij,bj->bi", Y_or, theta[:, :Nor]), "inverse_dynamics")
     check(arm.mass_matrix(q, pi), "mass_matrix")
     check(arm.coriolis_matrix(q, qd, pi), "coriolis_matrix")
+    # Forward dynamics inverts the oracle's RNEA: qdd -> tau -> qdd.
+    qdd_back, status = arm.forward_dynamics(q, qd, np.array(orc["inverse_dynamics"]), pi)
+    assert (status == 0).all()
+    assert rel_err(qdd_back, qdd) < 1e-9
     # C^T v against the oracle's Christoffel C, transposed.
     C_or = np.array(orc["coriolis_matrix"]).reshape(B, n, n)
     assert rel_err(arm.coriolis_transpose_times(q, qd, pi, v), np.einsum("bij,bi->bj", C_or, v)) < ORACLE_TOL

@@ -117,7 +117,7 @@ void check_against_kdl(const RobotSpec& r) {
   INFO(r.name);
   const int n = r.n();
   std::mt19937_64 rng(31337);
-  double w_x = 0, w_id = 0, w_fused = 0, w_B = 0, w_g = 0, w_c = 0;
+  double w_x = 0, w_id = 0, w_fused = 0, w_B = 0, w_g = 0, w_c = 0, w_fd = 0;
   for (int k = 0; k < 100; ++k) {
     // Rigid part only: rotor inertias and friction 0.
     const Vec th = random_theta(r, rng, false, false);
@@ -151,15 +151,23 @@ void check_against_kdl(const RobotSpec& r) {
     // KDL's Coriolis vector is C(q, qd) qd (any factorization C gives the same C qd).
     REQUIRE(kdl.dyn->JntToCoriolis(jnt(s.q), jnt(s.qd), cq) >= 0);
     w_c = std::max(w_c, rel_err(matvec(coriolis(r, s.q, s.qd, pi), s.qd, n), vec(cq)));
+    // Forward dynamics of a random tau against KDL's H^-1 (tau - C qd - g), solved by Eigen.
+    Eigen::VectorXd t = Eigen::VectorXd::Random(n) * 10.0, rhs(n);
+    for (int i = 0; i < n; ++i) rhs[i] = t[i] - cq(i) - g(i);
+    const Eigen::VectorXd qdd_kdl = H.data.ldlt().solve(rhs);
+    Vec qdd(n);
+    REQUIRE(r.abi.forward_dynamics(s.q.data(), s.qd.data(), t.data(), pi.data(), qdd.data()) == 0);
+    w_fd = std::max(w_fd, rel_err(qdd, Vec(qdd_kdl.data(), qdd_kdl.data() + n)));
   }
   UNSCOPED_INFO(r.name << " vs KDL, worst relative errors: x " << w_x  << ", tau " << w_id << ", inverse_dynamics " << w_fused << ", B " << w_B
-                       << ", g " << w_g << ", C qd " << w_c);
+                       << ", g " << w_g << ", C qd " << w_c << ", forward dynamics " << w_fd);
   CHECK(w_x < 1e-12);
   CHECK(w_id < 1e-10);
   CHECK(w_fused < 1e-10);
   CHECK(w_B < 1e-10);
   CHECK(w_g < 1e-10);
   CHECK(w_c < 1e-10);
+  CHECK(w_fd < 1e-9);  // through B^-1: the condition number of B enters
 }
 
 }  // namespace

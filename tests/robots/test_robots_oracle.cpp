@@ -5,6 +5,9 @@
 
 #include "robot_table.hpp"
 
+#include <Eigen/Dense>
+#include <cmath>
+
 using namespace robots_test;
 
 namespace {
@@ -100,6 +103,58 @@ TEST_CASE("coriolis_transpose_times: C(q, qd)^T v equals the oracle's Christoffe
     CHECK(w_oracle < kTol);
     CHECK(w_generated < kTol);
   }
+}
+
+TEST_CASE("forward_dynamics: qdd = B^-1 (tau - RNEA(q, qd, 0)) of the oracle, friction and rotors included; "
+          "it inverts inverse_dynamics", "[robots][oracle][forward]") {
+  for (const auto& r : shipped_robots()) {
+    INFO(r.name);
+    const int n = r.abi.n;
+    std::mt19937_64 rng(47);
+    double w_oracle = 0, w_round_trip = 0;
+    for (int k = 0; k < kStates; ++k) {
+      const Vec th = random_theta(r, rng, true, true);  // rotors and friction
+      const Vec pi = base_of(r, th);
+      const State s = random_state(r, rng);
+      // The round trip: qdd -> tau = inverse_dynamics -> forward_dynamics.
+      Vec tau(n), qdd(n);
+      r.abi.inverse_dynamics(s.q.data(), s.qd.data(), s.qdd.data(), pi.data(), tau.data());
+      REQUIRE(r.abi.forward_dynamics(s.q.data(), s.qd.data(), tau.data(), pi.data(), qdd.data()) == 0);
+      w_round_trip = std::max(w_round_trip, rel_err(qdd, s.qdd));
+      if (r.modified_dh) continue;  // the oracle reads standard DH only
+      // The oracle's path (no friction there: rigid part and rotors): Eigen's LDL^T of its B.
+      const Vec thr = random_theta(r, rng, true, false), pir = base_of(r, thr), tho = oracle_theta(r, thr);
+      const oracle::Robot o = r.oracle();
+      const Vec B = oracle::mass_matrix(o, s.q, tho), bias = oracle::rnea(o, s.q, s.qd, Vec(n, 0.0), tho);
+      Eigen::MatrixXd Bm(n, n);
+      Eigen::VectorXd rhs(n);
+      for (int i = 0; i < n; ++i) {
+        rhs[i] = s.sigma[i] * 10.0 - bias[i];
+        for (int j = 0; j < n; ++j) Bm(i, j) = B[i * n + j];
+      }
+      const Eigen::VectorXd x = Bm.ldlt().solve(rhs);
+      Vec t(n);
+      for (int i = 0; i < n; ++i) t[i] = s.sigma[i] * 10.0;
+      REQUIRE(r.abi.forward_dynamics(s.q.data(), s.qd.data(), t.data(), pir.data(), qdd.data()) == 0);
+      w_oracle = std::max(w_oracle, rel_err(qdd, Vec(x.data(), x.data() + n)));
+    }
+    UNSCOPED_INFO(r.name << ": forward dynamics against the oracle " << w_oracle << ", round trip " << w_round_trip);
+    CHECK(w_oracle < 1e-9);  // through B^-1: the condition number of B enters
+    CHECK(w_round_trip < 1e-9);
+  }
+}
+
+TEST_CASE("forward_dynamics returns 1 and leaves qdd untouched when B is not positive definite", "[robots][forward]") {
+  const RobotSpec& r = shipped_robots().front();
+  const int n = r.abi.n;
+  std::mt19937_64 rng(5);
+  const State s = random_state(r, rng);
+  Vec pi(r.abi.p, 0.0), tau(n, 1.0), qdd(n, 7.0);  // pi = 0: B = 0
+  CHECK(r.abi.forward_dynamics(s.q.data(), s.qd.data(), tau.data(), pi.data(), qdd.data()) == 1);
+  CHECK(qdd == Vec(n, 7.0));
+  pi.assign(r.abi.p, NAN);
+  CHECK(r.abi.forward_dynamics(s.q.data(), s.qd.data(), tau.data(), pi.data(), qdd.data()) == 1);
+  CHECK(qdd == Vec(n, 7.0));
 }
 
 TEST_CASE("fused products: inverse_dynamics equals RNEA, regressor_times equals B sigmad + C sigma + g", "[robots][oracle][fused]") {
