@@ -116,6 +116,7 @@
 // ops chain12_geometric_jacobian         before mul=274 add=168 calls=174        after mul=185 add=152 calls=18
 // ops chain12_nominal_standard_parameters before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
 // ops chain12_coriolis_transpose_times   before mul=1658 add=905 calls=336       after mul=939 add=815 calls=18
+// ops chain12_regressor_id_tangent       before mul=11327 add=5575 calls=2501    after mul=4824 add=4132 calls=18
 #ifndef DYNREG_GENERATED_CHAIN12_H
 #define DYNREG_GENERATED_CHAIN12_H
 
@@ -191,6 +192,12 @@ void chain12_coriolis_transpose_times(const double q[12], const double qd[12], c
 /* pivot of D is not positive (B not positive definite, or not a number). */
 int chain12_forward_dynamics(const double q[12], const double qd[12], const double tau[12], const double pi[72], double qdd[12]);
 
+/* dY (12 x 72, row-major): the directional derivative of regressor_id along (dq, dqd, dqdd), */
+/* forward mode through the recursion (every step differentiated in turn, nothing expanded): */
+/* what the gradient of an excitation criterion over the stacked W needs. Coulomb columns: */
+/* sign(qd) is piecewise constant, its derivative 0 (away from qd = 0). */
+void chain12_regressor_id_tangent(const double q[12], const double qd[12], const double qdd[12], const double dq[12], const double dqd[12], const double dqdd[12], double dY[864]);
+
 /* For the runtime's RobotModel (robot_model.hpp): functions not every robot has. */
 /* chain12_task_regressor: not emitted (n = 12: the task Jacobian is square only for n = 3 (position task, m = 3) or n = 6 (position and orientation, m = 6)). */
 #define chain12_TASK_REGRESSOR 0
@@ -200,7 +207,7 @@ int chain12_forward_dynamics(const double q[12], const double qd[12], const doub
 #ifndef DYNREG_ROBOT_MODEL_DEFINED
 #define DYNREG_ROBOT_MODEL_DEFINED
 /* The struct of every generated robot, printed from dynreg's ABI table (generator/abi_table/abi_table.cpp). */
-#define DYNREG_ABI_FINGERPRINT "f1486f4530dd193d"
+#define DYNREG_ABI_FINGERPRINT "877696e54041bcfd"
 
 /* An argument of a generated function: rows x cols doubles, row-major (cols = 1: a vector);
    rows = 0: a scalar. `output`: 1 for the array the function writes (the last one). */
@@ -308,6 +315,9 @@ struct dynreg_robot_model {
   /* qdd = B(q)^-1 (tau - C(q, qd) qd - g(q) - friction) (n): forward dynamics; status: q[n],
      qd[n], tau[n], pi[p] -> qdd[n] */
   int (*forward_dynamics)(const double* q, const double* qd, const double* tau, const double* pi, double* qdd);
+  /* dY = d/de Y(q + e dq, qd + e dqd, qd + e dqd, qdd + e dqdd) at e = 0 (n x p): the
+     regressor's tangent: q[n], qd[n], qdd[n], dq[n], dqd[n], dqdd[n] -> dY[n*p] */
+  void (*regressor_id_tangent)(const double* q, const double* qd, const double* qdd, const double* dq, const double* dqd, const double* dqdd, double* dY);
 };
 #endif /* DYNREG_ROBOT_MODEL_DEFINED */
 

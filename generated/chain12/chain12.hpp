@@ -116,6 +116,7 @@
 // ops chain12_geometric_jacobian         before mul=274 add=168 calls=174        after mul=185 add=152 calls=18
 // ops chain12_nominal_standard_parameters before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
 // ops chain12_coriolis_transpose_times   before mul=1658 add=905 calls=336       after mul=939 add=815 calls=18
+// ops chain12_regressor_id_tangent       before mul=11327 add=5575 calls=2501    after mul=4824 add=4132 calls=18
 #pragma once
 
 #include "chain12.h"
@@ -214,5 +215,10 @@ inline Joints coriolis_transpose_times(const Joints& q, const Joints& qd, const 
   return w;
 }
 inline int forward_dynamics(const Joints& q, const Joints& qd, const Joints& tau, const Base& pi, Joints& qdd) { return chain12_forward_dynamics(q.data(), qd.data(), tau.data(), pi.data(), qdd.data()); }
+inline Mat<dof, num_base> regressor_id_tangent(const Joints& q, const Joints& qd, const Joints& qdd, const Joints& dq, const Joints& dqd, const Joints& dqdd) {
+  Mat<dof, num_base> dY;
+  chain12_regressor_id_tangent(q.data(), qd.data(), qdd.data(), dq.data(), dqd.data(), dqdd.data(), dY.data());
+  return dY;
+}
 
 }  // namespace dynreg::generated::chain12

@@ -82,6 +82,7 @@
 // ops iiwa_geometric_jacobian            before mul=141 add=79 calls=86          after mul=87 add=54 calls=12
 // ops iiwa_nominal_standard_parameters   before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
 // ops iiwa_coriolis_transpose_times      before mul=841 add=434 calls=180        after mul=473 add=392 calls=12
+// ops iiwa_regressor_id_tangent          before mul=4475 add=2087 calls=1195     after mul=2295 add=1856 calls=12
 #ifndef DYNREG_GENERATED_IIWA_H
 #define DYNREG_GENERATED_IIWA_H
 
@@ -157,6 +158,12 @@ void iiwa_coriolis_transpose_times(const double q[7], const double qd[7], const 
 /* pivot of D is not positive (B not positive definite, or not a number). */
 int iiwa_forward_dynamics(const double q[7], const double qd[7], const double tau[7], const double pi[43], double qdd[7]);
 
+/* dY (7 x 43, row-major): the directional derivative of regressor_id along (dq, dqd, dqdd), */
+/* forward mode through the recursion (every step differentiated in turn, nothing expanded): */
+/* what the gradient of an excitation criterion over the stacked W needs. Coulomb columns: */
+/* sign(qd) is piecewise constant, its derivative 0 (away from qd = 0). */
+void iiwa_regressor_id_tangent(const double q[7], const double qd[7], const double qdd[7], const double dq[7], const double dqd[7], const double dqdd[7], double dY[301]);
+
 /* For the runtime's RobotModel (robot_model.hpp): functions not every robot has. */
 /* iiwa_task_regressor: not emitted (n = 7: the task Jacobian is square only for n = 3 (position task, m = 3) or n = 6 (position and orientation, m = 6)). */
 #define iiwa_TASK_REGRESSOR 0
@@ -166,7 +173,7 @@ int iiwa_forward_dynamics(const double q[7], const double qd[7], const double ta
 #ifndef DYNREG_ROBOT_MODEL_DEFINED
 #define DYNREG_ROBOT_MODEL_DEFINED
 /* The struct of every generated robot, printed from dynreg's ABI table (generator/abi_table/abi_table.cpp). */
-#define DYNREG_ABI_FINGERPRINT "f1486f4530dd193d"
+#define DYNREG_ABI_FINGERPRINT "877696e54041bcfd"
 
 /* An argument of a generated function: rows x cols doubles, row-major (cols = 1: a vector);
    rows = 0: a scalar. `output`: 1 for the array the function writes (the last one). */
@@ -274,6 +281,9 @@ struct dynreg_robot_model {
   /* qdd = B(q)^-1 (tau - C(q, qd) qd - g(q) - friction) (n): forward dynamics; status: q[n],
      qd[n], tau[n], pi[p] -> qdd[n] */
   int (*forward_dynamics)(const double* q, const double* qd, const double* tau, const double* pi, double* qdd);
+  /* dY = d/de Y(q + e dq, qd + e dqd, qd + e dqd, qdd + e dqdd) at e = 0 (n x p): the
+     regressor's tangent: q[n], qd[n], qdd[n], dq[n], dqd[n], dqdd[n] -> dY[n*p] */
+  void (*regressor_id_tangent)(const double* q, const double* qd, const double* qdd, const double* dq, const double* dqd, const double* dqdd, double* dY);
 };
 #endif /* DYNREG_ROBOT_MODEL_DEFINED */
 

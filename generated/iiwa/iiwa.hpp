@@ -82,6 +82,7 @@
 // ops iiwa_geometric_jacobian            before mul=141 add=79 calls=86          after mul=87 add=54 calls=12
 // ops iiwa_nominal_standard_parameters   before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
 // ops iiwa_coriolis_transpose_times      before mul=841 add=434 calls=180        after mul=473 add=392 calls=12
+// ops iiwa_regressor_id_tangent          before mul=4475 add=2087 calls=1195     after mul=2295 add=1856 calls=12
 #pragma once
 
 #include "iiwa.h"
@@ -180,5 +181,10 @@ inline Joints coriolis_transpose_times(const Joints& q, const Joints& qd, const 
   return w;
 }
 inline int forward_dynamics(const Joints& q, const Joints& qd, const Joints& tau, const Base& pi, Joints& qdd) { return iiwa_forward_dynamics(q.data(), qd.data(), tau.data(), pi.data(), qdd.data()); }
+inline Mat<dof, num_base> regressor_id_tangent(const Joints& q, const Joints& qd, const Joints& qdd, const Joints& dq, const Joints& dqd, const Joints& dqdd) {
+  Mat<dof, num_base> dY;
+  iiwa_regressor_id_tangent(q.data(), qd.data(), qdd.data(), dq.data(), dqd.data(), dqdd.data(), dY.data());
+  return dY;
+}
 
 }  // namespace dynreg::generated::iiwa

@@ -76,6 +76,7 @@
 // ops puma560_task_regressor             before mul=3885 add=1927 calls=619      after mul=1941 add=1369 calls=12
 // ops puma560_task_velocity              before mul=396 add=207 calls=127        after mul=292 add=182 calls=10
 // ops puma560_coriolis_transpose_times   before mul=755 add=388 calls=158        after mul=416 add=347 calls=10
+// ops puma560_regressor_id_tangent       before mul=3007 add=1409 calls=845      after mul=1402 add=1121 calls=10
 #include "puma560.h"
 
 #include <algorithm>
@@ -271,7 +272,7 @@ DYNREG_SHARED void slotine_li_pass(const JointTrig& tr, const double qd[6], cons
 }
 
 // inverse_dynamics_pass: the inverse-dynamics forward pass (qd, qdd): angular velocities and accelerations.
-// Read by puma560_regressor_id, puma560_inverse_dynamics.
+// Read by puma560_regressor_id, puma560_inverse_dynamics, puma560_regressor_id_tangent.
 struct InverseDynamicsPass {
   double w2_x, w2_y, w3_x, w3_y, w3_z, w4_x, w4_y, w4_z, w5_x, w5_y, w5_z, w6_x, w6_y, w6_z, dw2_x,
          dw2_y, a2_x, a2_y, a2_z, dw3_x, dw3_y, dw3_z, a3_x, a3_y, a3_z, dw4_x, dw4_y, dw4_z, a4_x,
@@ -330,7 +331,7 @@ DYNREG_SHARED void inverse_dynamics_pass(const JointTrig& tr, const double qd[6]
 }
 
 // unit_motions: the unit motion of every joint seen from every link beyond it.
-// Read by puma560_regressor, puma560_regressor_id, puma560_regressor_std.
+// Read by puma560_regressor, puma560_regressor_id, puma560_regressor_std, puma560_regressor_id_tangent.
 struct UnitMotions {
   double Sw1_3_x, Sw1_3_z, Sv1_3_x, Sv1_3_y, Sv1_3_z, Sv2_3_z, Sw1_4_x, Sw1_4_z, Sv1_4_x, Sv1_4_z,
          Sv2_4_x, Sv2_4_z, Sw1_5_x, Sw1_5_z, Sv1_5_x, Sv1_5_z, Sw2_5_x, Sw2_5_z, Sv2_5_x, Sv2_5_z,
@@ -4189,6 +4190,506 @@ int puma560_forward_dynamics(const double q[6], const double qd[6], const double
   return 0;
 }
 
+// regressor_id_tangent
+void puma560_regressor_id_tangent(const double q[6], const double qd[6], const double qdd[6], const double dq[6], const double dqd[6], const double dqdd[6], double dY[216]) {
+  JointTrig tr;
+  joint_trig(q, tr);
+  InverseDynamicsPass id;
+  inverse_dynamics_pass(tr, qd, qdd, id);
+  UnitMotions um;
+  unit_motions(tr, um);
+  // the entries that are zero at every state
+  dY[36] = 0.0;  // row 2, pi1
+  std::fill_n(dY + 72, 8, 0.0);  // row 3, pi1 .. pi8
+  std::fill_n(dY + 108, 15, 0.0);  // row 4, pi1 .. pi15
+  std::fill_n(dY + 144, 22, 0.0);  // row 5, pi1 .. pi22
+  std::fill_n(dY + 180, 29, 0.0);  // row 6, pi1 .. pi29
+  // the tangent of every step above along (dq, dqd, dqdd)
+  const double t0 = qd[0] * dq[1];
+  const double t_w2_x = tr.c2 * t0 + tr.s2 * dqd[0];
+  const double t_w2_y = tr.c2 * dqd[0] - tr.s2 * t0;
+  const double t_w3_x = id.w3_z * dq[2] + tr.s3 * t_w2_y + tr.c3 * t_w2_x;
+  const double t_w3_y = dqd[1] + dqd[2];
+  const double t_w3_z = tr.c3 * t_w2_y - tr.s3 * t_w2_x - id.w3_x * dq[2];
+  const double t_w4_x = tr.c4 * t_w3_x - tr.s4 * t_w3_y - id.w4_z * dq[3];
+  const double t_w4_y = t_w3_z + dqd[3];
+  const double t1 = id.w4_x * dq[3];
+  const double t_w4_z = t1 + tr.s4 * t_w3_x + tr.c4 * t_w3_y;
+  const double t_w5_x = id.w5_z * dq[4] + tr.s5 * t_w4_y + tr.c5 * t_w4_x;
+  const double t_w5_y = t_w4_z + dqd[4];
+  const double t2 = id.w5_x * dq[4];
+  const double t_w5_z = tr.c5 * t_w4_y - tr.s5 * t_w4_x - t2;
+  const double t_w6_x = tr.c6 * t_w5_x - tr.s6 * t_w5_y - id.w6_y * dq[5];
+  const double t_w6_y = (id.w5_y * tr.s6 - id.w5_x * tr.c6) * dq[5] - (tr.s6 * t_w5_x + tr.c6 * t_w5_y);
+  const double t_w6_z = t_w5_z + dqd[5];
+  const double t3 = qd[0] * dqd[1] + qd[1] * dqd[0] + qdd[0] * dq[1];
+  const double t4 = dqdd[0] - qd[0] * qd[1] * dq[1];
+  const double t_dw2_x = tr.c2 * t3 + tr.s2 * t4;
+  const double t_dw2_y = tr.c2 * t4 - tr.s2 * t3;
+  const double t5 = qd[1] * dqd[1];
+  const double t6 = t5 * 0.8636;
+  const double t7 = id.w2_y * t_w2_y;
+  const double t_a2_x = g0 * (tr.c2 * dq[1]) - t6 - 0.8636 * t7;
+  const double t8 = a2 * dqdd[1];
+  const double t9 = id.w2_x * t_w2_y;
+  const double t10 = a2 * t9;
+  const double t11 = id.w2_y * t_w2_x;
+  const double t12 = a2 * t11;
+  const double t_a2_y = t8 - g0 * (tr.s2 * dq[1]) + t10 + t12;
+  const double t13 = qd[1] * t_w2_x;
+  const double t14 = id.w2_x * dqd[1];
+  const double t15 = t13 + t14;
+  const double t_a2_z = a2 * (t15 - t_dw2_y);
+  const double t16 = t_dw2_y - (id.dw2_x * dq[2] + id.w2_x * dqd[2]) - qd[2] * (t_w2_x + id.w2_y * dq[2]);
+  const double t17 = id.w2_x * dq[2];
+  const double t18 = t_dw2_x + id.dw2_y * dq[2] + id.w2_y * dqd[2];
+  const double t_dw3_x = tr.s3 * t16 + tr.c3 * (qd[2] * (t_w2_y - t17) + t18);
+  const double t_dw3_y = dqdd[1] + dqdd[2];
+  dY[49] = t_dw3_y;  // row 2, pi14
+  dY[85] = t_dw3_y;  // row 3, pi14
+  const double t_dw3_z = tr.s3 * (qd[2] * (t17 - t_w2_y) - t18) + tr.c3 * t16;
+  const double t19 = id.w3_x * t_w3_y;
+  const double t20 = id.w3_z * t_w3_z;
+  const double t_a3_x = (tr.c3 * id.a2_y - tr.s3 * id.a2_x) * dq[2] + tr.s3 * t_a2_y + tr.c3 * t_a2_x + d3 * t19 - 0.0406 * t20 + d3 * t_dw3_z - id.w3_y * (t_w3_y * 0.0406 - d3 * t_w3_x);
+  const double t21 = id.w3_y * t_w3_x;
+  const double t_a3_y = id.w3_x * (t_w3_x * 0.3001 - a3 * t_w3_y) + t20 * 0.3001 - a3 * t21 - t_a2_z + a3 * t_dw3_z;
+  const double t22 = a3 * t_dw3_y;
+  const double t_a3_z = id.w3_z * (a3 * t_w3_x + d3 * t_w3_y) + (id.w3_x * a3 + id.w3_y * d3) * t_w3_z + tr.c3 * t_a2_y - tr.s3 * t_a2_x - d3 * t_dw3_x + t22 - (tr.s3 * id.a2_y + tr.c3 * id.a2_x) * dq[2];
+  const double t23 = id.w3_y * dq[3];
+  const double t24 = t_dw3_y + id.dw3_x * dq[3] + id.w3_x * dqd[3];
+  const double t25 = t_dw3_x - (id.dw3_y * dq[3] + id.w3_y * dqd[3]) - qd[3] * (t_w3_y + id.w3_x * dq[3]);
+  const double t_dw4_x = tr.s4 * (qd[3] * (t23 - t_w3_x) - t24) + tr.c4 * t25;
+  const double t_dw4_y = t_dw3_z + dqdd[3];
+  dY[128] = t_dw4_y;  // row 4, pi21
+  const double t_dw4_z = tr.s4 * t25 + tr.c4 * (t24 + qd[3] * (t_w3_x - t23));
+  const double t26 = id.w4_x * t_w4_y;
+  const double t27 = id.w4_y * t_w4_x;
+  const double t_a4_x = dq[3] * (tr.c4 * id.a3_y - tr.s4 * id.a3_x) + tr.s4 * t_a3_y + tr.c4 * t_a3_x + a2 * t26 + a2 * t27 - a2 * t_dw4_z;
+  dY[124] = t_a4_x;  // row 4, pi17
+  const double t28 = id.w4_x * t_w4_x;
+  const double t29 = 0.8636 * t28;
+  const double t30 = id.w4_z * t_w4_z;
+  const double t31 = 0.8636 * t30;
+  const double t_a4_y = t_a3_z - (t29 + t31);
+  const double t32 = id.w4_y * t_w4_z;
+  const double t33 = id.w4_z * t_w4_y;
+  const double t_a4_z = (tr.s4 * id.a3_y + tr.c4 * id.a3_x) * dq[3] + tr.s4 * t_a3_x - tr.c4 * t_a3_y + a2 * t32 + a2 * t33 + a2 * t_dw4_x;
+  const double t34 = t_dw4_y - (id.dw4_x * dq[4] + id.w4_x * dqd[4]) - qd[4] * (t_w4_x + id.w4_y * dq[4]);
+  const double t35 = id.w4_x * dq[4];
+  const double t36 = t_dw4_x + id.dw4_y * dq[4] + id.w4_y * dqd[4];
+  const double t_dw5_x = tr.s5 * t34 + tr.c5 * (qd[4] * (t_w4_y - t35) + t36);
+  const double t_dw5_y = t_dw4_z + dqdd[4];
+  dY[171] = t_dw5_y;  // row 5, pi28
+  const double t_dw5_z = tr.s5 * (qd[4] * (t35 - t_w4_y) - t36) + tr.c5 * t34;
+  const double t_a5_x = id.a5_z * dq[4] + tr.s5 * t_a4_y + tr.c5 * t_a4_x;
+  const double t_a5_z = tr.c5 * t_a4_y - tr.s5 * t_a4_x - id.a5_x * dq[4];
+  dY[166] = t_a5_z;  // row 5, pi23
+  const double t37 = qd[5] * (id.w5_y * dq[5] - t_w5_x) - (t_dw5_y + id.dw5_x * dq[5] + id.w5_x * dqd[5]);
+  const double t38 = qd[5] * (t_w5_y + id.w5_x * dq[5]);
+  const double t39 = id.dw5_y * dq[5] + id.w5_y * dqd[5];
+  const double t_dw6_x = tr.s6 * t37 + tr.c6 * (t_dw5_x - t39 - t38);
+  const double t_dw6_y = tr.s6 * (t38 + t39 - t_dw5_x) + tr.c6 * t37;
+  const double t_dw6_z = t_dw5_z + dqdd[5];
+  dY[215] = t_dw6_z;  // row 6, pi36
+  const double t_a6_x = tr.c6 * t_a5_x - tr.s6 * t_a4_z - id.a6_y * dq[5];
+  const double t_a6_y = dq[5] * (tr.s6 * id.a4_z - tr.c6 * id.a5_x) - (tr.s6 * t_a5_x + tr.c6 * t_a4_z);
+  dY[209] = t_a6_y;  // row 6, pi30
+  const double t_Sw1_3_x = um.Sw1_3_z * dq[1] + um.Sw1_3_z * dq[2];
+  const double t40 = um.Sw1_3_x * dq[2];
+  const double t_Sw1_3_z = um.Sw1_3_x * dq[1] + t40;
+  const double t_Sv1_3_x = d3 * t_Sw1_3_z;
+  const double t_Sv1_3_y = dq[1] * (tr.s2 * (a2 + tr.c3 * a3) + a3 * (tr.c2 * tr.s3)) + a3 * t40;
+  const double t41 = tr.s2 * tr.s3 - tr.c2 * tr.c3;
+  const double t_Sv1_3_z = d3 * (dq[1] * t41 + dq[2] * t41);
+  const double t_Sv2_3_z = a2 * (tr.s3 * dq[2]);
+  const double t42 = tr.s4 * dq[3];
+  const double t_Sw1_4_x = tr.c4 * t_Sw1_3_x - um.Sw1_3_x * t42;
+  const double t43 = tr.c4 * dq[3];
+  const double t_Sw1_4_z = um.Sw1_3_x * t43 + tr.s4 * t_Sw1_3_x;
+  const double t44 = t_Sv1_3_y + a2 * t_Sw1_3_x;
+  const double t_Sv1_4_x = dq[3] * (tr.c4 * (um.Sv1_3_y - a2 * um.Sw1_3_x) - tr.s4 * um.Sv1_3_x) - (tr.s4 * t44 + tr.c4 * t_Sv1_3_x);
+  const double t_Sv1_4_z = um.Sv1_4_x * dq[3] + tr.c4 * t44 - tr.s4 * t_Sv1_3_x;
+  const double t45 = tr.c3 * dq[2];
+  const double t_Sv2_4_x = a2 * (dq[3] * (tr.s4 * (1.0 - tr.s3)) + tr.c4 * t45);
+  const double t_Sv2_4_z = a2 * (tr.c4 * (tr.s3 - 1.0) * dq[3] + tr.s4 * t45);
+  const double t_Sw1_5_x = um.Sw1_5_z * dq[4] + tr.c5 * t_Sw1_4_x - tr.s5 * t_Sw1_3_z;
+  const double t_Sw1_5_z = um.Sw1_5_x * dq[4] + tr.s5 * t_Sw1_4_x + tr.c5 * t_Sw1_3_z;
+  const double t_Sv1_5_x = tr.s5 * t_Sv1_3_z + tr.c5 * t_Sv1_4_x - um.Sv1_5_z * dq[4];
+  const double t_Sv1_5_z = dq[4] * (tr.s5 * um.Sv1_3_z - tr.c5 * um.Sv1_4_x) + tr.c5 * t_Sv1_3_z - tr.s5 * t_Sv1_4_x;
+  const double t46 = tr.s4 * dq[4];
+  const double t_Sw2_5_x = tr.s5 * t46 - tr.c5 * t43;
+  const double t_Sw2_5_z = tr.s5 * t43 + tr.c5 * t46;
+  const double t_Sv2_5_x = um.Sv2_5_z * dq[4] + tr.c5 * t_Sv2_4_x - tr.s5 * t_Sv2_3_z;
+  const double t_Sv2_5_z = um.Sv2_5_x * dq[4] + tr.s5 * t_Sv2_4_x + tr.c5 * t_Sv2_3_z;
+  const double t_Sv3_5_x = um.Sv3_5_z * dq[4] + a2 * (tr.c5 * t42);
+  const double t_Sv3_5_z = dq[4] * (a2 * (tr.c4 * tr.c5) - tr.s5 * a3) - a2 * (tr.s5 * t42);
+  const double t_Sw1_6_x = tr.c6 * t_Sw1_5_x - tr.s6 * t_Sw1_4_z - um.Sw1_6_y * dq[5];
+  const double t_Sw1_6_y = dq[5] * (tr.s6 * um.Sw1_4_z - tr.c6 * um.Sw1_5_x) - (tr.s6 * t_Sw1_5_x + tr.c6 * t_Sw1_4_z);
+  const double t_Sv1_6_x = tr.c6 * t_Sv1_5_x - tr.s6 * t_Sv1_4_z - um.Sv1_6_y * dq[5];
+  const double t_Sv1_6_y = dq[5] * (tr.s6 * um.Sv1_4_z - tr.c6 * um.Sv1_5_x) - (tr.s6 * t_Sv1_5_x + tr.c6 * t_Sv1_4_z);
+  const double t_Sw2_6_x = um.Sw2_6_y * dq[5] + tr.s6 * t42 + tr.c6 * t_Sw2_5_x;
+  const double t_Sw2_6_y = um.Sw2_6_x * dq[5] + tr.c6 * t42 - tr.s6 * t_Sw2_5_x;
+  const double t_Sv2_6_x = tr.c6 * t_Sv2_5_x - tr.s6 * t_Sv2_4_z - um.Sv2_6_y * dq[5];
+  const double t_Sv2_6_y = dq[5] * (tr.s6 * um.Sv2_4_z - tr.c6 * um.Sv2_5_x) - (tr.s6 * t_Sv2_5_x + tr.c6 * t_Sv2_4_z);
+  const double t_Sv3_6_x = um.Sv3_6_y * dq[5] + a2 * (tr.s6 * t43) + tr.c6 * t_Sv3_5_x;
+  const double t_Sv3_6_y = a2 * (tr.c6 * t43) - tr.s6 * t_Sv3_5_x - um.Sv3_6_x * dq[5];
+  const double t47 = tr.c5 * dq[4];
+  const double t48 = tr.s5 * dq[5];
+  const double t_Sw4_6_x = tr.c6 * t47 - tr.s6 * t48;
+  const double t_Sw4_6_y = tr.s6 * t47 + tr.c6 * t48;
+  // link 1: pi1
+  dY[0] = dqdd[0];  // row 1, pi1
+  // link 2: pi2 pi3 pi4 pi5 pi6 pi7 pi8
+  dY[43] = dqdd[1];  // row 2, pi8
+  dY[1] = tr.c2 * (a2 * t_dw2_y - (a2 * t13 + a2 * t14) - t_a2_z) + dq[1] * (tr.s2 * (id.a2_z + a2 * (id.w2_x * qd[1]) - id.dw2_y * a2));  // row 1, pi2
+  const double t49 = qd[1] * t_w2_y;
+  const double t50 = id.w2_y * dqd[1];
+  dY[2] = tr.c2 * (id.a2_z * dq[1] - a2 * t49 - a2 * t50 - a2 * t_dw2_x) + tr.s2 * (t_a2_z + dq[1] * (a2 * (id.dw2_x + id.w2_y * qd[1])));  // row 1, pi3
+  const double t51 = id.dw2_x * dq[1];
+  dY[3] = tr.c2 * (t14 + t13 + t51) + tr.s2 * (t_dw2_x - id.w2_x * (qd[1] * dq[1]));  // row 1, pi4
+  dY[4] = tr.s2 * (t_dw2_y - (t14 + t51) - qd[1] * (t_w2_x + id.w2_y * dq[1])) + tr.c2 * (qd[1] * (t_w2_y - id.w2_x * dq[1]) + t_dw2_x + t50 + id.dw2_y * dq[1]);  // row 1, pi5
+  const double t52 = id.w2_x * t_w2_x;
+  const double t53 = qd[1] * qd[1];
+  const double t54 = id.w2_x * id.w2_y;
+  dY[5] = tr.s2 * (dq[1] * (id.w2_x * id.w2_x - t53) + t11 + dqdd[1] + t9) + tr.c2 * (dq[1] * (qdd[1] + t54) + (t5 - t52) * 2.0);  // row 1, pi6
+  dY[6] = tr.c2 * (dq[1] * (id.w2_y * id.w2_y - t53) + dqdd[1] - t9 - t11) + tr.s2 * (dq[1] * (t54 - qdd[1]) + 2.0 * (t7 - t5));  // row 1, pi7
+  dY[7] = qd[1] * (dq[1] * (tr.s2 * id.w2_x + tr.c2 * id.w2_y) + tr.s2 * t_w2_y - tr.c2 * t_w2_x) + dqd[1] * (tr.s2 * id.w2_y - id.w2_x * tr.c2);  // row 1, pi8
+  dY[37] = t_a2_y + t12 + t8 + t10;  // row 2, pi2
+  dY[38] = -(t_a2_x + t6 + 0.8636 * t52);  // row 2, pi3
+  dY[39] = -(t9 + t11);  // row 2, pi4
+  dY[40] = 2.0 * (t52 - t7);  // row 2, pi5
+  dY[41] = t_dw2_x - (t49 + t50);  // row 2, pi6
+  dY[42] = t_dw2_y + t15;  // row 2, pi7
+  // link 3: pi9 pi10 pi11 pi12 pi13 pi14 pi15
+  const double t55 = um.Sv1_3_y * t_w3_y;
+  const double t56 = id.w3_z * t_Sv1_3_x;
+  const double t57 = um.Sv1_3_x * t_w3_z;
+  const double t58 = um.Sv1_3_z * t_w3_x;
+  dY[8] = id.w3_x * (id.w3_y * t_Sv1_3_y + id.w3_z * t_Sv1_3_z - t55 - um.Sv1_3_z * t_w3_z) + id.w3_z * (t56 - 2.0 * t57 - t58) + id.dw3_y * t_Sv1_3_z - id.dw3_z * t_Sv1_3_y - id.a3_y * t_Sw1_3_z + um.Sw1_3_z * t_a3_y + um.Sv1_3_y * t_dw3_z - um.Sv1_3_z * t_dw3_y - id.w3_y * (2.0 * (um.Sv1_3_x * t_w3_y) - id.w3_y * t_Sv1_3_x + um.Sv1_3_y * t_w3_x);  // row 1, pi9
+  dY[9] = id.w3_x * (t57 - (t56 + id.w3_x * t_Sv1_3_z) + 2.0 * t58) + id.w3_z * (um.Sv1_3_x * t_w3_x - t55) + id.dw3_x * t_Sv1_3_y + id.dw3_y * t_Sv1_3_x - id.a3_y * t_Sw1_3_x - um.Sw1_3_x * t_a3_y - um.Sv1_3_x * t_dw3_y - um.Sv1_3_y * t_dw3_x - id.w3_y * (id.w3_y * t_Sv1_3_z - id.w3_z * t_Sv1_3_y + um.Sv1_3_y * t_w3_z - 2.0 * (um.Sv1_3_z * t_w3_y));  // row 1, pi10
+  const double t59 = id.w3_y * t_Sw1_3_z;
+  const double t60 = um.Sw1_3_z * t_w3_y;
+  dY[10] = id.w3_x * (t60 - t59) + t_w3_x * (id.w3_y * um.Sw1_3_z) + id.dw3_x * t_Sw1_3_x + um.Sw1_3_x * t_dw3_x;  // row 1, pi11
+  const double t61 = id.w3_x * t_Sw1_3_z + id.w3_z * t_Sw1_3_x;
+  const double t62 = um.Sw1_3_x * t_w3_z;
+  const double t63 = t61 + t62;
+  const double t64 = um.Sw1_3_z * t_w3_x;
+  const double t65 = id.w3_z * t_w3_x;
+  dY[11] = id.w3_x * (2.0 * t64 - t63) - (id.w3_y * (2.0 * t60 - t59) + um.Sw1_3_x * (t_dw3_y + t65) + id.dw3_y * t_Sw1_3_x);  // row 1, pi12
+  const double t66 = id.w3_z * t_w3_y;
+  dY[12] = um.Sw1_3_x * (t_dw3_z - t19) + um.Sw1_3_z * (t_dw3_x + t66) + id.dw3_z * t_Sw1_3_x - id.dw3_x * t_Sw1_3_z - id.w3_y * (id.w3_x * t_Sw1_3_x + id.w3_z * t_Sw1_3_z + um.Sw1_3_x * t_w3_x - um.Sw1_3_z * t_w3_z);  // row 1, pi13
+  dY[13] = -(id.w3_y * (t64 - t63) + t_w3_y * (id.w3_x * um.Sw1_3_z - id.w3_z * um.Sw1_3_x));  // row 1, pi14
+  const double t67 = id.w3_x * t_w3_z;
+  dY[14] = id.w3_z * (t64 - (t61 + 2.0 * t62)) + id.w3_y * (id.w3_y * t_Sw1_3_x + 2.0 * (um.Sw1_3_x * t_w3_y)) + um.Sw1_3_z * (t67 - t_dw3_y) + id.dw3_y * t_Sw1_3_z;  // row 1, pi15
+  const double t68 = a2 * (id.w3_z * t45);
+  const double t69 = tr.s3 * t_w3_z;
+  const double t70 = id.w3_x * t_Sv2_3_z;
+  const double t71 = um.Sv2_3_z * t_w3_x;
+  dY[44] = id.w3_z * (t71 - (t68 + 0.8636 * t69 + t70)) + um.Sv2_3_z * (t_dw3_y + t67) + t_a3_z - id.dw3_y * t_Sv2_3_z - id.w3_y * (a2 * (id.w3_y * t45) + 0.8636 * (tr.s3 * t_w3_y));  // row 2, pi9
+  dY[45] = id.w3_x * (t70 + t68 + a2 * t69 - 2.0 * t71) + tr.s3 * (a2 * (t65 - t_dw3_y)) - (id.w3_y * (2.0 * (um.Sv2_3_z * t_w3_y) - id.w3_y * t_Sv2_3_z) + t_a3_x + a2 * (id.dw3_y * t45));  // row 2, pi10
+  const double t72 = -(t65 + t67);
+  dY[46] = t72;  // row 2, pi11
+  dY[82] = t72;  // row 3, pi11
+  const double t73 = t66 + id.w3_y * t_w3_z - t_dw3_x;
+  dY[47] = t73;  // row 2, pi12
+  dY[83] = t73;  // row 3, pi12
+  const double t74 = id.w3_x * t_w3_x;
+  const double t75 = 2.0 * (t74 - t20);
+  dY[48] = t75;  // row 2, pi13
+  dY[84] = t75;  // row 3, pi13
+  const double t76 = -(t_dw3_z + t19 + t21);
+  dY[50] = t76;  // row 2, pi15
+  dY[86] = t76;  // row 3, pi15
+  dY[80] = t_a3_z + t22 + a3 * t67 + a3 * t65;  // row 3, pi9
+  dY[81] = -(t_a3_x + 0.0406 * t74 + 0.0406 * (id.w3_y * t_w3_y));  // row 3, pi10
+  // link 4: pi16 pi17 pi18 pi19 pi20 pi21 pi22
+  const double t77 = um.Sv1_3_z * t_w4_y;
+  const double t78 = id.w4_z * t_Sv1_4_x;
+  const double t79 = um.Sv1_4_x * t_w4_z;
+  const double t80 = um.Sv1_4_z * t_w4_x;
+  dY[15] = id.w4_x * (id.w4_y * t_Sv1_3_z + id.w4_z * t_Sv1_4_z - t77 + um.Sv1_4_z * t_w4_z) + id.w4_z * (t80 - (t78 + 2.0 * t79)) + id.dw4_z * t_Sv1_3_z - id.dw4_y * t_Sv1_4_z + id.a4_y * t_Sw1_4_z + id.a4_z * t_Sw1_3_z - um.Sw1_3_z * t_a4_z - um.Sv1_3_z * t_dw4_z + um.Sw1_4_z * t_a4_y - um.Sv1_4_z * t_dw4_y - id.w4_y * (id.w4_y * t_Sv1_4_x + um.Sv1_3_z * t_w4_x + 2.0 * (um.Sv1_4_x * t_w4_y));  // row 1, pi16
+  dY[16] = id.w4_x * (t79 + t78 - id.w4_x * t_Sv1_4_z - 2.0 * t80) + id.w4_y * (id.w4_z * t_Sv1_3_z - id.w4_y * t_Sv1_4_z - um.Sv1_3_z * t_w4_z - 2.0 * (um.Sv1_4_z * t_w4_y)) + id.w4_z * (um.Sv1_4_x * t_w4_x - t77) + id.dw4_y * t_Sv1_4_x - id.dw4_x * t_Sv1_3_z - id.a4_x * t_Sw1_3_z - id.a4_y * t_Sw1_4_x + um.Sw1_3_z * t_a4_x + um.Sv1_3_z * t_dw4_x - um.Sw1_4_x * t_a4_y + um.Sv1_4_x * t_dw4_y;  // row 1, pi17
+  const double t81 = id.w4_y * t_Sw1_4_z + id.w4_z * t_Sw1_3_z;
+  const double t82 = um.Sw1_3_z * t_w4_z;
+  const double t83 = t82 - t81;
+  const double t84 = um.Sw1_4_z * t_w4_y;
+  dY[17] = id.w4_x * (t83 - t84) + t_w4_x * (id.w4_z * um.Sw1_3_z - id.w4_y * um.Sw1_4_z) + id.dw4_x * t_Sw1_4_x + um.Sw1_4_x * t_dw4_x;  // row 1, pi18
+  const double t85 = id.w4_z * t_Sw1_4_x;
+  const double t86 = um.Sw1_4_x * t_w4_z;
+  const double t87 = id.w4_x * t_Sw1_4_z - t85 - t86;
+  const double t88 = um.Sw1_4_z * t_w4_x;
+  const double t89 = um.Sw1_3_z * t_w4_y;
+  const double t90 = um.Sw1_4_x * t_w4_x;
+  dY[18] = id.w4_x * (t87 + 2.0 * t88) + id.w4_y * (t83 - 2.0 * t84) + id.w4_z * (t89 - t90) + id.dw4_y * t_Sw1_4_x - id.dw4_x * t_Sw1_3_z + um.Sw1_3_z * t_dw4_x + um.Sw1_4_x * t_dw4_y;  // row 1, pi19
+  const double t91 = id.w4_y * t_Sw1_4_x;
+  const double t92 = um.Sw1_3_z * t_w4_x;
+  const double t93 = um.Sw1_4_x * t_w4_y;
+  const double t94 = um.Sw1_4_z * t_w4_z;
+  dY[19] = id.w4_x * (id.w4_x * t_Sw1_3_z + t91 - 2.0 * t92 + t93) + id.w4_z * (2.0 * t82 - t81 - t84) + id.w4_y * (t90 - t94) + id.dw4_x * t_Sw1_4_z + id.dw4_z * t_Sw1_4_x + um.Sw1_4_x * t_dw4_z + um.Sw1_4_z * t_dw4_x;  // row 1, pi20
+  dY[20] = id.w4_y * (t87 + t88) + t_w4_y * (id.w4_x * um.Sw1_4_z - id.w4_z * um.Sw1_4_x) + um.Sw1_3_z * t_dw4_y - id.dw4_y * t_Sw1_3_z;  // row 1, pi21
+  dY[21] = id.w4_x * (t94 + id.w4_y * t_Sw1_3_z + id.w4_z * t_Sw1_4_z - t89) + id.w4_y * (t91 - t92 + 2.0 * t93) + id.w4_z * (t88 - (t85 + 2.0 * t86)) + id.dw4_y * t_Sw1_4_z - id.dw4_z * t_Sw1_3_z + um.Sw1_3_z * t_dw4_z + um.Sw1_4_z * t_dw4_y;  // row 1, pi22
+  const double t95 = um.Sv2_3_z * t_w4_y;
+  const double t96 = id.w4_z * t_Sv2_4_x;
+  const double t97 = um.Sv2_4_x * t_w4_z;
+  const double t98 = um.Sv2_4_z * t_w4_x;
+  dY[51] = id.w4_x * (id.w4_z * t_Sv2_4_z - id.w4_y * t_Sv2_3_z + t95 + um.Sv2_4_z * t_w4_z) + id.w4_y * (um.Sv2_3_z * t_w4_x - id.w4_y * t_Sv2_4_x - 2.0 * (um.Sv2_4_x * t_w4_y)) + id.w4_z * (t98 - (t96 + 2.0 * t97)) + tr.c4 * t_a4_y - id.a4_y * t42 - id.dw4_y * t_Sv2_4_z - id.dw4_z * t_Sv2_3_z + um.Sv2_3_z * t_dw4_z - um.Sv2_4_z * t_dw4_y;  // row 2, pi16
+  dY[52] = id.w4_x * (t97 + t96 - id.w4_x * t_Sv2_4_z - 2.0 * t98) + id.w4_y * (um.Sv2_3_z * t_w4_z - (id.w4_y * t_Sv2_4_z + id.w4_z * t_Sv2_3_z) - 2.0 * (um.Sv2_4_z * t_w4_y)) + id.w4_z * (t95 + um.Sv2_4_x * t_w4_x) + id.a4_y * t43 + tr.s4 * t_a4_y + id.dw4_x * t_Sv2_3_z + id.dw4_y * t_Sv2_4_x - um.Sv2_3_z * t_dw4_x + um.Sv2_4_x * t_dw4_y;  // row 2, pi17
+  const double t99 = tr.s4 * (id.w4_y * t1 - t_dw4_x) - tr.c4 * (t27 + t26 + id.dw4_x * dq[3]);
+  dY[53] = t99;  // row 2, pi18
+  dY[89] = t99;  // row 3, pi18
+  const double t100 = id.w4_y * id.w4_y;
+  const double t101 = id.w4_x * t_w4_z + id.w4_z * t_w4_x;
+  dY[125] = t101;  // row 4, pi18
+  const double t102 = id.w4_x * id.w4_z;
+  const double t103 = id.w4_y * t_w4_y;
+  const double t104 = id.w4_x * id.w4_x;
+  const double t105 = tr.s4 * (dq[3] * (t100 - t104) + t101 - t_dw4_y) + tr.c4 * (dq[3] * (t102 - id.dw4_y) + 2.0 * (t28 - t103));
+  dY[54] = t105;  // row 2, pi19
+  dY[90] = t105;  // row 3, pi19
+  const double t106 = t26 + t27;
+  const double t107 = t_dw4_z + t106;
+  const double t108 = t32 + t33;
+  const double t109 = tr.s4 * (dq[3] * (id.w4_y * id.w4_z - id.dw4_x) - t107) + tr.c4 * (t_dw4_x - t108 - dq[3] * (id.dw4_z + id.w4_x * id.w4_y));
+  dY[55] = t109;  // row 2, pi20
+  dY[91] = t109;  // row 3, pi20
+  const double t110 = id.w4_y * (dq[3] * (tr.c4 * id.w4_z - tr.s4 * id.w4_x) + tr.s4 * t_w4_z + tr.c4 * t_w4_x) + t_w4_y * (tr.s4 * id.w4_z + tr.c4 * id.w4_x);
+  dY[56] = t110;  // row 2, pi21
+  dY[92] = t110;  // row 3, pi21
+  const double t111 = t_dw4_y + t101;
+  const double t112 = id.dw4_y + t102;
+  const double t113 = id.w4_z * id.w4_z;
+  const double t114 = tr.c4 * (dq[3] * (t113 - t100) + t111) + tr.s4 * (2.0 * (t30 - t103) - dq[3] * t112);
+  dY[57] = t114;  // row 2, pi22
+  dY[93] = t114;  // row 3, pi22
+  const double t115 = a2 * t100;
+  const double t116 = 0.8636 * t103;
+  dY[87] = tr.s4 * (a2 * (t_dw4_y - t101) - dq[3] * (id.a4_y + a2 * t113 + t115)) + tr.c4 * (dq[3] * (a2 * (id.dw4_y - t102)) + t_a4_y + t31 + t116) + a3 * t107;  // row 3, pi16
+  dY[88] = tr.c4 * (dq[3] * (id.a4_y + a2 * t104 + t115) - a2 * t111) + tr.s4 * (dq[3] * (a2 * t112) + t_a4_y + t29 + t116) + a3 * (t108 - t_dw4_x);  // row 3, pi17
+  dY[123] = -(t_a4_z);  // row 4, pi16
+  dY[126] = t_dw4_x + t108;  // row 4, pi19
+  dY[127] = 2.0 * (t30 - t28);  // row 4, pi20
+  dY[129] = t_dw4_z - t106;  // row 4, pi22
+  // link 5: pi23 pi24 pi25 pi26 pi27 pi28 pi29
+  const double t117 = um.Sv1_4_z * t_w5_y;
+  const double t118 = id.w5_z * t_Sv1_5_x;
+  const double t119 = um.Sv1_5_x * t_w5_z;
+  const double t120 = um.Sv1_5_z * t_w5_x;
+  dY[22] = id.w5_x * (id.w5_y * t_Sv1_4_z + id.w5_z * t_Sv1_5_z + t117 - um.Sv1_5_z * t_w5_z) + id.a4_z * t_Sw1_5_z + id.dw5_y * t_Sv1_5_z - id.dw5_z * t_Sv1_4_z + id.a5_z * t_Sw1_4_z + um.Sw1_4_z * t_a5_z - um.Sv1_4_z * t_dw5_z - um.Sw1_5_z * t_a4_z - um.Sv1_5_z * t_dw5_y - id.w5_z * (t118 + 2.0 * t119 + t120) - id.w5_y * (id.w5_y * t_Sv1_5_x - um.Sv1_4_z * t_w5_x + 2.0 * (um.Sv1_5_x * t_w5_y));  // row 1, pi23
+  dY[23] = id.w5_x * (t119 + t118 - id.w5_x * t_Sv1_5_z + 2.0 * t120) + id.w5_z * (t117 + um.Sv1_5_x * t_w5_x) + id.a4_z * t_Sw1_5_x + id.dw5_x * t_Sv1_4_z - id.dw5_y * t_Sv1_5_x - id.a5_x * t_Sw1_4_z - um.Sw1_4_z * t_a5_x + um.Sv1_4_z * t_dw5_x + um.Sw1_5_x * t_a4_z - um.Sv1_5_x * t_dw5_y - id.w5_y * (id.w5_y * t_Sv1_5_z - id.w5_z * t_Sv1_4_z - um.Sv1_4_z * t_w5_z - 2.0 * (um.Sv1_5_z * t_w5_y));  // row 1, pi24
+  const double t121 = id.w5_y * t_Sw1_5_z + id.w5_z * t_Sw1_4_z;
+  const double t122 = um.Sw1_4_z * t_w5_z;
+  const double t123 = t121 + t122;
+  const double t124 = um.Sw1_5_z * t_w5_y;
+  dY[24] = id.w5_x * (t124 - t123) + t_w5_x * (id.w5_y * um.Sw1_5_z - id.w5_z * um.Sw1_4_z) + id.dw5_x * t_Sw1_5_x + um.Sw1_5_x * t_dw5_x;  // row 1, pi25
+  const double t125 = id.w5_z * t_Sw1_5_x;
+  const double t126 = um.Sw1_5_x * t_w5_z;
+  const double t127 = id.w5_x * t_Sw1_5_z + t125 + t126;
+  const double t128 = um.Sw1_5_z * t_w5_x;
+  const double t129 = um.Sw1_4_z * t_w5_y;
+  const double t130 = um.Sw1_5_x * t_w5_x;
+  dY[25] = id.w5_x * (2.0 * t128 - t127) + id.w5_z * (t129 - t130) - (id.dw5_x * t_Sw1_4_z + id.dw5_y * t_Sw1_5_x + um.Sw1_4_z * t_dw5_x + um.Sw1_5_x * t_dw5_y) - id.w5_y * (2.0 * t124 - t123);  // row 1, pi26
+  const double t131 = id.w5_y * t_Sw1_5_x;
+  const double t132 = um.Sw1_4_z * t_w5_x;
+  const double t133 = um.Sw1_5_x * t_w5_y;
+  const double t134 = um.Sw1_5_z * t_w5_z;
+  dY[26] = id.w5_x * (id.w5_x * t_Sw1_4_z - t131 + 2.0 * t132 - t133) + id.w5_z * (t124 - (t121 + 2.0 * t122)) + id.dw5_z * t_Sw1_5_x - id.dw5_x * t_Sw1_5_z + um.Sw1_5_x * t_dw5_z + um.Sw1_5_z * t_dw5_x - id.w5_y * (t130 - t134);  // row 1, pi27
+  dY[27] = id.dw5_y * t_Sw1_4_z + um.Sw1_4_z * t_dw5_y - t_w5_y * (id.w5_x * um.Sw1_5_z - id.w5_z * um.Sw1_5_x) - id.w5_y * (t128 - t127);  // row 1, pi28
+  dY[28] = id.w5_x * (t134 - (t129 + id.w5_y * t_Sw1_4_z + id.w5_z * t_Sw1_5_z)) + id.w5_z * (t128 - (t125 + 2.0 * t126)) + id.dw5_y * t_Sw1_5_z - id.dw5_z * t_Sw1_4_z - um.Sw1_4_z * t_dw5_z - um.Sw1_5_z * t_dw5_y - id.w5_y * (t132 - t131 - 2.0 * t133);  // row 1, pi29
+  const double t135 = um.Sv2_4_z * t_w5_y;
+  const double t136 = id.w5_z * t_Sv2_5_x;
+  const double t137 = um.Sv2_5_x * t_w5_z;
+  const double t138 = um.Sv2_5_z * t_w5_x;
+  const double t139 = id.a4_z * t_Sw2_5_z;
+  const double t140 = um.Sw2_5_z * t_a4_z;
+  dY[58] = id.w5_x * (id.w5_y * t_Sv2_4_z - id.w5_z * t_Sv2_5_z + t135 + um.Sv2_5_z * t_w5_z) + id.w5_z * (t138 - (t136 + 2.0 * t137)) + tr.c4 * t_a5_z - id.a5_z * t42 - t139 - id.dw5_y * t_Sv2_5_z - id.dw5_z * t_Sv2_4_z - um.Sv2_4_z * t_dw5_z - t140 + um.Sv2_5_z * t_dw5_y - id.w5_y * (id.w5_y * t_Sv2_5_x - um.Sv2_4_z * t_w5_x + 2.0 * (um.Sv2_5_x * t_w5_y));  // row 2, pi23
+  const double t141 = id.a4_z * t_Sw2_5_x;
+  const double t142 = um.Sw2_5_x * t_a4_z;
+  dY[59] = id.w5_x * (t137 + t136 + id.w5_x * t_Sv2_5_z - 2.0 * t138) + id.w5_z * (t135 + um.Sv2_5_x * t_w5_x) + id.a5_x * t42 - tr.c4 * t_a5_x + t141 + id.dw5_x * t_Sv2_4_z - id.dw5_y * t_Sv2_5_x + um.Sv2_4_z * t_dw5_x - t142 - um.Sv2_5_x * t_dw5_y - id.w5_y * (2.0 * (um.Sv2_5_z * t_w5_y) - (id.w5_y * t_Sv2_5_z + id.w5_z * t_Sv2_4_z + um.Sv2_4_z * t_w5_z));  // row 2, pi24
+  const double t143 = id.w5_z * t42;
+  const double t144 = tr.c4 * t_w5_z;
+  const double t145 = id.w5_y * t_Sw2_5_z;
+  const double t146 = t143 - t144 + t145;
+  const double t147 = um.Sw2_5_z * t_w5_y;
+  const double t148 = id.w5_x * (t146 + t147) + t_w5_x * (id.w5_y * um.Sw2_5_z - tr.c4 * id.w5_z) + id.dw5_x * t_Sw2_5_x - um.Sw2_5_x * t_dw5_x;
+  dY[60] = t148;  // row 2, pi25
+  dY[96] = t148;  // row 3, pi25
+  const double t149 = id.w5_z * t_Sw2_5_x;
+  const double t150 = um.Sw2_5_x * t_w5_z;
+  const double t151 = id.w5_x * t_Sw2_5_z - t149 + t150;
+  const double t152 = um.Sw2_5_z * t_w5_x;
+  const double t153 = id.w5_z * t_w5_y;
+  const double t154 = id.w5_z * t_w5_x;
+  const double t155 = id.w5_x * (t151 + 2.0 * t152) + tr.c4 * (t153 - t_dw5_x) + um.Sw2_5_x * (t_dw5_y + t154) + id.dw5_x * t42 - id.dw5_y * t_Sw2_5_x - id.w5_y * (t146 + 2.0 * t147);
+  dY[61] = t155;  // row 2, pi26
+  dY[97] = t155;  // row 3, pi26
+  const double t156 = tr.c4 * t_w5_x;
+  const double t157 = id.w5_y * t_Sw2_5_x;
+  const double t158 = um.Sw2_5_x * t_w5_y;
+  const double t159 = um.Sw2_5_z * t_w5_z;
+  const double t160 = id.w5_x * (2.0 * t156 - id.w5_x * t42 - t157 + t158) + id.w5_z * (t147 + t145 + t143 - 2.0 * t144) + id.w5_y * (um.Sw2_5_x * t_w5_x + t159) + id.dw5_x * t_Sw2_5_z + id.dw5_z * t_Sw2_5_x - um.Sw2_5_x * t_dw5_z + um.Sw2_5_z * t_dw5_x;
+  dY[62] = t160;  // row 2, pi27
+  dY[98] = t160;  // row 3, pi27
+  const double t161 = tr.c4 * t_dw5_y - id.dw5_y * t42 - t_w5_y * (id.w5_x * um.Sw2_5_z + id.w5_z * um.Sw2_5_x) - id.w5_y * (t151 + t152);
+  dY[63] = t161;  // row 2, pi28
+  dY[99] = t161;  // row 3, pi28
+  const double t162 = id.w5_x * (t159 + id.w5_y * t42 - tr.c4 * t_w5_y + id.w5_z * t_Sw2_5_z) + id.w5_z * (t152 + 2.0 * t150 - t149) + id.dw5_z * t42 - tr.c4 * t_dw5_z - id.dw5_y * t_Sw2_5_z - um.Sw2_5_z * t_dw5_y - id.w5_y * (t156 - t157 + 2.0 * t158);
+  dY[64] = t162;  // row 2, pi29
+  dY[100] = t162;  // row 3, pi29
+  const double t163 = id.w5_x * t_w5_y;
+  const double t164 = id.w5_y * t_w5_x;
+  const double t165 = id.w5_x * t_Sv3_5_z;
+  const double t166 = id.w5_z * t_Sv3_5_x;
+  const double t167 = um.Sv3_5_x * t_w5_z;
+  const double t168 = um.Sv3_5_z * t_w5_x;
+  const double t169 = id.dw5_z - id.w5_x * id.w5_y;
+  const double t170 = id.w5_x * t_w5_z;
+  dY[94] = tr.s4 * (a2 * t_dw5_z - (id.a5_z * dq[3] + a2 * t163 + a2 * t164)) + id.w5_z * (t165 - t166 - 2.0 * t167 + t168) + tr.c4 * (t_a5_z + dq[3] * (a2 * t169)) + um.Sv3_5_z * (t_dw5_y + t170) + id.dw5_y * t_Sv3_5_z - t139 - t140 - id.w5_y * (id.w5_y * t_Sv3_5_x + 2.0 * (um.Sv3_5_x * t_w5_y));  // row 3, pi23
+  const double t171 = id.w5_y * t_w5_z;
+  const double t172 = id.dw5_x + id.w5_y * id.w5_z;
+  dY[95] = tr.s4 * (id.a5_x * dq[3] - a2 * t171 - a2 * t153 - a2 * t_dw5_x) + id.w5_x * (t167 + t166 - t165 - 2.0 * t168) + um.Sv3_5_x * (t154 - t_dw5_y) + t141 - id.dw5_y * t_Sv3_5_x - t142 - id.w5_y * (id.w5_y * t_Sv3_5_z + 2.0 * (um.Sv3_5_z * t_w5_y)) - tr.c4 * (t_a5_x + dq[3] * (a2 * t172));  // row 3, pi24
+  const double t173 = tr.s5 * dq[4];
+  dY[130] = id.a4_z * t173 - tr.c5 * t_a4_z;  // row 4, pi23
+  dY[131] = id.a4_z * t47 + tr.s5 * t_a4_z;  // row 4, pi24
+  dY[132] = tr.c5 * (t164 + t163 + id.dw5_x * dq[4]) + tr.s5 * (t_dw5_x - id.w5_y * t2);  // row 4, pi25
+  const double t174 = id.w5_y * id.w5_y;
+  const double t175 = t154 + t170;
+  const double t176 = id.w5_x * id.w5_z;
+  const double t177 = id.w5_x * t_w5_x;
+  const double t178 = id.w5_y * t_w5_y;
+  dY[133] = tr.s5 * (dq[4] * (t174 - id.w5_x * id.w5_x) - (t_dw5_y + t175)) + tr.c5 * (2.0 * (t177 - t178) - dq[4] * (id.dw5_y + t176));  // row 4, pi26
+  const double t179 = t163 + t164;
+  const double t180 = t153 + t171;
+  dY[134] = tr.s5 * (t_dw5_z - t179 - dq[4] * t172) + tr.c5 * (dq[4] * t169 + t_dw5_x + t180);  // row 4, pi27
+  dY[135] = -(id.w5_y * (tr.c5 * t_w5_x - tr.s5 * t_w5_z - dq[4] * (tr.s5 * id.w5_x + tr.c5 * id.w5_z)) + t_w5_y * (tr.c5 * id.w5_x - tr.s5 * id.w5_z));  // row 4, pi28
+  const double t181 = id.w5_z * t_w5_z;
+  dY[136] = tr.c5 * (dq[4] * (t174 - id.w5_z * id.w5_z) + t175 - t_dw5_y) + tr.s5 * (dq[4] * (id.dw5_y - t176) + 2.0 * (t178 - t181));  // row 4, pi29
+  dY[167] = -(t_a5_x);  // row 5, pi24
+  dY[168] = -(t175);  // row 5, pi25
+  dY[169] = t180 - t_dw5_x;  // row 5, pi26
+  dY[170] = 2.0 * (t177 - t181);  // row 5, pi27
+  dY[172] = -(t_dw5_z + t179);  // row 5, pi29
+  // link 6: pi30 pi31 pi32 pi33 pi34 pi35 pi36
+  const double t182 = um.Sv1_5_z * t_w6_z;
+  const double t183 = id.w6_y * t_Sv1_6_x;
+  const double t184 = um.Sv1_6_x * t_w6_y;
+  const double t185 = um.Sv1_6_y * t_w6_x;
+  dY[29] = id.w6_x * (id.w6_z * t_Sv1_5_z - id.w6_y * t_Sv1_6_y - t182 - um.Sv1_6_y * t_w6_y) + id.dw6_z * t_Sv1_6_y - (id.a5_z * t_Sw1_6_y + id.dw6_y * t_Sv1_5_z) + id.a6_y * t_Sw1_5_z + um.Sw1_5_z * t_a6_y + um.Sv1_5_z * t_dw6_y + um.Sw1_6_y * t_a5_z - um.Sv1_6_y * t_dw6_z - id.w6_z * (id.w6_z * t_Sv1_6_x + um.Sv1_5_z * t_w6_x + 2.0 * (um.Sv1_6_x * t_w6_z)) - id.w6_y * (t183 - 2.0 * t184 - t185);  // row 1, pi30
+  dY[30] = id.w6_x * (t184 - (t183 + id.w6_x * t_Sv1_6_y) + 2.0 * t185) + id.w6_z * (2.0 * (um.Sv1_6_y * t_w6_z) - (id.w6_y * t_Sv1_5_z + id.w6_z * t_Sv1_6_y + um.Sv1_5_z * t_w6_y)) + id.a5_z * t_Sw1_6_x + id.dw6_x * t_Sv1_5_z - id.dw6_z * t_Sv1_6_x + id.a6_x * t_Sw1_5_z - um.Sw1_5_z * t_a6_x - um.Sv1_5_z * t_dw6_x + um.Sw1_6_x * t_a5_z - um.Sv1_6_x * t_dw6_z - id.w6_y * (um.Sv1_6_x * t_w6_x - t182);  // row 1, pi31
+  const double t186 = id.w6_z * t_Sw1_6_y - id.w6_y * t_Sw1_5_z;
+  const double t187 = um.Sw1_5_z * t_w6_y;
+  const double t188 = t186 - t187;
+  const double t189 = um.Sw1_6_y * t_w6_z;
+  dY[31] = id.w6_x * (t188 - t189) + t_w6_x * (id.w6_y * um.Sw1_5_z - id.w6_z * um.Sw1_6_y) + id.dw6_x * t_Sw1_6_x + um.Sw1_6_x * t_dw6_x;  // row 1, pi32
+  const double t190 = id.w6_z * t_Sw1_6_x;
+  const double t191 = um.Sw1_5_z * t_w6_x;
+  const double t192 = um.Sw1_6_x * t_w6_z;
+  const double t193 = um.Sw1_6_x * t_w6_x;
+  const double t194 = um.Sw1_6_y * t_w6_y;
+  dY[32] = id.w6_x * (2.0 * t191 - (id.w6_x * t_Sw1_5_z + t190) - t192) + id.dw6_x * t_Sw1_6_y + id.dw6_y * t_Sw1_6_x + um.Sw1_6_x * t_dw6_y - um.Sw1_6_y * t_dw6_x - id.w6_z * (t193 + t194) - id.w6_y * (t186 - 2.0 * t187 - t189);  // row 1, pi33
+  const double t195 = id.w6_y * t_Sw1_6_x;
+  const double t196 = um.Sw1_6_x * t_w6_y;
+  const double t197 = t196 - (id.w6_x * t_Sw1_6_y + t195);
+  const double t198 = um.Sw1_6_y * t_w6_x;
+  const double t199 = um.Sw1_5_z * t_w6_z;
+  dY[33] = id.w6_x * (t197 + 2.0 * t198) + id.w6_z * (t188 - 2.0 * t189) + id.dw6_z * t_Sw1_6_x - id.dw6_x * t_Sw1_5_z + um.Sw1_5_z * t_dw6_x + um.Sw1_6_x * t_dw6_z - id.w6_y * (t193 - t199);  // row 1, pi34
+  dY[34] = id.w6_x * (t194 + t199 + id.w6_y * t_Sw1_6_y - id.w6_z * t_Sw1_5_z) + id.w6_z * (t191 - t190 - 2.0 * t192) + id.dw6_z * t_Sw1_6_y - id.dw6_y * t_Sw1_5_z + um.Sw1_5_z * t_dw6_y - um.Sw1_6_y * t_dw6_z - id.w6_y * (t198 + 2.0 * t196 - t195);  // row 1, pi35
+  dY[35] = id.w6_z * (t197 + t198) + t_w6_z * (id.w6_x * um.Sw1_6_y - id.w6_y * um.Sw1_6_x) + um.Sw1_5_z * t_dw6_z - id.dw6_z * t_Sw1_5_z;  // row 1, pi36
+  const double t200 = um.Sv2_5_z * t_w6_z;
+  const double t201 = id.w6_y * t_Sv2_6_x;
+  const double t202 = um.Sv2_6_x * t_w6_y;
+  const double t203 = um.Sv2_6_y * t_w6_x;
+  const double t204 = id.a5_z * t_Sw2_6_y;
+  const double t205 = id.a6_y * t_Sw2_5_z;
+  const double t206 = um.Sw2_5_z * t_a6_y;
+  const double t207 = um.Sw2_6_y * t_a5_z;
+  dY[65] = id.w6_x * (t200 - (id.w6_y * t_Sv2_6_y + id.w6_z * t_Sv2_5_z) - um.Sv2_6_y * t_w6_y) + id.w6_z * (um.Sv2_5_z * t_w6_x - id.w6_z * t_Sv2_6_x - 2.0 * (um.Sv2_6_x * t_w6_z)) + id.dw6_y * t_Sv2_5_z - t204 + id.dw6_z * t_Sv2_6_y - t205 + t206 - um.Sv2_5_z * t_dw6_y - t207 - um.Sv2_6_y * t_dw6_z - id.w6_y * (t201 - 2.0 * t202 - t203);  // row 2, pi30
+  const double t208 = id.a5_z * t_Sw2_6_x;
+  const double t209 = id.a6_x * t_Sw2_5_z;
+  const double t210 = um.Sw2_5_z * t_a6_x;
+  const double t211 = um.Sw2_6_x * t_a5_z;
+  dY[66] = id.w6_x * (t202 - (t201 + id.w6_x * t_Sv2_6_y) + 2.0 * t203) + id.w6_z * (id.w6_y * t_Sv2_5_z - id.w6_z * t_Sv2_6_y + um.Sv2_5_z * t_w6_y + 2.0 * (um.Sv2_6_y * t_w6_z)) + t208 - id.dw6_x * t_Sv2_5_z - id.dw6_z * t_Sv2_6_x - t209 - t210 + um.Sv2_5_z * t_dw6_x - t211 - um.Sv2_6_x * t_dw6_z - id.w6_y * (t200 + um.Sv2_6_x * t_w6_x);  // row 2, pi31
+  const double t212 = id.w6_y * t_Sw2_5_z + id.w6_z * t_Sw2_6_y;
+  const double t213 = um.Sw2_5_z * t_w6_y;
+  const double t214 = t212 - t213;
+  const double t215 = um.Sw2_6_y * t_w6_z;
+  const double t216 = id.w6_x * (t214 + t215) + t_w6_x * (id.w6_y * um.Sw2_5_z + id.w6_z * um.Sw2_6_y) + id.dw6_x * t_Sw2_6_x - um.Sw2_6_x * t_dw6_x;
+  dY[67] = t216;  // row 2, pi32
+  dY[103] = t216;  // row 3, pi32
+  const double t217 = id.w6_z * t_Sw2_6_x;
+  const double t218 = um.Sw2_5_z * t_w6_x;
+  const double t219 = um.Sw2_6_x * t_w6_z;
+  const double t220 = um.Sw2_6_x * t_w6_x;
+  const double t221 = um.Sw2_6_y * t_w6_y;
+  const double t222 = id.w6_x * (id.w6_x * t_Sw2_5_z - t217 + 2.0 * t218 + t219) + id.w6_z * (t220 + t221) + id.dw6_x * t_Sw2_6_y + id.dw6_y * t_Sw2_6_x - um.Sw2_6_x * t_dw6_y + um.Sw2_6_y * t_dw6_x - id.w6_y * (t215 + t212 - 2.0 * t213);
+  dY[68] = t222;  // row 2, pi33
+  dY[104] = t222;  // row 3, pi33
+  const double t223 = id.w6_y * t_Sw2_6_x;
+  const double t224 = um.Sw2_6_x * t_w6_y;
+  const double t225 = id.w6_x * t_Sw2_6_y + t223 + t224;
+  const double t226 = um.Sw2_6_y * t_w6_x;
+  const double t227 = um.Sw2_5_z * t_w6_z;
+  const double t228 = id.w6_z * (t214 + 2.0 * t215) + id.w6_y * (t220 + t227) + id.dw6_x * t_Sw2_5_z + id.dw6_z * t_Sw2_6_x + um.Sw2_5_z * t_dw6_x - um.Sw2_6_x * t_dw6_z - id.w6_x * (t225 + 2.0 * t226);
+  dY[69] = t228;  // row 2, pi34
+  dY[105] = t228;  // row 3, pi34
+  const double t229 = id.w6_x * (t227 + id.w6_y * t_Sw2_6_y + id.w6_z * t_Sw2_5_z - t221) + id.w6_y * (t226 + t223 + 2.0 * t224) + id.w6_z * (t218 - t217 + 2.0 * t219) + id.dw6_y * t_Sw2_5_z + id.dw6_z * t_Sw2_6_y + um.Sw2_5_z * t_dw6_y + um.Sw2_6_y * t_dw6_z;
+  dY[70] = t229;  // row 2, pi35
+  dY[106] = t229;  // row 3, pi35
+  const double t230 = t_w6_z * (id.w6_y * um.Sw2_6_x - id.w6_x * um.Sw2_6_y) + id.dw6_z * t_Sw2_5_z + um.Sw2_5_z * t_dw6_z - id.w6_z * (t225 + t226);
+  dY[71] = t230;  // row 2, pi36
+  dY[107] = t230;  // row 3, pi36
+  const double t231 = um.Sv3_5_z * t_w6_z;
+  const double t232 = id.w6_y * t_Sv3_6_x;
+  const double t233 = um.Sv3_6_x * t_w6_y;
+  const double t234 = um.Sv3_6_y * t_w6_x;
+  dY[101] = id.w6_x * (id.w6_z * t_Sv3_5_z - id.w6_y * t_Sv3_6_y + t231 + um.Sv3_6_y * t_w6_y) + id.w6_z * (um.Sv3_5_z * t_w6_x - id.w6_z * t_Sv3_6_x - 2.0 * (um.Sv3_6_x * t_w6_z)) + t206 + id.dw6_z * t_Sv3_6_y - (t204 + id.dw6_y * t_Sv3_5_z) - t205 - um.Sv3_5_z * t_dw6_y - t207 + um.Sv3_6_y * t_dw6_z - id.w6_y * (t232 - 2.0 * t233 + t234);  // row 3, pi30
+  dY[102] = id.w6_x * (t233 - (t232 + id.w6_x * t_Sv3_6_y) - 2.0 * t234) + id.w6_z * (um.Sv3_5_z * t_w6_y - (id.w6_y * t_Sv3_5_z + id.w6_z * t_Sv3_6_y) - 2.0 * (um.Sv3_6_y * t_w6_z)) + t208 + id.dw6_x * t_Sv3_5_z - id.dw6_z * t_Sv3_6_x - t209 - t210 + um.Sv3_5_z * t_dw6_x - t211 - um.Sv3_6_x * t_dw6_z - id.w6_y * (t231 + um.Sv3_6_x * t_w6_x);  // row 3, pi31
+  dY[137] = id.a6_y * t173 + tr.c5 * t_a6_y + id.a5_z * t_Sw4_6_y + um.Sw4_6_y * t_a5_z;  // row 4, pi30
+  dY[138] = id.a6_x * t173 - tr.c5 * t_a6_x + id.a5_z * t_Sw4_6_x + um.Sw4_6_x * t_a5_z;  // row 4, pi31
+  const double t235 = id.w6_y * t173;
+  const double t236 = tr.c5 * t_w6_y;
+  const double t237 = id.w6_z * t_Sw4_6_y;
+  const double t238 = t235 + t236 + t237;
+  const double t239 = um.Sw4_6_y * t_w6_z;
+  dY[139] = t_w6_x * (tr.c5 * id.w6_y - id.w6_z * um.Sw4_6_y) + id.dw6_x * t_Sw4_6_x + um.Sw4_6_x * t_dw6_x - id.w6_x * (t238 + t239);  // row 4, pi32
+  const double t240 = tr.c5 * t_w6_x;
+  const double t241 = id.w6_z * t_Sw4_6_x;
+  const double t242 = um.Sw4_6_x * t_w6_z;
+  const double t243 = um.Sw4_6_y * t_w6_y;
+  dY[140] = id.w6_x * (2.0 * t240 - id.w6_x * t173 - t241 - t242) + id.w6_y * (t239 + t237 + t235 + 2.0 * t236) + id.dw6_y * t_Sw4_6_x - id.dw6_x * t_Sw4_6_y + um.Sw4_6_x * t_dw6_y - um.Sw4_6_y * t_dw6_x - id.w6_z * (um.Sw4_6_x * t_w6_x + t243);  // row 4, pi33
+  const double t244 = id.w6_y * t_Sw4_6_x;
+  const double t245 = um.Sw4_6_x * t_w6_y;
+  const double t246 = id.w6_x * t_Sw4_6_y - t244 + t245;
+  const double t247 = um.Sw4_6_y * t_w6_x;
+  const double t248 = id.w6_y * t_w6_z;
+  const double t249 = id.w6_y * t_w6_x;
+  dY[141] = id.w6_x * (t246 + 2.0 * t247) + tr.c5 * (t_dw6_x + t248) + um.Sw4_6_x * (t_dw6_z - t249) + id.dw6_z * t_Sw4_6_x - id.dw6_x * t173 - id.w6_z * (t238 + 2.0 * t239);  // row 4, pi34
+  dY[142] = id.w6_x * (t243 + tr.c5 * t_w6_z - id.w6_z * t173 - id.w6_y * t_Sw4_6_y) + id.w6_z * (t240 - t241 - 2.0 * t242) + tr.c5 * t_dw6_y - id.dw6_y * t173 - id.dw6_z * t_Sw4_6_y - um.Sw4_6_y * t_dw6_z - id.w6_y * (t247 + 2.0 * t245 - t244);  // row 4, pi35
+  dY[143] = id.w6_z * (t246 + t247) + t_w6_z * (id.w6_x * um.Sw4_6_y - id.w6_y * um.Sw4_6_x) + tr.c5 * t_dw6_z - id.dw6_z * t173;  // row 4, pi36
+  dY[173] = tr.c6 * t_a5_z - id.a5_z * (tr.s6 * dq[5]);  // row 5, pi30
+  dY[174] = -(id.a5_z * (tr.c6 * dq[5]) + tr.s6 * t_a5_z);  // row 5, pi31
+  const double t250 = id.w6_x * t_w6_z;
+  const double t251 = id.w6_z * t_w6_x;
+  dY[175] = tr.s6 * (id.w6_z * (id.w6_x * dq[5]) - t_dw6_x) - tr.c6 * (id.dw6_x * dq[5] + t250 + t251);  // row 5, pi32
+  const double t252 = t250 + t251;
+  const double t253 = t248 - id.w6_z * t_w6_y;
+  dY[176] = tr.s6 * (dq[5] * (id.dw6_x - id.w6_y * id.w6_z) + t252 - t_dw6_y) + tr.c6 * (dq[5] * (id.w6_x * id.w6_z - id.dw6_y) + t253 - t_dw6_x);  // row 5, pi33
+  const double t254 = id.w6_z * id.w6_z;
+  const double t255 = id.w6_x * t_w6_y;
+  const double t256 = t249 - t255;
+  dY[211] = t256;  // row 6, pi32
+  const double t257 = id.w6_x * id.w6_y;
+  const double t258 = id.w6_x * t_w6_x;
+  const double t259 = id.w6_z * t_w6_z;
+  dY[177] = tr.s6 * (dq[5] * (t254 - id.w6_x * id.w6_x) + t256 - t_dw6_z) + tr.c6 * (dq[5] * (t257 - id.dw6_z) + 2.0 * (t258 - t259));  // row 5, pi34
+  const double t260 = id.w6_y * t_w6_y;
+  dY[178] = tr.c6 * (dq[5] * (t254 - id.w6_y * id.w6_y) + t255 - t249 - t_dw6_z) + tr.s6 * (dq[5] * (id.dw6_z + t257) + 2.0 * (t259 + t260));  // row 5, pi35
+  dY[179] = id.w6_z * (dq[5] * (tr.c6 * id.w6_y - tr.s6 * id.w6_x) + tr.c6 * t_w6_x - tr.s6 * t_w6_y) + t_w6_z * (tr.s6 * id.w6_y + tr.c6 * id.w6_x);  // row 5, pi36
+  dY[210] = -(t_a6_x);  // row 6, pi31
+  dY[212] = 2.0 * (t258 + t260);  // row 6, pi33
+  dY[213] = t_dw6_x + t253;  // row 6, pi34
+  dY[214] = t_dw6_y + t252;  // row 6, pi35
+}
+
 void puma560_sincos(double x, double* s, double* c) {
   const double xs[4] = {x, 0.0, 0.0, 0.0};  // the path of joint_trig
   double ss[4], cs[4];
@@ -4219,6 +4720,7 @@ const dynreg_abi_argument abi_task_regressor_arguments[] = {{"q", 6, 1, 0}, {"qd
 const dynreg_abi_argument abi_task_velocity_arguments[] = {{"q", 6, 1, 0}, {"r", 6, 1, 0}, {"min_abs_det", 0, 0, 0}, {"sigma", 6, 1, 1}};
 const dynreg_abi_argument abi_coriolis_transpose_times_arguments[] = {{"q", 6, 1, 0}, {"qd", 6, 1, 0}, {"pi", 36, 1, 0}, {"v", 6, 1, 0}, {"w", 6, 1, 1}};
 const dynreg_abi_argument abi_forward_dynamics_arguments[] = {{"q", 6, 1, 0}, {"qd", 6, 1, 0}, {"tau", 6, 1, 0}, {"pi", 36, 1, 0}, {"qdd", 6, 1, 1}};
+const dynreg_abi_argument abi_regressor_id_tangent_arguments[] = {{"q", 6, 1, 0}, {"qd", 6, 1, 0}, {"qdd", 6, 1, 0}, {"dq", 6, 1, 0}, {"dqd", 6, 1, 0}, {"dqdd", 6, 1, 0}, {"dY", 6, 36, 1}};
 const dynreg_abi_function abi_functions[] = {
     {"regressor", nullptr, 0, 5, abi_regressor_arguments},
     {"regressor_id", nullptr, 0, 4, abi_regressor_id_arguments},
@@ -4239,6 +4741,7 @@ const dynreg_abi_function abi_functions[] = {
     {"task_velocity", nullptr, 1, 4, abi_task_velocity_arguments},
     {"coriolis_transpose_times", nullptr, 0, 5, abi_coriolis_transpose_times_arguments},
     {"forward_dynamics", nullptr, 1, 5, abi_forward_dynamics_arguments},
+    {"regressor_id_tangent", nullptr, 0, 7, abi_regressor_id_tangent_arguments},
 };
 const dynreg_standard_parameter abi_layout[] = {
     {DYNREG_THETA_LINK, 0, 0}, {DYNREG_THETA_LINK, 0, 1}, {DYNREG_THETA_LINK, 0, 2}, {DYNREG_THETA_LINK, 0, 3},
@@ -4287,7 +4790,7 @@ const dynreg_base_map_entry abi_base_map[] = {
 const dynreg_robot_model abi_model = {
     DYNREG_ABI_FINGERPRINT, "puma560", 6, 36, 60, puma560_base_parameter_names, puma560_standard_parameter_names,
     abi_layout, 97, abi_base_map,
-    19, abi_functions,
+    20, abi_functions,
     &puma560_regressor,
     &puma560_regressor_id,
     &puma560_regressor_std,
@@ -4306,7 +4809,8 @@ const dynreg_robot_model abi_model = {
     &puma560_task_regressor,
     &puma560_task_velocity,
     &puma560_coriolis_transpose_times,
-    &puma560_forward_dynamics
+    &puma560_forward_dynamics,
+    &puma560_regressor_id_tangent
 };
 }  // namespace
 

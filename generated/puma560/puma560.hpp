@@ -76,6 +76,7 @@
 // ops puma560_task_regressor             before mul=3885 add=1927 calls=619      after mul=1941 add=1369 calls=12
 // ops puma560_task_velocity              before mul=396 add=207 calls=127        after mul=292 add=182 calls=10
 // ops puma560_coriolis_transpose_times   before mul=755 add=388 calls=158        after mul=416 add=347 calls=10
+// ops puma560_regressor_id_tangent       before mul=3007 add=1409 calls=845      after mul=1402 add=1121 calls=10
 #pragma once
 
 #include "puma560.h"
@@ -176,5 +177,10 @@ inline Joints coriolis_transpose_times(const Joints& q, const Joints& qd, const 
   return w;
 }
 inline int forward_dynamics(const Joints& q, const Joints& qd, const Joints& tau, const Base& pi, Joints& qdd) { return puma560_forward_dynamics(q.data(), qd.data(), tau.data(), pi.data(), qdd.data()); }
+inline Mat<dof, num_base> regressor_id_tangent(const Joints& q, const Joints& qd, const Joints& qdd, const Joints& dq, const Joints& dqd, const Joints& dqdd) {
+  Mat<dof, num_base> dY;
+  puma560_regressor_id_tangent(q.data(), qd.data(), qdd.data(), dq.data(), dqd.data(), dqdd.data(), dY.data());
+  return dY;
+}
 
 }  // namespace dynreg::generated::puma560

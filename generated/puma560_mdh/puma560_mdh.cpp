@@ -76,6 +76,7 @@
 // ops puma560_mdh_task_regressor         before mul=3378 add=1519 calls=657      after mul=1499 add=986 calls=12
 // ops puma560_mdh_task_velocity          before mul=273 add=124 calls=109        after mul=189 add=94 calls=10
 // ops puma560_mdh_coriolis_transpose_times before mul=729 add=372 calls=156        after mul=403 add=328 calls=10
+// ops puma560_mdh_regressor_id_tangent   before mul=3251 add=1457 calls=966      after mul=1391 add=1116 calls=10
 #include "puma560_mdh.h"
 
 #include <algorithm>
@@ -280,7 +281,7 @@ DYNREG_SHARED void slotine_li_pass(const JointTrig& tr, const double qd[6], cons
 }
 
 // inverse_dynamics_pass: the inverse-dynamics forward pass (qd, qdd): angular velocities and accelerations.
-// Read by puma560_mdh_regressor_id, puma560_mdh_inverse_dynamics.
+// Read by puma560_mdh_regressor_id, puma560_mdh_inverse_dynamics, puma560_mdh_regressor_id_tangent.
 struct InverseDynamicsPass {
   double w2_x, w2_y, w3_x, w3_y, w3_z, w4_x, w4_y, w4_z, w5_x, w5_y, w5_z, w6_x, w6_y, w6_z, dw2_x,
          dw2_y, dw3_x, dw3_y, dw3_z, a3_x, a3_y, a3_z, dw4_x, dw4_y, dw4_z, a4_x, a4_y, a4_z, dw5_x,
@@ -349,7 +350,7 @@ DYNREG_SHARED void inverse_dynamics_pass(const JointTrig& tr, const double qd[6]
 }
 
 // unit_motions: the unit motion of every joint seen from every link beyond it.
-// Read by puma560_mdh_regressor, puma560_mdh_regressor_id, puma560_mdh_regressor_std.
+// Read by puma560_mdh_regressor, puma560_mdh_regressor_id, puma560_mdh_regressor_std, puma560_mdh_regressor_id_tangent.
 struct UnitMotions {
   double Sw1_3_x, Sw1_3_y, Sv1_3_x, Sv1_3_y, Sw1_4_x, Sw1_4_y, Sv1_4_x, Sv1_4_y, Sv2_4_x, Sv2_4_y,
          Sv2_4_z, Sw1_5_x, Sw1_5_y, Sv1_5_x, Sv1_5_y, Sw2_5_x, Sw2_5_y, Sv2_5_x, Sv2_5_y, Sv3_5_x,
@@ -3975,6 +3976,516 @@ int puma560_mdh_forward_dynamics(const double q[6], const double qd[6], const do
   return 0;
 }
 
+// regressor_id_tangent
+void puma560_mdh_regressor_id_tangent(const double q[6], const double qd[6], const double qdd[6], const double dq[6], const double dqd[6], const double dqdd[6], double dY[216]) {
+  JointTrig tr;
+  joint_trig(q, tr);
+  InverseDynamicsPass id;
+  inverse_dynamics_pass(tr, qd, qdd, id);
+  UnitMotions um;
+  unit_motions(tr, um);
+  // the entries that are zero at every state
+  std::fill_n(dY + 1, 2, 0.0);  // row 1, pi2 .. pi3
+  dY[36] = 0.0;  // row 2, pi1
+  std::fill_n(dY + 72, 8, 0.0);  // row 3, pi1 .. pi8
+  std::fill_n(dY + 108, 15, 0.0);  // row 4, pi1 .. pi15
+  std::fill_n(dY + 144, 22, 0.0);  // row 5, pi1 .. pi22
+  std::fill_n(dY + 180, 29, 0.0);  // row 6, pi1 .. pi29
+  // the tangent of every step above along (dq, dqd, dqdd)
+  const double t0 = qd[0] * dq[1];
+  const double t_w2_x = tr.c2 * t0 + tr.s2 * dqd[0];
+  const double t_w2_y = tr.c2 * dqd[0] - tr.s2 * t0;
+  const double t_w3_x = id.w3_y * dq[2] + tr.s3 * t_w2_y + tr.c3 * t_w2_x;
+  const double t_w3_y = tr.c3 * t_w2_y - tr.s3 * t_w2_x - id.w3_x * dq[2];
+  const double t_w3_z = dqd[1] + dqd[2];
+  const double t_w4_x = tr.c4 * t_w3_x - tr.s4 * t_w3_z - id.w4_y * dq[3];
+  const double t_w4_y = (id.w3_z * tr.s4 - id.w3_x * tr.c4) * dq[3] - (tr.s4 * t_w3_x + tr.c4 * t_w3_z);
+  const double t_w4_z = t_w3_y + dqd[3];
+  const double t_w5_x = id.w5_y * dq[4] + tr.s5 * t_w4_z + tr.c5 * t_w4_x;
+  const double t1 = id.w5_x * dq[4];
+  const double t_w5_y = tr.c5 * t_w4_z - tr.s5 * t_w4_x - t1;
+  const double t_w5_z = dqd[4] - t_w4_y;
+  const double t_w6_x = tr.c6 * t_w5_x - tr.s6 * t_w5_z - id.w6_y * dq[5];
+  const double t_w6_y = (id.w5_z * tr.s6 - id.w5_x * tr.c6) * dq[5] - (tr.s6 * t_w5_x + tr.c6 * t_w5_z);
+  const double t_w6_z = t_w5_y + dqd[5];
+  const double t2 = qd[0] * dqd[1] + qd[1] * dqd[0] + qdd[0] * dq[1];
+  const double t3 = dqdd[0] - qd[0] * qd[1] * dq[1];
+  const double t_dw2_x = tr.c2 * t2 + tr.s2 * t3;
+  const double t_dw2_y = tr.c2 * t3 - tr.s2 * t2;
+  const double t4 = t_dw2_y - (id.dw2_x * dq[2] + id.w2_x * dqd[2]) - qd[2] * (t_w2_x + id.w2_y * dq[2]);
+  const double t5 = id.w2_x * dq[2];
+  const double t6 = t_dw2_x + id.dw2_y * dq[2] + id.w2_y * dqd[2];
+  const double t_dw3_x = tr.s3 * t4 + tr.c3 * (qd[2] * (t_w2_y - t5) + t6);
+  const double t_dw3_y = tr.s3 * (qd[2] * (t5 - t_w2_y) - t6) + tr.c3 * t4;
+  const double t_dw3_z = dqdd[1] + dqdd[2];
+  dY[50] = t_dw3_z;  // row 2, pi15
+  dY[86] = t_dw3_z;  // row 3, pi15
+  const double t7 = tr.s2 * dq[1];
+  const double t8 = g0 * t7;
+  const double t9 = id.w2_y * id.w2_y;
+  const double t10 = qd[1] * d3 + id.w2_x * a3;
+  const double t11 = (qd[1] * (qd[1] * a3 - id.w2_x * d3) + a3 * t9 - tr.s2 * g0 - id.dw2_y * d3) * dq[2] + id.w2_y * (d3 * dqd[1] + a3 * t_w2_x) + t10 * t_w2_y + a3 * dqdd[1] - t8 - d3 * t_dw2_x;
+  const double t12 = dqd[1] * 0.8636;
+  const double t13 = d3 * t_w2_x;
+  const double t14 = g0 * (tr.c2 * dq[1]);
+  const double t15 = id.w2_x * dqd[1];
+  const double t16 = t14 + d3 * t15;
+  const double t17 = id.w2_y * t_w2_y;
+  const double t18 = 0.8636 * t17;
+  const double t19 = d3 * t_dw2_y;
+  const double t20 = id.w2_y * t10;
+  const double t21 = qdd[1] * a3 + tr.c2 * g0;
+  const double t22 = id.dw2_x * d3;
+  const double t_a3_x = tr.s3 * t11 + tr.c3 * ((t20 + t21 - t22) * dq[2] + qd[1] * (t13 - t12) + t16 - t18 + t19);
+  const double t_a3_y = tr.c3 * t11 + tr.s3 * (dq[2] * (t22 - t21 - t20) + qd[1] * (t12 - t13) + t18 - t16 - t19);
+  dY[80] = t_a3_y;  // row 3, pi9
+  const double t23 = qd[1] * t_w2_x;
+  const double t_a3_z = id.w2_x * (a3 * dqd[1] - t_w2_x * 0.3001) + a3 * t23 - t17 * 0.3001 - a3 * t_dw2_y;
+  const double t24 = qd[3] * (id.w3_z * dq[3] - t_w3_x) - (t_dw3_z + id.dw3_x * dq[3] + id.w3_x * dqd[3]);
+  const double t25 = qd[3] * (t_w3_z + id.w3_x * dq[3]);
+  const double t26 = id.dw3_z * dq[3] + id.w3_z * dqd[3];
+  const double t_dw4_x = tr.s4 * t24 + tr.c4 * (t_dw3_x - t26 - t25);
+  const double t_dw4_y = tr.s4 * (t25 + t26 - t_dw3_x) + tr.c4 * t24;
+  const double t_dw4_z = t_dw3_y + dqdd[3];
+  dY[129] = t_dw4_z;  // row 4, pi22
+  const double t27 = id.w3_z * id.w3_z;
+  const double t28 = id.w3_x * a4 + id.w3_y * a3;
+  const double t29 = (id.w3_y * (id.w3_y * a4 - id.w3_x * a3) + a4 * t27 + id.dw3_z * a3 - id.a3_x) * dq[3] + a4 * t_dw3_y - a3 * t_dw3_x - t_a3_z - t28 * t_w3_z - id.w3_z * (a4 * t_w3_x + a3 * t_w3_y);
+  const double t30 = a3 * t_w3_x;
+  const double t31 = t_w3_y * 0.0406;
+  const double t32 = id.w3_x * t_w3_y;
+  const double t33 = a3 * t32;
+  const double t34 = id.w3_z * t_w3_z;
+  const double t35 = 0.0406 * t34;
+  const double t36 = a3 * t_dw3_z;
+  const double t37 = id.dw3_y * a4;
+  const double t38 = id.dw3_x * a3;
+  const double t39 = id.w3_z * t28;
+  const double t_a4_x = tr.s4 * t29 + tr.c4 * ((t37 - t38 - id.a3_z - t39) * dq[3] + id.w3_y * (t30 - t31) + t_a3_x + t33 - t35 - t36);
+  const double t_a4_y = tr.c4 * t29 + tr.s4 * (dq[3] * (t39 + id.a3_z + t38 - t37) + id.w3_y * (t31 - t30) + t36 + t35 - t33 - t_a3_x);
+  dY[123] = t_a4_y;  // row 4, pi16
+  const double t40 = id.w3_y * t_w3_x;
+  const double t_a4_z = id.w3_x * (a4 * t_w3_y - t_w3_x * 0.8636) + t_a3_y + a4 * t40 - 0.8636 * t34 + a4 * t_dw3_z;
+  const double t41 = t_dw4_z - (id.dw4_x * dq[4] + id.w4_x * dqd[4]) - qd[4] * (t_w4_x + id.w4_z * dq[4]);
+  const double t42 = id.w4_x * dq[4];
+  const double t43 = t_dw4_x + id.dw4_z * dq[4] + id.w4_z * dqd[4];
+  const double t_dw5_x = tr.s5 * t41 + tr.c5 * (qd[4] * (t_w4_z - t42) + t43);
+  const double t_dw5_y = tr.s5 * (qd[4] * (t42 - t_w4_z) - t43) + tr.c5 * t41;
+  const double t_dw5_z = dqdd[4] - t_dw4_y;
+  dY[172] = t_dw5_z;  // row 5, pi29
+  const double t_a5_x = id.a5_y * dq[4] + tr.s5 * t_a4_z + tr.c5 * t_a4_x;
+  const double t_a5_y = tr.c5 * t_a4_z - tr.s5 * t_a4_x - id.a5_x * dq[4];
+  dY[166] = t_a5_y;  // row 5, pi23
+  const double t44 = qd[5] * (id.w5_z * dq[5] - t_w5_x) - (t_dw5_z + id.dw5_x * dq[5] + id.w5_x * dqd[5]);
+  const double t45 = qd[5] * (t_w5_z + id.w5_x * dq[5]);
+  const double t46 = id.dw5_z * dq[5] + id.w5_z * dqd[5];
+  const double t_dw6_x = tr.s6 * t44 + tr.c6 * (t_dw5_x - t46 - t45);
+  const double t_dw6_y = tr.s6 * (t45 + t46 - t_dw5_x) + tr.c6 * t44;
+  const double t_dw6_z = t_dw5_y + dqdd[5];
+  dY[215] = t_dw6_z;  // row 6, pi36
+  const double t_a6_x = id.a6_y * dq[5] + tr.s6 * t_a4_y + tr.c6 * t_a5_x;
+  const double t_a6_y = tr.c6 * t_a4_y - tr.s6 * t_a5_x - id.a6_x * dq[5];
+  dY[209] = t_a6_y;  // row 6, pi30
+  const double t_Sw1_3_x = um.Sw1_3_y * dq[1] + um.Sw1_3_y * dq[2];
+  const double t_Sw1_3_y = um.Sw1_3_x * dq[1] + um.Sw1_3_x * dq[2];
+  const double t_Sv1_3_x = d3 * t_Sw1_3_y;
+  const double t47 = tr.s2 * tr.s3 - tr.c2 * tr.c3;
+  const double t_Sv1_3_y = d3 * (dq[1] * t47 + dq[2] * t47);
+  const double t48 = tr.s4 * dq[3];
+  const double t_Sw1_4_x = tr.c4 * t_Sw1_3_x - um.Sw1_3_x * t48;
+  const double t49 = tr.c4 * dq[3];
+  const double t_Sw1_4_y = um.Sw1_3_x * t49 + tr.s4 * t_Sw1_3_x;
+  const double t50 = a3 * t7 + a3 * t_Sw1_3_x + a4 * t_Sw1_3_y;
+  const double t_Sv1_4_x = um.Sv1_4_y * dq[3] - (tr.s4 * t50 + tr.c4 * t_Sv1_3_x);
+  const double t_Sv1_4_y = dq[3] * (tr.s4 * (a3 * um.Sw1_3_x - tr.c2 * a3 - a4 * um.Sw1_3_y) - tr.c4 * um.Sv1_3_x) + tr.s4 * t_Sv1_3_x - tr.c4 * t50;
+  const double t51 = tr.c3 * dq[2];
+  const double t52 = 1.0 - tr.s3;
+  const double t_Sv2_4_x = a3 * (tr.s4 * t52 * dq[3] + tr.c4 * t51);
+  const double t_Sv2_4_y = a3 * (dq[3] * (tr.c4 * t52) - tr.s4 * t51);
+  const double t_Sv2_4_z = a3 * (tr.s3 * dq[2]);
+  const double t_Sw1_5_x = um.Sw1_5_y * dq[4] + tr.c5 * t_Sw1_4_x - tr.s5 * t_Sw1_3_y;
+  const double t_Sw1_5_y = um.Sw1_5_x * dq[4] + tr.s5 * t_Sw1_4_x + tr.c5 * t_Sw1_3_y;
+  const double t_Sv1_5_x = tr.s5 * t_Sv1_3_y + tr.c5 * t_Sv1_4_x - um.Sv1_5_y * dq[4];
+  const double t_Sv1_5_y = dq[4] * (tr.s5 * um.Sv1_3_y - tr.c5 * um.Sv1_4_x) + tr.c5 * t_Sv1_3_y - tr.s5 * t_Sv1_4_x;
+  const double t53 = tr.s4 * dq[4];
+  const double t_Sw2_5_x = tr.s5 * t53 - tr.c5 * t49;
+  const double t_Sw2_5_y = tr.s5 * t49 + tr.c5 * t53;
+  const double t_Sv2_5_x = um.Sv2_5_y * dq[4] + tr.c5 * t_Sv2_4_x - tr.s5 * t_Sv2_4_z;
+  const double t_Sv2_5_y = um.Sv2_5_x * dq[4] + tr.s5 * t_Sv2_4_x + tr.c5 * t_Sv2_4_z;
+  const double t_Sv3_5_x = um.Sv3_5_y * dq[4] + a3 * (tr.c5 * t48);
+  const double t_Sv3_5_y = dq[4] * (a3 * (tr.c4 * tr.c5) - tr.s5 * a4) - a3 * (tr.s5 * t48);
+  const double t_Sw1_6_x = tr.c6 * t_Sw1_5_x - tr.s6 * t_Sw1_4_y - um.Sw1_6_y * dq[5];
+  const double t_Sw1_6_y = dq[5] * (tr.s6 * um.Sw1_4_y - tr.c6 * um.Sw1_5_x) - (tr.s6 * t_Sw1_5_x + tr.c6 * t_Sw1_4_y);
+  const double t_Sv1_6_x = um.Sv1_6_y * dq[5] + tr.s6 * t_Sv1_4_y + tr.c6 * t_Sv1_5_x;
+  const double t_Sv1_6_y = tr.c6 * t_Sv1_4_y - tr.s6 * t_Sv1_5_x - um.Sv1_6_x * dq[5];
+  const double t_Sw2_6_x = um.Sw2_6_y * dq[5] + tr.s6 * t48 + tr.c6 * t_Sw2_5_x;
+  const double t_Sw2_6_y = um.Sw2_6_x * dq[5] + tr.c6 * t48 - tr.s6 * t_Sw2_5_x;
+  const double t_Sv2_6_x = um.Sv2_6_y * dq[5] + tr.s6 * t_Sv2_4_y + tr.c6 * t_Sv2_5_x;
+  const double t_Sv2_6_y = tr.c6 * t_Sv2_4_y - tr.s6 * t_Sv2_5_x - um.Sv2_6_x * dq[5];
+  const double t_Sv3_6_x = um.Sv3_6_y * dq[5] + a3 * (tr.s6 * t49) + tr.c6 * t_Sv3_5_x;
+  const double t_Sv3_6_y = a3 * (tr.c6 * t49) - tr.s6 * t_Sv3_5_x - um.Sv3_6_x * dq[5];
+  const double t54 = tr.c5 * dq[4];
+  const double t55 = tr.s5 * dq[5];
+  const double t_Sw4_6_x = tr.c6 * t54 - tr.s6 * t55;
+  const double t_Sw4_6_y = tr.s6 * t54 + tr.c6 * t55;
+  // link 1: pi1
+  dY[0] = dqdd[0];  // row 1, pi1
+  // link 2: pi2 pi3 pi4 pi5 pi6 pi7 pi8
+  dY[43] = dqdd[1];  // row 2, pi8
+  const double t56 = id.dw2_x * dq[1];
+  dY[3] = tr.c2 * (t15 + t23 + t56) + tr.s2 * (t_dw2_x - id.w2_x * (qd[1] * dq[1]));  // row 1, pi4
+  const double t57 = id.w2_y * dqd[1];
+  dY[4] = tr.s2 * (t_dw2_y - (t15 + t56) - qd[1] * (t_w2_x + id.w2_y * dq[1])) + tr.c2 * (qd[1] * (t_w2_y - id.w2_x * dq[1]) + t_dw2_x + id.dw2_y * dq[1] + t57);  // row 1, pi5
+  const double t58 = qd[1] * qd[1];
+  const double t59 = id.w2_x * t_w2_y;
+  const double t60 = id.w2_y * t_w2_x;
+  const double t61 = id.w2_x * id.w2_y;
+  const double t62 = qd[1] * dqd[1];
+  const double t63 = id.w2_x * t_w2_x;
+  dY[5] = tr.s2 * (dq[1] * (id.w2_x * id.w2_x - t58) + dqdd[1] + t59 + t60) + tr.c2 * (dq[1] * (qdd[1] + t61) + (t62 - t63) * 2.0);  // row 1, pi6
+  dY[6] = tr.c2 * (dq[1] * (t9 - t58) + dqdd[1] - t59 - t60) + tr.s2 * (dq[1] * (t61 - qdd[1]) + 2.0 * (t17 - t62));  // row 1, pi7
+  dY[7] = qd[1] * (dq[1] * (tr.s2 * id.w2_x + tr.c2 * id.w2_y) + tr.s2 * t_w2_y - tr.c2 * t_w2_x) + dqd[1] * (tr.s2 * id.w2_y - id.w2_x * tr.c2);  // row 1, pi8
+  dY[37] = -(t8);  // row 2, pi2
+  dY[38] = -(t14);  // row 2, pi3
+  dY[39] = -(t59 + t60);  // row 2, pi4
+  dY[40] = 2.0 * (t63 - t17);  // row 2, pi5
+  dY[41] = t_dw2_x - (t57 + qd[1] * t_w2_y);  // row 2, pi6
+  dY[42] = t_dw2_y + t15 + t23;  // row 2, pi7
+  // link 3: pi9 pi10 pi11 pi12 pi13 pi14 pi15
+  const double t64 = id.w3_y * t_Sv1_3_x;
+  const double t65 = um.Sv1_3_x * t_w3_y;
+  const double t66 = um.Sv1_3_y * t_w3_x;
+  dY[8] = id.w3_x * (a3 * (id.w3_z * t7) - a3 * (tr.c2 * t_w3_z) + id.w3_y * t_Sv1_3_y - um.Sv1_3_y * t_w3_y) + id.w3_y * (t64 - 2.0 * t65 - t66) + id.w3_z * (id.w3_z * t_Sv1_3_x - a3 * (tr.c2 * t_w3_x) - 2.0 * (um.Sv1_3_x * t_w3_z)) + a3 * (tr.c2 * t_dw3_y) - a3 * (id.dw3_y * t7) + id.dw3_z * t_Sv1_3_y + id.a3_z * t_Sw1_3_y - um.Sw1_3_y * t_a3_z - um.Sv1_3_y * t_dw3_z;  // row 1, pi9
+  const double t67 = id.w3_y * t_w3_z;
+  const double t68 = t_dw3_x + t67;
+  dY[9] = id.w3_x * (t65 - (t64 + id.w3_x * t_Sv1_3_y) + 2.0 * t66) + id.w3_z * (a3 * (id.w3_y * t7) - a3 * (tr.c2 * t_w3_y) - id.w3_z * t_Sv1_3_y + 2.0 * (um.Sv1_3_y * t_w3_z)) + um.Sv1_3_x * (t40 - t_dw3_z) + a3 * (id.dw3_x * t7) + id.dw3_z * t_Sv1_3_x + id.a3_z * t_Sw1_3_x + um.Sw1_3_x * t_a3_z - tr.c2 * (a3 * t68);  // row 1, pi10
+  const double t69 = id.w3_z * t_Sw1_3_y;
+  const double t70 = um.Sw1_3_y * t_w3_z;
+  dY[10] = id.w3_x * (t70 - t69) + t_w3_x * (id.w3_z * um.Sw1_3_y) + id.dw3_x * t_Sw1_3_x + um.Sw1_3_x * t_dw3_x;  // row 1, pi11
+  const double t71 = id.w3_x * t_w3_z;
+  dY[11] = id.w3_z * (um.Sw1_3_y * t_w3_y - (id.w3_x * t_Sw1_3_x + id.w3_y * t_Sw1_3_y + um.Sw1_3_x * t_w3_x)) + um.Sw1_3_x * (t_dw3_y - t71) + um.Sw1_3_y * t68 + id.dw3_y * t_Sw1_3_x - id.dw3_x * t_Sw1_3_y;  // row 1, pi12
+  const double t72 = id.w3_x * t_Sw1_3_y + id.w3_y * t_Sw1_3_x;
+  const double t73 = um.Sw1_3_x * t_w3_y;
+  const double t74 = t72 + t73;
+  const double t75 = um.Sw1_3_y * t_w3_x;
+  dY[12] = id.w3_x * (t74 - 2.0 * t75) + id.w3_z * (2.0 * t70 - t69) + um.Sw1_3_x * (t_dw3_z + t40) + id.dw3_z * t_Sw1_3_x;  // row 1, pi13
+  dY[13] = id.w3_y * (t72 + 2.0 * t73 - t75) + um.Sw1_3_y * (t_dw3_z - t32) - id.dw3_z * t_Sw1_3_y - id.w3_z * (id.w3_z * t_Sw1_3_x + 2.0 * (um.Sw1_3_x * t_w3_z));  // row 1, pi14
+  dY[14] = id.w3_z * (t74 - t75) + t_w3_z * (id.w3_y * um.Sw1_3_x - id.w3_x * um.Sw1_3_y);  // row 1, pi15
+  const double t76 = t32 + t40;
+  const double t77 = id.w3_x * id.w3_y;
+  const double t78 = id.w3_y * t_w3_y;
+  dY[44] = tr.c3 * (a3 * (t_dw3_z + t76 - dq[2] * (t27 + id.w3_y * id.w3_y))) + t_a3_y - tr.s3 * (dq[2] * (a3 * (id.dw3_z + t77)) + 0.8636 * (t34 + t78));  // row 2, pi9
+  const double t79 = id.w3_x * t_w3_x;
+  dY[45] = tr.s3 * (a3 * (dq[2] * (t27 + id.w3_x * id.w3_x) + t76 - t_dw3_z)) + tr.c3 * (dq[2] * (a3 * (t77 - id.dw3_z)) - 0.8636 * (t34 + t79)) - t_a3_x;  // row 2, pi10
+  const double t80 = -(t76);
+  dY[46] = t80;  // row 2, pi11
+  dY[82] = t80;  // row 3, pi11
+  const double t81 = 2.0 * (t79 - t78);
+  dY[47] = t81;  // row 2, pi12
+  dY[83] = t81;  // row 3, pi12
+  const double t82 = t_dw3_x - (t67 + id.w3_z * t_w3_y);
+  dY[48] = t82;  // row 2, pi13
+  dY[84] = t82;  // row 3, pi13
+  const double t83 = t_dw3_y + t71 + id.w3_z * t_w3_x;
+  dY[49] = t83;  // row 2, pi14
+  dY[85] = t83;  // row 3, pi14
+  dY[81] = -(t_a3_x);  // row 3, pi10
+  // link 4: pi16 pi17 pi18 pi19 pi20 pi21 pi22
+  const double t84 = um.Sv1_3_y * t_w4_z;
+  const double t85 = id.w4_y * t_Sv1_4_x;
+  const double t86 = um.Sv1_4_x * t_w4_y;
+  const double t87 = um.Sv1_4_y * t_w4_x;
+  dY[15] = id.w4_x * (id.w4_z * t_Sv1_3_y - id.w4_y * t_Sv1_4_y - t84 + um.Sv1_4_y * t_w4_y) + id.dw4_z * t_Sv1_4_y - id.dw4_y * t_Sv1_3_y - id.a4_y * t_Sw1_3_y + id.a4_z * t_Sw1_4_y + um.Sw1_3_y * t_a4_y + um.Sv1_3_y * t_dw4_y + um.Sw1_4_y * t_a4_z + um.Sv1_4_y * t_dw4_z - id.w4_z * (id.w4_z * t_Sv1_4_x + um.Sv1_3_y * t_w4_x + 2.0 * (um.Sv1_4_x * t_w4_z)) - id.w4_y * (t85 - 2.0 * t86 + t87);  // row 1, pi16
+  dY[16] = id.w4_x * (t86 - (t85 + id.w4_x * t_Sv1_4_y) - 2.0 * t87) + id.dw4_x * t_Sv1_3_y - id.dw4_z * t_Sv1_4_x + id.a4_x * t_Sw1_3_y + id.a4_z * t_Sw1_4_x - um.Sw1_3_y * t_a4_x - um.Sv1_3_y * t_dw4_x + um.Sw1_4_x * t_a4_z - um.Sv1_4_x * t_dw4_z - id.w4_y * (um.Sv1_4_x * t_w4_x - t84) - id.w4_z * (id.w4_y * t_Sv1_3_y + id.w4_z * t_Sv1_4_y + um.Sv1_3_y * t_w4_y + 2.0 * (um.Sv1_4_y * t_w4_z));  // row 1, pi17
+  const double t88 = id.w4_y * t_Sw1_3_y + id.w4_z * t_Sw1_4_y;
+  const double t89 = um.Sw1_3_y * t_w4_y;
+  const double t90 = t88 + t89;
+  const double t91 = um.Sw1_4_y * t_w4_z;
+  dY[17] = t_w4_x * (id.w4_y * um.Sw1_3_y - id.w4_z * um.Sw1_4_y) + id.dw4_x * t_Sw1_4_x + um.Sw1_4_x * t_dw4_x - id.w4_x * (t90 + t91);  // row 1, pi18
+  const double t92 = id.w4_z * t_Sw1_4_x;
+  const double t93 = um.Sw1_3_y * t_w4_x;
+  const double t94 = um.Sw1_4_x * t_w4_z;
+  const double t95 = um.Sw1_4_x * t_w4_x;
+  const double t96 = um.Sw1_4_y * t_w4_y;
+  dY[18] = id.w4_x * (2.0 * t93 - (id.w4_x * t_Sw1_3_y + t92) - t94) + id.w4_y * (t91 + t88 + 2.0 * t89) + id.dw4_y * t_Sw1_4_x - id.dw4_x * t_Sw1_4_y + um.Sw1_4_x * t_dw4_y - um.Sw1_4_y * t_dw4_x - id.w4_z * (t95 + t96);  // row 1, pi19
+  const double t97 = id.w4_y * t_Sw1_4_x;
+  const double t98 = um.Sw1_4_x * t_w4_y;
+  const double t99 = id.w4_x * t_Sw1_4_y - t97 + t98;
+  const double t100 = um.Sw1_4_y * t_w4_x;
+  const double t101 = um.Sw1_3_y * t_w4_z;
+  dY[19] = id.w4_x * (t99 + 2.0 * t100) + id.dw4_z * t_Sw1_4_x - id.dw4_x * t_Sw1_3_y + um.Sw1_3_y * t_dw4_x + um.Sw1_4_x * t_dw4_z - id.w4_y * (t95 - t101) - id.w4_z * (t90 + 2.0 * t91);  // row 1, pi20
+  dY[20] = id.w4_x * (t96 + t101 - (id.w4_y * t_Sw1_4_y + id.w4_z * t_Sw1_3_y)) + id.w4_z * (t93 - t92 - 2.0 * t94) + um.Sw1_3_y * t_dw4_y - (id.dw4_y * t_Sw1_3_y + id.dw4_z * t_Sw1_4_y) - um.Sw1_4_y * t_dw4_z - id.w4_y * (t100 + 2.0 * t98 - t97);  // row 1, pi21
+  dY[21] = id.w4_z * (t99 + t100) + t_w4_z * (id.w4_x * um.Sw1_4_y - id.w4_y * um.Sw1_4_x) + um.Sw1_3_y * t_dw4_z - id.dw4_z * t_Sw1_3_y;  // row 1, pi22
+  const double t102 = um.Sv2_4_z * t_w4_z;
+  const double t103 = id.w4_y * t_Sv2_4_x;
+  const double t104 = um.Sv2_4_x * t_w4_y;
+  const double t105 = um.Sv2_4_y * t_w4_x;
+  dY[51] = id.w4_x * (um.Sv2_4_y * t_w4_y - (id.w4_y * t_Sv2_4_y + id.w4_z * t_Sv2_4_z) + t102) + id.w4_z * (um.Sv2_4_z * t_w4_x - (id.w4_z * t_Sv2_4_x + 2.0 * (um.Sv2_4_x * t_w4_z))) + tr.c4 * t_a4_z - id.a4_z * t48 + id.dw4_y * t_Sv2_4_z + id.dw4_z * t_Sv2_4_y + um.Sv2_4_y * t_dw4_z - um.Sv2_4_z * t_dw4_y - id.w4_y * (t103 - 2.0 * t104 + t105);  // row 2, pi16
+  dY[52] = id.w4_x * (t104 - (t103 + id.w4_x * t_Sv2_4_y) - 2.0 * t105) + id.w4_z * (id.w4_y * t_Sv2_4_z - id.w4_z * t_Sv2_4_y - 2.0 * (um.Sv2_4_y * t_w4_z) + um.Sv2_4_z * t_w4_y) + um.Sv2_4_z * t_dw4_x - (id.a4_z * t49 + tr.s4 * t_a4_z + id.dw4_x * t_Sv2_4_z + id.dw4_z * t_Sv2_4_x + um.Sv2_4_x * t_dw4_z) - id.w4_y * (t102 + um.Sv2_4_x * t_w4_x);  // row 2, pi17
+  const double t106 = id.w4_x * t_w4_z;
+  const double t107 = id.w4_z * t_w4_x;
+  const double t108 = tr.s4 * (id.w4_z * (id.w4_x * dq[3]) - t_dw4_x) - tr.c4 * (id.dw4_x * dq[3] + t106 + t107);
+  dY[53] = t108;  // row 2, pi18
+  dY[89] = t108;  // row 3, pi18
+  const double t109 = t106 + t107;
+  const double t110 = t109 - t_dw4_y;
+  const double t111 = id.w4_y * t_w4_z;
+  const double t112 = id.w4_z * t_w4_y;
+  const double t113 = t111 - t112;
+  const double t114 = tr.s4 * (dq[3] * (id.dw4_x - id.w4_y * id.w4_z) + t110) + tr.c4 * (dq[3] * (id.w4_x * id.w4_z - id.dw4_y) + t113 - t_dw4_x);
+  dY[54] = t114;  // row 2, pi19
+  dY[90] = t114;  // row 3, pi19
+  const double t115 = id.w4_x * id.w4_x;
+  const double t116 = id.w4_z * id.w4_z;
+  const double t117 = id.w4_x * t_w4_y;
+  const double t118 = id.w4_y * t_w4_x;
+  const double t119 = t118 - t117;
+  dY[125] = t119;  // row 4, pi18
+  const double t120 = id.w4_x * id.w4_y;
+  const double t121 = id.w4_x * t_w4_x;
+  const double t122 = id.w4_z * t_w4_z;
+  const double t123 = tr.s4 * (dq[3] * (t116 - t115) + t119 - t_dw4_z) + tr.c4 * (dq[3] * (t120 - id.dw4_z) + 2.0 * (t121 - t122));
+  dY[55] = t123;  // row 2, pi20
+  dY[91] = t123;  // row 3, pi20
+  const double t124 = id.w4_y * id.w4_y;
+  const double t125 = t117 - t118;
+  const double t126 = id.dw4_z + t120;
+  const double t127 = id.w4_y * t_w4_y;
+  const double t128 = tr.c4 * (dq[3] * (t116 - t124) + t125 - t_dw4_z) + tr.s4 * (dq[3] * t126 + 2.0 * (t122 + t127));
+  dY[56] = t128;  // row 2, pi21
+  dY[92] = t128;  // row 3, pi21
+  const double t129 = id.w4_z * (dq[3] * (tr.c4 * id.w4_y - tr.s4 * id.w4_x) + tr.c4 * t_w4_x - tr.s4 * t_w4_y) + t_w4_z * (tr.s4 * id.w4_y + tr.c4 * id.w4_x);
+  dY[57] = t129;  // row 2, pi22
+  dY[93] = t129;  // row 3, pi22
+  const double t130 = a3 * t116;
+  const double t131 = 0.8636 * t122;
+  dY[87] = tr.s4 * (a3 * (t_dw4_z + t125) - dq[3] * (id.a4_z + a3 * t124 + t130)) + tr.c4 * (dq[3] * (a3 * (id.dw4_z - t120)) + t_a4_z + t131 - 0.8636 * t127) + a4 * t110;  // row 3, pi16
+  dY[88] = tr.c4 * (a3 * (t_dw4_z + t119) - dq[3] * (id.a4_z + t130 + a3 * t115)) + a4 * (t_dw4_x + t112 - t111) - tr.s4 * (dq[3] * (a3 * t126) + t_a4_z + t131 + 0.8636 * t121);  // row 3, pi17
+  dY[124] = -(t_a4_x);  // row 4, pi17
+  dY[126] = 2.0 * (t121 + t127);  // row 4, pi19
+  dY[127] = t_dw4_x + t113;  // row 4, pi20
+  dY[128] = t_dw4_y + t109;  // row 4, pi21
+  // link 5: pi23 pi24 pi25 pi26 pi27 pi28 pi29
+  const double t132 = um.Sv1_4_y * t_w5_z;
+  const double t133 = id.w5_y * t_Sv1_5_x;
+  const double t134 = um.Sv1_5_x * t_w5_y;
+  const double t135 = um.Sv1_5_y * t_w5_x;
+  dY[22] = id.w5_x * (id.w5_y * t_Sv1_5_y - id.w5_z * t_Sv1_4_y - t132 - um.Sv1_5_y * t_w5_y) + id.dw5_y * t_Sv1_4_y - id.a4_y * t_Sw1_5_y + id.dw5_z * t_Sv1_5_y + id.a5_y * t_Sw1_4_y + um.Sw1_4_y * t_a5_y + um.Sv1_4_y * t_dw5_y + um.Sw1_5_y * t_a4_y - um.Sv1_5_y * t_dw5_z - id.w5_z * (id.w5_z * t_Sv1_5_x + um.Sv1_4_y * t_w5_x + 2.0 * (um.Sv1_5_x * t_w5_z)) - id.w5_y * (t133 + 2.0 * t134 + t135);  // row 1, pi23
+  dY[23] = id.w5_x * (t134 + t133 - id.w5_x * t_Sv1_5_y + 2.0 * t135) + id.w5_z * (2.0 * (um.Sv1_5_y * t_w5_z) - (id.w5_y * t_Sv1_4_y + id.w5_z * t_Sv1_5_y + um.Sv1_4_y * t_w5_y)) + id.w5_y * (um.Sv1_5_x * t_w5_x - t132) - (id.a4_y * t_Sw1_5_x + id.dw5_x * t_Sv1_4_y + id.dw5_z * t_Sv1_5_x + id.a5_x * t_Sw1_4_y + um.Sw1_4_y * t_a5_x + um.Sv1_4_y * t_dw5_x + um.Sw1_5_x * t_a4_y + um.Sv1_5_x * t_dw5_z);  // row 1, pi24
+  const double t136 = id.w5_y * t_Sw1_4_y + id.w5_z * t_Sw1_5_y;
+  const double t137 = um.Sw1_4_y * t_w5_y;
+  const double t138 = t136 + t137;
+  const double t139 = um.Sw1_5_y * t_w5_z;
+  dY[24] = id.w5_x * (t139 - t138) + t_w5_x * (id.w5_z * um.Sw1_5_y - id.w5_y * um.Sw1_4_y) + id.dw5_x * t_Sw1_5_x + um.Sw1_5_x * t_dw5_x;  // row 1, pi25
+  const double t140 = id.w5_z * t_Sw1_5_x;
+  const double t141 = um.Sw1_4_y * t_w5_x;
+  const double t142 = um.Sw1_5_x * t_w5_z;
+  const double t143 = um.Sw1_5_x * t_w5_x;
+  const double t144 = um.Sw1_5_y * t_w5_y;
+  dY[25] = id.w5_x * (id.w5_x * t_Sw1_4_y - t140 + 2.0 * t141 - t142) + id.w5_y * (t139 - (t136 + 2.0 * t137)) + id.w5_z * (t144 - t143) + id.dw5_y * t_Sw1_5_x - id.dw5_x * t_Sw1_5_y + um.Sw1_5_x * t_dw5_y + um.Sw1_5_y * t_dw5_x;  // row 1, pi26
+  const double t145 = id.w5_y * t_Sw1_5_x;
+  const double t146 = um.Sw1_5_x * t_w5_y;
+  const double t147 = id.w5_x * t_Sw1_5_y + t145 + t146;
+  const double t148 = um.Sw1_5_y * t_w5_x;
+  const double t149 = um.Sw1_4_y * t_w5_z;
+  dY[26] = id.w5_x * (t147 - 2.0 * t148) + id.w5_z * (2.0 * t139 - t138) + id.w5_y * (t143 - t149) + id.dw5_x * t_Sw1_4_y + id.dw5_z * t_Sw1_5_x + um.Sw1_4_y * t_dw5_x + um.Sw1_5_x * t_dw5_z;  // row 1, pi27
+  dY[27] = id.w5_x * (t149 + id.w5_y * t_Sw1_5_y + id.w5_z * t_Sw1_4_y - t144) + id.w5_y * (t145 + 2.0 * t146 - t148) + id.w5_z * (t141 - t140 - 2.0 * t142) + id.dw5_y * t_Sw1_4_y - id.dw5_z * t_Sw1_5_y + um.Sw1_4_y * t_dw5_y + um.Sw1_5_y * t_dw5_z;  // row 1, pi28
+  dY[28] = id.w5_z * (t147 - t148) + t_w5_z * (id.w5_y * um.Sw1_5_x - id.w5_x * um.Sw1_5_y) + id.dw5_z * t_Sw1_4_y + um.Sw1_4_y * t_dw5_z;  // row 1, pi29
+  const double t150 = um.Sv2_4_y * t_w5_z;
+  const double t151 = id.w5_y * t_Sv2_5_x;
+  const double t152 = um.Sv2_5_x * t_w5_y;
+  const double t153 = um.Sv2_5_y * t_w5_x;
+  const double t154 = id.a4_y * t_Sw2_5_y;
+  const double t155 = um.Sw2_5_y * t_a4_y;
+  dY[58] = id.w5_x * (um.Sv2_5_y * t_w5_y - (id.w5_y * t_Sv2_5_y + id.w5_z * t_Sv2_4_y + t150)) + id.w5_y * (t153 - (t151 + 2.0 * t152)) + tr.c4 * t_a5_y - id.a5_y * t48 + t154 + id.dw5_y * t_Sv2_4_y - id.dw5_z * t_Sv2_5_y + um.Sv2_4_y * t_dw5_y + t155 + um.Sv2_5_y * t_dw5_z - id.w5_z * (id.w5_z * t_Sv2_5_x + um.Sv2_4_y * t_w5_x + 2.0 * (um.Sv2_5_x * t_w5_z));  // row 2, pi23
+  const double t156 = id.a4_y * t_Sw2_5_x;
+  const double t157 = um.Sw2_5_x * t_a4_y;
+  dY[59] = id.w5_x * (t152 + t151 + id.w5_x * t_Sv2_5_y - 2.0 * t153) + id.w5_z * (id.w5_z * t_Sv2_5_y - id.w5_y * t_Sv2_4_y - um.Sv2_4_y * t_w5_y - 2.0 * (um.Sv2_5_y * t_w5_z)) + id.w5_y * (um.Sv2_5_x * t_w5_x - t150) + id.a5_x * t48 - tr.c4 * t_a5_x - t156 - id.dw5_x * t_Sv2_4_y - id.dw5_z * t_Sv2_5_x - um.Sv2_4_y * t_dw5_x + t157 - um.Sv2_5_x * t_dw5_z;  // row 2, pi24
+  const double t158 = id.w5_y * t48;
+  const double t159 = tr.c4 * t_w5_y;
+  const double t160 = id.w5_z * t_Sw2_5_y;
+  const double t161 = t158 - t159 + t160;
+  const double t162 = um.Sw2_5_y * t_w5_z;
+  const double t163 = id.w5_x * (t161 + t162) + t_w5_x * (id.w5_z * um.Sw2_5_y - tr.c4 * id.w5_y) + id.dw5_x * t_Sw2_5_x - um.Sw2_5_x * t_dw5_x;
+  dY[60] = t163;  // row 2, pi25
+  dY[96] = t163;  // row 3, pi25
+  const double t164 = tr.c4 * t_w5_x;
+  const double t165 = id.w5_z * t_Sw2_5_x;
+  const double t166 = um.Sw2_5_x * t_w5_z;
+  const double t167 = um.Sw2_5_y * t_w5_y;
+  const double t168 = id.w5_x * (2.0 * t164 - id.w5_x * t48 - t165 + t166) + id.w5_y * (t162 + t160 + t158 - 2.0 * t159) + id.w5_z * (um.Sw2_5_x * t_w5_x + t167) + id.dw5_x * t_Sw2_5_y + id.dw5_y * t_Sw2_5_x - um.Sw2_5_x * t_dw5_y + um.Sw2_5_y * t_dw5_x;
+  dY[61] = t168;  // row 2, pi26
+  dY[97] = t168;  // row 3, pi26
+  const double t169 = id.w5_y * t_Sw2_5_x;
+  const double t170 = um.Sw2_5_x * t_w5_y;
+  const double t171 = t169 - id.w5_x * t_Sw2_5_y - t170;
+  const double t172 = um.Sw2_5_y * t_w5_x;
+  const double t173 = id.w5_y * t_w5_z;
+  const double t174 = id.w5_y * t_w5_x;
+  const double t175 = id.w5_x * (t171 - 2.0 * t172) + id.w5_z * (t161 + 2.0 * t162) + tr.c4 * (t_dw5_x - t173) + id.dw5_z * t_Sw2_5_x - id.dw5_x * t48 - um.Sw2_5_x * (t_dw5_z + t174);
+  dY[62] = t175;  // row 2, pi27
+  dY[98] = t175;  // row 3, pi27
+  const double t176 = id.w5_x * (tr.c4 * t_w5_z - id.w5_z * t48 - id.w5_y * t_Sw2_5_y - t167) + id.w5_y * (t169 - 2.0 * t170 - t172) + id.w5_z * (t164 - t165 + 2.0 * t166) + tr.c4 * t_dw5_y - id.dw5_y * t48 + id.dw5_z * t_Sw2_5_y + um.Sw2_5_y * t_dw5_z;
+  dY[63] = t176;  // row 2, pi28
+  dY[99] = t176;  // row 3, pi28
+  const double t177 = id.w5_z * (t171 - t172) + tr.c4 * t_dw5_z - id.dw5_z * t48 - t_w5_z * (id.w5_x * um.Sw2_5_y + id.w5_y * um.Sw2_5_x);
+  dY[64] = t177;  // row 2, pi29
+  dY[100] = t177;  // row 3, pi29
+  const double t178 = id.w5_x * t_w5_z;
+  const double t179 = id.w5_z * t_w5_x;
+  const double t180 = id.w5_x * t_Sv3_5_y;
+  const double t181 = id.w5_y * t_Sv3_5_x;
+  const double t182 = um.Sv3_5_x * t_w5_y;
+  const double t183 = um.Sv3_5_y * t_w5_x;
+  const double t184 = id.dw5_y - id.w5_x * id.w5_z;
+  const double t185 = id.w5_x * t_w5_y;
+  dY[94] = tr.s4 * (a3 * t_dw5_y - (id.a5_y * dq[3] + a3 * t178 + a3 * t179)) + id.w5_y * (t180 - t181 - 2.0 * t182 + t183) + tr.c4 * (t_a5_y + dq[3] * (a3 * t184)) + um.Sv3_5_y * (t_dw5_z + t185) + t155 + t154 + id.dw5_z * t_Sv3_5_y - id.w5_z * (id.w5_z * t_Sv3_5_x + 2.0 * (um.Sv3_5_x * t_w5_z));  // row 3, pi23
+  const double t186 = id.w5_z * t_w5_y;
+  const double t187 = id.dw5_x + id.w5_y * id.w5_z;
+  dY[95] = tr.s4 * (id.a5_x * dq[3] - a3 * t173 - a3 * t186 - a3 * t_dw5_x) + id.w5_x * (t182 + t181 - t180 - 2.0 * t183) + um.Sv3_5_x * (t174 - t_dw5_z) + t157 - (t156 + id.dw5_z * t_Sv3_5_x) - id.w5_z * (id.w5_z * t_Sv3_5_y + 2.0 * (um.Sv3_5_y * t_w5_z)) - tr.c4 * (t_a5_x + dq[3] * (a3 * t187));  // row 3, pi24
+  const double t188 = tr.s5 * dq[4];
+  dY[130] = tr.c5 * t_a4_y - id.a4_y * t188;  // row 4, pi23
+  dY[131] = -(id.a4_y * t54 + tr.s5 * t_a4_y);  // row 4, pi24
+  dY[132] = tr.c5 * (t179 + t178 + id.dw5_x * dq[4]) + tr.s5 * (t_dw5_x - id.w5_z * t1);  // row 4, pi25
+  const double t189 = t178 + t179;
+  const double t190 = t173 + t186;
+  dY[133] = tr.s5 * (t_dw5_y - t189 - dq[4] * t187) + tr.c5 * (dq[4] * t184 + t_dw5_x + t190);  // row 4, pi26
+  const double t191 = id.w5_z * id.w5_z;
+  const double t192 = t174 + t185;
+  const double t193 = id.w5_x * id.w5_y;
+  const double t194 = id.w5_x * t_w5_x;
+  const double t195 = id.w5_z * t_w5_z;
+  dY[134] = tr.s5 * (dq[4] * (id.w5_x * id.w5_x - t191) + t_dw5_z + t192) + tr.c5 * (dq[4] * (id.dw5_z + t193) + 2.0 * (t195 - t194));  // row 4, pi27
+  const double t196 = id.w5_y * t_w5_y;
+  dY[135] = tr.c5 * (dq[4] * (id.w5_y * id.w5_y - t191) + t_dw5_z - t192) + tr.s5 * (dq[4] * (t193 - id.dw5_z) + 2.0 * (t196 - t195));  // row 4, pi28
+  dY[136] = id.w5_z * (dq[4] * (tr.s5 * id.w5_x + tr.c5 * id.w5_y) + tr.s5 * t_w5_y - tr.c5 * t_w5_x) + t_w5_z * (tr.s5 * id.w5_y - tr.c5 * id.w5_x);  // row 4, pi29
+  dY[167] = -(t_a5_x);  // row 5, pi24
+  dY[168] = -(t192);  // row 5, pi25
+  dY[169] = 2.0 * (t194 - t196);  // row 5, pi26
+  dY[170] = t_dw5_x - t190;  // row 5, pi27
+  dY[171] = t_dw5_y + t189;  // row 5, pi28
+  // link 6: pi30 pi31 pi32 pi33 pi34 pi35 pi36
+  const double t197 = um.Sv1_5_y * t_w6_z;
+  const double t198 = id.w6_y * t_Sv1_6_x;
+  const double t199 = um.Sv1_6_x * t_w6_y;
+  const double t200 = um.Sv1_6_y * t_w6_x;
+  dY[29] = id.w6_x * (id.w6_z * t_Sv1_5_y - id.w6_y * t_Sv1_6_y - t197 + um.Sv1_6_y * t_w6_y) + id.dw6_z * t_Sv1_6_y - (id.a5_y * t_Sw1_6_y + id.dw6_y * t_Sv1_5_y) - id.a6_y * t_Sw1_5_y + um.Sw1_5_y * t_a6_y + um.Sv1_5_y * t_dw6_y + um.Sw1_6_y * t_a5_y + um.Sv1_6_y * t_dw6_z - id.w6_z * (id.w6_z * t_Sv1_6_x + um.Sv1_5_y * t_w6_x + 2.0 * (um.Sv1_6_x * t_w6_z)) - id.w6_y * (t198 - 2.0 * t199 + t200);  // row 1, pi30
+  dY[30] = id.w6_x * (t199 - (t198 + id.w6_x * t_Sv1_6_y) - 2.0 * t200) + id.a5_y * t_Sw1_6_x + id.dw6_x * t_Sv1_5_y - id.dw6_z * t_Sv1_6_x + id.a6_x * t_Sw1_5_y - um.Sw1_5_y * t_a6_x - um.Sv1_5_y * t_dw6_x + um.Sw1_6_x * t_a5_y - um.Sv1_6_x * t_dw6_z - id.w6_y * (um.Sv1_6_x * t_w6_x - t197) - id.w6_z * (id.w6_y * t_Sv1_5_y + id.w6_z * t_Sv1_6_y + um.Sv1_5_y * t_w6_y + 2.0 * (um.Sv1_6_y * t_w6_z));  // row 1, pi31
+  const double t201 = id.w6_z * t_Sw1_6_y - id.w6_y * t_Sw1_5_y;
+  const double t202 = um.Sw1_5_y * t_w6_y;
+  const double t203 = t201 - t202;
+  const double t204 = um.Sw1_6_y * t_w6_z;
+  dY[31] = id.w6_x * (t203 - t204) + t_w6_x * (id.w6_y * um.Sw1_5_y - id.w6_z * um.Sw1_6_y) + id.dw6_x * t_Sw1_6_x + um.Sw1_6_x * t_dw6_x;  // row 1, pi32
+  const double t205 = id.w6_z * t_Sw1_6_x;
+  const double t206 = um.Sw1_5_y * t_w6_x;
+  const double t207 = um.Sw1_6_x * t_w6_z;
+  const double t208 = um.Sw1_6_x * t_w6_x;
+  const double t209 = um.Sw1_6_y * t_w6_y;
+  dY[32] = id.w6_x * (2.0 * t206 - (id.w6_x * t_Sw1_5_y + t205) - t207) + id.dw6_x * t_Sw1_6_y + id.dw6_y * t_Sw1_6_x + um.Sw1_6_x * t_dw6_y - um.Sw1_6_y * t_dw6_x - id.w6_z * (t208 + t209) - id.w6_y * (t201 - 2.0 * t202 - t204);  // row 1, pi33
+  const double t210 = id.w6_y * t_Sw1_6_x;
+  const double t211 = um.Sw1_6_x * t_w6_y;
+  const double t212 = t211 - (id.w6_x * t_Sw1_6_y + t210);
+  const double t213 = um.Sw1_6_y * t_w6_x;
+  const double t214 = um.Sw1_5_y * t_w6_z;
+  dY[33] = id.w6_x * (t212 + 2.0 * t213) + id.w6_z * (t203 - 2.0 * t204) + id.dw6_z * t_Sw1_6_x - id.dw6_x * t_Sw1_5_y + um.Sw1_5_y * t_dw6_x + um.Sw1_6_x * t_dw6_z - id.w6_y * (t208 - t214);  // row 1, pi34
+  dY[34] = id.w6_x * (t209 + t214 + id.w6_y * t_Sw1_6_y - id.w6_z * t_Sw1_5_y) + id.w6_z * (t206 - t205 - 2.0 * t207) + id.dw6_z * t_Sw1_6_y - id.dw6_y * t_Sw1_5_y + um.Sw1_5_y * t_dw6_y - um.Sw1_6_y * t_dw6_z - id.w6_y * (t213 + 2.0 * t211 - t210);  // row 1, pi35
+  dY[35] = id.w6_z * (t212 + t213) + t_w6_z * (id.w6_x * um.Sw1_6_y - id.w6_y * um.Sw1_6_x) + um.Sw1_5_y * t_dw6_z - id.dw6_z * t_Sw1_5_y;  // row 1, pi36
+  const double t215 = um.Sv2_5_y * t_w6_z;
+  const double t216 = id.w6_y * t_Sv2_6_x;
+  const double t217 = um.Sv2_6_x * t_w6_y;
+  const double t218 = um.Sv2_6_y * t_w6_x;
+  const double t219 = id.a5_y * t_Sw2_6_y;
+  const double t220 = id.a6_y * t_Sw2_5_y;
+  const double t221 = um.Sw2_5_y * t_a6_y;
+  const double t222 = um.Sw2_6_y * t_a5_y;
+  dY[65] = id.w6_x * (t215 - (id.w6_y * t_Sv2_6_y + id.w6_z * t_Sv2_5_y) + um.Sv2_6_y * t_w6_y) + id.w6_z * (um.Sv2_5_y * t_w6_x - id.w6_z * t_Sv2_6_x - 2.0 * (um.Sv2_6_x * t_w6_z)) + id.dw6_y * t_Sv2_5_y - t219 + id.dw6_z * t_Sv2_6_y + t220 + t221 - um.Sv2_5_y * t_dw6_y - t222 + um.Sv2_6_y * t_dw6_z - id.w6_y * (t216 - 2.0 * t217 + t218);  // row 2, pi30
+  const double t223 = id.a5_y * t_Sw2_6_x;
+  const double t224 = id.a6_x * t_Sw2_5_y;
+  const double t225 = um.Sw2_5_y * t_a6_x;
+  const double t226 = um.Sw2_6_x * t_a5_y;
+  dY[66] = id.w6_x * (t217 - (t216 + id.w6_x * t_Sv2_6_y) - 2.0 * t218) + id.w6_z * (id.w6_y * t_Sv2_5_y - id.w6_z * t_Sv2_6_y + um.Sv2_5_y * t_w6_y - 2.0 * (um.Sv2_6_y * t_w6_z)) + t223 - id.dw6_x * t_Sv2_5_y - id.dw6_z * t_Sv2_6_x - t224 - t225 + um.Sv2_5_y * t_dw6_x - t226 - um.Sv2_6_x * t_dw6_z - id.w6_y * (t215 + um.Sv2_6_x * t_w6_x);  // row 2, pi31
+  const double t227 = id.w6_y * t_Sw2_5_y + id.w6_z * t_Sw2_6_y;
+  const double t228 = um.Sw2_5_y * t_w6_y;
+  const double t229 = t227 - t228;
+  const double t230 = um.Sw2_6_y * t_w6_z;
+  const double t231 = id.w6_x * (t229 + t230) + t_w6_x * (id.w6_y * um.Sw2_5_y + id.w6_z * um.Sw2_6_y) + id.dw6_x * t_Sw2_6_x - um.Sw2_6_x * t_dw6_x;
+  dY[67] = t231;  // row 2, pi32
+  dY[103] = t231;  // row 3, pi32
+  const double t232 = id.w6_z * t_Sw2_6_x;
+  const double t233 = um.Sw2_5_y * t_w6_x;
+  const double t234 = um.Sw2_6_x * t_w6_z;
+  const double t235 = um.Sw2_6_x * t_w6_x;
+  const double t236 = um.Sw2_6_y * t_w6_y;
+  const double t237 = id.w6_x * (id.w6_x * t_Sw2_5_y - t232 + 2.0 * t233 + t234) + id.w6_z * (t235 + t236) + id.dw6_x * t_Sw2_6_y + id.dw6_y * t_Sw2_6_x - um.Sw2_6_x * t_dw6_y + um.Sw2_6_y * t_dw6_x - id.w6_y * (t230 + t227 - 2.0 * t228);
+  dY[68] = t237;  // row 2, pi33
+  dY[104] = t237;  // row 3, pi33
+  const double t238 = id.w6_y * t_Sw2_6_x;
+  const double t239 = um.Sw2_6_x * t_w6_y;
+  const double t240 = id.w6_x * t_Sw2_6_y + t238 + t239;
+  const double t241 = um.Sw2_6_y * t_w6_x;
+  const double t242 = um.Sw2_5_y * t_w6_z;
+  const double t243 = id.w6_z * (t229 + 2.0 * t230) + id.w6_y * (t235 + t242) + id.dw6_x * t_Sw2_5_y + id.dw6_z * t_Sw2_6_x + um.Sw2_5_y * t_dw6_x - um.Sw2_6_x * t_dw6_z - id.w6_x * (t240 + 2.0 * t241);
+  dY[69] = t243;  // row 2, pi34
+  dY[105] = t243;  // row 3, pi34
+  const double t244 = id.w6_x * (t242 + id.w6_y * t_Sw2_6_y + id.w6_z * t_Sw2_5_y - t236) + id.w6_y * (t241 + t238 + 2.0 * t239) + id.w6_z * (t233 - t232 + 2.0 * t234) + id.dw6_y * t_Sw2_5_y + id.dw6_z * t_Sw2_6_y + um.Sw2_5_y * t_dw6_y + um.Sw2_6_y * t_dw6_z;
+  dY[70] = t244;  // row 2, pi35
+  dY[106] = t244;  // row 3, pi35
+  const double t245 = t_w6_z * (id.w6_y * um.Sw2_6_x - id.w6_x * um.Sw2_6_y) + id.dw6_z * t_Sw2_5_y + um.Sw2_5_y * t_dw6_z - id.w6_z * (t240 + t241);
+  dY[71] = t245;  // row 2, pi36
+  dY[107] = t245;  // row 3, pi36
+  const double t246 = um.Sv3_5_y * t_w6_z;
+  const double t247 = id.w6_y * t_Sv3_6_x;
+  const double t248 = um.Sv3_6_x * t_w6_y;
+  const double t249 = um.Sv3_6_y * t_w6_x;
+  dY[101] = id.w6_x * (id.w6_z * t_Sv3_5_y - id.w6_y * t_Sv3_6_y + t246 + um.Sv3_6_y * t_w6_y) + id.w6_z * (um.Sv3_5_y * t_w6_x - id.w6_z * t_Sv3_6_x - 2.0 * (um.Sv3_6_x * t_w6_z)) + t221 + t220 + id.dw6_z * t_Sv3_6_y - (t219 + id.dw6_y * t_Sv3_5_y) - um.Sv3_5_y * t_dw6_y - t222 + um.Sv3_6_y * t_dw6_z - id.w6_y * (t247 - 2.0 * t248 + t249);  // row 3, pi30
+  dY[102] = id.w6_x * (t248 - (t247 + id.w6_x * t_Sv3_6_y) - 2.0 * t249) + id.w6_z * (um.Sv3_5_y * t_w6_y - (id.w6_y * t_Sv3_5_y + id.w6_z * t_Sv3_6_y) - 2.0 * (um.Sv3_6_y * t_w6_z)) + t223 + id.dw6_x * t_Sv3_5_y - id.dw6_z * t_Sv3_6_x - t224 - t225 + um.Sv3_5_y * t_dw6_x - t226 - um.Sv3_6_x * t_dw6_z - id.w6_y * (t246 + um.Sv3_6_x * t_w6_x);  // row 3, pi31
+  dY[137] = tr.c5 * t_a6_y - id.a6_y * t188 + id.a5_y * t_Sw4_6_y + um.Sw4_6_y * t_a5_y;  // row 4, pi30
+  dY[138] = id.a6_x * t188 - tr.c5 * t_a6_x + id.a5_y * t_Sw4_6_x + um.Sw4_6_x * t_a5_y;  // row 4, pi31
+  const double t250 = id.w6_y * t188;
+  const double t251 = tr.c5 * t_w6_y;
+  const double t252 = id.w6_z * t_Sw4_6_y;
+  const double t253 = t250 + t251 + t252;
+  const double t254 = um.Sw4_6_y * t_w6_z;
+  dY[139] = t_w6_x * (tr.c5 * id.w6_y - id.w6_z * um.Sw4_6_y) + id.dw6_x * t_Sw4_6_x + um.Sw4_6_x * t_dw6_x - id.w6_x * (t253 + t254);  // row 4, pi32
+  const double t255 = tr.c5 * t_w6_x;
+  const double t256 = id.w6_z * t_Sw4_6_x;
+  const double t257 = um.Sw4_6_x * t_w6_z;
+  const double t258 = um.Sw4_6_y * t_w6_y;
+  dY[140] = id.w6_x * (2.0 * t255 - id.w6_x * t188 - t256 - t257) + id.w6_y * (t254 + t252 + t250 + 2.0 * t251) + id.dw6_y * t_Sw4_6_x - id.dw6_x * t_Sw4_6_y + um.Sw4_6_x * t_dw6_y - um.Sw4_6_y * t_dw6_x - id.w6_z * (um.Sw4_6_x * t_w6_x + t258);  // row 4, pi33
+  const double t259 = id.w6_y * t_Sw4_6_x;
+  const double t260 = um.Sw4_6_x * t_w6_y;
+  const double t261 = id.w6_x * t_Sw4_6_y - t259 + t260;
+  const double t262 = um.Sw4_6_y * t_w6_x;
+  const double t263 = id.w6_y * t_w6_z;
+  const double t264 = id.w6_y * t_w6_x;
+  dY[141] = id.w6_x * (t261 + 2.0 * t262) + tr.c5 * (t_dw6_x + t263) + um.Sw4_6_x * (t_dw6_z - t264) + id.dw6_z * t_Sw4_6_x - id.dw6_x * t188 - id.w6_z * (t253 + 2.0 * t254);  // row 4, pi34
+  dY[142] = id.w6_x * (t258 + tr.c5 * t_w6_z - id.w6_z * t188 - id.w6_y * t_Sw4_6_y) + id.w6_z * (t255 - t256 - 2.0 * t257) + tr.c5 * t_dw6_y - id.dw6_y * t188 - id.dw6_z * t_Sw4_6_y - um.Sw4_6_y * t_dw6_z - id.w6_y * (t262 + 2.0 * t260 - t259);  // row 4, pi35
+  dY[143] = id.w6_z * (t261 + t262) + t_w6_z * (id.w6_x * um.Sw4_6_y - id.w6_y * um.Sw4_6_x) + tr.c5 * t_dw6_z - id.dw6_z * t188;  // row 4, pi36
+  dY[173] = tr.c6 * t_a5_y - id.a5_y * (tr.s6 * dq[5]);  // row 5, pi30
+  dY[174] = -(id.a5_y * (tr.c6 * dq[5]) + tr.s6 * t_a5_y);  // row 5, pi31
+  const double t265 = id.w6_x * t_w6_z;
+  const double t266 = id.w6_z * t_w6_x;
+  dY[175] = tr.s6 * (id.w6_z * (id.w6_x * dq[5]) - t_dw6_x) - tr.c6 * (id.dw6_x * dq[5] + t265 + t266);  // row 5, pi32
+  const double t267 = t265 + t266;
+  const double t268 = t263 - id.w6_z * t_w6_y;
+  dY[176] = tr.s6 * (dq[5] * (id.dw6_x - id.w6_y * id.w6_z) + t267 - t_dw6_y) + tr.c6 * (dq[5] * (id.w6_x * id.w6_z - id.dw6_y) + t268 - t_dw6_x);  // row 5, pi33
+  const double t269 = id.w6_z * id.w6_z;
+  const double t270 = id.w6_x * t_w6_y;
+  const double t271 = t264 - t270;
+  dY[211] = t271;  // row 6, pi32
+  const double t272 = id.w6_x * id.w6_y;
+  const double t273 = id.w6_x * t_w6_x;
+  const double t274 = id.w6_z * t_w6_z;
+  dY[177] = tr.s6 * (dq[5] * (t269 - id.w6_x * id.w6_x) + t271 - t_dw6_z) + tr.c6 * (dq[5] * (t272 - id.dw6_z) + 2.0 * (t273 - t274));  // row 5, pi34
+  const double t275 = id.w6_y * t_w6_y;
+  dY[178] = tr.c6 * (dq[5] * (t269 - id.w6_y * id.w6_y) + t270 - t264 - t_dw6_z) + tr.s6 * (dq[5] * (id.dw6_z + t272) + 2.0 * (t274 + t275));  // row 5, pi35
+  dY[179] = id.w6_z * (dq[5] * (tr.c6 * id.w6_y - tr.s6 * id.w6_x) + tr.c6 * t_w6_x - tr.s6 * t_w6_y) + t_w6_z * (tr.s6 * id.w6_y + tr.c6 * id.w6_x);  // row 5, pi36
+  dY[210] = -(t_a6_x);  // row 6, pi31
+  dY[212] = 2.0 * (t273 + t275);  // row 6, pi33
+  dY[213] = t_dw6_x + t268;  // row 6, pi34
+  dY[214] = t_dw6_y + t267;  // row 6, pi35
+}
+
 void puma560_mdh_sincos(double x, double* s, double* c) {
   const double xs[4] = {x, 0.0, 0.0, 0.0};  // the path of joint_trig
   double ss[4], cs[4];
@@ -4005,6 +4516,7 @@ const dynreg_abi_argument abi_task_regressor_arguments[] = {{"q", 6, 1, 0}, {"qd
 const dynreg_abi_argument abi_task_velocity_arguments[] = {{"q", 6, 1, 0}, {"r", 6, 1, 0}, {"min_abs_det", 0, 0, 0}, {"sigma", 6, 1, 1}};
 const dynreg_abi_argument abi_coriolis_transpose_times_arguments[] = {{"q", 6, 1, 0}, {"qd", 6, 1, 0}, {"pi", 36, 1, 0}, {"v", 6, 1, 0}, {"w", 6, 1, 1}};
 const dynreg_abi_argument abi_forward_dynamics_arguments[] = {{"q", 6, 1, 0}, {"qd", 6, 1, 0}, {"tau", 6, 1, 0}, {"pi", 36, 1, 0}, {"qdd", 6, 1, 1}};
+const dynreg_abi_argument abi_regressor_id_tangent_arguments[] = {{"q", 6, 1, 0}, {"qd", 6, 1, 0}, {"qdd", 6, 1, 0}, {"dq", 6, 1, 0}, {"dqd", 6, 1, 0}, {"dqdd", 6, 1, 0}, {"dY", 6, 36, 1}};
 const dynreg_abi_function abi_functions[] = {
     {"regressor", nullptr, 0, 5, abi_regressor_arguments},
     {"regressor_id", nullptr, 0, 4, abi_regressor_id_arguments},
@@ -4025,6 +4537,7 @@ const dynreg_abi_function abi_functions[] = {
     {"task_velocity", nullptr, 1, 4, abi_task_velocity_arguments},
     {"coriolis_transpose_times", nullptr, 0, 5, abi_coriolis_transpose_times_arguments},
     {"forward_dynamics", nullptr, 1, 5, abi_forward_dynamics_arguments},
+    {"regressor_id_tangent", nullptr, 0, 7, abi_regressor_id_tangent_arguments},
 };
 const dynreg_standard_parameter abi_layout[] = {
     {DYNREG_THETA_LINK, 0, 0}, {DYNREG_THETA_LINK, 0, 1}, {DYNREG_THETA_LINK, 0, 2}, {DYNREG_THETA_LINK, 0, 3},
@@ -4071,7 +4584,7 @@ const dynreg_base_map_entry abi_base_map[] = {
 const dynreg_robot_model abi_model = {
     DYNREG_ABI_FINGERPRINT, "puma560_mdh", 6, 36, 60, puma560_mdh_base_parameter_names, puma560_mdh_standard_parameter_names,
     abi_layout, 92, abi_base_map,
-    19, abi_functions,
+    20, abi_functions,
     &puma560_mdh_regressor,
     &puma560_mdh_regressor_id,
     &puma560_mdh_regressor_std,
@@ -4090,7 +4603,8 @@ const dynreg_robot_model abi_model = {
     &puma560_mdh_task_regressor,
     &puma560_mdh_task_velocity,
     &puma560_mdh_coriolis_transpose_times,
-    &puma560_mdh_forward_dynamics
+    &puma560_mdh_forward_dynamics,
+    &puma560_mdh_regressor_id_tangent
 };
 }  // namespace
 

@@ -76,6 +76,7 @@
 // ops puma560_mdh_task_regressor         before mul=3378 add=1519 calls=657      after mul=1499 add=986 calls=12
 // ops puma560_mdh_task_velocity          before mul=273 add=124 calls=109        after mul=189 add=94 calls=10
 // ops puma560_mdh_coriolis_transpose_times before mul=729 add=372 calls=156        after mul=403 add=328 calls=10
+// ops puma560_mdh_regressor_id_tangent   before mul=3251 add=1457 calls=966      after mul=1391 add=1116 calls=10
 #ifndef DYNREG_GENERATED_PUMA560_MDH_H
 #define DYNREG_GENERATED_PUMA560_MDH_H
 
@@ -168,6 +169,12 @@ void puma560_mdh_coriolis_transpose_times(const double q[6], const double qd[6],
 /* pivot of D is not positive (B not positive definite, or not a number). */
 int puma560_mdh_forward_dynamics(const double q[6], const double qd[6], const double tau[6], const double pi[36], double qdd[6]);
 
+/* dY (6 x 36, row-major): the directional derivative of regressor_id along (dq, dqd, dqdd), */
+/* forward mode through the recursion (every step differentiated in turn, nothing expanded): */
+/* what the gradient of an excitation criterion over the stacked W needs. Coulomb columns: */
+/* sign(qd) is piecewise constant, its derivative 0 (away from qd = 0). */
+void puma560_mdh_regressor_id_tangent(const double q[6], const double qd[6], const double qdd[6], const double dq[6], const double dqd[6], const double dqdd[6], double dY[216]);
+
 /* For the runtime's RobotModel (robot_model.hpp): functions not every robot has. */
 #define puma560_mdh_TASK_REGRESSOR (&puma560_mdh_task_regressor)
 #define puma560_mdh_TASK_VELOCITY (&puma560_mdh_task_velocity)
@@ -175,7 +182,7 @@ int puma560_mdh_forward_dynamics(const double q[6], const double qd[6], const do
 #ifndef DYNREG_ROBOT_MODEL_DEFINED
 #define DYNREG_ROBOT_MODEL_DEFINED
 /* The struct of every generated robot, printed from dynreg's ABI table (generator/abi_table/abi_table.cpp). */
-#define DYNREG_ABI_FINGERPRINT "f1486f4530dd193d"
+#define DYNREG_ABI_FINGERPRINT "877696e54041bcfd"
 
 /* An argument of a generated function: rows x cols doubles, row-major (cols = 1: a vector);
    rows = 0: a scalar. `output`: 1 for the array the function writes (the last one). */
@@ -283,6 +290,9 @@ struct dynreg_robot_model {
   /* qdd = B(q)^-1 (tau - C(q, qd) qd - g(q) - friction) (n): forward dynamics; status: q[n],
      qd[n], tau[n], pi[p] -> qdd[n] */
   int (*forward_dynamics)(const double* q, const double* qd, const double* tau, const double* pi, double* qdd);
+  /* dY = d/de Y(q + e dq, qd + e dqd, qd + e dqd, qdd + e dqdd) at e = 0 (n x p): the
+     regressor's tangent: q[n], qd[n], qdd[n], dq[n], dqd[n], dqdd[n] -> dY[n*p] */
+  void (*regressor_id_tangent)(const double* q, const double* qd, const double* qdd, const double* dq, const double* dqd, const double* dqdd, double* dY);
 };
 #endif /* DYNREG_ROBOT_MODEL_DEFINED */
 

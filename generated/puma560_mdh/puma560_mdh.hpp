@@ -76,6 +76,7 @@
 // ops puma560_mdh_task_regressor         before mul=3378 add=1519 calls=657      after mul=1499 add=986 calls=12
 // ops puma560_mdh_task_velocity          before mul=273 add=124 calls=109        after mul=189 add=94 calls=10
 // ops puma560_mdh_coriolis_transpose_times before mul=729 add=372 calls=156        after mul=403 add=328 calls=10
+// ops puma560_mdh_regressor_id_tangent   before mul=3251 add=1457 calls=966      after mul=1391 add=1116 calls=10
 #pragma once
 
 #include "puma560_mdh.h"
@@ -176,5 +177,10 @@ inline Joints coriolis_transpose_times(const Joints& q, const Joints& qd, const 
   return w;
 }
 inline int forward_dynamics(const Joints& q, const Joints& qd, const Joints& tau, const Base& pi, Joints& qdd) { return puma560_mdh_forward_dynamics(q.data(), qd.data(), tau.data(), pi.data(), qdd.data()); }
+inline Mat<dof, num_base> regressor_id_tangent(const Joints& q, const Joints& qd, const Joints& qdd, const Joints& dq, const Joints& dqd, const Joints& dqdd) {
+  Mat<dof, num_base> dY;
+  puma560_mdh_regressor_id_tangent(q.data(), qd.data(), qdd.data(), dq.data(), dqd.data(), dqdd.data(), dY.data());
+  return dY;
+}
 
 }  // namespace dynreg::generated::puma560_mdh

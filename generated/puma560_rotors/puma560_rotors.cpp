@@ -96,6 +96,7 @@
 // ops puma560_rotors_task_regressor      before mul=4195 add=2046 calls=636      after mul=2183 add=1479 calls=12
 // ops puma560_rotors_task_velocity       before mul=396 add=207 calls=127        after mul=292 add=182 calls=10
 // ops puma560_rotors_coriolis_transpose_times before mul=835 add=416 calls=158        after mul=461 add=366 calls=10
+// ops puma560_rotors_regressor_id_tangent before mul=3200 add=1466 calls=872      after mul=1460 add=1160 calls=10
 #include "puma560_rotors.h"
 
 #include <algorithm>
@@ -297,7 +298,7 @@ DYNREG_SHARED void slotine_li_pass(const JointTrig& tr, const double qd[6], cons
 }
 
 // inverse_dynamics_pass: the inverse-dynamics forward pass (qd, qdd): angular velocities and accelerations.
-// Read by puma560_rotors_regressor_id, puma560_rotors_inverse_dynamics.
+// Read by puma560_rotors_regressor_id, puma560_rotors_inverse_dynamics, puma560_rotors_regressor_id_tangent.
 struct InverseDynamicsPass {
   double w2_x, w2_y, w3_x, w3_y, w3_z, w4_x, w4_y, w4_z, w5_x, w5_y, w5_z, w6_x, w6_y, w6_z, dw2_x,
          dw2_y, a2_x, a2_y, a2_z, dw3_x, dw3_y, dw3_z, a3_x, a3_y, a3_z, dw4_x, dw4_y, dw4_z, a4_x,
@@ -356,7 +357,7 @@ DYNREG_SHARED void inverse_dynamics_pass(const JointTrig& tr, const double qd[6]
 }
 
 // unit_motions: the unit motion of every joint seen from every link beyond it.
-// Read by puma560_rotors_regressor, puma560_rotors_regressor_id, puma560_rotors_regressor_std.
+// Read by puma560_rotors_regressor, puma560_rotors_regressor_id, puma560_rotors_regressor_std, puma560_rotors_regressor_id_tangent.
 struct UnitMotions {
   double Sw1_3_x, Sw1_3_z, Sv1_3_x, Sv1_3_y, Sv1_3_z, Sv2_3_z, Sw1_4_x, Sw1_4_z, Sv1_4_x, Sv1_4_z,
          Sv2_4_x, Sv2_4_z, Sw1_5_x, Sw1_5_z, Sv1_5_x, Sv1_5_z, Sw2_5_x, Sw2_5_z, Sv2_5_x, Sv2_5_z,
@@ -4706,6 +4707,565 @@ int puma560_rotors_forward_dynamics(const double q[6], const double qd[6], const
   return 0;
 }
 
+// regressor_id_tangent
+void puma560_rotors_regressor_id_tangent(const double q[6], const double qd[6], const double qdd[6], const double dq[6], const double dqd[6], const double dqdd[6], double dY[312]) {
+  JointTrig tr;
+  joint_trig(q, tr);
+  InverseDynamicsPass id;
+  inverse_dynamics_pass(tr, qd, qdd, id);
+  UnitMotions um;
+  unit_motions(tr, um);
+  // the entries that are zero at every state
+  std::fill_n(dY + 41, 12, 0.0);  // row 1, pi42 .. row 2, pi1
+  std::fill_n(dY + 92, 2, 0.0);  // row 2, pi41 .. pi42
+  std::fill_n(dY + 95, 17, 0.0);  // row 2, pi44 .. row 3, pi8
+  std::fill_n(dY + 144, 4, 0.0);  // row 3, pi41 .. pi44
+  std::fill_n(dY + 149, 22, 0.0);  // row 3, pi46 .. row 4, pi15
+  dY[192] = 0.0;  // row 4, pi37
+  std::fill_n(dY + 196, 6, 0.0);  // row 4, pi41 .. pi46
+  std::fill_n(dY + 203, 27, 0.0);  // row 4, pi48 .. row 5, pi22
+  std::fill_n(dY + 244, 2, 0.0);  // row 5, pi37 .. pi38
+  std::fill_n(dY + 248, 8, 0.0);  // row 5, pi41 .. pi48
+  std::fill_n(dY + 257, 32, 0.0);  // row 5, pi50 .. row 6, pi29
+  std::fill_n(dY + 296, 3, 0.0);  // row 6, pi37 .. pi39
+  std::fill_n(dY + 300, 10, 0.0);  // row 6, pi41 .. pi50
+  dY[311] = 0.0;  // row 6, pi52
+  // the tangent of every step above along (dq, dqd, dqdd)
+  const double t0 = qd[0] * dq[1];
+  const double t_w2_x = tr.c2 * t0 + tr.s2 * dqd[0];
+  const double t_w2_y = tr.c2 * dqd[0] - tr.s2 * t0;
+  const double t_w3_x = id.w3_z * dq[2] + tr.s3 * t_w2_y + tr.c3 * t_w2_x;
+  const double t_w3_y = dqd[1] + dqd[2];
+  const double t_w3_z = tr.c3 * t_w2_y - tr.s3 * t_w2_x - id.w3_x * dq[2];
+  const double t_w4_x = tr.c4 * t_w3_x - tr.s4 * t_w3_y - id.w4_z * dq[3];
+  const double t_w4_y = t_w3_z + dqd[3];
+  const double t1 = id.w4_x * dq[3];
+  const double t_w4_z = t1 + tr.s4 * t_w3_x + tr.c4 * t_w3_y;
+  const double t_w5_x = id.w5_z * dq[4] + tr.s5 * t_w4_y + tr.c5 * t_w4_x;
+  const double t_w5_y = t_w4_z + dqd[4];
+  const double t2 = id.w5_x * dq[4];
+  const double t_w5_z = tr.c5 * t_w4_y - tr.s5 * t_w4_x - t2;
+  const double t_w6_x = tr.c6 * t_w5_x - tr.s6 * t_w5_y - id.w6_y * dq[5];
+  const double t_w6_y = (id.w5_y * tr.s6 - id.w5_x * tr.c6) * dq[5] - (tr.s6 * t_w5_x + tr.c6 * t_w5_y);
+  const double t_w6_z = t_w5_z + dqd[5];
+  const double t3 = qd[0] * dqd[1] + qd[1] * dqd[0] + qdd[0] * dq[1];
+  const double t4 = dqdd[0] - qd[0] * qd[1] * dq[1];
+  const double t_dw2_x = tr.c2 * t3 + tr.s2 * t4;
+  const double t_dw2_y = tr.c2 * t4 - tr.s2 * t3;
+  const double t5 = qd[1] * dqd[1];
+  const double t6 = t5 * 0.8636;
+  const double t7 = id.w2_y * t_w2_y;
+  const double t_a2_x = g0 * (tr.c2 * dq[1]) - t6 - 0.8636 * t7;
+  const double t8 = a2 * dqdd[1];
+  const double t9 = id.w2_x * t_w2_y;
+  const double t10 = a2 * t9;
+  const double t11 = id.w2_y * t_w2_x;
+  const double t12 = a2 * t11;
+  const double t_a2_y = t8 - g0 * (tr.s2 * dq[1]) + t10 + t12;
+  const double t13 = qd[1] * t_w2_x;
+  const double t14 = id.w2_x * dqd[1];
+  const double t15 = t13 + t14;
+  const double t_a2_z = a2 * (t15 - t_dw2_y);
+  const double t16 = t_dw2_y - (id.dw2_x * dq[2] + id.w2_x * dqd[2]) - qd[2] * (t_w2_x + id.w2_y * dq[2]);
+  const double t17 = id.w2_x * dq[2];
+  const double t18 = t_dw2_x + id.dw2_y * dq[2] + id.w2_y * dqd[2];
+  const double t_dw3_x = tr.s3 * t16 + tr.c3 * (qd[2] * (t_w2_y - t17) + t18);
+  const double t_dw3_y = dqdd[1] + dqdd[2];
+  dY[65] = t_dw3_y;  // row 2, pi14
+  dY[117] = t_dw3_y;  // row 3, pi14
+  const double t_dw3_z = tr.s3 * (qd[2] * (t17 - t_w2_y) - t18) + tr.c3 * t16;
+  const double t19 = id.w3_x * t_w3_y;
+  const double t20 = id.w3_z * t_w3_z;
+  const double t_a3_x = (tr.c3 * id.a2_y - tr.s3 * id.a2_x) * dq[2] + tr.s3 * t_a2_y + tr.c3 * t_a2_x + d3 * t19 - 0.0406 * t20 + d3 * t_dw3_z - id.w3_y * (t_w3_y * 0.0406 - d3 * t_w3_x);
+  const double t21 = id.w3_y * t_w3_x;
+  const double t_a3_y = id.w3_x * (t_w3_x * 0.3001 - a3 * t_w3_y) + t20 * 0.3001 - a3 * t21 - t_a2_z + a3 * t_dw3_z;
+  const double t22 = a3 * t_dw3_y;
+  const double t_a3_z = id.w3_z * (a3 * t_w3_x + d3 * t_w3_y) + (id.w3_x * a3 + id.w3_y * d3) * t_w3_z + tr.c3 * t_a2_y - tr.s3 * t_a2_x - d3 * t_dw3_x + t22 - (tr.s3 * id.a2_y + tr.c3 * id.a2_x) * dq[2];
+  const double t23 = id.w3_y * dq[3];
+  const double t24 = id.w3_x * dqd[3];
+  const double t25 = t_dw3_y + id.dw3_x * dq[3] + t24;
+  const double t26 = id.w3_y * dqd[3];
+  const double t27 = t_dw3_x - (id.dw3_y * dq[3] + t26) - qd[3] * (t_w3_y + id.w3_x * dq[3]);
+  const double t_dw4_x = tr.s4 * (qd[3] * (t23 - t_w3_x) - t25) + tr.c4 * t27;
+  const double t_dw4_y = t_dw3_z + dqdd[3];
+  dY[176] = t_dw4_y;  // row 4, pi21
+  const double t_dw4_z = tr.s4 * t27 + tr.c4 * (t25 + qd[3] * (t_w3_x - t23));
+  const double t28 = id.w4_x * t_w4_y;
+  const double t29 = id.w4_y * t_w4_x;
+  const double t_a4_x = dq[3] * (tr.c4 * id.a3_y - tr.s4 * id.a3_x) + tr.s4 * t_a3_y + tr.c4 * t_a3_x + a2 * t28 + a2 * t29 - a2 * t_dw4_z;
+  dY[172] = t_a4_x;  // row 4, pi17
+  const double t30 = id.w4_x * t_w4_x;
+  const double t31 = 0.8636 * t30;
+  const double t32 = id.w4_z * t_w4_z;
+  const double t33 = 0.8636 * t32;
+  const double t_a4_y = t_a3_z - (t31 + t33);
+  const double t34 = id.w4_y * t_w4_z;
+  const double t35 = id.w4_z * t_w4_y;
+  const double t_a4_z = (tr.s4 * id.a3_y + tr.c4 * id.a3_x) * dq[3] + tr.s4 * t_a3_x - tr.c4 * t_a3_y + a2 * t34 + a2 * t35 + a2 * t_dw4_x;
+  const double t36 = id.w4_x * dqd[4];
+  const double t37 = t_dw4_y - (id.dw4_x * dq[4] + t36) - qd[4] * (t_w4_x + id.w4_y * dq[4]);
+  const double t38 = id.w4_x * dq[4];
+  const double t39 = id.w4_y * dqd[4];
+  const double t40 = t_dw4_x + id.dw4_y * dq[4] + t39;
+  const double t_dw5_x = tr.s5 * t37 + tr.c5 * (qd[4] * (t_w4_y - t38) + t40);
+  const double t_dw5_y = t_dw4_z + dqdd[4];
+  dY[235] = t_dw5_y;  // row 5, pi28
+  const double t_dw5_z = tr.s5 * (qd[4] * (t38 - t_w4_y) - t40) + tr.c5 * t37;
+  const double t_a5_x = id.a5_z * dq[4] + tr.s5 * t_a4_y + tr.c5 * t_a4_x;
+  const double t_a5_z = tr.c5 * t_a4_y - tr.s5 * t_a4_x - id.a5_x * dq[4];
+  dY[230] = t_a5_z;  // row 5, pi23
+  const double t41 = id.w5_x * dqd[5];
+  const double t42 = qd[5] * (id.w5_y * dq[5] - t_w5_x) - (t_dw5_y + id.dw5_x * dq[5] + t41);
+  const double t43 = qd[5] * (t_w5_y + id.w5_x * dq[5]);
+  const double t44 = id.w5_y * dqd[5];
+  const double t45 = id.dw5_y * dq[5] + t44;
+  const double t_dw6_x = tr.s6 * t42 + tr.c6 * (t_dw5_x - t45 - t43);
+  const double t_dw6_y = tr.s6 * (t43 + t45 - t_dw5_x) + tr.c6 * t42;
+  const double t_dw6_z = t_dw5_z + dqdd[5];
+  dY[295] = t_dw6_z;  // row 6, pi36
+  const double t_a6_x = tr.c6 * t_a5_x - tr.s6 * t_a4_z - id.a6_y * dq[5];
+  const double t_a6_y = dq[5] * (tr.s6 * id.a4_z - tr.c6 * id.a5_x) - (tr.s6 * t_a5_x + tr.c6 * t_a4_z);
+  dY[289] = t_a6_y;  // row 6, pi30
+  const double t_Sw1_3_x = um.Sw1_3_z * dq[1] + um.Sw1_3_z * dq[2];
+  const double t46 = um.Sw1_3_x * dq[2];
+  const double t_Sw1_3_z = um.Sw1_3_x * dq[1] + t46;
+  const double t_Sv1_3_x = d3 * t_Sw1_3_z;
+  const double t_Sv1_3_y = dq[1] * (tr.s2 * (a2 + tr.c3 * a3) + a3 * (tr.c2 * tr.s3)) + a3 * t46;
+  const double t47 = tr.s2 * tr.s3 - tr.c2 * tr.c3;
+  const double t_Sv1_3_z = d3 * (dq[1] * t47 + dq[2] * t47);
+  const double t_Sv2_3_z = a2 * (tr.s3 * dq[2]);
+  const double t48 = tr.s4 * dq[3];
+  const double t_Sw1_4_x = tr.c4 * t_Sw1_3_x - um.Sw1_3_x * t48;
+  const double t49 = tr.c4 * dq[3];
+  const double t_Sw1_4_z = um.Sw1_3_x * t49 + tr.s4 * t_Sw1_3_x;
+  const double t50 = t_Sv1_3_y + a2 * t_Sw1_3_x;
+  const double t_Sv1_4_x = dq[3] * (tr.c4 * (um.Sv1_3_y - a2 * um.Sw1_3_x) - tr.s4 * um.Sv1_3_x) - (tr.s4 * t50 + tr.c4 * t_Sv1_3_x);
+  const double t_Sv1_4_z = um.Sv1_4_x * dq[3] + tr.c4 * t50 - tr.s4 * t_Sv1_3_x;
+  const double t51 = tr.c3 * dq[2];
+  const double t_Sv2_4_x = a2 * (dq[3] * (tr.s4 * (1.0 - tr.s3)) + tr.c4 * t51);
+  const double t_Sv2_4_z = a2 * (tr.c4 * (tr.s3 - 1.0) * dq[3] + tr.s4 * t51);
+  const double t_Sw1_5_x = um.Sw1_5_z * dq[4] + tr.c5 * t_Sw1_4_x - tr.s5 * t_Sw1_3_z;
+  const double t_Sw1_5_z = um.Sw1_5_x * dq[4] + tr.s5 * t_Sw1_4_x + tr.c5 * t_Sw1_3_z;
+  const double t_Sv1_5_x = tr.s5 * t_Sv1_3_z + tr.c5 * t_Sv1_4_x - um.Sv1_5_z * dq[4];
+  const double t_Sv1_5_z = dq[4] * (tr.s5 * um.Sv1_3_z - tr.c5 * um.Sv1_4_x) + tr.c5 * t_Sv1_3_z - tr.s5 * t_Sv1_4_x;
+  const double t52 = tr.s4 * dq[4];
+  const double t_Sw2_5_x = tr.s5 * t52 - tr.c5 * t49;
+  const double t_Sw2_5_z = tr.s5 * t49 + tr.c5 * t52;
+  const double t_Sv2_5_x = um.Sv2_5_z * dq[4] + tr.c5 * t_Sv2_4_x - tr.s5 * t_Sv2_3_z;
+  const double t_Sv2_5_z = um.Sv2_5_x * dq[4] + tr.s5 * t_Sv2_4_x + tr.c5 * t_Sv2_3_z;
+  const double t_Sv3_5_x = um.Sv3_5_z * dq[4] + a2 * (tr.c5 * t48);
+  const double t_Sv3_5_z = dq[4] * (a2 * (tr.c4 * tr.c5) - tr.s5 * a3) - a2 * (tr.s5 * t48);
+  const double t_Sw1_6_x = tr.c6 * t_Sw1_5_x - tr.s6 * t_Sw1_4_z - um.Sw1_6_y * dq[5];
+  const double t_Sw1_6_y = dq[5] * (tr.s6 * um.Sw1_4_z - tr.c6 * um.Sw1_5_x) - (tr.s6 * t_Sw1_5_x + tr.c6 * t_Sw1_4_z);
+  const double t_Sv1_6_x = tr.c6 * t_Sv1_5_x - tr.s6 * t_Sv1_4_z - um.Sv1_6_y * dq[5];
+  const double t_Sv1_6_y = dq[5] * (tr.s6 * um.Sv1_4_z - tr.c6 * um.Sv1_5_x) - (tr.s6 * t_Sv1_5_x + tr.c6 * t_Sv1_4_z);
+  const double t_Sw2_6_x = um.Sw2_6_y * dq[5] + tr.s6 * t48 + tr.c6 * t_Sw2_5_x;
+  const double t_Sw2_6_y = um.Sw2_6_x * dq[5] + tr.c6 * t48 - tr.s6 * t_Sw2_5_x;
+  const double t_Sv2_6_x = tr.c6 * t_Sv2_5_x - tr.s6 * t_Sv2_4_z - um.Sv2_6_y * dq[5];
+  const double t_Sv2_6_y = dq[5] * (tr.s6 * um.Sv2_4_z - tr.c6 * um.Sv2_5_x) - (tr.s6 * t_Sv2_5_x + tr.c6 * t_Sv2_4_z);
+  const double t_Sv3_6_x = um.Sv3_6_y * dq[5] + a2 * (tr.s6 * t49) + tr.c6 * t_Sv3_5_x;
+  const double t_Sv3_6_y = a2 * (tr.c6 * t49) - tr.s6 * t_Sv3_5_x - um.Sv3_6_x * dq[5];
+  const double t53 = tr.c5 * dq[4];
+  const double t54 = tr.s5 * dq[5];
+  const double t_Sw4_6_x = tr.c6 * t53 - tr.s6 * t54;
+  const double t_Sw4_6_y = tr.s6 * t53 + tr.c6 * t54;
+  // link 1: pi1
+  dY[0] = dqdd[0];  // row 1, pi1
+  // link 2: pi2 pi3 pi4 pi5 pi6 pi7 pi8
+  dY[59] = dqdd[1];  // row 2, pi8
+  dY[1] = tr.c2 * (a2 * t_dw2_y - (a2 * t13 + a2 * t14) - t_a2_z) + dq[1] * (tr.s2 * (id.a2_z + a2 * (id.w2_x * qd[1]) - id.dw2_y * a2));  // row 1, pi2
+  const double t55 = qd[1] * t_w2_y;
+  const double t56 = id.w2_y * dqd[1];
+  dY[2] = tr.c2 * (id.a2_z * dq[1] - a2 * t55 - a2 * t56 - a2 * t_dw2_x) + tr.s2 * (t_a2_z + dq[1] * (a2 * (id.dw2_x + id.w2_y * qd[1])));  // row 1, pi3
+  const double t57 = id.dw2_x * dq[1];
+  dY[3] = tr.c2 * (t14 + t13 + t57) + tr.s2 * (t_dw2_x - id.w2_x * (qd[1] * dq[1]));  // row 1, pi4
+  dY[4] = tr.s2 * (t_dw2_y - (t14 + t57) - qd[1] * (t_w2_x + id.w2_y * dq[1])) + tr.c2 * (qd[1] * (t_w2_y - id.w2_x * dq[1]) + t_dw2_x + t56 + id.dw2_y * dq[1]);  // row 1, pi5
+  const double t58 = id.w2_x * t_w2_x;
+  const double t59 = qd[1] * qd[1];
+  const double t60 = id.w2_x * id.w2_y;
+  dY[5] = tr.s2 * (dq[1] * (id.w2_x * id.w2_x - t59) + t11 + dqdd[1] + t9) + tr.c2 * (dq[1] * (qdd[1] + t60) + (t5 - t58) * 2.0);  // row 1, pi6
+  dY[6] = tr.c2 * (dq[1] * (id.w2_y * id.w2_y - t59) + dqdd[1] - t9 - t11) + tr.s2 * (dq[1] * (t60 - qdd[1]) + 2.0 * (t7 - t5));  // row 1, pi7
+  const double t61 = dq[1] * (tr.s2 * id.w2_x + tr.c2 * id.w2_y) + tr.s2 * t_w2_y - tr.c2 * t_w2_x;
+  const double t62 = tr.s2 * id.w2_y - id.w2_x * tr.c2;
+  dY[7] = qd[1] * t61 + dqd[1] * t62;  // row 1, pi8
+  dY[53] = t_a2_y + t12 + t8 + t10;  // row 2, pi2
+  dY[54] = -(t_a2_x + t6 + 0.8636 * t58);  // row 2, pi3
+  dY[55] = -(t9 + t11);  // row 2, pi4
+  dY[56] = 2.0 * (t58 - t7);  // row 2, pi5
+  dY[57] = t_dw2_x - (t55 + t56);  // row 2, pi6
+  dY[58] = t_dw2_y + t15;  // row 2, pi7
+  // link 3: pi9 pi10 pi11 pi12 pi13 pi14 pi15
+  const double t63 = um.Sv1_3_y * t_w3_y;
+  const double t64 = id.w3_z * t_Sv1_3_x;
+  const double t65 = um.Sv1_3_x * t_w3_z;
+  const double t66 = um.Sv1_3_z * t_w3_x;
+  dY[8] = id.w3_x * (id.w3_y * t_Sv1_3_y + id.w3_z * t_Sv1_3_z - t63 - um.Sv1_3_z * t_w3_z) + id.w3_z * (t64 - 2.0 * t65 - t66) + id.dw3_y * t_Sv1_3_z - id.dw3_z * t_Sv1_3_y - id.a3_y * t_Sw1_3_z + um.Sw1_3_z * t_a3_y + um.Sv1_3_y * t_dw3_z - um.Sv1_3_z * t_dw3_y - id.w3_y * (2.0 * (um.Sv1_3_x * t_w3_y) - id.w3_y * t_Sv1_3_x + um.Sv1_3_y * t_w3_x);  // row 1, pi9
+  dY[9] = id.w3_x * (t65 - (t64 + id.w3_x * t_Sv1_3_z) + 2.0 * t66) + id.w3_z * (um.Sv1_3_x * t_w3_x - t63) + id.dw3_x * t_Sv1_3_y + id.dw3_y * t_Sv1_3_x - id.a3_y * t_Sw1_3_x - um.Sw1_3_x * t_a3_y - um.Sv1_3_x * t_dw3_y - um.Sv1_3_y * t_dw3_x - id.w3_y * (id.w3_y * t_Sv1_3_z - id.w3_z * t_Sv1_3_y + um.Sv1_3_y * t_w3_z - 2.0 * (um.Sv1_3_z * t_w3_y));  // row 1, pi10
+  const double t67 = id.w3_y * t_Sw1_3_z;
+  const double t68 = um.Sw1_3_z * t_w3_y;
+  dY[10] = id.w3_x * (t68 - t67) + t_w3_x * (id.w3_y * um.Sw1_3_z) + id.dw3_x * t_Sw1_3_x + um.Sw1_3_x * t_dw3_x;  // row 1, pi11
+  const double t69 = id.w3_x * t_Sw1_3_z + id.w3_z * t_Sw1_3_x;
+  const double t70 = um.Sw1_3_x * t_w3_z;
+  const double t71 = t69 + t70;
+  const double t72 = um.Sw1_3_z * t_w3_x;
+  const double t73 = id.w3_z * t_w3_x;
+  dY[11] = id.w3_x * (2.0 * t72 - t71) - (id.w3_y * (2.0 * t68 - t67) + um.Sw1_3_x * (t_dw3_y + t73) + id.dw3_y * t_Sw1_3_x);  // row 1, pi12
+  const double t74 = id.w3_z * t_w3_y;
+  dY[12] = um.Sw1_3_x * (t_dw3_z - t19) + um.Sw1_3_z * (t_dw3_x + t74) + id.dw3_z * t_Sw1_3_x - id.dw3_x * t_Sw1_3_z - id.w3_y * (id.w3_x * t_Sw1_3_x + id.w3_z * t_Sw1_3_z + um.Sw1_3_x * t_w3_x - um.Sw1_3_z * t_w3_z);  // row 1, pi13
+  dY[13] = -(id.w3_y * (t72 - t71) + t_w3_y * (id.w3_x * um.Sw1_3_z - id.w3_z * um.Sw1_3_x));  // row 1, pi14
+  const double t75 = id.w3_y * t_Sw1_3_x;
+  const double t76 = um.Sw1_3_x * t_w3_y;
+  const double t77 = id.w3_x * t_w3_z;
+  dY[14] = id.w3_z * (t72 - (t69 + 2.0 * t70)) + id.w3_y * (t75 + 2.0 * t76) + um.Sw1_3_z * (t77 - t_dw3_y) + id.dw3_y * t_Sw1_3_z;  // row 1, pi15
+  const double t78 = a2 * (id.w3_z * t51);
+  const double t79 = tr.s3 * t_w3_z;
+  const double t80 = id.w3_x * t_Sv2_3_z;
+  const double t81 = um.Sv2_3_z * t_w3_x;
+  dY[60] = id.w3_z * (t81 - (t78 + 0.8636 * t79 + t80)) + um.Sv2_3_z * (t_dw3_y + t77) + t_a3_z - id.dw3_y * t_Sv2_3_z - id.w3_y * (a2 * (id.w3_y * t51) + 0.8636 * (tr.s3 * t_w3_y));  // row 2, pi9
+  dY[61] = id.w3_x * (t80 + t78 + a2 * t79 - 2.0 * t81) + tr.s3 * (a2 * (t73 - t_dw3_y)) - (id.w3_y * (2.0 * (um.Sv2_3_z * t_w3_y) - id.w3_y * t_Sv2_3_z) + t_a3_x + a2 * (id.dw3_y * t51));  // row 2, pi10
+  const double t82 = -(t73 + t77);
+  dY[62] = t82;  // row 2, pi11
+  dY[114] = t82;  // row 3, pi11
+  const double t83 = t74 + id.w3_y * t_w3_z - t_dw3_x;
+  dY[63] = t83;  // row 2, pi12
+  dY[115] = t83;  // row 3, pi12
+  const double t84 = id.w3_x * t_w3_x;
+  const double t85 = 2.0 * (t84 - t20);
+  dY[64] = t85;  // row 2, pi13
+  dY[116] = t85;  // row 3, pi13
+  const double t86 = -(t_dw3_z + t19 + t21);
+  dY[66] = t86;  // row 2, pi15
+  dY[118] = t86;  // row 3, pi15
+  dY[112] = t_a3_z + t22 + a3 * t77 + a3 * t73;  // row 3, pi9
+  dY[113] = -(t_a3_x + 0.0406 * t84 + 0.0406 * (id.w3_y * t_w3_y));  // row 3, pi10
+  // link 4: pi16 pi17 pi18 pi19 pi20 pi21 pi22
+  const double t87 = um.Sv1_3_z * t_w4_y;
+  const double t88 = id.w4_z * t_Sv1_4_x;
+  const double t89 = um.Sv1_4_x * t_w4_z;
+  const double t90 = um.Sv1_4_z * t_w4_x;
+  dY[15] = id.w4_x * (id.w4_y * t_Sv1_3_z + id.w4_z * t_Sv1_4_z - t87 + um.Sv1_4_z * t_w4_z) + id.w4_z * (t90 - (t88 + 2.0 * t89)) + id.dw4_z * t_Sv1_3_z - id.dw4_y * t_Sv1_4_z + id.a4_y * t_Sw1_4_z + id.a4_z * t_Sw1_3_z - um.Sw1_3_z * t_a4_z - um.Sv1_3_z * t_dw4_z + um.Sw1_4_z * t_a4_y - um.Sv1_4_z * t_dw4_y - id.w4_y * (id.w4_y * t_Sv1_4_x + um.Sv1_3_z * t_w4_x + 2.0 * (um.Sv1_4_x * t_w4_y));  // row 1, pi16
+  dY[16] = id.w4_x * (t89 + t88 - id.w4_x * t_Sv1_4_z - 2.0 * t90) + id.w4_y * (id.w4_z * t_Sv1_3_z - id.w4_y * t_Sv1_4_z - um.Sv1_3_z * t_w4_z - 2.0 * (um.Sv1_4_z * t_w4_y)) + id.w4_z * (um.Sv1_4_x * t_w4_x - t87) + id.dw4_y * t_Sv1_4_x - id.dw4_x * t_Sv1_3_z - id.a4_x * t_Sw1_3_z - id.a4_y * t_Sw1_4_x + um.Sw1_3_z * t_a4_x + um.Sv1_3_z * t_dw4_x - um.Sw1_4_x * t_a4_y + um.Sv1_4_x * t_dw4_y;  // row 1, pi17
+  const double t91 = id.w4_y * t_Sw1_4_z + id.w4_z * t_Sw1_3_z;
+  const double t92 = um.Sw1_3_z * t_w4_z;
+  const double t93 = t92 - t91;
+  const double t94 = um.Sw1_4_z * t_w4_y;
+  dY[17] = id.w4_x * (t93 - t94) + t_w4_x * (id.w4_z * um.Sw1_3_z - id.w4_y * um.Sw1_4_z) + id.dw4_x * t_Sw1_4_x + um.Sw1_4_x * t_dw4_x;  // row 1, pi18
+  const double t95 = id.w4_z * t_Sw1_4_x;
+  const double t96 = um.Sw1_4_x * t_w4_z;
+  const double t97 = id.w4_x * t_Sw1_4_z - t95 - t96;
+  const double t98 = um.Sw1_4_z * t_w4_x;
+  const double t99 = um.Sw1_3_z * t_w4_y;
+  const double t100 = um.Sw1_4_x * t_w4_x;
+  dY[18] = id.w4_x * (t97 + 2.0 * t98) + id.w4_y * (t93 - 2.0 * t94) + id.w4_z * (t99 - t100) + id.dw4_y * t_Sw1_4_x - id.dw4_x * t_Sw1_3_z + um.Sw1_3_z * t_dw4_x + um.Sw1_4_x * t_dw4_y;  // row 1, pi19
+  const double t101 = id.w4_y * t_Sw1_4_x;
+  const double t102 = id.w4_x * t_Sw1_3_z + t101;
+  const double t103 = um.Sw1_3_z * t_w4_x;
+  const double t104 = um.Sw1_4_x * t_w4_y;
+  const double t105 = um.Sw1_4_z * t_w4_z;
+  dY[19] = id.w4_x * (t102 - 2.0 * t103 + t104) + id.w4_z * (2.0 * t92 - t91 - t94) + id.w4_y * (t100 - t105) + id.dw4_x * t_Sw1_4_z + id.dw4_z * t_Sw1_4_x + um.Sw1_4_x * t_dw4_z + um.Sw1_4_z * t_dw4_x;  // row 1, pi20
+  dY[20] = id.w4_y * (t97 + t98) + t_w4_y * (id.w4_x * um.Sw1_4_z - id.w4_z * um.Sw1_4_x) + um.Sw1_3_z * t_dw4_y - id.dw4_y * t_Sw1_3_z;  // row 1, pi21
+  dY[21] = id.w4_x * (t105 + id.w4_y * t_Sw1_3_z + id.w4_z * t_Sw1_4_z - t99) + id.w4_y * (t101 - t103 + 2.0 * t104) + id.w4_z * (t98 - (t95 + 2.0 * t96)) + id.dw4_y * t_Sw1_4_z - id.dw4_z * t_Sw1_3_z + um.Sw1_3_z * t_dw4_z + um.Sw1_4_z * t_dw4_y;  // row 1, pi22
+  const double t106 = um.Sv2_3_z * t_w4_y;
+  const double t107 = id.w4_z * t_Sv2_4_x;
+  const double t108 = um.Sv2_4_x * t_w4_z;
+  const double t109 = um.Sv2_4_z * t_w4_x;
+  dY[67] = id.w4_x * (id.w4_z * t_Sv2_4_z - id.w4_y * t_Sv2_3_z + t106 + um.Sv2_4_z * t_w4_z) + id.w4_y * (um.Sv2_3_z * t_w4_x - id.w4_y * t_Sv2_4_x - 2.0 * (um.Sv2_4_x * t_w4_y)) + id.w4_z * (t109 - (t107 + 2.0 * t108)) + tr.c4 * t_a4_y - id.a4_y * t48 - id.dw4_y * t_Sv2_4_z - id.dw4_z * t_Sv2_3_z + um.Sv2_3_z * t_dw4_z - um.Sv2_4_z * t_dw4_y;  // row 2, pi16
+  dY[68] = id.w4_x * (t108 + t107 - id.w4_x * t_Sv2_4_z - 2.0 * t109) + id.w4_y * (um.Sv2_3_z * t_w4_z - (id.w4_y * t_Sv2_4_z + id.w4_z * t_Sv2_3_z) - 2.0 * (um.Sv2_4_z * t_w4_y)) + id.w4_z * (t106 + um.Sv2_4_x * t_w4_x) + id.a4_y * t49 + tr.s4 * t_a4_y + id.dw4_x * t_Sv2_3_z + id.dw4_y * t_Sv2_4_x - um.Sv2_3_z * t_dw4_x + um.Sv2_4_x * t_dw4_y;  // row 2, pi17
+  const double t110 = tr.s4 * (id.w4_y * t1 - t_dw4_x) - tr.c4 * (t29 + t28 + id.dw4_x * dq[3]);
+  dY[69] = t110;  // row 2, pi18
+  dY[121] = t110;  // row 3, pi18
+  const double t111 = id.w4_y * id.w4_y;
+  const double t112 = id.w4_x * t_w4_z + id.w4_z * t_w4_x;
+  dY[173] = t112;  // row 4, pi18
+  const double t113 = id.w4_x * id.w4_z;
+  const double t114 = id.w4_y * t_w4_y;
+  const double t115 = id.w4_x * id.w4_x;
+  const double t116 = tr.s4 * (dq[3] * (t111 - t115) + t112 - t_dw4_y) + tr.c4 * (dq[3] * (t113 - id.dw4_y) + 2.0 * (t30 - t114));
+  dY[70] = t116;  // row 2, pi19
+  dY[122] = t116;  // row 3, pi19
+  const double t117 = t28 + t29;
+  const double t118 = t_dw4_z + t117;
+  const double t119 = t34 + t35;
+  const double t120 = tr.s4 * (dq[3] * (id.w4_y * id.w4_z - id.dw4_x) - t118) + tr.c4 * (t_dw4_x - t119 - dq[3] * (id.dw4_z + id.w4_x * id.w4_y));
+  dY[71] = t120;  // row 2, pi20
+  dY[123] = t120;  // row 3, pi20
+  const double t121 = id.w4_y * (dq[3] * (tr.c4 * id.w4_z - tr.s4 * id.w4_x) + tr.s4 * t_w4_z + tr.c4 * t_w4_x) + t_w4_y * (tr.s4 * id.w4_z + tr.c4 * id.w4_x);
+  dY[72] = t121;  // row 2, pi21
+  dY[124] = t121;  // row 3, pi21
+  const double t122 = t_dw4_y + t112;
+  const double t123 = id.dw4_y + t113;
+  const double t124 = id.w4_z * id.w4_z;
+  const double t125 = tr.c4 * (dq[3] * (t124 - t111) + t122) + tr.s4 * (2.0 * (t32 - t114) - dq[3] * t123);
+  dY[73] = t125;  // row 2, pi22
+  dY[125] = t125;  // row 3, pi22
+  const double t126 = a2 * t111;
+  const double t127 = 0.8636 * t114;
+  dY[119] = tr.s4 * (a2 * (t_dw4_y - t112) - dq[3] * (id.a4_y + a2 * t124 + t126)) + tr.c4 * (dq[3] * (a2 * (id.dw4_y - t113)) + t_a4_y + t33 + t127) + a3 * t118;  // row 3, pi16
+  dY[120] = tr.c4 * (dq[3] * (id.a4_y + a2 * t115 + t126) - a2 * t122) + tr.s4 * (dq[3] * (a2 * t123) + t_a4_y + t31 + t127) + a3 * (t119 - t_dw4_x);  // row 3, pi17
+  dY[171] = -(t_a4_z);  // row 4, pi16
+  dY[174] = t_dw4_x + t119;  // row 4, pi19
+  dY[175] = 2.0 * (t32 - t30);  // row 4, pi20
+  dY[177] = t_dw4_z - t117;  // row 4, pi22
+  // link 5: pi23 pi24 pi25 pi26 pi27 pi28 pi29
+  const double t128 = um.Sv1_4_z * t_w5_y;
+  const double t129 = id.w5_z * t_Sv1_5_x;
+  const double t130 = um.Sv1_5_x * t_w5_z;
+  const double t131 = um.Sv1_5_z * t_w5_x;
+  dY[22] = id.w5_x * (id.w5_y * t_Sv1_4_z + id.w5_z * t_Sv1_5_z + t128 - um.Sv1_5_z * t_w5_z) + id.a4_z * t_Sw1_5_z + id.dw5_y * t_Sv1_5_z - id.dw5_z * t_Sv1_4_z + id.a5_z * t_Sw1_4_z + um.Sw1_4_z * t_a5_z - um.Sv1_4_z * t_dw5_z - um.Sw1_5_z * t_a4_z - um.Sv1_5_z * t_dw5_y - id.w5_z * (t129 + 2.0 * t130 + t131) - id.w5_y * (id.w5_y * t_Sv1_5_x - um.Sv1_4_z * t_w5_x + 2.0 * (um.Sv1_5_x * t_w5_y));  // row 1, pi23
+  dY[23] = id.w5_x * (t130 + t129 - id.w5_x * t_Sv1_5_z + 2.0 * t131) + id.w5_z * (t128 + um.Sv1_5_x * t_w5_x) + id.a4_z * t_Sw1_5_x + id.dw5_x * t_Sv1_4_z - id.dw5_y * t_Sv1_5_x - id.a5_x * t_Sw1_4_z - um.Sw1_4_z * t_a5_x + um.Sv1_4_z * t_dw5_x + um.Sw1_5_x * t_a4_z - um.Sv1_5_x * t_dw5_y - id.w5_y * (id.w5_y * t_Sv1_5_z - id.w5_z * t_Sv1_4_z - um.Sv1_4_z * t_w5_z - 2.0 * (um.Sv1_5_z * t_w5_y));  // row 1, pi24
+  const double t132 = id.w5_y * t_Sw1_5_z + id.w5_z * t_Sw1_4_z;
+  const double t133 = um.Sw1_4_z * t_w5_z;
+  const double t134 = t132 + t133;
+  const double t135 = um.Sw1_5_z * t_w5_y;
+  dY[24] = id.w5_x * (t135 - t134) + t_w5_x * (id.w5_y * um.Sw1_5_z - id.w5_z * um.Sw1_4_z) + id.dw5_x * t_Sw1_5_x + um.Sw1_5_x * t_dw5_x;  // row 1, pi25
+  const double t136 = id.w5_z * t_Sw1_5_x;
+  const double t137 = um.Sw1_5_x * t_w5_z;
+  const double t138 = id.w5_x * t_Sw1_5_z + t136 + t137;
+  const double t139 = um.Sw1_5_z * t_w5_x;
+  const double t140 = um.Sw1_4_z * t_w5_y;
+  const double t141 = um.Sw1_5_x * t_w5_x;
+  dY[25] = id.w5_x * (2.0 * t139 - t138) + id.w5_z * (t140 - t141) - (id.dw5_x * t_Sw1_4_z + id.dw5_y * t_Sw1_5_x + um.Sw1_4_z * t_dw5_x + um.Sw1_5_x * t_dw5_y) - id.w5_y * (2.0 * t135 - t134);  // row 1, pi26
+  const double t142 = id.w5_y * t_Sw1_5_x;
+  const double t143 = id.w5_x * t_Sw1_4_z - t142;
+  const double t144 = um.Sw1_4_z * t_w5_x;
+  const double t145 = um.Sw1_5_x * t_w5_y;
+  const double t146 = um.Sw1_5_z * t_w5_z;
+  dY[26] = id.w5_x * (t143 + 2.0 * t144 - t145) + id.w5_z * (t135 - (t132 + 2.0 * t133)) + id.dw5_z * t_Sw1_5_x - id.dw5_x * t_Sw1_5_z + um.Sw1_5_x * t_dw5_z + um.Sw1_5_z * t_dw5_x - id.w5_y * (t141 - t146);  // row 1, pi27
+  dY[27] = id.dw5_y * t_Sw1_4_z + um.Sw1_4_z * t_dw5_y - t_w5_y * (id.w5_x * um.Sw1_5_z - id.w5_z * um.Sw1_5_x) - id.w5_y * (t139 - t138);  // row 1, pi28
+  dY[28] = id.w5_x * (t146 - (t140 + id.w5_y * t_Sw1_4_z + id.w5_z * t_Sw1_5_z)) + id.w5_z * (t139 - (t136 + 2.0 * t137)) + id.dw5_y * t_Sw1_5_z - id.dw5_z * t_Sw1_4_z - um.Sw1_4_z * t_dw5_z - um.Sw1_5_z * t_dw5_y - id.w5_y * (t144 - t142 - 2.0 * t145);  // row 1, pi29
+  const double t147 = um.Sv2_4_z * t_w5_y;
+  const double t148 = id.w5_z * t_Sv2_5_x;
+  const double t149 = um.Sv2_5_x * t_w5_z;
+  const double t150 = um.Sv2_5_z * t_w5_x;
+  const double t151 = id.a4_z * t_Sw2_5_z;
+  const double t152 = um.Sw2_5_z * t_a4_z;
+  dY[74] = id.w5_x * (id.w5_y * t_Sv2_4_z - id.w5_z * t_Sv2_5_z + t147 + um.Sv2_5_z * t_w5_z) + id.w5_z * (t150 - (t148 + 2.0 * t149)) + tr.c4 * t_a5_z - id.a5_z * t48 - t151 - id.dw5_y * t_Sv2_5_z - id.dw5_z * t_Sv2_4_z - um.Sv2_4_z * t_dw5_z - t152 + um.Sv2_5_z * t_dw5_y - id.w5_y * (id.w5_y * t_Sv2_5_x - um.Sv2_4_z * t_w5_x + 2.0 * (um.Sv2_5_x * t_w5_y));  // row 2, pi23
+  const double t153 = id.a4_z * t_Sw2_5_x;
+  const double t154 = um.Sw2_5_x * t_a4_z;
+  dY[75] = id.w5_x * (t149 + t148 + id.w5_x * t_Sv2_5_z - 2.0 * t150) + id.w5_z * (t147 + um.Sv2_5_x * t_w5_x) + id.a5_x * t48 - tr.c4 * t_a5_x + t153 + id.dw5_x * t_Sv2_4_z - id.dw5_y * t_Sv2_5_x + um.Sv2_4_z * t_dw5_x - t154 - um.Sv2_5_x * t_dw5_y - id.w5_y * (2.0 * (um.Sv2_5_z * t_w5_y) - (id.w5_y * t_Sv2_5_z + id.w5_z * t_Sv2_4_z + um.Sv2_4_z * t_w5_z));  // row 2, pi24
+  const double t155 = id.w5_z * t48;
+  const double t156 = tr.c4 * t_w5_z;
+  const double t157 = id.w5_y * t_Sw2_5_z;
+  const double t158 = t155 - t156 + t157;
+  const double t159 = um.Sw2_5_z * t_w5_y;
+  const double t160 = id.w5_x * (t158 + t159) + t_w5_x * (id.w5_y * um.Sw2_5_z - tr.c4 * id.w5_z) + id.dw5_x * t_Sw2_5_x - um.Sw2_5_x * t_dw5_x;
+  dY[76] = t160;  // row 2, pi25
+  dY[128] = t160;  // row 3, pi25
+  const double t161 = id.w5_z * t_Sw2_5_x;
+  const double t162 = um.Sw2_5_x * t_w5_z;
+  const double t163 = id.w5_x * t_Sw2_5_z - t161 + t162;
+  const double t164 = um.Sw2_5_z * t_w5_x;
+  const double t165 = id.w5_z * t_w5_y;
+  const double t166 = id.w5_z * t_w5_x;
+  const double t167 = id.w5_x * (t163 + 2.0 * t164) + tr.c4 * (t165 - t_dw5_x) + um.Sw2_5_x * (t_dw5_y + t166) + id.dw5_x * t48 - id.dw5_y * t_Sw2_5_x - id.w5_y * (t158 + 2.0 * t159);
+  dY[77] = t167;  // row 2, pi26
+  dY[129] = t167;  // row 3, pi26
+  const double t168 = id.w5_x * t48;
+  const double t169 = tr.c4 * t_w5_x;
+  const double t170 = id.w5_y * t_Sw2_5_x;
+  const double t171 = um.Sw2_5_x * t_w5_y;
+  const double t172 = um.Sw2_5_z * t_w5_z;
+  const double t173 = id.w5_x * (2.0 * t169 - t168 - t170 + t171) + id.w5_z * (t159 + t157 + t155 - 2.0 * t156) + id.w5_y * (um.Sw2_5_x * t_w5_x + t172) + id.dw5_x * t_Sw2_5_z + id.dw5_z * t_Sw2_5_x - um.Sw2_5_x * t_dw5_z + um.Sw2_5_z * t_dw5_x;
+  dY[78] = t173;  // row 2, pi27
+  dY[130] = t173;  // row 3, pi27
+  const double t174 = tr.c4 * t_dw5_y - id.dw5_y * t48 - t_w5_y * (id.w5_x * um.Sw2_5_z + id.w5_z * um.Sw2_5_x) - id.w5_y * (t163 + t164);
+  dY[79] = t174;  // row 2, pi28
+  dY[131] = t174;  // row 3, pi28
+  const double t175 = id.w5_x * (t172 + id.w5_y * t48 - tr.c4 * t_w5_y + id.w5_z * t_Sw2_5_z) + id.w5_z * (t164 + 2.0 * t162 - t161) + id.dw5_z * t48 - tr.c4 * t_dw5_z - id.dw5_y * t_Sw2_5_z - um.Sw2_5_z * t_dw5_y - id.w5_y * (t169 - t170 + 2.0 * t171);
+  dY[80] = t175;  // row 2, pi29
+  dY[132] = t175;  // row 3, pi29
+  const double t176 = id.w5_x * t_w5_y;
+  const double t177 = id.w5_y * t_w5_x;
+  const double t178 = id.w5_x * t_Sv3_5_z;
+  const double t179 = id.w5_z * t_Sv3_5_x;
+  const double t180 = um.Sv3_5_x * t_w5_z;
+  const double t181 = um.Sv3_5_z * t_w5_x;
+  const double t182 = id.dw5_z - id.w5_x * id.w5_y;
+  const double t183 = id.w5_x * t_w5_z;
+  dY[126] = tr.s4 * (a2 * t_dw5_z - (id.a5_z * dq[3] + a2 * t176 + a2 * t177)) + id.w5_z * (t178 - t179 - 2.0 * t180 + t181) + tr.c4 * (t_a5_z + dq[3] * (a2 * t182)) + um.Sv3_5_z * (t_dw5_y + t183) + id.dw5_y * t_Sv3_5_z - t151 - t152 - id.w5_y * (id.w5_y * t_Sv3_5_x + 2.0 * (um.Sv3_5_x * t_w5_y));  // row 3, pi23
+  const double t184 = id.w5_y * t_w5_z;
+  const double t185 = id.dw5_x + id.w5_y * id.w5_z;
+  dY[127] = tr.s4 * (id.a5_x * dq[3] - a2 * t184 - a2 * t165 - a2 * t_dw5_x) + id.w5_x * (t180 + t179 - t178 - 2.0 * t181) + um.Sv3_5_x * (t166 - t_dw5_y) + t153 - id.dw5_y * t_Sv3_5_x - t154 - id.w5_y * (id.w5_y * t_Sv3_5_z + 2.0 * (um.Sv3_5_z * t_w5_y)) - tr.c4 * (t_a5_x + dq[3] * (a2 * t185));  // row 3, pi24
+  const double t186 = tr.s5 * dq[4];
+  dY[178] = id.a4_z * t186 - tr.c5 * t_a4_z;  // row 4, pi23
+  dY[179] = id.a4_z * t53 + tr.s5 * t_a4_z;  // row 4, pi24
+  dY[180] = tr.c5 * (t177 + t176 + id.dw5_x * dq[4]) + tr.s5 * (t_dw5_x - id.w5_y * t2);  // row 4, pi25
+  const double t187 = id.w5_y * id.w5_y;
+  const double t188 = t166 + t183;
+  const double t189 = id.w5_x * id.w5_z;
+  const double t190 = id.w5_x * t_w5_x;
+  const double t191 = id.w5_y * t_w5_y;
+  dY[181] = tr.s5 * (dq[4] * (t187 - id.w5_x * id.w5_x) - (t_dw5_y + t188)) + tr.c5 * (2.0 * (t190 - t191) - dq[4] * (id.dw5_y + t189));  // row 4, pi26
+  const double t192 = t176 + t177;
+  const double t193 = t165 + t184;
+  dY[182] = tr.s5 * (t_dw5_z - t192 - dq[4] * t185) + tr.c5 * (dq[4] * t182 + t_dw5_x + t193);  // row 4, pi27
+  dY[183] = -(id.w5_y * (tr.c5 * t_w5_x - tr.s5 * t_w5_z - dq[4] * (tr.s5 * id.w5_x + tr.c5 * id.w5_z)) + t_w5_y * (tr.c5 * id.w5_x - tr.s5 * id.w5_z));  // row 4, pi28
+  const double t194 = id.w5_z * t_w5_z;
+  dY[184] = tr.c5 * (dq[4] * (t187 - id.w5_z * id.w5_z) + t188 - t_dw5_y) + tr.s5 * (dq[4] * (id.dw5_y - t189) + 2.0 * (t191 - t194));  // row 4, pi29
+  dY[231] = -(t_a5_x);  // row 5, pi24
+  dY[232] = -(t188);  // row 5, pi25
+  dY[233] = t193 - t_dw5_x;  // row 5, pi26
+  dY[234] = 2.0 * (t190 - t194);  // row 5, pi27
+  dY[236] = -(t_dw5_z + t192);  // row 5, pi29
+  // link 6: pi30 pi31 pi32 pi33 pi34 pi35 pi36
+  const double t195 = um.Sv1_5_z * t_w6_z;
+  const double t196 = id.w6_y * t_Sv1_6_x;
+  const double t197 = um.Sv1_6_x * t_w6_y;
+  const double t198 = um.Sv1_6_y * t_w6_x;
+  dY[29] = id.w6_x * (id.w6_z * t_Sv1_5_z - id.w6_y * t_Sv1_6_y - t195 - um.Sv1_6_y * t_w6_y) + id.dw6_z * t_Sv1_6_y - (id.a5_z * t_Sw1_6_y + id.dw6_y * t_Sv1_5_z) + id.a6_y * t_Sw1_5_z + um.Sw1_5_z * t_a6_y + um.Sv1_5_z * t_dw6_y + um.Sw1_6_y * t_a5_z - um.Sv1_6_y * t_dw6_z - id.w6_z * (id.w6_z * t_Sv1_6_x + um.Sv1_5_z * t_w6_x + 2.0 * (um.Sv1_6_x * t_w6_z)) - id.w6_y * (t196 - 2.0 * t197 - t198);  // row 1, pi30
+  dY[30] = id.w6_x * (t197 - (t196 + id.w6_x * t_Sv1_6_y) + 2.0 * t198) + id.w6_z * (2.0 * (um.Sv1_6_y * t_w6_z) - (id.w6_y * t_Sv1_5_z + id.w6_z * t_Sv1_6_y + um.Sv1_5_z * t_w6_y)) + id.a5_z * t_Sw1_6_x + id.dw6_x * t_Sv1_5_z - id.dw6_z * t_Sv1_6_x + id.a6_x * t_Sw1_5_z - um.Sw1_5_z * t_a6_x - um.Sv1_5_z * t_dw6_x + um.Sw1_6_x * t_a5_z - um.Sv1_6_x * t_dw6_z - id.w6_y * (um.Sv1_6_x * t_w6_x - t195);  // row 1, pi31
+  const double t199 = id.w6_z * t_Sw1_6_y - id.w6_y * t_Sw1_5_z;
+  const double t200 = um.Sw1_5_z * t_w6_y;
+  const double t201 = t199 - t200;
+  const double t202 = um.Sw1_6_y * t_w6_z;
+  dY[31] = id.w6_x * (t201 - t202) + t_w6_x * (id.w6_y * um.Sw1_5_z - id.w6_z * um.Sw1_6_y) + id.dw6_x * t_Sw1_6_x + um.Sw1_6_x * t_dw6_x;  // row 1, pi32
+  const double t203 = id.w6_z * t_Sw1_6_x;
+  const double t204 = um.Sw1_5_z * t_w6_x;
+  const double t205 = um.Sw1_6_x * t_w6_z;
+  const double t206 = um.Sw1_6_x * t_w6_x;
+  const double t207 = um.Sw1_6_y * t_w6_y;
+  dY[32] = id.w6_x * (2.0 * t204 - (id.w6_x * t_Sw1_5_z + t203) - t205) + id.dw6_x * t_Sw1_6_y + id.dw6_y * t_Sw1_6_x + um.Sw1_6_x * t_dw6_y - um.Sw1_6_y * t_dw6_x - id.w6_z * (t206 + t207) - id.w6_y * (t199 - 2.0 * t200 - t202);  // row 1, pi33
+  const double t208 = id.w6_y * t_Sw1_6_x;
+  const double t209 = um.Sw1_6_x * t_w6_y;
+  const double t210 = t209 - (id.w6_x * t_Sw1_6_y + t208);
+  const double t211 = um.Sw1_6_y * t_w6_x;
+  const double t212 = um.Sw1_5_z * t_w6_z;
+  dY[33] = id.w6_x * (t210 + 2.0 * t211) + id.w6_z * (t201 - 2.0 * t202) + id.dw6_z * t_Sw1_6_x - id.dw6_x * t_Sw1_5_z + um.Sw1_5_z * t_dw6_x + um.Sw1_6_x * t_dw6_z - id.w6_y * (t206 - t212);  // row 1, pi34
+  dY[34] = id.w6_x * (t207 + t212 + id.w6_y * t_Sw1_6_y - id.w6_z * t_Sw1_5_z) + id.w6_z * (t204 - t203 - 2.0 * t205) + id.dw6_z * t_Sw1_6_y - id.dw6_y * t_Sw1_5_z + um.Sw1_5_z * t_dw6_y - um.Sw1_6_y * t_dw6_z - id.w6_y * (t211 + 2.0 * t209 - t208);  // row 1, pi35
+  dY[35] = id.w6_z * (t210 + t211) + t_w6_z * (id.w6_x * um.Sw1_6_y - id.w6_y * um.Sw1_6_x) + um.Sw1_5_z * t_dw6_z - id.dw6_z * t_Sw1_5_z;  // row 1, pi36
+  const double t213 = um.Sv2_5_z * t_w6_z;
+  const double t214 = id.w6_y * t_Sv2_6_x;
+  const double t215 = um.Sv2_6_x * t_w6_y;
+  const double t216 = um.Sv2_6_y * t_w6_x;
+  const double t217 = id.a5_z * t_Sw2_6_y;
+  const double t218 = id.a6_y * t_Sw2_5_z;
+  const double t219 = um.Sw2_5_z * t_a6_y;
+  const double t220 = um.Sw2_6_y * t_a5_z;
+  dY[81] = id.w6_x * (t213 - (id.w6_y * t_Sv2_6_y + id.w6_z * t_Sv2_5_z) - um.Sv2_6_y * t_w6_y) + id.w6_z * (um.Sv2_5_z * t_w6_x - id.w6_z * t_Sv2_6_x - 2.0 * (um.Sv2_6_x * t_w6_z)) + id.dw6_y * t_Sv2_5_z - t217 + id.dw6_z * t_Sv2_6_y - t218 + t219 - um.Sv2_5_z * t_dw6_y - t220 - um.Sv2_6_y * t_dw6_z - id.w6_y * (t214 - 2.0 * t215 - t216);  // row 2, pi30
+  const double t221 = id.a5_z * t_Sw2_6_x;
+  const double t222 = id.a6_x * t_Sw2_5_z;
+  const double t223 = um.Sw2_5_z * t_a6_x;
+  const double t224 = um.Sw2_6_x * t_a5_z;
+  dY[82] = id.w6_x * (t215 - (t214 + id.w6_x * t_Sv2_6_y) + 2.0 * t216) + id.w6_z * (id.w6_y * t_Sv2_5_z - id.w6_z * t_Sv2_6_y + um.Sv2_5_z * t_w6_y + 2.0 * (um.Sv2_6_y * t_w6_z)) + t221 - id.dw6_x * t_Sv2_5_z - id.dw6_z * t_Sv2_6_x - t222 - t223 + um.Sv2_5_z * t_dw6_x - t224 - um.Sv2_6_x * t_dw6_z - id.w6_y * (t213 + um.Sv2_6_x * t_w6_x);  // row 2, pi31
+  const double t225 = id.w6_y * t_Sw2_5_z + id.w6_z * t_Sw2_6_y;
+  const double t226 = um.Sw2_5_z * t_w6_y;
+  const double t227 = t225 - t226;
+  const double t228 = um.Sw2_6_y * t_w6_z;
+  const double t229 = id.w6_x * (t227 + t228) + t_w6_x * (id.w6_y * um.Sw2_5_z + id.w6_z * um.Sw2_6_y) + id.dw6_x * t_Sw2_6_x - um.Sw2_6_x * t_dw6_x;
+  dY[83] = t229;  // row 2, pi32
+  dY[135] = t229;  // row 3, pi32
+  const double t230 = id.w6_z * t_Sw2_6_x;
+  const double t231 = um.Sw2_5_z * t_w6_x;
+  const double t232 = um.Sw2_6_x * t_w6_z;
+  const double t233 = um.Sw2_6_x * t_w6_x;
+  const double t234 = um.Sw2_6_y * t_w6_y;
+  const double t235 = id.w6_x * (id.w6_x * t_Sw2_5_z - t230 + 2.0 * t231 + t232) + id.w6_z * (t233 + t234) + id.dw6_x * t_Sw2_6_y + id.dw6_y * t_Sw2_6_x - um.Sw2_6_x * t_dw6_y + um.Sw2_6_y * t_dw6_x - id.w6_y * (t228 + t225 - 2.0 * t226);
+  dY[84] = t235;  // row 2, pi33
+  dY[136] = t235;  // row 3, pi33
+  const double t236 = id.w6_y * t_Sw2_6_x;
+  const double t237 = um.Sw2_6_x * t_w6_y;
+  const double t238 = id.w6_x * t_Sw2_6_y + t236 + t237;
+  const double t239 = um.Sw2_6_y * t_w6_x;
+  const double t240 = um.Sw2_5_z * t_w6_z;
+  const double t241 = id.w6_z * (t227 + 2.0 * t228) + id.w6_y * (t233 + t240) + id.dw6_x * t_Sw2_5_z + id.dw6_z * t_Sw2_6_x + um.Sw2_5_z * t_dw6_x - um.Sw2_6_x * t_dw6_z - id.w6_x * (t238 + 2.0 * t239);
+  dY[85] = t241;  // row 2, pi34
+  dY[137] = t241;  // row 3, pi34
+  const double t242 = id.w6_x * (t240 + id.w6_y * t_Sw2_6_y + id.w6_z * t_Sw2_5_z - t234) + id.w6_y * (t239 + t236 + 2.0 * t237) + id.w6_z * (t231 - t230 + 2.0 * t232) + id.dw6_y * t_Sw2_5_z + id.dw6_z * t_Sw2_6_y + um.Sw2_5_z * t_dw6_y + um.Sw2_6_y * t_dw6_z;
+  dY[86] = t242;  // row 2, pi35
+  dY[138] = t242;  // row 3, pi35
+  const double t243 = t_w6_z * (id.w6_y * um.Sw2_6_x - id.w6_x * um.Sw2_6_y) + id.dw6_z * t_Sw2_5_z + um.Sw2_5_z * t_dw6_z - id.w6_z * (t238 + t239);
+  dY[87] = t243;  // row 2, pi36
+  dY[139] = t243;  // row 3, pi36
+  const double t244 = um.Sv3_5_z * t_w6_z;
+  const double t245 = id.w6_y * t_Sv3_6_x;
+  const double t246 = um.Sv3_6_x * t_w6_y;
+  const double t247 = um.Sv3_6_y * t_w6_x;
+  dY[133] = id.w6_x * (id.w6_z * t_Sv3_5_z - id.w6_y * t_Sv3_6_y + t244 + um.Sv3_6_y * t_w6_y) + id.w6_z * (um.Sv3_5_z * t_w6_x - id.w6_z * t_Sv3_6_x - 2.0 * (um.Sv3_6_x * t_w6_z)) + t219 + id.dw6_z * t_Sv3_6_y - (t217 + id.dw6_y * t_Sv3_5_z) - t218 - um.Sv3_5_z * t_dw6_y - t220 + um.Sv3_6_y * t_dw6_z - id.w6_y * (t245 - 2.0 * t246 + t247);  // row 3, pi30
+  dY[134] = id.w6_x * (t246 - (t245 + id.w6_x * t_Sv3_6_y) - 2.0 * t247) + id.w6_z * (um.Sv3_5_z * t_w6_y - (id.w6_y * t_Sv3_5_z + id.w6_z * t_Sv3_6_y) - 2.0 * (um.Sv3_6_y * t_w6_z)) + t221 + id.dw6_x * t_Sv3_5_z - id.dw6_z * t_Sv3_6_x - t222 - t223 + um.Sv3_5_z * t_dw6_x - t224 - um.Sv3_6_x * t_dw6_z - id.w6_y * (t244 + um.Sv3_6_x * t_w6_x);  // row 3, pi31
+  dY[185] = id.a6_y * t186 + tr.c5 * t_a6_y + id.a5_z * t_Sw4_6_y + um.Sw4_6_y * t_a5_z;  // row 4, pi30
+  dY[186] = id.a6_x * t186 - tr.c5 * t_a6_x + id.a5_z * t_Sw4_6_x + um.Sw4_6_x * t_a5_z;  // row 4, pi31
+  const double t248 = id.w6_y * t186;
+  const double t249 = tr.c5 * t_w6_y;
+  const double t250 = id.w6_z * t_Sw4_6_y;
+  const double t251 = t248 + t249 + t250;
+  const double t252 = um.Sw4_6_y * t_w6_z;
+  dY[187] = t_w6_x * (tr.c5 * id.w6_y - id.w6_z * um.Sw4_6_y) + id.dw6_x * t_Sw4_6_x + um.Sw4_6_x * t_dw6_x - id.w6_x * (t251 + t252);  // row 4, pi32
+  const double t253 = tr.c5 * t_w6_x;
+  const double t254 = id.w6_z * t_Sw4_6_x;
+  const double t255 = um.Sw4_6_x * t_w6_z;
+  const double t256 = um.Sw4_6_y * t_w6_y;
+  dY[188] = id.w6_x * (2.0 * t253 - id.w6_x * t186 - t254 - t255) + id.w6_y * (t252 + t250 + t248 + 2.0 * t249) + id.dw6_y * t_Sw4_6_x - id.dw6_x * t_Sw4_6_y + um.Sw4_6_x * t_dw6_y - um.Sw4_6_y * t_dw6_x - id.w6_z * (um.Sw4_6_x * t_w6_x + t256);  // row 4, pi33
+  const double t257 = id.w6_y * t_Sw4_6_x;
+  const double t258 = um.Sw4_6_x * t_w6_y;
+  const double t259 = id.w6_x * t_Sw4_6_y - t257 + t258;
+  const double t260 = um.Sw4_6_y * t_w6_x;
+  const double t261 = id.w6_y * t_w6_z;
+  const double t262 = id.w6_y * t_w6_x;
+  dY[189] = id.w6_x * (t259 + 2.0 * t260) + tr.c5 * (t_dw6_x + t261) + um.Sw4_6_x * (t_dw6_z - t262) + id.dw6_z * t_Sw4_6_x - id.dw6_x * t186 - id.w6_z * (t251 + 2.0 * t252);  // row 4, pi34
+  dY[190] = id.w6_x * (t256 + tr.c5 * t_w6_z - id.w6_z * t186 - id.w6_y * t_Sw4_6_y) + id.w6_z * (t253 - t254 - 2.0 * t255) + tr.c5 * t_dw6_y - id.dw6_y * t186 - id.dw6_z * t_Sw4_6_y - um.Sw4_6_y * t_dw6_z - id.w6_y * (t260 + 2.0 * t258 - t257);  // row 4, pi35
+  dY[191] = id.w6_z * (t259 + t260) + t_w6_z * (id.w6_x * um.Sw4_6_y - id.w6_y * um.Sw4_6_x) + tr.c5 * t_dw6_z - id.dw6_z * t186;  // row 4, pi36
+  dY[237] = tr.c6 * t_a5_z - id.a5_z * (tr.s6 * dq[5]);  // row 5, pi30
+  dY[238] = -(id.a5_z * (tr.c6 * dq[5]) + tr.s6 * t_a5_z);  // row 5, pi31
+  const double t263 = id.w6_x * t_w6_z;
+  const double t264 = id.w6_z * t_w6_x;
+  dY[239] = tr.s6 * (id.w6_z * (id.w6_x * dq[5]) - t_dw6_x) - tr.c6 * (id.dw6_x * dq[5] + t263 + t264);  // row 5, pi32
+  const double t265 = t263 + t264;
+  const double t266 = t261 - id.w6_z * t_w6_y;
+  dY[240] = tr.s6 * (dq[5] * (id.dw6_x - id.w6_y * id.w6_z) + t265 - t_dw6_y) + tr.c6 * (dq[5] * (id.w6_x * id.w6_z - id.dw6_y) + t266 - t_dw6_x);  // row 5, pi33
+  const double t267 = id.w6_z * id.w6_z;
+  const double t268 = id.w6_x * t_w6_y;
+  const double t269 = t262 - t268;
+  dY[291] = t269;  // row 6, pi32
+  const double t270 = id.w6_x * id.w6_y;
+  const double t271 = id.w6_x * t_w6_x;
+  const double t272 = id.w6_z * t_w6_z;
+  dY[241] = tr.s6 * (dq[5] * (t267 - id.w6_x * id.w6_x) + t269 - t_dw6_z) + tr.c6 * (dq[5] * (t270 - id.dw6_z) + 2.0 * (t271 - t272));  // row 5, pi34
+  const double t273 = id.w6_y * t_w6_y;
+  dY[242] = tr.c6 * (dq[5] * (t267 - id.w6_y * id.w6_y) + t268 - t262 - t_dw6_z) + tr.s6 * (dq[5] * (id.dw6_z + t270) + 2.0 * (t272 + t273));  // row 5, pi35
+  dY[243] = id.w6_z * (dq[5] * (tr.c6 * id.w6_y - tr.s6 * id.w6_x) + tr.c6 * t_w6_x - tr.s6 * t_w6_y) + t_w6_z * (tr.s6 * id.w6_y + tr.c6 * id.w6_x);  // row 5, pi36
+  dY[290] = -(t_a6_x);  // row 6, pi31
+  dY[292] = 2.0 * (t271 + t273);  // row 6, pi33
+  dY[293] = t_dw6_x + t266;  // row 6, pi34
+  dY[294] = t_dw6_y + t265;  // row 6, pi35
+  // rotor of joint 3: pi37
+  dY[36] = (qd[2] * t61 + dqd[2] * t62) * G3;  // row 1, pi37
+  dY[88] = dqdd[2] * G3;  // row 2, pi37
+  dY[140] = dqdd[1] * G3 + dqdd[2] * 2884.36665969;  // row 3, pi37
+  // rotor of joint 4: pi38
+  dY[37] = (um.Sw1_3_z * dqdd[3] - (qdd[3] * t_Sw1_3_z + um.Sw1_3_x * t26) - qd[3] * (t75 + t76)) * G4;  // row 1, pi38
+  const double t274 = G4 * (t24 + qd[3] * t_w3_x);
+  dY[89] = t274;  // row 2, pi38
+  dY[141] = t274;  // row 3, pi38
+  dY[193] = dqdd[3] * 5781.53412496 + t_dw3_z * G4;  // row 4, pi38
+  // rotor of joint 5: pi39
+  dY[38] = (qd[4] * (t104 + t102 - t103) + dqd[4] * (id.w4_y * um.Sw1_4_x - id.w4_x * um.Sw1_3_z) + qdd[4] * t_Sw1_4_z + um.Sw1_4_z * dqdd[4]) * G5;  // row 1, pi39
+  const double t275 = G5 * (tr.c4 * (dqdd[4] - id.w4_y * (qd[4] * dq[3])) - tr.s4 * (t39 + qd[4] * t_w4_y + qdd[4] * dq[3]));
+  dY[90] = t275;  // row 2, pi39
+  dY[142] = t275;  // row 3, pi39
+  dY[194] = -(G5 * (t36 + qd[4] * t_w4_x));  // row 4, pi39
+  dY[246] = dqdd[4] * 5172.917929 + t_dw4_z * G5;  // row 5, pi39
+  // rotor of joint 6: pi40
+  dY[39] = (qd[5] * (t143 + t144 - t145) + dqd[5] * (id.w5_x * um.Sw1_4_z - id.w5_y * um.Sw1_5_x) + um.Sw1_5_z * dqdd[5] - qdd[5] * t_Sw1_5_z) * G6;  // row 1, pi40
+  const double t276 = G6 * (qd[5] * (t171 + t169 - t168 - t170) + dqd[5] * (tr.c4 * id.w5_x + id.w5_y * um.Sw2_5_x) + qdd[5] * t_Sw2_5_z + um.Sw2_5_z * dqdd[5]);
+  dY[91] = t276;  // row 2, pi40
+  dY[143] = t276;  // row 3, pi40
+  dY[195] = G6 * (tr.c5 * (dqdd[5] - id.w5_y * (qd[5] * dq[4])) - tr.s5 * (t44 + qd[5] * t_w5_y + qdd[5] * dq[4]));  // row 4, pi40
+  dY[247] = G6 * (t41 + qd[5] * t_w5_x);  // row 5, pi40
+  dY[299] = dqdd[5] * 5880.742596 + t_dw5_z * G6;  // row 6, pi40
+  // friction of joint 1: pi41 pi42
+  dY[40] = dqd[0];  // row 1, pi41
+  // friction of joint 2: pi43 pi44
+  dY[94] = dqd[1];  // row 2, pi43
+  // friction of joint 3: pi45 pi46
+  dY[148] = dqd[2];  // row 3, pi45
+  // friction of joint 4: pi47 pi48
+  dY[202] = dqd[3];  // row 4, pi47
+  // friction of joint 5: pi49 pi50
+  dY[256] = dqd[4];  // row 5, pi49
+  // friction of joint 6: pi51 pi52
+  dY[310] = dqd[5];  // row 6, pi51
+}
+
 void puma560_rotors_sincos(double x, double* s, double* c) {
   const double xs[4] = {x, 0.0, 0.0, 0.0};  // the path of joint_trig
   double ss[4], cs[4];
@@ -4736,6 +5296,7 @@ const dynreg_abi_argument abi_task_regressor_arguments[] = {{"q", 6, 1, 0}, {"qd
 const dynreg_abi_argument abi_task_velocity_arguments[] = {{"q", 6, 1, 0}, {"r", 6, 1, 0}, {"min_abs_det", 0, 0, 0}, {"sigma", 6, 1, 1}};
 const dynreg_abi_argument abi_coriolis_transpose_times_arguments[] = {{"q", 6, 1, 0}, {"qd", 6, 1, 0}, {"pi", 52, 1, 0}, {"v", 6, 1, 0}, {"w", 6, 1, 1}};
 const dynreg_abi_argument abi_forward_dynamics_arguments[] = {{"q", 6, 1, 0}, {"qd", 6, 1, 0}, {"tau", 6, 1, 0}, {"pi", 52, 1, 0}, {"qdd", 6, 1, 1}};
+const dynreg_abi_argument abi_regressor_id_tangent_arguments[] = {{"q", 6, 1, 0}, {"qd", 6, 1, 0}, {"qdd", 6, 1, 0}, {"dq", 6, 1, 0}, {"dqd", 6, 1, 0}, {"dqdd", 6, 1, 0}, {"dY", 6, 52, 1}};
 const dynreg_abi_function abi_functions[] = {
     {"regressor", nullptr, 0, 5, abi_regressor_arguments},
     {"regressor_id", nullptr, 0, 4, abi_regressor_id_arguments},
@@ -4756,6 +5317,7 @@ const dynreg_abi_function abi_functions[] = {
     {"task_velocity", nullptr, 1, 4, abi_task_velocity_arguments},
     {"coriolis_transpose_times", nullptr, 0, 5, abi_coriolis_transpose_times_arguments},
     {"forward_dynamics", nullptr, 1, 5, abi_forward_dynamics_arguments},
+    {"regressor_id_tangent", nullptr, 0, 7, abi_regressor_id_tangent_arguments},
 };
 const dynreg_standard_parameter abi_layout[] = {
     {DYNREG_THETA_LINK, 0, 0}, {DYNREG_THETA_LINK, 0, 1}, {DYNREG_THETA_LINK, 0, 2}, {DYNREG_THETA_LINK, 0, 3},
@@ -4813,7 +5375,7 @@ const dynreg_base_map_entry abi_base_map[] = {
 const dynreg_robot_model abi_model = {
     DYNREG_ABI_FINGERPRINT, "puma560_rotors", 6, 52, 78, puma560_rotors_base_parameter_names, puma560_rotors_standard_parameter_names,
     abi_layout, 115, abi_base_map,
-    19, abi_functions,
+    20, abi_functions,
     &puma560_rotors_regressor,
     &puma560_rotors_regressor_id,
     &puma560_rotors_regressor_std,
@@ -4832,7 +5394,8 @@ const dynreg_robot_model abi_model = {
     &puma560_rotors_task_regressor,
     &puma560_rotors_task_velocity,
     &puma560_rotors_coriolis_transpose_times,
-    &puma560_rotors_forward_dynamics
+    &puma560_rotors_forward_dynamics,
+    &puma560_rotors_regressor_id_tangent
 };
 }  // namespace
 

@@ -96,6 +96,7 @@
 // ops puma560_rotors_task_regressor      before mul=4195 add=2046 calls=636      after mul=2183 add=1479 calls=12
 // ops puma560_rotors_task_velocity       before mul=396 add=207 calls=127        after mul=292 add=182 calls=10
 // ops puma560_rotors_coriolis_transpose_times before mul=835 add=416 calls=158        after mul=461 add=366 calls=10
+// ops puma560_rotors_regressor_id_tangent before mul=3200 add=1466 calls=872      after mul=1460 add=1160 calls=10
 #pragma once
 
 #include "puma560_rotors.h"
@@ -196,5 +197,10 @@ inline Joints coriolis_transpose_times(const Joints& q, const Joints& qd, const 
   return w;
 }
 inline int forward_dynamics(const Joints& q, const Joints& qd, const Joints& tau, const Base& pi, Joints& qdd) { return puma560_rotors_forward_dynamics(q.data(), qd.data(), tau.data(), pi.data(), qdd.data()); }
+inline Mat<dof, num_base> regressor_id_tangent(const Joints& q, const Joints& qd, const Joints& qdd, const Joints& dq, const Joints& dqd, const Joints& dqdd) {
+  Mat<dof, num_base> dY;
+  puma560_rotors_regressor_id_tangent(q.data(), qd.data(), qdd.data(), dq.data(), dqd.data(), dqdd.data(), dY.data());
+  return dY;
+}
 
 }  // namespace dynreg::generated::puma560_rotors

@@ -54,6 +54,7 @@
 // ops scara_geometric_jacobian           before mul=28 add=16 calls=36           after mul=9 add=5 calls=4
 // ops scara_nominal_standard_parameters  before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
 // ops scara_coriolis_transpose_times     before mul=117 add=63 calls=42          after mul=47 add=31 calls=4
+// ops scara_regressor_id_tangent         before mul=143 add=67 calls=58          after mul=104 add=61 calls=4
 #include "scara.h"
 
 #include <algorithm>
@@ -189,7 +190,7 @@ DYNREG_SHARED void slotine_li_pass(const JointTrig& tr, const double qd[4], cons
 }
 
 // inverse_dynamics_pass: the inverse-dynamics forward pass (qd, qdd): angular velocities and accelerations.
-// Read by scara_regressor_id, scara_inverse_dynamics.
+// Read by scara_regressor_id, scara_inverse_dynamics, scara_regressor_id_tangent.
 struct InverseDynamicsPass {
   double w2_z, w4_z, a1_x, dw2_z, a2_x, a2_y, a3_z, dw4_z, a4_x, a4_y;
 };
@@ -209,7 +210,7 @@ DYNREG_SHARED void inverse_dynamics_pass(const JointTrig& tr, const double qd[4]
 }
 
 // unit_motions: the unit motion of every joint seen from every link beyond it.
-// Read by scara_regressor, scara_regressor_id, scara_regressor_std.
+// Read by scara_regressor, scara_regressor_id, scara_regressor_std, scara_regressor_id_tangent.
 struct UnitMotions {
   double Sv1_2_y, Sv1_4_x, Sv1_4_y;
 };
@@ -843,6 +844,73 @@ int scara_forward_dynamics(const double q[4], const double qd[4], const double t
   return 0;
 }
 
+// regressor_id_tangent
+void scara_regressor_id_tangent(const double q[4], const double qd[4], const double qdd[4], const double dq[4], const double dqd[4], const double dqdd[4], double dY[60]) {
+  JointTrig tr;
+  joint_trig(q, tr);
+  InverseDynamicsPass id;
+  inverse_dynamics_pass(tr, qd, qdd, id);
+  UnitMotions um;
+  unit_motions(tr, um);
+  // the entries that are zero at every state
+  std::fill_n(dY + 9, 7, 0.0);  // row 1, pi10 .. row 2, pi1
+  std::fill_n(dY + 23, 2, 0.0);  // row 2, pi9 .. pi10
+  std::fill_n(dY + 26, 8, 0.0);  // row 2, pi12 .. row 3, pi4
+  std::fill_n(dY + 35, 7, 0.0);  // row 3, pi6 .. pi12
+  std::fill_n(dY + 43, 7, 0.0);  // row 3, pi14 .. row 4, pi5
+  std::fill_n(dY + 53, 6, 0.0);  // row 4, pi9 .. pi14
+  // the tangent of every step above along (dq, dqd, dqdd)
+  const double t_w2_z = dqd[0] + dqd[1];
+  const double t_w4_z = dqd[3] - t_w2_z;
+  const double t_a1_x = qd[0] * dqd[0] * 0.8;
+  const double t_dw2_z = dqdd[0] + dqdd[1];
+  dY[3] = t_dw2_z;  // row 1, pi4
+  dY[18] = t_dw2_z;  // row 2, pi4
+  const double t0 = id.w2_z * t_w2_z * 0.5;
+  const double t_a2_x = (a1 * (qdd[0] * tr.c2) + id.a1_x * tr.s2) * dq[1] + a1 * (tr.s2 * dqdd[0]) - tr.c2 * t_a1_x - t0;
+  const double t1 = 0.25 * t_dw2_z;
+  const double t_a2_y = (a1 * (qdd[0] * tr.s2) - id.a1_x * tr.c2) * dq[1] - (a1 * (tr.c2 * dqdd[0]) + tr.s2 * t_a1_x + t1);
+  const double t_dw4_z = dqdd[3] - t_dw2_z;
+  dY[52] = t_dw4_z;  // row 4, pi8
+  const double t_a4_x = tr.s4 * t_a2_y + tr.c4 * t_a2_x - id.a4_y * dq[3];
+  const double t_a4_y = dq[3] * (id.a2_y * tr.s4 - id.a2_x * tr.c4) + tr.c4 * t_a2_y - tr.s4 * t_a2_x;
+  dY[50] = t_a4_y;  // row 4, pi6
+  const double t_Sv1_2_y = a1 * (tr.s2 * dq[1]);
+  const double t2 = tr.c2 * dq[1];
+  const double t_Sv1_4_x = a1 * (tr.c4 * t2) + tr.s4 * t_Sv1_2_y - um.Sv1_4_y * dq[3];
+  const double t_Sv1_4_y = dq[3] * (tr.s4 * um.Sv1_2_y - a1 * (tr.s2 * tr.c4)) + tr.c4 * t_Sv1_2_y - a1 * (tr.s4 * t2);
+  // link 1: pi1
+  dY[0] = dqdd[0];  // row 1, pi1
+  // link 2: pi2 pi3 pi4
+  dY[1] = um.Sv1_2_y * t_dw2_z - id.dw2_z * t_Sv1_2_y - t_a2_y - id.w2_z * (a1 * (id.w2_z * t2) + 0.8 * (tr.s2 * t_w2_z));  // row 1, pi2
+  dY[2] = t_a2_x + a1 * (id.dw2_z * t2) + a1 * (tr.s2 * t_dw2_z) - id.w2_z * (id.w2_z * t_Sv1_2_y - um.Sv1_2_y * t_w2_z * 2.0);  // row 1, pi3
+  dY[16] = t1 - t_a2_y;  // row 2, pi2
+  dY[17] = t0 + t_a2_x;  // row 2, pi3
+  // link 3: pi5
+  dY[34] = dqdd[2];  // row 3, pi5
+  dY[4] = a1 * (id.a2_x * t2) + a1 * (tr.s2 * t_a2_x) - id.a2_y * t_Sv1_2_y - um.Sv1_2_y * t_a2_y;  // row 1, pi5
+  dY[19] = -(0.25 * t_a2_y);  // row 2, pi5
+  // link 4: pi6 pi7 pi8
+  dY[5] = id.dw4_z * t_Sv1_4_y - um.Sv1_4_y * t_dw4_z - t_a4_y - id.w4_z * (id.w4_z * t_Sv1_4_x + 2.0 * (um.Sv1_4_x * t_w4_z));  // row 1, pi6
+  dY[6] = id.w4_z * (2.0 * (um.Sv1_4_y * t_w4_z) - id.w4_z * t_Sv1_4_y) + t_a4_x - (id.dw4_z * t_Sv1_4_x + um.Sv1_4_x * t_dw4_z);  // row 1, pi7
+  const double t3 = -(t_dw4_z);
+  dY[7] = t3;  // row 1, pi8
+  dY[22] = t3;  // row 2, pi8
+  const double t4 = id.w4_z * tr.c4;
+  const double t5 = id.w4_z * tr.s4;
+  dY[20] = dq[3] * (0.25 * (id.dw4_z * tr.s4 + id.w4_z * t4)) + 0.5 * (t_w4_z * t5) - 0.25 * (tr.c4 * t_dw4_z) - t_a4_y;  // row 2, pi6
+  dY[21] = dq[3] * (0.25 * (id.dw4_z * tr.c4 - id.w4_z * t5)) + t_a4_x + 0.25 * (tr.s4 * t_dw4_z) + 0.5 * (t_w4_z * t4);  // row 2, pi7
+  dY[51] = -(t_a4_x);  // row 4, pi7
+  // friction of joint 1: pi9 pi10
+  dY[8] = dqd[0];  // row 1, pi9
+  // friction of joint 2: pi11 pi12
+  dY[25] = dqd[1];  // row 2, pi11
+  // friction of joint 3: pi13 pi14
+  dY[42] = dqd[2];  // row 3, pi13
+  // friction of joint 4: pi15
+  dY[59] = dqd[3];  // row 4, pi15
+}
+
 void scara_sincos(double x, double* s, double* c) {
   const double xs[4] = {x, 0.0, 0.0, 0.0};  // the path of joint_trig
   double ss[4], cs[4];
@@ -871,6 +939,7 @@ const dynreg_abi_argument abi_geometric_jacobian_arguments[] = {{"q", 4, 1, 0}, 
 const dynreg_abi_argument abi_nominal_standard_parameters_arguments[] = {{"theta", 47, 1, 1}};
 const dynreg_abi_argument abi_coriolis_transpose_times_arguments[] = {{"q", 4, 1, 0}, {"qd", 4, 1, 0}, {"pi", 15, 1, 0}, {"v", 4, 1, 0}, {"w", 4, 1, 1}};
 const dynreg_abi_argument abi_forward_dynamics_arguments[] = {{"q", 4, 1, 0}, {"qd", 4, 1, 0}, {"tau", 4, 1, 0}, {"pi", 15, 1, 0}, {"qdd", 4, 1, 1}};
+const dynreg_abi_argument abi_regressor_id_tangent_arguments[] = {{"q", 4, 1, 0}, {"qd", 4, 1, 0}, {"qdd", 4, 1, 0}, {"dq", 4, 1, 0}, {"dqd", 4, 1, 0}, {"dqdd", 4, 1, 0}, {"dY", 4, 15, 1}};
 const dynreg_abi_function abi_functions[] = {
     {"regressor", nullptr, 0, 5, abi_regressor_arguments},
     {"regressor_id", nullptr, 0, 4, abi_regressor_id_arguments},
@@ -891,6 +960,7 @@ const dynreg_abi_function abi_functions[] = {
     {"task_velocity", "n = 4: the task Jacobian is square only for n = 3 (position task, m = 3) or n = 6 (position and orientation, m = 6)", 1, 0, nullptr},
     {"coriolis_transpose_times", nullptr, 0, 5, abi_coriolis_transpose_times_arguments},
     {"forward_dynamics", nullptr, 1, 5, abi_forward_dynamics_arguments},
+    {"regressor_id_tangent", nullptr, 0, 7, abi_regressor_id_tangent_arguments},
 };
 const dynreg_standard_parameter abi_layout[] = {
     {DYNREG_THETA_LINK, 0, 0}, {DYNREG_THETA_LINK, 0, 1}, {DYNREG_THETA_LINK, 0, 2}, {DYNREG_THETA_LINK, 0, 3},
@@ -917,7 +987,7 @@ const dynreg_base_map_entry abi_base_map[] = {
 const dynreg_robot_model abi_model = {
     DYNREG_ABI_FINGERPRINT, "scara", 4, 15, 47, scara_base_parameter_names, scara_standard_parameter_names,
     abi_layout, 24, abi_base_map,
-    19, abi_functions,
+    20, abi_functions,
     &scara_regressor,
     &scara_regressor_id,
     &scara_regressor_std,
@@ -936,7 +1006,8 @@ const dynreg_robot_model abi_model = {
     nullptr,
     nullptr,
     &scara_coriolis_transpose_times,
-    &scara_forward_dynamics
+    &scara_forward_dynamics,
+    &scara_regressor_id_tangent
 };
 }  // namespace
 

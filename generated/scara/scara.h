@@ -54,6 +54,7 @@
 // ops scara_geometric_jacobian           before mul=28 add=16 calls=36           after mul=9 add=5 calls=4
 // ops scara_nominal_standard_parameters  before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
 // ops scara_coriolis_transpose_times     before mul=117 add=63 calls=42          after mul=47 add=31 calls=4
+// ops scara_regressor_id_tangent         before mul=143 add=67 calls=58          after mul=104 add=61 calls=4
 #ifndef DYNREG_GENERATED_SCARA_H
 #define DYNREG_GENERATED_SCARA_H
 
@@ -129,6 +130,12 @@ void scara_coriolis_transpose_times(const double q[4], const double qd[4], const
 /* pivot of D is not positive (B not positive definite, or not a number). */
 int scara_forward_dynamics(const double q[4], const double qd[4], const double tau[4], const double pi[15], double qdd[4]);
 
+/* dY (4 x 15, row-major): the directional derivative of regressor_id along (dq, dqd, dqdd), */
+/* forward mode through the recursion (every step differentiated in turn, nothing expanded): */
+/* what the gradient of an excitation criterion over the stacked W needs. Coulomb columns: */
+/* sign(qd) is piecewise constant, its derivative 0 (away from qd = 0). */
+void scara_regressor_id_tangent(const double q[4], const double qd[4], const double qdd[4], const double dq[4], const double dqd[4], const double dqdd[4], double dY[60]);
+
 /* For the runtime's RobotModel (robot_model.hpp): functions not every robot has. */
 /* scara_task_regressor: not emitted (n = 4: the task Jacobian is square only for n = 3 (position task, m = 3) or n = 6 (position and orientation, m = 6)). */
 #define scara_TASK_REGRESSOR 0
@@ -138,7 +145,7 @@ int scara_forward_dynamics(const double q[4], const double qd[4], const double t
 #ifndef DYNREG_ROBOT_MODEL_DEFINED
 #define DYNREG_ROBOT_MODEL_DEFINED
 /* The struct of every generated robot, printed from dynreg's ABI table (generator/abi_table/abi_table.cpp). */
-#define DYNREG_ABI_FINGERPRINT "f1486f4530dd193d"
+#define DYNREG_ABI_FINGERPRINT "877696e54041bcfd"
 
 /* An argument of a generated function: rows x cols doubles, row-major (cols = 1: a vector);
    rows = 0: a scalar. `output`: 1 for the array the function writes (the last one). */
@@ -246,6 +253,9 @@ struct dynreg_robot_model {
   /* qdd = B(q)^-1 (tau - C(q, qd) qd - g(q) - friction) (n): forward dynamics; status: q[n],
      qd[n], tau[n], pi[p] -> qdd[n] */
   int (*forward_dynamics)(const double* q, const double* qd, const double* tau, const double* pi, double* qdd);
+  /* dY = d/de Y(q + e dq, qd + e dqd, qd + e dqd, qdd + e dqdd) at e = 0 (n x p): the
+     regressor's tangent: q[n], qd[n], qdd[n], dq[n], dqd[n], dqdd[n] -> dY[n*p] */
+  void (*regressor_id_tangent)(const double* q, const double* qd, const double* qdd, const double* dq, const double* dqd, const double* dqdd, double* dY);
 };
 #endif /* DYNREG_ROBOT_MODEL_DEFINED */
 

@@ -54,6 +54,7 @@
 // ops scara_geometric_jacobian           before mul=28 add=16 calls=36           after mul=9 add=5 calls=4
 // ops scara_nominal_standard_parameters  before mul=0 add=0 calls=0              after mul=0 add=0 calls=0
 // ops scara_coriolis_transpose_times     before mul=117 add=63 calls=42          after mul=47 add=31 calls=4
+// ops scara_regressor_id_tangent         before mul=143 add=67 calls=58          after mul=104 add=61 calls=4
 #pragma once
 
 #include "scara.h"
@@ -152,5 +153,10 @@ inline Joints coriolis_transpose_times(const Joints& q, const Joints& qd, const 
   return w;
 }
 inline int forward_dynamics(const Joints& q, const Joints& qd, const Joints& tau, const Base& pi, Joints& qdd) { return scara_forward_dynamics(q.data(), qd.data(), tau.data(), pi.data(), qdd.data()); }
+inline Mat<dof, num_base> regressor_id_tangent(const Joints& q, const Joints& qd, const Joints& qdd, const Joints& dq, const Joints& dqd, const Joints& dqdd) {
+  Mat<dof, num_base> dY;
+  scara_regressor_id_tangent(q.data(), qd.data(), qdd.data(), dq.data(), dqd.data(), dqdd.data(), dY.data());
+  return dY;
+}
 
 }  // namespace dynreg::generated::scara

@@ -70,6 +70,7 @@
 // ops smart3_task_regressor              before mul=695 add=294 calls=192        after mul=370 add=217 calls=6
 // ops smart3_task_velocity               before mul=82 add=31 calls=51           after mul=53 add=22 calls=6
 // ops smart3_coriolis_transpose_times    before mul=339 add=156 calls=50         after mul=109 add=88 calls=4
+// ops smart3_regressor_id_tangent        before mul=516 add=230 calls=184        after mul=230 add=172 calls=4
 #include "smart3.h"
 
 #include <algorithm>
@@ -183,7 +184,7 @@ DYNREG_SHARED void joint_trig(const double q[3], JointTrig& tr) {
 }
 
 // inverse_dynamics_pass: the inverse-dynamics forward pass (qd, qdd): angular velocities and accelerations.
-// Read by smart3_regressor_id, smart3_inverse_dynamics.
+// Read by smart3_regressor_id, smart3_inverse_dynamics, smart3_regressor_id_tangent.
 struct InverseDynamicsPass {
   double w2_x, w2_y, w3_x, w3_y, w3_z, dw2_x, dw2_y, a2_x, a2_y, a2_z, dw3_x, dw3_y, dw3_z, a3_x,
          a3_y, a3_z;
@@ -215,7 +216,7 @@ DYNREG_SHARED void inverse_dynamics_pass(const JointTrig& tr, const double qd[3]
 }
 
 // unit_motions: the unit motion of every joint seen from every link beyond it.
-// Read by smart3_regressor_id.
+// Read by smart3_regressor_id, smart3_regressor_id_tangent.
 struct UnitMotions {
   double Sw1_3_x, Sw1_3_z, Sv1_3_y, Sv2_3_z, Svref1_3_y, Svref2_3_z;
 };
@@ -1296,6 +1297,128 @@ int smart3_forward_dynamics(const double q[3], const double qd[3], const double 
   return 0;
 }
 
+// regressor_id_tangent
+void smart3_regressor_id_tangent(const double q[3], const double qd[3], const double qdd[3], const double dq[3], const double dqd[3], const double dqdd[3], double dY[48]) {
+  JointTrig tr;
+  joint_trig(q, tr);
+  InverseDynamicsPass id;
+  inverse_dynamics_pass(tr, qd, qdd, id);
+  UnitMotions um;
+  unit_motions(tr, um);
+  // the entries that are zero at every state
+  dY[1] = 0.0;  // row 1, pi2
+  dY[6] = 0.0;  // row 1, pi7
+  dY[16] = 0.0;  // row 2, pi1
+  std::fill_n(dY + 32, 5, 0.0);  // row 3, pi1 .. pi5
+  std::fill_n(dY + 38, 3, 0.0);  // row 3, pi7 .. pi9
+  // the tangent of every step above along (dq, dqd, dqdd)
+  const double t0 = qd[0] * dq[1];
+  const double t_w2_x = tr.c2 * t0 + tr.s2 * dqd[0];
+  const double t_w2_y = tr.s2 * t0 - tr.c2 * dqd[0];
+  const double t_w3_x = (id.w2_x * tr.s3 - id.w2_y * tr.c3) * dq[2] + tr.s3 * t_w2_y - tr.c3 * t_w2_x;
+  const double t_w3_y = dqd[1] + dqd[2];
+  const double t_w3_z = id.w3_x * dq[2] + tr.s3 * t_w2_x + tr.c3 * t_w2_y;
+  const double t1 = qd[0] * dqd[1] + qd[1] * dqd[0] + qdd[0] * dq[1];
+  const double t2 = qd[0] * qd[1] * dq[1] - dqdd[0];
+  const double t_dw2_x = tr.s2 * t2 - tr.c2 * t1;
+  const double t_dw2_y = tr.s2 * t1 + tr.c2 * t2;
+  const double t3 = qd[1] * dqd[1];
+  const double t4 = g0 * (tr.c2 * dq[1]);
+  dY[22] = t4;  // row 2, pi7
+  const double t5 = id.w2_y * t_w2_y;
+  const double t_a2_x = 1.4 * t5 - (t3 * 1.4 + t4);
+  const double t6 = g0 * (tr.s2 * dq[1]);
+  dY[17] = t6;  // row 2, pi2
+  const double t7 = id.w2_x * t_w2_y;
+  const double t8 = id.w2_y * t_w2_x;
+  const double t_a2_y = t6 + a2 * dqdd[1] - a2 * t7 + a2 * t8;
+  const double t9 = qd[1] * t_w2_x;
+  const double t10 = id.w2_x * dqd[1];
+  const double t11 = t9 + t10;
+  const double t_a2_z = a2 * (t_dw2_y + t11);
+  const double t12 = qd[2] * (t_w2_x + id.w2_y * dq[2]) + t_dw2_y + id.dw2_x * dq[2] + id.w2_x * dqd[2];
+  const double t13 = qd[2] * (t_w2_y + id.w2_x * dq[2]) + t_dw2_x + id.dw2_y * dq[2] - id.w2_y * dqd[2];
+  const double t_dw3_x = tr.s3 * t12 + tr.c3 * t13;
+  const double t_dw3_y = dqdd[1] + dqdd[2];
+  dY[29] = t_dw3_y;  // row 2, pi14
+  dY[45] = t_dw3_y;  // row 3, pi14
+  const double t_dw3_z = tr.s3 * t13 - tr.c3 * t12;
+  const double t14 = id.w3_x * t_w3_y;
+  const double t15 = id.w3_y * t_w3_x;
+  const double t16 = id.w3_x * t_w3_z;
+  const double t17 = id.w3_z * t_w3_x;
+  const double t_aref3_x = (tr.s3 * id.a2_x + tr.c3 * id.a2_y) * dq[2] + tr.s3 * t_a2_y + tr.c3 * t_a2_x;
+  dY[42] = t_aref3_x;  // row 3, pi11
+  const double t_aref3_z = (tr.s3 * id.a2_y - tr.c3 * id.a2_x) * dq[2] + tr.s3 * t_a2_x - tr.c3 * t_a2_y;
+  const double t18 = tr.s2 * tr.s3 - tr.c2 * tr.c3;
+  const double t_Sw1_3_x = dq[1] * t18 + dq[2] * t18;
+  const double t19 = um.Sw1_3_x * dq[2];
+  const double t_Sw1_3_z = um.Sw1_3_x * dq[1] + t19;
+  const double t_Sv1_3_y = dq[1] * (tr.s2 * (a2 + tr.c3 * a3) + a3 * (tr.c2 * tr.s3)) + a3 * t19;
+  const double t_Sv2_3_z = a2 * (tr.s3 * dq[2]);
+  const double t_Svref1_3_y = a3 * t_Sw1_3_z - t_Sv1_3_y;
+  // link 1: pi1
+  dY[0] = dqdd[0];  // row 1, pi1
+  // link 2: pi2 pi3 pi4 pi5 pi7 pi8 pi9
+  dY[20] = dqdd[1];  // row 2, pi5
+  const double t20 = id.dw2_x * dq[1];
+  dY[2] = tr.c2 * (t10 + t9 + t20) - tr.s2 * (t_dw2_x + id.w2_x * (qd[1] * dq[1]));  // row 1, pi3
+  const double t21 = id.w2_x * t_w2_x;
+  const double t22 = qd[1] * qd[1];
+  const double t23 = id.w2_x * id.w2_y;
+  dY[3] = tr.s2 * (dq[1] * (t22 - id.w2_x * id.w2_x) + t7 - dqdd[1] - t8) + tr.c2 * ((t21 - t3) * 2.0 - dq[1] * (qdd[1] + t23));  // row 1, pi4
+  const double t24 = dq[1] * (tr.s2 * id.w2_x + tr.c2 * id.w2_y) - (tr.s2 * t_w2_y + tr.c2 * t_w2_x);
+  const double t25 = tr.s2 * id.w2_y - id.w2_x * tr.c2;
+  dY[4] = qd[1] * t24 + dqd[1] * t25;  // row 1, pi5
+  const double t26 = id.w2_y * dqd[1];
+  dY[7] = tr.c2 * (t26 - id.dw2_y * dq[1] - t_dw2_x - qd[1] * (t_w2_y + id.w2_x * dq[1])) - tr.s2 * (qd[1] * (t_w2_x + id.w2_y * dq[1]) + t_dw2_y + t10 + t20);  // row 1, pi8
+  dY[8] = tr.c2 * (dq[1] * (t22 - id.w2_y * id.w2_y) + t8 - (dqdd[1] + t7)) + tr.s2 * (dq[1] * (qdd[1] - t23) + 2.0 * (t3 + t5));  // row 1, pi9
+  dY[18] = t7 - t8;  // row 2, pi3
+  dY[19] = t_dw2_x + t26 - qd[1] * t_w2_y;  // row 2, pi4
+  dY[23] = 2.0 * (t5 + t21);  // row 2, pi8
+  dY[24] = t_dw2_y - t11;  // row 2, pi9
+  // link 3: pi6 pi10 pi11 pi12 pi13 pi14 pi15
+  const double t27 = id.w3_y * t_Sw1_3_z;
+  const double t28 = um.Sw1_3_z * t_w3_y;
+  dY[5] = id.dw3_x * t_Sw1_3_x - t_w3_x * (id.w3_y * um.Sw1_3_z) - um.Sw1_3_x * t_dw3_x - id.w3_x * (t27 - t28);  // row 1, pi6
+  dY[9] = um.Svref1_3_y * (t_dw3_z + t15 - t14) + id.a2_z * t_Sw1_3_z - um.Sw1_3_z * t_a2_z - t_Svref1_3_y * (id.dw3_z + id.w3_x * id.w3_y);  // row 1, pi10
+  const double t29 = id.w3_z * t_w3_y;
+  const double t30 = t29 - id.w3_y * t_w3_z;
+  dY[10] = um.Svref1_3_y * (t30 - t_dw3_x) + t_Svref1_3_y * (id.w3_y * id.w3_z - id.dw3_x) + id.a2_z * t_Sw1_3_x - um.Sw1_3_x * t_a2_z;  // row 1, pi11
+  const double t31 = id.w3_x * t_Sw1_3_z - id.w3_z * t_Sw1_3_x;
+  const double t32 = um.Sw1_3_x * t_w3_z;
+  const double t33 = t31 - t32;
+  const double t34 = um.Sw1_3_z * t_w3_x;
+  dY[11] = id.w3_y * (t27 - 2.0 * t28) + id.dw3_y * t_Sw1_3_x - um.Sw1_3_x * (t_dw3_y - t17) - id.w3_x * (t33 + 2.0 * t34);  // row 1, pi12
+  dY[12] = id.w3_y * (id.w3_z * t_Sw1_3_z - id.w3_x * t_Sw1_3_x - um.Sw1_3_x * t_w3_x + um.Sw1_3_z * t_w3_z) + um.Sw1_3_z * (t_dw3_x - t29) - (id.dw3_x * t_Sw1_3_z + id.dw3_z * t_Sw1_3_x) - um.Sw1_3_x * (t_dw3_z - t14);  // row 1, pi13
+  dY[13] = id.w3_y * (t33 + t34) + t_w3_y * (id.w3_z * um.Sw1_3_x - id.w3_x * um.Sw1_3_z);  // row 1, pi14
+  dY[14] = id.w3_z * (t34 + t31 - 2.0 * t32) + id.w3_y * (id.w3_y * t_Sw1_3_x - 2.0 * (um.Sw1_3_x * t_w3_y)) + um.Sw1_3_z * (t_dw3_y + t16) - id.dw3_y * t_Sw1_3_z;  // row 1, pi15
+  const double t35 = t16 + t17;
+  dY[21] = t35;  // row 2, pi6
+  dY[37] = t35;  // row 3, pi6
+  const double t36 = tr.c3 * dq[2];
+  const double t37 = a2 * (id.w3_z * t36);
+  const double t38 = tr.s3 * t_w3_z;
+  const double t39 = id.w3_x * t_Sv2_3_z;
+  const double t40 = um.Svref2_3_z * t_w3_x;
+  dY[25] = id.w3_z * (1.4 * t38 - t37 - t39 + t40) + um.Svref2_3_z * (t16 - t_dw3_y) - (t_aref3_z + id.dw3_y * t_Sv2_3_z) - id.w3_y * (a2 * (id.w3_y * t36) + 1.4 * (tr.s3 * t_w3_y));  // row 2, pi10
+  dY[26] = tr.s3 * (a2 * (t_dw3_y + t17)) + t_aref3_x + a2 * (id.dw3_y * t36) - id.w3_y * (id.w3_y * t_Sv2_3_z + 2.0 * (um.Svref2_3_z * t_w3_y)) - id.w3_x * (t39 + t37 - a2 * t38 - 2.0 * t40);  // row 2, pi11
+  const double t41 = t_dw3_x + t30;
+  dY[27] = t41;  // row 2, pi12
+  dY[43] = t41;  // row 3, pi12
+  const double t42 = 2.0 * (id.w3_x * t_w3_x - id.w3_z * t_w3_z);
+  dY[28] = t42;  // row 2, pi13
+  dY[44] = t42;  // row 3, pi13
+  const double t43 = t_dw3_z + t14 - t15;
+  dY[30] = t43;  // row 2, pi15
+  dY[46] = t43;  // row 3, pi15
+  dY[41] = -(t_aref3_z);  // row 3, pi10
+  // rotor of joint 3: pi16
+  dY[15] = (qd[2] * t24 + dqd[2] * t25) * kr3;  // row 1, pi16
+  dY[31] = dqdd[2] * kr3;  // row 2, pi16
+  dY[47] = dqdd[1] * kr3 + dqdd[2] * 3600.0;  // row 3, pi16
+}
+
 void smart3_sincos(double x, double* s, double* c) {
   const double xs[4] = {x, 0.0, 0.0, 0.0};  // the path of joint_trig
   double ss[4], cs[4];
@@ -1326,6 +1449,7 @@ const dynreg_abi_argument abi_task_regressor_arguments[] = {{"q", 3, 1, 0}, {"qd
 const dynreg_abi_argument abi_task_velocity_arguments[] = {{"q", 3, 1, 0}, {"r", 3, 1, 0}, {"min_abs_det", 0, 0, 0}, {"sigma", 3, 1, 1}};
 const dynreg_abi_argument abi_coriolis_transpose_times_arguments[] = {{"q", 3, 1, 0}, {"qd", 3, 1, 0}, {"pi", 16, 1, 0}, {"v", 3, 1, 0}, {"w", 3, 1, 1}};
 const dynreg_abi_argument abi_forward_dynamics_arguments[] = {{"q", 3, 1, 0}, {"qd", 3, 1, 0}, {"tau", 3, 1, 0}, {"pi", 16, 1, 0}, {"qdd", 3, 1, 1}};
+const dynreg_abi_argument abi_regressor_id_tangent_arguments[] = {{"q", 3, 1, 0}, {"qd", 3, 1, 0}, {"qdd", 3, 1, 0}, {"dq", 3, 1, 0}, {"dqd", 3, 1, 0}, {"dqdd", 3, 1, 0}, {"dY", 3, 16, 1}};
 const dynreg_abi_function abi_functions[] = {
     {"regressor", nullptr, 0, 5, abi_regressor_arguments},
     {"regressor_id", nullptr, 0, 4, abi_regressor_id_arguments},
@@ -1346,6 +1470,7 @@ const dynreg_abi_function abi_functions[] = {
     {"task_velocity", nullptr, 1, 4, abi_task_velocity_arguments},
     {"coriolis_transpose_times", nullptr, 0, 5, abi_coriolis_transpose_times_arguments},
     {"forward_dynamics", nullptr, 1, 5, abi_forward_dynamics_arguments},
+    {"regressor_id_tangent", nullptr, 0, 7, abi_regressor_id_tangent_arguments},
 };
 const dynreg_standard_parameter abi_layout[] = {
     {DYNREG_THETA_LINK, 0, 0}, {DYNREG_THETA_LINK, 0, 1}, {DYNREG_THETA_LINK, 0, 2}, {DYNREG_THETA_LINK, 0, 3},
@@ -1370,7 +1495,7 @@ const dynreg_base_map_entry abi_base_map[] = {
 const dynreg_robot_model abi_model = {
     DYNREG_ABI_FINGERPRINT, "smart3", 3, 16, 33, smart3_base_parameter_names, smart3_standard_parameter_names,
     abi_layout, 27, abi_base_map,
-    19, abi_functions,
+    20, abi_functions,
     &smart3_regressor,
     &smart3_regressor_id,
     &smart3_regressor_std,
@@ -1389,7 +1514,8 @@ const dynreg_robot_model abi_model = {
     &smart3_task_regressor,
     &smart3_task_velocity,
     &smart3_coriolis_transpose_times,
-    &smart3_forward_dynamics
+    &smart3_forward_dynamics,
+    &smart3_regressor_id_tangent
 };
 }  // namespace
 

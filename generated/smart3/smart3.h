@@ -70,6 +70,7 @@
 // ops smart3_task_regressor              before mul=695 add=294 calls=192        after mul=370 add=217 calls=6
 // ops smart3_task_velocity               before mul=82 add=31 calls=51           after mul=53 add=22 calls=6
 // ops smart3_coriolis_transpose_times    before mul=339 add=156 calls=50         after mul=109 add=88 calls=4
+// ops smart3_regressor_id_tangent        before mul=516 add=230 calls=184        after mul=230 add=172 calls=4
 #ifndef DYNREG_GENERATED_SMART3_H
 #define DYNREG_GENERATED_SMART3_H
 
@@ -161,6 +162,12 @@ void smart3_coriolis_transpose_times(const double q[3], const double qd[3], cons
 /* pivot of D is not positive (B not positive definite, or not a number). */
 int smart3_forward_dynamics(const double q[3], const double qd[3], const double tau[3], const double pi[16], double qdd[3]);
 
+/* dY (3 x 16, row-major): the directional derivative of regressor_id along (dq, dqd, dqdd), */
+/* forward mode through the recursion (every step differentiated in turn, nothing expanded): */
+/* what the gradient of an excitation criterion over the stacked W needs. Coulomb columns: */
+/* sign(qd) is piecewise constant, its derivative 0 (away from qd = 0). */
+void smart3_regressor_id_tangent(const double q[3], const double qd[3], const double qdd[3], const double dq[3], const double dqd[3], const double dqdd[3], double dY[48]);
+
 /* For the runtime's RobotModel (robot_model.hpp): functions not every robot has. */
 #define smart3_TASK_REGRESSOR (&smart3_task_regressor)
 #define smart3_TASK_VELOCITY (&smart3_task_velocity)
@@ -168,7 +175,7 @@ int smart3_forward_dynamics(const double q[3], const double qd[3], const double 
 #ifndef DYNREG_ROBOT_MODEL_DEFINED
 #define DYNREG_ROBOT_MODEL_DEFINED
 /* The struct of every generated robot, printed from dynreg's ABI table (generator/abi_table/abi_table.cpp). */
-#define DYNREG_ABI_FINGERPRINT "f1486f4530dd193d"
+#define DYNREG_ABI_FINGERPRINT "877696e54041bcfd"
 
 /* An argument of a generated function: rows x cols doubles, row-major (cols = 1: a vector);
    rows = 0: a scalar. `output`: 1 for the array the function writes (the last one). */
@@ -276,6 +283,9 @@ struct dynreg_robot_model {
   /* qdd = B(q)^-1 (tau - C(q, qd) qd - g(q) - friction) (n): forward dynamics; status: q[n],
      qd[n], tau[n], pi[p] -> qdd[n] */
   int (*forward_dynamics)(const double* q, const double* qd, const double* tau, const double* pi, double* qdd);
+  /* dY = d/de Y(q + e dq, qd + e dqd, qd + e dqd, qdd + e dqdd) at e = 0 (n x p): the
+     regressor's tangent: q[n], qd[n], qdd[n], dq[n], dqd[n], dqdd[n] -> dY[n*p] */
+  void (*regressor_id_tangent)(const double* q, const double* qd, const double* qdd, const double* dq, const double* dqd, const double* dqdd, double* dY);
 };
 #endif /* DYNREG_ROBOT_MODEL_DEFINED */
 

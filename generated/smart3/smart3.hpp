@@ -70,6 +70,7 @@
 // ops smart3_task_regressor              before mul=695 add=294 calls=192        after mul=370 add=217 calls=6
 // ops smart3_task_velocity               before mul=82 add=31 calls=51           after mul=53 add=22 calls=6
 // ops smart3_coriolis_transpose_times    before mul=339 add=156 calls=50         after mul=109 add=88 calls=4
+// ops smart3_regressor_id_tangent        before mul=516 add=230 calls=184        after mul=230 add=172 calls=4
 #pragma once
 
 #include "smart3.h"
@@ -170,5 +171,10 @@ inline Joints coriolis_transpose_times(const Joints& q, const Joints& qd, const 
   return w;
 }
 inline int forward_dynamics(const Joints& q, const Joints& qd, const Joints& tau, const Base& pi, Joints& qdd) { return smart3_forward_dynamics(q.data(), qd.data(), tau.data(), pi.data(), qdd.data()); }
+inline Mat<dof, num_base> regressor_id_tangent(const Joints& q, const Joints& qd, const Joints& qdd, const Joints& dq, const Joints& dqd, const Joints& dqdd) {
+  Mat<dof, num_base> dY;
+  smart3_regressor_id_tangent(q.data(), qd.data(), qdd.data(), dq.data(), dqd.data(), dqdd.data(), dY.data());
+  return dY;
+}
 
 }  // namespace dynreg::generated::smart3

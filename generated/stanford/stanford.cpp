@@ -73,6 +73,7 @@
 // ops stanford_task_regressor            before mul=3648 add=1819 calls=602      after mul=1903 add=1330 calls=10
 // ops stanford_task_velocity             before mul=510 add=319 calls=122        after mul=435 add=292 calls=8
 // ops stanford_coriolis_transpose_times  before mul=668 add=354 calls=120        after mul=397 add=320 calls=8
+// ops stanford_regressor_id_tangent      before mul=2548 add=1158 calls=748      after mul=1218 add=1001 calls=8
 #include "stanford.h"
 
 #include <algorithm>
@@ -259,7 +260,7 @@ DYNREG_SHARED void slotine_li_pass(const JointTrig& tr, const double q[6], const
 }
 
 // inverse_dynamics_pass: the inverse-dynamics forward pass (qd, qdd): angular velocities and accelerations.
-// Read by stanford_regressor_id, stanford_inverse_dynamics.
+// Read by stanford_regressor_id, stanford_inverse_dynamics, stanford_regressor_id_tangent.
 struct InverseDynamicsPass {
   double w2_x, w2_z, w4_x, w4_y, w4_z, w5_x, w5_y, w5_z, w6_x, w6_y, w6_z, dw2_x, dw2_z, a2_x, a2_y,
          a2_z, a3_x, a3_y, a3_z, dw4_x, dw4_y, dw4_z, a4_x, a4_z, dw5_x, dw5_y, dw5_z, a5_x, a5_z,
@@ -315,7 +316,7 @@ DYNREG_SHARED void inverse_dynamics_pass(const JointTrig& tr, const double q[6],
 }
 
 // unit_motions: the unit motion of every joint seen from every link beyond it.
-// Read by stanford_regressor, stanford_regressor_id, stanford_regressor_std.
+// Read by stanford_regressor, stanford_regressor_id, stanford_regressor_std, stanford_regressor_id_tangent.
 struct UnitMotions {
   double Sv1_3_x, Sw1_4_x, Sw1_4_z, Sv1_4_x, Sv1_4_z, Sv2_4_x, Sv2_4_z, Sw1_5_x, Sw1_5_z, Sv1_5_x,
          Sv1_5_z, Sw2_5_x, Sw2_5_z, Sv2_5_x, Sv2_5_z, Sw1_6_x, Sw1_6_y, Sv1_6_x, Sv1_6_y, Sw2_6_x,
@@ -3826,6 +3827,453 @@ int stanford_forward_dynamics(const double q[6], const double qd[6], const doubl
   return 0;
 }
 
+// regressor_id_tangent
+void stanford_regressor_id_tangent(const double q[6], const double qd[6], const double qdd[6], const double dq[6], const double dqd[6], const double dqdd[6], double dY[198]) {
+  JointTrig tr;
+  joint_trig(q, tr);
+  InverseDynamicsPass id;
+  inverse_dynamics_pass(tr, q, qd, qdd, id);
+  UnitMotions um;
+  unit_motions(tr, q, um);
+  // the entries that are zero at every state
+  dY[33] = 0.0;  // row 2, pi1
+  std::fill_n(dY + 66, 8, 0.0);  // row 3, pi1 .. pi8
+  std::fill_n(dY + 80, 5, 0.0);  // row 3, pi15 .. pi19
+  std::fill_n(dY + 87, 5, 0.0);  // row 3, pi22 .. pi26
+  std::fill_n(dY + 94, 17, 0.0);  // row 3, pi29 .. row 4, pi12
+  std::fill_n(dY + 132, 19, 0.0);  // row 5, pi1 .. pi19
+  std::fill_n(dY + 165, 26, 0.0);  // row 6, pi1 .. pi26
+  // the tangent of every step above along (dq, dqd, dqdd)
+  const double t0 = qd[0] * dq[1];
+  const double t_w2_x = tr.c2 * t0 + tr.s2 * dqd[0];
+  const double t_w2_z = tr.c2 * dqd[0] - tr.s2 * t0;
+  const double t_w4_x = id.w4_z * dq[3] - (tr.c4 * dqd[1] + tr.s4 * t_w2_x);
+  const double t_w4_y = t_w2_z + dqd[3];
+  const double t1 = id.w4_x * dq[3];
+  const double t_w4_z = t1 + tr.s4 * dqd[1] - tr.c4 * t_w2_x;
+  const double t_w5_x = (id.w4_x * tr.s5 - id.w4_y * tr.c5) * dq[4] + tr.c5 * t_w4_x - tr.s5 * t_w4_y;
+  const double t_w5_y = t_w4_z + dqd[4];
+  const double t2 = id.w5_x * dq[4];
+  const double t_w5_z = tr.s5 * t_w4_x + tr.c5 * t_w4_y - t2;
+  const double t_w6_x = id.w6_y * dq[5] + tr.s6 * t_w5_y + tr.c6 * t_w5_x;
+  const double t_w6_y = (id.w5_x * tr.c6 - id.w5_y * tr.s6) * dq[5] + tr.c6 * t_w5_y - tr.s6 * t_w5_x;
+  const double t_w6_z = t_w5_z + dqd[5];
+  const double t3 = qd[0] * dqd[1] + qd[1] * dqd[0] + qdd[0] * dq[1];
+  const double t4 = qd[0] * qd[1] * dq[1];
+  const double t_dw2_x = tr.s2 * (t4 - dqdd[0]) - tr.c2 * t3;
+  const double t_dw2_z = tr.c2 * (dqdd[0] - t4) - tr.s2 * t3;
+  const double t5 = qd[1] * t_w2_x;
+  const double t6 = tr.c2 * dq[1];
+  const double t7 = id.w2_x * dqd[1];
+  const double t_a2_x = d2 * t5 + g0 * t6 + d2 * t7 + d2 * t_dw2_z;
+  const double t8 = id.w2_x * t_w2_x;
+  const double t9 = id.w2_z * t_w2_z;
+  const double t_a2_y = (t8 + t9) * 0.308;
+  const double t10 = qd[1] * t_w2_z;
+  const double t11 = tr.s2 * dq[1];
+  const double t12 = id.w2_z * dqd[1];
+  const double t_a2_z = d2 * t10 - g0 * t11 + d2 * t12 + d2 * t_dw2_x;
+  const double t13 = t10 + t12;
+  const double t14 = t_dw2_x - t13;
+  const double t15 = 2.0 * dqd[2];
+  const double t16 = id.w2_z * qd[1];
+  const double t17 = id.dw2_x + t16;
+  const double t_a3_x = q[2] * t14 + t_a2_y - (2.0 * (qd[2] * t_w2_x) + t9 * 0.0406) - id.w2_x * (t15 + t_w2_x * 0.0406) - t17 * dq[2];
+  const double t18 = id.w2_x * t_w2_z;
+  const double t19 = id.w2_z * t_w2_x;
+  const double t20 = dqdd[1] - t18 - t19;
+  const double t21 = q[2] * t20;
+  const double t22 = id.w2_x * id.w2_z;
+  const double t23 = qdd[1] - t22;
+  const double t24 = t23 * dq[2];
+  const double t_a3_y = t21 + qd[1] * (t15 + a3 * t_w2_x) + t24 + (qd[2] * 2.0 + id.w2_x * a3) * dqd[1] + a3 * t_dw2_z - t_a2_x;
+  const double t_a3_z = t_a2_z + dqdd[2] - a3 * t12 - a3 * t_dw2_x - id.w2_x * (2.0 * (q[2] * t_w2_x) + id.w2_x * dq[2]) - qd[1] * (2.0 * (q[2] * dqd[1]) + qd[1] * dq[2] + a3 * t_w2_z);
+  dY[74] = t_a3_z;  // row 3, pi9
+  const double t25 = qd[3] * (dqd[1] + id.w2_x * dq[3]) + t_dw2_x + qd[1] * dqd[3] + qdd[1] * dq[3];
+  const double t26 = qd[1] * dq[3];
+  const double t27 = dqdd[1] + id.dw2_x * dq[3] + id.w2_x * dqd[3];
+  const double t_dw4_x = tr.s4 * t25 + tr.c4 * (qd[3] * (t26 - t_w2_x) - t27);
+  const double t_dw4_y = t_dw2_z + dqdd[3];
+  dY[116] = t_dw4_y;  // row 4, pi18
+  const double t_dw4_z = tr.s4 * (t27 + qd[3] * (t_w2_x - t26)) + tr.c4 * t25;
+  const double t_a4_x = id.a4_z * dq[3] + tr.s4 * t_a3_y + tr.c4 * t_a3_x;
+  const double t_a4_z = tr.c4 * t_a3_y - tr.s4 * t_a3_x - id.a4_x * dq[3];
+  dY[111] = t_a4_z;  // row 4, pi13
+  const double t28 = id.w4_y * dq[4];
+  const double t29 = id.dw4_x * dq[4];
+  const double t30 = id.w4_x * dqd[4];
+  const double t31 = qd[4] * (id.w4_x * dq[4] - t_w4_y) + t_dw4_x - (id.dw4_y * dq[4] + id.w4_y * dqd[4]);
+  const double t_dw5_x = tr.s5 * (qd[4] * (t28 - t_w4_x) + t30 - t29 - t_dw4_y) + tr.c5 * t31;
+  const double t_dw5_y = t_dw4_z + dqdd[4];
+  dY[156] = t_dw5_y;  // row 5, pi25
+  const double t_dw5_z = tr.s5 * t31 + tr.c5 * (qd[4] * (t_w4_x - t28) + t_dw4_y + t29 - t30);
+  const double t_a5_x = tr.c5 * t_a4_x - tr.s5 * t_a3_z - id.a5_z * dq[4];
+  dY[152] = t_a5_x;  // row 5, pi21
+  const double t_a5_z = id.a5_x * dq[4] + tr.s5 * t_a4_x + tr.c5 * t_a3_z;
+  const double t32 = t_dw5_y + id.w5_x * dqd[5] - id.dw5_x * dq[5] - qd[5] * (t_w5_x + id.w5_y * dq[5]);
+  const double t33 = qd[5] * (t_w5_y + id.w5_x * dq[5]) + t_dw5_x + id.dw5_y * dq[5] + id.w5_y * dqd[5];
+  const double t_dw6_x = tr.s6 * t32 + tr.c6 * t33;
+  const double t_dw6_y = tr.c6 * t32 - tr.s6 * t33;
+  const double t_dw6_z = t_dw5_z + dqdd[5];
+  dY[197] = t_dw6_z;  // row 6, pi33
+  const double t34 = id.w6_x * t_w6_z;
+  const double t35 = id.w6_z * t_w6_x;
+  const double t_a6_x = (tr.c6 * id.a4_z - tr.s6 * id.a5_x) * dq[5] + tr.s6 * t_a4_z + tr.c6 * t_a5_x + d6 * t34 + d6 * t35 + d6 * t_dw6_y;
+  const double t36 = id.w6_y * t_w6_z;
+  const double t37 = id.w6_z * t_w6_y;
+  const double t_a6_y = tr.c6 * t_a4_z - tr.s6 * t_a5_x + d6 * t36 + d6 * t37 - d6 * t_dw6_x - (tr.s6 * id.a4_z + tr.c6 * id.a5_x) * dq[5];
+  dY[191] = t_a6_y;  // row 6, pi27
+  const double t38 = id.w6_x * t_w6_x;
+  const double t39 = t38 * 0.526;
+  const double t40 = id.w6_y * t_w6_y;
+  const double t41 = 0.526 * t40;
+  const double t_a6_z = t_a5_z - (t39 + t41);
+  const double t_Sv1_3_x = tr.c2 * (q[2] * dq[1]) + tr.s2 * dq[2];
+  const double t42 = tr.s2 * dq[3];
+  const double t_Sw1_4_x = tr.s4 * t6 + tr.c4 * t42;
+  const double t_Sw1_4_z = tr.s4 * t42 - tr.c4 * t6;
+  const double t_Sv1_4_x = um.Sv1_4_z * dq[3] + 0.1337 * (tr.s4 * t11) - tr.c4 * t_Sv1_3_x;
+  const double t_Sv1_4_z = um.Sv1_4_x * dq[3] + 0.1337 * (tr.c4 * t11) + tr.s4 * t_Sv1_3_x;
+  const double t43 = q[2] * dq[3];
+  const double t_Sv2_4_x = tr.c4 * t43 + tr.s4 * dq[2];
+  const double t_Sv2_4_z = tr.c4 * dq[2] - tr.s4 * t43;
+  const double t_Sw1_5_x = dq[4] * (tr.s5 * um.Sw1_4_x - tr.c2 * tr.c5) + tr.s5 * t11 - tr.c5 * t_Sw1_4_x;
+  const double t_Sw1_5_z = um.Sw1_5_x * dq[4] + tr.c5 * t11 + tr.s5 * t_Sw1_4_x;
+  const double t_Sv1_5_x = um.Sv1_5_z * dq[4] + 0.1337 * (tr.s5 * t6) + tr.c5 * t_Sv1_4_x;
+  const double t_Sv1_5_z = um.Sv1_5_x * dq[4] + tr.s5 * t_Sv1_4_x - 0.1337 * (tr.c5 * t6);
+  const double t44 = tr.s4 * dq[3];
+  const double t45 = tr.c4 * dq[4];
+  const double t_Sw2_5_x = tr.c5 * t44 + tr.s5 * t45;
+  const double t_Sw2_5_z = tr.s5 * t44 - tr.c5 * t45;
+  const double t46 = tr.s5 * dq[4];
+  const double t_Sv2_5_x = tr.c5 * t_Sv2_4_x - um.Sv2_4_x * t46;
+  const double t47 = tr.c5 * dq[4];
+  const double t_Sv2_5_z = um.Sv2_4_x * t47 + tr.s5 * t_Sv2_4_x;
+  const double t_Sw1_6_x = um.Sw1_6_y * dq[5] + tr.s6 * t_Sw1_4_z + tr.c6 * t_Sw1_5_x;
+  const double t_Sw1_6_y = um.Sw1_6_x * dq[5] + tr.c6 * t_Sw1_4_z - tr.s6 * t_Sw1_5_x;
+  const double t48 = t_Sv1_4_z - d6 * t_Sw1_5_x;
+  const double t49 = t_Sv1_5_x + d6 * t_Sw1_4_z;
+  const double t_Sv1_6_x = um.Sv1_6_y * dq[5] + tr.s6 * t48 + tr.c6 * t49;
+  const double t_Sv1_6_y = dq[5] * (tr.c6 * (d6 * um.Sw1_4_z - um.Sv1_5_x) - tr.s6 * (um.Sv1_4_z + d6 * um.Sw1_5_x)) + tr.c6 * t48 - tr.s6 * t49;
+  const double t50 = tr.c4 * dq[3];
+  const double t_Sw2_6_x = um.Sw2_6_y * dq[5] + tr.s6 * t50 + tr.c6 * t_Sw2_5_x;
+  const double t_Sw2_6_y = dq[5] * (tr.c6 * um.Sw2_5_x - tr.s4 * tr.s6) + tr.c6 * t50 - tr.s6 * t_Sw2_5_x;
+  const double t51 = t_Sv2_4_z - d6 * t_Sw2_5_x;
+  const double t52 = t_Sv2_5_x + d6 * t50;
+  const double t_Sv2_6_x = um.Sv2_6_y * dq[5] + tr.s6 * t51 + tr.c6 * t52;
+  const double t_Sv2_6_y = tr.c6 * t51 - tr.s6 * t52 - um.Sv2_6_x * dq[5];
+  const double t53 = tr.c6 * t47;
+  const double t54 = tr.s5 * dq[5];
+  const double t55 = tr.s6 * t54;
+  const double t_Sv3_6_x = t55 - t53;
+  const double t_Sv3_6_y = tr.s6 * t47 + tr.c6 * t54;
+  const double t_Sv4_6_x = d6 * t_Sv3_6_y;
+  const double t_Sv4_6_y = d6 * (t53 - t55);
+  // link 1: pi1
+  dY[0] = dqdd[0];  // row 1, pi1
+  // link 2: pi2 pi3 pi4 pi5 pi6 pi7 pi8
+  dY[39] = dqdd[1];  // row 2, pi7
+  const double t56 = qd[1] * qd[1];
+  const double t57 = d2 * t56;
+  const double t58 = t19 + dqdd[1] + t18;
+  const double t59 = qdd[1] + t22;
+  const double t60 = qd[1] * dqd[1];
+  const double t61 = 0.308 * t60;
+  const double t62 = id.w2_z * id.w2_z;
+  dY[1] = tr.s2 * (dq[1] * (id.a2_y - (t57 + d2 * t62)) + d2 * t58) + tr.c2 * (dq[1] * (d2 * t59) + t61 + t9 * 0.308 - t_a2_y);  // row 1, pi2
+  const double t63 = t19 + t18 - dqdd[1];
+  const double t64 = id.w2_x * id.w2_x;
+  dY[2] = tr.c2 * (dq[1] * (t57 + d2 * t64 - id.a2_y) + d2 * t63) + tr.s2 * (dq[1] * (d2 * t23) + t61 + t8 * 0.308 - t_a2_y);  // row 1, pi3
+  const double t65 = id.dw2_x * dq[1];
+  dY[3] = tr.c2 * (t7 + t5 + t65) - tr.s2 * (t_dw2_x + id.w2_x * (qd[1] * dq[1]));  // row 1, pi4
+  dY[4] = tr.s2 * (dq[1] * (t56 - t64) - t58) + tr.c2 * (2.0 * (t8 - t60) - dq[1] * t59);  // row 1, pi5
+  dY[5] = tr.s2 * (qd[1] * (t_w2_x + id.w2_z * dq[1]) + t7 + t65 - t_dw2_z) + tr.c2 * (qd[1] * (id.w2_x * dq[1] - t_w2_z) + t_dw2_x - (t12 + id.dw2_z * dq[1]));  // row 1, pi6
+  dY[6] = qd[1] * (dq[1] * (tr.s2 * id.w2_x + tr.c2 * id.w2_z) + tr.s2 * t_w2_z - tr.c2 * t_w2_x) + dqd[1] * (tr.s2 * id.w2_z - id.w2_x * tr.c2);  // row 1, pi7
+  dY[7] = tr.c2 * (t20 + dq[1] * (t62 - t56)) + tr.s2 * (dq[1] * (t22 - qdd[1]) + 2.0 * (t9 - t60));  // row 1, pi8
+  dY[34] = -(t_a2_z);  // row 2, pi2
+  dY[35] = -(t_a2_x);  // row 2, pi3
+  dY[36] = -(t18 + t19);  // row 2, pi4
+  const double t66 = t_dw2_x + t13;
+  dY[37] = t66;  // row 2, pi5
+  dY[38] = 2.0 * (t9 - t8);  // row 2, pi6
+  const double t67 = t5 + t7;
+  const double t68 = t_dw2_z + t67;
+  dY[40] = t68;  // row 2, pi8
+  // link 3: pi9 pi10 pi11 pi12
+  dY[8] = dq[1] * (0.1337 * (tr.s2 * id.a3_y - tr.c2 * id.a3_z)) - (0.1337 * (tr.s2 * t_a3_z) + 0.1337 * (tr.c2 * t_a3_y) + id.a3_x * t_Sv1_3_x + um.Sv1_3_x * t_a3_x);  // row 1, pi9
+  const double t69 = id.w2_x * qd[1];
+  dY[9] = tr.s2 * (dq[1] * (t69 * 0.1337 + id.dw2_z * 0.1337 - id.a3_y) + t_a3_z + 0.1337 * t10 + 0.1337 * t12 + 0.1337 * t_dw2_x) + tr.c2 * (dq[1] * (id.a3_z + t16 * 0.1337 - id.dw2_x * 0.1337) + t_a3_y - (0.1337 * t5 + 0.1337 * t7 + 0.1337 * t_dw2_z)) + id.w2_x * (id.w2_x * t_Sv1_3_x + 2.0 * (um.Sv1_3_x * t_w2_x)) + id.w2_z * (id.w2_z * t_Sv1_3_x + 2.0 * (um.Sv1_3_x * t_w2_z));  // row 1, pi10
+  const double t70 = t56 * 0.1337;
+  const double t71 = t60 * 0.2674;
+  dY[10] = tr.s2 * (dq[1] * (id.a3_x - (t70 + t62 * 0.1337)) + 0.1337 * t58) + tr.c2 * (dq[1] * (0.1337 * t59) + t71 + t9 * 0.2674 - t_a3_x) - (um.Sv1_3_x * (t67 - t_dw2_z) + t_Sv1_3_x * (t69 - id.dw2_z));  // row 1, pi11
+  dY[11] = tr.c2 * (dq[1] * (t70 + t64 * 0.1337 - id.a3_x) + 0.1337 * t63) + tr.s2 * (dq[1] * (t23 * 0.1337) + t71 + t8 * 0.2674 - t_a3_x) + t17 * t_Sv1_3_x - um.Sv1_3_x * t14;  // row 1, pi12
+  dY[41] = q[2] * t_a3_y + id.a3_y * dq[2];  // row 2, pi9
+  dY[42] = q[2] * t68 + dq[2] * (id.dw2_z + t69);  // row 2, pi10
+  dY[43] = -(q[2] * (2.0 * (t9 + t60)) + t_a3_z + dq[2] * (t62 + t56));  // row 2, pi11
+  dY[44] = t21 + t24 + t_a3_y;  // row 2, pi12
+  dY[75] = -(t66);  // row 3, pi10
+  dY[76] = -(t58);  // row 3, pi11
+  dY[77] = -(2.0 * (t8 + t60));  // row 3, pi12
+  // link 4: pi13 pi14 pi15 pi16 pi17 pi18 pi19
+  const double t72 = id.w4_x * t_w4_y;
+  const double t73 = id.w4_y * t_w4_x;
+  const double t74 = id.w4_x * t_Sv1_4_z + id.w4_z * t_Sv1_4_x;
+  const double t75 = um.Sv1_4_x * t_w4_z;
+  const double t76 = um.Sv1_4_z * t_w4_x;
+  const double t77 = id.dw4_z + id.w4_x * id.w4_y;
+  const double t78 = id.w4_x * t_w4_z;
+  const double t79 = t_dw4_y - t78;
+  dY[12] = tr.s2 * (0.1337 * t72 - id.a4_z * dq[1] - 0.1337 * t73 + 0.1337 * t_dw4_z) + id.w4_z * (2.0 * t75 - t74 + t76) + tr.c2 * (t_a4_z + dq[1] * (0.1337 * t77)) + um.Sv1_4_z * t79 + id.dw4_y * t_Sv1_4_z - id.a3_z * t_Sw1_4_z + um.Sw1_4_z * t_a3_z - id.w4_y * (id.w4_y * t_Sv1_4_x - 2.0 * (um.Sv1_4_x * t_w4_y));  // row 1, pi13
+  const double t80 = id.w4_y * t_w4_z;
+  const double t81 = id.w4_z * t_w4_y;
+  const double t82 = id.dw4_x + id.w4_y * id.w4_z;
+  const double t83 = id.w4_z * t_w4_x;
+  const double t84 = t83 - t_dw4_y;
+  dY[13] = tr.s2 * (id.a4_x * dq[1] - 0.1337 * t80 - 0.1337 * t81 - 0.1337 * t_dw4_x) - (id.w4_x * (t74 - t75 - 2.0 * t76) + tr.c2 * (t_a4_x + dq[1] * (0.1337 * t82)) + id.w4_y * (id.w4_y * t_Sv1_4_z + 2.0 * (um.Sv1_4_z * t_w4_y)) + um.Sv1_4_x * t84 + id.a3_z * t_Sw1_4_x + id.dw4_y * t_Sv1_4_x + um.Sw1_4_x * t_a3_z);  // row 1, pi14
+  const double t85 = id.w4_z * t11;
+  const double t86 = tr.c2 * t_w4_z;
+  const double t87 = id.w4_y * t_Sw1_4_z;
+  const double t88 = t85 - t86 + t87;
+  const double t89 = um.Sw1_4_z * t_w4_y;
+  dY[14] = -(id.w4_x * (t88 - t89) + t_w4_x * (tr.c2 * id.w4_z + id.w4_y * um.Sw1_4_z) + id.dw4_x * t_Sw1_4_x + um.Sw1_4_x * t_dw4_x);  // row 1, pi15
+  const double t90 = id.w4_z * t_Sw1_4_x;
+  const double t91 = um.Sw1_4_x * t_w4_z;
+  const double t92 = t90 - id.w4_x * t_Sw1_4_z + t91;
+  const double t93 = um.Sw1_4_z * t_w4_x;
+  dY[15] = tr.c2 * (t81 - t_dw4_x) + um.Sw1_4_x * (t_dw4_y + t83) + id.dw4_x * t11 + id.dw4_y * t_Sw1_4_x - id.w4_y * (t88 - 2.0 * t89) - id.w4_x * (t92 - 2.0 * t93);  // row 1, pi16
+  const double t94 = tr.c2 * t_w4_x;
+  const double t95 = id.w4_y * t_Sw1_4_x;
+  const double t96 = um.Sw1_4_x * t_w4_y;
+  const double t97 = um.Sw1_4_z * t_w4_z;
+  dY[16] = id.w4_z * (t87 + t85 - 2.0 * t86 - t89) + id.dw4_x * t_Sw1_4_z - id.dw4_z * t_Sw1_4_x - um.Sw1_4_x * t_dw4_z - um.Sw1_4_z * t_dw4_x - id.w4_y * (t97 - um.Sw1_4_x * t_w4_x) - id.w4_x * (id.w4_x * t11 + 2.0 * t94 + t95 + t96);  // row 1, pi17
+  dY[17] = tr.c2 * t_dw4_y - id.dw4_y * t11 - t_w4_y * (id.w4_x * um.Sw1_4_z + id.w4_z * um.Sw1_4_x) - id.w4_y * (t92 - t93);  // row 1, pi18
+  dY[18] = id.w4_z * (t90 + 2.0 * t91 - t93) + id.dw4_z * t11 - tr.c2 * t_dw4_z - id.dw4_y * t_Sw1_4_z + um.Sw1_4_z * t_dw4_y - id.w4_y * (t94 + t95 + 2.0 * t96) - id.w4_x * (id.w4_y * t11 - tr.c2 * t_w4_y + id.w4_z * t_Sw1_4_z - t97);  // row 1, pi19
+  const double t98 = id.w4_x * t_Sv2_4_z + id.w4_z * t_Sv2_4_x;
+  const double t99 = um.Sv2_4_x * t_w4_z;
+  const double t100 = um.Sv2_4_z * t_w4_x;
+  dY[45] = id.w4_z * (t100 - (t98 + 2.0 * t99)) + um.Sv2_4_z * t79 + id.dw4_y * t_Sv2_4_z - (id.a3_z * t50 + tr.s4 * t_a3_z) - id.w4_y * (id.w4_y * t_Sv2_4_x + 2.0 * (um.Sv2_4_x * t_w4_y));  // row 2, pi13
+  dY[46] = um.Sv2_4_x * t84 + id.a3_z * t44 - tr.c4 * t_a3_z - id.dw4_y * t_Sv2_4_x - id.w4_y * (id.w4_y * t_Sv2_4_z + 2.0 * (um.Sv2_4_z * t_w4_y)) - id.w4_x * (t98 + t99 - 2.0 * t100);  // row 2, pi14
+  dY[47] = tr.s4 * (t73 + id.dw4_x * dq[3] - t72) - tr.c4 * (t_dw4_x + id.w4_y * t1);  // row 2, pi15
+  const double t101 = id.w4_y * id.w4_y;
+  const double t102 = t83 - t78;
+  const double t103 = id.w4_x * id.w4_z;
+  const double t104 = id.w4_x * t_w4_x;
+  const double t105 = id.w4_y * t_w4_y;
+  dY[48] = tr.c4 * (dq[3] * (id.w4_x * id.w4_x - t101) + t_dw4_y + t102) + tr.s4 * (dq[3] * (t103 - id.dw4_y) - 2.0 * (t104 + t105));  // row 2, pi16
+  const double t106 = t80 + t81;
+  const double t107 = t_dw4_x + t106;
+  dY[79] = t107;  // row 3, pi14
+  const double t108 = t73 - t72 - t_dw4_z;
+  dY[78] = t108;  // row 3, pi13
+  dY[49] = tr.s4 * (dq[3] * t77 + t107) + tr.c4 * (dq[3] * t82 + t108);  // row 2, pi17
+  dY[50] = -(id.w4_y * (tr.s4 * t_w4_x + tr.c4 * t_w4_z - dq[3] * (tr.s4 * id.w4_z + tr.c4 * id.w4_x)) + t_w4_y * (tr.c4 * id.w4_z - tr.s4 * id.w4_x));  // row 2, pi18
+  const double t109 = id.w4_z * t_w4_z;
+  dY[51] = tr.s4 * (dq[3] * (t101 - id.w4_z * id.w4_z) + t102 - t_dw4_y) + tr.c4 * (2.0 * (t109 - t105) - dq[3] * (id.dw4_y + t103));  // row 2, pi19
+  dY[112] = -(t_a4_x);  // row 4, pi14
+  dY[113] = t78 - t83;  // row 4, pi15
+  dY[114] = t106 - t_dw4_x;  // row 4, pi16
+  dY[115] = -(2.0 * (t104 + t109));  // row 4, pi17
+  dY[117] = t72 - t73 - t_dw4_z;  // row 4, pi19
+  // link 5: pi20 pi21 pi22 pi23 pi24 pi25 pi26
+  const double t110 = um.Sv1_4_z * t_w5_y;
+  const double t111 = id.w5_z * t_Sv1_5_x;
+  const double t112 = um.Sv1_5_x * t_w5_z;
+  const double t113 = um.Sv1_5_z * t_w5_x;
+  dY[19] = id.w5_y * (um.Sv1_4_z * t_w5_x - id.w5_y * t_Sv1_5_x - 2.0 * (um.Sv1_5_x * t_w5_y)) + id.dw5_z * t_Sv1_4_z - (id.a4_z * t_Sw1_5_z + id.dw5_y * t_Sv1_5_z) - id.a5_z * t_Sw1_4_z + um.Sw1_4_z * t_a5_z + um.Sv1_4_z * t_dw5_z + um.Sw1_5_z * t_a4_z + um.Sv1_5_z * t_dw5_y - id.w5_z * (t111 + 2.0 * t112 + t113) - id.w5_x * (id.w5_y * t_Sv1_4_z + id.w5_z * t_Sv1_5_z + t110 - um.Sv1_5_z * t_w5_z);  // row 1, pi20
+  dY[20] = id.w5_y * (id.w5_z * t_Sv1_4_z - id.w5_y * t_Sv1_5_z + um.Sv1_4_z * t_w5_z + 2.0 * (um.Sv1_5_z * t_w5_y)) + id.w5_z * (t110 + um.Sv1_5_x * t_w5_x) + id.dw5_y * t_Sv1_5_x - (id.a4_z * t_Sw1_5_x + id.dw5_x * t_Sv1_4_z) + id.a5_x * t_Sw1_4_z - um.Sw1_4_z * t_a5_x - um.Sv1_4_z * t_dw5_x + um.Sw1_5_x * t_a4_z + um.Sv1_5_x * t_dw5_y - id.w5_x * (t112 + t111 + id.w5_x * t_Sv1_5_z + 2.0 * t113);  // row 1, pi21
+  const double t114 = id.w5_y * t_Sw1_5_z + id.w5_z * t_Sw1_4_z;
+  const double t115 = um.Sw1_4_z * t_w5_z;
+  const double t116 = t114 - t115;
+  const double t117 = um.Sw1_5_z * t_w5_y;
+  dY[21] = id.dw5_x * t_Sw1_5_x - um.Sw1_5_x * t_dw5_x - t_w5_x * (id.w5_y * um.Sw1_5_z + id.w5_z * um.Sw1_4_z) - id.w5_x * (t116 - t117);  // row 1, pi22
+  const double t118 = id.w5_z * t_Sw1_5_x;
+  const double t119 = um.Sw1_5_x * t_w5_z;
+  const double t120 = id.w5_x * t_Sw1_5_z - t118 + t119;
+  const double t121 = um.Sw1_5_z * t_w5_x;
+  const double t122 = um.Sw1_4_z * t_w5_y;
+  const double t123 = um.Sw1_5_x * t_w5_x;
+  dY[22] = id.w5_y * (t116 - 2.0 * t117) + id.w5_z * (t123 - t122) + id.dw5_x * t_Sw1_4_z + id.dw5_y * t_Sw1_5_x - um.Sw1_4_z * t_dw5_x - um.Sw1_5_x * t_dw5_y - id.w5_x * (t120 + 2.0 * t121);  // row 1, pi23
+  const double t124 = id.w5_y * t_Sw1_5_x;
+  const double t125 = um.Sw1_4_z * t_w5_x;
+  const double t126 = um.Sw1_5_x * t_w5_y;
+  const double t127 = um.Sw1_5_z * t_w5_z;
+  dY[23] = id.w5_z * (t114 - 2.0 * t115 - t117) + id.dw5_z * t_Sw1_5_x - id.dw5_x * t_Sw1_5_z - um.Sw1_5_x * t_dw5_z + um.Sw1_5_z * t_dw5_x - id.w5_y * (t123 + t127) - id.w5_x * (id.w5_x * t_Sw1_4_z + t124 + 2.0 * t125 - t126);  // row 1, pi24
+  dY[24] = id.w5_y * (t120 + t121) + t_w5_y * (id.w5_z * um.Sw1_5_x - id.w5_x * um.Sw1_5_z) + id.dw5_y * t_Sw1_4_z - um.Sw1_4_z * t_dw5_y;  // row 1, pi25
+  dY[25] = id.w5_y * (t124 + t125 - 2.0 * t126) + id.w5_z * (t121 + 2.0 * t119 - t118) + id.dw5_z * t_Sw1_4_z - id.dw5_y * t_Sw1_5_z - um.Sw1_4_z * t_dw5_z + um.Sw1_5_z * t_dw5_y - id.w5_x * (t127 + t122 - (id.w5_y * t_Sw1_4_z + id.w5_z * t_Sw1_5_z));  // row 1, pi26
+  const double t128 = um.Sv2_4_z * t_w5_y;
+  const double t129 = id.w5_z * t_Sv2_5_x;
+  const double t130 = um.Sv2_5_x * t_w5_z;
+  const double t131 = um.Sv2_5_z * t_w5_x;
+  dY[52] = id.w5_y * (um.Sv2_4_z * t_w5_x - id.w5_y * t_Sv2_5_x - 2.0 * (um.Sv2_5_x * t_w5_y)) + id.w5_z * (t131 - (t129 + 2.0 * t130)) + id.a4_z * t_Sw2_5_z - (id.a5_z * t50 + tr.s4 * t_a5_z) - id.dw5_y * t_Sv2_5_z + id.dw5_z * t_Sv2_4_z + um.Sv2_4_z * t_dw5_z - um.Sw2_5_z * t_a4_z - um.Sv2_5_z * t_dw5_y - id.w5_x * (id.w5_y * t_Sv2_4_z + id.w5_z * t_Sv2_5_z + t128 + um.Sv2_5_z * t_w5_z);  // row 2, pi20
+  dY[53] = id.w5_y * (id.w5_z * t_Sv2_4_z - id.w5_y * t_Sv2_5_z + um.Sv2_4_z * t_w5_z - 2.0 * (um.Sv2_5_z * t_w5_y)) + id.w5_z * (t128 + um.Sv2_5_x * t_w5_x) + id.a5_x * t50 + tr.s4 * t_a5_x - id.a4_z * t_Sw2_5_x - id.dw5_x * t_Sv2_4_z + id.dw5_y * t_Sv2_5_x - um.Sv2_4_z * t_dw5_x + um.Sw2_5_x * t_a4_z + um.Sv2_5_x * t_dw5_y - id.w5_x * (t130 + t129 + id.w5_x * t_Sv2_5_z - 2.0 * t131);  // row 2, pi21
+  const double t132 = id.w5_z * t50;
+  const double t133 = tr.s4 * t_w5_z;
+  const double t134 = id.w5_y * t_Sw2_5_z;
+  const double t135 = t132 + t133 - t134;
+  const double t136 = um.Sw2_5_z * t_w5_y;
+  dY[54] = t_w5_x * (tr.s4 * id.w5_z + id.w5_y * um.Sw2_5_z) + id.dw5_x * t_Sw2_5_x - um.Sw2_5_x * t_dw5_x - id.w5_x * (t135 + t136);  // row 2, pi22
+  const double t137 = id.w5_z * t_Sw2_5_x;
+  const double t138 = um.Sw2_5_x * t_w5_z;
+  const double t139 = t138 - (id.w5_x * t_Sw2_5_z + t137);
+  const double t140 = um.Sw2_5_z * t_w5_x;
+  const double t141 = id.w5_z * t_w5_y;
+  const double t142 = id.w5_z * t_w5_x;
+  dY[55] = id.w5_y * (t135 + 2.0 * t136) + tr.s4 * (t_dw5_x + t141) + id.dw5_x * t50 + id.dw5_y * t_Sw2_5_x - um.Sw2_5_x * (t_dw5_y - t142) - id.w5_x * (t139 - 2.0 * t140);  // row 2, pi23
+  const double t143 = tr.s4 * t_w5_x;
+  const double t144 = id.w5_y * t_Sw2_5_x;
+  const double t145 = um.Sw2_5_x * t_w5_y;
+  const double t146 = um.Sw2_5_z * t_w5_z;
+  dY[56] = id.w5_z * (t136 + t132 + 2.0 * t133 - t134) + id.w5_y * (t146 - um.Sw2_5_x * t_w5_x) + id.dw5_x * t_Sw2_5_z + id.dw5_z * t_Sw2_5_x - um.Sw2_5_x * t_dw5_z - um.Sw2_5_z * t_dw5_x - id.w5_x * (id.w5_x * t50 - 2.0 * t143 + t144 - t145);  // row 2, pi24
+  dY[57] = id.w5_y * (t139 - t140) + t_w5_y * (id.w5_x * um.Sw2_5_z + id.w5_z * um.Sw2_5_x) + id.dw5_y * t50 + tr.s4 * t_dw5_y;  // row 2, pi25
+  dY[58] = id.w5_y * (t144 - t143 - 2.0 * t145) + id.w5_z * (2.0 * t138 - t137 - t140) + id.dw5_z * t50 + tr.s4 * t_dw5_z + id.dw5_y * t_Sw2_5_z - um.Sw2_5_z * t_dw5_y - id.w5_x * (id.w5_z * t_Sw2_5_z - (id.w5_y * t50 + tr.s4 * t_w5_y) - t146);  // row 2, pi26
+  const double t147 = id.w5_y * id.w5_y;
+  const double t148 = id.w5_z * id.w5_z;
+  const double t149 = id.w5_x * t_w5_z;
+  const double t150 = t142 - t149;
+  dY[153] = t150;  // row 5, pi22
+  const double t151 = t150 - t_dw5_y;
+  const double t152 = id.w5_x * id.w5_z;
+  const double t153 = dq[4] * (id.dw5_y + t152);
+  const double t154 = id.w5_y * t_w5_y;
+  const double t155 = id.w5_z * t_w5_z;
+  dY[85] = tr.c5 * (dq[4] * (t147 + t148) + t151) + tr.s5 * (t153 + 2.0 * (t154 + t155));  // row 3, pi20
+  const double t156 = id.w5_x * id.w5_x;
+  const double t157 = dq[4] * (t152 - id.dw5_y);
+  const double t158 = id.w5_x * t_w5_x;
+  dY[86] = tr.s5 * (dq[4] * (t147 + t156) + t149 - t142 - t_dw5_y) + tr.c5 * (t157 + 2.0 * (t158 - t154));  // row 3, pi21
+  dY[118] = tr.c5 * t_a4_z - id.a4_z * t46;  // row 4, pi20
+  dY[119] = id.a4_z * t47 + tr.s5 * t_a4_z;  // row 4, pi21
+  const double t159 = id.w5_x * t_w5_y;
+  const double t160 = id.w5_y * t_w5_x;
+  dY[120] = tr.c5 * (t159 - id.dw5_x * dq[4] - t160) - tr.s5 * (t_dw5_x + id.w5_y * t2);  // row 4, pi22
+  dY[121] = tr.s5 * (t151 + dq[4] * (t147 - t156)) - tr.c5 * (t153 + 2.0 * (t154 + t158));  // row 4, pi23
+  const double t161 = t159 - t160;
+  const double t162 = t141 + id.w5_y * t_w5_z;
+  dY[122] = tr.s5 * (dq[4] * (id.w5_y * id.w5_z - id.dw5_x) + t161 - t_dw5_z) + tr.c5 * (dq[4] * (id.w5_x * id.w5_y - id.dw5_z) + t_dw5_x - t162);  // row 4, pi24
+  dY[123] = id.w5_y * (dq[4] * (tr.s5 * id.w5_x + tr.c5 * id.w5_z) + tr.s5 * t_w5_z + tr.c5 * t_w5_x) + t_w5_y * (tr.s5 * id.w5_z - tr.c5 * id.w5_x);  // row 4, pi25
+  dY[124] = tr.c5 * (dq[4] * (t148 - t147) + t_dw5_y + t150) + tr.s5 * (t157 + 2.0 * (t155 - t154));  // row 4, pi26
+  dY[151] = -(t_a5_z);  // row 5, pi20
+  dY[154] = t_dw5_x + t162;  // row 5, pi23
+  dY[155] = 2.0 * (t155 + t158);  // row 5, pi24
+  dY[157] = t_dw5_z + t161;  // row 5, pi26
+  // link 6: pi27 pi28 pi29 pi30 pi31 pi32 pi33
+  const double t163 = um.Sv1_5_z * t_w6_z;
+  const double t164 = id.w6_y * t_Sv1_6_x;
+  const double t165 = um.Sv1_6_x * t_w6_y;
+  const double t166 = um.Sv1_6_y * t_w6_x;
+  dY[26] = id.w6_x * (id.w6_y * t_Sv1_6_y + id.w6_z * t_Sv1_5_z - t163 + um.Sv1_6_y * t_w6_y) + id.w6_y * (t166 - (t164 + 2.0 * t165)) + id.dw6_z * t_Sv1_6_y - id.dw6_y * t_Sv1_5_z - id.a6_y * t_Sw1_5_z - id.a6_z * t_Sw1_6_y + um.Sw1_5_z * t_a6_y + um.Sv1_5_z * t_dw6_y - um.Sw1_6_y * t_a6_z + um.Sv1_6_y * t_dw6_z - id.w6_z * (id.w6_z * t_Sv1_6_x + um.Sv1_5_z * t_w6_x + 2.0 * (um.Sv1_6_x * t_w6_z));  // row 1, pi27
+  dY[27] = id.w6_x * (t165 + t164 - id.w6_x * t_Sv1_6_y - 2.0 * t166) + id.w6_z * (id.w6_y * t_Sv1_5_z - id.w6_z * t_Sv1_6_y - um.Sv1_5_z * t_w6_y - 2.0 * (um.Sv1_6_y * t_w6_z)) + id.w6_y * (um.Sv1_6_x * t_w6_x - t163) + id.dw6_x * t_Sv1_5_z - id.dw6_z * t_Sv1_6_x + id.a6_x * t_Sw1_5_z + id.a6_z * t_Sw1_6_x - um.Sw1_5_z * t_a6_x - um.Sv1_5_z * t_dw6_x - um.Sw1_6_x * t_a6_z - um.Sv1_6_x * t_dw6_z;  // row 1, pi28
+  const double t167 = id.w6_y * t_Sw1_5_z + id.w6_z * t_Sw1_6_y;
+  const double t168 = um.Sw1_5_z * t_w6_y;
+  const double t169 = t167 - t168;
+  const double t170 = um.Sw1_6_y * t_w6_z;
+  dY[28] = id.w6_x * (t169 + t170) + t_w6_x * (id.w6_z * um.Sw1_6_y - id.w6_y * um.Sw1_5_z) + id.dw6_x * t_Sw1_6_x - um.Sw1_6_x * t_dw6_x;  // row 1, pi29
+  const double t171 = id.w6_z * t_Sw1_6_x;
+  const double t172 = um.Sw1_5_z * t_w6_x;
+  const double t173 = um.Sw1_6_x * t_w6_z;
+  const double t174 = um.Sw1_6_x * t_w6_x;
+  const double t175 = um.Sw1_6_y * t_w6_y;
+  dY[29] = id.w6_x * (2.0 * t172 - (id.w6_x * t_Sw1_5_z + t171) + t173) + id.w6_y * (t170 + t167 - 2.0 * t168) + id.w6_z * (t174 + t175) + id.dw6_x * t_Sw1_6_y + id.dw6_y * t_Sw1_6_x - um.Sw1_6_x * t_dw6_y + um.Sw1_6_y * t_dw6_x;  // row 1, pi30
+  const double t176 = id.w6_y * t_Sw1_6_x;
+  const double t177 = um.Sw1_6_x * t_w6_y;
+  const double t178 = t176 - id.w6_x * t_Sw1_6_y - t177;
+  const double t179 = um.Sw1_6_y * t_w6_x;
+  const double t180 = um.Sw1_5_z * t_w6_z;
+  dY[30] = id.w6_x * (t178 - 2.0 * t179) + id.w6_z * (t169 + 2.0 * t170) + id.dw6_z * t_Sw1_6_x - id.dw6_x * t_Sw1_5_z + um.Sw1_5_z * t_dw6_x - um.Sw1_6_x * t_dw6_z - id.w6_y * (t174 + t180);  // row 1, pi31
+  dY[31] = id.w6_x * (t180 - (id.w6_y * t_Sw1_6_y + id.w6_z * t_Sw1_5_z) - t175) + id.w6_y * (t176 - 2.0 * t177 - t179) + id.w6_z * (t172 - t171 + 2.0 * t173) + id.dw6_z * t_Sw1_6_y - id.dw6_y * t_Sw1_5_z + um.Sw1_5_z * t_dw6_y + um.Sw1_6_y * t_dw6_z;  // row 1, pi32
+  dY[32] = id.w6_z * (t178 - t179) + um.Sw1_5_z * t_dw6_z - id.dw6_z * t_Sw1_5_z - t_w6_z * (id.w6_x * um.Sw1_6_y + id.w6_y * um.Sw1_6_x);  // row 1, pi33
+  const double t181 = um.Sv2_5_z * t_w6_z;
+  const double t182 = id.w6_y * t_Sv2_6_x;
+  const double t183 = um.Sv2_6_x * t_w6_y;
+  const double t184 = um.Sv2_6_y * t_w6_x;
+  dY[59] = id.w6_x * (id.w6_y * t_Sv2_6_y + id.w6_z * t_Sv2_5_z + t181 + um.Sv2_6_y * t_w6_y) + id.w6_y * (t184 - (t182 + 2.0 * t183)) + id.w6_z * (um.Sv2_5_z * t_w6_x - id.w6_z * t_Sv2_6_x - 2.0 * (um.Sv2_6_x * t_w6_z)) + id.dw6_z * t_Sv2_6_y - id.dw6_y * t_Sv2_5_z + id.a6_y * t_Sw2_5_z - id.a6_z * t_Sw2_6_y - um.Sw2_5_z * t_a6_y - um.Sv2_5_z * t_dw6_y - um.Sw2_6_y * t_a6_z + um.Sv2_6_y * t_dw6_z;  // row 2, pi27
+  dY[60] = id.w6_x * (t183 + t182 - id.w6_x * t_Sv2_6_y - 2.0 * t184) + id.w6_z * (id.w6_y * t_Sv2_5_z - id.w6_z * t_Sv2_6_y + um.Sv2_5_z * t_w6_y - 2.0 * (um.Sv2_6_y * t_w6_z)) + id.w6_y * (t181 + um.Sv2_6_x * t_w6_x) + id.dw6_x * t_Sv2_5_z - id.dw6_z * t_Sv2_6_x - id.a6_x * t_Sw2_5_z + id.a6_z * t_Sw2_6_x + um.Sw2_5_z * t_a6_x + um.Sv2_5_z * t_dw6_x + um.Sw2_6_x * t_a6_z - um.Sv2_6_x * t_dw6_z;  // row 2, pi28
+  const double t185 = id.w6_z * t_Sw2_6_y - id.w6_y * t_Sw2_5_z;
+  const double t186 = um.Sw2_5_z * t_w6_y;
+  const double t187 = t185 + t186;
+  const double t188 = um.Sw2_6_y * t_w6_z;
+  dY[61] = id.w6_x * (t187 + t188) + t_w6_x * (id.w6_y * um.Sw2_5_z + id.w6_z * um.Sw2_6_y) + id.dw6_x * t_Sw2_6_x + um.Sw2_6_x * t_dw6_x;  // row 2, pi29
+  const double t189 = id.w6_z * t_Sw2_6_x;
+  const double t190 = um.Sw2_5_z * t_w6_x;
+  const double t191 = um.Sw2_6_x * t_w6_z;
+  const double t192 = um.Sw2_6_x * t_w6_x;
+  const double t193 = um.Sw2_6_y * t_w6_y;
+  dY[62] = id.w6_x * (id.w6_x * t_Sw2_5_z - t189 - 2.0 * t190 - t191) + id.w6_y * (t188 + t185 + 2.0 * t186) + id.w6_z * (t193 - t192) + id.dw6_x * t_Sw2_6_y + id.dw6_y * t_Sw2_6_x + um.Sw2_6_x * t_dw6_y + um.Sw2_6_y * t_dw6_x;  // row 2, pi30
+  const double t194 = id.w6_y * t_Sw2_6_x;
+  const double t195 = um.Sw2_6_x * t_w6_y;
+  const double t196 = t194 - id.w6_x * t_Sw2_6_y + t195;
+  const double t197 = um.Sw2_6_y * t_w6_x;
+  const double t198 = um.Sw2_5_z * t_w6_z;
+  dY[63] = id.w6_x * (t196 - 2.0 * t197) + id.w6_z * (t187 + 2.0 * t188) + id.w6_y * (t192 + t198) + id.dw6_x * t_Sw2_5_z + id.dw6_z * t_Sw2_6_x - um.Sw2_5_z * t_dw6_x + um.Sw2_6_x * t_dw6_z;  // row 2, pi31
+  dY[64] = id.w6_x * (id.w6_z * t_Sw2_5_z - id.w6_y * t_Sw2_6_y - t198 - t193) + id.w6_y * (t194 + 2.0 * t195 - t197) + id.dw6_y * t_Sw2_5_z + id.dw6_z * t_Sw2_6_y - um.Sw2_5_z * t_dw6_y + um.Sw2_6_y * t_dw6_z - id.w6_z * (t189 + t190 + 2.0 * t191);  // row 2, pi32
+  dY[65] = id.w6_z * (t196 - t197) + t_w6_z * (id.w6_y * um.Sw2_6_x - id.w6_x * um.Sw2_6_y) + id.dw6_z * t_Sw2_5_z - um.Sw2_5_z * t_dw6_z;  // row 2, pi33
+  const double t199 = tr.c5 * t_w6_z - id.w6_z * t46;
+  const double t200 = id.w6_y * t_Sv3_6_y;
+  const double t201 = um.Sv3_6_y * t_w6_y;
+  const double t202 = id.w6_y * t_Sv3_6_x;
+  const double t203 = um.Sv3_6_x * t_w6_y;
+  const double t204 = 2.0 * t203;
+  const double t205 = um.Sv3_6_y * t_w6_x;
+  const double t206 = tr.c5 * t_w6_x;
+  const double t207 = id.w6_z * t_Sv3_6_x;
+  const double t208 = um.Sv3_6_x * t_w6_z;
+  const double t209 = id.w6_z * (t206 - t207 + 2.0 * t208);
+  const double t210 = id.dw6_y * t46;
+  const double t211 = tr.c5 * t_dw6_y;
+  const double t212 = id.dw6_z * t_Sv3_6_y;
+  const double t213 = um.Sv3_6_y * t_dw6_z;
+  dY[92] = id.w6_x * (t199 + t200 + t201) + id.w6_y * (t204 - t202 + t205) + t209 + t210 - t211 + t212 + t213;  // row 3, pi27
+  const double t214 = t202 - id.w6_x * t_Sv3_6_y - t203;
+  const double t215 = id.w6_x * (t214 - 2.0 * t205);
+  const double t216 = id.w6_y * t46;
+  const double t217 = tr.c5 * t_w6_y;
+  const double t218 = id.w6_z * t_Sv3_6_y;
+  const double t219 = um.Sv3_6_y * t_w6_z;
+  const double t220 = 2.0 * t219;
+  const double t221 = id.w6_y * t_w6_x;
+  const double t222 = t221 - t_dw6_z;
+  const double t223 = id.dw6_x * t46;
+  const double t224 = id.dw6_z * t_Sv3_6_x;
+  dY[93] = t215 + id.w6_z * (t217 - t216 - t218 - t220) + tr.c5 * (t_dw6_x + t36) - (um.Sv3_6_x * t222 + t223 + t224);  // row 3, pi28
+  const double t225 = id.w6_x * t_Sv4_6_y;
+  const double t226 = id.w6_y * t_Sv4_6_x;
+  const double t227 = um.Sv4_6_x * t_w6_y;
+  const double t228 = um.Sv4_6_y * t_w6_x;
+  const double t229 = id.w6_x * t_w6_y;
+  dY[125] = id.w6_y * (t225 - t226 - 2.0 * t227 + t228) + um.Sv4_6_y * (t_dw6_z + t229) + tr.c5 * t_a6_y - id.a6_y * t46 + id.dw6_z * t_Sv4_6_y - id.a6_z * t_Sv3_6_y - um.Sv3_6_y * t_a6_z - id.w6_z * (id.w6_z * t_Sv4_6_x + 2.0 * (um.Sv4_6_x * t_w6_z));  // row 4, pi27
+  dY[126] = id.w6_x * (t227 + t226 - t225 - 2.0 * t228) + um.Sv4_6_x * t222 + id.a6_x * t46 - tr.c5 * t_a6_x - id.dw6_z * t_Sv4_6_x + id.a6_z * t_Sv3_6_x - um.Sv3_6_x * t_a6_z - id.w6_z * (id.w6_z * t_Sv4_6_y + 2.0 * (um.Sv4_6_y * t_w6_z));  // row 4, pi28
+  const double t230 = t218 + t216 - t217;
+  dY[127] = id.w6_x * (t219 + t230) + t_w6_x * (id.w6_z * um.Sv3_6_y - tr.c5 * id.w6_y) + id.dw6_x * t_Sv3_6_x - um.Sv3_6_x * t_dw6_x;  // row 4, pi29
+  dY[128] = id.w6_x * (t208 + 2.0 * t206 - id.w6_x * t46 - t207) + id.w6_y * (t219 + t218 + t216 - 2.0 * t217) + id.w6_z * (t201 + um.Sv3_6_x * t_w6_x) + id.dw6_x * t_Sv3_6_y + id.dw6_y * t_Sv3_6_x - um.Sv3_6_x * t_dw6_y + um.Sv3_6_y * t_dw6_x;  // row 4, pi30
+  dY[129] = t215 + id.w6_z * (t220 + t230) + tr.c5 * (t_dw6_x - t36) + t224 - t223 - um.Sv3_6_x * (t_dw6_z + t221);  // row 4, pi31
+  dY[130] = id.w6_x * (t199 - t200 - t201) + id.w6_y * (t202 - t204 - t205) + t209 + t213 + t212 + t211 - t210;  // row 4, pi32
+  dY[131] = id.w6_z * (t214 - t205) + tr.c5 * t_dw6_z - id.dw6_z * t46 - t_w6_z * (id.w6_x * um.Sv3_6_y + id.w6_y * um.Sv3_6_x);  // row 4, pi33
+  const double t231 = id.w6_z * id.w6_z;
+  const double t232 = d6 * t231;
+  const double t233 = t221 + t229;
+  const double t234 = t_dw6_z + t233;
+  const double t235 = id.w6_x * id.w6_y;
+  const double t236 = id.dw6_z + t235;
+  const double t237 = id.w6_z * t_w6_z;
+  const double t238 = 0.526 * t237;
+  const double t239 = id.w6_y * id.w6_y;
+  dY[158] = tr.s6 * (dq[5] * (id.a6_z + d6 * t239 + t232) - d6 * t234) - tr.c6 * (dq[5] * (d6 * t236) + t_a6_z + t41 + t238);  // row 5, pi27
+  const double t240 = id.w6_x * id.w6_x;
+  dY[159] = tr.c6 * (dq[5] * (id.a6_z + d6 * t240 + t232) + d6 * (t233 - t_dw6_z)) + tr.s6 * (dq[5] * (d6 * (id.dw6_z - t235)) + t_a6_z + t39 + t238);  // row 5, pi28
+  dY[160] = tr.c6 * (t35 + t34 + id.dw6_x * dq[5]) + tr.s6 * (t_dw6_x - id.w6_z * (id.w6_x * dq[5]));  // row 5, pi29
+  const double t241 = t34 + t35;
+  const double t242 = t36 + t37;
+  dY[161] = tr.s6 * (t_dw6_y - t241 - dq[5] * (id.dw6_x + id.w6_y * id.w6_z)) + tr.c6 * (dq[5] * (id.dw6_y - id.w6_x * id.w6_z) + t_dw6_x + t242);  // row 5, pi30
+  dY[162] = tr.s6 * (t234 + dq[5] * (t240 - t231)) + tr.c6 * (dq[5] * t236 + 2.0 * (t237 - t38));  // row 5, pi31
+  dY[163] = tr.c6 * (dq[5] * (t239 - t231) + t_dw6_z - t233) + tr.s6 * (dq[5] * (t235 - id.dw6_z) + 2.0 * (t40 - t237));  // row 5, pi32
+  dY[164] = id.w6_z * (dq[5] * (tr.s6 * id.w6_x + tr.c6 * id.w6_y) + tr.s6 * t_w6_y - tr.c6 * t_w6_x) + t_w6_z * (tr.s6 * id.w6_y - tr.c6 * id.w6_x);  // row 5, pi33
+  dY[192] = -(t_a6_x);  // row 6, pi28
+  dY[193] = -(t233);  // row 6, pi29
+  dY[194] = 2.0 * (t38 - t40);  // row 6, pi30
+  dY[195] = t_dw6_x - t242;  // row 6, pi31
+  dY[196] = t_dw6_y + t241;  // row 6, pi32
+}
+
 void stanford_sincos(double x, double* s, double* c) {
   const double xs[4] = {x, 0.0, 0.0, 0.0};  // the path of joint_trig
   double ss[4], cs[4];
@@ -3856,6 +4304,7 @@ const dynreg_abi_argument abi_task_regressor_arguments[] = {{"q", 6, 1, 0}, {"qd
 const dynreg_abi_argument abi_task_velocity_arguments[] = {{"q", 6, 1, 0}, {"r", 6, 1, 0}, {"min_abs_det", 0, 0, 0}, {"sigma", 6, 1, 1}};
 const dynreg_abi_argument abi_coriolis_transpose_times_arguments[] = {{"q", 6, 1, 0}, {"qd", 6, 1, 0}, {"pi", 33, 1, 0}, {"v", 6, 1, 0}, {"w", 6, 1, 1}};
 const dynreg_abi_argument abi_forward_dynamics_arguments[] = {{"q", 6, 1, 0}, {"qd", 6, 1, 0}, {"tau", 6, 1, 0}, {"pi", 33, 1, 0}, {"qdd", 6, 1, 1}};
+const dynreg_abi_argument abi_regressor_id_tangent_arguments[] = {{"q", 6, 1, 0}, {"qd", 6, 1, 0}, {"qdd", 6, 1, 0}, {"dq", 6, 1, 0}, {"dqd", 6, 1, 0}, {"dqdd", 6, 1, 0}, {"dY", 6, 33, 1}};
 const dynreg_abi_function abi_functions[] = {
     {"regressor", nullptr, 0, 5, abi_regressor_arguments},
     {"regressor_id", nullptr, 0, 4, abi_regressor_id_arguments},
@@ -3876,6 +4325,7 @@ const dynreg_abi_function abi_functions[] = {
     {"task_velocity", nullptr, 1, 4, abi_task_velocity_arguments},
     {"coriolis_transpose_times", nullptr, 0, 5, abi_coriolis_transpose_times_arguments},
     {"forward_dynamics", nullptr, 1, 5, abi_forward_dynamics_arguments},
+    {"regressor_id_tangent", nullptr, 0, 7, abi_regressor_id_tangent_arguments},
 };
 const dynreg_standard_parameter abi_layout[] = {
     {DYNREG_THETA_LINK, 0, 0}, {DYNREG_THETA_LINK, 0, 1}, {DYNREG_THETA_LINK, 0, 2}, {DYNREG_THETA_LINK, 0, 3},
@@ -3915,7 +4365,7 @@ const dynreg_base_map_entry abi_base_map[] = {
 const dynreg_robot_model abi_model = {
     DYNREG_ABI_FINGERPRINT, "stanford", 6, 33, 60, stanford_base_parameter_names, stanford_standard_parameter_names,
     abi_layout, 64, abi_base_map,
-    19, abi_functions,
+    20, abi_functions,
     &stanford_regressor,
     &stanford_regressor_id,
     &stanford_regressor_std,
@@ -3934,7 +4384,8 @@ const dynreg_robot_model abi_model = {
     &stanford_task_regressor,
     &stanford_task_velocity,
     &stanford_coriolis_transpose_times,
-    &stanford_forward_dynamics
+    &stanford_forward_dynamics,
+    &stanford_regressor_id_tangent
 };
 }  // namespace
 

@@ -73,6 +73,7 @@
 // ops stanford_task_regressor            before mul=3648 add=1819 calls=602      after mul=1903 add=1330 calls=10
 // ops stanford_task_velocity             before mul=510 add=319 calls=122        after mul=435 add=292 calls=8
 // ops stanford_coriolis_transpose_times  before mul=668 add=354 calls=120        after mul=397 add=320 calls=8
+// ops stanford_regressor_id_tangent      before mul=2548 add=1158 calls=748      after mul=1218 add=1001 calls=8
 #ifndef DYNREG_GENERATED_STANFORD_H
 #define DYNREG_GENERATED_STANFORD_H
 
@@ -165,6 +166,12 @@ void stanford_coriolis_transpose_times(const double q[6], const double qd[6], co
 /* pivot of D is not positive (B not positive definite, or not a number). */
 int stanford_forward_dynamics(const double q[6], const double qd[6], const double tau[6], const double pi[33], double qdd[6]);
 
+/* dY (6 x 33, row-major): the directional derivative of regressor_id along (dq, dqd, dqdd), */
+/* forward mode through the recursion (every step differentiated in turn, nothing expanded): */
+/* what the gradient of an excitation criterion over the stacked W needs. Coulomb columns: */
+/* sign(qd) is piecewise constant, its derivative 0 (away from qd = 0). */
+void stanford_regressor_id_tangent(const double q[6], const double qd[6], const double qdd[6], const double dq[6], const double dqd[6], const double dqdd[6], double dY[198]);
+
 /* For the runtime's RobotModel (robot_model.hpp): functions not every robot has. */
 #define stanford_TASK_REGRESSOR (&stanford_task_regressor)
 #define stanford_TASK_VELOCITY (&stanford_task_velocity)
@@ -172,7 +179,7 @@ int stanford_forward_dynamics(const double q[6], const double qd[6], const doubl
 #ifndef DYNREG_ROBOT_MODEL_DEFINED
 #define DYNREG_ROBOT_MODEL_DEFINED
 /* The struct of every generated robot, printed from dynreg's ABI table (generator/abi_table/abi_table.cpp). */
-#define DYNREG_ABI_FINGERPRINT "f1486f4530dd193d"
+#define DYNREG_ABI_FINGERPRINT "877696e54041bcfd"
 
 /* An argument of a generated function: rows x cols doubles, row-major (cols = 1: a vector);
    rows = 0: a scalar. `output`: 1 for the array the function writes (the last one). */
@@ -280,6 +287,9 @@ struct dynreg_robot_model {
   /* qdd = B(q)^-1 (tau - C(q, qd) qd - g(q) - friction) (n): forward dynamics; status: q[n],
      qd[n], tau[n], pi[p] -> qdd[n] */
   int (*forward_dynamics)(const double* q, const double* qd, const double* tau, const double* pi, double* qdd);
+  /* dY = d/de Y(q + e dq, qd + e dqd, qd + e dqd, qdd + e dqdd) at e = 0 (n x p): the
+     regressor's tangent: q[n], qd[n], qdd[n], dq[n], dqd[n], dqdd[n] -> dY[n*p] */
+  void (*regressor_id_tangent)(const double* q, const double* qd, const double* qdd, const double* dq, const double* dqd, const double* dqdd, double* dY);
 };
 #endif /* DYNREG_ROBOT_MODEL_DEFINED */
 

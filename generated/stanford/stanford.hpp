@@ -73,6 +73,7 @@
 // ops stanford_task_regressor            before mul=3648 add=1819 calls=602      after mul=1903 add=1330 calls=10
 // ops stanford_task_velocity             before mul=510 add=319 calls=122        after mul=435 add=292 calls=8
 // ops stanford_coriolis_transpose_times  before mul=668 add=354 calls=120        after mul=397 add=320 calls=8
+// ops stanford_regressor_id_tangent      before mul=2548 add=1158 calls=748      after mul=1218 add=1001 calls=8
 #pragma once
 
 #include "stanford.h"
@@ -173,5 +174,10 @@ inline Joints coriolis_transpose_times(const Joints& q, const Joints& qd, const 
   return w;
 }
 inline int forward_dynamics(const Joints& q, const Joints& qd, const Joints& tau, const Base& pi, Joints& qdd) { return stanford_forward_dynamics(q.data(), qd.data(), tau.data(), pi.data(), qdd.data()); }
+inline Mat<dof, num_base> regressor_id_tangent(const Joints& q, const Joints& qd, const Joints& qdd, const Joints& dq, const Joints& dqd, const Joints& dqdd) {
+  Mat<dof, num_base> dY;
+  stanford_regressor_id_tangent(q.data(), qd.data(), qdd.data(), dq.data(), dqd.data(), dqdd.data(), dY.data());
+  return dY;
+}
 
 }  // namespace dynreg::generated::stanford

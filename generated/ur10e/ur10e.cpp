@@ -99,6 +99,7 @@
 // ops ur10e_task_regressor               before mul=4253 add=2146 calls=752      after mul=2090 add=1569 calls=12
 // ops ur10e_task_velocity                before mul=598 add=384 calls=189        after mul=418 add=352 calls=10
 // ops ur10e_coriolis_transpose_times     before mul=779 add=400 calls=170        after mul=415 add=343 calls=10
+// ops ur10e_regressor_id_tangent         before mul=2941 add=1332 calls=891      after mul=1238 add=1001 calls=10
 #include "ur10e.h"
 
 #include <algorithm>
@@ -298,7 +299,7 @@ DYNREG_SHARED void slotine_li_pass(const JointTrig& tr, const double qd[6], cons
 }
 
 // inverse_dynamics_pass: the inverse-dynamics forward pass (qd, qdd): angular velocities and accelerations.
-// Read by ur10e_regressor_id, ur10e_inverse_dynamics.
+// Read by ur10e_regressor_id, ur10e_inverse_dynamics, ur10e_regressor_id_tangent.
 struct InverseDynamicsPass {
   double w2_x, w2_y, w3_x, w3_y, w3_z, w4_x, w4_y, w4_z, w5_x, w5_y, w5_z, w6_x, w6_y, w6_z, dw2_x,
          dw2_y, a2_x, a2_y, a2_z, dw3_x, dw3_y, dw3_z, a3_x, a3_y, a3_z, dw4_x, dw4_y, dw4_z, a4_x,
@@ -358,7 +359,7 @@ DYNREG_SHARED void inverse_dynamics_pass(const JointTrig& tr, const double qd[6]
 }
 
 // unit_motions: the unit motion of every joint seen from every link beyond it.
-// Read by ur10e_regressor, ur10e_regressor_id, ur10e_regressor_std.
+// Read by ur10e_regressor, ur10e_regressor_id, ur10e_regressor_std, ur10e_regressor_id_tangent.
 struct UnitMotions {
   double Sw1_3_x, Sw1_3_y, Sv1_3_z, Sv2_3_y, Sw1_4_x, Sw1_4_z, Sv1_4_x, Sv1_4_z, Sv2_4_x, Sv2_4_z,
          Sw1_5_x, Sw1_5_z, Sv1_5_x, Sv1_5_z, Sv2_5_x, Sv2_5_z, Sv3_5_x, Sv3_5_z, Sw1_6_x, Sw1_6_y,
@@ -4715,6 +4716,499 @@ int ur10e_forward_dynamics(const double q[6], const double qd[6], const double t
   return 0;
 }
 
+// regressor_id_tangent
+void ur10e_regressor_id_tangent(const double q[6], const double qd[6], const double qdd[6], const double dq[6], const double dqd[6], const double dqdd[6], double dY[324]) {
+  JointTrig tr;
+  joint_trig(q, tr);
+  InverseDynamicsPass id;
+  inverse_dynamics_pass(tr, qd, qdd, id);
+  UnitMotions um;
+  unit_motions(tr, um);
+  // the entries that are zero at every state
+  std::fill_n(dY + 37, 18, 0.0);  // row 1, pi38 .. row 2, pi1
+  std::fill_n(dY + 90, 3, 0.0);  // row 2, pi37 .. pi39
+  std::fill_n(dY + 94, 22, 0.0);  // row 2, pi41 .. row 3, pi8
+  std::fill_n(dY + 144, 6, 0.0);  // row 3, pi37 .. pi42
+  std::fill_n(dY + 151, 26, 0.0);  // row 3, pi44 .. row 4, pi15
+  std::fill_n(dY + 198, 9, 0.0);  // row 4, pi37 .. pi45
+  std::fill_n(dY + 208, 30, 0.0);  // row 4, pi47 .. row 5, pi22
+  std::fill_n(dY + 252, 12, 0.0);  // row 5, pi37 .. pi48
+  std::fill_n(dY + 265, 34, 0.0);  // row 5, pi50 .. row 6, pi29
+  std::fill_n(dY + 306, 15, 0.0);  // row 6, pi37 .. pi51
+  std::fill_n(dY + 322, 2, 0.0);  // row 6, pi53 .. pi54
+  // the tangent of every step above along (dq, dqd, dqdd)
+  const double t0 = qd[0] * dq[1];
+  const double t_w2_x = tr.c2 * t0 + tr.s2 * dqd[0];
+  const double t_w2_y = tr.c2 * dqd[0] - tr.s2 * t0;
+  const double t_w3_x = id.w3_y * dq[2] + tr.s3 * t_w2_y + tr.c3 * t_w2_x;
+  const double t_w3_y = tr.c3 * t_w2_y - tr.s3 * t_w2_x - id.w3_x * dq[2];
+  const double t_w3_z = dqd[1] + dqd[2];
+  const double t_w4_x = (id.w3_y * tr.c4 - id.w3_x * tr.s4) * dq[3] + tr.s4 * t_w3_y + tr.c4 * t_w3_x;
+  const double t_w4_y = t_w3_z + dqd[3];
+  const double t_w4_z = id.w4_x * dq[3] + tr.s4 * t_w3_x - tr.c4 * t_w3_y;
+  const double t_w5_x = id.w5_z * dq[4] + tr.s5 * t_w4_y + tr.c5 * t_w4_x;
+  const double t_w5_y = t_w4_z + dqd[4];
+  const double t1 = id.w5_x * dq[4];
+  const double t_w5_z = tr.c5 * t_w4_y - tr.s5 * t_w4_x - t1;
+  const double t_w6_x = tr.c6 * t_w5_x - tr.s6 * t_w5_y - id.w6_y * dq[5];
+  const double t_w6_y = (id.w5_y * tr.s6 - id.w5_x * tr.c6) * dq[5] - (tr.s6 * t_w5_x + tr.c6 * t_w5_y);
+  const double t_w6_z = t_w5_z + dqd[5];
+  const double t2 = qd[0] * dqd[1] + qd[1] * dqd[0] + qdd[0] * dq[1];
+  const double t3 = dqdd[0] - qd[0] * qd[1] * dq[1];
+  const double t_dw2_x = tr.c2 * t2 + tr.s2 * t3;
+  const double t_dw2_y = tr.c2 * t3 - tr.s2 * t2;
+  const double t4 = qd[1] * dqd[1];
+  const double t5 = t4 * 1.2254;
+  const double t6 = id.w2_y * t_w2_y;
+  const double t_a2_x = t5 + g0 * (tr.c2 * dq[1]) + 1.2254 * t6;
+  const double t7 = a2 * dqdd[1];
+  const double t8 = id.w2_x * t_w2_y;
+  const double t9 = a2 * t8;
+  const double t10 = id.w2_y * t_w2_x;
+  const double t11 = a2 * t10;
+  const double t_a2_y = g0 * (tr.s2 * dq[1]) + t7 + t9 + t11;
+  const double t12 = qd[1] * t_w2_x;
+  const double t13 = id.w2_x * dqd[1];
+  const double t14 = t12 + t13;
+  const double t_a2_z = a2 * (t_dw2_y - t14);
+  const double t15 = t_dw2_y - (id.dw2_x * dq[2] + id.w2_x * dqd[2]) - qd[2] * (t_w2_x + id.w2_y * dq[2]);
+  const double t16 = id.w2_x * dq[2];
+  const double t17 = t_dw2_x + id.dw2_y * dq[2] + id.w2_y * dqd[2];
+  const double t_dw3_x = tr.s3 * t15 + tr.c3 * (qd[2] * (t_w2_y - t16) + t17);
+  const double t_dw3_y = tr.s3 * (qd[2] * (t16 - t_w2_y) - t17) + tr.c3 * t15;
+  const double t_dw3_z = dqdd[1] + dqdd[2];
+  dY[68] = t_dw3_z;  // row 2, pi15
+  dY[122] = t_dw3_z;  // row 3, pi15
+  const double t18 = id.w3_y * t_w3_y;
+  const double t19 = 1.1431 * (id.w3_z * t_w3_z);
+  const double t_a3_x = (tr.c3 * id.a2_y - tr.s3 * id.a2_x) * dq[2] + tr.c3 * t_a2_x - tr.s3 * t_a2_y + t18 * 1.1431 + t19;
+  const double t20 = id.w3_x * t_w3_y;
+  const double t21 = a3 * t20;
+  const double t22 = id.w3_y * t_w3_x;
+  const double t23 = a3 * t22;
+  const double t24 = a3 * t_dw3_z;
+  const double t_a3_y = (tr.s3 * id.a2_y + tr.c3 * id.a2_x) * dq[2] + tr.s3 * t_a2_x + tr.c3 * t_a2_y + t21 + t23 + t24;
+  const double t25 = id.w3_x * t_w3_z;
+  const double t26 = id.w3_z * t_w3_x;
+  const double t_a3_z = t_a2_z - (a3 * t25 + a3 * t26) + a3 * t_dw3_y;
+  const double t27 = qd[3] * (t_w3_x + id.w3_y * dq[3]);
+  const double t28 = id.dw3_x * dq[3] + id.w3_x * dqd[3];
+  const double t29 = qd[3] * (t_w3_y - id.w3_x * dq[3]) + t_dw3_x + id.dw3_y * dq[3] + id.w3_y * dqd[3];
+  const double t_dw4_x = tr.s4 * (t_dw3_y - t28 - t27) + tr.c4 * t29;
+  const double t_dw4_y = t_dw3_z + dqdd[3];
+  dY[74] = t_dw4_y;  // row 2, pi21
+  dY[128] = t_dw4_y;  // row 3, pi21
+  dY[182] = t_dw4_y;  // row 4, pi21
+  const double t_dw4_z = tr.s4 * t29 + tr.c4 * (t27 + t28 - t_dw3_y);
+  const double t30 = id.w4_x * t_w4_y;
+  const double t31 = id.w4_y * t_w4_x;
+  const double t_a4_x = dq[3] * (tr.c4 * id.a3_y - tr.s4 * id.a3_x) + tr.c4 * t_a3_x - tr.s4 * t_a3_y + d4 * t30 + d4 * t31 - d4 * t_dw4_z;
+  dY[178] = t_a4_x;  // row 4, pi17
+  const double t32 = id.w4_x * t_w4_x;
+  const double t33 = id.w4_z * t_w4_z;
+  const double t_a4_y = t_a3_z - (t32 * 0.3483 + 0.3483 * t33);
+  const double t34 = id.w4_y * t_w4_z;
+  const double t35 = id.w4_z * t_w4_y;
+  const double t_a4_z = (tr.s4 * id.a3_y + tr.c4 * id.a3_x) * dq[3] + tr.s4 * t_a3_x + tr.c4 * t_a3_y + d4 * t34 + d4 * t35 + d4 * t_dw4_x;
+  const double t36 = t_dw4_y - (id.dw4_x * dq[4] + id.w4_x * dqd[4]) - qd[4] * (t_w4_x + id.w4_y * dq[4]);
+  const double t37 = id.w4_x * dq[4];
+  const double t38 = t_dw4_x + id.dw4_y * dq[4] + id.w4_y * dqd[4];
+  const double t_dw5_x = tr.s5 * t36 + tr.c5 * (qd[4] * (t_w4_y - t37) + t38);
+  const double t_dw5_y = t_dw4_z + dqdd[4];
+  dY[243] = t_dw5_y;  // row 5, pi28
+  const double t_dw5_z = tr.s5 * (qd[4] * (t37 - t_w4_y) - t38) + tr.c5 * t36;
+  const double t39 = id.w5_x * t_w5_y;
+  const double t40 = id.w5_y * t_w5_x;
+  const double t_a5_x = (tr.c5 * id.a4_y - tr.s5 * id.a4_x) * dq[4] + tr.s5 * t_a4_y + tr.c5 * t_a4_x + d5 * t39 + d5 * t40 + d5 * t_dw5_z;
+  const double t41 = id.w5_x * t_w5_x;
+  const double t42 = t41 * 0.2397;
+  const double t43 = id.w5_z * t_w5_z;
+  const double t44 = 0.2397 * t43;
+  const double t_a5_y = t42 + t44 - t_a4_z;
+  const double t45 = id.w5_y * t_w5_z;
+  const double t46 = id.w5_z * t_w5_y;
+  const double t_a5_z = tr.c5 * t_a4_y - tr.s5 * t_a4_x + d5 * t45 + d5 * t46 - d5 * t_dw5_x - (tr.s5 * id.a4_y + tr.c5 * id.a4_x) * dq[4];
+  dY[238] = t_a5_z;  // row 5, pi23
+  const double t47 = qd[5] * (id.w5_y * dq[5] - t_w5_x) - (t_dw5_y + id.dw5_x * dq[5] + id.w5_x * dqd[5]);
+  const double t48 = qd[5] * (t_w5_y + id.w5_x * dq[5]);
+  const double t49 = id.dw5_y * dq[5] + id.w5_y * dqd[5];
+  const double t_dw6_x = tr.s6 * t47 + tr.c6 * (t_dw5_x - t49 - t48);
+  const double t_dw6_y = tr.s6 * (t48 + t49 - t_dw5_x) + tr.c6 * t47;
+  const double t_dw6_z = t_dw5_z + dqdd[5];
+  dY[305] = t_dw6_z;  // row 6, pi36
+  const double t50 = id.w6_x * t_w6_z;
+  const double t51 = id.w6_z * t_w6_x;
+  const double t_a6_x = (tr.c6 * id.a5_y - tr.s6 * id.a5_x) * dq[5] + tr.s6 * t_a5_y + tr.c6 * t_a5_x + d6 * t50 + d6 * t51 + d6 * t_dw6_y;
+  const double t52 = id.w6_y * t_w6_z;
+  const double t53 = id.w6_z * t_w6_y;
+  const double t_a6_y = tr.c6 * t_a5_y - tr.s6 * t_a5_x - d6 * t52 + d6 * t53 - d6 * t_dw6_x - (tr.s6 * id.a5_y + tr.c6 * id.a5_x) * dq[5];
+  dY[299] = t_a6_y;  // row 6, pi30
+  const double t54 = id.w6_x * t_w6_x;
+  const double t55 = t54 * 0.2331;
+  const double t56 = id.w6_y * t_w6_y;
+  const double t57 = 0.2331 * t56;
+  const double t_a6_z = t_a5_z + t57 - t55;
+  const double t_Sw1_3_x = um.Sw1_3_y * dq[1] + um.Sw1_3_y * dq[2];
+  const double t58 = um.Sw1_3_x * dq[2];
+  const double t_Sw1_3_y = um.Sw1_3_x * dq[1] + t58;
+  const double t_Sv1_3_z = dq[1] * (tr.s2 * (a2 + tr.c3 * a3) + a3 * (tr.c2 * tr.s3)) + a3 * t58;
+  const double t_Sv2_3_y = a2 * (tr.s3 * dq[2]);
+  const double t_Sw1_4_x = (tr.c4 * um.Sw1_3_y - tr.s4 * um.Sw1_3_x) * dq[3] + tr.c4 * t_Sw1_3_x - tr.s4 * t_Sw1_3_y;
+  const double t_Sw1_4_z = um.Sw1_4_x * dq[3] + tr.s4 * t_Sw1_3_x + tr.c4 * t_Sw1_3_y;
+  const double t_Sv1_4_x = d4 * t_Sw1_4_z;
+  const double t_Sv1_4_z = d4 * t_Sw1_4_x;
+  const double t59 = tr.c3 * dq[2];
+  const double t_Sv2_4_x = dq[3] * (a2 * (tr.s3 * tr.s4) - tr.c4 * um.Sv2_3_y) + tr.s4 * t_Sv2_3_y - a2 * (tr.c4 * t59);
+  const double t_Sv2_4_z = um.Sv2_4_x * dq[3] + a2 * (tr.s4 * t59) + tr.c4 * t_Sv2_3_y;
+  const double t60 = tr.s5 * dq[4];
+  const double t_Sw1_5_x = tr.c5 * t_Sw1_4_x - um.Sw1_4_x * t60;
+  const double t61 = tr.c5 * dq[4];
+  const double t_Sw1_5_z = um.Sw1_4_x * t61 + tr.s5 * t_Sw1_4_x;
+  const double t62 = t_Sv1_3_z + d5 * t_Sw1_4_x;
+  const double t_Sv1_5_x = um.Sv1_5_z * dq[4] - (tr.s5 * t62 + tr.c5 * t_Sv1_4_x);
+  const double t_Sv1_5_z = dq[4] * (tr.s5 * (d5 * um.Sw1_4_x - um.Sv1_3_z) - tr.c5 * um.Sv1_4_x) + tr.s5 * t_Sv1_4_x - tr.c5 * t62;
+  const double t_Sv2_5_x = um.Sv2_5_z * dq[4] + tr.c5 * t_Sv2_4_x;
+  const double t_Sv2_5_z = dq[4] * (tr.c5 * (um.Sv2_4_x - d5)) - tr.s5 * t_Sv2_4_x;
+  const double t63 = tr.c4 * dq[3];
+  const double t_Sv3_5_x = um.Sv3_5_z * dq[4] - a3 * (tr.c5 * t63);
+  const double t_Sv3_5_z = dq[4] * (tr.c5 * (tr.s4 * a3 - d5)) + a3 * (tr.s5 * t63);
+  const double t_Sw1_6_x = tr.c6 * t_Sw1_5_x - tr.s6 * t_Sw1_4_z - um.Sw1_6_y * dq[5];
+  const double t_Sw1_6_y = dq[5] * (tr.s6 * um.Sw1_4_z - tr.c6 * um.Sw1_5_x) - (tr.s6 * t_Sw1_5_x + tr.c6 * t_Sw1_4_z);
+  const double t64 = t_Sv1_4_z + d6 * t_Sw1_5_x;
+  const double t65 = d6 * t_Sw1_4_z;
+  const double t_Sv1_6_x = um.Sv1_6_y * dq[5] + tr.c6 * (t_Sv1_5_x - t65) - tr.s6 * t64;
+  const double t_Sv1_6_y = dq[5] * (tr.s6 * (um.Sv1_4_z + d6 * um.Sw1_5_x) + tr.c6 * (d6 * um.Sw1_4_z - um.Sv1_5_x)) + tr.s6 * (t65 - t_Sv1_5_x) - tr.c6 * t64;
+  const double t66 = tr.s5 * dq[5];
+  const double t_Sw2_6_x = tr.c6 * t61 - tr.s6 * t66;
+  const double t_Sw2_6_y = tr.s6 * t61 + tr.c6 * t66;
+  const double t67 = d6 * t61;
+  const double t68 = t_Sv2_4_z - t67;
+  const double t_Sv2_6_x = tr.s6 * t68 + tr.c6 * t_Sv2_5_x - um.Sv2_6_y * dq[5];
+  const double t69 = tr.s5 * d6;
+  const double t_Sv2_6_y = dq[5] * (tr.s6 * (um.Sv2_4_z + t69) - tr.c6 * um.Sv2_5_x) + tr.c6 * t68 - tr.s6 * t_Sv2_5_x;
+  const double t70 = tr.s4 * dq[3];
+  const double t71 = a3 * t70 - t67;
+  const double t_Sv3_6_x = tr.s6 * t71 + tr.c6 * t_Sv3_5_x - um.Sv3_6_y * dq[5];
+  const double t_Sv3_6_y = dq[5] * (tr.s6 * (t69 + tr.c4 * a3) - tr.c6 * um.Sv3_5_x) + tr.c6 * t71 - tr.s6 * t_Sv3_5_x;
+  const double t_Sv4_6_x = dq[4] * (d5 * um.Sw2_6_x + d6 * (tr.c5 * tr.s6)) + um.Sv4_6_y * dq[5];
+  const double t72 = tr.c5 * tr.c6;
+  const double t_Sv4_6_y = dq[4] * (d5 * um.Sw2_6_y - d6 * t72) + dq[5] * (d6 * um.Sw2_6_y - d5 * t72);
+  // link 1: pi1
+  dY[0] = dqdd[0];  // row 1, pi1
+  // link 2: pi2 pi3 pi4 pi5 pi6 pi7 pi8
+  dY[61] = dqdd[1];  // row 2, pi8
+  dY[1] = tr.c2 * (a2 * t12 + a2 * t13 - a2 * t_dw2_y - t_a2_z) + dq[1] * (tr.s2 * (id.a2_z + id.dw2_y * a2 - a2 * (id.w2_x * qd[1])));  // row 1, pi2
+  const double t73 = qd[1] * t_w2_y;
+  const double t74 = id.w2_y * dqd[1];
+  dY[2] = tr.c2 * (a2 * t73 + id.a2_z * dq[1] + a2 * t74 + a2 * t_dw2_x) + tr.s2 * (t_a2_z - dq[1] * (a2 * (id.dw2_x + id.w2_y * qd[1])));  // row 1, pi3
+  const double t75 = id.dw2_x * dq[1];
+  dY[3] = tr.c2 * (t13 + t12 + t75) + tr.s2 * (t_dw2_x - id.w2_x * (qd[1] * dq[1]));  // row 1, pi4
+  dY[4] = tr.s2 * (t_dw2_y - (t13 + t75) - qd[1] * (t_w2_x + id.w2_y * dq[1])) + tr.c2 * (qd[1] * (t_w2_y - id.w2_x * dq[1]) + t_dw2_x + t74 + id.dw2_y * dq[1]);  // row 1, pi5
+  const double t76 = id.w2_x * t_w2_x;
+  const double t77 = qd[1] * qd[1];
+  const double t78 = id.w2_x * id.w2_y;
+  dY[5] = tr.s2 * (dq[1] * (id.w2_x * id.w2_x - t77) + t10 + dqdd[1] + t8) + tr.c2 * (dq[1] * (qdd[1] + t78) + (t4 - t76) * 2.0);  // row 1, pi6
+  dY[6] = tr.c2 * (dq[1] * (id.w2_y * id.w2_y - t77) + dqdd[1] - t8 - t10) + tr.s2 * (dq[1] * (t78 - qdd[1]) + 2.0 * (t6 - t4));  // row 1, pi7
+  dY[7] = qd[1] * (dq[1] * (tr.s2 * id.w2_x + tr.c2 * id.w2_y) + tr.s2 * t_w2_y - tr.c2 * t_w2_x) + dqd[1] * (tr.s2 * id.w2_y - id.w2_x * tr.c2);  // row 1, pi8
+  dY[55] = -(t_a2_y + t11 + t7 + t9);  // row 2, pi2
+  dY[56] = t5 + 1.2254 * t76 - t_a2_x;  // row 2, pi3
+  dY[57] = -(t8 + t10);  // row 2, pi4
+  dY[58] = 2.0 * (t76 - t6);  // row 2, pi5
+  dY[59] = t_dw2_x - (t73 + t74);  // row 2, pi6
+  dY[60] = t_dw2_y + t14;  // row 2, pi7
+  // link 3: pi9 pi10 pi11 pi12 pi13 pi14 pi15
+  const double t79 = t25 + t26;
+  dY[8] = um.Sv1_3_z * (t79 - t_dw3_y) + id.a3_z * t_Sw1_3_y - um.Sw1_3_y * t_a3_z - t_Sv1_3_z * (id.w3_x * id.w3_z - id.dw3_y);  // row 1, pi9
+  const double t80 = id.w3_y * t_w3_z;
+  const double t81 = t80 + id.w3_z * t_w3_y;
+  dY[9] = um.Sv1_3_z * (t_dw3_x + t81) + id.a3_z * t_Sw1_3_x + um.Sw1_3_x * t_a3_z - t_Sv1_3_z * (id.dw3_x + id.w3_y * id.w3_z);  // row 1, pi10
+  const double t82 = id.w3_z * t_Sw1_3_y;
+  const double t83 = um.Sw1_3_y * t_w3_z;
+  dY[10] = id.w3_x * (t83 - t82) + t_w3_x * (id.w3_z * um.Sw1_3_y) + id.dw3_x * t_Sw1_3_x + um.Sw1_3_x * t_dw3_x;  // row 1, pi11
+  dY[11] = id.w3_z * (um.Sw1_3_y * t_w3_y - (id.w3_x * t_Sw1_3_x + id.w3_y * t_Sw1_3_y + um.Sw1_3_x * t_w3_x)) + um.Sw1_3_x * (t_dw3_y - t25) + um.Sw1_3_y * (t_dw3_x + t80) + id.dw3_y * t_Sw1_3_x - id.dw3_x * t_Sw1_3_y;  // row 1, pi12
+  const double t84 = id.w3_x * t_Sw1_3_y + id.w3_y * t_Sw1_3_x;
+  const double t85 = um.Sw1_3_x * t_w3_y;
+  const double t86 = t84 + t85;
+  const double t87 = um.Sw1_3_y * t_w3_x;
+  dY[12] = id.w3_x * (t86 - 2.0 * t87) + id.w3_z * (2.0 * t83 - t82) + um.Sw1_3_x * (t_dw3_z + t22) + id.dw3_z * t_Sw1_3_x;  // row 1, pi13
+  dY[13] = id.w3_y * (t84 + 2.0 * t85 - t87) + um.Sw1_3_y * (t_dw3_z - t20) - id.dw3_z * t_Sw1_3_y - id.w3_z * (id.w3_z * t_Sw1_3_x + 2.0 * (um.Sw1_3_x * t_w3_z));  // row 1, pi14
+  dY[14] = id.w3_z * (t86 - t87) + t_w3_z * (id.w3_y * um.Sw1_3_x - id.w3_x * um.Sw1_3_y);  // row 1, pi15
+  const double t88 = a2 * (id.w3_y * t59);
+  const double t89 = tr.s3 * t_w3_y;
+  const double t90 = id.w3_x * t_Sv2_3_y;
+  const double t91 = um.Sv2_3_y * t_w3_x;
+  dY[62] = id.w3_y * (t88 + 1.2254 * t89 + t90 - t91) + id.w3_z * (a2 * (id.w3_z * t59) + 1.2254 * (tr.s3 * t_w3_z)) + id.dw3_z * t_Sv2_3_y - t_a3_y - um.Sv2_3_y * (t_dw3_z + t20);  // row 2, pi9
+  dY[63] = id.w3_x * (2.0 * t91 - (t90 + t88 + a2 * t89)) + tr.s3 * (a2 * (t_dw3_z - t22)) + id.w3_z * (2.0 * (um.Sv2_3_y * t_w3_z) - id.w3_z * t_Sv2_3_y) + a2 * (id.dw3_z * t59) - t_a3_x;  // row 2, pi10
+  const double t92 = -(t20 + t22);
+  dY[64] = t92;  // row 2, pi11
+  dY[118] = t92;  // row 3, pi11
+  const double t93 = id.w3_x * t_w3_x;
+  const double t94 = 2.0 * (t93 - t18);
+  dY[65] = t94;  // row 2, pi12
+  dY[119] = t94;  // row 3, pi12
+  const double t95 = t_dw3_x - t81;
+  dY[66] = t95;  // row 2, pi13
+  dY[120] = t95;  // row 3, pi13
+  const double t96 = t_dw3_y + t79;
+  dY[67] = t96;  // row 2, pi14
+  dY[121] = t96;  // row 3, pi14
+  dY[116] = -(t_a3_y + t24 + t21 + t23);  // row 3, pi9
+  dY[117] = t19 + 1.1431 * t93 - t_a3_x;  // row 3, pi10
+  // link 4: pi16 pi17 pi18 pi19 pi20 pi21 pi22
+  const double t97 = um.Sv1_3_z * t_w4_y;
+  const double t98 = id.w4_z * t_Sv1_4_x;
+  const double t99 = um.Sv1_4_x * t_w4_z;
+  const double t100 = um.Sv1_4_z * t_w4_x;
+  dY[15] = id.w4_x * (id.w4_z * t_Sv1_4_z - id.w4_y * t_Sv1_3_z + t97 + um.Sv1_4_z * t_w4_z) + id.w4_y * (id.w4_y * t_Sv1_4_x + um.Sv1_3_z * t_w4_x - 2.0 * (um.Sv1_4_x * t_w4_y)) + id.w4_z * (t98 - 2.0 * t99 + t100) + id.a4_y * t_Sw1_4_z - (id.dw4_y * t_Sv1_4_z + id.dw4_z * t_Sv1_3_z) + um.Sv1_3_z * t_dw4_z + um.Sw1_4_z * t_a4_y - um.Sv1_4_z * t_dw4_y;  // row 1, pi16
+  dY[16] = id.w4_x * (t99 - (t98 + id.w4_x * t_Sv1_4_z) - 2.0 * t100) + id.w4_y * (um.Sv1_3_z * t_w4_z - (id.w4_y * t_Sv1_4_z + id.w4_z * t_Sv1_3_z) - 2.0 * (um.Sv1_4_z * t_w4_y)) + id.w4_z * (t97 + um.Sv1_4_x * t_w4_x) + id.dw4_x * t_Sv1_3_z - id.dw4_y * t_Sv1_4_x - id.a4_y * t_Sw1_4_x - um.Sv1_3_z * t_dw4_x - um.Sw1_4_x * t_a4_y + um.Sv1_4_x * t_dw4_y;  // row 1, pi17
+  const double t101 = id.w4_y * t_Sw1_4_z;
+  const double t102 = um.Sw1_4_z * t_w4_y;
+  dY[17] = id.dw4_x * t_Sw1_4_x - t_w4_x * (id.w4_y * um.Sw1_4_z) + um.Sw1_4_x * t_dw4_x - id.w4_x * (t101 + t102);  // row 1, pi18
+  const double t103 = id.w4_x * t_Sw1_4_z - id.w4_z * t_Sw1_4_x;
+  const double t104 = um.Sw1_4_x * t_w4_z;
+  const double t105 = t103 - t104;
+  const double t106 = um.Sw1_4_z * t_w4_x;
+  const double t107 = id.w4_z * t_w4_x;
+  dY[18] = id.w4_x * (t105 + 2.0 * t106) + um.Sw1_4_x * (t_dw4_y - t107) + id.dw4_y * t_Sw1_4_x - id.w4_y * (t101 + 2.0 * t102);  // row 1, pi19
+  dY[19] = id.w4_y * (id.w4_x * t_Sw1_4_x - id.w4_z * t_Sw1_4_z + um.Sw1_4_x * t_w4_x - um.Sw1_4_z * t_w4_z) + um.Sw1_4_x * (t_dw4_z + t30) + um.Sw1_4_z * (t_dw4_x - t35) + id.dw4_x * t_Sw1_4_z + id.dw4_z * t_Sw1_4_x;  // row 1, pi20
+  dY[20] = id.w4_y * (t105 + t106) + t_w4_y * (id.w4_x * um.Sw1_4_z - id.w4_z * um.Sw1_4_x);  // row 1, pi21
+  const double t108 = id.w4_x * t_w4_z;
+  dY[21] = id.w4_z * (t106 + t103 - 2.0 * t104) + id.w4_y * (id.w4_y * t_Sw1_4_x + 2.0 * (um.Sw1_4_x * t_w4_y)) + um.Sw1_4_z * (t_dw4_y + t108) + id.dw4_y * t_Sw1_4_z;  // row 1, pi22
+  const double t109 = id.w4_x * t_Sv2_4_z + id.w4_z * t_Sv2_4_x;
+  const double t110 = um.Sv2_4_x * t_w4_z;
+  const double t111 = um.Sv2_4_z * t_w4_x;
+  dY[69] = id.w4_z * (2.0 * t110 - t109 + t111) + id.w4_y * (2.0 * (um.Sv2_4_x * t_w4_y) - id.w4_y * t_Sv2_4_x) + um.Sv2_4_z * (t108 - t_dw4_y) + id.dw4_y * t_Sv2_4_z - t_a4_z;  // row 2, pi16
+  dY[70] = id.w4_x * (t109 - t110 - 2.0 * t111) + id.w4_y * (id.w4_y * t_Sv2_4_z - 2.0 * (um.Sv2_4_z * t_w4_y)) + t_a4_x + id.dw4_y * t_Sv2_4_x - um.Sv2_4_x * (t_dw4_y + t107);  // row 2, pi17
+  const double t112 = t107 + t108;
+  dY[71] = t112;  // row 2, pi18
+  dY[125] = t112;  // row 3, pi18
+  dY[179] = t112;  // row 4, pi18
+  const double t113 = t_dw4_x + t34 + t35;
+  dY[72] = t113;  // row 2, pi19
+  dY[126] = t113;  // row 3, pi19
+  dY[180] = t113;  // row 4, pi19
+  const double t114 = 2.0 * (t33 - t32);
+  dY[73] = t114;  // row 2, pi20
+  dY[127] = t114;  // row 3, pi20
+  dY[181] = t114;  // row 4, pi20
+  const double t115 = t_dw4_z - (t30 + t31);
+  dY[75] = t115;  // row 2, pi22
+  dY[129] = t115;  // row 3, pi22
+  dY[183] = t115;  // row 4, pi22
+  const double t116 = id.w4_y * id.w4_y;
+  const double t117 = id.w4_x * id.w4_z;
+  const double t118 = id.w4_y * t_w4_y;
+  dY[123] = tr.c4 * (a3 * (dq[3] * (id.w4_z * id.w4_z + t116) + t112 - t_dw4_y)) + tr.s4 * (dq[3] * (a3 * (id.dw4_y - t117)) + 1.1431 * (t33 + t118)) - t_a4_z;  // row 3, pi16
+  dY[124] = tr.s4 * (a3 * (dq[3] * (id.w4_x * id.w4_x + t116) - (t_dw4_y + t112))) + t_a4_x - tr.c4 * (dq[3] * (a3 * (id.dw4_y + t117)) + 1.1431 * (t32 + t118));  // row 3, pi17
+  dY[177] = -(t_a4_z);  // row 4, pi16
+  // link 5: pi23 pi24 pi25 pi26 pi27 pi28 pi29
+  const double t119 = um.Sv1_4_z * t_w5_y;
+  const double t120 = id.w5_z * t_Sv1_5_x;
+  const double t121 = um.Sv1_5_x * t_w5_z;
+  const double t122 = um.Sv1_5_z * t_w5_x;
+  dY[22] = id.w5_x * (id.w5_y * t_Sv1_4_z + id.w5_z * t_Sv1_5_z + t119 + um.Sv1_5_z * t_w5_z) + id.w5_z * (t122 - (t120 + 2.0 * t121)) + id.dw5_y * t_Sv1_5_z - id.dw5_z * t_Sv1_4_z - id.a5_y * t_Sw1_5_z + id.a5_z * t_Sw1_4_z + um.Sw1_4_z * t_a5_z - um.Sv1_4_z * t_dw5_z - um.Sw1_5_z * t_a5_y + um.Sv1_5_z * t_dw5_y - id.w5_y * (id.w5_y * t_Sv1_5_x - um.Sv1_4_z * t_w5_x + 2.0 * (um.Sv1_5_x * t_w5_y));  // row 1, pi23
+  dY[23] = id.w5_x * (t121 + t120 - id.w5_x * t_Sv1_5_z - 2.0 * t122) + id.w5_z * (t119 + um.Sv1_5_x * t_w5_x) + id.dw5_x * t_Sv1_4_z - id.dw5_y * t_Sv1_5_x - id.a5_x * t_Sw1_4_z - id.a5_y * t_Sw1_5_x - um.Sw1_4_z * t_a5_x + um.Sv1_4_z * t_dw5_x - um.Sw1_5_x * t_a5_y - um.Sv1_5_x * t_dw5_y - id.w5_y * (id.w5_y * t_Sv1_5_z - id.w5_z * t_Sv1_4_z - um.Sv1_4_z * t_w5_z + 2.0 * (um.Sv1_5_z * t_w5_y));  // row 1, pi24
+  const double t123 = id.w5_y * t_Sw1_5_z + id.w5_z * t_Sw1_4_z;
+  const double t124 = um.Sw1_4_z * t_w5_z;
+  const double t125 = t123 + t124;
+  const double t126 = um.Sw1_5_z * t_w5_y;
+  dY[24] = id.dw5_x * t_Sw1_5_x + um.Sw1_5_x * t_dw5_x - t_w5_x * (id.w5_y * um.Sw1_5_z + id.w5_z * um.Sw1_4_z) - id.w5_x * (t125 + t126);  // row 1, pi25
+  const double t127 = id.w5_z * t_Sw1_5_x;
+  const double t128 = um.Sw1_5_x * t_w5_z;
+  const double t129 = id.w5_x * t_Sw1_5_z + t127 + t128;
+  const double t130 = um.Sw1_5_z * t_w5_x;
+  const double t131 = um.Sw1_4_z * t_w5_y;
+  const double t132 = um.Sw1_5_x * t_w5_x;
+  dY[25] = id.w5_y * (t125 + 2.0 * t126) + id.w5_z * (t131 - t132) - (id.dw5_x * t_Sw1_4_z + id.dw5_y * t_Sw1_5_x + um.Sw1_4_z * t_dw5_x + um.Sw1_5_x * t_dw5_y) - id.w5_x * (t129 + 2.0 * t130);  // row 1, pi26
+  const double t133 = id.w5_y * t_Sw1_5_x;
+  const double t134 = um.Sw1_4_z * t_w5_x;
+  const double t135 = um.Sw1_5_x * t_w5_y;
+  const double t136 = um.Sw1_5_z * t_w5_z;
+  dY[26] = id.w5_x * (id.w5_x * t_Sw1_4_z - t133 + 2.0 * t134 - t135) + id.dw5_z * t_Sw1_5_x - id.dw5_x * t_Sw1_5_z + um.Sw1_5_x * t_dw5_z - um.Sw1_5_z * t_dw5_x - id.w5_y * (t132 + t136) - id.w5_z * (t126 + t123 + 2.0 * t124);  // row 1, pi27
+  dY[27] = id.w5_y * (t129 + t130) + t_w5_y * (id.w5_x * um.Sw1_5_z + id.w5_z * um.Sw1_5_x) + id.dw5_y * t_Sw1_4_z + um.Sw1_4_z * t_dw5_y;  // row 1, pi28
+  dY[28] = id.dw5_y * t_Sw1_5_z - id.dw5_z * t_Sw1_4_z - um.Sw1_4_z * t_dw5_z + um.Sw1_5_z * t_dw5_y - id.w5_z * (t130 + t127 + 2.0 * t128) - id.w5_y * (t134 - t133 - 2.0 * t135) - id.w5_x * (t136 + t131 + id.w5_y * t_Sw1_4_z + id.w5_z * t_Sw1_5_z);  // row 1, pi29
+  const double t137 = um.Sv2_4_z * t_w5_y;
+  const double t138 = id.w5_z * t_Sv2_5_x;
+  const double t139 = um.Sv2_5_x * t_w5_z;
+  const double t140 = um.Sv2_5_z * t_w5_x;
+  const double t141 = id.a5_y * t60;
+  const double t142 = tr.c5 * t_a5_y;
+  dY[76] = id.w5_x * (id.w5_z * t_Sv2_5_z - id.w5_y * t_Sv2_4_z + t137 + um.Sv2_5_z * t_w5_z) + id.w5_z * (t140 - (t138 + 2.0 * t139)) + t142 - t141 + id.dw5_y * t_Sv2_5_z + id.dw5_z * t_Sv2_4_z - um.Sv2_4_z * t_dw5_z + um.Sv2_5_z * t_dw5_y - id.w5_y * (id.w5_y * t_Sv2_5_x - um.Sv2_4_z * t_w5_x + 2.0 * (um.Sv2_5_x * t_w5_y));  // row 2, pi23
+  const double t143 = id.a5_y * t61;
+  const double t144 = tr.s5 * t_a5_y;
+  dY[77] = id.w5_x * (t139 + t138 - id.w5_x * t_Sv2_5_z - 2.0 * t140) + id.w5_z * (t137 + um.Sv2_5_x * t_w5_x) + um.Sv2_4_z * t_dw5_x - (t143 + t144 + id.dw5_x * t_Sv2_4_z + id.dw5_y * t_Sv2_5_x) - um.Sv2_5_x * t_dw5_y - id.w5_y * (id.w5_y * t_Sv2_5_z + id.w5_z * t_Sv2_4_z - um.Sv2_4_z * t_w5_z + 2.0 * (um.Sv2_5_z * t_w5_y));  // row 2, pi24
+  const double t145 = tr.c5 * (t40 + t39 + id.dw5_x * dq[4]) + tr.s5 * (t_dw5_x - id.w5_y * t1);
+  dY[78] = t145;  // row 2, pi25
+  dY[132] = t145;  // row 3, pi25
+  dY[186] = t145;  // row 4, pi25
+  const double t146 = id.w5_y * id.w5_y;
+  const double t147 = id.w5_z * t_w5_x;
+  const double t148 = id.w5_x * t_w5_z + t147;
+  const double t149 = t_dw5_y + t148;
+  const double t150 = id.w5_x * id.w5_z;
+  const double t151 = id.dw5_y + t150;
+  const double t152 = id.w5_y * t_w5_y;
+  const double t153 = id.w5_x * id.w5_x;
+  const double t154 = tr.s5 * (dq[4] * (t146 - t153) - t149) + tr.c5 * (2.0 * (t41 - t152) - dq[4] * t151);
+  dY[79] = t154;  // row 2, pi26
+  dY[133] = t154;  // row 3, pi26
+  dY[187] = t154;  // row 4, pi26
+  const double t155 = t39 + t40;
+  const double t156 = t45 + t46;
+  const double t157 = tr.s5 * (t_dw5_z - t155 - dq[4] * (id.dw5_x + id.w5_y * id.w5_z)) + tr.c5 * (dq[4] * (id.dw5_z - id.w5_x * id.w5_y) + t_dw5_x + t156);
+  dY[80] = t157;  // row 2, pi27
+  dY[134] = t157;  // row 3, pi27
+  dY[188] = t157;  // row 4, pi27
+  const double t158 = -(id.w5_y * (tr.c5 * t_w5_x - tr.s5 * t_w5_z - dq[4] * (tr.s5 * id.w5_x + tr.c5 * id.w5_z)) + t_w5_y * (tr.c5 * id.w5_x - tr.s5 * id.w5_z));
+  dY[81] = t158;  // row 2, pi28
+  dY[135] = t158;  // row 3, pi28
+  dY[189] = t158;  // row 4, pi28
+  const double t159 = t148 - t_dw5_y;
+  const double t160 = id.dw5_y - t150;
+  const double t161 = id.w5_z * id.w5_z;
+  const double t162 = tr.c5 * (dq[4] * (t146 - t161) + t159) + tr.s5 * (dq[4] * t160 + 2.0 * (t152 - t43));
+  dY[82] = t162;  // row 2, pi29
+  dY[136] = t162;  // row 3, pi29
+  dY[190] = t162;  // row 4, pi29
+  const double t163 = id.w5_z * t_Sv3_5_x;
+  const double t164 = um.Sv3_5_x * t_w5_z;
+  const double t165 = um.Sv3_5_z * t_w5_x;
+  dY[130] = id.w5_x * (a3 * (tr.c4 * t_w5_y) - a3 * (id.w5_y * t70) + id.w5_z * t_Sv3_5_z + um.Sv3_5_z * t_w5_z) + id.w5_z * (t165 - (t163 + 2.0 * t164)) + t142 + a3 * (id.dw5_z * t70) - t141 - a3 * (tr.c4 * t_dw5_z) + id.dw5_y * t_Sv3_5_z + um.Sv3_5_z * t_dw5_y - id.w5_y * (id.w5_y * t_Sv3_5_x - a3 * (tr.c4 * t_w5_x) + 2.0 * (um.Sv3_5_x * t_w5_y));  // row 3, pi23
+  dY[131] = id.w5_x * (t164 + t163 - id.w5_x * t_Sv3_5_z - 2.0 * t165) + tr.c4 * (a3 * (t_dw5_x + t46)) + um.Sv3_5_x * (t147 - t_dw5_y) - (t144 + t143 + a3 * (id.dw5_x * t70) + id.dw5_y * t_Sv3_5_x) - id.w5_y * (a3 * (id.w5_z * t70) - a3 * (tr.c4 * t_w5_z) + id.w5_y * t_Sv3_5_z + 2.0 * (um.Sv3_5_z * t_w5_y));  // row 3, pi24
+  const double t166 = d5 * t146;
+  const double t167 = 0.2397 * t152;
+  dY[184] = tr.s5 * (dq[4] * (d5 * t161 + t166 - id.a5_y) - d5 * t149) + tr.c5 * (t_a5_y - (t44 + t167) - dq[4] * (d5 * t151));  // row 4, pi23
+  dY[185] = tr.c5 * (dq[4] * (d5 * t153 + t166 - id.a5_y) + d5 * t159) + tr.s5 * (dq[4] * (d5 * t160) + t42 + t167 - t_a5_y);  // row 4, pi24
+  dY[239] = -(t_a5_x);  // row 5, pi24
+  dY[240] = -(t148);  // row 5, pi25
+  dY[241] = t156 - t_dw5_x;  // row 5, pi26
+  dY[242] = 2.0 * (t41 - t43);  // row 5, pi27
+  dY[244] = -(t_dw5_z + t155);  // row 5, pi29
+  // link 6: pi30 pi31 pi32 pi33 pi34 pi35 pi36
+  const double t168 = um.Sv1_5_z * t_w6_z;
+  const double t169 = id.w6_y * t_Sv1_6_x;
+  const double t170 = um.Sv1_6_x * t_w6_y;
+  const double t171 = um.Sv1_6_y * t_w6_x;
+  dY[29] = id.w6_x * (id.w6_z * t_Sv1_5_z - id.w6_y * t_Sv1_6_y + t168 + um.Sv1_6_y * t_w6_y) + id.w6_z * (um.Sv1_5_z * t_w6_x - id.w6_z * t_Sv1_6_x - 2.0 * (um.Sv1_6_x * t_w6_z)) + id.dw6_z * t_Sv1_6_y - id.dw6_y * t_Sv1_5_z - id.a6_y * t_Sw1_5_z - id.a6_z * t_Sw1_6_y - um.Sw1_5_z * t_a6_y - um.Sv1_5_z * t_dw6_y + um.Sw1_6_y * t_a6_z + um.Sv1_6_y * t_dw6_z - id.w6_y * (t169 - 2.0 * t170 + t171);  // row 1, pi30
+  dY[30] = id.w6_x * (t170 - (t169 + id.w6_x * t_Sv1_6_y) - 2.0 * t171) + id.w6_z * (um.Sv1_5_z * t_w6_y - (id.w6_y * t_Sv1_5_z + id.w6_z * t_Sv1_6_y) - 2.0 * (um.Sv1_6_y * t_w6_z)) + id.dw6_x * t_Sv1_5_z - id.dw6_z * t_Sv1_6_x + id.a6_x * t_Sw1_5_z + id.a6_z * t_Sw1_6_x + um.Sw1_5_z * t_a6_x + um.Sv1_5_z * t_dw6_x + um.Sw1_6_x * t_a6_z - um.Sv1_6_x * t_dw6_z - id.w6_y * (t168 + um.Sv1_6_x * t_w6_x);  // row 1, pi31
+  const double t172 = id.w6_z * t_Sw1_6_y - id.w6_y * t_Sw1_5_z;
+  const double t173 = um.Sw1_5_z * t_w6_y;
+  const double t174 = t172 + t173;
+  const double t175 = um.Sw1_6_y * t_w6_z;
+  dY[31] = id.w6_x * (t174 - t175) + id.dw6_x * t_Sw1_6_x + um.Sw1_6_x * t_dw6_x - t_w6_x * (id.w6_y * um.Sw1_5_z + id.w6_z * um.Sw1_6_y);  // row 1, pi32
+  const double t176 = id.w6_z * t_Sw1_6_x;
+  const double t177 = um.Sw1_5_z * t_w6_x;
+  const double t178 = um.Sw1_6_x * t_w6_z;
+  const double t179 = um.Sw1_6_x * t_w6_x;
+  const double t180 = um.Sw1_6_y * t_w6_y;
+  dY[32] = id.dw6_x * t_Sw1_6_y + id.dw6_y * t_Sw1_6_x + um.Sw1_6_x * t_dw6_y - um.Sw1_6_y * t_dw6_x - id.w6_z * (t179 + t180) - id.w6_y * (t172 + 2.0 * t173 - t175) - id.w6_x * (id.w6_x * t_Sw1_5_z + t176 + 2.0 * t177 + t178);  // row 1, pi33
+  const double t181 = id.w6_y * t_Sw1_6_x;
+  const double t182 = um.Sw1_6_x * t_w6_y;
+  const double t183 = t182 - (id.w6_x * t_Sw1_6_y + t181);
+  const double t184 = um.Sw1_6_y * t_w6_x;
+  const double t185 = um.Sw1_5_z * t_w6_z;
+  dY[33] = id.w6_x * (t183 + 2.0 * t184) + id.w6_z * (t174 - 2.0 * t175) + id.dw6_z * t_Sw1_6_x - id.dw6_x * t_Sw1_5_z - um.Sw1_5_z * t_dw6_x + um.Sw1_6_x * t_dw6_z - id.w6_y * (t179 + t185);  // row 1, pi34
+  dY[34] = id.w6_x * (t180 + id.w6_y * t_Sw1_6_y - id.w6_z * t_Sw1_5_z - t185) + id.dw6_z * t_Sw1_6_y - id.dw6_y * t_Sw1_5_z - um.Sw1_5_z * t_dw6_y - um.Sw1_6_y * t_dw6_z - id.w6_z * (t176 + t177 + 2.0 * t178) - id.w6_y * (t184 + 2.0 * t182 - t181);  // row 1, pi35
+  dY[35] = id.w6_z * (t183 + t184) + t_w6_z * (id.w6_x * um.Sw1_6_y - id.w6_y * um.Sw1_6_x) - (id.dw6_z * t_Sw1_5_z + um.Sw1_5_z * t_dw6_z);  // row 1, pi36
+  const double t186 = um.Sv2_5_z * t_w6_z;
+  const double t187 = id.w6_y * t_Sv2_6_x;
+  const double t188 = um.Sv2_6_x * t_w6_y;
+  const double t189 = um.Sv2_6_y * t_w6_x;
+  const double t190 = tr.c5 * t_a6_y - id.a6_y * t60;
+  const double t191 = id.a6_z * t_Sw2_6_y;
+  const double t192 = um.Sw2_6_y * t_a6_z;
+  dY[83] = id.w6_x * (id.w6_z * t_Sv2_5_z - id.w6_y * t_Sv2_6_y + t186 - um.Sv2_6_y * t_w6_y) + id.w6_z * (um.Sv2_5_z * t_w6_x - id.w6_z * t_Sv2_6_x - 2.0 * (um.Sv2_6_x * t_w6_z)) + t190 - id.dw6_y * t_Sv2_5_z + id.dw6_z * t_Sv2_6_y + t191 - um.Sv2_5_z * t_dw6_y + t192 - um.Sv2_6_y * t_dw6_z - id.w6_y * (t187 - 2.0 * t188 - t189);  // row 2, pi30
+  const double t193 = id.a6_x * t60 - tr.c5 * t_a6_x;
+  const double t194 = id.a6_z * t_Sw2_6_x;
+  const double t195 = um.Sw2_6_x * t_a6_z;
+  dY[84] = id.w6_x * (t188 - (t187 + id.w6_x * t_Sv2_6_y) + 2.0 * t189) + id.w6_z * (um.Sv2_5_z * t_w6_y - (id.w6_y * t_Sv2_5_z + id.w6_z * t_Sv2_6_y) + 2.0 * (um.Sv2_6_y * t_w6_z)) + t193 + id.dw6_x * t_Sv2_5_z - id.dw6_z * t_Sv2_6_x + t194 + um.Sv2_5_z * t_dw6_x + t195 - um.Sv2_6_x * t_dw6_z - id.w6_y * (t186 + um.Sv2_6_x * t_w6_x);  // row 2, pi31
+  const double t196 = id.w6_y * t60;
+  const double t197 = tr.c5 * t_w6_y;
+  const double t198 = id.w6_z * t_Sw2_6_y;
+  const double t199 = t196 + t197 + t198;
+  const double t200 = um.Sw2_6_y * t_w6_z;
+  const double t201 = t_w6_x * (tr.c5 * id.w6_y - id.w6_z * um.Sw2_6_y) + id.dw6_x * t_Sw2_6_x + um.Sw2_6_x * t_dw6_x - id.w6_x * (t199 + t200);
+  dY[85] = t201;  // row 2, pi32
+  dY[139] = t201;  // row 3, pi32
+  dY[193] = t201;  // row 4, pi32
+  const double t202 = tr.c5 * t_w6_x;
+  const double t203 = id.w6_z * t_Sw2_6_x;
+  const double t204 = um.Sw2_6_x * t_w6_z;
+  const double t205 = um.Sw2_6_y * t_w6_y;
+  const double t206 = id.w6_x * (2.0 * t202 - id.w6_x * t60 - t203 - t204) + id.w6_y * (t200 + t198 + t196 + 2.0 * t197) + id.dw6_y * t_Sw2_6_x - id.dw6_x * t_Sw2_6_y + um.Sw2_6_x * t_dw6_y - um.Sw2_6_y * t_dw6_x - id.w6_z * (um.Sw2_6_x * t_w6_x + t205);
+  dY[86] = t206;  // row 2, pi33
+  dY[140] = t206;  // row 3, pi33
+  dY[194] = t206;  // row 4, pi33
+  const double t207 = id.w6_y * t_Sw2_6_x;
+  const double t208 = um.Sw2_6_x * t_w6_y;
+  const double t209 = id.w6_x * t_Sw2_6_y - t207 + t208;
+  const double t210 = um.Sw2_6_y * t_w6_x;
+  const double t211 = id.w6_y * t_w6_x;
+  const double t212 = id.w6_x * (t209 + 2.0 * t210) + tr.c5 * (t_dw6_x + t52) + um.Sw2_6_x * (t_dw6_z - t211) + id.dw6_z * t_Sw2_6_x - id.dw6_x * t60 - id.w6_z * (t199 + 2.0 * t200);
+  dY[87] = t212;  // row 2, pi34
+  dY[141] = t212;  // row 3, pi34
+  dY[195] = t212;  // row 4, pi34
+  const double t213 = id.w6_x * (t205 + tr.c5 * t_w6_z - id.w6_z * t60 - id.w6_y * t_Sw2_6_y) + id.w6_z * (t202 - t203 - 2.0 * t204) + tr.c5 * t_dw6_y - id.dw6_y * t60 - id.dw6_z * t_Sw2_6_y - um.Sw2_6_y * t_dw6_z - id.w6_y * (t210 + 2.0 * t208 - t207);
+  dY[88] = t213;  // row 2, pi35
+  dY[142] = t213;  // row 3, pi35
+  dY[196] = t213;  // row 4, pi35
+  const double t214 = id.w6_z * (t209 + t210) + t_w6_z * (id.w6_x * um.Sw2_6_y - id.w6_y * um.Sw2_6_x) + tr.c5 * t_dw6_z - id.dw6_z * t60;
+  dY[89] = t214;  // row 2, pi36
+  dY[143] = t214;  // row 3, pi36
+  dY[197] = t214;  // row 4, pi36
+  const double t215 = um.Sv3_5_z * t_w6_z;
+  const double t216 = id.w6_y * t_Sv3_6_x;
+  const double t217 = um.Sv3_6_x * t_w6_y;
+  const double t218 = um.Sv3_6_y * t_w6_x;
+  dY[137] = id.w6_x * (id.w6_z * t_Sv3_5_z - id.w6_y * t_Sv3_6_y + t215 - um.Sv3_6_y * t_w6_y) + id.w6_z * (um.Sv3_5_z * t_w6_x - id.w6_z * t_Sv3_6_x - 2.0 * (um.Sv3_6_x * t_w6_z)) + t192 + t191 + t190 - id.dw6_y * t_Sv3_5_z + id.dw6_z * t_Sv3_6_y - um.Sv3_5_z * t_dw6_y - um.Sv3_6_y * t_dw6_z - id.w6_y * (t216 - 2.0 * t217 - t218);  // row 3, pi30
+  dY[138] = id.w6_x * (t217 - (t216 + id.w6_x * t_Sv3_6_y) + 2.0 * t218) + id.w6_z * (um.Sv3_5_z * t_w6_y - (id.w6_y * t_Sv3_5_z + id.w6_z * t_Sv3_6_y) + 2.0 * (um.Sv3_6_y * t_w6_z)) + t195 + t194 + t193 + id.dw6_x * t_Sv3_5_z - id.dw6_z * t_Sv3_6_x + um.Sv3_5_z * t_dw6_x - um.Sv3_6_x * t_dw6_z - id.w6_y * (t215 + um.Sv3_6_x * t_w6_x);  // row 3, pi31
+  const double t219 = id.w6_x * t_Sv4_6_y;
+  const double t220 = id.w6_y * t_Sv4_6_x;
+  const double t221 = um.Sv4_6_x * t_w6_y;
+  const double t222 = um.Sv4_6_y * t_w6_x;
+  const double t223 = id.w6_x * t_w6_y;
+  const double t224 = id.w6_x * id.w6_z;
+  dY[191] = tr.s5 * (d5 * t_dw6_y - (id.a6_y * dq[4] + d5 * t50 + d5 * t51)) + tr.c5 * (t_a6_y + dq[4] * (d5 * (id.dw6_y - t224))) + id.w6_z * (id.w6_z * t_Sv4_6_x - 2.0 * (um.Sv4_6_x * t_w6_z)) + t192 + t191 + id.dw6_z * t_Sv4_6_y - um.Sv4_6_y * (t_dw6_z + t223) - id.w6_y * (t219 - t220 - 2.0 * t221 - t222);  // row 4, pi30
+  const double t225 = id.w6_y * id.w6_z;
+  dY[192] = tr.s5 * (id.a6_x * dq[4] + d5 * t52 - d5 * t53 - d5 * t_dw6_x) + id.w6_x * (t221 + t220 - t219 + 2.0 * t222) + tr.c5 * (dq[4] * (d5 * (t225 - id.dw6_x)) - t_a6_x) + id.w6_z * (2.0 * (um.Sv4_6_y * t_w6_z) - id.w6_z * t_Sv4_6_y) + t195 + t194 + id.dw6_z * t_Sv4_6_x - um.Sv4_6_x * (t_dw6_z + t211);  // row 4, pi31
+  const double t226 = id.w6_z * id.w6_z;
+  const double t227 = d6 * t226;
+  const double t228 = t223 - t211;
+  const double t229 = id.w6_x * id.w6_y;
+  const double t230 = id.w6_z * t_w6_z;
+  const double t231 = 0.2331 * t230;
+  const double t232 = id.w6_y * id.w6_y;
+  dY[245] = tr.s6 * (d6 * (t_dw6_z + t228) - dq[5] * (id.a6_z + d6 * t232 + t227)) + tr.c6 * (dq[5] * (d6 * (id.dw6_z - t229)) + t_a6_z + t231 - t57);  // row 5, pi30
+  const double t233 = t211 - t223;
+  dY[301] = t233;  // row 6, pi32
+  const double t234 = id.dw6_z + t229;
+  const double t235 = id.w6_x * id.w6_x;
+  dY[246] = tr.c6 * (d6 * (t_dw6_z + t233) - dq[5] * (id.a6_z + d6 * t235 + t227)) - tr.s6 * (dq[5] * (d6 * t234) + t_a6_z + t55 + t231);  // row 5, pi31
+  dY[247] = tr.s6 * (id.w6_z * (id.w6_x * dq[5]) - t_dw6_x) - tr.c6 * (t51 + t50 + id.dw6_x * dq[5]);  // row 5, pi32
+  const double t236 = t50 + t51;
+  const double t237 = t52 - t53;
+  dY[248] = tr.s6 * (dq[5] * (id.dw6_x - t225) + t236 - t_dw6_y) + tr.c6 * (dq[5] * (t224 - id.dw6_y) + t237 - t_dw6_x);  // row 5, pi33
+  dY[249] = tr.s6 * (dq[5] * (t226 - t235) + t233 - t_dw6_z) + tr.c6 * (dq[5] * (t229 - id.dw6_z) + 2.0 * (t54 - t230));  // row 5, pi34
+  dY[250] = tr.c6 * (dq[5] * (t226 - t232) + t228 - t_dw6_z) + tr.s6 * (dq[5] * t234 + 2.0 * (t56 + t230));  // row 5, pi35
+  dY[251] = id.w6_z * (dq[5] * (tr.c6 * id.w6_y - tr.s6 * id.w6_x) + tr.c6 * t_w6_x - tr.s6 * t_w6_y) + t_w6_z * (tr.s6 * id.w6_y + tr.c6 * id.w6_x);  // row 5, pi36
+  dY[300] = -(t_a6_x);  // row 6, pi31
+  dY[302] = 2.0 * (t54 + t56);  // row 6, pi33
+  dY[303] = t_dw6_x + t237;  // row 6, pi34
+  dY[304] = t_dw6_y + t236;  // row 6, pi35
+  // friction of joint 1: pi37 pi38 pi39
+  dY[36] = dqd[0];  // row 1, pi37
+  // friction of joint 2: pi40 pi41 pi42
+  dY[93] = dqd[1];  // row 2, pi40
+  // friction of joint 3: pi43 pi44 pi45
+  dY[150] = dqd[2];  // row 3, pi43
+  // friction of joint 4: pi46 pi47 pi48
+  dY[207] = dqd[3];  // row 4, pi46
+  // friction of joint 5: pi49 pi50 pi51
+  dY[264] = dqd[4];  // row 5, pi49
+  // friction of joint 6: pi52 pi53 pi54
+  dY[321] = dqd[5];  // row 6, pi52
+}
+
 void ur10e_sincos(double x, double* s, double* c) {
   const double xs[4] = {x, 0.0, 0.0, 0.0};  // the path of joint_trig
   double ss[4], cs[4];
@@ -4745,6 +5239,7 @@ const dynreg_abi_argument abi_task_regressor_arguments[] = {{"q", 6, 1, 0}, {"qd
 const dynreg_abi_argument abi_task_velocity_arguments[] = {{"q", 6, 1, 0}, {"r", 6, 1, 0}, {"min_abs_det", 0, 0, 0}, {"sigma", 6, 1, 1}};
 const dynreg_abi_argument abi_coriolis_transpose_times_arguments[] = {{"q", 6, 1, 0}, {"qd", 6, 1, 0}, {"pi", 54, 1, 0}, {"v", 6, 1, 0}, {"w", 6, 1, 1}};
 const dynreg_abi_argument abi_forward_dynamics_arguments[] = {{"q", 6, 1, 0}, {"qd", 6, 1, 0}, {"tau", 6, 1, 0}, {"pi", 54, 1, 0}, {"qdd", 6, 1, 1}};
+const dynreg_abi_argument abi_regressor_id_tangent_arguments[] = {{"q", 6, 1, 0}, {"qd", 6, 1, 0}, {"qdd", 6, 1, 0}, {"dq", 6, 1, 0}, {"dqd", 6, 1, 0}, {"dqdd", 6, 1, 0}, {"dY", 6, 54, 1}};
 const dynreg_abi_function abi_functions[] = {
     {"regressor", nullptr, 0, 5, abi_regressor_arguments},
     {"regressor_id", nullptr, 0, 4, abi_regressor_id_arguments},
@@ -4765,6 +5260,7 @@ const dynreg_abi_function abi_functions[] = {
     {"task_velocity", nullptr, 1, 4, abi_task_velocity_arguments},
     {"coriolis_transpose_times", nullptr, 0, 5, abi_coriolis_transpose_times_arguments},
     {"forward_dynamics", nullptr, 1, 5, abi_forward_dynamics_arguments},
+    {"regressor_id_tangent", nullptr, 0, 7, abi_regressor_id_tangent_arguments},
 };
 const dynreg_standard_parameter abi_layout[] = {
     {DYNREG_THETA_LINK, 0, 0}, {DYNREG_THETA_LINK, 0, 1}, {DYNREG_THETA_LINK, 0, 2}, {DYNREG_THETA_LINK, 0, 3},
@@ -4825,7 +5321,7 @@ const dynreg_base_map_entry abi_base_map[] = {
 const dynreg_robot_model abi_model = {
     DYNREG_ABI_FINGERPRINT, "ur10e", 6, 54, 78, ur10e_base_parameter_names, ur10e_standard_parameter_names,
     abi_layout, 125, abi_base_map,
-    19, abi_functions,
+    20, abi_functions,
     &ur10e_regressor,
     &ur10e_regressor_id,
     &ur10e_regressor_std,
@@ -4844,7 +5340,8 @@ const dynreg_robot_model abi_model = {
     &ur10e_task_regressor,
     &ur10e_task_velocity,
     &ur10e_coriolis_transpose_times,
-    &ur10e_forward_dynamics
+    &ur10e_forward_dynamics,
+    &ur10e_regressor_id_tangent
 };
 }  // namespace
 

@@ -99,6 +99,7 @@
 // ops ur10e_task_regressor               before mul=4253 add=2146 calls=752      after mul=2090 add=1569 calls=12
 // ops ur10e_task_velocity                before mul=598 add=384 calls=189        after mul=418 add=352 calls=10
 // ops ur10e_coriolis_transpose_times     before mul=779 add=400 calls=170        after mul=415 add=343 calls=10
+// ops ur10e_regressor_id_tangent         before mul=2941 add=1332 calls=891      after mul=1238 add=1001 calls=10
 #ifndef DYNREG_GENERATED_UR10E_H
 #define DYNREG_GENERATED_UR10E_H
 
@@ -199,6 +200,12 @@ void ur10e_coriolis_transpose_times(const double q[6], const double qd[6], const
 /* pivot of D is not positive (B not positive definite, or not a number). */
 int ur10e_forward_dynamics(const double q[6], const double qd[6], const double tau[6], const double pi[54], double qdd[6]);
 
+/* dY (6 x 54, row-major): the directional derivative of regressor_id along (dq, dqd, dqdd), */
+/* forward mode through the recursion (every step differentiated in turn, nothing expanded): */
+/* what the gradient of an excitation criterion over the stacked W needs. Coulomb columns: */
+/* sign(qd) is piecewise constant, its derivative 0 (away from qd = 0). */
+void ur10e_regressor_id_tangent(const double q[6], const double qd[6], const double qdd[6], const double dq[6], const double dqd[6], const double dqdd[6], double dY[324]);
+
 /* For the runtime's RobotModel (robot_model.hpp): functions not every robot has. */
 #define ur10e_TASK_REGRESSOR (&ur10e_task_regressor)
 #define ur10e_TASK_VELOCITY (&ur10e_task_velocity)
@@ -206,7 +213,7 @@ int ur10e_forward_dynamics(const double q[6], const double qd[6], const double t
 #ifndef DYNREG_ROBOT_MODEL_DEFINED
 #define DYNREG_ROBOT_MODEL_DEFINED
 /* The struct of every generated robot, printed from dynreg's ABI table (generator/abi_table/abi_table.cpp). */
-#define DYNREG_ABI_FINGERPRINT "f1486f4530dd193d"
+#define DYNREG_ABI_FINGERPRINT "877696e54041bcfd"
 
 /* An argument of a generated function: rows x cols doubles, row-major (cols = 1: a vector);
    rows = 0: a scalar. `output`: 1 for the array the function writes (the last one). */
@@ -314,6 +321,9 @@ struct dynreg_robot_model {
   /* qdd = B(q)^-1 (tau - C(q, qd) qd - g(q) - friction) (n): forward dynamics; status: q[n],
      qd[n], tau[n], pi[p] -> qdd[n] */
   int (*forward_dynamics)(const double* q, const double* qd, const double* tau, const double* pi, double* qdd);
+  /* dY = d/de Y(q + e dq, qd + e dqd, qd + e dqd, qdd + e dqdd) at e = 0 (n x p): the
+     regressor's tangent: q[n], qd[n], qdd[n], dq[n], dqd[n], dqdd[n] -> dY[n*p] */
+  void (*regressor_id_tangent)(const double* q, const double* qd, const double* qdd, const double* dq, const double* dqd, const double* dqdd, double* dY);
 };
 #endif /* DYNREG_ROBOT_MODEL_DEFINED */
 

@@ -99,6 +99,7 @@
 // ops ur10e_task_regressor               before mul=4253 add=2146 calls=752      after mul=2090 add=1569 calls=12
 // ops ur10e_task_velocity                before mul=598 add=384 calls=189        after mul=418 add=352 calls=10
 // ops ur10e_coriolis_transpose_times     before mul=779 add=400 calls=170        after mul=415 add=343 calls=10
+// ops ur10e_regressor_id_tangent         before mul=2941 add=1332 calls=891      after mul=1238 add=1001 calls=10
 #pragma once
 
 #include "ur10e.h"
@@ -199,5 +200,10 @@ inline Joints coriolis_transpose_times(const Joints& q, const Joints& qd, const 
   return w;
 }
 inline int forward_dynamics(const Joints& q, const Joints& qd, const Joints& tau, const Base& pi, Joints& qdd) { return ur10e_forward_dynamics(q.data(), qd.data(), tau.data(), pi.data(), qdd.data()); }
+inline Mat<dof, num_base> regressor_id_tangent(const Joints& q, const Joints& qd, const Joints& qdd, const Joints& dq, const Joints& dqd, const Joints& dqdd) {
+  Mat<dof, num_base> dY;
+  ur10e_regressor_id_tangent(q.data(), qd.data(), qdd.data(), dq.data(), dqd.data(), dqdd.data(), dY.data());
+  return dY;
+}
 
 }  // namespace dynreg::generated::ur10e

@@ -126,6 +126,15 @@ std::vector<Function> make_table() {
        "status 0, or 1 where B(q) is not positive definite (that row of qdd is then NaN, or, with\n"
        "out=, untouched).",
        Body::mass_matrix_solve},
+      {"regressor_id_tangent", {q, qd, qdd, in("dq", D::n), in("dqd", D::n), in("dqdd", D::n), out("dY", D::n, D::p)}, nullptr,
+       Availability::every_robot,
+       "dY = d/de Y(q + e dq, qd + e dqd, qd + e dqd, qdd + e dqdd) at e = 0 (n x p): the regressor's tangent",
+       "dY ({n} x {p}, row-major): the directional derivative of regressor_id along (dq, dqd, dqdd),\n"
+       "forward mode through the recursion (every step differentiated in turn, nothing expanded):\n"
+       "what the gradient of an excitation criterion over the stacked W needs. Coulomb columns:\n"
+       "sign(qd) is piecewise constant, its derivative 0 (away from qd = 0).",
+       "Directional derivative dY of regressor_id(q, qd, qdd) along (dq, dqd, dqdd), forward mode through\n"
+       "the recursion (Coulomb columns: 0, sign(qd) being piecewise constant)."},
   };
 }
 

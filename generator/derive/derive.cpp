@@ -8,7 +8,13 @@ namespace dynreg::gen {
 
 ExtraInputs extra_inputs(const Model& m) {
   ExtraInputs in;
-  for (int j = 0; j < m.n; ++j) in.v.emplace_back("v" + std::to_string(j + 1));
+  for (int j = 0; j < m.n; ++j) {
+    const std::string i = std::to_string(j + 1);
+    in.v.emplace_back("v" + i);
+    in.dq.emplace_back("dq" + i);
+    in.dqd.emplace_back("dqd" + i);
+    in.dqdd.emplace_back("dqdd" + i);
+  }
   for (int i = 0; i < 6; ++i) {
     in.r.emplace_back("r" + std::to_string(i + 1));
     in.rd.emplace_back("rd" + std::to_string(i + 1));
@@ -29,7 +35,8 @@ DerivedPrograms derive_programs(const Model& m, const ExtraInputs& in) {
   derive_crba(m, out);
   derive_task(m, in, out);
   out.arguments = {{"q", m.q},         {"qd", m.qd}, {"qdd", m.qdd}, {"sigma", m.sigma}, {"sigmad", m.sigmad},
-                   {"v", in.v},        {"r", in.r},  {"rd", in.rd},  {"inv_det", {in.inv_det}}};
+                   {"v", in.v},        {"r", in.r},  {"rd", in.rd},  {"inv_det", {in.inv_det}},
+                   {"dq", in.dq},      {"dqd", in.dqd}, {"dqdd", in.dqdd}};
   return out;
 }
 

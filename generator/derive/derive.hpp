@@ -48,6 +48,7 @@ struct DerivedPrograms {
 // The symbols of the inputs that are not the model's own: v of Y^T v and of Jdot v.
 struct ExtraInputs {
   std::vector<GiNaC::realsymbol> v;
+  std::vector<GiNaC::realsymbol> dq, dqd, dqdd;  // a direction of (q, qd, qdd): the regressor's tangent
   std::vector<GiNaC::realsymbol> r, rd;  // task references r, rd (6 symbols; m are used)
   GiNaC::realsymbol inv_det{"inv_det"};  // 1 / det J, computed after the determinant check
 };

@@ -78,6 +78,12 @@ void ProgramBuilder::include(const SharedPart& part) {
   }
 }
 
+void ProgramBuilder::adopt(const Program& p) {
+  p_.blocks = p.blocks;
+  p_.steps = p.steps;
+  for (const Step& st : p.steps) taken_.insert(st.name);
+}
+
 GiNaC::ex ProgramBuilder::let(const ex& e0, const std::string& name) {
   ex e = canon_(e0);
   return trivial(e) ? e : step(e, name);
@@ -98,6 +104,28 @@ GiNaC::ex ProgramBuilder::step(const ex& e, const std::string& name) {
 
 void ProgramBuilder::output(const std::string& lhs, const ex& e, const std::string& comment, int block) {
   p_.outputs.push_back(Output{lhs, canon_(e), comment, block});
+}
+
+Program tangent_program(const Program& p, const GiNaC::exmap& seeds, const std::function<ex(const ex&)>& canon,
+                        const std::function<std::string(const std::string&)>& rename, const std::string& title) {
+  ProgramBuilder P(canon);
+  P.adopt(p);
+  GiNaC::exmap d = seeds;  // symbol -> its tangent
+  auto tangent = [&](const ex& e) {
+    std::set<ex, GiNaC::ex_is_less> symbols;
+    for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it)
+      if (GiNaC::is_a<GiNaC::symbol>(*it) && d.count(*it)) symbols.insert(*it);
+    ex t = 0;
+    for (const ex& x : symbols) t += e.diff(GiNaC::ex_to<GiNaC::symbol>(x)) * d.at(x);
+    return t;
+  };
+  P.block(title);
+  for (const Step& st : p.steps) {
+    const ex t = P.let(tangent(st.value), "t_" + st.name);
+    if (!t.is_zero()) d[st.symbol] = t;
+  }
+  for (const Output& o : p.outputs) P.output(rename(o.lhs), tangent(o.value), o.comment, o.block);
+  return P.take();
 }
 
 Program simplified(const Program& p, GiNaC::exmap sub, const std::function<GiNaC::ex(const GiNaC::ex&)>& canon) {

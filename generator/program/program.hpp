@@ -69,6 +69,9 @@ class ProgramBuilder {
   }
   // Opens the program with a shared part's steps (before any step of its own).
   void include(const SharedPart& part);
+  // Opens the program with all of another program's blocks and steps (parts included), to build
+  // on it (a tangent program); its outputs are not taken.
+  void adopt(const Program& p);
   // Names a non-trivial quantity; numbers and (signed, scaled) symbols stay inline. The name
   // is made unique by a suffix when needed.
   GiNaC::ex let(const GiNaC::ex& e, const std::string& name);
@@ -86,6 +89,14 @@ class ProgramBuilder {
   std::map<std::string, int> used_;
   std::set<std::string> taken_;
 };
+
+// Forward-mode derivative of a program, step by step (the differentiated recursion; nothing is
+// expanded): the program `p` with, after its steps, the tangent t_<name> of each step along the
+// inputs' tangents `seeds` (symbol -> its tangent; inputs not in it are constant), each the sum
+// over the step's symbols x of d(step)/dx times x's tangent; its outputs are the tangents of p's,
+// named by `rename` (e.g. "Y[3]" -> "dY[3]"), with their comments and blocks.
+Program tangent_program(const Program& p, const GiNaC::exmap& seeds, const std::function<GiNaC::ex(const GiNaC::ex&)>& canon,
+                        const std::function<std::string(const std::string&)>& rename, const std::string& title);
 
 // The program with `sub` applied to every step and output, canonical again; steps that became
 // numbers or (scaled) symbols are substituted into the rest instead of being kept.

@@ -169,8 +169,8 @@ TEST_CASE("emit: each forward pass is printed once, as a helper the functions of
   CHECK(count("  id.dw3_x = ") == 1);
   CHECK(count("const double dw3_x = ") == 1);  // only in task_regressor, whose rates are J^-1 r
   CHECK(count("  slotine_li_pass(tr, qd, sigma, sigmad, sl);\n") == 4);  // regressor, _std, _times, _transpose_times
-  CHECK(count("  inverse_dynamics_pass(tr, qd, qdd, id);\n") == 2);     // regressor_id, inverse_dynamics
-  CHECK(count("  unit_motions(tr, um);\n") == 3);                       // the three regressors
-  CHECK(count("  joint_trig(q, tr);\n") == 16);                       // every function of q (not base_parameters ...)
+  CHECK(count("  inverse_dynamics_pass(tr, qd, qdd, id);\n") == 3);     // regressor_id, _tangent, inverse_dynamics
+  CHECK(count("  unit_motions(tr, um);\n") == 4);                       // the three regressors, the tangent
+  CHECK(count("  joint_trig(q, tr);\n") == 17);                       // every function of q (not base_parameters ...)
   CHECK(count("sincos_angles(") == 3);                                  // defined, in joint_trig, in puma560_sincos
 }

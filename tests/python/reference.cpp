@@ -131,6 +131,9 @@ void print_robot(const RobotSpec& spec, int states, bool last) {
   gen("coriolis_matrix", nn * nn,
       [&](const Inputs& x, const double* pi, double* o) { m.coriolis_matrix(x.s.q.data(), x.s.qd.data(), pi, o); });
   gen("gravity", nn, [&](const Inputs& x, const double* pi, double* o) { m.gravity(x.s.q.data(), pi, o); });
+  gen("regressor_id_tangent", nn * pp, [&](const Inputs& x, const double*, double* o) {  // direction (v, sigma, sigmad)
+    m.regressor_id_tangent(x.s.q.data(), x.s.qd.data(), x.s.qdd.data(), x.v.data(), x.s.sigma.data(), x.s.sigmad.data(), o);
+  });
   gen("forward_dynamics", nn, [&](const Inputs& x, const double* pi, double* o) {  // tau = sigma
     if (m.forward_dynamics(x.s.q.data(), x.s.qd.data(), x.s.sigma.data(), pi, o) != 0) std::abort();
   });

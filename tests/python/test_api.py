@@ -41,7 +41,7 @@ def output_shape(arm, fn):
             "mass_matrix": (n, n), "coriolis_matrix": (n, n), "gravity": (n,), "position": (3,),
             "jacobian": (3, n), "jacobian_dot_times": (3,), "geometric_jacobian": (6, n),
             "nominal_standard_parameters": (N,), "coriolis_transpose_times": (n,),
-            "forward_dynamics": (n,)}[fn]
+            "forward_dynamics": (n,), "regressor_id_tangent": (n, p)}[fn]
 
 
 def test_the_issue_attributes(puma):

@@ -29,6 +29,7 @@ ABI = {
     "geometric_jacobian": ["q"],
     "nominal_standard_parameters": [],
     "coriolis_transpose_times": ["q", "qd", "pi", "v"],
+    "regressor_id_tangent": ["q", "qd", "qdd", "v", "sigma", "sigmad"],
 }
 NOT_ABI = {"stacked_regressor_id"}
 # Functions that return (output, status) on every robot: their reference inputs ("tau" is sigma).

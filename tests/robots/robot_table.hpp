@@ -46,13 +46,16 @@ struct Abi {
   void (*coriolis_transpose_times)(const double*, const double*, const double*, const double*, double*);
   // qdd = B^-1 (tau - C qd - g - friction); 0, or 1 when B is not positive definite.
   int (*forward_dynamics)(const double*, const double*, const double*, const double*, double*);
+  // dY of regressor_id along (dq, dqd, dqdd).
+  void (*regressor_id_tangent)(const double*, const double*, const double*, const double*, const double*, const double*, double*);
 };
 #define ROBOTS_TEST_ABI(r)                                                                        \
   robots_test::Abi {                                                                              \
     r##_DOF, r##_NUM_BASE_PARAMS, r##_NUM_STD_PARAMS, r##_regressor, r##_regressor_id,            \
         r##_regressor_std, r##_base_parameters, r##_mass_matrix, r##_coriolis_matrix, r##_gravity, \
         r##_position, r##_nominal_standard_parameters, r##_inverse_dynamics, r##_regressor_times, \
-        r##_regressor_transpose_times, r##_coriolis_transpose_times, r##_forward_dynamics         \
+        r##_regressor_transpose_times, r##_coriolis_transpose_times, r##_forward_dynamics,        \
+        r##_regressor_id_tangent                                                                  \
   }
 
 struct JointSpec {

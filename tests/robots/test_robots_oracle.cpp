@@ -144,6 +144,58 @@ TEST_CASE("forward_dynamics: qdd = B^-1 (tau - RNEA(q, qd, 0)) of the oracle, fr
   }
 }
 
+TEST_CASE("regressor_id_tangent: dY against central differences of the generated regressor_id and of the oracle's",
+          "[robots][oracle][tangent]") {
+  for (const auto& r : shipped_robots()) {
+    INFO(r.name);
+    const int n = r.abi.n, p = r.abi.p;
+    std::mt19937_64 rng(53);
+    double w_generated = 0, w_oracle = 0;
+    const double h = 1e-5;
+    for (int k = 0; k < 40; ++k) {
+      const State s = random_state(r, rng), d = random_state(r, rng);  // d: the direction
+      Vec dY(n * p);
+      r.abi.regressor_id_tangent(s.q.data(), s.qd.data(), s.qdd.data(), d.q.data(), d.qd.data(), d.qdd.data(), dY.data());
+      auto at = [&](double e, auto&& f) {
+        Vec q(n), qd(n), qdd(n);
+        for (int j = 0; j < n; ++j) q[j] = s.q[j] + e * d.q[j], qd[j] = s.qd[j] + e * d.qd[j], qdd[j] = s.qdd[j] + e * d.qdd[j];
+        return f(q, qd, qdd);
+      };
+      auto generated = [&](const Vec& q, const Vec& qd, const Vec& qdd) {
+        Vec Y(n * p);
+        r.abi.regressor_id(q.data(), qd.data(), qdd.data(), Y.data());
+        return Y;
+      };
+      const Vec Yp = at(h, generated), Ym = at(-h, generated);
+      Vec cd(n * p);
+      for (int i = 0; i < n * p; ++i) cd[i] = (Yp[i] - Ym[i]) / (2 * h);
+      w_generated = std::max(w_generated, rel_err(dY, cd));
+      if (r.modified_dh) continue;  // the oracle reads standard DH only
+      // dY pi against the oracle's regressor, differentiated the same way, times theta.
+      const Vec th = random_theta(r, rng, true, false), pi = base_of(r, th), tho = oracle_theta(r, th);
+      const oracle::Robot o = r.oracle();
+      auto oracle_tau = [&](const Vec& q, const Vec& qd, const Vec& qdd) {
+        const Vec Y = oracle::regressor_std_id(o, q, qd, qdd);
+        const size_t No = tho.size();
+        Vec tau(n, 0.0);
+        for (int i = 0; i < n; ++i)
+          for (size_t j = 0; j < No; ++j) tau[i] += Y[i * No + j] * tho[j];
+        return tau;
+      };
+      const Vec tp = at(h, oracle_tau), tm = at(-h, oracle_tau);
+      Vec dtau(n, 0.0), cdo(n);
+      for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < p; ++j) dtau[i] += dY[i * p + j] * pi[j];
+        cdo[i] = (tp[i] - tm[i]) / (2 * h);
+      }
+      w_oracle = std::max(w_oracle, rel_err(dtau, cdo));
+    }
+    UNSCOPED_INFO(r.name << ": tangent against central differences, generated " << w_generated << ", oracle " << w_oracle);
+    CHECK(w_generated < 1e-7);  // h^2 truncation and round-off / h
+    CHECK(w_oracle < 1e-7);
+  }
+}
+
 TEST_CASE("forward_dynamics returns 1 and leaves qdd untouched when B is not positive definite", "[robots][forward]") {
   const RobotSpec& r = shipped_robots().front();
   const int n = r.abi.n;
