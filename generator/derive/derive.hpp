@@ -9,8 +9,11 @@
 //   tau, Y theta, C, g   recursive Newton-Euler with the parameters as symbols (derive_rnea.cpp);
 //   C^T v                a velocity pass and a spatial wrench pass (derive_rnea.cpp);
 //   B                    composite rigid bodies (derive_crba.cpp);
-//   Y_x, sigma = J^-1 r  the task-space regressor of a non-redundant arm (derive_task.cpp).
-// Nothing is derived from the Lagrangian: no energy is expanded, no expression is differentiated.
+//   Y_x, sigma = J^-1 r  the task-space regressor of a non-redundant arm (derive_task.cpp);
+//   dY                   the tangent of Y_id: its program differentiated step by step
+//                        (tangent_program, program.hpp; derive_regressor.cpp).
+// Nothing is derived from the Lagrangian: no energy is expanded, and the one derivative is taken
+// of the recursion's steps, never of expanded expressions.
 #include "model.hpp"
 #include "program.hpp"
 
