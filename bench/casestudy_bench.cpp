@@ -76,7 +76,8 @@ void register_casestudy_benchmarks() {
     size_t i = 0;
     for (auto _ : st) {
       const control::Sample& s = S[i];
-      obs.update(s.step.t, s.step.q, s.step.qd, s.step.tau, replay->P.pi_true);
+      obs.update(s.step.t, s.step.q, s.step.qd, replay->P.pi_true);
+      obs.hold(s.step.tau);
       replay->arm.jacobian(s.step.q, J);
       obs.external_force(J, F);
       benchmark::DoNotOptimize(F.data());

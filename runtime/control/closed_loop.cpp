@@ -22,7 +22,7 @@ RunResult run_closed_loop(ForcePositionController& ctrl, ContactSimulator& sim, 
   const ObservedForce& of = cfg.observed_force;
   std::optional<MomentumObserver> observer;
   if (of.enabled) observer.emplace(arm.model(), VectorXd::Constant(arm.dof(), of.gain), TorqueSignal::held);
-  VectorXd last_tau = VectorXd::Zero(arm.dof()), F;
+  VectorXd F;
   MatrixXd J;
 
   auto stop = [&](RunStatus status, std::optional<FaultKind> kind, const std::string& msg, double t) {
@@ -52,7 +52,7 @@ RunResult run_closed_loop(ForcePositionController& ctrl, ContactSimulator& sim, 
     }
     try {
       if (observer) {  // case (e): no force sensor
-        observer->update(t, q, qd, last_tau, of.pi.size() ? of.pi : ctrl.pi_hat());
+        observer->update(t, q, qd, of.pi.size() ? of.pi : ctrl.pi_hat());
         ctrl.frame().jacobian(q, J);
         if (!observer->external_force(J, F))
           throw ControlFault(FaultKind::SingularJacobian, t, fmt::format("t = {:.4f} s: J J^T of the force estimate is singular", t));
@@ -60,7 +60,7 @@ RunResult run_closed_loop(ForcePositionController& ctrl, ContactSimulator& sim, 
       }
       const ControlStep& st = ctrl.step(t, q, qd, f);
       monitor.observe(st);
-      last_tau = st.tau;
+      if (observer) observer->hold(st.tau);
       Sample s{st, f_true, lyapunov(ctrl.frame(), st, ctrl.settings().gains, sim.plane_at(t), sim.pi_true()),
                (st.pi_hat - sim.pi_true()).norm(), observer ? f : monitor.force_estimate()};
       res.samples.push_back(std::move(s));

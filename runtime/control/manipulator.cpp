@@ -23,7 +23,7 @@ Manipulator::Manipulator(const RobotModel& model) : model_(model) {
       !model_.base_parameters || !model_.mass_matrix || !model_.coriolis_matrix || !model_.gravity ||
       !model_.position || !model_.jacobian || !model_.jacobian_dot_times || !model_.geometric_jacobian ||
       !model_.nominal_standard_parameters || !model_.regressor_times || !model_.regressor_transpose_times ||
-      !model_.coriolis_transpose_times || !model_.forward_dynamics) {
+      !model_.forward_dynamics) {
     throw std::invalid_argument("Manipulator: incomplete RobotModel function table");
   }
 }
@@ -114,20 +114,10 @@ bool Manipulator::forward_dynamics(const VectorXd& q, const VectorXd& qd, const 
   require_size(qd, dof(), "forward_dynamics qd");
   require_size(tau, dof(), "forward_dynamics tau");
   require_size(pi, num_base(), "forward_dynamics pi");
-  VectorXd out = qdd.size() == dof() ? qdd : VectorXd(dof());
+  VectorXd out(dof());  // qdd is written only on success
   if (model_.forward_dynamics(q.data(), qd.data(), tau.data(), pi.data(), out.data()) != 0) return false;
   qdd.swap(out);
   return true;
-}
-
-void Manipulator::coriolis_transpose_times(const VectorXd& q, const VectorXd& qd, const VectorXd& pi, const VectorXd& v,
-                                           VectorXd& w) const {
-  require_size(q, dof(), "coriolis_transpose_times q");
-  require_size(qd, dof(), "coriolis_transpose_times qd");
-  require_size(pi, num_base(), "coriolis_transpose_times pi");
-  require_size(v, dof(), "coriolis_transpose_times v");
-  w.resize(dof());
-  model_.coriolis_transpose_times(q.data(), qd.data(), pi.data(), v.data(), w.data());
 }
 
 VectorXd Manipulator::gravity(const VectorXd& q, const VectorXd& pi) const {

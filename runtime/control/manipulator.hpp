@@ -47,9 +47,6 @@ class Manipulator {
   // q̈ = B⁻¹(τ − C q̇ − g − friction) by the generated forward_dynamics into qdd (resized to n);
   // false, qdd unchanged, when B(q) is not positive definite.
   bool forward_dynamics(const VectorXd& q, const VectorXd& qd, const VectorXd& tau, const VectorXd& pi, VectorXd& qdd) const;
-  // w = C(q, q̇)ᵀ v without forming C (the momentum observer's Cᵀq̇), into w (resized to n).
-  void coriolis_transpose_times(const VectorXd& q, const VectorXd& qd, const VectorXd& pi, const VectorXd& v,
-                                VectorXd& w) const;
 
   Vector3d position(const VectorXd& q) const;   // x: origin of the last frame
   MatrixXd jacobian(const VectorXd& q) const;   // J (3 x n), ẋ = J q̇

@@ -27,8 +27,8 @@ using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
 enum class TorqueSignal {
-  sampled,  // update()'s τ is the torque at the sample (measured): trapezoid between samples
-  held      // update()'s τ is the torque applied since the previous sample (a command, held)
+  sampled,  // update(t, q, q̇, τ, π): τ measured at the sample, trapezoid between samples
+  held      // update(t, q, q̇, π), then hold(τ): a command, held until the next sample
 };
 
 class MomentumObserver {
@@ -39,32 +39,37 @@ class MomentumObserver {
 
   // The next update() starts again: r = 0 there, p_0 its momentum.
   void reset() { started_ = false; }
-  // One sample: time t, q, q̇, τ (as the TorqueSignal says; ignored at the first sample when held)
-  // and the model's base parameters π. Returns r at t. std::runtime_error if t does not increase,
+  // One sample: time t, q, q̇ and the model's base parameters π, and for TorqueSignal::sampled the
+  // torque measured at t; for TorqueSignal::held the command is the one given to hold() after the
+  // previous sample. Returns r at t. std::invalid_argument for the other mode's call (or a held
+  // observer given no command since its last sample); std::runtime_error if t does not increase,
   // if K_j Δ > 1, or if an input or r is not finite (the observer is then unchanged).
   const VectorXd& update(double t, const VectorXd& q, const VectorXd& qd, const VectorXd& tau, const VectorXd& pi);
+  const VectorXd& update(double t, const VectorXd& q, const VectorXd& qd, const VectorXd& pi);
+  // TorqueSignal::held: the command applied from the last update's sample to the next one.
+  void hold(const VectorXd& tau);
   const VectorXd& residual() const { return r_; }
   const VectorXd& momentum() const { return p_; }
   bool started() const { return started_; }
   const VectorXd& gain() const { return K_; }
 
   // F̂ = (Jᵀ)⁺ r into F (size m). False, F untouched, if J Jᵀ is not positive definite (J loses rank).
-  bool external_force(const MatrixXd& J, VectorXd& F);
+  bool external_force(const MatrixXd& J, VectorXd& F) const;
 
  private:
   void model_terms(const VectorXd& q, const VectorXd& qd, const VectorXd& pi, VectorXd& m);
+  // tau: the sampled torque, or the held command (tau_prev_, null before the first sample).
+  const VectorXd& advance(double t, const VectorXd& q, const VectorXd& qd, const VectorXd* tau, const VectorXd& pi);
   const RobotModel& model_;
   JointFriction friction_;
   VectorXd K_;
   TorqueSignal torque_;
   bool started_ = false;
   double t_ = 0;
-  VectorXd p_, p0_, integral_, r_, terms_prev_, tau_prev_;                // the state
+  bool held_given_ = false;  // held: hold() called since the last sample
+  VectorXd p_, p0_, integral_, r_, terms_prev_, tau_prev_;  // the state (tau_prev_: sampled at, or held since, the last sample)
   VectorXd terms_, work_, integral_next_, p_next_, r_next_;  // work arrays of one update
   MatrixXd B_;
-  MatrixXd JJt_;
-  VectorXd Jr_;
-  Eigen::LLT<MatrixXd> llt_;
 };
 
 }  // namespace dynreg::control

@@ -12,8 +12,8 @@ void SignalMonitor::observe(const ControlStep& st) {
   // The momentum observer on the controller's model π̂, with the command of the last period held
   // over it; f̂ = −(J_vᵀ)⁺ ρ is the force the arm exerts (the sensor's sign).
   if (!observer_) observer_.emplace(arm_.model(), VectorXd::Constant(arm_.dof(), settings_.observer_gain), TorqueSignal::held);
-  observer_->update(st.t, st.q, st.qd, observer_->started() ? last_tau_ : st.tau, st.pi_hat);
-  last_tau_ = st.tau;
+  observer_->update(st.t, st.q, st.qd, st.pi_hat);
+  observer_->hold(st.tau);
   arm_.jacobian(st.q, J_);
   if (observer_->external_force(J_, f_ext_)) f_hat_ = -f_ext_;
 

@@ -68,7 +68,7 @@ class SignalMonitor {
   int losses_ = 0;
   double suspicious_since_ = -1.0;
   std::optional<MomentumObserver> observer_;
-  VectorXd last_tau_, f_ext_;
+  VectorXd f_ext_;
   MatrixXd J_;
   Vector3d f_hat_ = Vector3d::Zero();
   std::vector<MonitorEvent> events_;

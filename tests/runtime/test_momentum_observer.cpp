@@ -59,13 +59,13 @@ Run closed_loop(const Arm& A, const CompliantPlane& plane, const VectorXd& q_tar
   ContactSimulator sim(arm, A.pi, plane, 4);
   sim.reset({A.q0, VectorXd::Zero(n)});
   MomentumObserver obs(arm.model(), VectorXd::Constant(n, K), TorqueSignal::held);
-  VectorXd tau = VectorXd::Zero(n), F;
+  VectorXd tau, F;
   MatrixXd J;
   Run run;
   for (int k = 0; k * Ts <= duration + 1e-12; ++k) {
     const double t = k * Ts;
     const VectorXd q = sim.state().q, qd = sim.state().qd;
-    const VectorXd& r = obs.update(t, q, qd, tau, A.pi);
+    const VectorXd& r = obs.update(t, q, qd, A.pi);
     arm.jacobian(q, J);
     REQUIRE(obs.external_force(J, F));
     const Vector3d f = sim.contact_force();  // the force the arm exerts on the plane: F_ext = -f
@@ -77,6 +77,7 @@ Run closed_loop(const Arm& A, const CompliantPlane& plane, const VectorXd& q_tar
     const VectorXd smooth = 0.5 * (1 - std::cos(M_PI * std::min(t / 0.5, 1.0))) * (q_target - A.q0) + A.q0;
     tau = arm.gravity(q, A.pi) + arm.mass_matrix(q, A.pi) * (100.0 * (smooth - q) - 20.0 * qd);
     run.torque = std::max(run.torque, tau.cwiseAbs().maxCoeff());
+    obs.hold(tau);
     sim.advance(tau, Ts);
   }
   return run;
@@ -181,4 +182,11 @@ TEST_CASE("momentum observer: bad gains, time not increasing and K dt > 1 are re
   bad[0] = NAN;
   CHECK_THROWS_WITH(obs.update(0.001, A.q0, bad, z, A.pi), Catch::Contains("non-finite input"));
   CHECK(obs.update(0.001, A.q0, z, z, A.pi).size() == 3);  // still usable
+  // A held command goes through hold(), once per sample.
+  CHECK_THROWS_AS(obs.update(0.002, A.q0, z, A.pi), std::invalid_argument);
+  MomentumObserver held(m, VectorXd::Constant(3, 100), TorqueSignal::held);
+  held.update(0.0, A.q0, z, A.pi);
+  CHECK_THROWS_WITH(held.update(0.001, A.q0, z, A.pi), Catch::Contains("no command held"));
+  held.hold(z);
+  CHECK(held.update(0.001, A.q0, z, A.pi).size() == 3);
 }
