@@ -10,7 +10,7 @@ target_link_libraries(dynreg_identify_files PUBLIC dynreg_generator dynreg_loade
 # dynreg_observe_files  the momentum observer over joint logs (dynreg observe), shared likewise.
 add_library(dynreg_observe_files STATIC observe_files.cpp)
 target_include_directories(dynreg_observe_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dynreg_observe_files PUBLIC dynreg_identify dynreg_runtime PRIVATE dynreg_json)
+target_link_libraries(dynreg_observe_files PUBLIC dynreg_identify_files dynreg_runtime PRIVATE dynreg_json)
 
 add_executable(dynreg main.cpp identify_cli.cpp)
 target_link_libraries(dynreg PRIVATE dynreg_generator dynreg_loader dynreg_identify dynreg_identify_files dynreg_observe_files)

@@ -377,26 +377,21 @@ static int observe(const std::vector<std::string>& a) {
   const loader::LoadedRobot lr = loader::load_robot(args.robot);
   print_loading(lr);
   const RobotModel& m = lr.model();
-  if (st.gain.size() != 1 && st.gain.size() != static_cast<size_t>(m.dof))
-    throw UsageError(fmt::format("--gain: {} values for {} joints (give one, or one per joint)", st.gain.size(), m.dof));
+  if (const std::string fault = observe_files::gain_count_fault(st, m.dof); !fault.empty()) throw UsageError("--" + fault);
   const std::vector<double> gains = drive_gains(args, desc, m.dof);
-  const Eigen::VectorXd pi = identify_files::nominal_base_parameters(m);  // the robot file's (identified or not)
-  std::vector<observe_files::Residual> free;
-  for (const std::string& f : calibration_files)
-    free.push_back(observe_files::observe_log(m, pi, identify_files::read_raw_log(f, m.dof, gains, lo.whole_file()), st));
-  const observe_files::Residual r = observe_files::observe_log(m, pi, identify_files::read_raw_log(data_file, m.dof, gains, lo), st);
-  std::optional<Eigen::VectorXd> thresholds;
-  if (!free.empty()) thresholds = observe_files::calibrated_thresholds(free, st.margin);
-  const std::vector<int> collision = observe_files::collisions(r, thresholds);
+  std::vector<ident::JointLog> free_logs;
+  for (const std::string& f : calibration_files) free_logs.push_back(identify_files::read_raw_log(f, m.dof, gains, lo.whole_file()));
+  const observe_files::ObserveRun run = observe_files::observe(m, identify_files::read_raw_log(data_file, m.dof, gains, lo), free_logs, st);
   try {
-    ident::StagedOutputs staged;
-    staged.stage_text(out, observe_files::residual_csv(r, collision));
-    staged.stage_text(observe_files::json_beside(out), observe_files::residual_json(r, thresholds, free, st));
-    staged.commit();
+    observe_files::write_observe_outputs(out, run, st);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dynreg: %s\n", e.what());
     return 3;
   }
+  const observe_files::Residual& r = run.residual;
+  const std::optional<Eigen::VectorXd>& thresholds = run.thresholds;
+  const std::vector<int>& collision = run.collision;
+  const std::vector<observe_files::Residual>& free = run.calibration;
   std::printf("%s: %ld samples, %d observer restart(s) at gaps%s\n", r.file.c_str(), static_cast<long>(r.t.size()), r.restarts,
               r.velocities_logged ? "" : ", velocities by central differences of q");
   const Eigen::VectorXd rms = observe_files::residual_rms(r);

@@ -8,6 +8,8 @@
 #include <stdexcept>
 
 #include "control/momentum_observer.hpp"
+#include "identify_files.hpp"
+#include "report.hpp"
 #include "json_text.hpp"
 
 namespace dynreg::observe_files {
@@ -38,8 +40,7 @@ Residual observe_log(const RobotModel& model, const Eigen::VectorXd& pi, const i
   const int n = model.dof;
   const Eigen::Index S = log.t.size();
   if (S < 2) throw ident::DataError(fmt::format("{}: {} samples: the observer needs at least 2", log.file, S));
-  if (s.gain.size() != 1 && s.gain.size() != static_cast<size_t>(n))
-    throw std::invalid_argument(fmt::format("observer: {} gains for {} joints", s.gain.size(), n));
+  if (const std::string fault = gain_count_fault(s, n); !fault.empty()) throw std::invalid_argument(fault);
   Eigen::VectorXd K(n);
   for (int j = 0; j < n; ++j) K[j] = s.gain[s.gain.size() == 1 ? 0 : static_cast<size_t>(j)];
   Residual out;
@@ -141,6 +142,29 @@ std::string residual_json(const Residual& r, const std::optional<Eigen::VectorXd
 
 std::string json_beside(const std::string& csv_path) {
   return std::filesystem::path(csv_path).replace_extension(".json").string();
+}
+
+std::string gain_count_fault(const ObserveSettings& s, int n) {
+  if (s.gain.size() == 1 || s.gain.size() == static_cast<size_t>(n)) return "";
+  return fmt::format("gain: {} values for {} joints (give one, or one per joint)", s.gain.size(), n);
+}
+
+ObserveRun observe(const RobotModel& model, const ident::JointLog& data, const std::vector<ident::JointLog>& collision_free,
+                   const ObserveSettings& s) {
+  const Eigen::VectorXd pi = identify_files::nominal_base_parameters(model);  // the robot file's (identified or not)
+  ObserveRun run;
+  for (const ident::JointLog& log : collision_free) run.calibration.push_back(observe_log(model, pi, log, s));
+  run.residual = observe_log(model, pi, data, s);
+  if (!run.calibration.empty()) run.thresholds = calibrated_thresholds(run.calibration, s.margin);
+  run.collision = collisions(run.residual, run.thresholds);
+  return run;
+}
+
+void write_observe_outputs(const std::string& csv_path, const ObserveRun& run, const ObserveSettings& s) {
+  ident::StagedOutputs staged;
+  staged.stage_text(csv_path, residual_csv(run.residual, run.collision));
+  staged.stage_text(json_beside(csv_path), residual_json(run.residual, run.thresholds, run.calibration, s));
+  staged.commit();
 }
 
 }  // namespace dynreg::observe_files

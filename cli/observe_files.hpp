@@ -66,4 +66,19 @@ std::string residual_json(const Residual& r, const std::optional<Eigen::VectorXd
 // The JSON file beside a CSV: the same stem, ".json".
 std::string json_beside(const std::string& csv_path);
 
+// What `dynreg observe` and dynreg.observe() do with their logs: the observer over each, with the
+// robot file's base parameters, and the thresholds of the collision-free ones.
+struct ObserveRun {
+  Residual residual;                        // of the judged log
+  std::vector<Residual> calibration;        // of the collision-free logs
+  std::optional<Eigen::VectorXd> thresholds;  // when there are collision-free logs
+  std::vector<int> collision;               // per sample of the judged log
+};
+// "" or why `s.gain` does not fit n joints (one value, or one per joint).
+std::string gain_count_fault(const ObserveSettings& s, int n);
+ObserveRun observe(const RobotModel& model, const ident::JointLog& data, const std::vector<ident::JointLog>& collision_free,
+                   const ObserveSettings& s);
+// residual.csv at `csv_path` and residual.json beside it, together or not at all.
+void write_observe_outputs(const std::string& csv_path, const ObserveRun& run, const ObserveSettings& s);
+
 }  // namespace dynreg::observe_files

@@ -439,37 +439,25 @@ py::dict observe(const Robot& robot, const py::object& data, const py::object& c
     const Eigen::VectorXd K = vector_arg(gain, "gain", -1);
     st.gain.assign(K.data(), K.data() + K.size());
   }
-  if (st.gain.size() != 1 && st.gain.size() != static_cast<size_t>(robot.loaded.dof()))
-    throw py::value_error("gain: " + std::to_string(st.gain.size()) + " values for " + std::to_string(robot.loaded.dof()) +
-                          " joints (give one, or one per joint)");
+  if (const std::string fault = observe_files::gain_count_fault(st, robot.loaded.dof()); !fault.empty()) throw py::value_error(fault);
   for (double k : st.gain) positive(k, "gain");
   positive(margin, "margin");
   st.margin = margin;
   identify_files::LogOptions lo = log;
   lo.columns = column_map(columns);
   const std::vector<double> gains = log_gains(robot, drive_gains);
-  const RobotModel& m = robot.loaded.model();
-  const Eigen::VectorXd pi = identify_files::nominal_base_parameters(m);
-  std::vector<observe_files::Residual> free;
+  std::vector<ident::JointLog> free_logs;
   if (!calibrate.is_none()) {
     if (py::isinstance<py::str>(calibrate) || py::hasattr(calibrate, "items"))
       throw py::type_error("calibrate must be a list of collision-free logs (paths or mappings of arrays)");
-    for (const auto& c : calibrate) free.push_back(observe_files::observe_log(m, pi, raw_log(robot, c, "calibrate", lo.whole_file(), gains), st));
-    if (free.empty()) throw py::value_error("calibrate is an empty list");
+    for (const auto& c : calibrate) free_logs.push_back(raw_log(robot, c, "calibrate", lo.whole_file(), gains));
+    if (free_logs.empty()) throw py::value_error("calibrate is an empty list");
   }
-  const observe_files::Residual r = observe_files::observe_log(m, pi, raw_log(robot, data, "data", lo, gains), st);
-  std::optional<Eigen::VectorXd> thresholds;
-  if (!free.empty()) thresholds = observe_files::calibrated_thresholds(free, st.margin);
-  const std::vector<int> collision = observe_files::collisions(r, thresholds);
-  const std::string json = observe_files::residual_json(r, thresholds, free, st);
-  if (!output.is_none())
-    write_or_oserror([&] {
-      const std::string csv = path_text(output);
-      ident::StagedOutputs staged;
-      staged.stage_text(csv, observe_files::residual_csv(r, collision));
-      staged.stage_text(observe_files::json_beside(csv), json);
-      staged.commit();
-    });
+  const observe_files::ObserveRun run = observe_files::observe(robot.loaded.model(), raw_log(robot, data, "data", lo, gains), free_logs, st);
+  if (!output.is_none()) write_or_oserror([&] { observe_files::write_observe_outputs(path_text(output), run, st); });
+  const std::string json = observe_files::residual_json(run.residual, run.thresholds, run.calibration, st);
+  const observe_files::Residual& r = run.residual;
+  const std::vector<int>& collision = run.collision;
   py::dict d = py::module_::import("json").attr("loads")(json);
   d["t"] = to_numpy(r.t);
   d["r"] = to_numpy(r.r);
