@@ -66,19 +66,22 @@ ForcePositionController::ForcePositionController(TaskFrame frame, SegmentChain t
   size_work_arrays();
 }
 
-// Every array a step writes gets its size now, in both records (they are swapped each step), so
-// that no step allocates, the first included, in whatever thread it runs.
+// Every array a step writes gets its size now, in both records (they alternate as the record being
+// built), so that no step allocates, the first included, in whatever thread it runs.
 void ForcePositionController::size_work_arrays() {
   const int n = frame_.arm().dof(), m = frame_.dim(), p = frame_.arm().num_base();
-  for (ControlStep* s : {&work_, &last_}) {
-    s->q.setZero(n), s->qd.setZero(n), s->tau.setZero(n), s->pi_hat = pi_hat_;
-    s->ref.r.setZero(m), s->ref.rd.setZero(m);
-    s->joint.sigma.setZero(n), s->joint.sigmad.setZero(n);
+  for (ControlStep& s : records_) {
+    s.q.setZero(n), s.qd.setZero(n), s.tau.setZero(n), s.pi_hat = pi_hat_;
+    s.ref.r.setZero(m), s.ref.rd.setZero(m);
+    s.joint.sigma.setZero(n), s.joint.sigmad.setZero(n);
   }
   J_.setZero(m, n);
   task_velocity_.setZero(m), damped_.setZero(m);
   slip_.setZero(n);
   Yt_slip_.setZero(p), adaptation_.setZero(p);
+  const MatrixXd& Gamma = settings_.gains.Gamma;
+  const bool diagonal = Gamma.size() && Gamma.isDiagonal(0.0);
+  gamma_diagonal_ = diagonal ? VectorXd(Gamma.diagonal()) : VectorXd();
 }
 
 ForcePositionController::ForcePositionController(const Manipulator& arm, SegmentChain trajectory,
@@ -93,13 +96,14 @@ const ControlStep& ForcePositionController::step(double t, const VectorXd& q, co
   const ControlGains& G = settings_.gains;
   const Manipulator& arm = frame_.arm();
 
-  ControlStep& s = work_;  // its arrays keep their storage from the step before last
+  ControlStep& s = records_[1 - last_];  // its arrays keep their storage from the step before last
   s.t = t;
   s.q = q;
   s.qd = qd;
   frame_.jacobian(q, J_);
   const MatrixXd& J = J_;
-  task_velocity_.noalias() = J * qd;
+  // J is at most 6 x 32: coefficient-wise products (lazyProduct) beat Eigen's blocked GEMV kernels.
+  task_velocity_.noalias() = J.lazyProduct(qd);
   s.x = frame_.position(q);
   s.xd = task_velocity_.head<3>();
   s.f = f;
@@ -125,10 +129,10 @@ const ControlStep& ForcePositionController::step(double t, const VectorXd& q, co
   s.pi_hat = pi_hat_;
   // (33): τ = Y π̂ − Jᵀ K_D J (q̇ − σ) + J_vᵀ f, each product into its kept array.
   arm.regressor_times(q, qd, s.joint.sigma, s.joint.sigmad, pi_hat_, s.tau);
-  damped_.noalias() = J * slip_;
+  damped_.noalias() = J.lazyProduct(slip_);
   damped_.array() *= KD_.array();
-  s.tau.noalias() -= J.transpose() * damped_;
-  s.tau.noalias() += J.topRows<3>().transpose() * s.f;
+  s.tau.noalias() -= J.transpose().lazyProduct(damped_);
+  s.tau.noalias() += J.topRows<3>().transpose().lazyProduct(s.f);
   if (s.joint.null_metric.size()) s.tau -= settings_.posture.damping * (s.joint.null_metric * slip_);
   if (!s.tau.allFinite()) {
     throw ControlFault(FaultKind::NonFiniteSignal, t, fmt::format("non-finite torque at t = {:.4f} s: run stopped", t));
@@ -137,15 +141,16 @@ const ControlStep& ForcePositionController::step(double t, const VectorXd& q, co
   // Commit the state only once everything is finite.
   if (G.adapt()) {
     arm.regressor_transpose_times(q, qd, s.joint.sigma, s.joint.sigmad, slip_, Yt_slip_);
-    adaptation_.noalias() = G.Gamma * Yt_slip_;
+    if (gamma_diagonal_.size()) adaptation_ = gamma_diagonal_.cwiseProduct(Yt_slip_);
+    else adaptation_.noalias() = G.Gamma * Yt_slip_;
     pi_hat_ -= settings_.Ts * adaptation_;  // (36)
   }
   setpoint_ = setpoint;
   force_integral_ = integral;
   last_df_ = df;
   ++steps_;
-  std::swap(last_, work_);  // pointer swaps: the old record's arrays become the next work arrays
-  return last_;
+  last_ = 1 - last_;  // the record just built is the last; the other one is built next
+  return records_[last_];
 }
 
 }  // namespace dynreg::control

@@ -12,8 +12,9 @@
 // over [t_k, t_k + T_s); ∫Δf dt by the trapezoidal rule over the samples; eq. (36) by explicit
 // Euler, π̂_{k+1} = π̂_k + T_s·π̂̇_k (τ_k uses π̂_k). Adaptation::Off keeps π̂ constant.
 // Real time: for n = m (and up to 32 joints) no step allocates memory, the first included, in any
-// thread: the work arrays are sized by the constructor and the record of a step is built in a
-// second ControlStep and swapped in (tested). For n > m the generalized inverse allocates.
+// thread: the work arrays are sized by the constructor and the record of a step is built in the
+// other of two ControlSteps, which then becomes last() (tested). For n > m the generalized
+// inverse allocates.
 #include "control/force_setpoint.hpp"
 #include "control/gains.hpp"
 #include "control/reference_velocity.hpp"
@@ -63,7 +64,7 @@ class ForcePositionController {
   const ControlStep& step(double t, const VectorXd& q, const VectorXd& qd, const Vector3d& f);
 
   const VectorXd& pi_hat() const { return pi_hat_; }
-  const ControlStep& last() const { return last_; }
+  const ControlStep& last() const { return records_[last_]; }
   const ForceSetpoint& setpoint() const { return setpoint_; }
   const SegmentChain& trajectory() const { return trajectory_; }
   const ControllerSettings& settings() const { return settings_; }
@@ -80,14 +81,19 @@ class ForcePositionController {
   Vector3d force_integral_ = Vector3d::Zero();
   Vector3d last_df_ = Vector3d::Zero();
   int steps_ = 0;
-  ControlStep last_;
-  // Work arrays of step(), kept so that a step allocates nothing: the record being built (swapped
-  // with last_ once everything is finite), J, J q̇, q̇ − σ, K_D J(q̇ − σ), Yᵀ(q̇ − σ), ΓYᵀ(q̇ − σ), K_D.
-  ControlStep work_;
+  // The last step's record and the one being built: a step fills records_[1 - last_] and, once
+  // everything in it is finite, makes it the last (an index flip: no record is copied or moved).
+  ControlStep records_[2];
+  int last_ = 0;
+  // Work arrays of step(), kept so that a step allocates nothing: J, J q̇, q̇ − σ, K_D J(q̇ − σ),
+  // Yᵀ(q̇ − σ), ΓYᵀ(q̇ − σ), K_D.
   void size_work_arrays();
   MatrixXd J_;
   VectorXd task_velocity_, slip_, damped_, Yt_slip_, adaptation_;
   VectorXd KD_;
+  // Γ's diagonal when Γ is diagonal (the case study's Γ, the paper's): eq. (36) then takes p
+  // products instead of p² (the same values: the off-diagonal terms are exact zeros). Empty otherwise.
+  VectorXd gamma_diagonal_;
 };
 
 // K_D of eq. (33) for a task of dimension m: k_D·I₃, or diag(k_D·I₃, k_D,o·I₃).

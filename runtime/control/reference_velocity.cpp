@@ -64,11 +64,15 @@ void square_reference(const TaskFrame& frame, const VectorXd& q, const VectorXd&
                       JointReference& out) {
   using Square = Eigen::Matrix<double, M, M>;
   using Vector = Eigen::Matrix<double, M, 1>;
+  // Solved into fixed-size vectors, then copied: solving straight into the VectorXd outputs takes
+  // Eigen's dynamic-size triangular solver (about 300 instructions a solve more for M = 3).
   const Eigen::PartialPivLU<Square> lu{Square(J)};
-  out.sigma = lu.solve(Vector(ref.r));  // (34)
+  const Vector sigma = lu.solve(Vector(ref.r));  // (34)
+  out.sigma = sigma;
   Vector Jdot_sigma;
   frame.jacobian_dot_times(q, qd, out.sigma, J, Jdot_sigma);
-  out.sigmad = lu.solve(Vector(ref.rd - Jdot_sigma));  // (35)
+  const Vector sigmad = lu.solve(Vector(ref.rd - Jdot_sigma));  // (35)
+  out.sigmad = sigmad;
 }
 
 }  // namespace

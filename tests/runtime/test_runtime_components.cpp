@@ -425,3 +425,39 @@ TEST_CASE("controller rejects a non-finite measurement without changing its stat
   CHECK(ctrl.pi_hat() == theta);
   CHECK_FALSE(ctrl.setpoint().switch_time());  // an Inf reading is not a sensed contact
 }
+
+// The step's arithmetic (fused Y π̂ and Yᵀ v, coefficient-wise J products, a diagonal Γ taken as
+// its diagonal) against eqs. (33) and (36) written out with the full regressor matrix Y and J.
+TEST_CASE("one controller step is eq. (33) and eq. (36), for a diagonal and a full Gamma", "[runtime][controller]") {
+  const auto cfg = casestudy::default_config();
+  const auto P = casestudy::case_parameters(arm(), cfg);
+  const int p = arm().num_base();
+  std::mt19937 g(11);
+  // A symmetric positive definite Γ with off-diagonal terms, and the case study's diagonal one.
+  MatrixXd A = MatrixXd::Random(p, p);
+  const MatrixXd full = 1e-3 * (A * A.transpose() + p * MatrixXd::Identity(p, p));
+  for (const bool diagonal : {true, false}) {
+    ControllerSettings cs = casestudy::controller_settings(cfg, 'c', cfg.q_branch);
+    REQUIRE(cs.gains.adapt());
+    if (!diagonal) cs.gains.Gamma = full;
+    CAPTURE(diagonal);
+    CHECK(cs.gains.Gamma.isDiagonal(0.0) == diagonal);
+    ForcePositionController ctrl(arm(), casestudy::make_trajectory(cfg.trajectory), cs, P.pi_nominal);
+    const VectorXd q = arm().inverse_kinematics(Vector3d(0.9, 0.05, 0.01), cfg.q_branch);
+    for (int k = 0; k < 3; ++k) {
+      const VectorXd qk = q + 0.01 * random_q(g), qd = random_q(g);
+      const Vector3d f = 10.0 * Vector3d(random_q(g));
+      const VectorXd pi_before = ctrl.pi_hat();
+      const ControlStep& s = ctrl.step(k * cs.Ts, qk, qd, f);
+      const MatrixXd Y = arm().regressor(qk, qd, s.joint.sigma, s.joint.sigmad);
+      const MatrixXd J = arm().jacobian(qk);
+      const VectorXd slip = qd - s.joint.sigma;
+      const VectorXd tau = Y * pi_before - J.transpose() * (cs.gains.kD * (J * slip)) + J.transpose() * f;  // (33)
+      CHECK((s.tau - tau).norm() <= 1e-12 * tau.norm());
+      CHECK(s.pi_hat == pi_before);
+      const VectorXd pi_next = pi_before - cs.Ts * (cs.gains.Gamma * (Y.transpose() * slip));  // (36)
+      CHECK((ctrl.pi_hat() - pi_next).norm() <= 1e-12 * pi_next.norm());
+      CHECK(&ctrl.last() == &s);
+    }
+  }
+}
