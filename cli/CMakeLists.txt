@@ -13,6 +13,6 @@ target_include_directories(dynreg_observe_files PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(dynreg_observe_files PUBLIC dynreg_identify_files dynreg_runtime PRIVATE dynreg_json)
 
 add_executable(dynreg main.cpp identify_cli.cpp)
-target_link_libraries(dynreg PRIVATE dynreg_generator dynreg_loader dynreg_identify dynreg_identify_files dynreg_observe_files)
+target_link_libraries(dynreg PRIVATE dynreg_generator dynreg_loader dynreg_identify dynreg_identify_files dynreg_observe_files dynreg_output)
 # Built as <build>/generator/dynreg, where README, bench/ and users' scripts have always run it.
 set_target_properties(dynreg PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/generator)

@@ -4,6 +4,7 @@
 #include "observe_files.hpp"
 
 #include "excitation.hpp"
+#include "made_directories.hpp"
 #include "identification.hpp"
 #include "model.hpp"
 #include "parse.hpp"
@@ -20,6 +21,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 
@@ -51,7 +53,7 @@ struct Args {
           continue;
         }
         if (std::find(known.begin(), known.end(), a[i]) == known.end())
-          throw UsageError("unknown option '" + a[i] + "' for '" + cmd + "' (try --help)");
+          throw UsageError("unknown option '" + a[i] + "' for '" + cmd + "' (try dynreg " + cmd + " --help)");
         if (i + 1 >= a.size()) throw UsageError("option '" + a[i] + "' needs a value");
         opt[a[i]] = a[i + 1];
         ++i;
@@ -61,7 +63,7 @@ struct Args {
         throw UsageError("'" + cmd + "' takes one robot file, got also '" + a[i] + "'");
       }
     }
-    if (robot.empty()) throw UsageError("'" + cmd + "' needs a robot file (try --help)");
+    if (robot.empty()) throw UsageError("'" + cmd + "' needs a robot file (try dynreg " + cmd + " --help)");
   }
   bool has(const std::string& k) const { return opt.count(k) > 0; }
   bool flag(const std::string& k) const { return flags.count(k) > 0; }
@@ -85,6 +87,33 @@ struct Args {
   }
 };
 
+// An output's directory cannot be made: exit code 3, before any work is done.
+struct OutputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// The directories of the files a command writes, made (like mkdir -p) before the work starts,
+// so that a path that cannot be written fails at once, and removed again unless the command
+// wrote its outputs (keep()).
+class OutputRoom {
+ public:
+  explicit OutputRoom(const std::vector<std::string>& files) {
+    for (const std::string& f : files) {
+      try {
+        dirs_.push_back(std::make_unique<MadeDirectories>(directory_of(f)));
+      } catch (const std::runtime_error& e) {
+        throw OutputError(std::string("cannot write ") + f + ": " + e.what());
+      }
+    }
+  }
+  void keep() {
+    for (auto& d : dirs_) d->keep();
+  }
+
+ private:
+  std::vector<std::unique_ptr<MadeDirectories>> dirs_;  // the destructors undo what keep() did not keep
+};
+
 void print_loading(const loader::LoadedRobot& lr) {
   if (lr.compiled_now()) std::fprintf(stderr, "dynreg: compiled %s's generated code into %s\n", lr.model().name, lr.library_path().c_str());
 }
@@ -94,6 +123,7 @@ void print_loading(const loader::LoadedRobot& lr) {
 static int excite(const std::vector<std::string>& a) {
   const Args args("excite", a, {"-o", "--duration", "--harmonics", "--base-frequency", "--rate", "--evaluations", "--seed", "--method"});
   const std::string out = args.required("-o", "excite");
+  OutputRoom room({out});
   ident::ExcitationSettings st;
   if (args.has("--method")) {
     try {
@@ -129,6 +159,7 @@ static int excite(const std::vector<std::string>& a) {
     std::fprintf(stderr, "dynreg: %s\n", e.what());
     return 3;
   }
+  room.keep();
   std::printf("condition number of W: %.6g (%s, %d evaluations, %d harmonics, base frequency %g Hz, %g s at %g Hz)\n",
               res.condition_number, st.method == ident::ExcitationMethod::slsqp ? "slsqp" : "cobyla", res.evaluations,
               st.harmonics, st.base_frequency, duration, rate);
@@ -157,6 +188,7 @@ Eigen::VectorXd parse_sigma(const std::string& text, int n) {
 static int simulate(const std::vector<std::string>& a) {
   const Args args("simulate", a, {"-o", "--trajectory", "--torque-noise", "--encoder-bits", "--seed"});
   const std::string out = args.required("-o", "simulate"), traj = args.required("--trajectory", "simulate");
+  OutputRoom room({out});
   const loader::LoadedRobot lr = loader::load_robot(args.robot);
   print_loading(lr);
   const RobotModel& r = lr.model();
@@ -174,13 +206,20 @@ static int simulate(const std::vector<std::string>& a) {
     std::fprintf(stderr, "dynreg: %s\n", e.what());
     return 3;
   }
+  room.keep();
   return 0;
 }
 
 // The options of a log as it comes (identify, and every command reading logs).
 identify_files::LogOptions log_options(const Args& args) {
   identify_files::LogOptions o;
-  if (args.has("--columns")) o.columns = ident::parse_column_map(args.get("--columns"));
+  if (args.has("--columns")) {
+    try {
+      o.columns = ident::parse_column_map(args.get("--columns"));
+    } catch (const ident::DataError& e) {
+      throw UsageError(e.what());  // the map itself is malformed: nothing was read yet
+    }
+  }
   if (args.has("--rows")) {
     try {
       const auto [a, b] = ident::parse_line_range(args.get("--rows"), "--rows");
@@ -225,6 +264,7 @@ static int identify(const std::vector<std::string>& a) {
       identify_files::output_paths(args.required("-o", "identify"), optional("--robot-out"), optional("--plot"));
   if (identify_files::overwrites_robot_file(paths, args.robot))
     throw UsageError("the identified robot file would overwrite " + args.robot + " (use --robot-out)");
+  OutputRoom room({paths.result, paths.robot, paths.plot});
   ident::ProcessingSettings ps;
   ps.cutoff_hz = args.number("--cutoff", ps.cutoff_hz);
   ps.reversal_velocity = args.number("--reversal-velocity", ps.reversal_velocity);
@@ -265,6 +305,7 @@ static int identify(const std::vector<std::string>& a) {
     std::fprintf(stderr, "dynreg: %s\n", e.what());
     return 3;
   }
+  room.keep();
   double worst = 0;
   for (Eigen::Index i = 0; i < res.wls.relative_std_dev_percent.size(); ++i)
     if (std::find(res.wls.badly_excited.begin(), res.wls.badly_excited.end(), i) == res.wls.badly_excited.end())
@@ -320,6 +361,9 @@ static int identify_payload(const std::vector<std::string>& a) {
   const std::string out = args.required("-o", "identify-payload");
   if (args.has("--robot-out") && identify_files::overwrites(args.get("--robot-out"), args.robot))
     throw UsageError("--robot-out would overwrite " + args.robot);
+  std::vector<std::string> outputs = {out};
+  if (args.has("--robot-out")) outputs.push_back(args.get("--robot-out"));
+  OutputRoom room(outputs);
   ident::ProcessingSettings ps;
   ps.cutoff_hz = args.number("--cutoff", ps.cutoff_hz);
   ps.reversal_velocity = args.number("--reversal-velocity", ps.reversal_velocity);
@@ -347,6 +391,7 @@ static int identify_payload(const std::vector<std::string>& a) {
     std::fprintf(stderr, "dynreg: %s\n", e.what());
     return 3;
   }
+  room.keep();
   print_payload(run);
   return 0;
 }
@@ -370,6 +415,7 @@ static int observe(const std::vector<std::string>& a) {
                   {"--skip-bad-rows"});
   const std::string data_file = args.required("--data", "observe");
   const std::string out = args.required("-o", "observe");
+  OutputRoom room({out});  // RESIDUAL.json goes beside it
   observe_files::ObserveSettings st;
   if (args.has("--gain")) st.gain = positive_list(args, "--gain");
   st.margin = args.number("--margin", st.margin);
@@ -396,6 +442,7 @@ static int observe(const std::vector<std::string>& a) {
     std::fprintf(stderr, "dynreg: %s\n", e.what());
     return 3;
   }
+  room.keep();
   const observe_files::Residual& r = run.residual;
   const std::optional<Eigen::VectorXd>& thresholds = run.thresholds;
   const std::vector<int>& collision = run.collision;
@@ -424,13 +471,17 @@ static int observe(const std::vector<std::string>& a) {
 
 namespace {
 
-// Errors to exit codes: bad input files 1, bad usage 2 (unwritable outputs return 3 directly).
+// Errors to exit codes: bad input files 1, bad usage 2, an output that cannot be written 3 (its
+// directory, before the work; the files themselves return 3 directly).
 int guarded(int (*command)(const std::vector<std::string>&), const std::vector<std::string>& args) {
   try {
     return command(args);
   } catch (const UsageError& e) {
     std::fprintf(stderr, "dynreg: %s\n", e.what());
     return 2;
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "dynreg: %s\n", e.what());
+    return 3;
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 1;

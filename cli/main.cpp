@@ -23,7 +23,9 @@ using dynreg::InputError;
 
 namespace {
 
-const char* usage =
+const char* const exit_codes = "Exit codes: 0 success, 1 bad robot file or data file, 2 bad usage, 3 cannot write output.\n";
+
+const std::string usage = std::string(
     "dynreg " DYNREG_VERSION " - robot description -> verified, optimized dynamics code\n"
     "\n"
     "Usage:\n"
@@ -79,9 +81,8 @@ const char* usage =
     "      r1..rn and collision, and RESIDUAL.json beside it (thresholds, detections,\n"
     "      residual_rms). --calibrate: thresholds M x max |r_j| on collision-free logs (M = 2);\n"
     "      K = 20 1/s (K dt <= 1 is required).\n"
-    "  dynreg --help | --version\n"
-    "\n"
-    "Exit codes: 0 success, 1 bad robot file or data file, 2 bad usage, 3 cannot write output.\n";
+    "  dynreg --help | --version | CMD --help\n"
+    "\n") + exit_codes;
 
 // Prints "still running" lines on stderr for any step that takes more than a second.
 class Progress {
@@ -258,13 +259,43 @@ int abi_command(const std::vector<std::string>& args) {
   return write_one_file(out, text);
 }
 
+// The paragraphs of `usage` that describe `cmd` (each starts with "  dynreg <cmd> "; generate
+// has two), or "" for a command usage does not name.
+std::string command_usage(const std::string& cmd) {
+  const std::string& text = usage;
+  const std::string head = "  dynreg " + cmd + " ";
+  std::string out;
+  bool in = false;
+  for (size_t at = 0; at < text.size();) {
+    const size_t end = text.find('\n', at);
+    const std::string line = text.substr(at, end == std::string::npos ? std::string::npos : end - at);
+    if (line.rfind("  dynreg ", 0) == 0) in = line.rfind(head, 0) == 0;
+    else if (line.empty() || line.rfind("  ", 0) != 0) in = false;
+    if (in) out += line + "\n";
+    if (end == std::string::npos) break;
+    at = end + 1;
+  }
+  return out;
+}
+
+bool asks_for_help(const std::vector<std::string>& args) {
+  for (size_t i = 1; i < args.size(); ++i)
+    if (args[i] == "--help" || args[i] == "-h") return true;
+  return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
-    std::fputs(usage, args.empty() ? stderr : stdout);
+    const std::string topic = args.size() > 1 ? command_usage(args[1]) : "";  // dynreg help CMD
+    std::fputs((topic.empty() ? usage : "Usage:\n" + topic + "\n" + exit_codes).c_str(), args.empty() ? stderr : stdout);
     return args.empty() ? 2 : 0;
+  }
+  if (asks_for_help(args) && !command_usage(args[0]).empty()) {  // dynreg CMD --help
+    std::fputs(("Usage:\n" + command_usage(args[0]) + "\n" + exit_codes).c_str(), stdout);
+    return 0;
   }
   if (args[0] == "--version") {
     std::puts("dynreg " DYNREG_VERSION);
@@ -283,13 +314,20 @@ int main(int argc, char** argv) {
       ChainSelection chain;
       EmitOptions opt;
       for (size_t i = 1; i < args.size(); ++i) {
-        if (args[i] == "-o" && i + 1 < args.size() && cmd != "info") out = args[++i];
-        else if (args[i] == "--base" && i + 1 < args.size()) chain.base = args[++i];
-        else if (args[i] == "--tip" && i + 1 < args.size()) chain.tip = args[++i];
+        const bool valued = (args[i] == "-o" && cmd != "info") || args[i] == "--base" || args[i] == "--tip" ||
+                            (args[i] == "--suffix" && cmd == "generate");
+        if (valued && i + 1 >= args.size()) {
+          std::fprintf(stderr, "dynreg: option '%s' needs a value\n", args[i].c_str());
+          return 2;
+        }
+        if (args[i] == "-o" && cmd != "info") out = args[++i];
+        else if (args[i] == "--base") chain.base = args[++i];
+        else if (args[i] == "--tip") chain.tip = args[++i];
         else if (args[i] == "--naive" && cmd == "generate") opt.print = Print::naive;
-        else if (args[i] == "--suffix" && i + 1 < args.size() && cmd == "generate") opt.name_suffix = args[++i];
+        else if (args[i] == "--suffix" && cmd == "generate") opt.name_suffix = args[++i];
         else if (!args[i].empty() && args[i][0] == '-') {
-          std::fprintf(stderr, "dynreg: unknown option '%s'\n", args[i].c_str());
+          std::fprintf(stderr, "dynreg: unknown option '%s' for '%s' (try dynreg %s --help)\n", args[i].c_str(), cmd.c_str(),
+                       cmd.c_str());
           return 2;
         } else if (file.empty()) file = args[i];
         else {

@@ -6,6 +6,8 @@
 #   dynreg_input                 bad input: file:line:column, quoting, "did you mean" (input/).
 #   dynreg_checked_yaml          the checked-YAML core of every YAML reader (yaml/): positions,
 #                                node kinds, a mapping's keys against the allowed ones.
+#   dynreg_output                the directories an output needs, made and undone unless kept
+#                                (output/), for the generator's writer and the commands.
 #   dynreg_json                  JSON text of numbers, strings and arrays (json/), for the files
 #                                identification and the observer write.
 #   dynreg_exact (header only)   an exact GiNaC value's text and double (exact/), for the
@@ -28,6 +30,10 @@ target_include_directories(dynreg_abi INTERFACE $<BUILD_INTERFACE:${CMAKE_CURREN
 add_library(dynreg_input STATIC input/input_error.cpp)
 target_include_directories(dynreg_input PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/input>)
 set_target_properties(dynreg_input PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_library(dynreg_output STATIC output/made_directories.cpp)
+target_include_directories(dynreg_output PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/output>)
+set_target_properties(dynreg_output PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_library(dynreg_json STATIC json/json_text.cpp)
 target_include_directories(dynreg_json PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/json>)

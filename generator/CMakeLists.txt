@@ -19,5 +19,5 @@ add_library(dynreg_generator STATIC
 list(TRANSFORM _stages PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 target_include_directories(dynreg_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${_stages})
 pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
-target_link_libraries(dynreg_generator PUBLIC dynreg_abi dynreg_checked_yaml dynreg_exact PkgConfig::GINAC yaml-cpp fmt::fmt PRIVATE tinyxml2::tinyxml2 PkgConfig::NETTLE)
+target_link_libraries(dynreg_generator PUBLIC dynreg_abi dynreg_checked_yaml dynreg_exact PkgConfig::GINAC yaml-cpp fmt::fmt PRIVATE tinyxml2::tinyxml2 PkgConfig::NETTLE dynreg_output)
 target_compile_definitions(dynreg_generator PUBLIC DYNREG_VERSION="${PROJECT_VERSION}")

@@ -3,6 +3,7 @@
 #include "input_error.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -206,6 +207,22 @@ ColumnMap parse_column_map(const std::string& text) {
     if (eq == std::string::npos || eq == 0 || eq + 1 == item.size())
       throw DataError("--columns: '" + item + "' is not NAME=COLUMN (e.g. q1=pos_0, t=1 or q=2-7)");
     const std::string key = item.substr(0, eq), value = item.substr(eq + 1);
+    // The logical names: t, a quantity of every joint (q, qd, qdd, tau, i) or one joint's (q1, tau3).
+    const auto [prefix, joint] = split_joint(key);
+    const std::vector<std::string> quantities = {"q", "qd", "qdd", "tau", "i"};
+    const bool numbered = std::isdigit(static_cast<unsigned char>(key.back())) != 0;
+    const bool known = key == "t" || (std::find(quantities.begin(), quantities.end(), prefix) != quantities.end() &&
+                                      !(numbered && joint == 0));  // q0: joints count from 1
+    if (!known) {
+      std::vector<std::string> names = {"t"};
+      for (const auto& qn : quantities) names.push_back(qn), names.push_back(qn + (joint > 0 ? std::to_string(joint) : "1"));
+      const std::string near = closest_name(key, names);
+      throw DataError("--columns: '" + item + "': '" + key + "' is not a column name dynreg reads (t, q, qd, qdd, tau, i, or one joint's: q1, tau3, ...)" +
+                      (near.empty() ? "" : "; did you mean '" + near + "'?"));
+    }
+    if (!index_or_range(value) && std::isdigit(static_cast<unsigned char>(value[0])))
+      throw DataError("--columns: '" + item + "': '" + value + "' is neither a column index (" + key + "=2), a range (" + key +
+                      "=2-7) nor a header name");
     if (const auto r = index_or_range(value)) {
       if (r->first < 1 || r->second < r->first)
         throw DataError("--columns: '" + item + "': columns are numbered from 1, a range A-B has A <= B");
@@ -352,6 +369,17 @@ JointLog joint_log(const CsvTable& t, int n, const ColumnMap& map, const std::ve
   log.skipped = t.skipped;
   const int tc = find_column(t, map, "t");
   if (tc < 0) missing(t, map, "t", " (time, s)");
+  // A header naming a joint the robot does not have: most often the log of another arm. (The
+  // first joints of a longer arm's log, as in the paper's SMART-3, are read by naming them with
+  // --columns; an explicit map is taken as it is.)
+  if (map.empty() && t.has_header)
+    for (const char* prefix : {"q", "qd", "qdd", "tau", "i"}) {
+      const std::string extra = prefix + std::to_string(n + 1);
+      if (find_column(t, map, extra) >= 0)
+        fail(t.file, t.header_line, 1,
+             "column '" + extra + "': the log has joints beyond the robot file's " + std::to_string(n) +
+                 " (a log of another arm?); to read joints 1.." + std::to_string(n) + " of it, name their columns with --columns");
+    }
   std::vector<Quantity> qs = {{block_columns(t, map, "q", n, true, " (joint positions)"), range.position, "joint position"},
                               {block_columns(t, map, "qd", n, false, ""), range.velocity, "joint velocity"},
                               {block_columns(t, map, "qdd", n, false, ""), range.acceleration, "joint acceleration"},

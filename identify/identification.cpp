@@ -2,6 +2,7 @@
 
 #include "butterworth.hpp"
 #include "differentiate.hpp"
+#include "input_error.hpp"
 #include "standard_parameters.hpp"
 
 #include <cmath>
@@ -49,8 +50,9 @@ RegressionData regression_part(const RobotModel& r, const ParameterRoles& roles,
   RegressionData d;
   d.sample_rate = 1 / log.dt();
   if (!(st.cutoff_hz < 0.5 * d.sample_rate))
-    throw DataError(log.file + ": the filter cut-off " + std::to_string(st.cutoff_hz) + " Hz is not below half the sample rate (" +
-                    std::to_string(d.sample_rate) + " Hz): use --cutoff");
+    throw DataError(log.file + ": the filter cut-off " + number_text(st.cutoff_hz, 6) + " Hz is not below half the sample rate (" +
+                    number_text(0.5 * d.sample_rate, 6) + " Hz of a " + number_text(d.sample_rate, 6) +
+                    " Hz log): give a lower --cutoff");
   if (S < min_samples) throw DataError(end_of(log) + ": too few samples: " + std::to_string(S));
   const Butterworth bw(st.filter_order, st.cutoff_hz, d.sample_rate);
   const double h = log.dt();

@@ -1,6 +1,8 @@
 // Stage 7: write. The generated files go into their directory as one transaction.
 #include "write.hpp"
 
+#include "made_directories.hpp"
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -17,29 +19,9 @@ namespace dynreg::gen {
 // their backups (or removed if they did not exist before), temporaries and backups are deleted and
 // a directory created for the run is removed again, so the directory is exactly as before. Only
 // a crash inside the rename loop can leave a mix; the old files are then in .<name>.bak<pid>.
-void write_files(const std::string& dir, const std::vector<GeneratedFile>& files) {
-  struct stat st {};
-  std::vector<std::string> created;  // directories this call made (like mkdir -p), outermost first
-  if (stat(dir.c_str(), &st) != 0) {
-    std::vector<std::string> missing;
-    for (std::string d = dir; !d.empty() && d != "/" && d != "." && stat(d.c_str(), &st) != 0 && errno == ENOENT;) {
-      missing.push_back(d);
-      size_t slash = d.find_last_of('/');
-      d = slash == std::string::npos ? "" : d.substr(0, slash);
-    }
-    for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
-      if (mkdir(it->c_str(), 0777) != 0) {
-        int err = errno;
-        for (auto c = created.rbegin(); c != created.rend(); ++c) rmdir(c->c_str());
-        throw std::runtime_error(dir + ": cannot create output directory: " + std::strerror(err));
-      }
-      created.push_back(*it);
-    }
-    if (stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
-      throw std::runtime_error(dir + ": cannot create output directory: " + std::strerror(errno));
-  } else if (!S_ISDIR(st.st_mode)) {
-    throw std::runtime_error(dir + ": output path exists and is not a directory");
-  }
+void write_files(const std::string& dir_as_given, const std::vector<GeneratedFile>& files) {
+  MadeDirectories made(dir_as_given);  // removed again unless every file is in place
+  const std::string& dir = made.dir();
   struct Entry {
     std::string dst, tmp, bak;
     bool tmp_live = false, bak_live = false, replaced = false;
@@ -63,8 +45,7 @@ void write_files(const std::string& dir, const std::vector<GeneratedFile>& files
       if (e.tmp_live) std::remove(e.tmp.c_str());
       if (e.bak_live && !e.replaced) std::remove(e.bak.c_str());
     }
-    for (auto c = created.rbegin(); c != created.rend(); ++c) rmdir(c->c_str());
-    return left;
+    return left;  // (the directories made for the run go with `made`)
   };
   auto fail = [&](const std::string& what) {
     std::string msg = what + (errno ? std::string(": ") + std::strerror(errno) : std::string());
@@ -109,6 +90,7 @@ void write_files(const std::string& dir, const std::vector<GeneratedFile>& files
   }
   for (auto& e : es)
     if (e.bak_live) std::remove(e.bak.c_str());
+  made.keep();
 }
 
 }  // namespace dynreg::gen

@@ -3,8 +3,11 @@
 
 #include "pipeline.hpp"
 #include "reduce_modular.hpp"
+#include "write.hpp"
 
 #include <algorithm>
+#include <filesystem>
+#include <unistd.h>
 #include <cmath>
 
 using namespace dynreg::gen;
@@ -173,4 +176,25 @@ TEST_CASE("emit: each forward pass is printed once, as a helper the functions of
   CHECK(count("  unit_motions(tr, um);\n") == 4);                       // the three regressors, the tangent
   CHECK(count("  joint_trig(q, tr);\n") == 19);                       // every function of q (not base_parameters ...)
   CHECK(count("sincos_angles(") == 3);                                  // defined, in joint_trig, in puma560_sincos
+}
+
+TEST_CASE("write: a missing directory is made, however its name ends (out/, a//b/)", "[generator][stages]") {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::temp_directory_path() / ("dynreg_write_" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  fs::create_directories(root);
+  for (const std::string rel : {"out/", "a//b/", "c/d", "e//"}) {
+    const std::string dir = (root / rel).string();
+    CAPTURE(dir);
+    REQUIRE_NOTHROW(write_files(dir, {{"x.h", "x\n"}, {"x.cpp", "y\n"}}));
+    CHECK(fs::is_directory(dir));
+    CHECK(fs::exists(fs::path(dir) / "x.h"));
+    CHECK(fs::exists(fs::path(dir) / "x.cpp"));
+    REQUIRE_NOTHROW(write_files(dir, {{"x.h", "z\n"}}));  // existing now: replaced in place
+  }
+  // A path through a file is refused and leaves nothing behind.
+  write_files((root / "f").string(), {{"plain", "p\n"}});
+  CHECK_THROWS_WITH(write_files((root / "f" / "plain" / "g/").string(), {{"x.h", "x\n"}}),
+                    Catch::Matchers::Contains("cannot create output directory"));
+  fs::remove_all(root);
 }

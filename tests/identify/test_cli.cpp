@@ -157,6 +157,50 @@ TEST_CASE("an output that cannot be written leaves nothing behind", "[identify][
   CHECK(listing(work) == before);
 }
 
+TEST_CASE("outputs into folders that do not exist yet: made, and removed again when the command fails", "[identify][cli]") {
+  const fs::path work = fs::path(DYNREG_TEST_SCRATCH) / "new-folders";
+  fs::remove_all(work);
+  fs::create_directories(work);
+  const std::string logs = DYNREG_SOURCE_DIR "/tests/bad-logs";
+  // identify writes RESULT.json, RESULT.yaml and RESULT.png into a/b/ (made), the plot elsewhere.
+  const Run ok = run_dynreg("identify arm.yaml --data 10-poorly-excited.csv -o " + (work / "a/b/result.json").string() + " --plot " +
+                                (work / "plots/fit.png").string(),
+                            logs);
+  CHECK(ok.exit_code == 0);
+  CHECK(listing(work / "a/b") == std::set<std::string>{"result.json", "result.yaml"});
+  CHECK(listing(work / "plots") == std::set<std::string>{"fit.png"});
+  // A bad log: exit 1, and the folders made for the outputs are gone again.
+  const Run bad = run_dynreg("identify arm.yaml --data 04-not-a-number.csv -o " + (work / "c/d/result.json").string(), logs);
+  CHECK(bad.exit_code == 1);
+  CHECK_FALSE(fs::exists(work / "c"));
+  // A folder that cannot be made (a file in the way): exit 3 before any work, nothing made.
+  std::ofstream(work / "plain") << "x";
+  const Run blocked = run_dynreg("identify arm.yaml --data 10-poorly-excited.csv -o " + (work / "plain/e/result.json").string(), logs);
+  CHECK(blocked.exit_code == 3);
+  CHECK(blocked.err.find("plain/e: cannot create output directory: Not a directory") != std::string::npos);
+  CHECK(blocked.out.empty());  // refused before the log was read
+}
+
+TEST_CASE("every command answers --help with its own usage; an option without its value is bad usage", "[identify][cli]") {
+  const fs::path work = fs::path(DYNREG_TEST_SCRATCH);
+  for (const std::string cmd : {"generate", "info", "convert", "abi", "excite", "simulate", "identify", "identify-payload", "observe"}) {
+    CAPTURE(cmd);
+    const Run r = run_dynreg(cmd + " --help", work);
+    CHECK(r.exit_code == 0);
+    CHECK(r.out.find("  dynreg " + cmd + " ") != std::string::npos);
+    CHECK(r.out.find("Exit codes:") != std::string::npos);
+    // Only this command's paragraphs (identify's help does not describe identify-payload).
+    for (const std::string other : {"excite", "observe"})
+      if (other != cmd) CHECK(r.out.find("  dynreg " + other + " ") == std::string::npos);
+  }
+  const Run o = run_dynreg("generate " DYNREG_SOURCE_DIR "/robots/smart3.yaml -o", work);
+  CHECK(o.exit_code == 2);
+  CHECK(o.err == "dynreg: option '-o' needs a value\n");
+  const Run u = run_dynreg("excite " DYNREG_SOURCE_DIR "/robots/smart3.yaml --bogus 1", work);
+  CHECK(u.exit_code == 2);
+  CHECK(u.err == "dynreg: unknown option '--bogus' for 'excite' (try dynreg excite --help)\n");
+}
+
 TEST_CASE("bad-log corpus (tests/bad-logs): exact messages, nothing written", "[identify][cli]") {
   const fs::path dir = DYNREG_SOURCE_DIR "/tests/bad-logs";
   const auto corpus_before = listing(dir);

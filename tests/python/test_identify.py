@@ -188,6 +188,8 @@ def test_the_bad_log_corpus_gives_the_cli_messages(case, monkeypatch, scratch):
         kwargs["drive_gains"] = [float(g) for g in gains.group(1).split(",")]
     if "--skip-bad-rows" in args:
         kwargs["skip_bad_rows"] = True
+    if cutoff := re.search(r"--cutoff (\S+)", args):
+        kwargs["cutoff_hz"] = float(cutoff.group(1))
     if "exit: 0" in args:  # a warning, not an error: the estimates and the files are still made
         with pytest.warns(dynreg.IdentificationWarning) as caught:
             r = dynreg.identify(arm, f"{case}.csv", **kwargs)
