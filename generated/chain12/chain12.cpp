@@ -162,7 +162,8 @@ inline void sincos_kernel(V x, V& s, V& c, I& quadrant) {
   c = w + (((1.0 - w) - hz) + (z * pc - r * rl));
 }
 
-inline void sincos_of(double x, double& s, double& c) {
+// (Unused where the code is compiled for AVX2: sincos_angles then takes four angles at a time.)
+[[maybe_unused]] inline void sincos_of(double x, double& s, double& c) {
   if (!(x >= -100.0 && x <= 100.0)) {
     s = std::sin(x);
     c = std::cos(x);
@@ -8903,12 +8904,12 @@ void chain12_coriolis_transpose_times(const double q[12], const double qd[12], c
 namespace {
 // B = L D L^T, L unit lower triangular (only its strict lower part is written), dinv = 1 / D;
 // false, at the first pivot that is not positive (or not a number): B is not positive definite.
-// LD = L D, row by row: LD_ij = B_ij - sum_k<j L_ik LD_jk, L_ij = LD_ij / d_j.
+// LD = L D, row by row: LD_ij = B_ij - sum_k<j L_ik LD_jk, L_ij = LD_ij / d_j (pivotj = d_j).
 bool ldlt_factor(const double B[144], double L[144], double dinv[12]) {
   double LD[144];
-  const double d0 = B[0];
-  if (!(d0 > 0.0)) return false;
-  dinv[0] = 1.0 / d0;
+  const double pivot0 = B[0];
+  if (!(pivot0 > 0.0)) return false;
+  dinv[0] = 1.0 / pivot0;
   LD[12] = B[12];
   L[12] = LD[12] * dinv[0];
   LD[24] = B[24];
@@ -8931,9 +8932,9 @@ bool ldlt_factor(const double B[144], double L[144], double dinv[12]) {
   L[120] = LD[120] * dinv[0];
   LD[132] = B[132];
   L[132] = LD[132] * dinv[0];
-  const double d1 = B[13] - L[12] * LD[12];
-  if (!(d1 > 0.0)) return false;
-  dinv[1] = 1.0 / d1;
+  const double pivot1 = B[13] - L[12] * LD[12];
+  if (!(pivot1 > 0.0)) return false;
+  dinv[1] = 1.0 / pivot1;
   LD[25] = B[25] - L[24] * LD[12];
   L[25] = LD[25] * dinv[1];
   LD[37] = B[37] - L[36] * LD[12];
@@ -8954,9 +8955,9 @@ bool ldlt_factor(const double B[144], double L[144], double dinv[12]) {
   L[121] = LD[121] * dinv[1];
   LD[133] = B[133] - L[132] * LD[12];
   L[133] = LD[133] * dinv[1];
-  const double d2 = B[26] - L[24] * LD[24] - L[25] * LD[25];
-  if (!(d2 > 0.0)) return false;
-  dinv[2] = 1.0 / d2;
+  const double pivot2 = B[26] - L[24] * LD[24] - L[25] * LD[25];
+  if (!(pivot2 > 0.0)) return false;
+  dinv[2] = 1.0 / pivot2;
   LD[38] = B[38] - L[36] * LD[24] - L[37] * LD[25];
   L[38] = LD[38] * dinv[2];
   LD[50] = B[50] - L[48] * LD[24] - L[49] * LD[25];
@@ -8975,9 +8976,9 @@ bool ldlt_factor(const double B[144], double L[144], double dinv[12]) {
   L[122] = LD[122] * dinv[2];
   LD[134] = B[134] - L[132] * LD[24] - L[133] * LD[25];
   L[134] = LD[134] * dinv[2];
-  const double d3 = B[39] - L[36] * LD[36] - L[37] * LD[37] - L[38] * LD[38];
-  if (!(d3 > 0.0)) return false;
-  dinv[3] = 1.0 / d3;
+  const double pivot3 = B[39] - L[36] * LD[36] - L[37] * LD[37] - L[38] * LD[38];
+  if (!(pivot3 > 0.0)) return false;
+  dinv[3] = 1.0 / pivot3;
   LD[51] = B[51] - L[48] * LD[36] - L[49] * LD[37] - L[50] * LD[38];
   L[51] = LD[51] * dinv[3];
   LD[63] = B[63] - L[60] * LD[36] - L[61] * LD[37] - L[62] * LD[38];
@@ -8994,9 +8995,9 @@ bool ldlt_factor(const double B[144], double L[144], double dinv[12]) {
   L[123] = LD[123] * dinv[3];
   LD[135] = B[135] - L[132] * LD[36] - L[133] * LD[37] - L[134] * LD[38];
   L[135] = LD[135] * dinv[3];
-  const double d4 = B[52] - L[48] * LD[48] - L[49] * LD[49] - L[50] * LD[50] - L[51] * LD[51];
-  if (!(d4 > 0.0)) return false;
-  dinv[4] = 1.0 / d4;
+  const double pivot4 = B[52] - L[48] * LD[48] - L[49] * LD[49] - L[50] * LD[50] - L[51] * LD[51];
+  if (!(pivot4 > 0.0)) return false;
+  dinv[4] = 1.0 / pivot4;
   LD[64] = B[64] - L[60] * LD[48] - L[61] * LD[49] - L[62] * LD[50] - L[63] * LD[51];
   L[64] = LD[64] * dinv[4];
   LD[76] = B[76] - L[72] * LD[48] - L[73] * LD[49] - L[74] * LD[50] - L[75] * LD[51];
@@ -9011,9 +9012,9 @@ bool ldlt_factor(const double B[144], double L[144], double dinv[12]) {
   L[124] = LD[124] * dinv[4];
   LD[136] = B[136] - L[132] * LD[48] - L[133] * LD[49] - L[134] * LD[50] - L[135] * LD[51];
   L[136] = LD[136] * dinv[4];
-  const double d5 = B[65] - L[60] * LD[60] - L[61] * LD[61] - L[62] * LD[62] - L[63] * LD[63] - L[64] * LD[64];
-  if (!(d5 > 0.0)) return false;
-  dinv[5] = 1.0 / d5;
+  const double pivot5 = B[65] - L[60] * LD[60] - L[61] * LD[61] - L[62] * LD[62] - L[63] * LD[63] - L[64] * LD[64];
+  if (!(pivot5 > 0.0)) return false;
+  dinv[5] = 1.0 / pivot5;
   LD[77] = B[77] - L[72] * LD[60] - L[73] * LD[61] - L[74] * LD[62] - L[75] * LD[63] - L[76] * LD[64];
   L[77] = LD[77] * dinv[5];
   LD[89] = B[89] - L[84] * LD[60] - L[85] * LD[61] - L[86] * LD[62] - L[87] * LD[63] - L[88] * LD[64];
@@ -9026,9 +9027,9 @@ bool ldlt_factor(const double B[144], double L[144], double dinv[12]) {
   L[125] = LD[125] * dinv[5];
   LD[137] = B[137] - L[132] * LD[60] - L[133] * LD[61] - L[134] * LD[62] - L[135] * LD[63] - L[136] * LD[64];
   L[137] = LD[137] * dinv[5];
-  const double d6 = B[78] - L[72] * LD[72] - L[73] * LD[73] - L[74] * LD[74] - L[75] * LD[75] - L[76] * LD[76] - L[77] * LD[77];
-  if (!(d6 > 0.0)) return false;
-  dinv[6] = 1.0 / d6;
+  const double pivot6 = B[78] - L[72] * LD[72] - L[73] * LD[73] - L[74] * LD[74] - L[75] * LD[75] - L[76] * LD[76] - L[77] * LD[77];
+  if (!(pivot6 > 0.0)) return false;
+  dinv[6] = 1.0 / pivot6;
   LD[90] = B[90] - L[84] * LD[72] - L[85] * LD[73] - L[86] * LD[74] - L[87] * LD[75] - L[88] * LD[76] - L[89] * LD[77];
   L[90] = LD[90] * dinv[6];
   LD[102] = B[102] - L[96] * LD[72] - L[97] * LD[73] - L[98] * LD[74] - L[99] * LD[75] - L[100] * LD[76] - L[101] * LD[77];
@@ -9039,9 +9040,9 @@ bool ldlt_factor(const double B[144], double L[144], double dinv[12]) {
   L[126] = LD[126] * dinv[6];
   LD[138] = B[138] - L[132] * LD[72] - L[133] * LD[73] - L[134] * LD[74] - L[135] * LD[75] - L[136] * LD[76] - L[137] * LD[77];
   L[138] = LD[138] * dinv[6];
-  const double d7 = B[91] - L[84] * LD[84] - L[85] * LD[85] - L[86] * LD[86] - L[87] * LD[87] - L[88] * LD[88] - L[89] * LD[89] - L[90] * LD[90];
-  if (!(d7 > 0.0)) return false;
-  dinv[7] = 1.0 / d7;
+  const double pivot7 = B[91] - L[84] * LD[84] - L[85] * LD[85] - L[86] * LD[86] - L[87] * LD[87] - L[88] * LD[88] - L[89] * LD[89] - L[90] * LD[90];
+  if (!(pivot7 > 0.0)) return false;
+  dinv[7] = 1.0 / pivot7;
   LD[103] = B[103] - L[96] * LD[84] - L[97] * LD[85] - L[98] * LD[86] - L[99] * LD[87] - L[100] * LD[88] - L[101] * LD[89] - L[102] * LD[90];
   L[103] = LD[103] * dinv[7];
   LD[115] = B[115] - L[108] * LD[84] - L[109] * LD[85] - L[110] * LD[86] - L[111] * LD[87] - L[112] * LD[88] - L[113] * LD[89] - L[114] * LD[90];
@@ -9050,30 +9051,30 @@ bool ldlt_factor(const double B[144], double L[144], double dinv[12]) {
   L[127] = LD[127] * dinv[7];
   LD[139] = B[139] - L[132] * LD[84] - L[133] * LD[85] - L[134] * LD[86] - L[135] * LD[87] - L[136] * LD[88] - L[137] * LD[89] - L[138] * LD[90];
   L[139] = LD[139] * dinv[7];
-  const double d8 = B[104] - L[96] * LD[96] - L[97] * LD[97] - L[98] * LD[98] - L[99] * LD[99] - L[100] * LD[100] - L[101] * LD[101] - L[102] * LD[102] - L[103] * LD[103];
-  if (!(d8 > 0.0)) return false;
-  dinv[8] = 1.0 / d8;
+  const double pivot8 = B[104] - L[96] * LD[96] - L[97] * LD[97] - L[98] * LD[98] - L[99] * LD[99] - L[100] * LD[100] - L[101] * LD[101] - L[102] * LD[102] - L[103] * LD[103];
+  if (!(pivot8 > 0.0)) return false;
+  dinv[8] = 1.0 / pivot8;
   LD[116] = B[116] - L[108] * LD[96] - L[109] * LD[97] - L[110] * LD[98] - L[111] * LD[99] - L[112] * LD[100] - L[113] * LD[101] - L[114] * LD[102] - L[115] * LD[103];
   L[116] = LD[116] * dinv[8];
   LD[128] = B[128] - L[120] * LD[96] - L[121] * LD[97] - L[122] * LD[98] - L[123] * LD[99] - L[124] * LD[100] - L[125] * LD[101] - L[126] * LD[102] - L[127] * LD[103];
   L[128] = LD[128] * dinv[8];
   LD[140] = B[140] - L[132] * LD[96] - L[133] * LD[97] - L[134] * LD[98] - L[135] * LD[99] - L[136] * LD[100] - L[137] * LD[101] - L[138] * LD[102] - L[139] * LD[103];
   L[140] = LD[140] * dinv[8];
-  const double d9 = B[117] - L[108] * LD[108] - L[109] * LD[109] - L[110] * LD[110] - L[111] * LD[111] - L[112] * LD[112] - L[113] * LD[113] - L[114] * LD[114] - L[115] * LD[115] - L[116] * LD[116];
-  if (!(d9 > 0.0)) return false;
-  dinv[9] = 1.0 / d9;
+  const double pivot9 = B[117] - L[108] * LD[108] - L[109] * LD[109] - L[110] * LD[110] - L[111] * LD[111] - L[112] * LD[112] - L[113] * LD[113] - L[114] * LD[114] - L[115] * LD[115] - L[116] * LD[116];
+  if (!(pivot9 > 0.0)) return false;
+  dinv[9] = 1.0 / pivot9;
   LD[129] = B[129] - L[120] * LD[108] - L[121] * LD[109] - L[122] * LD[110] - L[123] * LD[111] - L[124] * LD[112] - L[125] * LD[113] - L[126] * LD[114] - L[127] * LD[115] - L[128] * LD[116];
   L[129] = LD[129] * dinv[9];
   LD[141] = B[141] - L[132] * LD[108] - L[133] * LD[109] - L[134] * LD[110] - L[135] * LD[111] - L[136] * LD[112] - L[137] * LD[113] - L[138] * LD[114] - L[139] * LD[115] - L[140] * LD[116];
   L[141] = LD[141] * dinv[9];
-  const double d10 = B[130] - L[120] * LD[120] - L[121] * LD[121] - L[122] * LD[122] - L[123] * LD[123] - L[124] * LD[124] - L[125] * LD[125] - L[126] * LD[126] - L[127] * LD[127] - L[128] * LD[128] - L[129] * LD[129];
-  if (!(d10 > 0.0)) return false;
-  dinv[10] = 1.0 / d10;
+  const double pivot10 = B[130] - L[120] * LD[120] - L[121] * LD[121] - L[122] * LD[122] - L[123] * LD[123] - L[124] * LD[124] - L[125] * LD[125] - L[126] * LD[126] - L[127] * LD[127] - L[128] * LD[128] - L[129] * LD[129];
+  if (!(pivot10 > 0.0)) return false;
+  dinv[10] = 1.0 / pivot10;
   LD[142] = B[142] - L[132] * LD[120] - L[133] * LD[121] - L[134] * LD[122] - L[135] * LD[123] - L[136] * LD[124] - L[137] * LD[125] - L[138] * LD[126] - L[139] * LD[127] - L[140] * LD[128] - L[141] * LD[129];
   L[142] = LD[142] * dinv[10];
-  const double d11 = B[143] - L[132] * LD[132] - L[133] * LD[133] - L[134] * LD[134] - L[135] * LD[135] - L[136] * LD[136] - L[137] * LD[137] - L[138] * LD[138] - L[139] * LD[139] - L[140] * LD[140] - L[141] * LD[141] - L[142] * LD[142];
-  if (!(d11 > 0.0)) return false;
-  dinv[11] = 1.0 / d11;
+  const double pivot11 = B[143] - L[132] * LD[132] - L[133] * LD[133] - L[134] * LD[134] - L[135] * LD[135] - L[136] * LD[136] - L[137] * LD[137] - L[138] * LD[138] - L[139] * LD[139] - L[140] * LD[140] - L[141] * LD[141] - L[142] * LD[142];
+  if (!(pivot11 > 0.0)) return false;
+  dinv[11] = 1.0 / pivot11;
   return true;
 }
 // y <- B^-1 y with the factors: L z = y, then L^T x = D^-1 z.

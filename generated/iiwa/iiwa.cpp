@@ -121,7 +121,8 @@ inline void sincos_kernel(V x, V& s, V& c, I& quadrant) {
   c = w + (((1.0 - w) - hz) + (z * pc - r * rl));
 }
 
-inline void sincos_of(double x, double& s, double& c) {
+// (Unused where the code is compiled for AVX2: sincos_angles then takes four angles at a time.)
+[[maybe_unused]] inline void sincos_of(double x, double& s, double& c) {
   if (!(x >= -100.0 && x <= 100.0)) {
     s = std::sin(x);
     c = std::cos(x);
@@ -3927,12 +3928,12 @@ void iiwa_coriolis_transpose_times(const double q[7], const double qd[7], const 
 namespace {
 // B = L D L^T, L unit lower triangular (only its strict lower part is written), dinv = 1 / D;
 // false, at the first pivot that is not positive (or not a number): B is not positive definite.
-// LD = L D, row by row: LD_ij = B_ij - sum_k<j L_ik LD_jk, L_ij = LD_ij / d_j.
+// LD = L D, row by row: LD_ij = B_ij - sum_k<j L_ik LD_jk, L_ij = LD_ij / d_j (pivotj = d_j).
 bool ldlt_factor(const double B[49], double L[49], double dinv[7]) {
   double LD[49];
-  const double d0 = B[0];
-  if (!(d0 > 0.0)) return false;
-  dinv[0] = 1.0 / d0;
+  const double pivot0 = B[0];
+  if (!(pivot0 > 0.0)) return false;
+  dinv[0] = 1.0 / pivot0;
   LD[7] = B[7];
   L[7] = LD[7] * dinv[0];
   LD[14] = B[14];
@@ -3945,9 +3946,9 @@ bool ldlt_factor(const double B[49], double L[49], double dinv[7]) {
   L[35] = LD[35] * dinv[0];
   LD[42] = B[42];
   L[42] = LD[42] * dinv[0];
-  const double d1 = B[8] - L[7] * LD[7];
-  if (!(d1 > 0.0)) return false;
-  dinv[1] = 1.0 / d1;
+  const double pivot1 = B[8] - L[7] * LD[7];
+  if (!(pivot1 > 0.0)) return false;
+  dinv[1] = 1.0 / pivot1;
   LD[15] = B[15] - L[14] * LD[7];
   L[15] = LD[15] * dinv[1];
   LD[22] = B[22] - L[21] * LD[7];
@@ -3958,9 +3959,9 @@ bool ldlt_factor(const double B[49], double L[49], double dinv[7]) {
   L[36] = LD[36] * dinv[1];
   LD[43] = B[43] - L[42] * LD[7];
   L[43] = LD[43] * dinv[1];
-  const double d2 = B[16] - L[14] * LD[14] - L[15] * LD[15];
-  if (!(d2 > 0.0)) return false;
-  dinv[2] = 1.0 / d2;
+  const double pivot2 = B[16] - L[14] * LD[14] - L[15] * LD[15];
+  if (!(pivot2 > 0.0)) return false;
+  dinv[2] = 1.0 / pivot2;
   LD[23] = B[23] - L[21] * LD[14] - L[22] * LD[15];
   L[23] = LD[23] * dinv[2];
   LD[30] = B[30] - L[28] * LD[14] - L[29] * LD[15];
@@ -3969,30 +3970,30 @@ bool ldlt_factor(const double B[49], double L[49], double dinv[7]) {
   L[37] = LD[37] * dinv[2];
   LD[44] = B[44] - L[42] * LD[14] - L[43] * LD[15];
   L[44] = LD[44] * dinv[2];
-  const double d3 = B[24] - L[21] * LD[21] - L[22] * LD[22] - L[23] * LD[23];
-  if (!(d3 > 0.0)) return false;
-  dinv[3] = 1.0 / d3;
+  const double pivot3 = B[24] - L[21] * LD[21] - L[22] * LD[22] - L[23] * LD[23];
+  if (!(pivot3 > 0.0)) return false;
+  dinv[3] = 1.0 / pivot3;
   LD[31] = B[31] - L[28] * LD[21] - L[29] * LD[22] - L[30] * LD[23];
   L[31] = LD[31] * dinv[3];
   LD[38] = B[38] - L[35] * LD[21] - L[36] * LD[22] - L[37] * LD[23];
   L[38] = LD[38] * dinv[3];
   LD[45] = B[45] - L[42] * LD[21] - L[43] * LD[22] - L[44] * LD[23];
   L[45] = LD[45] * dinv[3];
-  const double d4 = B[32] - L[28] * LD[28] - L[29] * LD[29] - L[30] * LD[30] - L[31] * LD[31];
-  if (!(d4 > 0.0)) return false;
-  dinv[4] = 1.0 / d4;
+  const double pivot4 = B[32] - L[28] * LD[28] - L[29] * LD[29] - L[30] * LD[30] - L[31] * LD[31];
+  if (!(pivot4 > 0.0)) return false;
+  dinv[4] = 1.0 / pivot4;
   LD[39] = B[39] - L[35] * LD[28] - L[36] * LD[29] - L[37] * LD[30] - L[38] * LD[31];
   L[39] = LD[39] * dinv[4];
   LD[46] = B[46] - L[42] * LD[28] - L[43] * LD[29] - L[44] * LD[30] - L[45] * LD[31];
   L[46] = LD[46] * dinv[4];
-  const double d5 = B[40] - L[35] * LD[35] - L[36] * LD[36] - L[37] * LD[37] - L[38] * LD[38] - L[39] * LD[39];
-  if (!(d5 > 0.0)) return false;
-  dinv[5] = 1.0 / d5;
+  const double pivot5 = B[40] - L[35] * LD[35] - L[36] * LD[36] - L[37] * LD[37] - L[38] * LD[38] - L[39] * LD[39];
+  if (!(pivot5 > 0.0)) return false;
+  dinv[5] = 1.0 / pivot5;
   LD[47] = B[47] - L[42] * LD[35] - L[43] * LD[36] - L[44] * LD[37] - L[45] * LD[38] - L[46] * LD[39];
   L[47] = LD[47] * dinv[5];
-  const double d6 = B[48] - L[42] * LD[42] - L[43] * LD[43] - L[44] * LD[44] - L[45] * LD[45] - L[46] * LD[46] - L[47] * LD[47];
-  if (!(d6 > 0.0)) return false;
-  dinv[6] = 1.0 / d6;
+  const double pivot6 = B[48] - L[42] * LD[42] - L[43] * LD[43] - L[44] * LD[44] - L[45] * LD[45] - L[46] * LD[46] - L[47] * LD[47];
+  if (!(pivot6 > 0.0)) return false;
+  dinv[6] = 1.0 / pivot6;
   return true;
 }
 // y <- B^-1 y with the factors: L z = y, then L^T x = D^-1 z.

@@ -107,8 +107,6 @@
 
 namespace {
 // The constants of puma560_rotors.yaml, named once.
-constexpr double G1 = 62.6111;
-constexpr double G2 = 107.815;
 constexpr double G3 = 53.7063;
 constexpr double G4 = 76.0364;
 constexpr double G5 = 71.923;
@@ -140,7 +138,8 @@ inline void sincos_kernel(V x, V& s, V& c, I& quadrant) {
   c = w + (((1.0 - w) - hz) + (z * pc - r * rl));
 }
 
-inline void sincos_of(double x, double& s, double& c) {
+// (Unused where the code is compiled for AVX2: sincos_angles then takes four angles at a time.)
+[[maybe_unused]] inline void sincos_of(double x, double& s, double& c) {
   if (!(x >= -100.0 && x <= 100.0)) {
     s = std::sin(x);
     c = std::cos(x);
@@ -4680,12 +4679,12 @@ void puma560_rotors_coriolis_transpose_times(const double q[6], const double qd[
 namespace {
 // B = L D L^T, L unit lower triangular (only its strict lower part is written), dinv = 1 / D;
 // false, at the first pivot that is not positive (or not a number): B is not positive definite.
-// LD = L D, row by row: LD_ij = B_ij - sum_k<j L_ik LD_jk, L_ij = LD_ij / d_j.
+// LD = L D, row by row: LD_ij = B_ij - sum_k<j L_ik LD_jk, L_ij = LD_ij / d_j (pivotj = d_j).
 bool ldlt_factor(const double B[36], double L[36], double dinv[6]) {
   double LD[36];
-  const double d0 = B[0];
-  if (!(d0 > 0.0)) return false;
-  dinv[0] = 1.0 / d0;
+  const double pivot0 = B[0];
+  if (!(pivot0 > 0.0)) return false;
+  dinv[0] = 1.0 / pivot0;
   LD[6] = B[6];
   L[6] = LD[6] * dinv[0];
   LD[12] = B[12];
@@ -4696,9 +4695,9 @@ bool ldlt_factor(const double B[36], double L[36], double dinv[6]) {
   L[24] = LD[24] * dinv[0];
   LD[30] = B[30];
   L[30] = LD[30] * dinv[0];
-  const double d1 = B[7] - L[6] * LD[6];
-  if (!(d1 > 0.0)) return false;
-  dinv[1] = 1.0 / d1;
+  const double pivot1 = B[7] - L[6] * LD[6];
+  if (!(pivot1 > 0.0)) return false;
+  dinv[1] = 1.0 / pivot1;
   LD[13] = B[13] - L[12] * LD[6];
   L[13] = LD[13] * dinv[1];
   LD[19] = B[19] - L[18] * LD[6];
@@ -4707,30 +4706,30 @@ bool ldlt_factor(const double B[36], double L[36], double dinv[6]) {
   L[25] = LD[25] * dinv[1];
   LD[31] = B[31] - L[30] * LD[6];
   L[31] = LD[31] * dinv[1];
-  const double d2 = B[14] - L[12] * LD[12] - L[13] * LD[13];
-  if (!(d2 > 0.0)) return false;
-  dinv[2] = 1.0 / d2;
+  const double pivot2 = B[14] - L[12] * LD[12] - L[13] * LD[13];
+  if (!(pivot2 > 0.0)) return false;
+  dinv[2] = 1.0 / pivot2;
   LD[20] = B[20] - L[18] * LD[12] - L[19] * LD[13];
   L[20] = LD[20] * dinv[2];
   LD[26] = B[26] - L[24] * LD[12] - L[25] * LD[13];
   L[26] = LD[26] * dinv[2];
   LD[32] = B[32] - L[30] * LD[12] - L[31] * LD[13];
   L[32] = LD[32] * dinv[2];
-  const double d3 = B[21] - L[18] * LD[18] - L[19] * LD[19] - L[20] * LD[20];
-  if (!(d3 > 0.0)) return false;
-  dinv[3] = 1.0 / d3;
+  const double pivot3 = B[21] - L[18] * LD[18] - L[19] * LD[19] - L[20] * LD[20];
+  if (!(pivot3 > 0.0)) return false;
+  dinv[3] = 1.0 / pivot3;
   LD[27] = B[27] - L[24] * LD[18] - L[25] * LD[19] - L[26] * LD[20];
   L[27] = LD[27] * dinv[3];
   LD[33] = B[33] - L[30] * LD[18] - L[31] * LD[19] - L[32] * LD[20];
   L[33] = LD[33] * dinv[3];
-  const double d4 = B[28] - L[24] * LD[24] - L[25] * LD[25] - L[26] * LD[26] - L[27] * LD[27];
-  if (!(d4 > 0.0)) return false;
-  dinv[4] = 1.0 / d4;
+  const double pivot4 = B[28] - L[24] * LD[24] - L[25] * LD[25] - L[26] * LD[26] - L[27] * LD[27];
+  if (!(pivot4 > 0.0)) return false;
+  dinv[4] = 1.0 / pivot4;
   LD[34] = B[34] - L[30] * LD[24] - L[31] * LD[25] - L[32] * LD[26] - L[33] * LD[27];
   L[34] = LD[34] * dinv[4];
-  const double d5 = B[35] - L[30] * LD[30] - L[31] * LD[31] - L[32] * LD[32] - L[33] * LD[33] - L[34] * LD[34];
-  if (!(d5 > 0.0)) return false;
-  dinv[5] = 1.0 / d5;
+  const double pivot5 = B[35] - L[30] * LD[30] - L[31] * LD[31] - L[32] * LD[32] - L[33] * LD[33] - L[34] * LD[34];
+  if (!(pivot5 > 0.0)) return false;
+  dinv[5] = 1.0 / pivot5;
   return true;
 }
 // y <- B^-1 y with the factors: L z = y, then L^T x = D^-1 z.

@@ -66,7 +66,6 @@
 namespace {
 // The constants of scara.yaml, named once.
 constexpr double a1 = 0.4;
-constexpr double d1 = 0.35;
 constexpr double d4 = 0.05;
 constexpr double g0 = 9.81;
 }  // namespace
@@ -92,7 +91,8 @@ inline void sincos_kernel(V x, V& s, V& c, I& quadrant) {
   c = w + (((1.0 - w) - hz) + (z * pc - r * rl));
 }
 
-inline void sincos_of(double x, double& s, double& c) {
+// (Unused where the code is compiled for AVX2: sincos_angles then takes four angles at a time.)
+[[maybe_unused]] inline void sincos_of(double x, double& s, double& c) {
   if (!(x >= -100.0 && x <= 100.0)) {
     s = std::sin(x);
     c = std::cos(x);
@@ -646,6 +646,7 @@ void scara_coriolis_matrix(const double q[4], const double qd[4], const double p
 
 // gravity
 void scara_gravity(const double q[4], const double pi[15], double g[4]) {
+  (void)q;  // not read: the outputs do not depend on it
   // the entries that are zero at every state
   std::fill_n(g, 2, 0.0);  // joint 1 .. joint 2
   g[3] = 0.0;  // joint 4
@@ -817,33 +818,33 @@ void scara_coriolis_transpose_times(const double q[4], const double qd[4], const
 namespace {
 // B = L D L^T, L unit lower triangular (only its strict lower part is written), dinv = 1 / D;
 // false, at the first pivot that is not positive (or not a number): B is not positive definite.
-// LD = L D, row by row: LD_ij = B_ij - sum_k<j L_ik LD_jk, L_ij = LD_ij / d_j.
+// LD = L D, row by row: LD_ij = B_ij - sum_k<j L_ik LD_jk, L_ij = LD_ij / d_j (pivotj = d_j).
 bool ldlt_factor(const double B[16], double L[16], double dinv[4]) {
   double LD[16];
-  const double d0 = B[0];
-  if (!(d0 > 0.0)) return false;
-  dinv[0] = 1.0 / d0;
+  const double pivot0 = B[0];
+  if (!(pivot0 > 0.0)) return false;
+  dinv[0] = 1.0 / pivot0;
   LD[4] = B[4];
   L[4] = LD[4] * dinv[0];
   LD[8] = B[8];
   L[8] = LD[8] * dinv[0];
   LD[12] = B[12];
   L[12] = LD[12] * dinv[0];
-  const double d1 = B[5] - L[4] * LD[4];
-  if (!(d1 > 0.0)) return false;
-  dinv[1] = 1.0 / d1;
+  const double pivot1 = B[5] - L[4] * LD[4];
+  if (!(pivot1 > 0.0)) return false;
+  dinv[1] = 1.0 / pivot1;
   LD[9] = B[9] - L[8] * LD[4];
   L[9] = LD[9] * dinv[1];
   LD[13] = B[13] - L[12] * LD[4];
   L[13] = LD[13] * dinv[1];
-  const double d2 = B[10] - L[8] * LD[8] - L[9] * LD[9];
-  if (!(d2 > 0.0)) return false;
-  dinv[2] = 1.0 / d2;
+  const double pivot2 = B[10] - L[8] * LD[8] - L[9] * LD[9];
+  if (!(pivot2 > 0.0)) return false;
+  dinv[2] = 1.0 / pivot2;
   LD[14] = B[14] - L[12] * LD[8] - L[13] * LD[9];
   L[14] = LD[14] * dinv[2];
-  const double d3 = B[15] - L[12] * LD[12] - L[13] * LD[13] - L[14] * LD[14];
-  if (!(d3 > 0.0)) return false;
-  dinv[3] = 1.0 / d3;
+  const double pivot3 = B[15] - L[12] * LD[12] - L[13] * LD[13] - L[14] * LD[14];
+  if (!(pivot3 > 0.0)) return false;
+  dinv[3] = 1.0 / pivot3;
   return true;
 }
 // y <- B^-1 y with the factors: L z = y, then L^T x = D^-1 z.

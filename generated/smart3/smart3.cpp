@@ -83,7 +83,6 @@ namespace {
 // The constants of smart3.yaml, named once.
 constexpr double a2 = 0.7;
 constexpr double a3 = 0.8;
-constexpr double kr1 = 100.0;
 constexpr double kr3 = 60.0;
 constexpr double g0 = 9.81;
 }  // namespace
@@ -109,7 +108,8 @@ inline void sincos_kernel(V x, V& s, V& c, I& quadrant) {
   c = w + (((1.0 - w) - hz) + (z * pc - r * rl));
 }
 
-inline void sincos_of(double x, double& s, double& c) {
+// (Unused where the code is compiled for AVX2: sincos_angles then takes four angles at a time.)
+[[maybe_unused]] inline void sincos_of(double x, double& s, double& c) {
   if (!(x >= -100.0 && x <= 100.0)) {
     s = std::sin(x);
     c = std::cos(x);
@@ -1270,24 +1270,24 @@ void smart3_coriolis_transpose_times(const double q[3], const double qd[3], cons
 namespace {
 // B = L D L^T, L unit lower triangular (only its strict lower part is written), dinv = 1 / D;
 // false, at the first pivot that is not positive (or not a number): B is not positive definite.
-// LD = L D, row by row: LD_ij = B_ij - sum_k<j L_ik LD_jk, L_ij = LD_ij / d_j.
+// LD = L D, row by row: LD_ij = B_ij - sum_k<j L_ik LD_jk, L_ij = LD_ij / d_j (pivotj = d_j).
 bool ldlt_factor(const double B[9], double L[9], double dinv[3]) {
   double LD[9];
-  const double d0 = B[0];
-  if (!(d0 > 0.0)) return false;
-  dinv[0] = 1.0 / d0;
+  const double pivot0 = B[0];
+  if (!(pivot0 > 0.0)) return false;
+  dinv[0] = 1.0 / pivot0;
   LD[3] = B[3];
   L[3] = LD[3] * dinv[0];
   LD[6] = B[6];
   L[6] = LD[6] * dinv[0];
-  const double d1 = B[4] - L[3] * LD[3];
-  if (!(d1 > 0.0)) return false;
-  dinv[1] = 1.0 / d1;
+  const double pivot1 = B[4] - L[3] * LD[3];
+  if (!(pivot1 > 0.0)) return false;
+  dinv[1] = 1.0 / pivot1;
   LD[7] = B[7] - L[6] * LD[3];
   L[7] = LD[7] * dinv[1];
-  const double d2 = B[8] - L[6] * LD[6] - L[7] * LD[7];
-  if (!(d2 > 0.0)) return false;
-  dinv[2] = 1.0 / d2;
+  const double pivot2 = B[8] - L[6] * LD[6] - L[7] * LD[7];
+  if (!(pivot2 > 0.0)) return false;
+  dinv[2] = 1.0 / pivot2;
   return true;
 }
 // y <- B^-1 y with the factors: L z = y, then L^T x = D^-1 z.

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -33,13 +34,16 @@ using ConstantNames = std::vector<std::pair<std::string, double>>;
 ConstantNames robot_constants(const Model& m, const std::vector<AbiFunction>& fns) {
   ConstantNames names;
   // A name the bodies use for their own quantities (s3, c3, t12, Mc3, w3_x) would be shadowed.
-  // So would a parameter of a function (g, x, pi ...).
+  // So would a parameter of a function (g, x, pi ...) and a local of the L D L^T helpers and the
+  // composed bodies below (a robot file's constant L or n; pivot3), which -Wshadow reports.
   auto clashes = [&](const std::string& name) {
     if (name.find('_') != std::string::npos) return true;
+    for (const char* local : {"n", "B", "L", "LD", "dinv", "y", "Dq", "Dqd", "x", "i", "k"})
+      if (name == local) return true;
     for (const auto& f : fns)
       for (const auto& p : f.params)
         if (p.name == name) return true;
-    for (const char* prefix : {"s", "c", "t", "Mc"}) {
+    for (const char* prefix : {"s", "c", "t", "Mc", "pivot"}) {
       const size_t k = std::strlen(prefix);
       if (name.size() > k && name.compare(0, k, prefix) == 0 &&
           name.find_first_not_of("0123456789", k) == std::string::npos)
@@ -110,7 +114,8 @@ inline void sincos_kernel(V x, V& s, V& c, I& quadrant) {
   c = w + (((1.0 - w) - hz) + (z * pc - r * rl));
 }
 
-inline void sincos_of(double x, double& s, double& c) {
+// (Unused where the code is compiled for AVX2: sincos_angles then takes four angles at a time.)
+[[maybe_unused]] inline void sincos_of(double x, double& s, double& c) {
   if (!(x >= -100.0 && x <= 100.0)) {
     s = std::sin(x);
     c = std::cos(x);
@@ -702,6 +707,33 @@ std::string file_header(const Model& m, const BaseParameters& bp, const std::vec
 
 std::string return_type(const AbiFunction& f) { return f.returns_status() ? "int" : "void"; }
 
+// Whether printed code names the identifier `id` (as a whole word).
+bool names_identifier(const std::string& code, const std::string& id) {
+  const auto word = [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'; };
+  for (size_t at = code.find(id); at != std::string::npos; at = code.find(id, at + 1))
+    if ((at == 0 || !word(code[at - 1])) && (at + id.size() == code.size() || !word(code[at + id.size()]))) return true;
+  return false;
+}
+
+// "(void)q;" for each input the printed body never names (SCARA's gravity does not depend on q),
+// so that -Wextra's unused-parameter warning stays out of the users' builds.
+std::string unread_inputs(const AbiFunction& f, const std::string& code) {
+  std::string out;
+  for (const AbiParam& p : f.params)
+    if (p.direction == AbiParam::in && !names_identifier(code, p.name))
+      out += fmt::format("  (void){};  // not read: the outputs do not depend on it\n", p.name);
+  return out;
+}
+
+// The named constants the printed code uses (a constant no body names would be an unused
+// variable to clang's -Wall).
+ConstantNames used_constants(const ConstantNames& names, const std::string& code) {
+  ConstantNames used;
+  for (const auto& nv : names)
+    if (names_identifier(code, nv.first)) used.push_back(nv);
+  return used;
+}
+
 // B = L D L^T and its solves at the robot's fixed n, for the composed bodies below, printed
 // unrolled (every index a constant: no loop control, and the compiler keeps the entries in
 // registers). Printed once, before the first of them.
@@ -711,14 +743,15 @@ std::string ldlt_helpers(int n) {
       "\nnamespace {{\n"
       "// B = L D L^T, L unit lower triangular (only its strict lower part is written), dinv = 1 / D;\n"
       "// false, at the first pivot that is not positive (or not a number): B is not positive definite.\n"
-      "// LD = L D, row by row: LD_ij = B_ij - sum_k<j L_ik LD_jk, L_ij = LD_ij / d_j.\n"
+      "// LD = L D, row by row: LD_ij = B_ij - sum_k<j L_ik LD_jk, L_ij = LD_ij / d_j (pivotj = d_j).\n"
       "bool ldlt_factor(const double B[{0}], double L[{0}], double dinv[{1}]) {{\n"
       "  double LD[{0}];\n",
       n * n, n);
   for (int j = 0; j < n; ++j) {
     std::string d = fmt::format("B[{}]", at(j, j));
     for (int k = 0; k < j; ++k) d += fmt::format(" - L[{}] * LD[{}]", at(j, k), at(j, k));
-    f += fmt::format("  const double d{} = {};\n  if (!(d{} > 0.0)) return false;\n  dinv[{}] = 1.0 / d{};\n", j, d, j, j, j);
+    // "pivot": a name no robot constant takes (d3 would shadow the DH constant d3).
+    f += fmt::format("  const double pivot{0} = {1};\n  if (!(pivot{0} > 0.0)) return false;\n  dinv[{2}] = 1.0 / pivot{0};\n", j, d, j);
     for (int i = j + 1; i < n; ++i) {
       std::string e = fmt::format("B[{}]", at(i, j));
       for (int k = 0; k < j; ++k) e += fmt::format(" - L[{}] * LD[{}]", at(i, k), at(j, k));
@@ -954,7 +987,7 @@ GeneratedCode emit_code(const Model& m, const BaseParameters& bp, const std::vec
   std::string c = head;
   c += fmt::format("#include \"{}.h\"\n\n#include <algorithm>\n#include <cmath>\n#include <cstring>\n\n", r);
   const ConstantNames constants = opt.print == Print::optimized ? robot_constants(m, fns) : ConstantNames{};
-  c += constants_block(constants, m.desc.file.substr(m.desc.file.find_last_of('/') + 1));
+  const size_t constants_at = c.size();  // the block goes here once the bodies are printed
   c += sincos_source;
   c += fmt::format("const char* const {}_base_parameter_names[{}] = {{", r, bp.p());
   for (int i = 0; i < bp.p(); ++i) c += fmt::format("{}\"{}\"", i ? ", " : "", bp.names[i]);
@@ -997,13 +1030,15 @@ GeneratedCode emit_code(const Model& m, const BaseParameters& bp, const std::vec
       continue;
     }
     bodies[f].name_imported(shared.members, shared.part_vars);
-    c += shared.calls(bodies[f].holders(shared.part_vars)) + bodies[f].print();
-    c += "}\n";
+    const std::string code = shared.calls(bodies[f].holders(shared.part_vars)) + bodies[f].print();
+    c += unread_inputs(fns[f], code) + code + "}\n";
   }
   c += fmt::format("\nvoid {}_sincos(double x, double* s, double* c) {{\n"
                    "  const double xs[4] = {{x, 0.0, 0.0, 0.0}};  // the path of joint_trig\n"
                    "  double ss[4], cs[4];\n  sincos_angles(xs, ss, cs, 1);\n  *s = ss[0];\n  *c = cs[0];\n}}\n", r);
   c += function_table(m, bp, fns, r);
+  c.insert(constants_at, constants_block(used_constants(constants, c.substr(constants_at)),
+                                         m.desc.file.substr(m.desc.file.find_last_of('/') + 1)));
   gc.files = {{r + ".h", c_header(head, m, bp, fns, r)}, {r + ".cpp", c}, {r + ".hpp", eigen_layer(head, m, bp, fns, r)}};
   return gc;
 }

@@ -24,3 +24,26 @@ if(DYNREG_CAN_RUN_AVX2)
   target_link_libraries(test_sincos_avx2 PRIVATE dynreg_catch_main)
   catch_discover_tests(test_sincos_avx2 TEST_PREFIX "generator (AVX2 build): ")
 endif()
+
+# The generated code goes into users' controllers, whose builds often turn warnings into errors:
+# every shipped robot's source and C header compile without a warning under -Wall -Wextra
+# -Wpedantic -Wshadow with this compiler, and the AVX2 path with clang too where it is installed
+# (a local d3 of the L D L^T once shadowed the DH constant d3; SCARA's gravity left q unused;
+# clang found unused constants and the scalar sine unused under AVX2). Syntax only, about 25 s.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  find_program(DYNREG_CLANGXX NAMES clang++ clang++-14)
+  set(_strict -fsyntax-only -Werror -Wall -Wextra -Wpedantic -Wshadow)
+  set(_checks)
+  foreach(robot IN LISTS DYNREG_ROBOTS)
+    set(_src ${PROJECT_SOURCE_DIR}/generated/${robot}/${robot}.cpp)
+    string(APPEND _checks "'${CMAKE_CXX_COMPILER}' -std=c++17 ${_strict} '${_src}' && "
+                          "'${CMAKE_CXX_COMPILER}' -x c -std=c99 -Wstrict-prototypes ${_strict} "
+                          "'${PROJECT_SOURCE_DIR}/generated/${robot}/${robot}.h' && ")
+    if(DYNREG_CLANGXX)
+      string(APPEND _checks "'${DYNREG_CLANGXX}' -std=c++17 -mavx2 -mfma ${_strict} '${_src}' && ")
+    endif()
+  endforeach()
+  string(REPLACE ";" " " _checks "${_checks}")
+  add_test(NAME "generator: generated code compiles without a warning (-Wall -Wextra -Wpedantic -Wshadow, C++17 and C99)"
+           COMMAND sh -c "${_checks}true")
+endif()
