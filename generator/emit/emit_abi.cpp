@@ -164,7 +164,8 @@ std::string python_stubs(const std::string& stub_template) {
       types += types.empty() ? "_Out" : ", _Out";
     }
     const bool several = outs.size() > 1;
-    if (several) shape = "(" + shape + ")", batched = "(" + batched + ")";
+    // With a status the outputs and the status are one flat tuple (qdd, dq, dqd, dtau, status).
+    if (several && !f.returns_status()) shape = "(" + shape + ")", batched = "(" + batched + ")";
     const std::string status = "Union[int, npt.NDArray[np.int32]]";
     const std::string result = f.returns_status() ? "tuple[" + types + ", " + status + "]" : several ? "tuple[" + types + "]" : "_Out";
     const std::string out_type = several ? "tuple[" + types + "]" : "_Out";
@@ -207,7 +208,9 @@ std::string readme_abi_block() {
          "```c\n" + every +
          "extern const char* const <robot>_base_parameter_names[p];\n"
          "extern const char* const <robot>_standard_parameter_names[N];\n"
-         "const struct dynreg_robot_model* <robot>_robot_model(void);  /* all of the above, one table */\n```\n\n"
+         "const struct dynreg_robot_model* <robot>_robot_model(void);  /* all of the above, one table */\n"
+         "/* Outside the table: the generated code's own sine and cosine (within 1 ulp of libm, |x| <= 100). */\n"
+         "void <robot>_sincos(double x, double* s, double* c);\n```\n\n"
          "The task-space functions, for robots whose task Jacobian is square: n = 3 with the position task\n"
          "(m = 3, x = origin of the last frame) or n = 6 with position and orientation (m = 6, geometric\n"
          "Jacobian; r and ṙ stack linear then angular velocity). Both return 0, or 1 when |det J| <\n"

@@ -169,11 +169,20 @@ py::array_t<double> output(const ArraySpec& out, const Sizes& sizes, py::ssize_t
       if (a.shape(static_cast<py::ssize_t>(i)) != shape[i]) return false;
     return true;
   };
-  if (!is_out())
-    throw py::value_error("argument '" + name + "' must be a writable C-contiguous float64 array of shape " + want + ", got " +
-                          (py::isinstance<py::array>(given) ? std::string(py::str(given.attr("dtype"))) + " " +
-                                                                  shape_text(py::reinterpret_borrow<py::array>(given))
-                                                            : std::string(py::str(py::type::of(given).attr("__name__")))));
+  if (!is_out()) {
+    std::string got;  // what of the four properties fails, the first one
+    if (!py::isinstance<py::array>(given)) {
+      got = std::string(py::str(py::type::of(given).attr("__name__")));
+    } else {
+      const py::array a = py::reinterpret_borrow<py::array>(given);
+      got = std::string(py::str(given.attr("dtype"))) + " " + shape_text(a);
+      if (a.dtype().is(py::dtype::of<double>()) && shape_text(a) == want) {
+        if (!a.writeable()) got += ", read-only";
+        else if (!(a.flags() & py::array::c_style)) got += ", not C-contiguous (a view or order='F': pass np.ascontiguousarray)";
+      }
+    }
+    throw py::value_error("argument '" + name + "' must be a writable C-contiguous float64 array of shape " + want + ", got " + got);
+  }
   return py::reinterpret_borrow<py::array_t<double>>(given);
 }
 

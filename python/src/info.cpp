@@ -111,8 +111,16 @@ py::dict robot_info(const std::string& robot_file, const gen::ChainSelection& ch
   return info;
 }
 
+void warn_robot_file(const std::vector<std::string>& warnings) {
+  if (warnings.empty()) return;
+  const py::object warn = py::module_::import("warnings").attr("warn");
+  const py::object category = py::module_::import("dynreg._dynreg").attr("RobotFileWarning");
+  for (const auto& w : warnings) warn(w, category, 2);  // attributed to the caller of load() / generate()
+}
+
 py::list generate(const std::string& robot_file, const gen::ChainSelection& chain, const std::string& out_dir) {
   const gen::PipelineResult r = gen::run_pipeline(robot_file, chain, gen::EmitOptions{});
+  warn_robot_file(r.desc.warnings);
   try {
     gen::write_files(out_dir, r.code.files);
   } catch (const std::exception& e) {  // as the CLI's exit code 3: the output cannot be written

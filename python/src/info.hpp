@@ -7,6 +7,7 @@
 #include <pybind11/pybind11.h>
 
 #include <string>
+#include <vector>
 
 namespace dynreg::python {
 
@@ -14,5 +15,7 @@ namespace py = pybind11;
 
 py::dict robot_info(const std::string& robot_file, const gen::ChainSelection& chain);
 py::list generate(const std::string& robot_file, const gen::ChainSelection& chain, const std::string& out_dir);
+// Each of a robot file's warnings (RobotDescription::warnings) as a dynreg.RobotFileWarning.
+void warn_robot_file(const std::vector<std::string>& warnings);
 
 }  // namespace dynreg::python

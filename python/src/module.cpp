@@ -48,12 +48,19 @@ PYBIND11_MODULE(_dynreg, m) {
   static PyObject* const identification_warning = PyErr_NewExceptionWithDoc(
       "dynreg.IdentificationWarning", "identify(): a base parameter is badly excited by the data (its estimate is unreliable).",
       PyExc_UserWarning, nullptr);
-  if (!error || !robot_file_error || !load_error || !data_error || !identification_warning) throw py::error_already_set();
+  static PyObject* const robot_file_warning = PyErr_NewExceptionWithDoc(
+      "dynreg.RobotFileWarning",
+      "load(), generate(): what the CLI prints as a warning for a robot file (a decimal snapped to an exact angle, a link\n"
+      "merged, an inertia kept as given), 'file:line:column: warning: ...'.",
+      PyExc_UserWarning, nullptr);
+  if (!error || !robot_file_error || !load_error || !data_error || !identification_warning || !robot_file_warning)
+    throw py::error_already_set();
   m.attr("Error") = py::handle(error);
   m.attr("RobotFileError") = py::handle(robot_file_error);
   m.attr("LoadError") = py::handle(load_error);
   m.attr("DataError") = py::handle(data_error);
   m.attr("IdentificationWarning") = py::handle(identification_warning);
+  m.attr("RobotFileWarning") = py::handle(robot_file_warning);
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
@@ -98,7 +105,8 @@ PYBIND11_MODULE(_dynreg, m) {
       "load the same robot at once. base, tip: the chain's first and last links in a URDF tree (the\n"
       "CLI's --base, --tip; default: the root, and the end of the only chain). compiler: the C++\n"
       "compiler (default: the one dynreg was built with).\n"
-      "Raises RobotFileError ('file:line:column: ...') for a bad robot file, LoadError otherwise.");
+      "Raises RobotFileError ('file:line:column: ...') for a bad robot file, LoadError otherwise;\n"
+      "warns (RobotFileWarning) what the CLI warns about the file.");
   m.def("default_cache_dir", &loader::default_cache_dir,
         "default_cache_dir() -> str\n\n$XDG_CACHE_HOME/dynreg, else $HOME/.cache/dynreg.");
   m.def(
@@ -126,5 +134,6 @@ PYBIND11_MODULE(_dynreg, m) {
       "Writes out_dir/<robot>.h (the C ABI), <robot>.cpp and <robot>.hpp, as `dynreg generate\n"
       "path -o out_dir` does (atomically: on failure nothing is written), and returns their paths.\n"
       "base, tip: as for load().\n"
-      "Raises RobotFileError for a bad robot file, OSError if the files cannot be written.");
+      "Raises RobotFileError for a bad robot file, OSError if the files cannot be written; warns\n"
+      "(RobotFileWarning) what the CLI warns about the file.");
 }

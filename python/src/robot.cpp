@@ -1,4 +1,5 @@
 #include "robot.hpp"
+#include "info.hpp"
 
 #include <pybind11/stl.h>
 
@@ -229,6 +230,7 @@ Robot load(const std::string& file, const loader::LoadOptions& opt) {
   // description (what it generates on a cache miss).
   std::string text = gen::read_robot_file_text(file);  // InputError: RobotFileError in Python
   auto description = std::make_shared<const gen::RobotDescription>(gen::parse_robot_source(text, file, {opt.base, opt.tip}));
+  warn_robot_file(description->warnings);
   loader::LoadedRobot loaded = loader::load_robot(file, text, *description, opt);
   return {std::move(loaded), file, std::filesystem::absolute(file).string(), std::move(text), std::move(description)};
 }

@@ -6,6 +6,7 @@ import os
 import re
 import subprocess
 import threading
+import warnings
 from fractions import Fraction
 from pathlib import Path
 
@@ -279,6 +280,20 @@ def test_generate_writes_the_checked_in_code(robot, scratch):
         assert Path(p).read_bytes() == (SOURCE_DIR / "generated" / robot / Path(p).name).read_bytes()
 
 
+def test_load_and_generate_warn_what_the_cli_warns(scratch):
+    """The Puma 560's file has two inertias that break the triangle inequality: the CLI prints
+    both as warnings; load() and generate() warn them as RobotFileWarning, info() lists them."""
+    expected = dynreg.info(ROBOTS / "puma560.yaml")["warnings"]
+    assert len(expected) == 2 and all(": warning: " in w for w in expected)
+    for call in (lambda: dynreg.load(ROBOTS / "puma560.yaml"), lambda: dynreg.generate(ROBOTS / "puma560.yaml", scratch / "out")):
+        with pytest.warns(dynreg.RobotFileWarning) as caught:
+            call()
+        assert [str(w.message) for w in caught if w.category is dynreg.RobotFileWarning] == expected
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", dynreg.RobotFileWarning)
+        dynreg.load(ROBOTS / "smart3.yaml")  # a file without warnings warns nothing
+
+
 def test_generate_into_a_file_raises_os_error(scratch):
     target = scratch / "a-file"
     target.write_text("x")
@@ -359,12 +374,13 @@ def test_out_writes_into_the_given_array(puma):
     np.testing.assert_array_equal(x, puma.position(Q[0]))
     for bad, got in [(np.empty((7, 6, 35)), r"got float64 \(7, 6, 35\)"), (np.empty((6, 36)), r"got float64 \(6, 36\)"),
                      (np.empty((7, 6, 36), dtype=np.float32), "got float32"),
-                     (np.empty((7, 36, 6)).transpose(0, 2, 1), r"got float64 \(7, 6, 36\)"), ([0.0] * 3, "got list")]:
+                     (np.empty((7, 36, 6)).transpose(0, 2, 1), r"got float64 \(7, 6, 36\), not C-contiguous"),
+                     ([0.0] * 3, "got list")]:
         with pytest.raises(ValueError, match=r"argument 'out' must be a writable C-contiguous float64 array of shape \(7, 6, 36\), " + got):
             puma.regressor_id(Q, QD, QDD, out=bad)
     frozen = np.empty((7, 6, 36))
     frozen.flags.writeable = False
-    with pytest.raises(ValueError, match="argument 'out'"):
+    with pytest.raises(ValueError, match=r"argument 'out' .* got float64 \(7, 6, 36\), read-only$"):
         puma.regressor_id(Q, QD, QDD, out=frozen)
 
 
