@@ -106,6 +106,9 @@ class OutputRoom {
       }
     }
   }
+  ~OutputRoom() {  // the last made first: a folder made inside an earlier one goes before it
+    while (!dirs_.empty()) dirs_.pop_back();
+  }
   void keep() {
     for (auto& d : dirs_) d->keep();
   }

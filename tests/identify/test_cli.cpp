@@ -173,6 +173,12 @@ TEST_CASE("outputs into folders that do not exist yet: made, and removed again w
   const Run bad = run_dynreg("identify arm.yaml --data 04-not-a-number.csv -o " + (work / "c/d/result.json").string(), logs);
   CHECK(bad.exit_code == 1);
   CHECK_FALSE(fs::exists(work / "c"));
+  // Folders made inside each other for two outputs go too.
+  const Run nested = run_dynreg("identify arm.yaml --data 04-not-a-number.csv -o " + (work / "n/result.json").string() + " --plot " +
+                                    (work / "n/m/fit.png").string(),
+                                logs);
+  CHECK(nested.exit_code == 1);
+  CHECK_FALSE(fs::exists(work / "n"));
   // A folder that cannot be made (a file in the way): exit 3 before any work, nothing made.
   std::ofstream(work / "plain") << "x";
   const Run blocked = run_dynreg("identify arm.yaml --data 10-poorly-excited.csv -o " + (work / "plain/e/result.json").string(), logs);
