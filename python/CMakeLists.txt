@@ -31,7 +31,7 @@ set(DYNREG_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/dynreg)
 # NO_EXTRAS: no link-time optimization (minutes of link for nothing: the hot loops are in the
 # generated code, compiled by the loader).
 pybind11_add_module(_dynreg MODULE NO_EXTRAS src/module.cpp src/robot.cpp src/arrays.cpp src/info.cpp src/identify.cpp)
-target_link_libraries(_dynreg PRIVATE dynreg_loader dynreg_generator dynreg_identify_files dynreg_observe_files)
+target_link_libraries(_dynreg PRIVATE dynreg_loader dynreg_generator dynreg_identify_files dynreg_observe_files dynreg_output)
 
 # The C ABI's methods and their stubs, printed from the generator's ABI table at build time.
 set(_abi_dir ${CMAKE_CURRENT_BINARY_DIR}/abi)

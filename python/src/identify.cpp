@@ -2,6 +2,7 @@
 
 #include "arrays.hpp"
 #include "identify_files.hpp"
+#include "made_directories.hpp"
 #include "observe_files.hpp"
 #include "parse.hpp"
 #include "robot.hpp"
@@ -13,6 +14,7 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <memory>
 #include <vector>
 
 namespace dynreg::python {
@@ -174,11 +176,24 @@ void positive(double x, const char* name) {
   if (!(x > 0) || !std::isfinite(x)) throw py::value_error(std::string(name) + " must be a positive number, got " + std::to_string(x));
 }
 
-// An output file the C++ side writes: OSError (as the CLI's exit code 3) when it cannot.
+// Output files the C++ side writes: their folders made first, as the CLI makes them (and
+// removed again, innermost first, if the files cannot be written); OSError (as the CLI's exit
+// code 3) when they cannot.
 template <class Write>
-void write_or_oserror(Write write) {
+void write_or_oserror(const std::vector<std::string>& files, Write write) {
   try {
-    write();
+    std::vector<std::unique_ptr<MadeDirectories>> made;
+    const auto undo = [&] {
+      while (!made.empty()) made.pop_back();
+    };
+    try {
+      for (const std::string& f : files) made.push_back(std::make_unique<MadeDirectories>(directory_of(f)));
+      write();
+    } catch (...) {
+      undo();
+      throw;
+    }
+    for (auto& m : made) m->keep();
   } catch (const std::runtime_error& e) {
     PyErr_SetString(PyExc_OSError, e.what());
     throw py::error_already_set();
@@ -203,7 +218,7 @@ py::dict excite(const Robot& robot, const py::object& duration_arg, const ident:
     ex = identify_files::excite(robot.loaded, limits, st, duration, rate);
   }
   const double dt = 1 / rate;  // the step excite sampled at and the CSV's times are multiples of
-  if (!output.is_none()) write_or_oserror([&] { ident::write_trajectory(path_text(output), ex->samples, dt); });
+  if (!output.is_none()) write_or_oserror({path_text(output)}, [&] { ident::write_trajectory(path_text(output), ex->samples, dt); });
   const int n = robot.loaded.dof();
   const ident::FourierTrajectory& f = ex->design.trajectory;
   py::dict r;
@@ -270,7 +285,7 @@ py::dict simulate(const Robot& robot, const py::object& trajectory, const py::ob
     py::gil_scoped_release nogil;
     log = ident::simulate_tracking(r, roles, pi, desired, dt, st);
   }
-  if (!output.is_none()) write_or_oserror([&] { ident::write_joint_log(path_text(output), *log); });
+  if (!output.is_none()) write_or_oserror({path_text(output)}, [&] { ident::write_joint_log(path_text(output), *log); });
   py::dict d;
   d["t"] = to_numpy(log->t);
   d["q"] = to_numpy(log->q);
@@ -379,7 +394,9 @@ py::dict identify(const Robot& robot, const py::object& data, const py::object& 
     py::gil_scoped_release nogil;
     id->calibration = identify_files::calibrate_drive_gains(robot.loaded, d, prepared, loaded, gains, payload_mass, ps);
   }
-  if (paths) write_or_oserror([&] { identify_files::write_outputs(*paths, robot.file, robot.text, d, robot.loaded, *id, ps); });
+  if (paths)
+    write_or_oserror({paths->result, paths->robot, paths->plot},
+                     [&] { identify_files::write_outputs(*paths, robot.file, robot.text, d, robot.loaded, *id, ps); });
   const py::object warn = py::module_::import("warnings").attr("warn");
   const py::object category = py::module_::import("dynreg._dynreg").attr("IdentificationWarning");
   // stacklevel 1: from C++, the first Python frame is already the caller's.
@@ -410,8 +427,11 @@ py::dict identify_payload(const Robot& robot, const py::object& data, const py::
     py::gil_scoped_release nogil;
     run = identify_files::identify_payload(robot.loaded, d, loaded, un ? &*un : nullptr, ps, st);
   }
-  if (!output.is_none() || !robot_out.is_none())
-    write_or_oserror([&] {
+  std::vector<std::string> payload_files;
+  for (const py::object* o : {&output, &robot_out})
+    if (!o->is_none()) payload_files.push_back(path_text(*o));
+  if (!payload_files.empty())
+    write_or_oserror(payload_files, [&] {
       const auto opt = [](const py::object& o) { return o.is_none() ? std::nullopt : std::optional<std::string>(path_text(o)); };
       if (!robot_out.is_none() && identify_files::overwrites(path_text(robot_out), robot.absolute))
         throw std::runtime_error("robot_out would overwrite " + robot.file);
@@ -454,7 +474,7 @@ py::dict observe(const Robot& robot, const py::object& data, const py::object& c
     if (free_logs.empty()) throw py::value_error("calibrate is an empty list");
   }
   const observe_files::ObserveRun run = observe_files::observe(robot.loaded.model(), raw_log(robot, data, "data", lo, gains), free_logs, st);
-  if (!output.is_none()) write_or_oserror([&] { observe_files::write_observe_outputs(path_text(output), run, st); });
+  if (!output.is_none()) write_or_oserror({path_text(output)}, [&] { observe_files::write_observe_outputs(path_text(output), run, st); });
   const std::string json = observe_files::residual_json(run.residual, run.thresholds, run.calibration, st);
   const observe_files::Residual& r = run.residual;
   const std::vector<int>& collision = run.collision;

@@ -327,6 +327,19 @@ def test_an_identification_that_cannot_write_leaves_nothing(arm, chain, scratch)
         dynreg.identify(arm, chain[1], output=scratch / "r.json", robot_out=ROBOT)
 
 
+def test_outputs_go_into_folders_made_for_them_as_the_cli_makes_them(arm, chain, scratch):
+    """identify(output=a/b/result.json, plot=plots/fit.png) makes both folders; a plot that cannot
+    be written (a folder in its place) leaves no folder made for the call."""
+    dynreg.identify(arm, chain[1], output=scratch / "a" / "b" / "result.json", plot=scratch / "plots" / "fit.png")
+    assert sorted(os.listdir(scratch / "a" / "b")) == ["result.json", "result.yaml"]
+    assert os.listdir(scratch / "plots") == ["fit.png"]
+    (scratch / "blocked").mkdir()
+    (scratch / "blocked" / "fit.png").mkdir()
+    with pytest.raises(OSError):
+        dynreg.identify(arm, chain[1], output=scratch / "c" / "d" / "result.json", plot=scratch / "blocked" / "fit.png")
+    assert not (scratch / "c").exists()
+
+
 def test_the_stub_defaults_are_the_bindings():
     """The stubs' defaults against each function's docstring signature (printed from the C++
     settings structs, where every default of the CLI is defined)."""
