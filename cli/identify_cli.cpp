@@ -21,7 +21,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <memory>
 #include <set>
 #include <sstream>
 
@@ -92,29 +91,14 @@ struct OutputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// The directories of the files a command writes, made (like mkdir -p) before the work starts,
-// so that a path that cannot be written fails at once, and removed again unless the command
+// The folders of the files a command writes, made before the work starts so that a path that
+// cannot be written fails at once (OutputError: exit 3), and removed again unless the command
 // wrote its outputs (keep()).
-class OutputRoom {
- public:
-  explicit OutputRoom(const std::vector<std::string>& files) {
-    for (const std::string& f : files) {
-      try {
-        dirs_.push_back(std::make_unique<MadeDirectories>(directory_of(f)));
-      } catch (const std::runtime_error& e) {
-        throw OutputError(std::string("cannot write ") + f + ": " + e.what());
-      }
-    }
+struct OutputRoom : OutputFolders {
+  explicit OutputRoom(const std::vector<std::string>& files) try : OutputFolders(files) {
+  } catch (const std::runtime_error& e) {
+    throw OutputError(e.what());
   }
-  ~OutputRoom() {  // the last made first: a folder made inside an earlier one goes before it
-    while (!dirs_.empty()) dirs_.pop_back();
-  }
-  void keep() {
-    for (auto& d : dirs_) d->keep();
-  }
-
- private:
-  std::vector<std::unique_ptr<MadeDirectories>> dirs_;  // the destructors undo what keep() did not keep
 };
 
 void print_loading(const loader::LoadedRobot& lr) {

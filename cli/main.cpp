@@ -4,6 +4,7 @@
 #include "identify_cli.hpp"
 #include "pipeline.hpp"
 #include "robot_file_writer.hpp"
+#include "made_directories.hpp"
 #include "write.hpp"
 
 #include <fmt/format.h>
@@ -190,10 +191,8 @@ int info(const std::string& file, const ChainSelection& chain) {
 
 // Writes `path` whole (write_files: a temporary renamed into place); exit code 3 if it cannot.
 int write_one_file(const std::string& path, const std::string& text) {
-  const size_t slash = path.find_last_of('/');
   try {
-    write_files(slash == std::string::npos ? "." : path.substr(0, slash),
-                {GeneratedFile{path.substr(slash == std::string::npos ? 0 : slash + 1), text}});
+    write_files(dynreg::directory_of(path), {GeneratedFile{path.substr(path.find_last_of('/') + 1), text}});
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dynreg: %s\n", e.what());
     return 3;
@@ -293,8 +292,8 @@ int main(int argc, char** argv) {
     std::fputs((topic.empty() ? usage : "Usage:\n" + topic + "\n" + exit_codes).c_str(), args.empty() ? stderr : stdout);
     return args.empty() ? 2 : 0;
   }
-  if (asks_for_help(args) && !command_usage(args[0]).empty()) {  // dynreg CMD --help
-    std::fputs(("Usage:\n" + command_usage(args[0]) + "\n" + exit_codes).c_str(), stdout);
+  if (const std::string topic = asks_for_help(args) ? command_usage(args[0]) : ""; !topic.empty()) {  // dynreg CMD --help
+    std::fputs(("Usage:\n" + topic + "\n" + exit_codes).c_str(), stdout);
     return 0;
   }
   if (args[0] == "--version") {

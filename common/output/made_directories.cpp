@@ -32,29 +32,50 @@ MadeDirectories::MadeDirectories(const std::string& dir) : dir_(without_trailing
   for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
     if (mkdir(it->c_str(), 0777) != 0) {
       const int err = errno;
-      for (auto m = made_.rbegin(); m != made_.rend(); ++m) rmdir(m->c_str());
-      made_.clear();
+      remove_made();
       throw std::runtime_error(dir_ + ": cannot create output directory: " + std::strerror(err));
     }
     made_.push_back(*it);
   }
   if (stat(dir_.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
     const int err = errno;
-    for (auto m = made_.rbegin(); m != made_.rend(); ++m) rmdir(m->c_str());
-    made_.clear();
+    remove_made();
     throw std::runtime_error(dir_ + ": cannot create output directory: " + std::strerror(err));
   }
 }
 
-MadeDirectories::~MadeDirectories() {
-  if (kept_) return;
+void MadeDirectories::remove_made() {
   for (auto m = made_.rbegin(); m != made_.rend(); ++m) rmdir(m->c_str());
+  made_.clear();
+}
+
+MadeDirectories::~MadeDirectories() {
+  if (!kept_) remove_made();
 }
 
 std::string directory_of(const std::string& file) {
   const size_t slash = file.find_last_of('/');
   if (slash == std::string::npos) return ".";
   return slash == 0 ? "/" : file.substr(0, slash);
+}
+
+OutputFolders::OutputFolders(const std::vector<std::string>& files) {
+  try {
+    for (const std::string& f : files) made_.push_back(std::make_unique<MadeDirectories>(directory_of(f)));
+  } catch (...) {
+    remove_unkept();  // what the earlier files made goes again
+    throw;
+  }
+}
+
+void OutputFolders::remove_unkept() {
+  while (!made_.empty()) made_.pop_back();
+}
+
+OutputFolders::~OutputFolders() { remove_unkept(); }
+
+void OutputFolders::keep() {
+  for (auto& m : made_) m->keep();
 }
 
 }  // namespace dynreg

@@ -3,6 +3,7 @@
 // a command that fails leaves no directory it made behind ("nothing is half-written"). Used by
 // the generator's writer and by every command that writes files (excite, simulate, identify,
 // identify-payload, observe), so that `-o new/dir/file` works alike everywhere.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -20,15 +21,31 @@ class MadeDirectories {
 
   void keep() { kept_ = true; }
   const std::string& dir() const { return dir_; }  // the name without trailing slashes
-  const std::vector<std::string>& made() const { return made_; }  // outermost first
 
  private:
+  void remove_made();  // innermost first; rmdir leaves a folder something was written into
   std::string dir_;
-  std::vector<std::string> made_;
+  std::vector<std::string> made_;  // outermost first
   bool kept_ = false;
 };
 
 // The directory part of a file path ("." for a bare name): where MadeDirectories makes room.
 std::string directory_of(const std::string& file);
+
+// The folders of several output files (a command's result, robot file and plot), each made as
+// MadeDirectories makes it and, unless kept, removed again in reverse order: a folder made
+// inside one made for an earlier file goes first. Throws as MadeDirectories, nothing made then.
+class OutputFolders {
+ public:
+  explicit OutputFolders(const std::vector<std::string>& files);
+  ~OutputFolders();
+  OutputFolders(const OutputFolders&) = delete;
+  OutputFolders& operator=(const OutputFolders&) = delete;
+  void keep();
+
+ private:
+  void remove_unkept();  // the last made first
+  std::vector<std::unique_ptr<MadeDirectories>> made_;
+};
 
 }  // namespace dynreg

@@ -14,7 +14,6 @@
 #include <cmath>
 #include <optional>
 #include <string>
-#include <memory>
 #include <vector>
 
 namespace dynreg::python {
@@ -182,18 +181,9 @@ void positive(double x, const char* name) {
 template <class Write>
 void write_or_oserror(const std::vector<std::string>& files, Write write) {
   try {
-    std::vector<std::unique_ptr<MadeDirectories>> made;
-    const auto undo = [&] {
-      while (!made.empty()) made.pop_back();
-    };
-    try {
-      for (const std::string& f : files) made.push_back(std::make_unique<MadeDirectories>(directory_of(f)));
-      write();
-    } catch (...) {
-      undo();
-      throw;
-    }
-    for (auto& m : made) m->keep();
+    OutputFolders folders(files);
+    write();
+    folders.keep();
   } catch (const std::runtime_error& e) {
     PyErr_SetString(PyExc_OSError, e.what());
     throw py::error_already_set();
