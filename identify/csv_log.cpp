@@ -188,6 +188,9 @@ std::optional<std::pair<int, int>> index_or_range(const std::string& v) {
   return std::pair<int, int>{std::stoi(a), std::stoi(b)};
 }
 
+// The quantities a log has one column of per joint (q1..qn, ...), as --columns and headers name them.
+const std::vector<std::string> joint_quantities = {"q", "qd", "qdd", "tau", "i"};
+
 // "qd12" -> ("qd", 12); ("t", 0) for a name without a joint number.
 std::pair<std::string, int> split_joint(const std::string& name) {
   size_t k = name.size();
@@ -209,13 +212,12 @@ ColumnMap parse_column_map(const std::string& text) {
     const std::string key = item.substr(0, eq), value = item.substr(eq + 1);
     // The logical names: t, a quantity of every joint (q, qd, qdd, tau, i) or one joint's (q1, tau3).
     const auto [prefix, joint] = split_joint(key);
-    const std::vector<std::string> quantities = {"q", "qd", "qdd", "tau", "i"};
     const bool numbered = std::isdigit(static_cast<unsigned char>(key.back())) != 0;
-    const bool known = key == "t" || (std::find(quantities.begin(), quantities.end(), prefix) != quantities.end() &&
+    const bool known = key == "t" || (std::find(joint_quantities.begin(), joint_quantities.end(), prefix) != joint_quantities.end() &&
                                       !(numbered && joint == 0));  // q0: joints count from 1
     if (!known) {
       std::vector<std::string> names = {"t"};
-      for (const auto& qn : quantities) names.push_back(qn), names.push_back(qn + (joint > 0 ? std::to_string(joint) : "1"));
+      for (const auto& qn : joint_quantities) names.push_back(qn), names.push_back(qn + (joint > 0 ? std::to_string(joint) : "1"));
       const std::string near = closest_name(key, names);
       throw DataError("--columns: '" + item + "': '" + key + "' is not a column name dynreg reads (t, q, qd, qdd, tau, i, or one joint's: q1, tau3, ...)" +
                       (near.empty() ? "" : "; did you mean '" + near + "'?"));
@@ -373,7 +375,7 @@ JointLog joint_log(const CsvTable& t, int n, const ColumnMap& map, const std::ve
   // first joints of a longer arm's log, as in the paper's SMART-3, are read by naming them with
   // --columns; an explicit map is taken as it is.)
   if (map.empty() && t.has_header)
-    for (const char* prefix : {"q", "qd", "qdd", "tau", "i"}) {
+    for (const std::string& prefix : joint_quantities) {
       const std::string extra = prefix + std::to_string(n + 1);
       if (find_column(t, map, extra) >= 0)
         fail(t.file, t.header_line, 1,
