@@ -63,6 +63,8 @@ ForcePositionController::ForcePositionController(TaskFrame frame, SegmentChain t
   validate_settings(settings_, frame_);
   if (settings_.posture.pi_weight.size() == 0) settings_.posture.pi_weight = pi_hat_;
   KD_ = damping_diagonal(settings_.gains, frame_.dim());
+  const MatrixXd& Gamma = settings_.gains.Gamma;
+  if (Gamma.size() && Gamma.isDiagonal(0.0)) gamma_diagonal_ = Gamma.diagonal();
   size_work_arrays();
 }
 
@@ -79,9 +81,6 @@ void ForcePositionController::size_work_arrays() {
   task_velocity_.setZero(m), damped_.setZero(m);
   slip_.setZero(n);
   Yt_slip_.setZero(p), adaptation_.setZero(p);
-  const MatrixXd& Gamma = settings_.gains.Gamma;
-  const bool diagonal = Gamma.size() && Gamma.isDiagonal(0.0);
-  gamma_diagonal_ = diagonal ? VectorXd(Gamma.diagonal()) : VectorXd();
 }
 
 ForcePositionController::ForcePositionController(const Manipulator& arm, SegmentChain trajectory,
