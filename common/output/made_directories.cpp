@@ -60,11 +60,13 @@ std::string directory_of(const std::string& file) {
 }
 
 OutputFolders::OutputFolders(const std::vector<std::string>& files) {
-  try {
-    for (const std::string& f : files) made_.push_back(std::make_unique<MadeDirectories>(directory_of(f)));
-  } catch (...) {
-    remove_unkept();  // what the earlier files made goes again
-    throw;
+  for (const std::string& f : files) {
+    try {
+      made_.push_back(std::make_unique<MadeDirectories>(directory_of(f)));
+    } catch (const std::runtime_error& e) {
+      remove_unkept();  // what the earlier files made goes again
+      throw std::runtime_error("cannot write " + f + ": " + e.what());
+    }
   }
 }
 

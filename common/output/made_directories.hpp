@@ -34,7 +34,8 @@ std::string directory_of(const std::string& file);
 
 // The folders of several output files (a command's result, robot file and plot), each made as
 // MadeDirectories makes it and, unless kept, removed again in reverse order: a folder made
-// inside one made for an earlier file goes first. Throws as MadeDirectories, nothing made then.
+// inside one made for an earlier file goes first. Throws std::runtime_error "cannot write <file>:
+// <MadeDirectories' message>", nothing made then.
 class OutputFolders {
  public:
   explicit OutputFolders(const std::vector<std::string>& files);
